@@ -1,0 +1,10 @@
+add_executable(odtmesh odtmesh.cxx)
+target_link_libraries(odtmesh PRIVATE
+  ODT::FiltersODT
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::IOGeometry
+  VTK::IOLegacy
+  VTK::IOPLY
+  VTK::IOXML)

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtDensity.h
+ * @brief The density ρ seen by the core: a positive function of the
+ *        normalised coordinates.
+ *
+ * The VTK layer adapts a vtkImageData (cubic B-spline interpolation) to this
+ * interface; tests use analytic densities. Implementations must return
+ * finite, strictly positive values everywhere in the domain and an upper
+ * bound used by the rejection sampler.
+ */
+#ifndef odtDensity_h
+#define odtDensity_h
+
+#include "odtTypes.h"
+
+#include <functional>
+#include <utility>
+
+namespace odt
+{
+
+class DensityField
+{
+public:
+  virtual ~DensityField() = default;
+  /// ρ at a point given in normalised coordinates; finite and > 0.
+  virtual double Evaluate(const Vec3& unitPoint) const = 0;
+  /// An upper bound of ρ over the domain (need not be tight).
+  virtual double UpperBound() const = 0;
+};
+
+/// ρ ≡ 1.
+class UniformDensity : public DensityField
+{
+public:
+  double Evaluate(const Vec3&) const override { return 1.0; }
+  double UpperBound() const override { return 1.0; }
+};
+
+/// An analytic density, for tests and benchmarks.
+class FunctionDensity : public DensityField
+{
+public:
+  FunctionDensity(std::function<double(const Vec3&)> f, double upperBound)
+    : Function(std::move(f))
+    , Bound(upperBound)
+  {
+  }
+  double Evaluate(const Vec3& p) const override { return this->Function(p); }
+  double UpperBound() const override { return this->Bound; }
+
+private:
+  std::function<double(const Vec3&)> Function;
+  double Bound;
+};
+
+} // namespace odt
+
+#endif

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtEnergy.h"
+
+#include <limits>
+
+namespace odt
+{
+
+Vec3 WeightedCircumcentreOffset(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
+{
+  const Vec3 a = x1 - x0, b = x2 - x0, c = x3 - x0;
+  return (a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) / 12.0;
+}
+
+double SignedVolume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
+{
+  return (x1 - x0).dot((x2 - x0).cross(x3 - x0)) / 6.0;
+}
+
+double MeshEnergy(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
+  const std::vector<double>& density, std::vector<Vec3>* gradient)
+{
+  if (gradient)
+  {
+    gradient->assign(points.size(), Vec3::Zero());
+  }
+  double energy = 0.0;
+  for (const Tetrahedron& t : tets)
+  {
+    const Vec3* x[4] = { &points[t[0]], &points[t[1]], &points[t[2]], &points[t[3]] };
+    const double rho[4] = { density[t[0]], density[t[1]], density[t[2]], density[t[3]] };
+    const double sum = rho[0] + rho[1] + rho[2] + rho[3];
+    const double volume = SignedVolume(*x[0], *x[1], *x[2], *x[3]);
+    double edgeTerm = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        edgeTerm += (*x[i] - *x[j]).squaredNorm() * (sum + rho[i] + rho[j]);
+      }
+    }
+    energy += volume * edgeTerm / 120.0;
+    if (gradient)
+    {
+      // |τ|(x_i − c) = |τ|(x_i − x0) − |τ|(c − x0): both terms relative to x0.
+      const Vec3 weightedCentre = WeightedCircumcentreOffset(*x[0], *x[1], *x[2], *x[3]);
+      for (int i = 0; i < 4; ++i)
+      {
+        const Vec3 weighted = volume * (*x[i] - *x[0]) - weightedCentre;
+        (*gradient)[t[i]] += (sum + rho[i]) / 10.0 * weighted;
+      }
+    }
+  }
+  return energy;
+}
+
+ODTEnergy::ODTEnergy(const std::vector<Vec3>& boundaryPoints, Triangulator& triangulator, const DensityField& density)
+  : BoundaryPoints(boundaryPoints)
+  , Tri(triangulator)
+  , Rho(density)
+{
+  this->BoundaryDensity.reserve(boundaryPoints.size());
+  for (const Vec3& p : boundaryPoints)
+  {
+    this->BoundaryDensity.push_back(density.Evaluate(p));
+  }
+}
+
+Eigen::VectorXd ODTEnergy::Pack(const std::vector<Vec3>& freePoints)
+{
+  Eigen::VectorXd x(3 * freePoints.size());
+  for (size_t i = 0; i < freePoints.size(); ++i)
+  {
+    x.segment<3>(3 * i) = freePoints[i];
+  }
+  return x;
+}
+
+std::vector<Vec3> ODTEnergy::Unpack(const Eigen::VectorXd& x)
+{
+  std::vector<Vec3> points(x.size() / 3);
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    points[i] = x.segment<3>(3 * i);
+  }
+  return points;
+}
+
+double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
+{
+  ++this->Evaluations;
+  const size_t nb = this->BoundaryPoints.size();
+  const size_t nf = x.size() / 3;
+  grad.setZero(x.size());
+
+  this->Points = this->BoundaryPoints;
+  this->Points.reserve(nb + nf);
+  this->Density = this->BoundaryDensity;
+  this->Density.reserve(nb + nf);
+  for (size_t i = 0; i < nf; ++i)
+  {
+    const Vec3 p = x.segment<3>(3 * i);
+    if (!p.allFinite())
+    {
+      this->Tets.clear();
+      this->Last = TriangulationResult();
+      this->Last.status = TriangulationStatus::PointRejected;
+      this->Last.message = "non-finite coordinates";
+      return std::numeric_limits<double>::infinity();
+    }
+    this->Points.push_back(p);
+    this->Density.push_back(this->Rho.Evaluate(p));
+  }
+
+  this->Last = this->Tri.Triangulate(this->Points);
+  if (this->Last.status != TriangulationStatus::Ok)
+  {
+    this->Tets.clear();
+    return std::numeric_limits<double>::infinity();
+  }
+  this->Tets = this->Last.tets;
+  // Steiner points TetGen added are fixed for this evaluation (not variables
+  // yet); the driver turns them into free vertices between L-BFGS runs.
+  for (const Vec3& s : this->Last.steinerPoints)
+  {
+    this->Points.push_back(s);
+    this->Density.push_back(this->Rho.Evaluate(s));
+  }
+
+  const double energy = MeshEnergy(this->Points, this->Tets, this->Density, &this->Gradient);
+  for (size_t i = 0; i < nf; ++i)
+  {
+    grad.segment<3>(3 * i) = this->Gradient[nb + i];
+  }
+  return energy;
+}
+
+} // namespace odt

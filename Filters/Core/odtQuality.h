@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtQuality.h
+ * @brief Shape measures of tetrahedra and a mesh summary.
+ *
+ * Conventions (the paper's and the output arrays'):
+ * - radius ratio 3·r/R (inradius r, circumradius R): 1 for the regular
+ *   tetrahedron, 0 when degenerate. Computed as 108·V² / (A·‖N‖) with A the
+ *   total face area and N = 12·V·(c − x0) the determinant form of the
+ *   circumcentre, so no division by a near-zero volume happens.
+ * - dihedral angles in degrees, at the six edges: the regular tetrahedron has
+ *   acos(1/3) = 70.53°.
+ */
+#ifndef odtQuality_h
+#define odtQuality_h
+
+#include "odtTypes.h"
+
+#include <vector>
+
+namespace odt
+{
+
+struct TetQuality
+{
+  double volume = 0.0;
+  double radiusRatio = 0.0;
+  double minDihedral = 0.0;
+  double maxDihedral = 0.0;
+};
+
+TetQuality ComputeTetQuality(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
+
+struct QualitySummary
+{
+  int vertices = 0;
+  int tets = 0;
+  double meanRadiusRatio = 0.0;
+  double minRadiusRatio = 0.0;
+  double minDihedral = 0.0;
+  double maxDihedral = 0.0;
+  int slivers10 = 0; ///< tets with a dihedral angle below 10°
+  int slivers20 = 0; ///< tets with a dihedral angle below 20°
+  double totalVolume = 0.0;
+  int nonPositive = 0; ///< tets with volume <= 0
+};
+
+QualitySummary SummarizeQuality(const TetMesh& mesh);
+
+} // namespace odt
+
+#endif

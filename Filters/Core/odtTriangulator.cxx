@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtTriangulator.h"
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <exception>
+
+namespace odt
+{
+
+std::string TetGenErrorMessage(int code)
+{
+  switch (code)
+  {
+    case 1:
+      return "TetGen ran out of memory";
+    case 2:
+      return "TetGen internal error";
+    case 3:
+      return "TetGen detected a self-intersection of the boundary surface";
+    case 4:
+      return "TetGen detected a very small input feature (nearly degenerate boundary)";
+    case 5:
+      return "TetGen detected two very close boundary facets";
+    case 10:
+      return "TetGen detected an input error in the boundary surface";
+    default:
+      return "TetGen failed with code " + std::to_string(code);
+  }
+}
+
+TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints)
+  : Triangles(boundaryTriangles)
+  , NumberOfBoundaryPoints(numberOfBoundaryPoints)
+{
+}
+
+TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& points)
+{
+  TriangulationResult result;
+  const int n = static_cast<int>(points.size());
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = n;
+  in.pointlist = new REAL[3 * static_cast<size_t>(n)];
+  for (int i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = points[i][k];
+    }
+  }
+  in.numberoffacets = static_cast<int>(this->Triangles.size());
+  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  for (int f = 0; f < in.numberoffacets; ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    facet.numberofholes = 0;
+    facet.holelist = nullptr;
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      facet.polygonlist[0].vertexlist[k] = this->Triangles[f][k];
+    }
+  }
+
+  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
+  char switches[] = "pYQ";
+  try
+  {
+    tetrahedralize(switches, &in, &out);
+  }
+  catch (int code)
+  {
+    result.status = TriangulationStatus::Failed;
+    result.message = TetGenErrorMessage(code);
+    return result;
+  }
+  catch (const std::exception& e)
+  {
+    result.status = TriangulationStatus::Failed;
+    result.message = std::string("TetGen failed: ") + e.what();
+    return result;
+  }
+  catch (...)
+  {
+    result.status = TriangulationStatus::Failed;
+    result.message = "TetGen failed with an unknown exception";
+    return result;
+  }
+
+  // TetGen drops points outside the domain and duplicates, renumbering the
+  // rest. Our variables map to input indices, so a dropped point (fewer
+  // output points, or the first n not being ours) makes this configuration
+  // unusable: report it instead of silently shifting indices.
+  if (out.numberofpoints < n)
+  {
+    result.status = TriangulationStatus::PointRejected;
+    result.message = std::to_string(n - out.numberofpoints) + " point(s) outside the domain or coincident";
+    return result;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (out.pointlist[3 * i + k] != points[i][k])
+      {
+        result.status = TriangulationStatus::PointRejected;
+        result.message = "TetGen renumbered the points";
+        return result;
+      }
+    }
+  }
+  for (int i = n; i < out.numberofpoints; ++i)
+  {
+    result.steinerPoints.emplace_back(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  }
+
+  result.tets.resize(out.numberoftetrahedra);
+  std::vector<char> used(out.numberofpoints, 0);
+  const auto point = [&](int i) {
+    return Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  };
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    Tetrahedron tet;
+    for (int k = 0; k < 4; ++k)
+    {
+      tet[k] = out.tetrahedronlist[out.numberofcorners * t + k];
+      used[tet[k]] = 1;
+    }
+    const Vec3 p0 = point(tet[0]);
+    const double det = (point(tet[1]) - p0).dot((point(tet[2]) - p0).cross(point(tet[3]) - p0));
+    if (det < 0.0)
+    {
+      std::swap(tet[2], tet[3]);
+    }
+    result.tets[t] = tet;
+  }
+  // A free point inside a hole of the PLC is kept in the point list but not
+  // used by any tetrahedron: also a rejected configuration.
+  for (int i = this->NumberOfBoundaryPoints; i < out.numberofpoints; ++i)
+  {
+    if (!used[i])
+    {
+      result.status = TriangulationStatus::PointRejected;
+      result.message = "a point is not used by any tetrahedron";
+      result.tets.clear();
+      return result;
+    }
+  }
+  result.status = TriangulationStatus::Ok;
+  return result;
+}
+
+} // namespace odt

@@ -1,0 +1,11 @@
+# Tier 1: the core alone, without VTK.
+set(core_tests
+  TestLocalODT
+  TestODTEnergy
+  TestSurfaceCheck)
+foreach (test IN LISTS core_tests)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE odtcore)
+  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME core.${test} COMMAND ${test})
+endforeach ()
