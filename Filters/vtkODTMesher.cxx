@@ -346,11 +346,10 @@ int vtkODTMesher::RequestData(
     vtkWarningMacro("Aborted after " << result.iterations
                                      << " iterations: the output is a valid but not fully optimised mesh.");
   }
-  if (result.steinerPoints > 0)
-  {
-    vtkWarningMacro("TetGen added " << result.steinerPoints
-                                    << " Steiner point(s) inside the domain; they are kept as free vertices.");
-  }
+  // Steiner points are normal for non-convex domains (TetGen needs them to
+  // recover the boundary without splitting it): no warning, the count is in
+  // the field data.
+  vtkDebugMacro("TetGen added " << result.steinerPoints << " Steiner point(s), kept as free vertices.");
 
   // --- Output --------------------------------------------------------------
   const odt::TetMesh& mesh = result.mesh;

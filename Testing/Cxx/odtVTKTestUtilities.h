@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtVTKTestUtilities.h
+ * @brief Shared checks of the VTK-level tests: reading Data/, catching the
+ *        filter's error and warning messages, and the mesh properties a user
+ *        relies on.
+ */
+#ifndef odtVTKTestUtilities_h
+#define odtVTKTestUtilities_h
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkMassProperties.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <string>
+
+namespace odttest
+{
+
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+inline void Check(bool ok, const std::string& what)
+{
+  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  std::fflush(stdout);
+  if (!ok)
+  {
+    ++Failures();
+  }
+}
+
+inline vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  return pd;
+}
+
+/// Records the error and warning events of an algorithm (instead of
+/// printing them), so tests can assert on the message.
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    const std::string text = data ? static_cast<const char*>(data) : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += text + "\n";
+  }
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+  std::string Errors, Warnings;
+};
+
+struct MeshCheck
+{
+  vtkIdType nonTetra = 0;
+  vtkIdType nonPositive = 0;
+  double volume = 0.0;
+  bool boundaryIsInput = false;
+  vtkIdType movedInputVertices = 0;
+};
+
+/// The properties promised by vtkODTMesher, against the (clean, closed)
+/// input surface: tetrahedra only, positive volumes, the boundary faces are
+/// exactly the input triangles (as vertex triples), the input vertices come
+/// first and unmoved.
+inline MeshCheck CheckMesh(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
+{
+  MeshCheck c;
+  std::map<std::array<vtkIdType, 3>, int> faces;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    if (mesh->GetCellType(cell) != VTK_TETRA)
+    {
+      ++c.nonTetra;
+      continue;
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(cell, n, ids);
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      mesh->GetPoint(ids[k], p[k]);
+    }
+    double a[3], b[3], d[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = p[1][k] - p[0][k];
+      b[k] = p[2][k] - p[0][k];
+      d[k] = p[3][k] - p[0][k];
+    }
+    const double vol =
+      (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) /
+      6.0;
+    c.volume += vol;
+    c.nonPositive += !(vol > 0.0);
+    const int f[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+    for (const auto& face : f)
+    {
+      std::array<vtkIdType, 3> key = { ids[face[0]], ids[face[1]], ids[face[2]] };
+      std::sort(key.begin(), key.end());
+      ++faces[key];
+    }
+  }
+  std::set<std::array<vtkIdType, 3>> hull, input;
+  for (const auto& [key, count] : faces)
+  {
+    if (count == 1)
+    {
+      hull.insert(key);
+    }
+  }
+  auto it = vtk::TakeSmartPointer(surface->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    std::array<vtkIdType, 3> key = { ids[0], ids[1], ids[2] };
+    std::sort(key.begin(), key.end());
+    input.insert(key);
+  }
+  c.boundaryIsInput = hull == input;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    surface->GetPoint(i, p);
+    if (i >= mesh->GetNumberOfPoints())
+    {
+      ++c.movedInputVertices;
+      continue;
+    }
+    mesh->GetPoint(i, q);
+    c.movedInputVertices += !(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]);
+  }
+  return c;
+}
+
+inline double EnclosedVolume(vtkPolyData* surface)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(surface);
+  mass->Update();
+  return mass->GetVolume();
+}
+
+} // namespace odttest
+
+#endif
