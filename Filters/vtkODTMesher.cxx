@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -124,7 +125,7 @@ vtkSmartPointer<vtkDataArray> VerdictTetMeasure(vtkUnstructuredGrid* mesh, vtkMe
 vtkODTMesher::vtkODTMesher()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
+  this->SetNumberOfOutputPorts(2);
   // Default density array: the active point scalars of port 1.
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -148,13 +149,21 @@ int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
   return 0;
 }
 
+int vtkODTMesher::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
+}
+
 int vtkODTMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* history = vtkTable::GetData(outputVector, 1);
   output->Initialize();
+  history->Initialize();
 
   // --- The boundary surface ------------------------------------------------
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
@@ -280,7 +289,7 @@ int vtkODTMesher::RequestData(
     double gridBounds[6], domainBounds[6];
     densityGrid->GetBounds(gridBounds);
     surface->GetBounds(domainBounds);
-    double covered = 1.0, domainVolume = 1.0;
+    double covered = 1.0;
     for (int k = 0; k < 3; ++k)
     {
       const double lo = std::max(gridBounds[2 * k], domainBounds[2 * k]);
@@ -296,7 +305,6 @@ int vtkODTMesher::RequestData(
       if (extent > 0.0)
       {
         covered *= (hi - lo) / extent;
-        domainVolume *= 1.0;
       }
     }
     if (covered < 1.0 - 1e-9)
@@ -327,6 +335,15 @@ int vtkODTMesher::RequestData(
   parameters.gradientTolerance = this->GradientTolerance;
   parameters.randomSeed = static_cast<std::uint64_t>(this->RandomSeed);
   parameters.lbfgsMemory = this->LBFGSMemory;
+  parameters.optimizer = this->Optimizer == AVV ? odt::Optimizer::AVV
+    : this->Optimizer == LBFGS                  ? odt::Optimizer::LBFGS
+                                                : odt::Optimizer::GlobalODT;
+  parameters.globalRounds = this->GlobalRounds;
+  parameters.iterationsPerRound = this->IterationsPerRound;
+  parameters.finalIterations = this->FinalIterations;
+  parameters.perturbationScale = this->PerturbationScale;
+  parameters.temperature = this->Temperature;
+  parameters.coolingFactor = this->CoolingFactor;
   const std::string why = parameters.check();
   if (!why.empty())
   {
@@ -417,11 +434,12 @@ int vtkODTMesher::RequestData(
   output->GetCellData()->AddArray(volume);
   output->GetCellData()->SetActiveScalars("RadiusRatio");
 
-  // The energy scales as length^5 for a fixed density: report it in the
-  // input's units.
+  // The energy scales as length^5 and its gradient as length^4 for a fixed
+  // density: report both in the input's units.
+  const double energyUnit = std::pow(normalisation.scale, 5), gradientUnit = std::pow(normalisation.scale, 4);
   vtkNew<vtkDoubleArray> energy;
   energy->SetName("ODTEnergy");
-  energy->InsertNextValue(result.energy * std::pow(normalisation.scale, 5));
+  energy->InsertNextValue(result.energy * energyUnit);
   vtkNew<vtkIntArray> iterations;
   iterations->SetName("Iterations");
   iterations->InsertNextValue(result.iterations);
@@ -435,6 +453,39 @@ int vtkODTMesher::RequestData(
   output->GetFieldData()->AddArray(iterations);
   output->GetFieldData()->AddArray(stopReason);
   output->GetFieldData()->AddArray(steiner);
+  vtkNew<vtkStringArray> optimizer;
+  optimizer->SetName("Optimizer");
+  optimizer->InsertNextValue(odt::ToString(parameters.optimizer));
+  output->GetFieldData()->AddArray(optimizer);
+  vtkNew<vtkIntArray> accepted;
+  accepted->SetName("AcceptedRounds");
+  accepted->InsertNextValue(result.acceptedRounds);
+  output->GetFieldData()->AddArray(accepted);
+
+  // --- Convergence history -------------------------------------------------
+  const vtkIdType rows = static_cast<vtkIdType>(result.history.size());
+  vtkNew<vtkIntArray> iterationColumn, roundColumn, changesColumn, acceptedColumn;
+  vtkNew<vtkDoubleArray> energyColumn, gradientColumn, secondsColumn;
+  const std::pair<vtkDataArray*, const char*> columns[] = { { iterationColumn, "Iteration" },
+    { roundColumn, "Round" }, { energyColumn, "Energy" }, { gradientColumn, "GradientNorm" },
+    { changesColumn, "ConnectivityChanges" }, { acceptedColumn, "Accepted" }, { secondsColumn, "Seconds" } };
+  for (const auto& [column, name] : columns)
+  {
+    column->SetName(name);
+    column->SetNumberOfTuples(rows);
+    history->AddColumn(column);
+  }
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    const odt::IterationRecord& record = result.history[r];
+    iterationColumn->SetValue(r, record.iteration);
+    roundColumn->SetValue(r, record.round);
+    energyColumn->SetValue(r, record.energy * energyUnit);
+    gradientColumn->SetValue(r, record.gradientNorm * gradientUnit);
+    changesColumn->SetValue(r, record.connectivityChanges);
+    acceptedColumn->SetValue(r, record.accepted ? 1 : 0);
+    secondsColumn->SetValue(r, record.seconds);
+  }
   return 1;
 }
 
@@ -447,4 +498,12 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "DensityFloor: " << this->DensityFloor << "\n";
   os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
+  os << indent << "Optimizer: "
+     << (this->Optimizer == AVV ? "AVV" : this->Optimizer == LBFGS ? "LBFGS" : "GlobalODT") << "\n";
+  os << indent << "GlobalRounds: " << this->GlobalRounds << "\n";
+  os << indent << "IterationsPerRound: " << this->IterationsPerRound << "\n";
+  os << indent << "FinalIterations: " << this->FinalIterations << "\n";
+  os << indent << "PerturbationScale: " << this->PerturbationScale << "\n";
+  os << indent << "Temperature: " << this->Temperature << "\n";
+  os << indent << "CoolingFactor: " << this->CoolingFactor << "\n";
 }

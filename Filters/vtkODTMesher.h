@@ -6,9 +6,13 @@
  *
  * vtkODTMesher fills the volume enclosed by a closed triangle surface with
  * tetrahedra whose size follows a density ρ, and optimises the interior
- * vertices by minimising the weighted ODT energy (paper eq. 2.5) with L-BFGS
- * (paper Algorithm 1). The boundary vertices and triangles are kept exactly:
- * they are the boundary of the output.
+ * vertices by minimising the weighted ODT energy (paper eq. 2.5). Optimizer
+ * selects how: GLOBAL_ODT (default: L-BFGS, then simulated-annealing rounds
+ * of perturbation + short L-BFGS runs, paper Algorithm 2), LBFGS (local
+ * L-BFGS only, Algorithm 1) or AVV (the averaged-Voronoi-vertex iteration of
+ * Alliez et al. 2005, the classical baseline). See odtMesher.h for the exact
+ * algorithms. The boundary vertices and triangles are kept exactly: they are
+ * the boundary of the output.
  *
  * Ports:
  * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
@@ -25,6 +29,14 @@
  *   ρ ≡ 1.
  * - output 0: vtkUnstructuredGrid of VTK_TETRA cells. The first points are the
  *   input surface's (merged) points in their order, then the interior points.
+ * - output 1: vtkTable, the convergence history, one row per iteration of
+ *   every optimiser: `Iteration`, `Round` (0 for the local phase and AVV,
+ *   1..GlobalRounds for the annealing rounds, GlobalRounds + 1 for the final
+ *   L-BFGS), `Energy` and `GradientNorm` (in the input's units),
+ *   `ConnectivityChanges` (vertices whose 1-ring changed since the previous
+ *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
+ *   rounds), `Seconds` (elapsed since the start; the only column that is not
+ *   reproducible run to run).
  *
  * Output arrays:
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
@@ -37,9 +49,10 @@
  * - point `Density`: ρ at the vertex (after clamping).
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
- *   the exact quadrature), `Iterations`: L-BFGS iterations done,
+ *   the exact quadrature), `Iterations`: iterations of all phases (the history has one row each),
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
- *   number of points TetGen added (kept as free vertices).
+ *   number of points TetGen added (kept as free vertices), `Optimizer`
+ *   (a string), `AcceptedRounds` (GLOBAL_ODT).
  *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
  * non-finite coordinates, a missing or invalid density array, a density grid
@@ -74,8 +87,9 @@ public:
 
   ///@{
   /**
-   * Maximum number of L-BFGS iterations (each one re-triangulates). 0 keeps
-   * the random initial points. Default 200, range [0, VTK_INT_MAX].
+   * Maximum number of iterations of the local phase (L-BFGS, or AVV; each
+   * one re-triangulates). 0 keeps the random initial points (LBFGS, AVV).
+   * Default 200, range [0, VTK_INT_MAX].
    */
   vtkSetClampMacro(MaxIterations, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxIterations, int);
@@ -121,6 +135,81 @@ public:
   vtkGetMacro(LBFGSMemory, int);
   ///@}
 
+  /// The optimisers.
+  enum OptimizerType
+  {
+    AVV = 0,
+    LBFGS = 1,
+    GLOBAL_ODT = 2
+  };
+
+  ///@{
+  /**
+   * The optimiser: AVV, LBFGS or GLOBAL_ODT (default).
+   */
+  vtkSetClampMacro(Optimizer, int, AVV, GLOBAL_ODT);
+  vtkGetMacro(Optimizer, int);
+  void SetOptimizerToAVV() { this->SetOptimizer(AVV); }
+  void SetOptimizerToLBFGS() { this->SetOptimizer(LBFGS); }
+  void SetOptimizerToGlobalODT() { this->SetOptimizer(GLOBAL_ODT); }
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: number of annealing rounds (the paper's M). Default 20,
+   * range [0, 10000].
+   */
+  vtkSetClampMacro(GlobalRounds, int, 0, 10000);
+  vtkGetMacro(GlobalRounds, int);
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: L-BFGS iterations in each round. Default 20, range [1, 10000].
+   */
+  vtkSetClampMacro(IterationsPerRound, int, 1, 10000);
+  vtkGetMacro(IterationsPerRound, int);
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: L-BFGS iterations after the last round, from the best state
+   * seen. Default 30, range [0, 10000].
+   */
+  vtkSetClampMacro(FinalIterations, int, 0, 10000);
+  vtkGetMacro(FinalIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: largest random move of a vertex in a round, as a fraction of
+   * the mean length of its edges. Default 0.2, range (0, 1].
+   */
+  vtkSetClampMacro(PerturbationScale, double, 1e-6, 1.0);
+  vtkGetMacro(PerturbationScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: initial annealing temperature, relative to the energy E₀ of
+   * the first local minimum: a round ending at E* > E is accepted with
+   * probability exp((E − E*)/(Temperature·E₀)). Relative, so the same value
+   * behaves the same at any scale. Default 2.5e-7 (the paper's T = 1e-4 at
+   * its E ≈ 403), range [0, 1].
+   */
+  vtkSetClampMacro(Temperature, double, 0.0, 1.0);
+  vtkGetMacro(Temperature, double);
+  ///@}
+
+  ///@{
+  /**
+   * GLOBAL_ODT: the temperature is multiplied by this after a rejected round.
+   * Default 0.9, range (0, 1].
+   */
+  vtkSetClampMacro(CoolingFactor, double, 1e-6, 1.0);
+  vtkGetMacro(CoolingFactor, double);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -132,6 +221,7 @@ protected:
   ~vtkODTMesher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfInteriorPoints = 1000;
@@ -140,6 +230,13 @@ protected:
   int RandomSeed = 0;
   double DensityFloor = 1e-6;
   int LBFGSMemory = 7;
+  int Optimizer = GLOBAL_ODT;
+  int GlobalRounds = 20;
+  int IterationsPerRound = 20;
+  int FinalIterations = 30;
+  double PerturbationScale = 0.2;
+  double Temperature = 2.5e-7;
+  double CoolingFactor = 0.9;
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -8,13 +8,20 @@
         short_help="Tetrahedral mesh of a closed surface by ODT.">
         Fills the volume enclosed by a closed, manifold triangle surface with
         tetrahedra whose size follows an optional density grid, and optimises
-        the interior vertices by minimising the weighted ODT energy with
-        L-BFGS (Chen, Wang, Levy, Liu, Sun 2014, Algorithm 1). The input
-        triangles are kept exactly as the boundary of the output. Cells carry
-        RadiusRatio (3r/R, 1 = regular), MinDihedralAngle, MaxDihedralAngle
-        (degrees) and Volume; points carry Density and BoundaryPoint; field
-        data ODTEnergy, Iterations, StopReason and SteinerPoints.
+        the interior vertices by minimising the weighted ODT energy (Chen,
+        Wang, Levy, Liu, Sun 2014): by global ODT (L-BFGS plus simulated
+        annealing, Algorithm 2, the default), local L-BFGS (Algorithm 1) or
+        the AVV baseline. The input triangles are kept exactly as the boundary
+        of the output. Cells carry RadiusRatio (3r/R, 1 = regular),
+        MinDihedralAngle, MaxDihedralAngle (degrees) and Volume; points carry
+        Density and BoundaryPoint; field data ODTEnergy, Iterations,
+        StopReason, SteinerPoints, Optimizer and AcceptedRounds. The second
+        output is the convergence history (one row per iteration), shown in a
+        Line Chart View.
       </Documentation>
+
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Convergence History" index="1"/>
 
       <InputProperty name="Input"
                      port_index="0"
@@ -91,6 +98,25 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Optimizer"
+                         command="SetOptimizer"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="AVV"/>
+          <Entry value="1" text="LBFGS"/>
+          <Entry value="2" text="GlobalODT"/>
+        </EnumerationDomain>
+        <Documentation>
+          GlobalODT: L-BFGS to a local minimum, then simulated-annealing
+          rounds (random perturbation of every vertex, short L-BFGS run,
+          accept or reject) that escape poor local minima (paper Algorithm 2).
+          LBFGS: the local minimisation only (Algorithm 1). AVV: each vertex
+          moved to the density-weighted average of its incident circumcentres
+          at every iteration (Alliez et al. 2005), the classical baseline.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="MaxIterations"
                          label="Max Iterations"
                          command="SetMaxIterations"
@@ -98,8 +124,9 @@
                          default_values="200">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>
-          Maximum number of L-BFGS iterations; each one re-triangulates the
-          points. 0 keeps the random initial points.
+          Maximum number of iterations of the local phase (L-BFGS, or AVV);
+          each one re-triangulates the points. 0 keeps the random initial
+          points (LBFGS, AVV).
         </Documentation>
       </IntVectorProperty>
 
@@ -154,6 +181,102 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="GlobalRounds"
+                         label="Global Rounds"
+                         command="SetGlobalRounds"
+                         number_of_elements="1"
+                         default_values="20">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: number of annealing rounds (perturbation + short L-BFGS
+          run + accept/reject).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="IterationsPerRound"
+                         label="Iterations Per Round"
+                         command="SetIterationsPerRound"
+                         number_of_elements="1"
+                         default_values="20"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: L-BFGS iterations after each perturbation.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="FinalIterations"
+                         label="Final Iterations"
+                         command="SetFinalIterations"
+                         number_of_elements="1"
+                         default_values="30"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: L-BFGS iterations after the last round, started from the
+          best state seen.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PerturbationScale"
+                            label="Perturbation Scale"
+                            command="SetPerturbationScale"
+                            number_of_elements="1"
+                            default_values="0.2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: largest random move of a vertex in a round, as a fraction
+          of the mean length of its edges (the paper uses 0.2).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Temperature"
+                            command="SetTemperature"
+                            number_of_elements="1"
+                            default_values="2.5e-07"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: initial annealing temperature relative to the energy of
+          the first local minimum. A round that ends higher, at E*, than the
+          current E is still accepted with probability exp((E - E*) /
+          (Temperature x E0)). Relative, so it behaves the same at any scale;
+          the default equals the paper's T = 1e-4 at its energy 403.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="CoolingFactor"
+                            label="Cooling Factor"
+                            command="SetCoolingFactor"
+                            number_of_elements="1"
+                            default_values="0.9"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
+        <Documentation>
+          GlobalODT: the temperature is multiplied by this after each rejected
+          round.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>
@@ -162,14 +285,24 @@
         <Property name="NumberOfInteriorPoints"/>
         <Property name="RandomSeed"/>
       </PropertyGroup>
-      <PropertyGroup label="Optimisation (local ODT, L-BFGS)">
+      <PropertyGroup label="Optimisation">
+        <Property name="Optimizer"/>
         <Property name="MaxIterations"/>
         <Property name="GradientTolerance"/>
         <Property name="LBFGSMemory"/>
       </PropertyGroup>
+      <PropertyGroup label="Global ODT (simulated annealing)">
+        <Property name="GlobalRounds"/>
+        <Property name="IterationsPerRound"/>
+        <Property name="FinalIterations"/>
+        <Property name="PerturbationScale"/>
+        <Property name="Temperature"/>
+        <Property name="CoolingFactor"/>
+      </PropertyGroup>
 
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
+        <View type="XYChartView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -1,2 +1,5 @@
 add_subdirectory(Core)
 add_subdirectory(Cxx)
+add_subdirectory(FEM)
+add_subdirectory(Python)
+add_subdirectory(Benchmarks)

@@ -4,6 +4,7 @@ target_link_libraries(odtmesh PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
+  VTK::IOCore
   VTK::IOGeometry
   VTK::IOLegacy
   VTK::IOPLY

@@ -7,6 +7,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDelimitedTextWriter.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkLogger.h>
@@ -56,8 +57,12 @@ const char* const Usage =
   "                         scalars, else 'Density', else the first point array)\n"
   "  --points N             number of interior points (default 1000)\n"
   "  --seed S               random seed of the interior points (default 0)\n"
-  "  --max-iterations K     maximum number of L-BFGS iterations (default 200)\n"
+  "  --optimizer NAME       global (default: L-BFGS + simulated annealing),\n"
+  "                         lbfgs (local L-BFGS only) or avv (the AVV baseline)\n"
+  "  --rounds M             global: number of annealing rounds (default 20)\n"
+  "  --max-iterations K     iterations of the local phase (default 200)\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
+  "  --history FILE.csv     write the convergence history (one row per iteration)\n"
   "  -o OUT.vtu             output file (required)\n"
   "  -h, --help             show this help\n"
   "\n"
@@ -260,13 +265,15 @@ vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
 
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
-  std::string surfacePath, densityPath, densityArray, outPath;
+  std::string surfacePath, densityPath, densityArray, outPath, historyPath;
   vtkNew<vtkODTMesher> mesher;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array";
-    const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" || arg == "--tolerance";
+    const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
+      arg == "--optimizer";
+    const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
+      arg == "--tolerance" || arg == "--rounds";
     if (arg == "-h" || arg == "--help")
     {
       std::cout << Usage;
@@ -286,6 +293,22 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
         densityPath = value;
       else if (arg == "--density-array")
         densityArray = value;
+      else if (arg == "--history")
+        historyPath = value;
+      else if (arg == "--optimizer")
+      {
+        const std::string name = value;
+        if (name == "global")
+          mesher->SetOptimizerToGlobalODT();
+        else if (name == "lbfgs")
+          mesher->SetOptimizerToLBFGS();
+        else if (name == "avv")
+          mesher->SetOptimizerToAVV();
+        else
+          Fail("--optimizer: expected global, lbfgs or avv, got '" + name + "'", 2);
+      }
+      else if (arg == "--rounds")
+        mesher->SetGlobalRounds(ParseNumber(arg, value, true));
       else if (arg == "--points")
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
       else if (arg == "--seed")
@@ -312,6 +335,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   // Readers run on their own first, so that their errors name the file.
   CheckFile(surfacePath, false);
   CheckFile(outPath, true);
+  if (!historyPath.empty())
+    CheckFile(historyPath, true);
   vtkSmartPointer<vtkAlgorithm> surface = SurfaceReader(surfacePath);
   surface->Update();
   messages->Check("cannot read '" + surfacePath + "': ");
@@ -368,6 +393,18 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   if (!written)
     Fail("cannot write '" + outPath + "'");
 
+  if (!historyPath.empty())
+  {
+    vtkNew<vtkDelimitedTextWriter> csv;
+    csv->SetInputConnection(mesher->GetOutputPort(1));
+    csv->SetFileName(historyPath.c_str());
+    csv->SetUseStringDelimiter(false);
+    const int ok = csv->Write();
+    messages->Check("cannot write '" + historyPath + "': ");
+    if (!ok)
+      Fail("cannot write '" + historyPath + "'");
+  }
+
   // The summary comes from the output arrays: the numbers a user then sees
   // in ParaView.
   vtkDataArray* radius = RequiredArray(mesh->GetCellData(), "RadiusRatio");
@@ -405,6 +442,10 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("output             %lld vertices, %lld tetrahedra", static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(nt));
   std::printf(steiner ? " (%.0f Steiner points)\n" : "\n", steiner ? steiner->GetTuple1(0) : 0.0);
+  auto* optimizer = vtkStringArray::SafeDownCast(fd->GetAbstractArray("Optimizer"));
+  std::printf("optimizer          %s", optimizer ? optimizer->GetValue(0).c_str() : "unknown");
+  std::printf(mesher->GetOptimizer() == vtkODTMesher::GLOBAL_ODT ? ", %.0f of %d rounds accepted\n" : "\n",
+    RequiredArray(fd, "AcceptedRounds")->GetTuple1(0), mesher->GetGlobalRounds());
   std::printf("iterations         %.0f, stopped: %s\n", RequiredArray(fd, "Iterations")->GetTuple1(0),
     reason && reason->GetNumberOfValues() > 0 ? reason->GetValue(0).c_str() : "unknown");
   std::printf("ODT energy         %.6g\n", RequiredArray(fd, "ODTEnergy")->GetTuple1(0));
@@ -415,6 +456,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("total volume       %.6g\n", total);
   std::printf("meshing time       %.2f s\n", wall.count());
   std::printf("output file        %s\n", outPath.c_str());
+  if (!historyPath.empty())
+    std::printf("history            %s\n", historyPath.c_str());
   return 0;
 }
 } // namespace

@@ -7,7 +7,39 @@
 namespace odt
 {
 
-BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary)
+namespace
+{
+/// Closest point to p on triangle abc (Ericson, Real-Time Collision
+/// Detection, 5.1.5), by Voronoi regions of the vertices, edges and face.
+Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+    return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+    return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+    return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+    return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+    return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+}
+
+BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
   : Boundary(boundary)
 {
   Vec3 lo = boundary.points.front(), hi = boundary.points.front();
@@ -22,6 +54,7 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary)
     edge += (boundary.points[t[0]] - boundary.points[t[1]]).norm();
   }
   edge /= std::max<size_t>(1, boundary.triangles.size());
+  this->Margin = relativeMargin * edge;
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   // About one cell per mean edge, at most 128 per axis.
   this->CellSize = std::max(edge, extent / 128.0);
@@ -124,6 +157,45 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
   return crossed ? first : 1.0;
 }
 
+double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
+{
+  int a[3], b[3];
+  this->CellOf(p - Vec3::Constant(within), a);
+  this->CellOf(p + Vec3::Constant(within), b);
+  double best2 = within * within;
+  for (int k = a[2]; k <= b[2]; ++k)
+    for (int j = a[1]; j <= b[1]; ++j)
+      for (int i = a[0]; i <= b[0]; ++i)
+      {
+        const int c = this->CellIndex(i, j, k);
+        for (int e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
+        {
+          const Triangle& T = this->Boundary.triangles[this->CellTriangles[e]];
+          const Vec3 q = ClosestPointOnTriangle(
+            p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
+          best2 = std::min(best2, (q - p).squaredNorm());
+        }
+      }
+  return std::sqrt(best2);
+}
+
+Vec3 BoundaryGuard::ProjectMove(const Vec3& from, const Vec3& to) const
+{
+  const double t = this->FirstCrossing(from, to);
+  const double start = t < 1.0 ? 0.5 * t : 1.0;
+  const double clearance = std::min(this->Margin, this->DistanceToBoundary(from, this->Margin));
+  double s = start;
+  for (int attempt = 0; attempt < 8; ++attempt, s *= 0.5)
+  {
+    const Vec3 candidate = from + s * (to - from);
+    if (this->DistanceToBoundary(candidate, this->Margin) >= clearance)
+    {
+      return candidate;
+    }
+  }
+  return from;
+}
+
 int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const
 {
   int shortened = 0;
@@ -135,10 +207,10 @@ int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) con
     {
       continue;
     }
-    const double t = this->FirstCrossing(a, b);
-    if (t < 1.0)
+    const Vec3 c = this->ProjectMove(a, b);
+    if (c != b)
     {
-      to.segment<3>(3 * i) = a + 0.5 * t * (b - a);
+      to.segment<3>(3 * i) = c;
       ++shortened;
     }
   }

@@ -32,7 +32,18 @@ namespace odt
 class BoundaryGuard
 {
 public:
-  explicit BoundaryGuard(const SurfaceMesh& boundary);
+  /// `relativeMargin`: the clearance kept from the boundary, as a fraction
+  /// of the mean boundary edge length.
+  explicit BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin = DefaultRelativeMargin);
+
+  /// Free vertices are kept 1% of a boundary edge away from the boundary.
+  static constexpr double DefaultRelativeMargin = 1e-2;
+
+  /// Distance from p to the boundary, or `within` if it is larger.
+  double DistanceToBoundary(const Vec3& p, double within) const;
+
+  /// The clearance kept from the boundary (absolute).
+  double GetMargin() const { return this->Margin; }
 
   /// Parameter t in [0, 1] of the first crossing of the segment from → to
   /// with a boundary triangle; 1 when the segment crosses nothing (or ends
@@ -44,7 +55,8 @@ public:
   int Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const;
 
 private:
-  const SurfaceMesh& Boundary;
+  SurfaceMesh Boundary;
+  double Margin;
   Vec3 Origin;
   double CellSize;
   int Dims[3];
@@ -53,6 +65,7 @@ private:
 
   int CellIndex(int i, int j, int k) const { return (k * this->Dims[1] + j) * this->Dims[0] + i; }
   void CellOf(const Vec3& p, int c[3]) const;
+  Vec3 ProjectMove(const Vec3& from, const Vec3& to) const;
 };
 
 } // namespace odt

@@ -15,6 +15,20 @@
 namespace odt
 {
 
+const char* ToString(Optimizer optimizer)
+{
+  switch (optimizer)
+  {
+    case Optimizer::AVV:
+      return "AVV";
+    case Optimizer::LBFGS:
+      return "LBFGS";
+    case Optimizer::GlobalODT:
+      return "GlobalODT";
+  }
+  return "unknown";
+}
+
 std::string MesherParameters::check() const
 {
   if (this->numberOfInteriorPoints < 0)
@@ -37,6 +51,22 @@ std::string MesherParameters::check() const
   {
     return "the initial step fraction must be in (0, 1]";
   }
+  if (this->globalRounds < 0 || this->iterationsPerRound < 1 || this->finalIterations < 0)
+  {
+    return "global ODT needs rounds >= 0, iterations per round >= 1 and final iterations >= 0";
+  }
+  if (!(this->perturbationScale > 0.0 && this->perturbationScale <= 1.0))
+  {
+    return "the perturbation scale must be in (0, 1]";
+  }
+  if (!(this->temperature >= 0.0) || !std::isfinite(this->temperature))
+  {
+    return "the temperature must be finite and non-negative";
+  }
+  if (!(this->coolingFactor > 0.0 && this->coolingFactor <= 1.0))
+  {
+    return "the cooling factor must be in (0, 1]";
+  }
   return {};
 }
 
@@ -45,34 +75,28 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
-/// A hash of each vertex's sorted neighbour list: equal signatures mean
-/// (up to a hash collision) an unchanged 1-ring.
+/// A signature of each vertex's star (its incident tetrahedra): the sum of a
+/// hash of each incident tet's sorted vertex ids. Order independent, so no
+/// sort of the whole mesh is needed; equal signatures mean (up to a 2^-64
+/// collision) an unchanged 1-ring.
 std::vector<std::uint64_t> OneRingSignatures(int numberOfPoints, const std::vector<Tetrahedron>& tets)
 {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(12 * tets.size());
-  for (const Tetrahedron& t : tets)
+  std::vector<std::uint64_t> signature(numberOfPoints, 0);
+  for (Tetrahedron t : tets)
   {
-    for (int i = 0; i < 4; ++i)
+    std::sort(t.begin(), t.end());
+    std::uint64_t h = 1469598103934665603ULL;
+    for (int v : t)
     {
-      for (int j = 0; j < 4; ++j)
-      {
-        if (i != j)
-        {
-          edges.emplace_back(t[i], t[j]);
-        }
-      }
+      h = (h ^ static_cast<std::uint64_t>(v + 1)) * 1099511628211ULL;
     }
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::vector<std::uint64_t> signature(numberOfPoints, 1469598103934665603ULL);
-  for (const auto& e : edges)
-  {
-    if (e.first < numberOfPoints)
+    h ^= h >> 29; // mix the last multiplication's high bits down
+    for (int v : t)
     {
-      std::uint64_t& h = signature[e.first];
-      h = (h ^ static_cast<std::uint64_t>(e.second + 1)) * 1099511628211ULL;
+      if (v < numberOfPoints)
+      {
+        signature[v] += h;
+      }
     }
   }
   return signature;
@@ -120,19 +144,433 @@ double DomainVolume(const std::vector<Vec3>& points, const std::vector<Tetrahedr
   return v;
 }
 
+/// The state the optimisation stages share and the stages themselves.
+class Driver
+{
+public:
+  Driver(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
+    MesherResult& result, MesherVisitor* visitor, Triangulator& triangulator)
+    : Boundary(boundary)
+    , Density(density)
+    , Parameters(parameters)
+    , Result(result)
+    , Visitor(visitor)
+    , Tri(triangulator)
+    , Guard(boundary)
+    , Energy(boundary.points, triangulator, density)
+  {
+  }
+
+  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
+  void Progress(double f, const char* stage)
+  {
+    if (this->Visitor)
+    {
+      this->Visitor->OnProgress(std::clamp(f, 0.0, 1.0), stage);
+    }
+  }
+  bool Aborted() { return this->Visitor && this->Visitor->ShouldAbort(); }
+
+  /// Stages 1 and 2; false (with Result.error set) on failure.
+  bool Initialise()
+  {
+    const int nb = static_cast<int>(this->Boundary.points.size());
+    this->Progress(0.0, "boundary CDT");
+    TriangulationResult cdt = this->Tri.Triangulate(this->Boundary.points);
+    if (cdt.status != TriangulationStatus::Ok)
+    {
+      this->Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
+      return false;
+    }
+    std::vector<Vec3> all = this->Boundary.points;
+    all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+    this->Result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
+    const double volume = DomainVolume(all, cdt.tets);
+    if (!(volume > 0.0))
+    {
+      this->Result.error = "the boundary encloses no volume";
+      return false;
+    }
+    this->Progress(0.02, "sampling");
+    std::vector<Vec3> freePoints(cdt.steinerPoints);
+    const std::vector<Vec3> samples = SampleInteriorPoints(all, cdt.tets, this->Density,
+      this->Parameters.numberOfInteriorPoints, this->Rng, [&]() { return !this->Aborted(); },
+      [&](const Vec3& q) { return this->Guard.DistanceToBoundary(q, this->Guard.GetMargin()) >= this->Guard.GetMargin(); });
+    freePoints.insert(freePoints.end(), samples.begin(), samples.end());
+    if (this->Aborted())
+    {
+      this->Result.stopReason = StopReason::Aborted;
+      this->Result.error = "aborted while sampling the interior points";
+      return false;
+    }
+    this->X = ODTEnergy::Pack(freePoints);
+    this->Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
+    return true;
+  }
+
+  /// Appends one history row for the objective's current state.
+  void Record(double energy, double gradientNorm, int round)
+  {
+    IterationRecord record;
+    record.iteration = this->Iteration;
+    record.round = round;
+    record.energy = energy;
+    record.gradientNorm = gradientNorm;
+    const auto rings =
+      OneRingSignatures(static_cast<int>(this->Energy.GetPoints().size()), this->Energy.GetTets());
+    record.connectivityChanges = this->Rings.empty() ? 0 : CountChangedSignatures(this->Rings, rings);
+    this->Rings = rings;
+    record.seconds = this->Elapsed();
+    this->Result.history.push_back(record);
+    if (this->Visitor)
+    {
+      this->Visitor->OnIteration(record);
+    }
+    this->Progress(0.05 + 0.9 * this->Iteration / std::max(1, this->PlannedIterations), this->Stage);
+  }
+
+  /// Folds Steiner points of the last triangulation into the free points.
+  bool AbsorbSteinerPoints()
+  {
+    const std::vector<Vec3>& steiner = this->Energy.GetLastTriangulation().steinerPoints;
+    if (steiner.empty())
+    {
+      return false;
+    }
+    this->Result.steinerPoints += static_cast<int>(steiner.size());
+    std::vector<Vec3> grown = ODTEnergy::Unpack(this->X);
+    grown.insert(grown.end(), steiner.begin(), steiner.end());
+    this->X = ODTEnergy::Pack(grown);
+    return true;
+  }
+
+  /// L-BFGS for at most `iterations` iterations from X. The tolerance is
+  /// relative to the first gradient norm of the whole run. Rows get `round`.
+  LBFGSOutcome RunLBFGS(int iterations, int round, bool recordStart)
+  {
+    LBFGSParameters lbfgs;
+    lbfgs.memory = this->Parameters.lbfgsMemory;
+    lbfgs.gradientTolerance = this->Parameters.gradientTolerance;
+    lbfgs.referenceGradientNorm = this->ReferenceGradient;
+    lbfgs.initialStepLength = this->Parameters.initialStepFraction * this->Spacing;
+    const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) { return this->Energy(v, g); };
+    const Projection keepInside = [&](const Eigen::VectorXd& from, Eigen::VectorXd& to) {
+      this->Guard.Project(from, to);
+    };
+    LBFGSOutcome total;
+    for (int restart = 0;; ++restart)
+    {
+      lbfgs.maxIterations = iterations - total.iterations;
+      const IterateObserver observer = [&](const LBFGSIterate& it) {
+        if (it.iteration > 0 || (recordStart && restart == 0))
+        {
+          // A recorded start point after other rows (the final phase's
+          // restored best state) is a step of its own.
+          this->Iteration += it.iteration > 0 || !this->Result.history.empty();
+          this->Record(it.energy, it.gradientNorm, round);
+        }
+        return !this->Aborted();
+      };
+      const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
+      LBFGSOutcome outcome = MinimizeLBFGS(objective, this->X, lbfgs, observer, keepInside);
+      this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
+      if (this->ReferenceGradient == 0.0)
+      {
+        this->ReferenceGradient = lbfgs.referenceGradientNorm = outcome.startGradientNorm;
+        this->Result.initialGradientNorm = outcome.startGradientNorm;
+        this->Result.initialEnergy = outcome.startEnergy;
+      }
+      this->Result.memoryResets += outcome.memoryResets;
+      total.iterations += outcome.iterations;
+      total.reason = outcome.reason;
+      total.energy = outcome.energy;
+      total.gradientNorm = outcome.gradientNorm;
+      if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted || restart >= 10 ||
+        !this->AbsorbSteinerPoints())
+      {
+        break;
+      }
+    }
+    return total;
+  }
+
+  /// AVV: all free vertices to the ρ-weighted mean of incident circumcentres.
+  LBFGSOutcome RunAVV(int iterations)
+  {
+    LBFGSOutcome outcome;
+    Eigen::VectorXd grad;
+    const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
+    double energy = this->Energy(this->X, grad);
+    if (!std::isfinite(energy))
+    {
+      outcome.reason = StopReason::Failed;
+      return outcome;
+    }
+    this->ReferenceGradient = this->Result.initialGradientNorm = grad.norm();
+    this->Result.initialEnergy = energy;
+    this->Record(energy, grad.norm(), 0);
+    const double tolerance = this->Parameters.gradientTolerance * this->ReferenceGradient;
+    const int nb = static_cast<int>(this->Boundary.points.size());
+    outcome.reason = StopReason::IterationLimit;
+    for (int k = 0; k < iterations; ++k)
+    {
+      if (grad.norm() <= tolerance)
+      {
+        outcome.reason = StopReason::Converged;
+        break;
+      }
+      const std::vector<Vec3>& p = this->Energy.GetPoints();
+      const std::vector<double>& rho = this->Energy.GetDensity();
+      std::vector<Vec3> weighted(p.size(), Vec3::Zero());
+      std::vector<double> mass(p.size(), 0.0);
+      for (const Tetrahedron& t : this->Energy.GetTets())
+      {
+        const double vol = SignedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+        const double meanRho = 0.25 * (rho[t[0]] + rho[t[1]] + rho[t[2]] + rho[t[3]]);
+        // ρ̄|τ|·c_τ = ρ̄(|τ|·x0 + |τ|(c_τ − x0)), both from determinants.
+        const Vec3 centre = vol * p[t[0]] + WeightedCircumcentreOffset(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+        for (int v : t)
+        {
+          weighted[v] += meanRho * centre;
+          mass[v] += meanRho * vol;
+        }
+      }
+      Eigen::VectorXd next = this->X;
+      const Eigen::Index nf = this->X.size() / 3;
+      for (Eigen::Index i = 0; i < nf; ++i)
+      {
+        const size_t v = nb + i;
+        if (mass[v] > 0.0)
+        {
+          next.segment<3>(3 * i) = weighted[v] / mass[v];
+        }
+      }
+      this->Guard.Project(this->X, next);
+      Eigen::VectorXd nextGrad;
+      const double nextEnergy = this->Energy(next, nextGrad);
+      if (!std::isfinite(nextEnergy))
+      {
+        this->Energy(this->X, grad); // restore the state of X
+        outcome.reason = StopReason::Stalled;
+        break;
+      }
+      this->X.swap(next);
+      grad.swap(nextGrad);
+      energy = nextEnergy;
+      ++outcome.iterations;
+      ++this->Iteration;
+      this->Record(energy, grad.norm(), 0);
+      if (this->AbsorbSteinerPoints())
+      {
+        energy = this->Energy(this->X, grad);
+      }
+      if (this->Aborted())
+      {
+        outcome.reason = StopReason::Aborted;
+        break;
+      }
+    }
+    this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
+    outcome.energy = energy;
+    outcome.gradientNorm = grad.norm();
+    return outcome;
+  }
+
+  /// Each free vertex moves along a uniformly random direction by a uniform
+  /// fraction of perturbationScale × the mean length of its edges (measured
+  /// on the current triangulation), kept inside the domain.
+  Eigen::VectorXd Perturbed()
+  {
+    const std::vector<Vec3>& p = this->Energy.GetPoints();
+    const int nb = static_cast<int>(this->Boundary.points.size());
+    std::vector<double> length(p.size(), 0.0);
+    std::vector<int> count(p.size(), 0);
+    for (const Tetrahedron& t : this->Energy.GetTets())
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          // Each interior edge is seen by several tets: the mean is over
+          // (edge, tet) pairs, a mild weighting that needs no edge table.
+          const double l = (p[t[i]] - p[t[j]]).norm();
+          length[t[i]] += l;
+          length[t[j]] += l;
+          ++count[t[i]];
+          ++count[t[j]];
+        }
+      }
+    }
+    Eigen::VectorXd moved = this->X;
+    const Eigen::Index nf = this->X.size() / 3;
+    for (Eigen::Index i = 0; i < nf; ++i)
+    {
+      const size_t v = nb + i;
+      // Uniform direction on the sphere: z = cos θ uniform, φ uniform.
+      const double z = this->Rng.Uniform(-1.0, 1.0), phi = this->Rng.Uniform(0.0, 2.0 * M_PI);
+      const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const Vec3 direction(r * std::cos(phi), r * std::sin(phi), z);
+      const double magnitude = this->Rng.Uniform() * this->Parameters.perturbationScale *
+        (count[v] ? length[v] / count[v] : this->Spacing);
+      moved.segment<3>(3 * i) += magnitude * direction;
+    }
+    this->Guard.Project(this->X, moved);
+    return moved;
+  }
+
+  /// Paper Algorithm 2.
+  LBFGSOutcome RunGlobal()
+  {
+    const MesherParameters& P = this->Parameters;
+    this->Stage = "local ODT (L-BFGS)";
+    LBFGSOutcome outcome = this->RunLBFGS(P.maxIterations, 0, true);
+    if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted)
+    {
+      return outcome;
+    }
+    double energy = outcome.energy;
+    this->Result.localEnergy = energy;
+    Eigen::VectorXd best = this->X;
+    double bestEnergy = energy;
+    Eigen::VectorXd current = this->X;
+    const double referenceEnergy = energy;
+    double temperature = P.temperature;
+    for (int round = 1; round <= P.globalRounds; ++round)
+    {
+      this->Stage = "global ODT (annealing)";
+      this->X = this->Perturbed();
+      const size_t firstRow = this->Result.history.size();
+      LBFGSOutcome trial = this->RunLBFGS(P.iterationsPerRound, round, false);
+      if (trial.reason == StopReason::Failed)
+      {
+        this->X = current; // the perturbed state could not be triangulated
+        continue;
+      }
+      if (trial.reason == StopReason::Aborted)
+      {
+        break;
+      }
+      // Acceptance is decided on the relative energy gap: scale free.
+      const double gap = (energy - trial.energy) / referenceEnergy;
+      const bool accept = trial.energy < energy ||
+        (temperature > 0.0 && std::exp(gap / temperature) > this->Rng.Uniform());
+      for (size_t r = firstRow; r < this->Result.history.size(); ++r)
+      {
+        this->Result.history[r].accepted = accept;
+      }
+      if (accept)
+      {
+        current = this->X;
+        energy = trial.energy;
+        ++this->Result.acceptedRounds;
+        if (energy < bestEnergy)
+        {
+          best = current;
+          bestEnergy = energy;
+        }
+      }
+      else
+      {
+        temperature *= P.coolingFactor;
+        // The objective keeps the rejected state's triangulation; the next
+        // perturbation only reads edge lengths from it, which are those of
+        // a nearby local minimum: not worth a re-triangulation.
+        this->X = current;
+      }
+    }
+    // Final L-BFGS from the best state; it cannot end above it (monotone).
+    this->Stage = "global ODT (final L-BFGS)";
+    this->X = best;
+    Eigen::VectorXd grad;
+    if (P.finalIterations > 0 && !this->Aborted())
+    {
+      outcome = this->RunLBFGS(P.finalIterations, P.globalRounds + 1, true);
+    }
+    else
+    {
+      outcome.energy = this->Energy(this->X, grad);
+      outcome.gradientNorm = grad.norm();
+      outcome.reason = this->Aborted() ? StopReason::Aborted : StopReason::IterationLimit;
+    }
+    if (outcome.reason == StopReason::Failed)
+    {
+      this->X = best;
+      outcome.energy = this->Energy(this->X, grad);
+      outcome.gradientNorm = grad.norm();
+      outcome.reason = StopReason::IterationLimit;
+    }
+    return outcome;
+  }
+
+  void Run()
+  {
+    if (!this->Initialise())
+    {
+      return;
+    }
+    const MesherParameters& P = this->Parameters;
+    LBFGSOutcome outcome;
+    switch (P.optimizer)
+    {
+      case Optimizer::LBFGS:
+        this->PlannedIterations = P.maxIterations;
+        this->Stage = "local ODT (L-BFGS)";
+        outcome = this->RunLBFGS(P.maxIterations, 0, true);
+        break;
+      case Optimizer::AVV:
+        this->PlannedIterations = P.maxIterations;
+        this->Stage = "AVV";
+        outcome = this->RunAVV(P.maxIterations);
+        break;
+      case Optimizer::GlobalODT:
+        // Progress counts the local phase as if it used half its budget.
+        this->PlannedIterations =
+          P.maxIterations / 2 + P.globalRounds * P.iterationsPerRound + P.finalIterations;
+        outcome = this->RunGlobal();
+        break;
+    }
+    if (outcome.reason == StopReason::Failed)
+    {
+      this->Result.error =
+        "the initial configuration could not be triangulated: " + this->Energy.GetLastTriangulation().message;
+      return;
+    }
+    this->Result.stopReason = outcome.reason;
+    this->Result.energy = outcome.energy;
+    this->Result.finalGradientNorm = outcome.gradientNorm;
+    this->Result.iterations = this->Iteration;
+    // The objective's state is that of the last accepted iterate.
+    this->Result.mesh.points = this->Energy.GetPoints();
+    this->Result.mesh.tets = this->Energy.GetTets();
+    this->Result.mesh.numberOfBoundaryPoints = static_cast<int>(this->Boundary.points.size());
+    this->Result.density = this->Energy.GetDensity();
+    this->Result.seconds = this->Elapsed();
+    this->Progress(1.0, "done");
+  }
+
+private:
+  const SurfaceMesh& Boundary;
+  const DensityField& Density;
+  const MesherParameters& Parameters;
+  MesherResult& Result;
+  MesherVisitor* Visitor;
+  Triangulator& Tri;
+  const BoundaryGuard Guard;
+  ODTEnergy Energy;
+  Random Rng{ Parameters.randomSeed };
+  Clock::time_point Start = Clock::now();
+  Eigen::VectorXd X;
+  double Spacing = 0.0;
+  double ReferenceGradient = 0.0;
+  int Iteration = 0;
+  int PlannedIterations = 1;
+  const char* Stage = "";
+  std::vector<std::uint64_t> Rings;
+};
+
 void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
   MesherResult& result, MesherVisitor* visitor, Triangulator* userTriangulator)
 {
-  const auto start = Clock::now();
-  const auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const auto progress = [&](double f, const char* stage) {
-    if (visitor)
-    {
-      visitor->OnProgress(std::clamp(f, 0.0, 1.0), stage);
-    }
-  };
-  const auto aborted = [&]() { return visitor && visitor->ShouldAbort(); };
-
   const std::string why = parameters.check();
   if (!why.empty())
   {
@@ -145,7 +583,6 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     result.error = "the boundary needs at least 4 points and 4 triangles";
     return;
   }
-
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
@@ -153,121 +590,9 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
-
-  // Stage 1: the boundary's constrained Delaunay tetrahedralisation.
-  progress(0.0, "boundary CDT");
-  TriangulationResult cdt = triangulator.Triangulate(boundary.points);
-  if (cdt.status != TriangulationStatus::Ok)
-  {
-    result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
-    return;
-  }
-  std::vector<Vec3> boundaryAndSteiner = boundary.points;
-  boundaryAndSteiner.insert(boundaryAndSteiner.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-  result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
-  const double volume = DomainVolume(boundaryAndSteiner, cdt.tets);
-  if (!(volume > 0.0))
-  {
-    result.error = "the boundary encloses no volume";
-    return;
-  }
-
-  // Stage 2: interior points with probability ∝ ρ.
-  progress(0.02, "sampling");
-  Random random(parameters.randomSeed);
-  std::vector<Vec3> freePoints(cdt.steinerPoints);
-  {
-    std::vector<Vec3> samples = SampleInteriorPoints(
-      boundaryAndSteiner, cdt.tets, density, parameters.numberOfInteriorPoints, random, [&]() { return !aborted(); });
-    freePoints.insert(freePoints.end(), samples.begin(), samples.end());
-  }
-  if (aborted())
-  {
-    result.stopReason = StopReason::Aborted;
-    result.error = "aborted while sampling the interior points";
-    return;
-  }
-
-  // Stage 3: local ODT by L-BFGS. Restarted (with a fresh memory) only when
-  // TetGen added Steiner points, which then become free variables.
-  std::vector<std::uint64_t> previousRings;
-  int iterationOffset = 0;
-  ODTEnergy* current = nullptr;
-  const double spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
-  LBFGSParameters lbfgs;
-  lbfgs.memory = parameters.lbfgsMemory;
-  lbfgs.gradientTolerance = parameters.gradientTolerance;
-  lbfgs.initialStepLength = parameters.initialStepFraction * spacing;
-  int budget = parameters.maxIterations;
-  Eigen::VectorXd x = ODTEnergy::Pack(freePoints);
-  std::unique_ptr<ODTEnergy> energy;
-  const BoundaryGuard guard(boundary);
-  for (int restart = 0;; ++restart)
-  {
-    energy = std::make_unique<ODTEnergy>(boundary.points, triangulator, density);
-    current = energy.get();
-    lbfgs.maxIterations = budget;
-    const auto observer = [&](const LBFGSIterate& it) {
-      if (it.iteration == 0 && restart > 0)
-      {
-        return !aborted(); // restart after Steiner points: not a new row
-      }
-      IterationRecord record;
-      record.iteration = iterationOffset + it.iteration;
-      record.energy = it.energy;
-      record.gradientNorm = it.gradientNorm;
-      const auto rings = OneRingSignatures(static_cast<int>(current->GetPoints().size()), current->GetTets());
-      record.connectivityChanges = previousRings.empty() ? 0 : CountChangedSignatures(previousRings, rings);
-      previousRings = rings;
-      record.seconds = elapsed();
-      result.history.push_back(record);
-      if (visitor)
-      {
-        visitor->OnIteration(record);
-      }
-      progress(0.05 + 0.9 * record.iteration / std::max(1, parameters.maxIterations), "local ODT (L-BFGS)");
-      return !aborted();
-    };
-    const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) { return (*current)(v, g); };
-    const Projection keepInside = [&](const Eigen::VectorXd& from, Eigen::VectorXd& to) { guard.Project(from, to); };
-    LBFGSOutcome outcome = MinimizeLBFGS(objective, x, lbfgs, observer, keepInside);
-    if (restart == 0)
-    {
-      // The tolerance stays relative to the first start point's gradient.
-      result.initialGradientNorm = lbfgs.referenceGradientNorm = outcome.startGradientNorm;
-      result.initialEnergy = outcome.startEnergy;
-    }
-    result.memoryResets += outcome.memoryResets;
-    result.stopReason = outcome.reason;
-    result.energy = outcome.energy;
-    result.finalGradientNorm = outcome.gradientNorm;
-    iterationOffset += outcome.iterations;
-    budget -= outcome.iterations;
-    result.evaluations += current->GetNumberOfEvaluations();
-    if (outcome.reason == StopReason::Failed)
-    {
-      result.error = "the initial configuration could not be triangulated: " + current->GetLastTriangulation().message;
-      return;
-    }
-    const std::vector<Vec3>& steiner = current->GetLastTriangulation().steinerPoints;
-    if (steiner.empty() || restart >= 10 || outcome.reason == StopReason::Aborted)
-    {
-      break;
-    }
-    result.steinerPoints += static_cast<int>(steiner.size());
-    std::vector<Vec3> grown = ODTEnergy::Unpack(x);
-    grown.insert(grown.end(), steiner.begin(), steiner.end());
-    x = ODTEnergy::Pack(grown);
-  }
-  result.iterations = iterationOffset;
-  // The objective's state is that of the last accepted iterate.
-  result.mesh.points = current->GetPoints();
-  result.mesh.tets = current->GetTets();
-  result.mesh.numberOfBoundaryPoints = nb;
-  result.density = current->GetDensity();
+  Driver driver(boundary, density, parameters, result, visitor, triangulator);
+  driver.Run();
   result.triangulationSeconds = triangulator.Seconds;
-  result.seconds = elapsed();
-  progress(1.0, "done");
 }
 
 } // namespace

@@ -9,7 +9,8 @@ namespace odt
 {
 
 std::vector<Vec3> SampleInteriorPoints(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
-  const DensityField& density, int count, Random& random, const std::function<bool()>& keepGoing)
+  const DensityField& density, int count, Random& random, const std::function<bool()>& keepGoing,
+  const std::function<bool(const Vec3&)>& admissible)
 {
   std::vector<Vec3> samples;
   if (count <= 0 || tets.empty())
@@ -53,6 +54,10 @@ std::vector<Vec3> SampleInteriorPoints(const std::vector<Vec3>& points, const st
     for (int k = 0; k < 4; ++k)
     {
       p += lambda[k] / sum * points[tets[t][k]];
+    }
+    if (admissible && !admissible(p))
+    {
+      continue;
     }
     const double accept = random.Uniform();
     if (rejections < maxRejections && accept * bound > density.Evaluate(p))

@@ -30,10 +30,12 @@ namespace odt
  * points only when `keepGoing` (called every few thousand candidates) returns
  * false, or when 1000·count candidates were rejected (a density whose upper
  * bound is far above its values: the remaining points are then accepted
- * without rejection).
+ * without rejection). Candidates for which `admissible` (if given) is false
+ * are always redrawn (the driver uses it to keep points off the boundary).
  */
 std::vector<Vec3> SampleInteriorPoints(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
-  const DensityField& density, int count, Random& random, const std::function<bool()>& keepGoing = {});
+  const DensityField& density, int count, Random& random, const std::function<bool()>& keepGoing = {},
+  const std::function<bool(const Vec3&)>& admissible = {});
 
 } // namespace odt
 

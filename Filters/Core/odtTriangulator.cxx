@@ -40,6 +40,28 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
 {
   TriangulationResult result;
   const int n = static_cast<int>(points.size());
+  if (n < this->NumberOfBoundaryPoints)
+  {
+    result.message = "fewer points than boundary points";
+    return result;
+  }
+  if (!this->Safety)
+  {
+    SurfaceMesh boundary;
+    boundary.points.assign(points.begin(), points.begin() + this->NumberOfBoundaryPoints);
+    boundary.triangles = this->Triangles;
+    this->Safety = std::make_unique<BoundaryGuard>(boundary, SafetyMargin);
+  }
+  for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
+  {
+    const double margin = this->Safety->GetMargin();
+    if (this->Safety->DistanceToBoundary(points[i], margin) < margin)
+    {
+      result.status = TriangulationStatus::PointRejected;
+      result.message = "a free point is on or too close to the boundary";
+      return result;
+    }
+  }
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = n;

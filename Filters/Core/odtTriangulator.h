@@ -12,6 +12,7 @@
 #ifndef odtTriangulator_h
 #define odtTriangulator_h
 
+#include "odtBoundaryGuard.h"
 #include "odtTypes.h"
 
 #include <memory>
@@ -63,6 +64,13 @@ public:
  * (switches -pYQ: PLC, boundary preserved without Steiner points on it,
  * quiet). TetGen's fatal errors (thrown as int from terminatetetgen) are
  * caught and turned into TriangulationStatus::Failed with TetGen's reason.
+ *
+ * A free point within 1e-3 mean boundary edge lengths of a boundary triangle
+ * is refused (PointRejected) before TetGen sees it: recovering a boundary
+ * face that a point (nearly) lies on fails in recoverfacebyflips, and that
+ * failure path of Debian's TetGen 1.5 double-frees its memory pools (a crash
+ * that no catch can stop). The optimiser keeps points 10 times farther away
+ * (odtBoundaryGuard.h), so this only guards against misuse.
  */
 class TetGenTriangulator : public Triangulator
 {
@@ -70,9 +78,14 @@ public:
   explicit TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints);
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override;
 
+  /// The clearance below which free points are refused, relative to the
+  /// mean boundary edge length.
+  static constexpr double SafetyMargin = 1e-3;
+
 private:
   std::vector<Triangle> Triangles;
   int NumberOfBoundaryPoints;
+  std::unique_ptr<BoundaryGuard> Safety; ///< built from the first call's boundary points
 };
 
 /// Text for TetGen's terminatetetgen() codes.

@@ -1,5 +1,6 @@
 # Tier 1: the core alone, without VTK.
 set(core_tests
+  TestGlobalODT
   TestLocalODT
   TestODTEnergy
   TestSurfaceCheck)

@@ -89,6 +89,7 @@ int main()
   const SurfaceMesh cube = UnitCube(6);
   UniformDensity uniform;
   MesherParameters params;
+  params.optimizer = Optimizer::LBFGS;
   params.numberOfInteriorPoints = 400;
   params.maxIterations = 150;
   params.gradientTolerance = 1e-3;

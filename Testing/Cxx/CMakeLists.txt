@@ -1,6 +1,7 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherGlobal
   TestODTMesherGradation
   TestODTMesherValidity)
 foreach (test IN LISTS vtk_tests)

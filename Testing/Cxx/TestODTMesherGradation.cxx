@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Gradation: on the paper's Figure 8 density (a Gaussian peak at the centre of
 // the cube), the edges are shorter where ρ is high, following the ODT theory
-// h ∝ ρ^(-1/5) (ODT equidistributes ∫ρ^(3/5) over the tets).
+// h ∝ ρ^(-1/5) (ODT equidistributes ∫ρ^(3/5) over the tets). Local L-BFGS (the
+// optimiser the gradation comes from; GlobalODT only refines it).
 //
 // Measured on interior edges only (both end points free: the boundary is a
 // uniform grid that does not follow ρ), bucketed by ρ at the edge midpoint
@@ -34,6 +35,7 @@ int main(int argc, char* argv[])
   mesher->SetInputData(cube);
   mesher->SetInputConnection(1, density->GetOutputPort());
   mesher->SetNumberOfInteriorPoints(4000);
+  mesher->SetOptimizerToLBFGS();
   mesher->SetMaxIterations(150);
   mesher->SetRandomSeed(1);
   mesher->Update();

@@ -29,6 +29,7 @@ void MeshAndCheck(const std::string& dataDir, const std::string& surfaceName, co
     mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Density");
   }
   mesher->SetNumberOfInteriorPoints(points);
+  mesher->SetOptimizerToLBFGS(); // GlobalODT is covered by TestODTMesherGlobal
   mesher->SetMaxIterations(100);
   mesher->SetRandomSeed(3);
   vtkNew<odttest::MessageCatcher> catcher;

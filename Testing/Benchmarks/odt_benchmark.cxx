@@ -1,0 +1,271 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Benchmark of the ODT optimisers on a surface of Data/ (default: the cube
+// (-1,1)^3 with 9009 vertices in total, the paper's Table 1 setting).
+//
+//   odt_benchmark [--surface FILE.vtp] [--density GRID.vti] [--total-vertices N | --points N]
+//                 [--optimizers lbfgs,global,avv] [--seeds K] [--seed S] [--max-iterations K]
+//                 [--tolerance T] [--rounds M] [--history-dir DIR]
+//
+// For each optimiser and seed it reports iterations, energy, wall time, the
+// time spent in TetGen, the quality summary, and the peer ratio the project
+// tracks: the time of one optimiser iteration divided by the time of one
+// TetGen constrained Delaunay tetrahedralisation of the same points, measured
+// in the same run. Peak memory (max RSS) of the process is printed at the end.
+// It reports; it asserts nothing (timings are not tests).
+#include "odtMesher.h"
+#include "odtQuality.h"
+#include "odtSurfaceCheck.h"
+#include "odtTriangulator.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkImageBSplineCoefficients.h"
+#include "vtkImageBSplineInterpolator.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+/// The density grid through the same cubic B-spline interpolation as
+/// vtkODTMesher (floor 1e-6 of the maximum).
+class GridDensity : public odt::DensityField
+{
+public:
+  GridDensity(vtkImageData* image, const odt::Normalisation& n)
+    : Norm(n)
+  {
+    vtkNew<vtkImageBSplineCoefficients> coefficients;
+    coefficients->SetInputData(image);
+    coefficients->SetOutputScalarTypeToDouble();
+    coefficients->Update();
+    this->Coefficients = coefficients->GetOutput();
+    this->Interpolator->SetSplineDegree(3);
+    this->Interpolator->Initialize(this->Coefficients);
+    this->Interpolator->Update();
+    double range[2];
+    image->GetPointData()->GetScalars()->GetRange(range);
+    this->Max = range[1];
+    this->Coefficients->GetBounds(this->Bounds);
+  }
+  double Evaluate(const odt::Vec3& u) const override
+  {
+    odt::Vec3 p = this->Norm.FromUnit(u);
+    double q[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      q[k] = std::clamp(p[k], this->Bounds[2 * k], this->Bounds[2 * k + 1]);
+    }
+    double v = 0.0;
+    this->Interpolator->Interpolate(q, &v);
+    return std::max(v, 1e-6 * this->Max);
+  }
+  double UpperBound() const override { return 1.25 * this->Max; }
+
+private:
+  odt::Normalisation Norm;
+  vtkSmartPointer<vtkImageData> Coefficients;
+  vtkNew<vtkImageBSplineInterpolator> Interpolator;
+  double Max = 1.0;
+  double Bounds[6];
+};
+
+odt::SurfaceMesh ReadSurface(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  odt::SurfaceMesh s;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    s.points.emplace_back(p[0], p[1], p[2]);
+  }
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    s.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+  }
+  return s;
+}
+
+double PeakMemoryMB()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string surfacePath = std::string(ODT_DATA_DIR) + "/cube.vtp", densityPath, historyDir;
+  int totalVertices = 9009, points = -1, seeds = 1, maxIterations = 200, rounds = 20;
+  std::uint64_t seed = 0;
+  double tolerance = 1e-3;
+  std::string optimizers = "lbfgs,global,avv";
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        std::fprintf(stderr, "odt_benchmark: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--surface")
+      surfacePath = value();
+    else if (a == "--density")
+      densityPath = value();
+    else if (a == "--total-vertices")
+      totalVertices = std::stoi(value());
+    else if (a == "--points")
+      points = std::stoi(value());
+    else if (a == "--optimizers")
+      optimizers = value();
+    else if (a == "--seeds")
+      seeds = std::stoi(value());
+    else if (a == "--seed")
+      seed = std::stoull(value());
+    else if (a == "--max-iterations")
+      maxIterations = std::stoi(value());
+    else if (a == "--tolerance")
+      tolerance = std::stod(value());
+    else if (a == "--rounds")
+      rounds = std::stoi(value());
+    else if (a == "--history-dir")
+      historyDir = value();
+    else
+    {
+      std::fprintf(stderr, "odt_benchmark: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  odt::SurfaceMesh user = ReadSurface(surfacePath);
+  const odt::Normalisation norm = odt::Normalisation::FromPoints(user.points);
+  odt::SurfaceMesh boundary = user;
+  for (odt::Vec3& p : boundary.points)
+  {
+    p = norm.ToUnit(p);
+  }
+  const odt::SurfaceReport report = odt::CheckAndRepairSurface(boundary);
+  if (!report.ok)
+  {
+    std::fprintf(stderr, "odt_benchmark: %s\n", report.message.c_str());
+    return 1;
+  }
+  if (points < 0)
+  {
+    points = std::max(0, totalVertices - static_cast<int>(boundary.points.size()));
+  }
+  odt::UniformDensity uniform;
+  std::unique_ptr<GridDensity> grid;
+  vtkNew<vtkXMLImageDataReader> densityReader;
+  if (!densityPath.empty())
+  {
+    densityReader->SetFileName(densityPath.c_str());
+    densityReader->Update();
+    grid = std::make_unique<GridDensity>(densityReader->GetOutput(), norm);
+  }
+  const odt::DensityField& density = grid ? static_cast<const odt::DensityField&>(*grid) : uniform;
+  const double energyUnit = std::pow(norm.scale, 5);
+
+  std::printf("surface %s: %zu vertices, %zu triangles; %d interior points%s%s\n", surfacePath.c_str(),
+    boundary.points.size(), boundary.triangles.size(), points, densityPath.empty() ? "" : "; density ",
+    densityPath.c_str());
+  std::printf("| optimizer | seed | vertices | tets | iterations | evaluations | stop | energy | time (s) | "
+              "TetGen share | one CDT (s) | iteration / CDT | avg RR | min RR | min dihedral | max dihedral | "
+              "<10° | <20° |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::stringstream list(optimizers);
+  std::string name;
+  while (std::getline(list, name, ','))
+  {
+    odt::MesherParameters p;
+    p.numberOfInteriorPoints = points;
+    p.maxIterations = maxIterations;
+    p.gradientTolerance = tolerance;
+    p.globalRounds = rounds;
+    p.optimizer = name == "avv" ? odt::Optimizer::AVV
+      : name == "lbfgs"         ? odt::Optimizer::LBFGS
+                                : odt::Optimizer::GlobalODT;
+    for (int s = 0; s < seeds; ++s)
+    {
+      p.randomSeed = seed + s;
+      odt::MesherResult r;
+      const auto start = Clock::now();
+      odt::GenerateMesh(boundary, density, p, r);
+      const double total = Seconds(start);
+      if (!r.error.empty())
+      {
+        std::printf("| %s | %llu | error: %s |\n", name.c_str(), static_cast<unsigned long long>(p.randomSeed),
+          r.error.c_str());
+        continue;
+      }
+      // The peer: one TetGen CDT of the same final points, 3 times, best.
+      odt::TetGenTriangulator tetgen(boundary.triangles, static_cast<int>(boundary.points.size()));
+      double cdt = 1e300;
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto t0 = Clock::now();
+        tetgen.Triangulate(r.mesh.points);
+        cdt = std::min(cdt, Seconds(t0));
+      }
+      const odt::QualitySummary q = odt::SummarizeQuality(r.mesh);
+      const double perIteration = total / std::max(1, r.iterations);
+      std::printf("| %s | %llu | %d | %d | %d | %d | %s | %.6e | %.2f | %.0f%% | %.4f | %.2f | %.4f | %.4f | %.2f | "
+                  "%.2f | %d | %d |\n",
+        odt::ToString(p.optimizer), static_cast<unsigned long long>(p.randomSeed), q.vertices, q.tets, r.iterations,
+        r.evaluations, odt::ToString(r.stopReason), r.energy * energyUnit, total,
+        100.0 * r.triangulationSeconds / total, cdt, perIteration / cdt, q.meanRadiusRatio, q.minRadiusRatio,
+        q.minDihedral, q.maxDihedral, q.slivers10, q.slivers20);
+      std::fflush(stdout);
+      if (!historyDir.empty())
+      {
+        std::ofstream csv(historyDir + "/history_" + name + "_seed" + std::to_string(p.randomSeed) + ".csv");
+        csv << "Iteration,Round,Energy,GradientNorm,ConnectivityChanges,Accepted,Seconds\n";
+        for (const odt::IterationRecord& h : r.history)
+        {
+          csv << h.iteration << "," << h.round << "," << h.energy * energyUnit << ","
+              << h.gradientNorm * std::pow(norm.scale, 4) << "," << h.connectivityChanges << "," << h.accepted
+              << "," << h.seconds << "\n";
+        }
+      }
+    }
+  }
+  std::printf("peak memory (max RSS): %.1f MB\n", PeakMemoryMB());
+  return 0;
+}

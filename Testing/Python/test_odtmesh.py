@@ -1,0 +1,414 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Tests of the odtmesh command-line program.
+
+    /usr/bin/python3 Testing/Python/test_odtmesh.py --odtmesh PATH/odtmesh --data DATA_DIR
+        [--pvpython pvpython] [--tmp DIR]
+
+Use Debian's /usr/bin/python3: it has vtkmodules (python3-paraview) and numpy.
+
+Runs odtmesh on Data/cube_coarse.vtp and on Data/sphere.vtp with
+Data/sphere_r2_density.vti, checks the exit status, the printed summary (and
+that its numbers agree with the written file), the .vtu (inline binary, not
+appended; tetrahedra only; positive volumes computed with numpy; total
+volume), reads it back with pvpython, and checks that bad command lines and a
+bad (open) surface fail with a non-zero status and one 'odtmesh: error:' line
+on stderr. Prints one line per check; exits with status 1 if any fails.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
+                                 vtkXMLUnstructuredGridReader)
+from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
+
+VTK_TETRA = 10
+failures = []
+
+
+def check(ok, what, detail=""):
+    line = "[%s] %s" % ("PASS" if ok else "FAIL", what)
+    if detail:
+        line += " (%s)" % detail
+    print(line, flush=True)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def run(cmd, timeout=120):
+    print("$ " + " ".join(cmd), flush=True)
+    start = time.monotonic()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
+                       universal_newlines=True)
+    print("  exit %d in %.2f s" % (p.returncode, time.monotonic() - start), flush=True)
+    return p
+
+
+# ---------------------------------------------------------------- helpers
+def read_surface(path):
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+
+
+def surface_volume(poly):
+    """Volume enclosed by a closed, outward triangle surface (divergence theorem)."""
+    pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
+    tri = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    a, b, c = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+def read_mesh(path):
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+
+
+def mesh_arrays(mesh):
+    pts = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+    types = vtk_to_numpy(mesh.GetCellTypesArray())
+    cells = mesh.GetCells()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    conn = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
+    return pts, types, offsets, conn
+
+
+def tet_volumes(pts, tets):
+    p0, p1, p2, p3 = (pts[tets[:, k]] for k in range(4))
+    return np.einsum("ij,ij->i", np.cross(p1 - p0, p2 - p0), p3 - p0) / 6.0
+
+
+def unique_edges(tets):
+    pairs = np.concatenate([tets[:, [i, j]] for i in range(4) for j in range(i + 1, 4)])
+    pairs.sort(axis=1)
+    return np.unique(pairs, axis=0)
+
+
+def field_value(mesh, name):
+    a = mesh.GetFieldData().GetAbstractArray(name)
+    if a is None or a.GetNumberOfTuples() == 0:
+        return None
+    return a.GetTuple1(0) if hasattr(a, "GetTuple1") else a.GetValue(0)
+
+
+def cell_array(mesh, name):
+    a = mesh.GetCellData().GetArray(name)
+    return None if a is None else vtk_to_numpy(a).astype(np.float64)
+
+
+SUMMARY = {
+    # key: (regex on stdout, what it is)
+    "vertices/tets": r"^output\s+(\d+) vertices, (\d+) tetrahedra(?: \((\d+) Steiner points\))?\s*$",
+    "boundary": r"^boundary\s+(\d+) vertices, (\d+) triangles\s*$",
+    "iterations": r"^iterations\s+(\d+), stopped: (.+)$",
+    "energy": r"^ODT energy\s+(\S+)\s*$",
+    "radius ratio": r"^radius ratio\s+average (\S+), minimum (\S+)\s*$",
+    "dihedral": r"^dihedral angles\s+minimum (\S+)°, maximum (\S+)°\s*$",
+    "slivers": r"^min dihedral\s+(\d+) tets < 10°, (\d+) tets < 20°\s*$",
+    "volume": r"^total volume\s+(\S+)\s*$",
+    "time": r"^meshing time\s+(\S+) s\s*$",
+    "output file": r"^output file\s+(.+)$",
+}
+
+
+def parse_summary(stdout):
+    found = {}
+    for key, pattern in SUMMARY.items():
+        m = re.search(pattern, stdout, re.MULTILINE)
+        check(m is not None, "summary has the '%s' line" % key, m.group(0).strip() if m else "missing")
+        found[key] = m
+    return found
+
+
+def close(a, b, rel):
+    return abs(a - b) <= rel * max(abs(a), abs(b), 1e-300)
+
+
+def check_summary_against_mesh(s, mesh, out_path):
+    """The printed numbers are those of the file that was written."""
+    nv, nt = mesh.GetNumberOfPoints(), mesh.GetNumberOfCells()
+    if s["vertices/tets"]:
+        check(int(s["vertices/tets"].group(1)) == nv and int(s["vertices/tets"].group(2)) == nt,
+              "summary vertex/tet counts match the .vtu", "%s vs %d vertices, %d tets" %
+              (s["vertices/tets"].group(0).split(None, 1)[1], nv, nt))
+    if s["iterations"]:
+        it = field_value(mesh, "Iterations")
+        check(it is not None and int(s["iterations"].group(1)) == int(it),
+              "summary iterations match the Iterations field", "%s vs %r" % (s["iterations"].group(1), it))
+        reason = field_value(mesh, "StopReason")
+        check(reason is not None and s["iterations"].group(2).strip() == str(reason),
+              "summary stop reason matches the StopReason field", "%r vs %r" % (s["iterations"].group(2), reason))
+    if s["energy"]:
+        e = field_value(mesh, "ODTEnergy")
+        check(e is not None and close(float(s["energy"].group(1)), e, 1e-5),
+              "summary energy matches the ODTEnergy field", "%s vs %r" % (s["energy"].group(1), e))
+    rr = cell_array(mesh, "RadiusRatio")
+    if s["radius ratio"] and rr is not None and rr.size:
+        avg, mn = float(s["radius ratio"].group(1)), float(s["radius ratio"].group(2))
+        check(abs(avg - rr.mean()) <= 6e-5 and abs(mn - rr.min()) <= 6e-5 and 0 < mn <= avg <= 1,
+              "summary radius ratio matches the RadiusRatio array, 0 < min <= average <= 1",
+              "printed %.4f/%.4f, file %.4f/%.4f" % (avg, mn, rr.mean(), rr.min()))
+    dmin, dmax = cell_array(mesh, "MinDihedralAngle"), cell_array(mesh, "MaxDihedralAngle")
+    if s["dihedral"] and dmin is not None and dmax is not None and dmin.size:
+        lo, hi = float(s["dihedral"].group(1)), float(s["dihedral"].group(2))
+        check(abs(lo - dmin.min()) <= 6e-3 and abs(hi - dmax.max()) <= 6e-3 and 0 < lo < 70.53 < hi < 180,
+              "summary dihedral angles match the arrays, 0 < min < 70.53 < max < 180",
+              "printed %.2f/%.2f, file %.2f/%.2f" % (lo, hi, dmin.min(), dmax.max()))
+    if s["slivers"] and dmin is not None:
+        b10, b20 = int(s["slivers"].group(1)), int(s["slivers"].group(2))
+        check(b10 == int((dmin < 10).sum()) and b20 == int((dmin < 20).sum()) and b10 <= b20,
+              "summary sliver counts (< 10°, < 20°) match MinDihedralAngle",
+              "printed %d/%d, file %d/%d" % (b10, b20, (dmin < 10).sum(), (dmin < 20).sum()))
+    if s["time"]:
+        t = float(s["time"].group(1))
+        check(t >= 0, "summary meshing time is a non-negative number of seconds", "%g s" % t)
+    if s["output file"]:
+        check(s["output file"].group(1).strip() == out_path, "summary names the output file")
+
+
+def check_vtu(out_path, expected_volume, what):
+    """Reads the .vtu written by odtmesh and checks it; returns the mesh."""
+    check(os.path.isfile(out_path), "%s: the output file exists" % what)
+    if not os.path.isfile(out_path):
+        return None
+    with open(out_path, "rb") as f:
+        raw = f.read()
+    check(b"<AppendedData" not in raw and b'format="appended"' not in raw,
+          "%s: the .vtu is not in appended mode (no <AppendedData>)" % what)
+    check(b'format="binary"' in raw, "%s: the .vtu arrays are inline binary" % what)
+    mesh = read_mesh(out_path)
+    nc = mesh.GetNumberOfCells()
+    if not check(nc > 0 and mesh.GetPoints() is not None, "%s: vtkXMLUnstructuredGridReader reads cells" % what,
+                 "%d cells, %d points" % (nc, mesh.GetNumberOfPoints())):
+        return None
+    pts, types, offsets, conn = mesh_arrays(mesh)
+    check(bool(np.all(types == VTK_TETRA)), "%s: tetrahedra only" % what, "types %s" % sorted(set(types.tolist())))
+    check(bool(np.all(np.diff(offsets) == 4)), "%s: every cell has 4 points" % what)
+    tets = conn.reshape(-1, 4)
+    check(int(tets.min()) >= 0 and int(tets.max()) < len(pts), "%s: point ids in range" % what)
+    check(len(np.unique(np.sort(tets, axis=1), axis=0)) == len(tets), "%s: no duplicate tetrahedra" % what)
+    vol = tet_volumes(pts, tets)
+    check(bool(np.all(vol > 0)), "%s: every tetrahedron has a positive volume (numpy)" % what,
+          "min %.3g, %d non-positive" % (vol.min(), (vol <= 0).sum()))
+    total = float(vol.sum())
+    check(close(total, expected_volume, 1e-9), "%s: volume sum (numpy) = %.9g within 1e-9 relative"
+          % (what, expected_volume), "sum %.15g, rel. error %.2g" % (total, abs(total - expected_volume) /
+                                                                       expected_volume))
+    va = cell_array(mesh, "Volume")
+    if check(va is not None, "%s: the .vtu has the Volume cell array" % what):
+        check(bool(np.allclose(va, vol, rtol=1e-9, atol=1e-15)), "%s: Volume array = numpy volumes" % what,
+              "max diff %.3g" % np.abs(va - vol).max())
+    for name in ("RadiusRatio", "MinDihedralAngle", "MaxDihedralAngle"):
+        check(cell_array(mesh, name) is not None, "%s: the .vtu has the %s cell array" % (what, name))
+    for name in ("Density", "BoundaryPoint"):
+        check(mesh.GetPointData().GetArray(name) is not None, "%s: the .vtu has the %s point array" % (what, name))
+    return mesh
+
+
+def pvpython_cells(pvpython, path):
+    code = ("from paraview.simple import *; r = XMLUnstructuredGridReader(FileName=[%r]); r.UpdatePipeline(); "
+            "print(r.GetDataInformation().GetNumberOfCells())" % path)
+    p = run([pvpython, "-c", code])
+    numbers = re.findall(r"^\s*(\d+)\s*$", p.stdout, re.MULTILINE)
+    return p, int(numbers[-1]) if numbers else None
+
+
+# ---------------------------------------------------------------- tests
+def test_uniform(args, tmp):
+    print("--- odtmesh on cube_coarse.vtp, 300 points, seed 1")
+    src = os.path.join(args.data, "cube_coarse.vtp")
+    out = os.path.join(tmp, "cube_coarse.vtu")
+    p = run([args.odtmesh, src, "--points", "300", "--seed", "1", "-o", out])
+    print(p.stdout, end="")
+    check(p.returncode == 0, "exit status 0", "status %d, stderr %r" % (p.returncode, p.stderr.strip()[-300:]))
+    check("error" not in p.stderr, "nothing about errors on stderr", repr(p.stderr.strip()[-300:]))
+    s = parse_summary(p.stdout)
+    if s["boundary"]:
+        check(s["boundary"].group(1) == "218" and s["boundary"].group(2) == "432",
+              "summary boundary: 218 vertices, 432 triangles", s["boundary"].group(0).strip())
+    if s["volume"]:
+        check(close(float(s["volume"].group(1)), 8.0, 1e-6), "summary total volume is 8", s["volume"].group(1))
+    check(re.search(r"^interior points\s+300 requested\s*$", p.stdout, re.MULTILINE) is not None,
+          "summary: 300 interior points requested")
+    mesh = check_vtu(out, 8.0, "cube")
+    if mesh is None:
+        return None
+    steiner = field_value(mesh, "SteinerPoints")
+    steiner = int(steiner) if steiner is not None else 0
+    check(mesh.GetNumberOfPoints() == 218 + 300 + steiner, "cube: 218 + 300 + SteinerPoints vertices",
+          "%d vertices, %d Steiner" % (mesh.GetNumberOfPoints(), steiner))
+    check_summary_against_mesh(s, mesh, out)
+    return out, mesh.GetNumberOfCells()
+
+
+def test_density(args, tmp):
+    print("--- odtmesh on sphere.vtp with --density sphere_r2_density.vti")
+    src = os.path.join(args.data, "sphere.vtp")
+    grid = os.path.join(args.data, "sphere_r2_density.vti")
+    out = os.path.join(tmp, "sphere_graded.vtu")
+    p = run([args.odtmesh, src, "--density", grid, "--points", "300", "--seed", "1", "-o", out])
+    print(p.stdout, end="")
+    check(p.returncode == 0, "exit status 0", "status %d, stderr %r" % (p.returncode, p.stderr.strip()[-300:]))
+    check("error" not in p.stderr, "nothing about errors on stderr", repr(p.stderr.strip()[-300:]))
+    m = re.search(r"^density\s+(.+) \(array '(.+)'\)\s*$", p.stdout, re.MULTILINE)
+    check(m is not None and m.group(1) == grid and m.group(2) == "Density",
+          "summary names the density grid and its array 'Density'", m.group(0).strip() if m else "missing")
+    s = parse_summary(p.stdout)
+    expected = surface_volume(read_surface(src))
+    print("  sphere.vtp encloses %.12g (divergence theorem)" % expected)
+    mesh = check_vtu(out, expected, "graded sphere")
+    if mesh is None:
+        return
+    check_summary_against_mesh(s, mesh, out)
+    steiner = field_value(mesh, "SteinerPoints")
+    steiner = int(steiner) if steiner is not None else 0
+    check(mesh.GetNumberOfPoints() == 642 + 300 + steiner, "graded sphere: 642 + 300 + SteinerPoints vertices",
+          "%d vertices" % mesh.GetNumberOfPoints())
+
+    # The density |x|^2 is high near the surface and zero at the centre: the
+    # free edges must be longer near the centre than near the surface.
+    pts, _, _, conn = mesh_arrays(mesh)
+    rho = vtk_to_numpy(mesh.GetPointData().GetArray("Density")).astype(np.float64)
+    check(float(rho.max()) > 10 * float(rho.min()), "the Density point array is graded",
+          "min %.3g, max %.3g" % (rho.min(), rho.max()))
+    boundary = vtk_to_numpy(mesh.GetPointData().GetArray("BoundaryPoint")) != 0
+    edges = unique_edges(conn.reshape(-1, 4))
+    length = np.linalg.norm(pts[edges[:, 0]] - pts[edges[:, 1]], axis=1)
+    radius = np.linalg.norm(0.5 * (pts[edges[:, 0]] + pts[edges[:, 1]]), axis=1)
+    free = ~(boundary[edges[:, 0]] & boundary[edges[:, 1]])
+    inner = free & (radius < 0.5)
+    outer = free & (radius > 0.75)
+    if check(inner.any() and outer.any(), "graded sphere has free edges at |x| < 0.5 and |x| > 0.75",
+             "%d inner, %d outer" % (inner.sum(), outer.sum())):
+        hi, ho = float(length[inner].mean()), float(length[outer].mean())
+        check(ho < hi, "graded sphere: edges near the surface (high density) are shorter than near the centre",
+              "mean %.4f near the surface, %.4f near the centre" % (ho, hi))
+
+
+def write_open_surface(data, path):
+    """cube_coarse.vtp without its first triangle (3 boundary edges), inline binary."""
+    cube = read_surface(os.path.join(data, "cube_coarse.vtp"))
+    tri = vtk_to_numpy(cube.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    polys = vtkCellArray()
+    for t in tri[1:]:
+        polys.InsertNextCell(3, [int(v) for v in t])
+    open_surface = vtkPolyData()
+    open_surface.SetPoints(cube.GetPoints())
+    open_surface.SetPolys(polys)
+    w = vtkXMLPolyDataWriter()
+    w.SetInputData(open_surface)
+    w.SetFileName(path)
+    w.SetDataModeToBinary()  # inline: appended mode breaks ParaView's readers on Debian 12
+    w.SetHeaderTypeToUInt64()
+    w.SetCompressorTypeToZLib()
+    ok = w.Write()
+    with open(path, "rb") as f:
+        check(ok == 1 and b"<AppendedData" not in f.read(), "wrote an open surface (cube minus one triangle), "
+              "inline binary", path)
+
+
+def test_errors(args, tmp):
+    print("--- errors: each must exit non-zero with one 'odtmesh: error:' line on stderr")
+    cube = os.path.join(args.data, "cube_coarse.vtp")
+    open_vtp = os.path.join(tmp, "open_cube.vtp")
+    write_open_surface(args.data, open_vtp)
+    out = os.path.join(tmp, "error.vtu")
+    cases = [
+        # (what, arguments, documented exit status: 1 meshing/I/O, 2 usage)
+        ("missing input file", [os.path.join(tmp, "no_such_surface.vtp"), "-o", out], 1, "no_such_surface.vtp"),
+        ("--points -3", [cube, "--points", "-3", "-o", out], 2, "--points"),
+        ("--points abc", [cube, "--points", "abc", "-o", out], 2, "--points"),
+        ("unknown option", [cube, "--no-such-option", "-o", out], 2, "--no-such-option"),
+        ("no output file", [cube, "--points", "10"], 2, "-o"),
+        ("missing density grid", [cube, "--density", os.path.join(tmp, "no_such_grid.vti"), "-o", out], 1,
+         "no_such_grid.vti"),
+        ("open surface", [open_vtp, "--points", "50", "-o", out], 1, "open surface"),
+    ]
+    for what, argv, code, mention in cases:
+        if os.path.exists(out):
+            os.remove(out)
+        p = run([args.odtmesh] + argv)
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        check(p.returncode != 0, "%s: non-zero exit status" % what, "status %d" % p.returncode)
+        check(p.returncode == code, "%s: the documented exit status %d" % (what, code), "status %d" % p.returncode)
+        check(len(lines) == 1 and lines[0].startswith("odtmesh: error:"),
+              "%s: exactly one stderr line, starting 'odtmesh: error:'" % what, repr(p.stderr.strip()[:300]))
+        check(any(mention in l for l in lines), "%s: the message mentions %r" % (what, mention))
+        check(not os.path.exists(out), "%s: no output file written" % what)
+        check(p.stdout.strip() == "", "%s: nothing on stdout" % what, repr(p.stdout[:200]))
+
+    p = run([args.odtmesh, "--help"])
+    check(p.returncode == 0 and p.stdout.startswith("usage: odtmesh") and p.stderr == "",
+          "--help: usage on stdout, status 0")
+
+
+def test_pvpython(args, vtu, cells):
+    print("--- the .vtu read back through paraview.simple in pvpython")
+    p, n = pvpython_cells(args.pvpython, vtu)
+    check(p.returncode == 0, "pvpython exit status 0", "status %d" % p.returncode)
+    check("junk after document element" not in p.stderr, "pvpython: no XML parser error",
+          p.stderr.strip()[-200:])
+    check(n == cells, "pvpython reads the same number of cells", "pvpython %r, vtkmodules %d" % (n, cells))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--odtmesh", required=True, help="path of the odtmesh program")
+    parser.add_argument("--data", required=True, help="the project's Data directory")
+    parser.add_argument("--pvpython", default=shutil.which("pvpython") or "pvpython", help="pvpython program")
+    parser.add_argument("--tmp", help="directory for temporary files (emptied first; default: a new temp dir)")
+    args = parser.parse_args()
+    args.odtmesh = os.path.abspath(args.odtmesh)
+    args.data = os.path.abspath(args.data)
+    if args.tmp:
+        shutil.rmtree(args.tmp, ignore_errors=True)
+        os.makedirs(args.tmp)
+        tmp = os.path.abspath(args.tmp)
+    else:
+        tmp = tempfile.mkdtemp(prefix="odtmesh-test-")
+    print("temporary files in %s" % tmp)
+
+    uniform = None
+    for name, fn in (("uniform", lambda: test_uniform(args, tmp)),
+                     ("density", lambda: test_density(args, tmp)),
+                     ("errors", lambda: test_errors(args, tmp))):
+        try:
+            result = fn()
+            if name == "uniform":
+                uniform = result
+        except Exception:  # noqa: BLE001
+            traceback.print_exc()
+            check(False, "%s checks ran without a Python exception" % name)
+    if uniform is not None:
+        try:
+            test_pvpython(args, *uniform)
+        except Exception:  # noqa: BLE001
+            traceback.print_exc()
+            check(False, "pvpython checks ran without a Python exception")
+    else:
+        check(False, "pvpython read-back (skipped: no .vtu from the uniform run)")
+
+    if failures:
+        print("%d check(s) FAILED:" % len(failures))
+        for f in failures:
+            print("  - " + f)
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
