@@ -344,6 +344,9 @@ int vtkODTMesher::RequestData(
   parameters.perturbationScale = this->PerturbationScale;
   parameters.temperature = this->Temperature;
   parameters.coolingFactor = this->CoolingFactor;
+  parameters.sliverPerturbation = this->SliverPerturbation;
+  parameters.sliverAngleBound = this->SliverAngleBound;
+  parameters.sliverRounds = this->SliverRounds;
   const std::string why = parameters.check();
   if (!why.empty())
   {
@@ -417,6 +420,11 @@ int vtkODTMesher::RequestData(
   auto minDihedral = NewDoubleArray("MinDihedralAngle", nt);
   auto maxDihedral = NewDoubleArray("MaxDihedralAngle", nt);
   auto volume = NewDoubleArray("Volume", nt);
+  vtkNew<vtkUnsignedCharArray> sliver;
+  sliver->SetName("Sliver");
+  sliver->SetNumberOfTuples(nt);
+  double minAngle = 180.0, maxAngle = 0.0, sumRatio = 0.0, minRatio = 1.0;
+  int below10 = 0, below20 = 0, belowBound = 0, locked = 0;
   for (vtkIdType c = 0; c < nt; ++c)
   {
     const double inverse = verdictRadius->GetTuple1(c);
@@ -427,11 +435,23 @@ int vtkODTMesher::RequestData(
     maxDihedral->SetValue(
       c, odt::ComputeTetQuality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]])
            .maxDihedral);
+    const double angle = minDihedral->GetValue(c);
+    minAngle = std::min(minAngle, angle);
+    maxAngle = std::max(maxAngle, maxDihedral->GetValue(c));
+    sumRatio += radiusRatio->GetValue(c);
+    minRatio = std::min(minRatio, radiusRatio->GetValue(c));
+    below10 += angle < 10.0;
+    below20 += angle < 20.0;
+    const bool isSliver = angle < this->SliverAngleBound;
+    sliver->SetValue(c, isSliver ? 1 : 0);
+    belowBound += isSliver;
+    locked += isSliver && std::all_of(t.begin(), t.end(), [&](int v) { return v < mesh.numberOfBoundaryPoints; });
   }
   output->GetCellData()->AddArray(radiusRatio);
   output->GetCellData()->AddArray(minDihedral);
   output->GetCellData()->AddArray(maxDihedral);
   output->GetCellData()->AddArray(volume);
+  output->GetCellData()->AddArray(sliver);
   output->GetCellData()->SetActiveScalars("RadiusRatio");
 
   // The energy scales as length^5 and its gradient as length^4 for a fixed
@@ -461,6 +481,22 @@ int vtkODTMesher::RequestData(
   accepted->SetName("AcceptedRounds");
   accepted->InsertNextValue(result.acceptedRounds);
   output->GetFieldData()->AddArray(accepted);
+  const auto addField = [&](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addField("OptimizerEnergy", result.optimizerEnergy * energyUnit);
+  addField("MinDihedralAngle", nt ? minAngle : 0.0);
+  addField("MaxDihedralAngle", maxAngle);
+  addField("MeanRadiusRatio", nt ? sumRatio / nt : 0.0);
+  addField("MinRadiusRatio", nt ? minRatio : 0.0);
+  addField("SliversBelow10", below10);
+  addField("SliversBelow20", below20);
+  addField("SliversBelowBound", belowBound);
+  addField("LockedSlivers", locked);
+  addField("SliverAngleBound", this->SliverAngleBound);
 
   // --- Convergence history -------------------------------------------------
   const vtkIdType rows = static_cast<vtkIdType>(result.history.size());
@@ -506,4 +542,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PerturbationScale: " << this->PerturbationScale << "\n";
   os << indent << "Temperature: " << this->Temperature << "\n";
   os << indent << "CoolingFactor: " << this->CoolingFactor << "\n";
+  os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
+  os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
+  os << indent << "SliverRounds: " << this->SliverRounds << "\n";
 }

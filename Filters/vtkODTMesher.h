@@ -46,13 +46,21 @@
  *   tetrahedron has 70.53° for both. The minimum is Verdict's tet MinAngle;
  *   Verdict has no maximum, which comes from the same formula in the core.
  * - cell `Volume`: signed volume in the input's units (Verdict); positive.
+ * - cell `Sliver`: 1 where MinDihedralAngle < SliverAngleBound, else 0.
  * - point `Density`: ρ at the vertex (after clamping).
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
  *   the exact quadrature), `Iterations`: iterations of all phases (the history has one row each),
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
  *   number of points TetGen added (kept as free vertices), `Optimizer`
- *   (a string), `AcceptedRounds` (GLOBAL_ODT).
+ *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
+ *   energy before sliver perturbation, which may raise it a little; with
+ *   SliverPerturbation off it equals ODTEnergy), and the quality summary:
+ *   `MinDihedralAngle`, `MaxDihedralAngle`, `MeanRadiusRatio`,
+ *   `MinRadiusRatio`, `SliversBelow10`, `SliversBelow20`,
+ *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
+ *   them whose four vertices are on the boundary: only a better boundary
+ *   mesh removes them), `SliverAngleBound`.
  *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
  * non-finite coordinates, a missing or invalid density array, a density grid
@@ -210,6 +218,39 @@ public:
   vtkGetMacro(CoolingFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * Run the sliver perturbation post-process after the optimiser (Tournois,
+   * Srinivasan, Alliez 2009; see odtSliverPerturbation.h): free vertices of
+   * tets with a dihedral angle below SliverAngleBound are moved, in batches
+   * re-triangulated together, until none is left or SliverRounds is spent.
+   * The output stays the constrained Delaunay triangulation of its points;
+   * boundary vertices never move. Default on.
+   */
+  vtkSetMacro(SliverPerturbation, bool);
+  vtkGetMacro(SliverPerturbation, bool);
+  vtkBooleanMacro(SliverPerturbation, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Dihedral-angle bound of the sliver perturbation, in degrees; also the
+   * threshold of the `Sliver` cell array and `SliversBelowBound`. Default 15
+   * (the paper also uses 20), range [1, 60].
+   */
+  vtkSetClampMacro(SliverAngleBound, double, 1.0, 60.0);
+  vtkGetMacro(SliverAngleBound, double);
+  ///@}
+
+  ///@{
+  /**
+   * Round budget of the sliver perturbation (each round at most two
+   * triangulations), so it always terminates. Default 60, range [0, 10000].
+   */
+  vtkSetClampMacro(SliverRounds, int, 0, 10000);
+  vtkGetMacro(SliverRounds, int);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -237,6 +278,9 @@ protected:
   double PerturbationScale = 0.2;
   double Temperature = 2.5e-7;
   double CoolingFactor = 0.9;
+  bool SliverPerturbation = true;
+  double SliverAngleBound = 15.0;
+  int SliverRounds = 60;
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -15,7 +15,11 @@
         of the output. Cells carry RadiusRatio (3r/R, 1 = regular),
         MinDihedralAngle, MaxDihedralAngle (degrees) and Volume; points carry
         Density and BoundaryPoint; field data ODTEnergy, Iterations,
-        StopReason, SteinerPoints, Optimizer and AcceptedRounds. The second
+        StopReason, SteinerPoints, Optimizer, AcceptedRounds and the quality
+        summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
+        MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
+        LockedSlivers); a Sliver cell array marks the tets below the sliver
+        angle bound. The second
         output is the convergence history (one row per iteration), shown in a
         Line Chart View.
       </Documentation>
@@ -277,6 +281,51 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="SliverPerturbation"
+                         label="Sliver Perturbation"
+                         command="SetSliverPerturbation"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the optimisation, move the free vertices of slivers (tets
+          with a dihedral angle below Sliver Angle Bound) until none is left
+          or the round budget is spent (Tournois, Srinivasan, Alliez 2009).
+          The mesh stays the constrained Delaunay triangulation of its
+          points; boundary vertices never move. Slivers whose four vertices
+          are on the boundary cannot be fixed this way: they are counted in
+          the field data LockedSlivers.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SliverAngleBound"
+                            label="Sliver Angle Bound"
+                            command="SetSliverAngleBound"
+                            number_of_elements="1"
+                            default_values="15">
+        <DoubleRangeDomain name="range" min="1" max="60"/>
+        <Documentation>
+          Smallest acceptable dihedral angle, in degrees (the paper uses 15
+          and 20). Also the threshold of the Sliver cell array.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SliverRounds"
+                         label="Sliver Rounds"
+                         command="SetSliverRounds"
+                         number_of_elements="1"
+                         default_values="60"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SliverPerturbation" value="1"/>
+        </Hints>
+        <Documentation>
+          Budget of the sliver perturbation, in rounds (each round moves a
+          batch of independent vertices and re-triangulates at most twice).
+        </Documentation>
+      </IntVectorProperty>
+
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>
@@ -290,6 +339,11 @@
         <Property name="MaxIterations"/>
         <Property name="GradientTolerance"/>
         <Property name="LBFGSMemory"/>
+      </PropertyGroup>
+      <PropertyGroup label="Sliver perturbation">
+        <Property name="SliverPerturbation"/>
+        <Property name="SliverAngleBound"/>
+        <Property name="SliverRounds"/>
       </PropertyGroup>
       <PropertyGroup label="Global ODT (simulated annealing)">
         <Property name="GlobalRounds"/>

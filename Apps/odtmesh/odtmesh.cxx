@@ -61,6 +61,8 @@ const char* const Usage =
   "                         lbfgs (local L-BFGS only) or avv (the AVV baseline)\n"
   "  --rounds M             global: number of annealing rounds (default 20)\n"
   "  --max-iterations K     iterations of the local phase (default 200)\n"
+  "  --sliver-bound DEG     sliver perturbation angle bound (default 15)\n"
+  "  --no-sliver-perturbation   skip the sliver perturbation post-process\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
   "  --history FILE.csv     write the convergence history (one row per iteration)\n"
   "  -o OUT.vtu             output file (required)\n"
@@ -141,15 +143,18 @@ public:
 vtkStandardNewMacro(odtOutputWindow);
 
 // Strict: strtoll/strtod alone would accept " 5", "+5", "-0", "nan" or "5x".
-double ParseNumber(const std::string& option, const char* text, bool whole)
+/// A whole number in [0, INT_MAX], or a real number in [0, `largest`].
+double ParseNumber(const std::string& option, const char* text, bool whole, double largest = 1.0)
 {
   char* end = nullptr;
   errno = 0;
   const double v = whole ? static_cast<double>(std::strtoll(text, &end, 10)) : std::strtod(text, &end);
   const bool plain = std::isdigit(static_cast<unsigned char>(text[0])) || (!whole && text[0] == '.');
-  if (!plain || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v > (whole ? VTK_INT_MAX : 1.0))
+  if (!plain || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v > (whole ? VTK_INT_MAX : largest))
   {
-    Fail(option + (whole ? ": expected a whole number from 0 to 2147483647" : ": expected a number from 0 to 1") +
+    Fail(option +
+        (whole ? std::string(": expected a whole number from 0 to 2147483647")
+               : ": expected a number from 0 to " + std::to_string(static_cast<int>(largest))) +
         ", got '" + text + "'",
       2);
   }
@@ -273,12 +278,14 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
       arg == "--optimizer";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
-      arg == "--tolerance" || arg == "--rounds";
+      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound";
     if (arg == "-h" || arg == "--help")
     {
       std::cout << Usage;
       return 0;
     }
+    else if (arg == "--no-sliver-perturbation")
+      mesher->SliverPerturbationOff();
     else if (takesPath || takesNumber)
     {
       // "-o --points 5" forgot the file name, but "--points -3" is a bad number.
@@ -309,6 +316,13 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       }
       else if (arg == "--rounds")
         mesher->SetGlobalRounds(ParseNumber(arg, value, true));
+      else if (arg == "--sliver-bound")
+      {
+        const double bound = ParseNumber(arg, value, false, 60.0);
+        if (bound < 1.0)
+          Fail("--sliver-bound: expected a number from 1 to 60, got '" + std::string(value) + "'", 2);
+        mesher->SetSliverAngleBound(bound);
+      }
       else if (arg == "--points")
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
       else if (arg == "--seed")
@@ -453,6 +467,12 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("dihedral angles    minimum %.2f°, maximum %.2f°\n", minDihedral, maxDihedral);
   std::printf("min dihedral       %lld tets < 10°, %lld tets < 20°\n", static_cast<long long>(below10),
     static_cast<long long>(below20));
+  if (mesher->GetSliverPerturbation())
+    std::printf("sliver bound       %g°: %.0f tets below it, %.0f of them locked (all 4 vertices on the boundary)\n",
+      mesher->GetSliverAngleBound(), RequiredArray(fd, "SliversBelowBound")->GetTuple1(0),
+      RequiredArray(fd, "LockedSlivers")->GetTuple1(0));
+  else
+    std::printf("sliver bound       perturbation off\n");
   std::printf("total volume       %.6g\n", total);
   std::printf("meshing time       %.2f s\n", wall.count());
   std::printf("output file        %s\n", outPath.c_str());

@@ -5,6 +5,7 @@
 #include "odtEnergy.h"
 #include "odtRandom.h"
 #include "odtSampler.h"
+#include "odtSliverPerturbation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -66,6 +67,13 @@ std::string MesherParameters::check() const
   if (!(this->coolingFactor > 0.0 && this->coolingFactor <= 1.0))
   {
     return "the cooling factor must be in (0, 1]";
+  }
+  SliverParameters sliver;
+  sliver.angleBound = this->sliverAngleBound;
+  sliver.maxRounds = this->sliverRounds;
+  if (const std::string why = sliver.check(); !why.empty())
+  {
+    return why;
   }
   return {};
 }
@@ -544,6 +552,27 @@ public:
     this->Result.mesh.tets = this->Energy.GetTets();
     this->Result.mesh.numberOfBoundaryPoints = static_cast<int>(this->Boundary.points.size());
     this->Result.density = this->Energy.GetDensity();
+    this->Result.optimizerEnergy = outcome.energy;
+    if (P.sliverPerturbation && outcome.reason != StopReason::Aborted)
+    {
+      this->Progress(0.95, "sliver perturbation");
+      SliverParameters sliver;
+      sliver.angleBound = P.sliverAngleBound;
+      sliver.maxRounds = P.sliverRounds;
+      sliver.randomSeed = P.randomSeed;
+      const SliverOutcome s = PerturbSlivers(this->Result.mesh, this->Result.density, this->Density, this->Tri,
+        this->Guard, sliver, [&]() { return !this->Aborted(); });
+      this->Result.sliverRounds = s.rounds;
+      this->Result.sliverMovesKept = s.movesKept;
+      this->Result.slivers = s.slivers;
+      this->Result.lockedSlivers = s.lockedSlivers;
+      this->Result.sliverSeconds = s.seconds;
+      this->Result.energy = MeshEnergy(this->Result.mesh.points, this->Result.mesh.tets, this->Result.density);
+      if (s.reason == StopReason::Aborted)
+      {
+        this->Result.stopReason = StopReason::Aborted;
+      }
+    }
     this->Result.seconds = this->Elapsed();
     this->Progress(1.0, "done");
   }

@@ -29,6 +29,7 @@
  *       circumcentres, Σ|τ|_ρ c_τ / Σ|τ|_ρ with |τ|_ρ = |τ|·mean(ρ), computed
  *       from the determinant form |τ|·c_τ (no division by |τ|); the same
  *       stopping rule as L-BFGS (relative gradient norm or iteration limit).
+ *  4. optionally, sliver perturbation (odtSliverPerturbation.h).
  *  Steiner points TetGen adds (possible with -Y only inside the domain)
  *  become free vertices and the stage restarts with them; they are counted in
  *  MesherResult::steinerPoints.
@@ -95,6 +96,14 @@ struct MesherParameters
   /// range (0, 1].
   double coolingFactor = 0.9;
 
+  /// Run the sliver perturbation post-process (odtSliverPerturbation.h)
+  /// after the optimiser. Default false in the core (vtkODTMesher: true).
+  bool sliverPerturbation = false;
+  /// Its dihedral-angle bound in degrees. Default 15, range (0, 60].
+  double sliverAngleBound = 15.0;
+  /// Its round budget. Default 60, range [0, ∞).
+  int sliverRounds = 60;
+
   /// Empty when usable, else the reason.
   std::string check() const;
 };
@@ -144,6 +153,16 @@ struct MesherResult
   std::vector<IterationRecord> history;
   int acceptedRounds = 0; ///< GlobalODT rounds whose result was accepted
   double localEnergy = 0.0; ///< GlobalODT: energy of the first local minimum
+  /// Energy at the end of the optimiser, before sliver perturbation (energy
+  /// is that of the output mesh).
+  double optimizerEnergy = 0.0;
+  /// Sliver perturbation: rounds run, moves kept, tets below the bound with
+  /// a free vertex left, tets below the bound with 4 boundary vertices, time.
+  int sliverRounds = 0;
+  int sliverMovesKept = 0;
+  int slivers = 0;
+  int lockedSlivers = 0;
+  double sliverSeconds = 0.0;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
 };

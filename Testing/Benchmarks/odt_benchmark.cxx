@@ -219,9 +219,16 @@ int main(int argc, char* argv[])
     p.maxIterations = maxIterations;
     p.gradientTolerance = tolerance;
     p.globalRounds = rounds;
-    p.optimizer = name == "avv" ? odt::Optimizer::AVV
-      : name == "lbfgs"         ? odt::Optimizer::LBFGS
+    // "global+sliver20": an optimiser, then sliver perturbation at 20°.
+    const std::string base = name.substr(0, name.find('+'));
+    p.optimizer = base == "avv" ? odt::Optimizer::AVV
+      : base == "lbfgs"         ? odt::Optimizer::LBFGS
                                 : odt::Optimizer::GlobalODT;
+    if (const size_t plus = name.find("+sliver"); plus != std::string::npos)
+    {
+      p.sliverPerturbation = true;
+      p.sliverAngleBound = std::stod(name.substr(plus + 7));
+    }
     for (int s = 0; s < seeds; ++s)
     {
       p.randomSeed = seed + s;
@@ -248,10 +255,17 @@ int main(int argc, char* argv[])
       const double perIteration = total / std::max(1, r.iterations);
       std::printf("| %s | %llu | %d | %d | %d | %d | %s | %.6e | %.2f | %.0f%% | %.4f | %.2f | %.4f | %.4f | %.2f | "
                   "%.2f | %d | %d |\n",
-        odt::ToString(p.optimizer), static_cast<unsigned long long>(p.randomSeed), q.vertices, q.tets, r.iterations,
+        name.c_str(), static_cast<unsigned long long>(p.randomSeed), q.vertices, q.tets, r.iterations,
         r.evaluations, odt::ToString(r.stopReason), r.energy * energyUnit, total,
         100.0 * r.triangulationSeconds / total, cdt, perIteration / cdt, q.meanRadiusRatio, q.minRadiusRatio,
         q.minDihedral, q.maxDihedral, q.slivers10, q.slivers20);
+      if (p.sliverPerturbation)
+      {
+        std::printf("|  | sliver perturbation at %g°: %d rounds, %d moves kept, %.2f s (%.0f%% of the optimiser's "
+                    "%.2f s); left below the bound: %d with a free vertex, %d locked (4 boundary vertices) |\n",
+          p.sliverAngleBound, r.sliverRounds, r.sliverMovesKept, r.sliverSeconds,
+          100.0 * r.sliverSeconds / (total - r.sliverSeconds), total - r.sliverSeconds, r.slivers, r.lockedSlivers);
+      }
       std::fflush(stdout);
       if (!historyDir.empty())
       {

@@ -3,11 +3,13 @@ set(vtk_tests
   TestODTMesherBadInput
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherSlivers
   TestODTMesherValidity)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE
     ODT::FiltersODT
+    odtcore
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersCore

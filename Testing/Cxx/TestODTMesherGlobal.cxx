@@ -39,6 +39,7 @@ Output Mesh(vtkPolyData* surface, int optimizer, int points, int seed = 5)
   mesher->SetGlobalRounds(6);
   mesher->SetIterationsPerRound(15);
   mesher->SetFinalIterations(20);
+  mesher->SliverPerturbationOff(); // the history is the optimiser's; see TestODTMesherSlivers
   mesher->Update();
   Output o;
   o.mesh = mesher->GetOutput();

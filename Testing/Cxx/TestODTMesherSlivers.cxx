@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Sliver perturbation (issue: sliver-free meshes with dihedral bounds), on the
+// paper's cube (9009 vertices, uniform density) and on the Figure 8 graded
+// cube:
+//  - with a 15° bound, no tet with a free vertex has a dihedral angle below
+//    15°; the mesh is valid (positive volumes, boundary faces = the input
+//    triangles, volume preserved, boundary vertices unmoved);
+//  - the output is the constrained Delaunay triangulation of its vertices
+//    (TetGen on the output points gives the same tets);
+//  - the Sliver array and the field-data summary agree with the cells;
+//  - with perturbation off, the output is the optimiser's (ODTEnergy =
+//    OptimizerEnergy), and it is where the perturbation starts from.
+#include "odtVTKTestUtilities.h"
+#include "vtkFieldData.h"
+#include "vtkODTMesher.h"
+#include "vtkXMLImageDataReader.h"
+
+#include "odtTriangulator.h"
+
+using odttest::Check;
+
+namespace
+{
+
+double Field(vtkUnstructuredGrid* mesh, const char* name)
+{
+  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : -1.0;
+}
+
+/// TetGen's CDT of the output points, as sorted vertex quadruples, equals the
+/// output's tets.
+bool IsConstrainedDelaunay(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
+{
+  std::vector<odt::Vec3> points(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points[i] = odt::Vec3(p[0], p[1], p[2]);
+  }
+  std::vector<odt::Triangle> triangles;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    surface->GetCellPoints(c, n, ids);
+    triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+  }
+  odt::TetGenTriangulator tetgen(triangles, static_cast<int>(surface->GetNumberOfPoints()));
+  const odt::TriangulationResult r = tetgen.Triangulate(points);
+  std::set<std::array<int, 4>> expected, actual;
+  for (odt::Tetrahedron t : r.tets)
+  {
+    std::sort(t.begin(), t.end());
+    expected.insert(t);
+  }
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    std::array<int, 4> t = { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]),
+      static_cast<int>(ids[3]) };
+    std::sort(t.begin(), t.end());
+    actual.insert(t);
+  }
+  return r.status == odt::TriangulationStatus::Ok && expected == actual;
+}
+
+void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* density, int points)
+{
+  std::printf("--- %s\n", label.c_str());
+  const auto mesh = [&](bool perturb) {
+    vtkNew<vtkODTMesher> mesher;
+    mesher->SetInputData(surface);
+    if (density)
+    {
+      mesher->SetInputConnection(1, density);
+    }
+    mesher->SetNumberOfInteriorPoints(points);
+    mesher->SetOptimizerToLBFGS(); // the post-process does not depend on the optimiser
+    mesher->SetRandomSeed(4);
+    mesher->SetSliverPerturbation(perturb);
+    mesher->SetSliverAngleBound(15.0);
+    mesher->Update();
+    vtkSmartPointer<vtkUnstructuredGrid> out = mesher->GetOutput();
+    return out;
+  };
+  vtkSmartPointer<vtkUnstructuredGrid> off = mesh(false), on = mesh(true);
+  vtkDataArray* angle = on->GetCellData()->GetArray("MinDihedralAngle");
+  vtkDataArray* flag = on->GetCellData()->GetArray("Sliver");
+  vtkDataArray* boundary = on->GetPointData()->GetArray("BoundaryPoint");
+  int freeBelow = 0, below = 0, flagged = 0, locked = 0;
+  double worstFree = 180.0;
+  for (vtkIdType c = 0; c < on->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    on->GetCellPoints(c, n, ids);
+    bool hasFree = false;
+    for (int k = 0; k < 4; ++k)
+    {
+      hasFree = hasFree || boundary->GetTuple1(ids[k]) == 0;
+    }
+    const double a = angle->GetTuple1(c);
+    below += a < 15.0;
+    freeBelow += hasFree && a < 15.0;
+    locked += !hasFree && a < 15.0;
+    flagged += flag->GetTuple1(c) == 1;
+    if (hasFree)
+    {
+      worstFree = std::min(worstFree, a);
+    }
+  }
+  std::printf("off: min dihedral %.2f, %g below 15°; on: min dihedral %.2f (with a free vertex %.2f), max %.2f, "
+              "%d below 15° (%d locked), mean radius ratio %.4f -> %.4f\n",
+    Field(off, "MinDihedralAngle"), Field(off, "SliversBelowBound"), Field(on, "MinDihedralAngle"), worstFree,
+    Field(on, "MaxDihedralAngle"), below, locked, Field(off, "MeanRadiusRatio"), Field(on, "MeanRadiusRatio"));
+  Check(freeBelow == 0, label + ": no tet with a free vertex has a dihedral angle below 15°");
+  Check(flagged == below && Field(on, "SliversBelowBound") == below && Field(on, "LockedSlivers") == locked,
+    label + ": the Sliver array, SliversBelowBound and LockedSlivers agree with the cells");
+  const odttest::MeshCheck c = odttest::CheckMesh(on, surface);
+  const double enclosed = odttest::EnclosedVolume(surface);
+  Check(c.nonPositive == 0 && c.nonTetra == 0, label + ": every tet has positive volume");
+  Check(c.boundaryIsInput, label + ": the boundary faces are exactly the input triangles");
+  Check(std::abs(c.volume - enclosed) <= 1e-9 * enclosed, label + ": the volume is preserved");
+  Check(c.movedInputVertices == 0, label + ": no boundary vertex moved");
+  Check(IsConstrainedDelaunay(on, surface), label + ": the output is the CDT of its vertices");
+  Check(Field(off, "ODTEnergy") == Field(off, "OptimizerEnergy"),
+    label + ": with perturbation off the output is the optimiser's");
+  Check(Field(on, "OptimizerEnergy") == Field(off, "ODTEnergy"),
+    label + ": the perturbation starts from the optimiser's output");
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s DATA_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::string data = argv[1];
+  vtkSmartPointer<vtkPolyData> cube = odttest::ReadSurface(data + "/cube.vtp");
+  Run("cube, 9009 vertices, uniform", cube, nullptr, 9009 - static_cast<int>(cube->GetNumberOfPoints()));
+  vtkNew<vtkXMLImageDataReader> density;
+  density->SetFileName((data + "/cube_fig8_density.vti").c_str());
+  Run("cube, Figure 8 density, 4000 interior points", cube, density->GetOutputPort(), 4000);
+  return odttest::Failures() == 0 ? 0 : 1;
+}
