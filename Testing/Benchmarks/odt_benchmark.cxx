@@ -4,7 +4,7 @@
 //
 //   odt_benchmark [--surface FILE.vtp] [--density GRID.vti] [--total-vertices N | --points N]
 //                 [--optimizers lbfgs,global,avv] [--seeds K] [--seed S] [--max-iterations K]
-//                 [--tolerance T] [--rounds M] [--history-dir DIR]
+//                 [--tolerance T] [--rounds M] [--sliver-rounds R] [--history-dir DIR]
 //
 // For each optimiser and seed it reports iterations, energy, wall time, the
 // time spent in TetGen, the quality summary, and the peer ratio the project
@@ -131,7 +131,7 @@ double PeakMemoryMB()
 int main(int argc, char* argv[])
 {
   std::string surfacePath = std::string(ODT_DATA_DIR) + "/cube.vtp", densityPath, historyDir;
-  int totalVertices = 9009, points = -1, seeds = 1, maxIterations = 200, rounds = 20;
+  int totalVertices = 9009, points = -1, seeds = 1, maxIterations = 200, rounds = 20, sliverRounds = 60;
   std::uint64_t seed = 0;
   double tolerance = 1e-3;
   std::string optimizers = "lbfgs,global,avv";
@@ -166,6 +166,8 @@ int main(int argc, char* argv[])
       tolerance = std::stod(value());
     else if (a == "--rounds")
       rounds = std::stoi(value());
+    else if (a == "--sliver-rounds")
+      sliverRounds = std::stoi(value());
     else if (a == "--history-dir")
       historyDir = value();
     else
@@ -228,6 +230,7 @@ int main(int argc, char* argv[])
     {
       p.sliverPerturbation = true;
       p.sliverAngleBound = std::stod(name.substr(plus + 7));
+      p.sliverRounds = sliverRounds;
     }
     for (int s = 0; s < seeds; ++s)
     {

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Sliver perturbation (issue: sliver-free meshes with dihedral bounds), on the
 // paper's cube (9009 vertices, uniform density) and on the Figure 8 graded
-// cube:
+// cube (on the coarse cube boundary: a boundary as fine as the peak of the
+// density everywhere leaves wedges between its small triangles and the large
+// interior tets that no move of a free vertex removes; the paper remeshes
+// the boundary with the density first):
 //  - with a 15° bound, no tet with a free vertex has a dihedral angle below
 //    15°; the mesh is valid (positive volumes, boundary faces = the input
 //    triangles, volume preserved, boundary vertices unmoved);
@@ -145,8 +148,10 @@ int main(int argc, char* argv[])
   const std::string data = argv[1];
   vtkSmartPointer<vtkPolyData> cube = odttest::ReadSurface(data + "/cube.vtp");
   Run("cube, 9009 vertices, uniform", cube, nullptr, 9009 - static_cast<int>(cube->GetNumberOfPoints()));
+  vtkSmartPointer<vtkPolyData> coarse = odttest::ReadSurface(data + "/cube_coarse.vtp");
   vtkNew<vtkXMLImageDataReader> density;
   density->SetFileName((data + "/cube_fig8_density.vti").c_str());
-  Run("cube, Figure 8 density, 4000 interior points", cube, density->GetOutputPort(), 4000);
+  Run("coarse cube, Figure 8 density, 4000 vertices", coarse, density->GetOutputPort(),
+    4000 - static_cast<int>(coarse->GetNumberOfPoints()));
   return odttest::Failures() == 0 ? 0 : 1;
 }
