@@ -9,6 +9,7 @@ add_library(odtcore STATIC
   odtSampler.cxx
   odtSliverPerturbation.cxx
   odtSurfaceCheck.cxx
+  odtTetGenTerminate.cxx
   odtTriangulator.cxx
   odtTypes.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -110,72 +110,50 @@ void BoundaryGuard::CellOf(const Vec3& p, int c[3]) const
 
 double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
 {
-  int a[3], b[3];
-  this->CellOf(from.cwiseMin(to), a);
-  this->CellOf(from.cwiseMax(to), b);
   const Vec3 d = to - from;
   double first = 1.0;
   bool crossed = false;
-  for (int k = a[2]; k <= b[2]; ++k)
-    for (int j = a[1]; j <= b[1]; ++j)
-      for (int i = a[0]; i <= b[0]; ++i)
-      {
-        const int c = this->CellIndex(i, j, k);
-        for (int e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
-        {
-          const Triangle& T = this->Boundary.triangles[this->CellTriangles[e]];
-          const Vec3& p0 = this->Boundary.points[T[0]];
-          // Moller-Trumbore, with the triangle's edges closed so that a
-          // segment through an edge is caught by both neighbours.
-          const Vec3 e1 = this->Boundary.points[T[1]] - p0, e2 = this->Boundary.points[T[2]] - p0;
-          const Vec3 pv = d.cross(e2);
-          const double det = e1.dot(pv);
-          if (std::abs(det) <= 1e-300)
-          {
-            continue;
-          }
-          const Vec3 tv = from - p0;
-          const double u = tv.dot(pv) / det;
-          if (u < 0.0 || u > 1.0)
-          {
-            continue;
-          }
-          const Vec3 qv = tv.cross(e1);
-          const double v = d.dot(qv) / det;
-          if (v < 0.0 || u + v > 1.0)
-          {
-            continue;
-          }
-          const double t = e2.dot(qv) / det;
-          if (t >= 0.0 && t <= first)
-          {
-            first = t;
-            crossed = true;
-          }
-        }
-      }
+  this->ForEachTriangleNear(from.cwiseMin(to), from.cwiseMax(to), [&](const Triangle& T) {
+    const Vec3& p0 = this->Boundary.points[T[0]];
+    // Moller-Trumbore, with the triangle's edges closed so that a segment
+    // through an edge is caught by both neighbours.
+    const Vec3 e1 = this->Boundary.points[T[1]] - p0, e2 = this->Boundary.points[T[2]] - p0;
+    const Vec3 pv = d.cross(e2);
+    const double det = e1.dot(pv);
+    if (std::abs(det) <= 1e-300)
+    {
+      return;
+    }
+    const Vec3 tv = from - p0;
+    const double u = tv.dot(pv) / det;
+    if (u < 0.0 || u > 1.0)
+    {
+      return;
+    }
+    const Vec3 qv = tv.cross(e1);
+    const double v = d.dot(qv) / det;
+    if (v < 0.0 || u + v > 1.0)
+    {
+      return;
+    }
+    const double t = e2.dot(qv) / det;
+    if (t >= 0.0 && t <= first)
+    {
+      first = t;
+      crossed = true;
+    }
+  });
   return crossed ? first : 1.0;
 }
 
 double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
 {
-  int a[3], b[3];
-  this->CellOf(p - Vec3::Constant(within), a);
-  this->CellOf(p + Vec3::Constant(within), b);
   double best2 = within * within;
-  for (int k = a[2]; k <= b[2]; ++k)
-    for (int j = a[1]; j <= b[1]; ++j)
-      for (int i = a[0]; i <= b[0]; ++i)
-      {
-        const int c = this->CellIndex(i, j, k);
-        for (int e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
-        {
-          const Triangle& T = this->Boundary.triangles[this->CellTriangles[e]];
-          const Vec3 q = ClosestPointOnTriangle(
-            p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
-          best2 = std::min(best2, (q - p).squaredNorm());
-        }
-      }
+  this->ForEachTriangleNear(p - Vec3::Constant(within), p + Vec3::Constant(within), [&](const Triangle& T) {
+    const Vec3 q =
+      ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
+    best2 = std::min(best2, (q - p).squaredNorm());
+  });
   return std::sqrt(best2);
 }
 

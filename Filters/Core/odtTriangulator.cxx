@@ -8,6 +8,10 @@
 
 namespace odt
 {
+namespace detail
+{
+bool TetGenTerminateReplaced(); // odtTetGenTerminate.cxx
+}
 
 std::string TetGenErrorMessage(int code)
 {
@@ -34,6 +38,10 @@ TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTria
   : Triangles(boundaryTriangles)
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
 {
+  // Links the terminatetetgen() replacement, without which any TetGen error
+  // is a crash (see odtTetGenTerminate.cxx).
+  static const bool replaced = detail::TetGenTerminateReplaced();
+  (void)replaced;
 }
 
 TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& points)

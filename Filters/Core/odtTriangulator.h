@@ -63,7 +63,9 @@ public:
  * From-scratch constrained Delaunay tetrahedralisation by TetGen 1.5
  * (switches -pYQ: PLC, boundary preserved without Steiner points on it,
  * quiet). TetGen's fatal errors (thrown as int from terminatetetgen) are
- * caught and turned into TriangulationStatus::Failed with TetGen's reason.
+ * caught and turned into TriangulationStatus::Failed with TetGen's reason;
+ * odtTetGenTerminate.cxx replaces TetGen 1.5's terminatetetgen(), whose
+ * double free would otherwise crash the process before the catch.
  *
  * A free point within 1e-3 mean boundary edge lengths of a boundary triangle
  * is refused (PointRejected) before TetGen sees it: recovering a boundary

@@ -12,6 +12,7 @@
 // TetGen constrained Delaunay tetrahedralisation of the same points, measured
 // in the same run. Peak memory (max RSS) of the process is printed at the end.
 // It reports; it asserts nothing (timings are not tests).
+#include "odtBenchmarkUtilities.h"
 #include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
@@ -46,77 +47,12 @@ namespace
 {
 
 using Clock = std::chrono::steady_clock;
+using odt::bench::GridDensity; // shared with odt_table1 (odtBenchmarkUtilities.h)
+using odt::bench::ReadSurface;
 
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-/// The density grid through the same cubic B-spline interpolation as
-/// vtkODTMesher (floor 1e-6 of the maximum).
-class GridDensity : public odt::DensityField
-{
-public:
-  GridDensity(vtkImageData* image, const odt::Normalisation& n)
-    : Norm(n)
-  {
-    vtkNew<vtkImageBSplineCoefficients> coefficients;
-    coefficients->SetInputData(image);
-    coefficients->SetOutputScalarTypeToDouble();
-    coefficients->Update();
-    this->Coefficients = coefficients->GetOutput();
-    this->Interpolator->SetSplineDegree(3);
-    this->Interpolator->Initialize(this->Coefficients);
-    this->Interpolator->Update();
-    double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range);
-    this->Max = range[1];
-    this->Coefficients->GetBounds(this->Bounds);
-  }
-  double Evaluate(const odt::Vec3& u) const override
-  {
-    odt::Vec3 p = this->Norm.FromUnit(u);
-    double q[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      q[k] = std::clamp(p[k], this->Bounds[2 * k], this->Bounds[2 * k + 1]);
-    }
-    double v = 0.0;
-    this->Interpolator->Interpolate(q, &v);
-    return std::max(v, 1e-6 * this->Max);
-  }
-  double UpperBound() const override { return 1.25 * this->Max; }
-
-private:
-  odt::Normalisation Norm;
-  vtkSmartPointer<vtkImageData> Coefficients;
-  vtkNew<vtkImageBSplineInterpolator> Interpolator;
-  double Max = 1.0;
-  double Bounds[6];
-};
-
-odt::SurfaceMesh ReadSurface(const std::string& path)
-{
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* pd = reader->GetOutput();
-  odt::SurfaceMesh s;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    s.points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    s.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-  }
-  return s;
 }
 
 double PeakMemoryMB()

@@ -3,7 +3,8 @@ set(core_tests
   TestGlobalODT
   TestLocalODT
   TestODTEnergy
-  TestSurfaceCheck)
+  TestSurfaceCheck
+  TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE odtcore)
