@@ -7,3 +7,24 @@ target_link_libraries(odt_benchmark PRIVATE
   VTK::IOXML
   VTK::ImagingCore)
 target_compile_definitions(odt_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+
+# The paper's Table 1 (section 5.4) and its graded counterpart, in one run:
+# structured, TetGen (volume bound tuned to the vertex count), our optimisers
+# and Gmsh when installed, with the FEM errors of odtfem. TetGen is linked
+# directly because the TetGen rows call its own quality mesher.
+add_executable(odt_table1 table1.cxx)
+target_include_directories(odt_table1 PRIVATE "${TETGEN_INCLUDE_DIR}")
+target_link_libraries(odt_table1 PRIVATE
+  odtcore
+  odtfem
+  "${TETGEN_LIBRARY}"
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML
+  VTK::ImagingCore)
+target_compile_definitions(odt_table1 PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_compile_options(odt_table1 PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# The reduced table, so the program cannot rot: it exits non-zero when a row
+# fails to produce a mesh or a finite error. Timings are not checked.
+add_test(NAME bench.table1_reduced COMMAND odt_table1 --vertices 400 --rounds 2)
+set_tests_properties(bench.table1_reduced PROPERTIES TIMEOUT 300)
