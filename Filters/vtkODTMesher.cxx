@@ -411,10 +411,13 @@ int vtkODTMesher::RequestData(
   output->GetPointData()->AddArray(densityArray);
   output->GetPointData()->AddArray(boundaryFlag);
 
-  // Verdict where it has the measure; its RadiusRatio is R/(3r), inverted to
-  // the paper's 3r/R. It has no maximum dihedral angle: that one is ours.
-  vtkSmartPointer<vtkDataArray> verdictRadius = VerdictTetMeasure(output, vtkMeshQuality::QualityMeasureTypes::RADIUS_RATIO);
-  vtkSmartPointer<vtkDataArray> verdictMinAngle = VerdictTetMeasure(output, vtkMeshQuality::QualityMeasureTypes::MIN_ANGLE);
+  // Verdict where it computes the same quantity: its RadiusRatio is R/(3r),
+  // inverted to the paper's 3r/R, and Volume. Verdict's tet MinAngle is not
+  // the smallest of the six dihedral angles (on our cube it reads up to 44°
+  // too high on a third of the tets), and it has no maximum: both dihedral
+  // arrays come from the core's computation over all six edges.
+  vtkSmartPointer<vtkDataArray> verdictRadius =
+    VerdictTetMeasure(output, vtkMeshQuality::QualityMeasureTypes::RADIUS_RATIO);
   vtkSmartPointer<vtkDataArray> verdictVolume = VerdictTetMeasure(output, vtkMeshQuality::QualityMeasureTypes::VOLUME);
   auto radiusRatio = NewDoubleArray("RadiusRatio", nt);
   auto minDihedral = NewDoubleArray("MinDihedralAngle", nt);
@@ -429,12 +432,12 @@ int vtkODTMesher::RequestData(
   {
     const double inverse = verdictRadius->GetTuple1(c);
     radiusRatio->SetValue(c, inverse > 0.0 && std::isfinite(inverse) ? std::min(1.0, 1.0 / inverse) : 0.0);
-    minDihedral->SetValue(c, verdictMinAngle->GetTuple1(c));
     volume->SetValue(c, verdictVolume->GetTuple1(c));
     const odt::Tetrahedron& t = mesh.tets[c];
-    maxDihedral->SetValue(
-      c, odt::ComputeTetQuality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]])
-           .maxDihedral);
+    const odt::TetQuality q =
+      odt::ComputeTetQuality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+    minDihedral->SetValue(c, q.minDihedral);
+    maxDihedral->SetValue(c, q.maxDihedral);
     const double angle = minDihedral->GetValue(c);
     minAngle = std::min(minAngle, angle);
     maxAngle = std::max(maxAngle, maxDihedral->GetValue(c));

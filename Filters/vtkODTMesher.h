@@ -42,9 +42,11 @@
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
  *   tetrahedron, 0 for a degenerate one. Computed by Verdict (vtkMeshQuality
  *   RadiusRatio, which is R/(3r)) and inverted.
- * - cell `MinDihedralAngle`, `MaxDihedralAngle`: in degrees; the regular
- *   tetrahedron has 70.53° for both. The minimum is Verdict's tet MinAngle;
- *   Verdict has no maximum, which comes from the same formula in the core.
+ * - cell `MinDihedralAngle`, `MaxDihedralAngle`: the smallest and largest of
+ *   the six dihedral angles, in degrees; the regular tetrahedron has 70.53°
+ *   for both. Computed by the core (odtQuality.h): Verdict has no maximum,
+ *   and its tet MinAngle is not the smallest dihedral angle on about a third
+ *   of the tets (checked against an independent computation).
  * - cell `Volume`: signed volume in the input's units (Verdict); positive.
  * - cell `Sliver`: 1 where MinDihedralAngle < SliverAngleBound, else 0.
  * - point `Density`: ρ at the vertex (after clamping).

@@ -14,6 +14,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkMassProperties.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -160,6 +161,45 @@ inline MeshCheck CheckMesh(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
     c.movedInputVertices += !(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]);
   }
   return c;
+}
+
+/// Smallest and largest dihedral angle (degrees) of a tet, computed
+/// independently of the filter: at each edge (a, b), the angle between the
+/// other two vertices projected onto the plane orthogonal to the edge.
+inline std::pair<double, double> DihedralRange(const double p[4][3])
+{
+  double lo = 180.0, hi = 0.0;
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      int others[2], n = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (k != a && k != b)
+        {
+          others[n++] = k;
+        }
+      }
+      double e[3], u[3], v[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        e[k] = p[b][k] - p[a][k];
+        u[k] = p[others[0]][k] - p[a][k];
+        v[k] = p[others[1]][k] - p[a][k];
+      }
+      const double ee = vtkMath::Dot(e, e), ue = vtkMath::Dot(u, e) / ee, ve = vtkMath::Dot(v, e) / ee;
+      for (int k = 0; k < 3; ++k)
+      {
+        u[k] -= ue * e[k];
+        v[k] -= ve * e[k];
+      }
+      const double angle = vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(u, v));
+      lo = std::min(lo, angle);
+      hi = std::max(hi, angle);
+    }
+  }
+  return { lo, hi };
 }
 
 inline double EnclosedVolume(vtkPolyData* surface)

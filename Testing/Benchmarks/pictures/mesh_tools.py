@@ -113,7 +113,7 @@ def read_vtu(path):
     """(points M x 3, tets N x 4, {cell array name: numpy array}) of a .vtu.
     Only the tetrahedra are returned (other cells are ignored)."""
     if not os.path.isfile(path):
-        raise FileNotFoundError(path)
+        raise FileNotFoundError(f"no such file: {path}")
     r = vtkXMLUnstructuredGridReader()
     r.SetFileName(path)
     r.Update()
@@ -247,7 +247,7 @@ def tetgen_mesh(surface, out_vtu, target_vertices, radius_edge=1.414, tries=8,
     nb = len(P)
     # A quality mesh has ~6 tets per vertex and TetGen's tets average about a
     # third of the volume bound: first guess, then a secant step in log-log.
-    V = 3.0 * vol / (6.0 * max(target_vertices - 0.5 * nb, 1))
+    V = min(3.0 * vol / (6.0 * max(target_vertices - 0.5 * nb, 1)), vol)
     best = None
     history = []
     with tempfile.TemporaryDirectory(prefix="tetgen_") as tmp:
@@ -284,7 +284,9 @@ def tetgen_mesh(surface, out_vtu, target_vertices, radius_edge=1.414, tries=8,
                     break
                 V = math.sqrt(v_small * v_large)
                 continue
-            if len(history) >= 2 and history[-1][1] != history[-2][1]:
+            if len(history) >= 2 and history[-1][1] == history[-2][1]:
+                break          # V no longer matters (the surface alone sets the mesh)
+            if len(history) >= 2:
                 (V1, n1), (V2, n2) = history[-2], history[-1]
                 slope = (math.log(max(n2 - nb, 1)) - math.log(max(n1 - nb, 1))) / (math.log(V2) - math.log(V1))
                 slope = min(max(slope, -2.0), -0.3)
@@ -319,7 +321,8 @@ def main(argv=None):
     t.add_argument("--tolerance", type=float, default=0.02)
     t.add_argument("--label", default="TetGen")
     s = sub.add_parser("stats", help="quality summary of .vtu meshes")
-    s.add_argument("meshes", nargs="+")
+    s.add_argument("meshes", nargs="+", metavar="[LABEL=]MESH.vtu")
+    s.add_argument("--markdown", action="store_true", help="print a Markdown table")
     args = ap.parse_args(argv)
     try:
         if args.cmd == "tetgen":
@@ -329,10 +332,19 @@ def main(argv=None):
             print(f"  chosen: tetgen {sw}  (target {args.target_vertices} vertices)")
             print(format_summary(args.label, summ))
         else:
+            if args.markdown:
+                print("| mesh | vertices | tets | mean 3r/R | min 3r/R | min dihedral | max dihedral | tets < 10° |")
+                print("|---|---:|---:|---:|---:|---:|---:|---:|")
             for m in args.meshes:
-                P, T, cells = read_vtu(m)
+                label, path = m.split("=", 1) if "=" in m else (os.path.basename(m), m)
+                P, T, cells = read_vtu(path)
                 q = tet_quality(P, T)
-                print(format_summary(os.path.basename(m), summary(P, T, q["RadiusRatio"], q["Dihedral"])))
+                s = summary(P, T, q["RadiusRatio"], q["Dihedral"])
+                if args.markdown:
+                    print(f"| {label} | {s['vertices']} | {s['tets']} | {s['mean_rr']:.3f} | {s['min_rr']:.3f} "
+                          f"| {s['min_dihedral']:.1f}° | {s['max_dihedral']:.1f}° | {s['below10']} |")
+                else:
+                    print(format_summary(label, s))
     except (RuntimeError, OSError) as e:
         print(f"mesh_tools: error: {e}", file=sys.stderr)
         return 1
