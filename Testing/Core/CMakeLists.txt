@@ -8,6 +8,6 @@ set(core_tests
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE odtcore)
-  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/Testing")
   add_test(NAME core.${test} COMMAND ${test})
 endforeach ()

@@ -6,6 +6,7 @@
 #ifndef odtTestShapes_h
 #define odtTestShapes_h
 
+#include "odtTestCheck.h"
 #include "odtTypes.h"
 
 #include <algorithm>
@@ -110,22 +111,6 @@ inline MeshValidity CheckMesh(const TetMesh& mesh, const SurfaceMesh& boundary)
     v.missingInputVertices += !(i < mesh.points.size() && used[i] && mesh.points[i] == boundary.points[i]);
   }
   return v;
-}
-
-/// Counts failed checks; tests return Failures() from main.
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-inline void Check(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what);
-  if (!ok)
-  {
-    ++Failures();
-  }
 }
 
 } // namespace test

@@ -15,6 +15,7 @@ set(fem_tests
   TestPoissonConvergence)
 foreach (test IN LISTS fem_tests)
   add_executable(${test} ${test}.cxx)
+  target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
   target_link_libraries(${test} PRIVATE odtfem)
   target_compile_options(${test} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
   add_test(NAME fem.${test} COMMAND ${test})

@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "odtTestCheck.h"
+
 namespace odt
 {
 namespace fem
@@ -21,20 +23,8 @@ namespace fem
 namespace test
 {
 
-inline int& Failures()
-{
-  static int failures = 0;
-  return failures;
-}
-
-inline void Check(bool ok, const char* what)
-{
-  std::printf("%s: %s\n", ok ? "ok  " : "FAIL", what);
-  if (!ok)
-  {
-    ++Failures();
-  }
-}
+using odt::test::Check;
+using odt::test::Failures;
 
 struct MeshValidity
 {
