@@ -615,6 +615,32 @@ bool RunODT(const Domain& domain, const odt::DensityField& density, odt::MesherP
   return true;
 }
 
+/// One of our rows: an optimiser, then sliver perturbation at `sliver`
+/// degrees (0: none).
+struct OdtRowSpec
+{
+  const char* method;
+  const char* slug;
+  odt::Optimizer optimizer;
+  double sliver;
+};
+
+Row RunOdtRow(const OdtRowSpec& spec, const Domain& domain, const odt::DensityField& density, int rounds,
+  int totalVertices)
+{
+  Row row{ spec.method, spec.slug };
+  odt::MesherParameters p;
+  p.optimizer = spec.optimizer;
+  p.globalRounds = rounds;
+  p.sliverPerturbation = spec.sliver > 0.0;
+  if (p.sliverPerturbation)
+  {
+    p.sliverAngleBound = spec.sliver;
+  }
+  row.ok = RunODT(domain, density, p, totalVertices, row.mesh, row.seconds, row.error);
+  return row;
+}
+
 // ---------------------------------------------------------------------------
 // Figures.
 
@@ -891,31 +917,14 @@ int main(int argc, char* argv[])
 
     // 4-7. Ours.
     const odt::UniformDensity uniform;
-    struct OdtRow
-    {
-      const char* method;
-      const char* slug;
-      odt::Optimizer optimizer;
-      double sliver; ///< 0: no sliver perturbation
-    };
-    const OdtRow odtRows[] = { { "ODT L-BFGS", "odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
+    const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
       { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 } };
-    for (const OdtRow& o : odtRows)
+    for (const OdtRowSpec& o : odtRows)
     {
-      Row row{ o.method, o.slug };
       std::fprintf(stderr, "odt_table1: %s\n", o.method);
-      odt::MesherParameters p;
-      p.optimizer = o.optimizer;
-      p.globalRounds = rounds;
-      p.sliverPerturbation = o.sliver > 0.0;
-      if (p.sliverPerturbation)
-      {
-        p.sliverAngleBound = o.sliver;
-      }
-      row.ok = RunODT(domain, uniform, p, target, row.mesh, row.seconds, row.error);
-      rows.push_back(std::move(row));
+      rows.push_back(RunOdtRow(o, domain, uniform, rounds, target));
       finish(rows.back(), target);
     }
 
@@ -1066,30 +1075,13 @@ int main(int argc, char* argv[])
         requested, domain.path.c_str(), nb);
     }
     std::vector<Row> rows;
-    struct OdtRow
-    {
-      const char* method;
-      const char* slug;
-      odt::Optimizer optimizer;
-      double sliver;
-    };
-    const OdtRow odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
+    const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "graded_odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 } };
-    for (const OdtRow& o : odtRows)
+    for (const OdtRowSpec& o : odtRows)
     {
-      Row row{ o.method, o.slug };
       std::fprintf(stderr, "odt_table1: graded %s\n", o.method);
-      odt::MesherParameters p;
-      p.optimizer = o.optimizer;
-      p.globalRounds = rounds;
-      p.sliverPerturbation = o.sliver > 0.0;
-      if (p.sliverPerturbation)
-      {
-        p.sliverAngleBound = o.sliver;
-      }
-      row.ok = RunODT(domain, density, p, target, row.mesh, row.seconds, row.error);
-      rows.push_back(std::move(row));
+      rows.push_back(RunOdtRow(o, domain, density, rounds, target));
       finish(rows.back(), target);
     }
     std::string tetgenNote;
