@@ -235,6 +235,23 @@ def torus_surface(R=0.7, r=0.3, nu=48, nv=18):
     return pts, np.array(tris, dtype=np.int64)
 
 
+def cad_cylinder_surface(n=48, radius=0.5, height=2.0):
+    """A cylinder tessellated like a CAD export, i.e. badly: n long thin side
+    triangles pairs at uneven angular spacing (aspect ratio ~30) and caps that
+    are fans of slivers from one rim vertex. Its rims are sharp edges."""
+    angles = [2.0 * math.pi * (i + 0.4 * math.sin(6.0 * math.pi * i / n)) / n for i in range(n)]
+    pts = np.array([(radius * math.cos(a), radius * math.sin(a), z)
+                    for z in (-0.5 * height, 0.5 * height) for a in angles])
+    tris = []
+    for i in range(1, n - 1):
+        tris.append((0, i + 1, i))                  # bottom cap, facing -z
+        tris.append((n, n + i, n + i + 1))          # top cap, facing +z
+    for i in range(n):
+        j = (i + 1) % n
+        tris += [(i, j, n + j), (i, n + j, n + i)]  # side, facing out
+    return pts, np.array(tris, dtype=np.int64)
+
+
 # --------------------------------------------------------------------------- #
 # Density grids
 # --------------------------------------------------------------------------- #
@@ -272,6 +289,7 @@ def main(argv):
         ("sphere.vtp", icosphere(3)),
         ("lshape.vtp", lshape_surface()),
         ("torus.vtp", torus_surface()),
+        ("cad_cylinder.vtp", cad_cylinder_surface()),
     ]
     for name, (pts, tris) in surfaces:
         write_vtp(out(name), pts, tris)

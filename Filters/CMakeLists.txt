@@ -1,6 +1,9 @@
 set(classes
-  vtkODTMesher)
+  vtkODTMesher
+  vtkODTSurfaceRemesher)
 
 vtk_module_add_module(ODT::FiltersODT
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES odtVTKAdaptors.cxx
+  PRIVATE_HEADERS odtVTKAdaptors.h)
 vtk_module_link(ODT::FiltersODT PRIVATE odtcore)

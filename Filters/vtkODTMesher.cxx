@@ -28,8 +28,10 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "odtMesher.h"
+#include "odtVTKAdaptors.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
+#include "odtSurfaceRemesher.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,60 +42,40 @@ vtkStandardNewMacro(vtkODTMesher);
 namespace
 {
 
-/// ρ read from a vtkImageData by cubic B-spline interpolation, seen by the
-/// core in normalised coordinates.
-class ImageDensity : public odt::DensityField
-{
-public:
-  ImageDensity(vtkImageData* coefficients, const odt::Normalisation& normalisation, double floor, double maximum)
-    : Normalisation(normalisation)
-    , Floor(floor)
-    , Maximum(maximum)
-  {
-    this->Interpolator->SetSplineDegree(3);
-    this->Interpolator->SetBorderModeToClamp();
-    this->Interpolator->Initialize(coefficients);
-    this->Interpolator->Update();
-    coefficients->GetBounds(this->Bounds);
-  }
-
-  double Evaluate(const odt::Vec3& unitPoint) const override
-  {
-    odt::Vec3 p = this->Normalisation.FromUnit(unitPoint);
-    // Outside the grid the nearest grid value is used (clamped position).
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = std::clamp(p[k], this->Bounds[2 * k], this->Bounds[2 * k + 1]);
-    }
-    double value = 0.0;
-    double point[3] = { p[0], p[1], p[2] };
-    this->Interpolator->Interpolate(point, &value);
-    return std::isfinite(value) ? std::max(value, this->Floor) : this->Floor;
-  }
-
-  // Interpolating cubic B-splines overshoot the samples a little.
-  double UpperBound() const override { return 1.25 * this->Maximum; }
-
-private:
-  vtkNew<vtkImageBSplineInterpolator> Interpolator;
-  odt::Normalisation Normalisation;
-  double Floor;
-  double Maximum;
-  double Bounds[6];
-};
-
 /// Forwards the core's progress and abort polling to the algorithm.
 class AlgorithmVisitor : public odt::MesherVisitor
 {
 public:
-  explicit AlgorithmVisitor(vtkODTMesher* self)
+  /// `start`: the progress already reported (the boundary remeshing's share).
+  AlgorithmVisitor(vtkODTMesher* self, double start)
     : Self(self)
+    , Start(start)
   {
   }
   void OnProgress(double fraction, const char* stage) override
   {
     this->Self->SetProgressText(stage);
-    this->Self->UpdateProgress(fraction);
+    this->Self->UpdateProgress(this->Start + (1.0 - this->Start) * fraction);
+  }
+  bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
+
+private:
+  vtkODTMesher* Self;
+  double Start;
+};
+
+/// The remesher's progress is the first tenth of the run.
+class RemeshProgress : public odt::RemeshVisitor
+{
+public:
+  explicit RemeshProgress(vtkODTMesher* self)
+    : Self(self)
+  {
+  }
+  void OnProgress(double fraction) override
+  {
+    this->Self->SetProgressText("remeshing the boundary");
+    this->Self->UpdateProgress(0.1 * fraction);
   }
   bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
 
@@ -166,75 +148,15 @@ int vtkODTMesher::RequestData(
   history->Initialize();
 
   // --- The boundary surface ------------------------------------------------
-  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  odt::vtkadaptors::InputSurface surface;
+  std::string problem;
+  if (!odt::vtkadaptors::ReadSurface(input, surface, problem))
   {
-    vtkErrorMacro("Empty input: a closed triangle surface (polygons) is required.");
+    vtkErrorMacro(<< problem);
     return 0;
   }
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      vtkErrorMacro("The input surface has non-finite (NaN or infinite) coordinates at point " << i << ".");
-      return 0;
-    }
-  }
-  vtkNew<vtkPolyData> surfaceOnly;
-  surfaceOnly->SetPoints(input->GetPoints());
-  surfaceOnly->SetPolys(input->GetPolys());
-  surfaceOnly->SetStrips(input->GetStrips());
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(surfaceOnly);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  // Exactly coincident points are merged; nearly coincident ones are left to
-  // the surface check, which reports what they cause.
-  vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputConnection(triangulate->GetOutputPort());
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(0.0);
-  clean->ConvertLinesToPointsOff();
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertStripsToPolysOff();
-  clean->Update();
-  vtkPolyData* surface = clean->GetOutput();
-  if (surface->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro("The input has no non-degenerate polygons.");
-    return 0;
-  }
-
-  std::vector<odt::Vec3> userPoints(surface->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    surface->GetPoint(i, p);
-    userPoints[i] = odt::Vec3(p[0], p[1], p[2]);
-  }
-  const odt::Normalisation normalisation = odt::Normalisation::FromPoints(userPoints);
-  odt::SurfaceMesh boundary;
-  boundary.points.reserve(userPoints.size());
-  for (const odt::Vec3& p : userPoints)
-  {
-    boundary.points.push_back(normalisation.ToUnit(p));
-  }
-  {
-    vtkCellArray* polys = surface->GetPolys();
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      if (n == 3)
-      {
-        boundary.triangles.push_back(
-          { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-      }
-    }
-  }
+  const odt::Normalisation& normalisation = surface.normalisation;
+  odt::SurfaceMesh& boundary = surface.unit;
   const odt::SurfaceReport report = odt::CheckAndRepairSurface(boundary);
   if (!report.ok)
   {
@@ -248,7 +170,7 @@ int vtkODTMesher::RequestData(
 
   // --- The density ---------------------------------------------------------
   odt::UniformDensity uniform;
-  std::unique_ptr<ImageDensity> imageDensity;
+  std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity, surfaceDensity;
   if (densityGrid)
   {
     vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
@@ -256,77 +178,75 @@ int vtkODTMesher::RequestData(
     {
       rho = densityGrid->GetPointData()->GetScalars();
     }
-    if (!rho || densityGrid->GetNumberOfPoints() == 0)
+    std::string warning;
+    imageDensity = odt::vtkadaptors::MakeImageDensity(
+      densityGrid, rho, surface.bounds, normalisation, this->DensityFloor, 1.0, problem, warning);
+    if (!imageDensity)
     {
-      vtkErrorMacro("The density grid (port 1) has no point scalar array to use as the density.");
+      vtkErrorMacro(<< problem);
       return 0;
     }
-    if (rho->GetNumberOfComponents() != 1)
+    if (!warning.empty())
     {
-      vtkErrorMacro("The density array '" << (rho->GetName() ? rho->GetName() : "") << "' has "
-                                          << rho->GetNumberOfComponents()
-                                          << " components; a scalar (1 component) is required.");
-      return 0;
+      vtkWarningMacro(<< warning);
     }
-    double maximum = 0.0;
-    for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i)
-    {
-      const double v = rho->GetTuple1(i);
-      if (!std::isfinite(v) || v < 0.0)
-      {
-        vtkErrorMacro("The density array has a " << (std::isfinite(v) ? "negative" : "non-finite") << " value ("
-                                                 << v << ") at grid point " << i
-                                                 << "; the density must be finite and non-negative.");
-        return 0;
-      }
-      maximum = std::max(maximum, v);
-    }
-    if (!(maximum > 0.0))
-    {
-      vtkErrorMacro("The density array is zero everywhere; the density must be positive somewhere.");
-      return 0;
-    }
-    double gridBounds[6], domainBounds[6];
-    densityGrid->GetBounds(gridBounds);
-    surface->GetBounds(domainBounds);
-    double covered = 1.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      const double lo = std::max(gridBounds[2 * k], domainBounds[2 * k]);
-      const double hi = std::min(gridBounds[2 * k + 1], domainBounds[2 * k + 1]);
-      const double extent = domainBounds[2 * k + 1] - domainBounds[2 * k];
-      if (hi < lo || (hi == lo && extent > 0.0))
-      {
-        vtkErrorMacro("The density grid (bounds " << gridBounds[0] << ".." << gridBounds[1] << ", " << gridBounds[2]
-                                                  << ".." << gridBounds[3] << ", " << gridBounds[4] << ".."
-                                                  << gridBounds[5] << ") does not overlap the domain.");
-        return 0;
-      }
-      if (extent > 0.0)
-      {
-        covered *= (hi - lo) / extent;
-      }
-    }
-    if (covered < 1.0 - 1e-9)
-    {
-      vtkWarningMacro("The density grid covers only " << 100.0 * covered
-                                                      << "% of the domain's bounding box; outside the grid the "
-                                                         "nearest grid value is used.");
-    }
-    vtkNew<vtkImageData> grid;
-    grid->CopyStructure(densityGrid);
-    grid->GetPointData()->SetScalars(rho);
-    vtkNew<vtkImageBSplineCoefficients> coefficients;
-    coefficients->SetInputData(grid);
-    coefficients->SetSplineDegree(3);
-    coefficients->SetBorderModeToClamp();
-    coefficients->SetOutputScalarTypeToDouble();
-    coefficients->Update();
-    imageDensity = std::make_unique<ImageDensity>(
-      coefficients->GetOutput(), normalisation, this->DensityFloor * maximum, maximum);
   }
   const odt::DensityField& density =
     imageDensity ? static_cast<const odt::DensityField&>(*imageDensity) : uniform;
+
+  // --- Boundary remeshing (optional) ---------------------------------------
+  std::vector<odt::Vec3> boundaryUserPoints = surface.userPoints;
+  if (this->RemeshBoundary)
+  {
+    vtkDataArray* given = densityGrid ? densityGrid->GetPointData()->GetArray("SurfaceDensity") : nullptr;
+    if (given)
+    {
+      std::string warning;
+      surfaceDensity = odt::vtkadaptors::MakeImageDensity(
+        densityGrid, given, surface.bounds, normalisation, this->DensityFloor, 1.0, problem, warning);
+      if (!surfaceDensity)
+      {
+        vtkErrorMacro("SurfaceDensity: " << problem);
+        return 0;
+      }
+    }
+    const odt::PowerDensity fromVolume(density, 0.8);
+    const odt::DensityField& rhoS =
+      surfaceDensity ? static_cast<const odt::DensityField&>(*surfaceDensity) : fromVolume;
+    odt::SurfaceRemeshParameters remesh;
+    remesh.featureAngle = this->FeatureAngle;
+    remesh.numberOfPoints = this->NumberOfSurfacePoints > 0
+      ? std::max(4, this->NumberOfSurfacePoints)
+      : odt::MatchingSurfacePoints(boundary, density, std::max(1, this->NumberOfInteriorPoints));
+    if (remesh.numberOfPoints <= 0)
+    {
+      vtkErrorMacro("Boundary remeshing failed: the input surface could not be tetrahedralised to measure its "
+                    "volume; set NumberOfSurfacePoints explicitly.");
+      return 0;
+    }
+    RemeshProgress progress(this);
+    odt::SurfaceRemeshResult remeshed = odt::RemeshSurface(boundary, rhoS, remesh, &progress);
+    if (remeshed.aborted)
+    {
+      vtkWarningMacro("Aborted while remeshing the boundary: no output.");
+      return 1;
+    }
+    if (!remeshed.error.empty())
+    {
+      vtkErrorMacro("Boundary remeshing failed: " << remeshed.error);
+      return 0;
+    }
+    vtkDebugMacro("Boundary remeshed: " << remeshed.surface.points.size() << " vertices, minimum angle "
+                                        << remeshed.before.minAngle << " -> " << remeshed.after.minAngle);
+    boundary = std::move(remeshed.surface);
+    boundaryUserPoints.resize(boundary.points.size());
+    for (std::size_t i = 0; i < boundary.points.size(); ++i)
+    {
+      // Corners are input vertices: keep their coordinates bit for bit.
+      const int source = remeshed.sourceVertex[i];
+      boundaryUserPoints[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(boundary.points[i]);
+    }
+  }
 
   // --- Mesh generation -----------------------------------------------------
   odt::MesherParameters parameters;
@@ -353,7 +273,7 @@ int vtkODTMesher::RequestData(
     vtkErrorMacro("Invalid parameters: " << why);
     return 0;
   }
-  AlgorithmVisitor visitor(this);
+  AlgorithmVisitor visitor(this, this->RemeshBoundary ? 0.1 : 0.0);
   odt::MesherResult result;
   odt::GenerateMesh(boundary, density, parameters, result, &visitor);
   if (!result.error.empty())
@@ -387,7 +307,7 @@ int vtkODTMesher::RequestData(
   // the normalisation.
   for (vtkIdType i = 0; i < mesh.numberOfBoundaryPoints; ++i)
   {
-    points->SetPoint(i, userPoints[i].data());
+    points->SetPoint(i, boundaryUserPoints[i].data());
   }
   output->SetPoints(points);
   vtkNew<vtkCellArray> cells;
@@ -548,4 +468,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
   os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
   os << indent << "SliverRounds: " << this->SliverRounds << "\n";
+  os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
+  os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
 }

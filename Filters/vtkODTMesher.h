@@ -28,7 +28,8 @@
  *   a warning says how much of the domain the grid misses. Without this port
  *   ρ ≡ 1.
  * - output 0: vtkUnstructuredGrid of VTK_TETRA cells. The first points are the
- *   input surface's (merged) points in their order, then the interior points.
+ *   input surface's (merged) points in their order (with RemeshBoundary, the
+ *   remeshed surface's), then the interior points.
  * - output 1: vtkTable, the convergence history, one row per iteration of
  *   every optimiser: `Iteration`, `Round` (0 for the local phase and AVV,
  *   1..GlobalRounds for the annealing rounds, GlobalRounds + 1 for the final
@@ -253,6 +254,42 @@ public:
   vtkGetMacro(SliverRounds, int);
   ///@}
 
+  ///@{
+  /**
+   * Remesh the boundary first (Algorithm 1 step 1, vtkODTSurfaceRemesher's
+   * method): the input surface is replaced by near-equilateral triangles
+   * whose size follows ρ_s (the grid's `SurfaceDensity` array when it has
+   * one, else ρ^(4/5)), sharp edges (FeatureAngle) kept exactly; the volume
+   * mesh then keeps that boundary fixed. Use it for raw CAD or scan
+   * surfaces, whose thin triangles otherwise end up in slivers. Default
+   * false (the input triangles are the boundary of the output).
+   */
+  vtkSetMacro(RemeshBoundary, bool);
+  vtkGetMacro(RemeshBoundary, bool);
+  vtkBooleanMacro(RemeshBoundary, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With RemeshBoundary: the number of boundary vertices. 0 (default)
+   * matches NumberOfInteriorPoints, so the boundary edges are as long as the
+   * interior ones where they meet (odt::MatchingSurfacePoints). Range
+   * [0, VTK_INT_MAX]; values 1..3 are raised to 4.
+   */
+  vtkSetClampMacro(NumberOfSurfacePoints, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSurfacePoints, int);
+  ///@}
+
+  ///@{
+  /**
+   * With RemeshBoundary: an input edge whose two triangles' normals differ
+   * by more than this angle (degrees) is a sharp feature and is kept.
+   * Default 60, range [0, 180].
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -283,6 +320,9 @@ protected:
   bool SliverPerturbation = true;
   double SliverAngleBound = 15.0;
   int SliverRounds = 60;
+  bool RemeshBoundary = false;
+  int NumberOfSurfacePoints = 0;
+  double FeatureAngle = 60.0;
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -63,6 +63,12 @@ const char* const Usage =
   "  --max-iterations K     iterations of the local phase (default 200)\n"
   "  --sliver-bound DEG     sliver perturbation angle bound (default 15)\n"
   "  --no-sliver-perturbation   skip the sliver perturbation post-process\n"
+  "  --remesh-boundary      remesh the surface first (near-equilateral triangles\n"
+  "                         following the density, sharp edges kept); for raw\n"
+  "                         CAD/scan surfaces with thin triangles\n"
+  "  --surface-points N     with --remesh-boundary: boundary vertices (default:\n"
+  "                         matched to --points)\n"
+  "  --feature-angle DEG    with --remesh-boundary: sharp-edge angle (default 60)\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
   "  --history FILE.csv     write the convergence history (one row per iteration)\n"
   "  -o OUT.vtu             output file (required)\n"
@@ -271,6 +277,7 @@ vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   std::string surfacePath, densityPath, densityArray, outPath, historyPath;
+  bool surfacePointsGiven = false, featureAngleGiven = false;
   vtkNew<vtkODTMesher> mesher;
   for (int i = 1; i < argc; ++i)
   {
@@ -278,7 +285,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
       arg == "--optimizer";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
-      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound";
+      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || arg == "--surface-points" ||
+      arg == "--feature-angle";
     if (arg == "-h" || arg == "--help")
     {
       std::cout << Usage;
@@ -286,6 +294,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     }
     else if (arg == "--no-sliver-perturbation")
       mesher->SliverPerturbationOff();
+    else if (arg == "--remesh-boundary")
+      mesher->RemeshBoundaryOn();
     else if (takesPath || takesNumber)
     {
       // "-o --points 5" forgot the file name, but "--points -3" is a bad number.
@@ -323,6 +333,19 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
           Fail("--sliver-bound: expected a number from 1 to 60, got '" + std::string(value) + "'", 2);
         mesher->SetSliverAngleBound(bound);
       }
+      else if (arg == "--surface-points")
+      {
+        surfacePointsGiven = true;
+        const double n = ParseNumber(arg, value, true);
+        if (n < 4)
+          Fail("--surface-points: expected at least 4, got '" + std::string(value) + "'", 2);
+        mesher->SetNumberOfSurfacePoints(static_cast<int>(n));
+      }
+      else if (arg == "--feature-angle")
+      {
+        featureAngleGiven = true;
+        mesher->SetFeatureAngle(ParseNumber(arg, value, false, 180.0));
+      }
       else if (arg == "--points")
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
       else if (arg == "--seed")
@@ -345,6 +368,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     Fail("no output file given: use -o OUT.vtu", 2);
   if (!densityArray.empty() && densityPath.empty())
     Fail("--density-array needs --density", 2);
+  if ((surfacePointsGiven || featureAngleGiven) && !mesher->GetRemeshBoundary())
+    Fail(std::string(surfacePointsGiven ? "--surface-points" : "--feature-angle") + " needs --remesh-boundary", 2);
 
   // Readers run on their own first, so that their errors name the file.
   CheckFile(surfacePath, false);
@@ -450,8 +475,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("input              %s\n", surfacePath.c_str());
   if (!densityPath.empty())
     std::printf("density            %s (array '%s')\n", densityPath.c_str(), densityArray.c_str());
-  std::printf("boundary           %lld vertices, %lld triangles\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)));
+  std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
+    static_cast<long long>(CountBoundaryFaces(mesh)), mesher->GetRemeshBoundary() ? " (remeshed)" : "");
   std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());
   std::printf("output             %lld vertices, %lld tetrahedra", static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(nt));

@@ -9,6 +9,7 @@ add_library(odtcore STATIC
   odtSampler.cxx
   odtSliverPerturbation.cxx
   odtSurfaceCheck.cxx
+  odtSurfaceRemesher.cxx
   odtTetGenTerminate.cxx
   odtTriangulator.cxx
   odtTypes.cxx)

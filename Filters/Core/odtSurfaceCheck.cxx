@@ -2,6 +2,9 @@
 #include "odtSurfaceCheck.h"
 
 #include <Eigen/Geometry>
+#include <tetgen.h> // Shewchuk's exact predicates, compiled into TetGen
+
+#include <mutex>
 
 #include <algorithm>
 #include <array>
@@ -9,6 +12,11 @@
 #include <cstdint>
 #include <numeric>
 #include <utility>
+
+// Exported by libtet (predicates.cxx) but not declared in tetgen.h: the
+// adaptive-precision stage of orient3d, exact, without the static filter
+// that depends on the bounding box last given to exactinit().
+REAL orient3dadapt(REAL* pa, REAL* pb, REAL* pc, REAL* pd, REAL permanent);
 
 namespace odt
 {
@@ -20,7 +28,8 @@ using Box3 = Eigen::AlignedBox3d;
 
 // Shewchuk's machine epsilon and static error-bound coefficients: a
 // determinant whose magnitude is below coefficient * permanent may have the
-// wrong sign, so its sign is reported as 0 (uncertain, treated as touching).
+// wrong sign. In 3D such a sign is then computed exactly (orient3dadapt);
+// in 2D it is reported as 0 (uncertain, treated as touching).
 constexpr double kEpsilon = 0x1p-53;
 constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
@@ -47,7 +56,21 @@ int Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
     (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bd.z()) +
     (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cd.z());
   const double bound = kOrient3dBound * permanent;
-  return det > bound ? 1 : (det < -bound ? -1 : 0);
+  if (det > bound)
+  {
+    return 1;
+  }
+  if (det < -bound)
+  {
+    return -1;
+  }
+  // Nearly coplanar (every flat face of a rotated CAD part): decide exactly.
+  static std::once_flag initialised;
+  std::call_once(initialised, [] { exactinit(0, 0, 0, 1.0, 1.0, 1.0); });
+  double pa[3] = { a.x(), a.y(), a.z() }, pb[3] = { b.x(), b.y(), b.z() }, pc[3] = { c.x(), c.y(), c.z() },
+         pd[3] = { d.x(), d.y(), d.z() };
+  const double exact = orient3dadapt(pa, pb, pc, pd, permanent);
+  return exact > 0.0 ? 1 : (exact < 0.0 ? -1 : 0);
 }
 
 /// Sign of det[a - c, b - c]: positive when a, b, c turn counter-clockwise; 0 when not certain.

@@ -4,6 +4,7 @@ set(core_tests
   TestLocalODT
   TestODTEnergy
   TestSurfaceCheck
+  TestSurfaceRemesher
   TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

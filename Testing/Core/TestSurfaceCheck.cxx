@@ -3,6 +3,8 @@
 // built in code: valid solids (including nested ones) and every failure mode.
 #include "odtSurfaceCheck.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -254,6 +256,19 @@ void TestValidSurfaces()
   ExpectValid("octahedron", MakeOctahedron(), 4.0 / 3.0);
   ExpectValid("cube far from the origin",
     MakeBox(Vec3(1e6, 1e6, 1e6), Vec3(1e6 + 1, 1e6 + 1, 1e6 + 1), 3), 1.0);
+
+  // A finely subdivided cube in a general orientation: its flat faces are
+  // coplanar only up to rounding, so the orientation of neighbouring
+  // triangles cannot be certified by the floating-point filter and must be
+  // decided exactly (a regression: they used to be reported as
+  // self-intersecting, rejecting every rotated CAD part).
+  SurfaceMesh rotated = MakeBox(Vec3(-1, -1, -1), Vec3(1, 1, 1), 20);
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  for (Vec3& p : rotated.points)
+  {
+    p = rotation * p;
+  }
+  ExpectValid("rotated subdivided cube", rotated, 8.0);
 
   // A concave solid: the centre of the top face pushed halfway down. It is a
   // corner of 6 of the 8 top triangles (area 1/8 each), and the dent under

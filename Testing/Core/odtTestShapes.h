@@ -10,6 +10,7 @@
 #include "odtTypes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -52,6 +53,81 @@ inline SurfaceMesh GridCube(int n, double lo = -1.0, double hi = 1.0)
       quad(id(a, b, 0), id(a, b + 1, 0), id(a + 1, b + 1, 0), id(a + 1, b, 0));
       quad(id(a, b, n), id(a + 1, b, n), id(a + 1, b + 1, n), id(a, b + 1, n));
     }
+  }
+  return s;
+}
+
+/// The icosahedron subdivided `levels` times, its vertices on the sphere of
+/// radius r centred at the origin, outward oriented.
+inline SurfaceMesh Icosphere(int levels, double r = 1.0)
+{
+  SurfaceMesh s;
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double v[12][3] = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 }, { 0, -1, g }, { 0, 1, g },
+    { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 }, { -g, 0, -1 }, { -g, 0, 1 } };
+  for (const auto& p : v)
+  {
+    s.points.push_back(Vec3(p[0], p[1], p[2]).normalized());
+  }
+  s.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },
+    { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 },
+    { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (int l = 0; l < levels; ++l)
+  {
+    std::map<std::pair<int, int>, int> mid;
+    const auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end())
+      {
+        return it->second;
+      }
+      s.points.push_back((s.points[a] + s.points[b]).normalized());
+      return mid[key] = static_cast<int>(s.points.size()) - 1;
+    };
+    std::vector<Triangle> next;
+    for (const Triangle& t : s.triangles)
+    {
+      const int a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
+      next.push_back({ t[0], a, c });
+      next.push_back({ t[1], b, a });
+      next.push_back({ t[2], c, b });
+      next.push_back({ a, b, c });
+    }
+    s.triangles.swap(next);
+  }
+  for (Vec3& p : s.points)
+  {
+    p *= r;
+  }
+  return s;
+}
+
+/// A cylinder tessellated the way CAD exporters do it: `segments` long thin
+/// side triangles around (aspect ratio height·segments/(2π·radius)) and fans
+/// of slivers on the caps, outward oriented. Its two rims are sharp edges.
+inline SurfaceMesh CadCylinder(int segments, double radius = 0.5, double height = 2.0)
+{
+  SurfaceMesh s;
+  for (int k = 0; k < 2; ++k)
+  {
+    for (int i = 0; i < segments; ++i)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * i / segments;
+      s.points.emplace_back(radius * std::cos(a), radius * std::sin(a), k == 0 ? -0.5 * height : 0.5 * height);
+    }
+  }
+  // The caps are fans from one rim vertex: the worst triangles CAD gives.
+  for (int i = 1; i + 1 < segments; ++i)
+  {
+    s.triangles.push_back({ 0, i + 1, i });
+    s.triangles.push_back({ segments, segments + i, segments + i + 1 });
+  }
+  for (int i = 0; i < segments; ++i)
+  {
+    const int j = (i + 1) % segments;
+    s.triangles.push_back({ i, j, segments + j });
+    s.triangles.push_back({ i, segments + j, segments + i });
   }
   return s;
 }

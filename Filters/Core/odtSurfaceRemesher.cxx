@@ -1,0 +1,1342 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtSurfaceRemesher.h"
+
+#include "odtRandom.h"
+#include "odtSampler.h"
+#include "odtSurfaceCheck.h"
+#include "odtTriangulator.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace odt
+{
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+constexpr double Degree = Pi / 180.0;
+
+using EdgeKey = std::uint64_t;
+EdgeKey Key(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
+}
+
+/// Twice the area vector of a triangle.
+Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return (b - a).cross(c - a);
+}
+
+/// Angle between two vectors in [0, π], stable for small and large angles.
+double Angle(const Vec3& u, const Vec3& v)
+{
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+/// Cosine of the angle between two (unnormalised) vectors; -1 if one is zero.
+double CosAngle(const Vec3& u, const Vec3& v)
+{
+  const double n = u.norm() * v.norm();
+  return n > 0.0 ? u.dot(v) / n : -1.0;
+}
+
+/// Smallest angle of a triangle, in radians.
+double MinAngle(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return std::min({ Angle(b - a, c - a), Angle(a - b, c - b), Angle(a - c, b - c) });
+}
+
+Vec3 ClosestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (!(l2 > 0.0))
+  {
+    return a;
+  }
+  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+/// Ericson, Real-Time Collision Detection, 5.1.5.
+Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+    return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+    return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+    return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+    return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+    return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+/**
+ * The input surface, split into patches by its feature curves, with a grid
+ * for closest-point queries restricted to one patch or one curve.
+ */
+class ReferenceSurface
+{
+public:
+  std::vector<Vec3> Points;
+  std::vector<Triangle> Triangles;
+  std::vector<int> Patch; ///< per triangle
+  std::vector<std::array<int, 2>> Segments;
+  std::vector<std::vector<int>> CurveSegments; ///< per curve: its segments
+  std::unordered_map<EdgeKey, int> FeatureCurve; ///< feature edge → curve
+  std::vector<SurfaceVertexKind> Kind;           ///< per input vertex
+  std::vector<int> Owner; ///< per input vertex: patch (Face), curve (Feature), -1 (Corner)
+  int Patches = 0;
+
+  ReferenceSurface(const SurfaceMesh& surface, double featureAngle)
+    : Points(surface.points)
+    , Triangles(surface.triangles)
+  {
+    this->FindFeatures(featureAngle);
+    this->BuildGrid();
+  }
+
+  Vec3 ProjectToPatch(const Vec3& p, int patch) const
+  {
+    int c[3];
+    this->CellOf(p, c);
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestPoint = p;
+    const int maxRing = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
+    for (int r = 0; r <= maxRing; ++r)
+    {
+      for (int k = std::max(0, c[2] - r); k <= std::min(this->Dims[2] - 1, c[2] + r); ++k)
+        for (int j = std::max(0, c[1] - r); j <= std::min(this->Dims[1] - 1, c[1] + r); ++j)
+          for (int i = std::max(0, c[0] - r); i <= std::min(this->Dims[0] - 1, c[0] + r); ++i)
+          {
+            if (std::max({ std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2]) }) != r)
+            {
+              continue; // only the shell of ring r
+            }
+            const int cell = (k * this->Dims[1] + j) * this->Dims[0] + i;
+            for (int e = this->CellStart[cell]; e < this->CellStart[cell + 1]; ++e)
+            {
+              const int t = this->CellTriangles[e];
+              if (this->Patch[t] != patch)
+              {
+                continue;
+              }
+              const Triangle& tri = this->Triangles[t];
+              const Vec3 q =
+                ClosestPointOnTriangle(p, this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
+              const double d = (q - p).squaredNorm();
+              if (d < best)
+              {
+                best = d;
+                bestPoint = q;
+              }
+            }
+          }
+      // Everything in rings > r is at least r cells away from p.
+      const double reach = r * this->CellSize;
+      if (best <= reach * reach)
+      {
+        break;
+      }
+    }
+    return bestPoint;
+  }
+
+  Vec3 ProjectToCurve(const Vec3& p, int curve) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 bestPoint = p;
+    for (int s : this->CurveSegments[curve])
+    {
+      const Vec3 q = ClosestPointOnSegment(p, this->Points[this->Segments[s][0]], this->Points[this->Segments[s][1]]);
+      const double d = (q - p).squaredNorm();
+      if (d < best)
+      {
+        best = d;
+        bestPoint = q;
+      }
+    }
+    return bestPoint;
+  }
+
+private:
+  Vec3 Origin;
+  double CellSize = 1.0;
+  int Dims[3] = { 1, 1, 1 };
+  std::vector<int> CellStart;
+  std::vector<int> CellTriangles;
+
+  void CellOf(const Vec3& p, int c[3]) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double u = (p[k] - this->Origin[k]) / this->CellSize;
+      c[k] = std::clamp(static_cast<int>(std::floor(std::isfinite(u) ? u : 0.0)), 0, this->Dims[k] - 1);
+    }
+  }
+
+  void FindFeatures(double featureAngle)
+  {
+    const int nt = static_cast<int>(this->Triangles.size());
+    const int np = static_cast<int>(this->Points.size());
+    std::unordered_map<EdgeKey, std::array<int, 2>> edgeTriangles;
+    edgeTriangles.reserve(3 * nt);
+    for (int t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        auto [it, inserted] =
+          edgeTriangles.try_emplace(Key(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
+        if (!inserted)
+        {
+          it->second[1] = t;
+        }
+      }
+    }
+    std::vector<Vec3> normals(nt);
+    for (int t = 0; t < nt; ++t)
+    {
+      const Triangle& tri = this->Triangles[t];
+      normals[t] = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
+    }
+    const double cosFeature = std::cos(featureAngle * Degree);
+    std::vector<std::vector<int>> featureNeighbours(np);
+    std::vector<EdgeKey> featureEdges;
+    for (const auto& [key, tris] : edgeTriangles)
+    {
+      if (tris[1] >= 0 && CosAngle(normals[tris[0]], normals[tris[1]]) < cosFeature)
+      {
+        const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+        featureEdges.push_back(key);
+        featureNeighbours[a].push_back(b);
+        featureNeighbours[b].push_back(a);
+      }
+    }
+    std::sort(featureEdges.begin(), featureEdges.end()); // deterministic curve numbering
+
+    // Corners: curve ends, branch points, and turns sharper than the feature angle.
+    this->Kind.assign(np, SurfaceVertexKind::Face);
+    this->Owner.assign(np, -1);
+    for (int v = 0; v < np; ++v)
+    {
+      const auto& nb = featureNeighbours[v];
+      if (nb.empty())
+      {
+        continue;
+      }
+      bool corner = nb.size() != 2;
+      if (!corner)
+      {
+        const Vec3 u = this->Points[v] - this->Points[nb[0]];
+        const Vec3 w = this->Points[nb[1]] - this->Points[v];
+        corner = CosAngle(u, w) < cosFeature;
+      }
+      this->Kind[v] = corner ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
+    }
+
+    // Curves: walk from corners, then close loops without corners (whose
+    // first vertex becomes a corner so that every curve has an anchor).
+    std::unordered_map<EdgeKey, bool> used;
+    auto walk = [&](int start, int next) {
+      const int curve = static_cast<int>(this->CurveSegments.size());
+      this->CurveSegments.emplace_back();
+      int prev = start, cur = next;
+      while (true)
+      {
+        const EdgeKey k = Key(prev, cur);
+        if (used[k])
+        {
+          break;
+        }
+        used[k] = true;
+        this->FeatureCurve[k] = curve;
+        this->CurveSegments[curve].push_back(static_cast<int>(this->Segments.size()));
+        this->Segments.push_back({ prev, cur });
+        if (this->Kind[cur] != SurfaceVertexKind::Feature)
+        {
+          break;
+        }
+        this->Owner[cur] = curve;
+        const auto& nb = featureNeighbours[cur];
+        const int after = nb[0] == prev ? nb[1] : nb[0];
+        prev = cur;
+        cur = after;
+      }
+    };
+    for (EdgeKey k : featureEdges)
+    {
+      if (used[k])
+      {
+        continue;
+      }
+      int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+      if (this->Kind[a] != SurfaceVertexKind::Corner && this->Kind[b] != SurfaceVertexKind::Corner)
+      {
+        // Either an interior piece of a curve that has a corner (reached
+        // later from it) or a closed loop: look for a corner along the loop.
+        int prev = a, cur = b, anchor = -1;
+        for (std::size_t steps = 0; steps <= featureEdges.size(); ++steps)
+        {
+          if (this->Kind[cur] == SurfaceVertexKind::Corner)
+          {
+            anchor = cur;
+            break;
+          }
+          if (cur == a)
+          {
+            break;
+          }
+          const auto& nb = featureNeighbours[cur];
+          const int after = nb[0] == prev ? nb[1] : nb[0];
+          prev = cur;
+          cur = after;
+        }
+        if (anchor < 0)
+        {
+          this->Kind[a] = SurfaceVertexKind::Corner; // a closed loop
+          this->Owner[a] = -1;
+          walk(a, b);
+        }
+        continue; // reached from its anchor below
+      }
+    }
+    for (EdgeKey k : featureEdges)
+    {
+      if (used[k])
+      {
+        continue;
+      }
+      const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+      if (this->Kind[a] == SurfaceVertexKind::Corner)
+      {
+        walk(a, b);
+      }
+      else if (this->Kind[b] == SurfaceVertexKind::Corner)
+      {
+        walk(b, a);
+      }
+    }
+    for (EdgeKey k : featureEdges) // anything left (cannot happen, but never leave an edge without a curve)
+    {
+      if (!used[k])
+      {
+        const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+        this->Kind[a] = SurfaceVertexKind::Corner;
+        this->Owner[a] = -1;
+        walk(a, b);
+      }
+    }
+
+    // Patches: triangles connected through non-feature edges.
+    this->Patch.assign(nt, -1);
+    std::vector<int> stack;
+    for (int seed = 0; seed < nt; ++seed)
+    {
+      if (this->Patch[seed] >= 0)
+      {
+        continue;
+      }
+      const int patch = this->Patches++;
+      this->Patch[seed] = patch;
+      stack.push_back(seed);
+      while (!stack.empty())
+      {
+        const int t = stack.back();
+        stack.pop_back();
+        for (int i = 0; i < 3; ++i)
+        {
+          const EdgeKey k = Key(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]);
+          if (this->FeatureCurve.count(k))
+          {
+            continue;
+          }
+          const auto& tris = edgeTriangles[k];
+          const int other = tris[0] == t ? tris[1] : tris[0];
+          if (other >= 0 && this->Patch[other] < 0)
+          {
+            this->Patch[other] = patch;
+            stack.push_back(other);
+          }
+        }
+      }
+    }
+    for (int t = 0; t < nt; ++t)
+    {
+      for (int v : this->Triangles[t])
+      {
+        if (this->Kind[v] == SurfaceVertexKind::Face)
+        {
+          this->Owner[v] = this->Patch[t];
+        }
+      }
+    }
+  }
+
+  void BuildGrid()
+  {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    double edgeSum = 0.0;
+    for (const Triangle& t : this->Triangles)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        lo = lo.cwiseMin(this->Points[t[i]]);
+        hi = hi.cwiseMax(this->Points[t[i]]);
+        edgeSum += (this->Points[t[i]] - this->Points[t[(i + 1) % 3]]).norm();
+      }
+    }
+    const double meanEdge = edgeSum / std::max<std::size_t>(1, 3 * this->Triangles.size());
+    const double extent = (hi - lo).maxCoeff();
+    this->CellSize = std::max({ meanEdge, extent / 96.0, 1e-12 });
+    this->Origin = lo;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / this->CellSize)));
+    }
+    const int cells = this->Dims[0] * this->Dims[1] * this->Dims[2];
+    std::vector<std::pair<int, int>> entries; // (cell, triangle)
+    for (int t = 0; t < static_cast<int>(this->Triangles.size()); ++t)
+    {
+      Vec3 tlo = this->Points[this->Triangles[t][0]], thi = tlo;
+      for (int i = 1; i < 3; ++i)
+      {
+        tlo = tlo.cwiseMin(this->Points[this->Triangles[t][i]]);
+        thi = thi.cwiseMax(this->Points[this->Triangles[t][i]]);
+      }
+      int a[3], b[3];
+      this->CellOf(tlo, a);
+      this->CellOf(thi, b);
+      for (int k = a[2]; k <= b[2]; ++k)
+        for (int j = a[1]; j <= b[1]; ++j)
+          for (int i = a[0]; i <= b[0]; ++i)
+            entries.emplace_back((k * this->Dims[1] + j) * this->Dims[0] + i, t);
+    }
+    std::sort(entries.begin(), entries.end());
+    this->CellStart.assign(cells + 1, 0);
+    this->CellTriangles.resize(entries.size());
+    for (std::size_t e = 0; e < entries.size(); ++e)
+    {
+      ++this->CellStart[entries[e].first + 1];
+      this->CellTriangles[e] = entries[e].second;
+    }
+    std::partial_sum(this->CellStart.begin(), this->CellStart.end(), this->CellStart.begin());
+  }
+};
+
+/// The surface being remeshed (a triangle soup with vertex classes).
+struct WorkMesh
+{
+  std::vector<Vec3> X;
+  std::vector<SurfaceVertexKind> Kind;
+  std::vector<int> Owner;  ///< patch (Face) or curve (Feature); -1 for corners
+  std::vector<int> Source; ///< input vertex or -1
+  std::vector<char> Alive;
+  std::vector<Triangle> Tris;
+  std::vector<int> TriPatch;
+  std::unordered_map<EdgeKey, int> Feature; ///< feature edge → curve
+
+  int AddVertex(const Vec3& x, SurfaceVertexKind kind, int owner)
+  {
+    this->X.push_back(x);
+    this->Kind.push_back(kind);
+    this->Owner.push_back(owner);
+    this->Source.push_back(-1);
+    this->Alive.push_back(1);
+    return static_cast<int>(this->X.size()) - 1;
+  }
+
+  int AliveVertices() const { return static_cast<int>(std::count(this->Alive.begin(), this->Alive.end(), 1)); }
+
+  /// Triangles around each vertex.
+  std::vector<std::vector<int>> VertexTriangles() const
+  {
+    std::vector<std::vector<int>> vt(this->X.size());
+    for (int t = 0; t < static_cast<int>(this->Tris.size()); ++t)
+    {
+      for (int v : this->Tris[t])
+      {
+        vt[v].push_back(t);
+      }
+    }
+    return vt;
+  }
+};
+
+/// L(x) = c·(ρ_s(x)/ρ_ref)^(-1/4).
+struct Sizing
+{
+  const DensityField& Density;
+  double Reference;
+  double C;
+  double operator()(const Vec3& x) const
+  {
+    const double rho = std::max(this->Density.Evaluate(x), 1e-300);
+    return this->C * std::pow(rho / this->Reference, -0.25);
+  }
+};
+
+class Remesher
+{
+public:
+  Remesher(const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters)
+    : Parameters(parameters)
+    , Reference(input, parameters.featureAngle)
+    , Size{ density, std::max(density.UpperBound(), 1e-300), 1.0 }
+  {
+    WorkMesh& w = this->Mesh;
+    w.X = input.points;
+    w.Kind = this->Reference.Kind;
+    w.Owner = this->Reference.Owner;
+    w.Source.resize(input.points.size());
+    std::iota(w.Source.begin(), w.Source.end(), 0);
+    w.Alive.assign(input.points.size(), 0);
+    w.Tris = input.triangles;
+    w.TriPatch = this->Reference.Patch;
+    for (const Triangle& t : w.Tris)
+    {
+      for (int v : t)
+      {
+        w.Alive[v] = 1;
+      }
+    }
+    w.Feature = this->Reference.FeatureCurve;
+
+    if (parameters.targetEdgeLength > 0.0)
+    {
+      this->Size.C = parameters.targetEdgeLength;
+      this->AdjustCount = false;
+    }
+    else
+    {
+      // An equilateral mesh of edge L has √3/2·L² of area per vertex:
+      // N = ∫ 2/(√3 L²) dA = 2/(√3 c²) ∫ (ρ/ρ_ref)^(1/2) dA.
+      double integral = 0.0;
+      for (const Triangle& t : input.triangles)
+      {
+        const Vec3& a = input.points[t[0]];
+        const Vec3& b = input.points[t[1]];
+        const Vec3& c = input.points[t[2]];
+        const double area = 0.5 * AreaVector(a, b, c).norm();
+        integral += area * std::sqrt(std::max(density.Evaluate((a + b + c) / 3.0), 0.0) / this->Size.Reference);
+      }
+      this->Size.C = std::sqrt(2.0 / std::sqrt(3.0) * integral / parameters.numberOfPoints);
+    }
+  }
+
+  SurfaceRemeshResult Run(RemeshVisitor* visitor)
+  {
+    SurfaceRemeshResult result;
+    result.featureEdges = static_cast<int>(this->Reference.FeatureCurve.size());
+    result.featureCurves = static_cast<int>(this->Reference.CurveSegments.size());
+    const int iterations = this->Parameters.iterations;
+    for (int it = 0; it < iterations; ++it)
+    {
+      if (visitor && visitor->ShouldAbort())
+      {
+        result.aborted = true;
+        result.error = "aborted";
+        return result;
+      }
+      for (int pass = 0; pass < 10 && this->SplitLongEdges() > 0; ++pass)
+      {
+      }
+      // Collapses are done on an independent set of edges per pass.
+      for (int pass = 0; pass < 20 && this->CollapseEdges() > 0; ++pass)
+      {
+      }
+      this->FlipToDelaunay();
+      for (int s = 0; s < this->Parameters.relaxationSteps; ++s)
+      {
+        this->Relax();
+      }
+      this->FlipToDelaunay();
+      // The count follows c⁻²: correct c while there are iterations left to
+      // settle the mesh at the corrected size.
+      if (this->AdjustCount && it >= 1 && it + 3 < iterations)
+      {
+        const double ratio = static_cast<double>(this->Mesh.AliveVertices()) / this->Parameters.numberOfPoints;
+        this->Size.C *= std::sqrt(std::clamp(ratio, 0.25, 4.0));
+      }
+      result.iterations = it + 1;
+      if (std::getenv("ODT_REMESH_DEBUG"))
+      {
+        std::fprintf(stderr, "iteration %d: %d vertices, c = %g\n", it, this->Mesh.AliveVertices(), this->Size.C);
+      }
+      if (visitor)
+      {
+        visitor->OnProgress(static_cast<double>(it + 1) / iterations);
+      }
+    }
+    // Clean-up: remove what is left of the worst triangles, then settle.
+    for (int round = 0; round < 3; ++round)
+    {
+      const int removed = this->CollapseEdges(true);
+      for (int s = 0; s < this->Parameters.relaxationSteps; ++s)
+      {
+        this->Relax();
+        this->FlipToDelaunay();
+      }
+      if (removed == 0)
+      {
+        break;
+      }
+    }
+    result.targetEdgeLength = this->Size.C;
+    this->Compact(result);
+    return result;
+  }
+
+private:
+  SurfaceRemeshParameters Parameters;
+  ReferenceSurface Reference;
+  Sizing Size;
+  bool AdjustCount = true;
+  WorkMesh Mesh;
+
+  int SplitLongEdges()
+  {
+    WorkMesh& w = this->Mesh;
+    std::unordered_map<EdgeKey, int> midpoint;
+    for (int t = 0; t < static_cast<int>(w.Tris.size()); ++t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = w.Tris[t][i], b = w.Tris[t][(i + 1) % 3];
+        const EdgeKey k = Key(a, b);
+        if (midpoint.count(k))
+        {
+          continue;
+        }
+        const Vec3 m = 0.5 * (w.X[a] + w.X[b]);
+        if ((w.X[a] - w.X[b]).norm() <= 4.0 / 3.0 * this->Size(m))
+        {
+          midpoint[k] = -1;
+          continue;
+        }
+        auto f = w.Feature.find(k);
+        if (f != w.Feature.end())
+        {
+          midpoint[k] =
+            w.AddVertex(this->Reference.ProjectToCurve(m, f->second), SurfaceVertexKind::Feature, f->second);
+        }
+        else
+        {
+          const int patch = w.TriPatch[t];
+          midpoint[k] = w.AddVertex(this->Reference.ProjectToPatch(m, patch), SurfaceVertexKind::Face, patch);
+        }
+      }
+    }
+    int splits = 0;
+    std::vector<Triangle> tris;
+    std::vector<int> patches;
+    tris.reserve(w.Tris.size() * 2);
+    for (int t = 0; t < static_cast<int>(w.Tris.size()); ++t)
+    {
+      const Triangle& v = w.Tris[t];
+      int m[3];
+      int count = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        m[i] = midpoint[Key(v[i], v[(i + 1) % 3])];
+        count += m[i] >= 0;
+      }
+      auto emit = [&](int a, int b, int c) {
+        tris.push_back({ a, b, c });
+        patches.push_back(w.TriPatch[t]);
+      };
+      if (count == 0)
+      {
+        emit(v[0], v[1], v[2]);
+      }
+      else if (count == 1)
+      {
+        const int i = m[0] >= 0 ? 0 : m[1] >= 0 ? 1 : 2;
+        const int a = v[i], b = v[(i + 1) % 3], c = v[(i + 2) % 3], mid = m[i];
+        emit(a, mid, c);
+        emit(mid, b, c);
+      }
+      else if (count == 2)
+      {
+        const int j = m[0] < 0 ? 0 : m[1] < 0 ? 1 : 2; // the edge not split is (c, a)
+        const int c = v[j], a = v[(j + 1) % 3], b = v[(j + 2) % 3];
+        const int m0 = m[(j + 1) % 3], m1 = m[(j + 2) % 3]; // on (a, b) and (b, c)
+        emit(m0, b, m1);
+        if ((w.X[a] - w.X[m1]).squaredNorm() < (w.X[m0] - w.X[c]).squaredNorm())
+        {
+          emit(a, m0, m1);
+          emit(a, m1, c);
+        }
+        else
+        {
+          emit(a, m0, c);
+          emit(m0, m1, c);
+        }
+      }
+      else
+      {
+        emit(v[0], m[0], m[2]);
+        emit(m[0], v[1], m[1]);
+        emit(m[2], m[1], v[2]);
+        emit(m[0], m[1], m[2]);
+      }
+    }
+    for (const auto& [k, mid] : midpoint)
+    {
+      if (mid < 0)
+      {
+        continue;
+      }
+      ++splits;
+      auto f = w.Feature.find(k);
+      if (f != w.Feature.end())
+      {
+        const int curve = f->second;
+        const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+        w.Feature.erase(f);
+        w.Feature[Key(a, mid)] = curve;
+        w.Feature[Key(mid, b)] = curve;
+      }
+    }
+    w.Tris.swap(tris);
+    w.TriPatch.swap(patches);
+    return splits;
+  }
+
+  /// Collapses short edges (below 4/5·L) or, with `improveAngles`, the
+  /// shortest edge of each triangle with an angle below 30° when that
+  /// raises the smallest angle around it.
+  int CollapseEdges(bool improveAngles = false)
+  {
+    WorkMesh& w = this->Mesh;
+    const auto vt = w.VertexTriangles();
+    struct Candidate
+    {
+      double length;
+      int a, b;
+    };
+    std::vector<Candidate> candidates;
+    {
+      std::unordered_map<EdgeKey, char> seen;
+      for (const Triangle& t : w.Tris)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const int a = t[i], b = t[(i + 1) % 3];
+          if (!seen.emplace(Key(a, b), 1).second)
+          {
+            continue;
+          }
+          const double l = (w.X[a] - w.X[b]).norm();
+          if (!improveAngles && l < 0.8 * this->Size(0.5 * (w.X[a] + w.X[b])))
+          {
+            candidates.push_back({ l, std::min(a, b), std::max(a, b) });
+          }
+        }
+        if (improveAngles && MinAngle(w.X[t[0]], w.X[t[1]], w.X[t[2]]) < 30.0 * Degree)
+        {
+          int shortest = 0;
+          for (int i = 1; i < 3; ++i)
+          {
+            if ((w.X[t[i]] - w.X[t[(i + 1) % 3]]).squaredNorm() <
+              (w.X[t[shortest]] - w.X[t[(shortest + 1) % 3]]).squaredNorm())
+            {
+              shortest = i;
+            }
+          }
+          const int a = t[shortest], b = t[(shortest + 1) % 3];
+          candidates.push_back({ (w.X[a] - w.X[b]).norm(), std::min(a, b), std::max(a, b) });
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+      return x.length < y.length || (x.length == y.length && (x.a < y.a || (x.a == y.a && x.b < y.b)));
+    });
+    std::vector<char> touched(w.X.size(), 0);
+    std::vector<char> dead(w.Tris.size(), 0);
+    auto neighbours = [&](int v) {
+      std::vector<int> n;
+      for (int t : vt[v])
+      {
+        if (!dead[t])
+        {
+          for (int u : w.Tris[t])
+          {
+            if (u != v)
+            {
+              n.push_back(u);
+            }
+          }
+        }
+      }
+      std::sort(n.begin(), n.end());
+      n.erase(std::unique(n.begin(), n.end()), n.end());
+      return n;
+    };
+    int collapses = 0;
+    for (const Candidate& cand : candidates)
+    {
+      if (touched[cand.a] || touched[cand.b])
+      {
+        continue;
+      }
+      const EdgeKey k = Key(cand.a, cand.b);
+      const bool featureEdge = w.Feature.count(k) > 0;
+      auto removable = [&](int u) {
+        return w.Kind[u] == SurfaceVertexKind::Face || (w.Kind[u] == SurfaceVertexKind::Feature && featureEdge);
+      };
+      // Prefer removing a face vertex; corners are never removed.
+      int u = -1, v = -1;
+      const bool ra = removable(cand.a), rb = removable(cand.b);
+      if (ra && (!rb || w.Kind[cand.a] == SurfaceVertexKind::Face || w.Kind[cand.b] != SurfaceVertexKind::Face))
+      {
+        u = cand.a;
+        v = cand.b;
+      }
+      else if (rb)
+      {
+        u = cand.b;
+        v = cand.a;
+      }
+      if (u < 0)
+      {
+        continue;
+      }
+      // A face vertex never merges into one of a feature edge other than the
+      // collapsed one's ends; a feature vertex only slides along its curve.
+      if (w.Kind[u] == SurfaceVertexKind::Feature && w.Feature.at(k) != w.Owner[u])
+      {
+        continue;
+      }
+      const std::vector<int> nu = neighbours(u), nv = neighbours(v);
+      std::vector<int> common;
+      std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+      if (common.size() != 2)
+      {
+        continue; // link condition: the collapse would pinch the surface
+      }
+      bool ok = true;
+      for (int c : common)
+      {
+        int valence = 0;
+        for (int t : vt[c])
+        {
+          valence += !dead[t];
+        }
+        ok = ok && valence > 3;
+      }
+      const double longest = improveAngles ? 1.6 : 4.0 / 3.0;
+      for (int x : nu)
+      {
+        if (x != v && (w.X[x] - w.X[v]).norm() > longest * this->Size(0.5 * (w.X[x] + w.X[v])))
+        {
+          ok = false;
+        }
+      }
+      double oldAngle = Pi, newAngle = Pi;
+      for (int t : vt[u])
+      {
+        if (!ok || dead[t])
+        {
+          continue;
+        }
+        const Triangle& tri = w.Tris[t];
+        if (std::find(tri.begin(), tri.end(), v) != tri.end())
+        {
+          continue;
+        }
+        Vec3 p[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          p[i] = tri[i] == u ? w.X[v] : w.X[tri[i]];
+        }
+        const Vec3 before = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
+        const Vec3 after = AreaVector(p[0], p[1], p[2]);
+        ok = CosAngle(before, after) > std::cos(30.0 * Degree);
+        newAngle = std::min(newAngle, MinAngle(p[0], p[1], p[2]));
+      }
+      if (ok && improveAngles)
+      {
+        for (int x : { u, v })
+        {
+          for (int t : vt[x])
+          {
+            if (!dead[t])
+            {
+              oldAngle = std::min(oldAngle, MinAngle(w.X[w.Tris[t][0]], w.X[w.Tris[t][1]], w.X[w.Tris[t][2]]));
+            }
+          }
+        }
+        ok = newAngle > oldAngle;
+      }
+      if (!ok)
+      {
+        continue;
+      }
+      for (int t : vt[u])
+      {
+        if (dead[t])
+        {
+          continue;
+        }
+        Triangle& tri = w.Tris[t];
+        if (std::find(tri.begin(), tri.end(), v) != tri.end())
+        {
+          dead[t] = 1;
+          continue;
+        }
+        for (int& x : tri)
+        {
+          x = x == u ? v : x;
+        }
+      }
+      if (featureEdge)
+      {
+        const int curve = w.Feature.at(k);
+        w.Feature.erase(k);
+        for (int x : nu)
+        {
+          auto f = w.Feature.find(Key(u, x));
+          if (f != w.Feature.end())
+          {
+            w.Feature.erase(f);
+            w.Feature[Key(v, x)] = curve;
+          }
+        }
+      }
+      w.Alive[u] = 0;
+      touched[u] = touched[v] = 1;
+      for (int x : nu)
+      {
+        touched[x] = 1;
+      }
+      for (int x : nv)
+      {
+        touched[x] = 1;
+      }
+      ++collapses;
+    }
+    std::vector<Triangle> tris;
+    std::vector<int> patches;
+    for (std::size_t t = 0; t < w.Tris.size(); ++t)
+    {
+      if (!dead[t])
+      {
+        tris.push_back(w.Tris[t]);
+        patches.push_back(w.TriPatch[t]);
+      }
+    }
+    w.Tris.swap(tris);
+    w.TriPatch.swap(patches);
+    return collapses;
+  }
+
+  int FlipToDelaunay()
+  {
+    WorkMesh& w = this->Mesh;
+    std::unordered_map<EdgeKey, std::array<int, 2>> edges;
+    std::vector<int> valence(w.X.size(), 0);
+    for (int t = 0; t < static_cast<int>(w.Tris.size()); ++t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        ++valence[w.Tris[t][i]];
+        auto [it, inserted] = edges.try_emplace(Key(w.Tris[t][i], w.Tris[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
+        if (!inserted)
+        {
+          it->second[1] = t;
+        }
+      }
+    }
+    std::vector<EdgeKey> keys;
+    keys.reserve(edges.size());
+    for (const auto& e : edges)
+    {
+      keys.push_back(e.first);
+    }
+    std::sort(keys.begin(), keys.end());
+    const double flat = std::cos(20.0 * Degree);
+    int flips = 0;
+    for (int pass = 0; pass < 10; ++pass)
+    {
+      int passFlips = 0;
+      for (std::size_t e = 0; e < keys.size(); ++e)
+      {
+        const EdgeKey k = keys[e];
+        auto it = edges.find(k);
+        if (it == edges.end() || w.Feature.count(k) || it->second[1] < 0)
+        {
+          continue;
+        }
+        const int t0 = it->second[0], t1 = it->second[1];
+        // Orient: t0 = (a, b, c), t1 = (b, a, d).
+        int a = -1, b = -1, c = -1, d = -1;
+        for (int i = 0; i < 3; ++i)
+        {
+          const int x = w.Tris[t0][i], y = w.Tris[t0][(i + 1) % 3];
+          if (Key(x, y) == k)
+          {
+            a = x;
+            b = y;
+            c = w.Tris[t0][(i + 2) % 3];
+          }
+        }
+        for (int x : w.Tris[t1])
+        {
+          if (x != a && x != b)
+          {
+            d = x;
+          }
+        }
+        if (a < 0 || d < 0 || c == d)
+        {
+          continue;
+        }
+        const Vec3 &xa = w.X[a], &xb = w.X[b], &xc = w.X[c], &xd = w.X[d];
+        if (Angle(xa - xc, xb - xc) + Angle(xa - xd, xb - xd) <= Pi + 1e-9)
+        {
+          continue; // already locally Delaunay
+        }
+        if (valence[a] <= 3 || valence[b] <= 3 || edges.count(Key(c, d)))
+        {
+          continue;
+        }
+        const Vec3 n0 = AreaVector(xa, xb, xc), n1 = AreaVector(xb, xa, xd);
+        const Vec3 m0 = AreaVector(xc, xa, xd), m1 = AreaVector(xd, xb, xc);
+        if (CosAngle(n0, n1) < flat || CosAngle(m0, m1) < flat || CosAngle(m0, n0 + n1) < flat ||
+          CosAngle(m1, n0 + n1) < flat)
+        {
+          continue; // not flat enough: the flip would change the shape
+        }
+        w.Tris[t0] = { c, a, d };
+        w.Tris[t1] = { d, b, c };
+        edges.erase(it);
+        edges[Key(c, d)] = { t0, t1 };
+        keys.push_back(Key(c, d));
+        for (int& t : edges[Key(a, d)])
+        {
+          t = t == t1 ? t0 : t;
+        }
+        for (int& t : edges[Key(b, c)])
+        {
+          t = t == t0 ? t1 : t;
+        }
+        --valence[a];
+        --valence[b];
+        ++valence[c];
+        ++valence[d];
+        ++passFlips;
+      }
+      flips += passFlips;
+      if (passFlips == 0)
+      {
+        break;
+      }
+    }
+    return flips;
+  }
+
+  /// One Jacobi sweep of the density-weighted Lloyd step, in the tangent
+  /// plane (faces) or along the curve (features), then back onto the input.
+  void Relax()
+  {
+    WorkMesh& w = this->Mesh;
+    const auto vt = w.VertexTriangles();
+    const int nv = static_cast<int>(w.X.size());
+    std::vector<Vec3> triArea(w.Tris.size()), triCentroid(w.Tris.size());
+    for (std::size_t t = 0; t < w.Tris.size(); ++t)
+    {
+      const Triangle& tri = w.Tris[t];
+      triArea[t] = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
+      triCentroid[t] = (w.X[tri[0]] + w.X[tri[1]] + w.X[tri[2]]) / 3.0;
+    }
+    std::vector<Vec3> next = w.X;
+    for (int v = 0; v < nv; ++v)
+    {
+      if (!w.Alive[v] || vt[v].empty() || w.Kind[v] == SurfaceVertexKind::Corner)
+      {
+        continue;
+      }
+      if (w.Kind[v] == SurfaceVertexKind::Face)
+      {
+        Vec3 g = Vec3::Zero(), n = Vec3::Zero();
+        double mass = 0.0;
+        for (int t : vt[v])
+        {
+          // The part of t in v's barycentric dual cell (v, the two edge
+          // midpoints, the centroid): area |t|/3, centroid (22v + 7a + 7b)/36.
+          const Vec3 part = (15.0 * w.X[v] + 21.0 * triCentroid[t]) / 36.0;
+          const double m = triArea[t].norm() * this->Size.Density.Evaluate(part);
+          g += m * part;
+          mass += m;
+          n += triArea[t];
+        }
+        if (!(mass > 0.0) || !(n.norm() > 0.0))
+        {
+          continue;
+        }
+        n.normalize();
+        Vec3 d = g / mass - w.X[v];
+        d -= n.dot(d) * n;
+        next[v] = this->Reference.ProjectToPatch(w.X[v] + d, w.Owner[v]);
+      }
+      else
+      {
+        int ends[2] = { -1, -1 }, found = 0;
+        for (int t : vt[v])
+        {
+          for (int x : w.Tris[t])
+          {
+            if (x != v && x != ends[0] && found < 2 && w.Feature.count(Key(v, x)))
+            {
+              ends[found++] = x;
+            }
+          }
+        }
+        if (found != 2)
+        {
+          continue;
+        }
+        Vec3 g = Vec3::Zero();
+        double mass = 0.0;
+        for (int e : ends)
+        {
+          const Vec3 half = 0.5 * (w.X[v] + w.X[e]);   // the dual cell ends halfway
+          const Vec3 centre = 0.5 * (w.X[v] + half);   // centroid of that half-edge
+          const double m = (half - w.X[v]).norm() * this->Size.Density.Evaluate(centre);
+          g += m * centre;
+          mass += m;
+        }
+        if (mass > 0.0)
+        {
+          next[v] = this->Reference.ProjectToCurve(g / mass, w.Owner[v]);
+        }
+      }
+    }
+    // Undo the moves that would fold a triangle (simultaneous moves of
+    // neighbours can), a few times since undoing can fold another.
+    for (int round = 0; round < 4; ++round)
+    {
+      bool undone = false;
+      for (std::size_t t = 0; t < w.Tris.size(); ++t)
+      {
+        const Triangle& tri = w.Tris[t];
+        const Vec3 after = AreaVector(next[tri[0]], next[tri[1]], next[tri[2]]);
+        if (CosAngle(triArea[t], after) < 0.5)
+        {
+          for (int x : tri)
+          {
+            undone = undone || next[x] != w.X[x];
+            next[x] = w.X[x];
+          }
+        }
+      }
+      if (!undone)
+      {
+        break;
+      }
+    }
+    w.X.swap(next);
+  }
+
+  void Compact(SurfaceRemeshResult& result)
+  {
+    const WorkMesh& w = this->Mesh;
+    std::vector<int> index(w.X.size(), -1);
+    for (const Triangle& t : w.Tris)
+    {
+      for (int v : t)
+      {
+        if (index[v] < 0)
+        {
+          index[v] = static_cast<int>(result.surface.points.size());
+          result.surface.points.push_back(w.X[v]);
+          result.kinds.push_back(w.Kind[v]);
+          result.sourceVertex.push_back(w.Kind[v] == SurfaceVertexKind::Corner ? w.Source[v] : -1);
+          result.corners += w.Kind[v] == SurfaceVertexKind::Corner;
+        }
+      }
+    }
+    for (const Triangle& t : w.Tris)
+    {
+      result.surface.triangles.push_back({ index[t[0]], index[t[1]], index[t[2]] });
+    }
+  }
+};
+
+} // namespace
+
+std::string SurfaceRemeshParameters::check() const
+{
+  std::ostringstream why;
+  if (!(this->targetEdgeLength > 0.0) && this->numberOfPoints < 4)
+    why << "the number of surface points must be at least 4 (got " << this->numberOfPoints << ")";
+  else if (!std::isfinite(this->targetEdgeLength) || this->targetEdgeLength < 0.0)
+    why << "the target edge length must be finite and non-negative (got " << this->targetEdgeLength << ")";
+  else if (!(this->featureAngle >= 0.0 && this->featureAngle <= 180.0))
+    why << "the feature angle must be in [0, 180] degrees (got " << this->featureAngle << ")";
+  else if (this->iterations < 1)
+    why << "the number of remeshing iterations must be at least 1 (got " << this->iterations << ")";
+  else if (this->relaxationSteps < 1)
+    why << "the number of relaxation steps must be at least 1 (got " << this->relaxationSteps << ")";
+  return why.str();
+}
+
+std::vector<double> TriangleMinAngles(const SurfaceMesh& surface)
+{
+  std::vector<double> angles;
+  angles.reserve(surface.triangles.size());
+  for (const Triangle& t : surface.triangles)
+  {
+    const Vec3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
+    angles.push_back(std::min({ Angle(b - a, c - a), Angle(a - b, c - b), Angle(a - c, b - c) }) / Degree);
+  }
+  return angles;
+}
+
+TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface)
+{
+  TriangleAngleSummary s;
+  s.triangles = static_cast<int>(surface.triangles.size());
+  if (s.triangles == 0)
+  {
+    return s;
+  }
+  s.minAngle = 180.0;
+  double sum = 0.0;
+  for (const Triangle& t : surface.triangles)
+  {
+    const Vec3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
+    const double angles[3] = { Angle(b - a, c - a) / Degree, Angle(a - b, c - b) / Degree,
+      Angle(a - c, b - c) / Degree };
+    const double lo = std::min({ angles[0], angles[1], angles[2] });
+    s.minAngle = std::min(s.minAngle, lo);
+    s.maxAngle = std::max({ s.maxAngle, angles[0], angles[1], angles[2] });
+    s.below30 += lo < 30.0;
+    sum += lo;
+  }
+  s.meanMinAngle = sum / s.triangles;
+  return s;
+}
+
+SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
+  const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor)
+{
+  SurfaceRemeshResult result;
+  result.error = parameters.check();
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  if (input.triangles.empty())
+  {
+    result.error = "the surface has no triangles";
+    return result;
+  }
+  Remesher remesher(input, density, parameters);
+  result = remesher.Run(visitor);
+  result.before = SummarizeTriangleAngles(input);
+  if (!result.error.empty())
+  {
+    result.surface = {};
+    return result;
+  }
+  // Never pass a broken surface on: the same checks as the mesher's input.
+  if (std::getenv("ODT_REMESH_NOCHECK"))
+  {
+    result.after = SummarizeTriangleAngles(result.surface);
+    return result;
+  }
+  SurfaceMesh checked = result.surface;
+  const SurfaceReport report = CheckAndRepairSurface(checked);
+  if (!report.ok || report.reorientedTriangles > 0 || report.flipped)
+  {
+    result.error = "the remeshed surface failed its check (" +
+      (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
+    result.surface = {};
+    return result;
+  }
+  result.after = SummarizeTriangleAngles(result.surface);
+  return result;
+}
+
+int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints)
+{
+  TetGenTriangulator tetgen(boundary.triangles, static_cast<int>(boundary.points.size()));
+  const TriangulationResult cdt = tetgen.Triangulate(boundary.points);
+  if (cdt.status != TriangulationStatus::Ok || cdt.tets.empty())
+  {
+    return 0;
+  }
+  std::vector<Vec3> points = boundary.points;
+  points.insert(points.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+  double volume = 0.0;
+  for (const Tetrahedron& t : cdt.tets)
+  {
+    volume += (points[t[1]] - points[t[0]]).dot((points[t[2]] - points[t[0]]).cross(points[t[3]] - points[t[0]])) / 6.0;
+  }
+  UniformDensity uniform;
+  Random random(20141);
+  const std::vector<Vec3> samples = SampleInteriorPoints(points, cdt.tets, uniform, 20000, random);
+  double mean = 0.0;
+  for (const Vec3& p : samples)
+  {
+    mean += std::pow(density.Evaluate(p), 0.6);
+  }
+  mean /= std::max<std::size_t>(1, samples.size());
+  double area = 0.0;
+  for (const Triangle& t : boundary.triangles)
+  {
+    const Vec3 &a = boundary.points[t[0]], &b = boundary.points[t[1]], &c = boundary.points[t[2]];
+    area += 0.5 * AreaVector(a, b, c).norm() * std::pow(density.Evaluate((a + b + c) / 3.0), 0.4);
+  }
+  const double n = 1.14 * area * std::pow(interiorPoints / (mean * volume), 2.0 / 3.0);
+  return std::max(4, static_cast<int>(std::lround(n)));
+}
+
+PowerDensity::PowerDensity(const DensityField& base, double exponent)
+  : Base(base)
+  , Exponent(exponent)
+{
+}
+
+double PowerDensity::Evaluate(const Vec3& p) const
+{
+  return std::pow(this->Base.Evaluate(p), this->Exponent);
+}
+
+double PowerDensity::UpperBound() const
+{
+  return std::pow(this->Base.UpperBound(), this->Exponent);
+}
+
+} // namespace odt

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtSurfaceRemesher.h
+ * @brief Algorithm 1 step 1: remeshes the boundary surface into near-
+ *        equilateral triangles whose size follows a surface density, with
+ *        sharp features kept exactly.
+ *
+ * The volume mesher keeps the boundary triangles fixed, so its output is never
+ * better than its boundary. This stage replaces a raw surface (CAD or scan
+ * STL: long thin triangles, uneven sizes, sharp edges) by one of the same
+ * shape whose vertices follow the surface density ρ_s and whose triangles are
+ * close to equilateral.
+ *
+ * Method: adaptive isotropic remeshing (Botsch & Kobbelt 2004, with the
+ * sizing of Dunyach et al. 2013) whose relaxation step is a Lloyd iteration of
+ * the density-weighted centroidal Voronoi tessellation restricted to the
+ * surface, approximated on the mesh's own barycentric dual cells. The target
+ * edge length is L(x) = c·ρ_s(x)^(-1/4) (a 2D CVT equidistributes ρ_s·h⁴),
+ * with c set from the requested number of vertices and corrected as the
+ * count converges. Each iteration
+ *   1. splits edges longer than 4/3·L (red-green subdivision, batched),
+ *   2. collapses edges shorter than 4/5·L (independent set, link condition,
+ *      no normal flip, no edge longer than 4/3·L created),
+ *   3. flips edges to the intrinsic Delaunay triangulation where the two
+ *      triangles are nearly coplanar (maximises the minimum angle),
+ *   4. moves every vertex to the ρ_s-weighted centroid of its dual cell in
+ *      its tangent plane (the RCVT's Lloyd step; gradient 2·m_i·(s_i − c_i))
+ *      and projects it back onto the input surface.
+ * We chose this over computing the restricted Voronoi diagram exactly
+ * (clipping every Voronoi cell by every input triangle, as geogram does) and
+ * taking its dual: the dual of an RVD is a manifold surface only when the
+ * sampling is dense enough relative to the local feature size, and
+ * feature preservation needs extra machinery on top. Every local operation
+ * here is checked (link condition, orientation), so the output is closed,
+ * manifold and consistently oriented by construction, at any density.
+ *
+ * Sharp features: an input edge is a feature when the angle between the
+ * normals of its two triangles exceeds `featureAngle` (VTK's convention, as
+ * in vtkFeatureEdges). Feature edges form curves; their endpoints, branch
+ * points and points where a curve turns by more than `featureAngle` are
+ * corners, which are never moved or removed. Feature vertices move only along
+ * their curve (1D density-weighted Lloyd) and are projected onto it; all other
+ * vertices stay on the faces ("patches") between feature curves and are
+ * projected onto their own patch only, so no triangle is ever folded over a
+ * sharp edge. A cube's 12 edges and 8 corners come out exactly.
+ *
+ * Known limits: vertices lie on the *input* polyhedron, so a coarse input of
+ * a curved shape stays as faceted as it was (only finer); features with a
+ * normal angle below `featureAngle` are smoothed over; feature curves
+ * closer together than the target edge length cannot be separated and the
+ * triangles between them stay small.
+ */
+#ifndef odtSurfaceRemesher_h
+#define odtSurfaceRemesher_h
+
+#include "odtDensity.h"
+#include "odtTypes.h"
+
+#include <string>
+#include <vector>
+
+namespace odt
+{
+
+struct SurfaceRemeshParameters
+{
+  /// Target number of output vertices (≥ 4); used when targetEdgeLength <= 0.
+  int numberOfPoints = 2000;
+  /// Target edge length where ρ_s is largest, in the coordinates of the
+  /// surface; 0 (default) derives it from numberOfPoints.
+  double targetEdgeLength = 0.0;
+  /// Feature edges: normal angle above this, in degrees (0..180; 60).
+  double featureAngle = 60.0;
+  /// Split / collapse / flip / relax iterations (≥ 1; 10).
+  int iterations = 10;
+  /// Lloyd relaxation sweeps per iteration (≥ 1; 5).
+  int relaxationSteps = 5;
+
+  /// Empty when valid, otherwise what is wrong.
+  std::string check() const;
+};
+
+/// Polled by the remesher for progress and abort.
+class RemeshVisitor
+{
+public:
+  virtual ~RemeshVisitor() = default;
+  virtual void OnProgress(double /*fraction*/) {}
+  virtual bool ShouldAbort() { return false; }
+};
+
+/// Triangle angle statistics, in degrees.
+struct TriangleAngleSummary
+{
+  int triangles = 0;
+  double minAngle = 0.0;
+  double meanMinAngle = 0.0; ///< mean over triangles of their smallest angle
+  double maxAngle = 0.0;
+  int below30 = 0;           ///< triangles with an angle below 30°
+};
+
+TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface);
+/// The smallest angle of each triangle, in degrees.
+std::vector<double> TriangleMinAngles(const SurfaceMesh& surface);
+
+/// Vertex classification of the output.
+enum class SurfaceVertexKind : unsigned char
+{
+  Face = 0,    ///< on a patch between feature curves
+  Feature = 1, ///< on a feature curve
+  Corner = 2   ///< an input vertex kept exactly
+};
+
+struct SurfaceRemeshResult
+{
+  /// Empty on success; otherwise why there is no surface (surface is empty).
+  std::string error;
+  bool aborted = false;
+  SurfaceMesh surface;
+  std::vector<SurfaceVertexKind> kinds; ///< per output vertex
+  /// Per output vertex: the input vertex it is (corners), or -1.
+  std::vector<int> sourceVertex;
+  int featureEdges = 0;  ///< input feature edges found
+  int featureCurves = 0; ///< curves they form
+  int corners = 0;
+  int iterations = 0;
+  double targetEdgeLength = 0.0; ///< c, the edge length where ρ_s is largest
+  TriangleAngleSummary before, after;
+};
+
+/**
+ * Remeshes `input`, a closed, manifold, outward-oriented triangle surface (as
+ * left by CheckAndRepairSurface), with density `density` (ρ_s, evaluated at
+ * the surface's coordinates, which should be normalised as the rest of the
+ * core's). The output is checked to be closed, manifold, oriented and free of
+ * self-intersections; if not, `error` says so.
+ */
+SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
+  const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor = nullptr);
+
+/**
+ * The number of boundary vertices that matches `interiorPoints` free vertices
+ * in the domain bounded by `boundary` with volume density ρ: the boundary
+ * edge length then equals the interior one where they meet. With the volume
+ * mesh spacing h ∝ ρ^(-1/5) and the boundary's ρ_s = ρ^(4/5),
+ * N_s = k·∫ρ^(2/5) dA · (N_i / ∫ρ^(3/5) dV)^(2/3), k = 1.14 measured on
+ * our cube (2402 boundary and 6607 interior vertices at matching spacing).
+ * The volume integral is a Monte Carlo estimate (20000 fixed-seed samples in
+ * the constrained Delaunay tetrahedralisation of the boundary). Returns 0 if
+ * that tetrahedralisation fails.
+ */
+int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints);
+
+/// ρ^exponent of another density (ρ_s = ρ^(4/5) from a volume density).
+class PowerDensity : public DensityField
+{
+public:
+  PowerDensity(const DensityField& base, double exponent);
+  double Evaluate(const Vec3& p) const override;
+  double UpperBound() const override;
+
+private:
+  const DensityField& Base;
+  double Exponent;
+};
+
+} // namespace odt
+
+#endif

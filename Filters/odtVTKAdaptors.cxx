@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtVTKAdaptors.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkImageBSplineCoefficients.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCleanPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace odt
+{
+namespace vtkadaptors
+{
+
+ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
+  double maximum, double exponent)
+  : Coefficients(coefficients)
+  , Frame(normalisation)
+  , Floor(floor)
+  , Maximum(maximum)
+  , Exponent(exponent)
+{
+  this->Interpolator->SetSplineDegree(3);
+  this->Interpolator->SetBorderModeToClamp();
+  this->Interpolator->Initialize(coefficients);
+  this->Interpolator->Update();
+  coefficients->GetBounds(this->Bounds);
+}
+
+double ImageDensity::Evaluate(const Vec3& unitPoint) const
+{
+  Vec3 p = this->Frame.FromUnit(unitPoint);
+  // Outside the grid the nearest grid value is used (clamped position).
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = std::clamp(p[k], this->Bounds[2 * k], this->Bounds[2 * k + 1]);
+  }
+  double value = 0.0;
+  double point[3] = { p[0], p[1], p[2] };
+  this->Interpolator->Interpolate(point, &value);
+  const double rho = std::isfinite(value) ? std::max(value, this->Floor) : this->Floor;
+  return this->Exponent == 1.0 ? rho : std::pow(rho, this->Exponent);
+}
+
+double ImageDensity::UpperBound() const
+{
+  return std::pow(1.25 * this->Maximum, this->Exponent);
+}
+
+bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
+{
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    error = "Empty input: a closed triangle surface (polygons) is required.";
+    return false;
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream m;
+      m << "The input surface has non-finite (NaN or infinite) coordinates at point " << i << ".";
+      error = m.str();
+      return false;
+    }
+  }
+  vtkNew<vtkPolyData> surfaceOnly;
+  surfaceOnly->SetPoints(input->GetPoints());
+  surfaceOnly->SetPolys(input->GetPolys());
+  surfaceOnly->SetStrips(input->GetStrips());
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surfaceOnly);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  // Exactly coincident points are merged; nearly coincident ones are left to
+  // the surface check, which reports what they cause.
+  vtkNew<vtkStaticCleanPolyData> clean;
+  clean->SetInputConnection(triangulate->GetOutputPort());
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(0.0);
+  clean->ConvertLinesToPointsOff();
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertStripsToPolysOff();
+  clean->Update();
+  vtkPolyData* cleaned = clean->GetOutput();
+  if (cleaned->GetNumberOfPolys() == 0)
+  {
+    error = "The input has no non-degenerate polygons.";
+    return false;
+  }
+  cleaned->GetBounds(surface.bounds);
+  surface.userPoints.resize(cleaned->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cleaned->GetPoint(i, p);
+    surface.userPoints[i] = Vec3(p[0], p[1], p[2]);
+  }
+  surface.normalisation = Normalisation::FromPoints(surface.userPoints);
+  surface.unit.points.clear();
+  surface.unit.triangles.clear();
+  surface.unit.points.reserve(surface.userPoints.size());
+  for (const Vec3& p : surface.userPoints)
+  {
+    surface.unit.points.push_back(surface.normalisation.ToUnit(p));
+  }
+  auto it = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n == 3)
+    {
+      surface.unit.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    }
+  }
+  return true;
+}
+
+std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
+  const Normalisation& normalisation, double floorFraction, double exponent, std::string& error, std::string& warning)
+{
+  std::ostringstream m;
+  if (!rho || grid->GetNumberOfPoints() == 0)
+  {
+    error = "The density grid (port 1) has no point scalar array to use as the density.";
+    return nullptr;
+  }
+  if (rho->GetNumberOfComponents() != 1)
+  {
+    m << "The density array '" << (rho->GetName() ? rho->GetName() : "") << "' has " << rho->GetNumberOfComponents()
+      << " components; a scalar (1 component) is required.";
+    error = m.str();
+    return nullptr;
+  }
+  double maximum = 0.0;
+  for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i)
+  {
+    const double v = rho->GetTuple1(i);
+    if (!std::isfinite(v) || v < 0.0)
+    {
+      m << "The density array has a " << (std::isfinite(v) ? "negative" : "non-finite") << " value (" << v
+        << ") at grid point " << i << "; the density must be finite and non-negative.";
+      error = m.str();
+      return nullptr;
+    }
+    maximum = std::max(maximum, v);
+  }
+  if (!(maximum > 0.0))
+  {
+    error = "The density array is zero everywhere; the density must be positive somewhere.";
+    return nullptr;
+  }
+  double gridBounds[6];
+  grid->GetBounds(gridBounds);
+  double covered = 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double lo = std::max(gridBounds[2 * k], domainBounds[2 * k]);
+    const double hi = std::min(gridBounds[2 * k + 1], domainBounds[2 * k + 1]);
+    const double extent = domainBounds[2 * k + 1] - domainBounds[2 * k];
+    if (hi < lo || (hi == lo && extent > 0.0))
+    {
+      m << "The density grid (bounds " << gridBounds[0] << ".." << gridBounds[1] << ", " << gridBounds[2] << ".."
+        << gridBounds[3] << ", " << gridBounds[4] << ".." << gridBounds[5] << ") does not overlap the domain.";
+      error = m.str();
+      return nullptr;
+    }
+    if (extent > 0.0)
+    {
+      covered *= (hi - lo) / extent;
+    }
+  }
+  if (covered < 1.0 - 1e-9)
+  {
+    std::ostringstream w;
+    w << "The density grid covers only " << 100.0 * covered
+      << "% of the domain's bounding box; outside the grid the nearest grid value is used.";
+    warning = w.str();
+  }
+  vtkNew<vtkImageData> copy;
+  copy->CopyStructure(grid);
+  copy->GetPointData()->SetScalars(rho);
+  vtkNew<vtkImageBSplineCoefficients> coefficients;
+  coefficients->SetInputData(copy);
+  coefficients->SetSplineDegree(3);
+  coefficients->SetBorderModeToClamp();
+  coefficients->SetOutputScalarTypeToDouble();
+  coefficients->Update();
+  return std::make_unique<ImageDensity>(
+    coefficients->GetOutput(), normalisation, floorFraction * maximum, maximum, exponent);
+}
+
+} // namespace vtkadaptors
+} // namespace odt

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtVTKAdaptors.h
+ * @brief Private to the ODT filters: VTK inputs turned into the core's plain
+ *        types (the boundary surface in normalised coordinates, a density grid
+ *        read by cubic B-spline interpolation), with the same validation and
+ *        messages in every filter.
+ */
+#ifndef odtVTKAdaptors_h
+#define odtVTKAdaptors_h
+
+#include "odtDensity.h"
+#include "odtTypes.h"
+
+#include "vtkImageBSplineInterpolator.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkPolyData;
+
+namespace odt
+{
+namespace vtkadaptors
+{
+
+/// ρ read from a vtkImageData by cubic B-spline interpolation, seen by the
+/// core in normalised coordinates; optionally raised to a power (ρ^(4/5) is
+/// the surface density of a volume density).
+class ImageDensity : public DensityField
+{
+public:
+  /// `coefficients`: the B-spline coefficients of the grid (vtkImageBSplineCoefficients).
+  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum,
+    double exponent = 1.0);
+  double Evaluate(const Vec3& unitPoint) const override;
+  /// Interpolating cubic B-splines overshoot the samples a little.
+  double UpperBound() const override;
+
+private:
+  vtkSmartPointer<vtkImageData> Coefficients; ///< kept alive for the interpolator
+  vtkNew<vtkImageBSplineInterpolator> Interpolator;
+  Normalisation Frame;
+  double Floor;
+  double Maximum;
+  double Exponent;
+  double Bounds[6];
+};
+
+/// The boundary surface of a filter's input, in the core's terms.
+struct InputSurface
+{
+  SurfaceMesh unit;             ///< triangles, points normalised to the unit box
+  std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
+  Normalisation normalisation;
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
+};
+
+/**
+ * Triangulates the polygons and strips of `input`, merges exactly coincident
+ * points and normalises the result. Returns false with `error` set (one
+ * sentence) on empty input, non-finite coordinates or no polygons. The
+ * surface is not validated further: call CheckAndRepairSurface on `unit`.
+ */
+bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
+
+/**
+ * Validates the density array `rho` of `grid` (one component, finite,
+ * non-negative, positive somewhere, overlapping the domain `domainBounds`)
+ * and makes its interpolant with values clamped below to floorFraction ×
+ * max, raised to `exponent`. Returns nullptr with `error` set when invalid;
+ * `warning` is set when the grid covers only part of the domain's bounding box.
+ */
+std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
+  const Normalisation& normalisation, double floorFraction, double exponent, std::string& error,
+  std::string& warning);
+
+} // namespace vtkadaptors
+} // namespace odt
+
+#endif

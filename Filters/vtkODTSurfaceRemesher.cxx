@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkODTSurfaceRemesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "odtSurfaceCheck.h"
+#include "odtSurfaceRemesher.h"
+#include "odtVTKAdaptors.h"
+
+#include <memory>
+
+vtkStandardNewMacro(vtkODTSurfaceRemesher);
+
+namespace
+{
+
+class RemeshProgress : public odt::RemeshVisitor
+{
+public:
+  explicit RemeshProgress(vtkODTSurfaceRemesher* self)
+    : Self(self)
+  {
+  }
+  void OnProgress(double fraction) override { this->Self->UpdateProgress(fraction); }
+  bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
+
+private:
+  vtkODTSurfaceRemesher* Self;
+};
+
+void AddFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  output->GetFieldData()->AddArray(a);
+}
+
+} // namespace
+
+vtkODTSurfaceRemesher::vtkODTSurfaceRemesher()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkODTSurfaceRemesher::~vtkODTSurfaceRemesher() = default;
+
+int vtkODTSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return 0;
+}
+
+int vtkODTSurfaceRemesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+
+  odt::vtkadaptors::InputSurface surface;
+  std::string problem;
+  if (!odt::vtkadaptors::ReadSurface(input, surface, problem))
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface.unit);
+  if (!report.ok)
+  {
+    vtkErrorMacro("Invalid surface: " << report.message);
+    return 0;
+  }
+  for (const std::string& w : report.warnings)
+  {
+    vtkWarningMacro("Surface: " << w);
+  }
+
+  // ρ_s: SurfaceDensity as given, else ρ^(4/5) of the selected array.
+  odt::UniformDensity uniform;
+  std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity;
+  if (densityGrid)
+  {
+    vtkDataArray* rho = densityGrid->GetPointData()->GetArray("SurfaceDensity");
+    double exponent = 1.0;
+    if (!rho)
+    {
+      rho = this->GetInputArrayToProcess(0, inputVector);
+      rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
+      exponent = 0.8;
+    }
+    std::string warning;
+    imageDensity = odt::vtkadaptors::MakeImageDensity(
+      densityGrid, rho, surface.bounds, surface.normalisation, this->DensityFloor, exponent, problem, warning);
+    if (!imageDensity)
+    {
+      vtkErrorMacro(<< problem);
+      return 0;
+    }
+    if (!warning.empty())
+    {
+      vtkWarningMacro(<< warning);
+    }
+  }
+  const odt::DensityField& density =
+    imageDensity ? static_cast<const odt::DensityField&>(*imageDensity) : uniform;
+
+  odt::SurfaceRemeshParameters parameters;
+  parameters.numberOfPoints = this->NumberOfSurfacePoints;
+  parameters.targetEdgeLength = this->TargetEdgeLength / surface.normalisation.scale;
+  parameters.featureAngle = this->FeatureAngle;
+  parameters.iterations = this->NumberOfIterations;
+  parameters.relaxationSteps = this->RelaxationSteps;
+  const std::string why = parameters.check();
+  if (!why.empty())
+  {
+    vtkErrorMacro("Invalid parameters: " << why);
+    return 0;
+  }
+  RemeshProgress progress(this);
+  const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
+  if (result.aborted)
+  {
+    vtkWarningMacro("Aborted: no output.");
+    return 1;
+  }
+  if (!result.error.empty())
+  {
+    vtkErrorMacro("Remeshing failed: " << result.error);
+    return 0;
+  }
+
+  const odt::SurfaceMesh& s = result.surface;
+  const vtkIdType np = static_cast<vtkIdType>(s.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  vtkNew<vtkUnsignedCharArray> featureType;
+  featureType->SetName("FeatureType");
+  featureType->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    // Corners are input vertices: their coordinates are kept bit for bit.
+    const int source = result.sourceVertex[i];
+    const odt::Vec3 p = source >= 0 ? surface.userPoints[source] : surface.normalisation.FromUnit(s.points[i]);
+    points->SetPoint(i, p.data());
+    featureType->SetValue(i, static_cast<unsigned char>(result.kinds[i]));
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(s.triangles.size()), 3 * static_cast<vtkIdType>(s.triangles.size()));
+  for (const odt::Triangle& t : s.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(featureType);
+  vtkNew<vtkDoubleArray> minAngle;
+  minAngle->SetName("MinAngle");
+  const std::vector<double> angles = odt::TriangleMinAngles(s);
+  minAngle->SetNumberOfTuples(static_cast<vtkIdType>(angles.size()));
+  for (std::size_t c = 0; c < angles.size(); ++c)
+  {
+    minAngle->SetValue(static_cast<vtkIdType>(c), angles[c]);
+  }
+  output->GetCellData()->AddArray(minAngle);
+  output->GetCellData()->SetActiveScalars("MinAngle");
+  AddFieldValue(output, "MinTriangleAngle", result.after.minAngle);
+  AddFieldValue(output, "MeanMinTriangleAngle", result.after.meanMinAngle);
+  AddFieldValue(output, "InputMinTriangleAngle", result.before.minAngle);
+  AddFieldValue(output, "InputMeanMinTriangleAngle", result.before.meanMinAngle);
+  AddFieldValue(output, "FeatureEdges", result.featureEdges);
+  AddFieldValue(output, "FeatureCurves", result.featureCurves);
+  AddFieldValue(output, "Corners", result.corners);
+  AddFieldValue(output, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
+  return 1;
+}
+
+void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "RelaxationSteps: " << this->RelaxationSteps << "\n";
+  os << indent << "DensityFloor: " << this->DensityFloor << "\n";
+}

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkODTSurfaceRemesher
+ * @brief   Remeshes a closed triangle surface into near-equilateral triangles
+ *          whose size follows a density, keeping sharp edges and corners
+ *          exactly (Algorithm 1 step 1 of Chen et al. 2014).
+ *
+ * The boundary a tetrahedral mesher is given bounds the quality of its
+ * output. vtkODTSurfaceRemesher turns a raw surface (CAD or scan STL: long
+ * thin triangles, uneven sizes, sharp edges) into one of the same shape whose
+ * vertices follow the surface density ρ_s (edge length ∝ ρ_s^(-1/4), as in a
+ * 2D centroidal Voronoi tessellation) and whose triangles are close to
+ * equilateral. Method (odtSurfaceRemesher.h): adaptive isotropic remeshing
+ * (edge splits, collapses, Delaunay flips) whose relaxation is the Lloyd step
+ * of the density-weighted restricted CVT, every vertex projected back onto
+ * the input; edges whose normals differ by more than FeatureAngle are sharp
+ * features: their vertices stay on them and their corners are kept exactly.
+ * vtkODTMesher runs the same remesher first with RemeshBoundary on.
+ *
+ * Ports:
+ * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
+ *   free surface (polygons are triangulated, coincident points merged, the
+ *   orientation repaired with a warning).
+ * - input 1 (optional): vtkImageData density grid read by cubic B-spline
+ *   interpolation. Its `SurfaceDensity` point array is ρ_s when present (as
+ *   made by vtkODTSizingField); otherwise ρ_s = ρ^(4/5) of the array selected
+ *   with SetInputArrayToProcess(0, 1, 0, FIELD_ASSOCIATION_POINTS, name)
+ *   (default the active scalars), the surface density matching a volume
+ *   density ρ. Without it ρ_s ≡ 1.
+ * - output 0: vtkPolyData of triangles, closed, manifold and outward oriented
+ *   (checked, including self-intersections: if the check fails the output is
+ *   empty and an error says why). Point array `FeatureType` (0 on a face,
+ *   1 on a feature curve, 2 corner), cell array `MinAngle` (degrees), field
+ *   data `MinTriangleAngle`, `MeanMinTriangleAngle` (the mean over triangles
+ *   of their smallest angle), the same for the input (`InputMinTriangleAngle`,
+ *   `InputMeanMinTriangleAngle`), `FeatureEdges`, `FeatureCurves`, `Corners`
+ *   and `TargetEdgeLength` (the edge length where ρ_s is largest).
+ *
+ * Bad input (empty, non-finite, open, non-manifold, self-intersecting, an
+ * invalid density array) gives a vtkErrorMacro message and an empty output.
+ * Progress is reported once per iteration; AbortExecute stops at the next one
+ * with an empty output.
+ */
+#ifndef vtkODTSurfaceRemesher_h
+#define vtkODTSurfaceRemesher_h
+
+#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKFILTERSODT_EXPORT vtkODTSurfaceRemesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkODTSurfaceRemesher* New();
+  vtkTypeMacro(vtkODTSurfaceRemesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Number of output vertices wanted (met within a few percent). Ignored
+   * when TargetEdgeLength > 0. Default 2000, range [4, VTK_INT_MAX].
+   */
+  vtkSetClampMacro(NumberOfSurfacePoints, int, 4, VTK_INT_MAX);
+  vtkGetMacro(NumberOfSurfacePoints, int);
+  ///@}
+
+  ///@{
+  /**
+   * Edge length where ρ_s is largest, in the input's units; 0 (default)
+   * derives it from NumberOfSurfacePoints. Range [0, VTK_DOUBLE_MAX].
+   */
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * An edge whose two triangles' normals differ by more than this angle
+   * (degrees) is a sharp feature, as in vtkFeatureEdges. Default 60, range
+   * [0, 180].
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Split / collapse / flip / relax iterations. Default 10, range [1, 1000].
+   */
+  vtkSetClampMacro(NumberOfIterations, int, 1, 1000);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Lloyd relaxation sweeps per iteration. Default 5, range [1, 100].
+   */
+  vtkSetClampMacro(RelaxationSteps, int, 1, 100);
+  vtkGetMacro(RelaxationSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Interpolated density values below DensityFloor × max(ρ) are raised to
+   * it (cubic splines can undershoot to zero or below). Default 1e-6, range
+   * [1e-12, 1].
+   */
+  vtkSetClampMacro(DensityFloor, double, 1e-12, 1.0);
+  vtkGetMacro(DensityFloor, double);
+  ///@}
+
+  /// Set the density grid (input port 1).
+  void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
+
+protected:
+  vtkODTSurfaceRemesher();
+  ~vtkODTSurfaceRemesher() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfSurfacePoints = 2000;
+  double TargetEdgeLength = 0.0;
+  double FeatureAngle = 60.0;
+  int NumberOfIterations = 10;
+  int RelaxationSteps = 5;
+  double DensityFloor = 1e-6;
+
+private:
+  vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;
+  void operator=(const vtkODTSurfaceRemesher&) = delete;
+};
+
+#endif
