@@ -326,6 +326,59 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RemeshBoundary"
+                         label="Remesh Boundary"
+                         command="SetRemeshBoundary"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Remesh the boundary first (Algorithm 1 step 1, as the ODT Surface
+          Remesher does): near-equilateral triangles whose size follows the
+          density (the grid's SurfaceDensity array when present, else
+          density^(4/5)), sharp edges kept exactly. Turn it on for raw CAD or
+          scan surfaces, whose thin triangles otherwise end up in slivers.
+          Off: the input triangles are the boundary of the output.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfSurfacePoints"
+                         label="Number Of Surface Points"
+                         command="SetNumberOfSurfacePoints"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="10000000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshBoundary" value="1"/>
+        </Hints>
+        <Documentation>
+          Number of boundary vertices of the remeshed surface. 0 matches the
+          number of interior points, so that boundary and interior edges have
+          the same length where they meet.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FeatureAngle"
+                            label="Feature Angle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="60"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshBoundary" value="1"/>
+        </Hints>
+        <Documentation>
+          Sharp edges kept by the boundary remeshing: input edges whose two
+          triangles' normals differ by more than this angle (degrees).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Boundary">
+        <Property name="RemeshBoundary"/>
+        <Property name="NumberOfSurfacePoints"/>
+        <Property name="FeatureAngle"/>
+      </PropertyGroup>
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>

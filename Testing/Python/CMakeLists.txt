@@ -17,6 +17,13 @@ add_test(NAME pv.plugin
           --data ${odt_data_dir})
 set_tests_properties(pv.plugin PROPERTIES TIMEOUT 300)
 
+# pv.remesher: the ODTSurfaceRemesher proxy and ODTMesher's RemeshBoundary.
+add_test(NAME pv.remesher
+  COMMAND ${PVBATCH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_remesher.py
+          --plugin $<TARGET_FILE:ODTMesh>
+          --data ${odt_data_dir})
+set_tests_properties(pv.remesher PROPERTIES TIMEOUT 300)
+
 # pv.gui: the real ParaView GUI under Xvfb (needs both programs).
 if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
   add_test(NAME pv.gui

@@ -112,7 +112,7 @@ def cell_array(mesh, name):
 SUMMARY = {
     # key: (regex on stdout, what it is)
     "vertices/tets": r"^output\s+(\d+) vertices, (\d+) tetrahedra(?: \((\d+) Steiner points\))?\s*$",
-    "boundary": r"^boundary\s+(\d+) vertices, (\d+) triangles\s*$",
+    "boundary": r"^boundary\s+(\d+) vertices, (\d+) triangles( \(remeshed\))?\s*$",
     "iterations": r"^iterations\s+(\d+), stopped: (.+)$",
     "energy": r"^ODT energy\s+(\S+)\s*$",
     "radius ratio": r"^radius ratio\s+average (\S+), minimum (\S+)\s*$",
@@ -320,6 +320,27 @@ def write_open_surface(data, path):
               "inline binary", path)
 
 
+def test_remesh_boundary(args, tmp):
+    print("--- odtmesh --remesh-boundary on the CAD-style cad_cylinder.vtp")
+    src = os.path.join(args.data, "cad_cylinder.vtp")
+    out = os.path.join(tmp, "cad_cylinder.vtu")
+    p = run([args.odtmesh, src, "--points", "600", "--optimizer", "lbfgs", "--max-iterations", "30",
+             "--remesh-boundary", "--surface-points", "700", "-o", out])
+    print(p.stdout, end="")
+    check(p.returncode == 0, "--remesh-boundary: exit status 0", "status %d, stderr %r" % (p.returncode,
+                                                                                           p.stderr.strip()[-300:]))
+    s = parse_summary(p.stdout)
+    if check(s["boundary"] is not None, "--remesh-boundary: the summary has a boundary line"):
+        nb = int(s["boundary"].group(1))
+        check(abs(nb - 700) <= 70 and "(remeshed)" in s["boundary"].group(0),
+              "--remesh-boundary: about 700 boundary vertices (--surface-points), marked remeshed",
+              s["boundary"].group(0).strip())
+    if os.path.exists(out):
+        mesh = read_mesh(out)
+        vol = cell_array(mesh, "Volume")
+        check(vol is not None and float(vol.min()) > 0, "--remesh-boundary: every tet has a positive volume")
+
+
 def test_errors(args, tmp):
     print("--- errors: each must exit non-zero with one 'odtmesh: error:' line on stderr")
     cube = os.path.join(args.data, "cube_coarse.vtp")
@@ -336,6 +357,9 @@ def test_errors(args, tmp):
         ("missing density grid", [cube, "--density", os.path.join(tmp, "no_such_grid.vti"), "-o", out], 1,
          "no_such_grid.vti"),
         ("open surface", [open_vtp, "--points", "50", "-o", out], 1, "open surface"),
+        ("--surface-points without --remesh-boundary", [cube, "--surface-points", "500", "-o", out], 2,
+         "--remesh-boundary"),
+        ("open surface, remeshed", [open_vtp, "--remesh-boundary", "-o", out], 1, "open surface"),
     ]
     for what, argv, code, mention in cases:
         if os.path.exists(out):
@@ -384,6 +408,7 @@ def main():
     uniform = None
     for name, fn in (("uniform", lambda: test_uniform(args, tmp)),
                      ("density", lambda: test_density(args, tmp)),
+                     ("remesh boundary", lambda: test_remesh_boundary(args, tmp)),
                      ("errors", lambda: test_errors(args, tmp))):
         try:
             result = fn()
