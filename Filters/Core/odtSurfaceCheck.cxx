@@ -681,6 +681,10 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
           firstS = s;
           firstT = t;
         }
+        if (report.intersectingPairs.size() < 1000)
+        {
+          report.intersectingPairs.push_back({ static_cast<int>(s), static_cast<int>(t) });
+        }
       }
     }
     begin = end;

@@ -51,6 +51,7 @@
 
 #include "odtTypes.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,8 @@ struct SurfaceReport
   int nonManifoldVertices = 0; ///< vertices whose triangles form more than one fan
   int degenerateTriangles = 0; ///< triangles of (near-)zero area
   int selfIntersections = 0;   ///< pairs of triangles that intersect improperly
+  /// The first (up to 1000) of those pairs, as triangle indices.
+  std::vector<std::array<int, 2>> intersectingPairs;
   int components = 0;          ///< connected components (through shared edges)
 
   /// Triangles re-oriented to agree with the rest of their component.

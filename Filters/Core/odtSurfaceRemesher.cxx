@@ -10,8 +10,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -118,16 +116,20 @@ public:
   std::vector<int> Owner; ///< per input vertex: patch (Face), curve (Feature), -1 (Corner)
   int Patches = 0;
 
-  ReferenceSurface(const SurfaceMesh& surface, double featureAngle)
+  /// Feature networks shorter than `shortestFeature` in all are dropped.
+  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature)
     : Points(surface.points)
     , Triangles(surface.triangles)
   {
-    this->FindFeatures(featureAngle);
+    this->FindFeatures(featureAngle, shortestFeature);
     this->BuildGrid();
   }
 
-  Vec3 ProjectToPatch(const Vec3& p, int patch) const
+  /// Closest point of the patch; `normal` (if given) receives the unit
+  /// normal of the input triangle it lies on.
+  Vec3 ProjectToPatch(const Vec3& p, int patch, Vec3* normal = nullptr) const
   {
+    int bestTriangle = -1;
     int c[3];
     this->CellOf(p, c);
     double best = std::numeric_limits<double>::infinity();
@@ -159,6 +161,7 @@ public:
               {
                 best = d;
                 bestPoint = q;
+                bestTriangle = t;
               }
             }
           }
@@ -168,6 +171,11 @@ public:
       {
         break;
       }
+    }
+    if (normal && bestTriangle >= 0)
+    {
+      const Triangle& tri = this->Triangles[bestTriangle];
+      *normal = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).normalized();
     }
     return bestPoint;
   }
@@ -205,7 +213,7 @@ private:
     }
   }
 
-  void FindFeatures(double featureAngle)
+  void FindFeatures(double featureAngle, double shortestFeature)
   {
     const int nt = static_cast<int>(this->Triangles.size());
     const int np = static_cast<int>(this->Points.size());
@@ -241,6 +249,83 @@ private:
         featureNeighbours[a].push_back(b);
         featureNeighbours[b].push_back(a);
       }
+    }
+    // Noise, not features: chains that end without meeting another feature
+    // (pruned from their free end; a CAD part's sharp edges form closed
+    // networks) and networks shorter in all than `shortestFeature` (a
+    // scan's spikes and pits). Both are what a 60° test finds on scanned or
+    // organic surfaces, whose corners would otherwise pin tiny triangles.
+    {
+      auto removeEdge = [&](int a, int b) {
+        auto& na = featureNeighbours[a];
+        na.erase(std::find(na.begin(), na.end(), b));
+        auto& nb = featureNeighbours[b];
+        nb.erase(std::find(nb.begin(), nb.end(), a));
+      };
+      std::vector<int> ends;
+      for (int v = 0; v < np; ++v)
+      {
+        if (featureNeighbours[v].size() == 1)
+        {
+          ends.push_back(v);
+        }
+      }
+      while (!ends.empty())
+      {
+        const int v = ends.back();
+        ends.pop_back();
+        if (featureNeighbours[v].size() != 1)
+        {
+          continue;
+        }
+        const int u = featureNeighbours[v][0];
+        removeEdge(v, u);
+        if (featureNeighbours[u].size() == 1)
+        {
+          ends.push_back(u);
+        }
+      }
+      std::vector<int> component(np, -1);
+      std::vector<double> length;
+      for (int seed = 0; seed < np; ++seed)
+      {
+        if (featureNeighbours[seed].empty() || component[seed] >= 0)
+        {
+          continue;
+        }
+        const int c = static_cast<int>(length.size());
+        length.push_back(0.0);
+        std::vector<int> stack{ seed };
+        component[seed] = c;
+        while (!stack.empty())
+        {
+          const int v = stack.back();
+          stack.pop_back();
+          for (int u : featureNeighbours[v])
+          {
+            length[c] += 0.5 * (this->Points[u] - this->Points[v]).norm(); // each edge seen twice
+            if (component[u] < 0)
+            {
+              component[u] = c;
+              stack.push_back(u);
+            }
+          }
+        }
+      }
+      for (int v = 0; v < np; ++v)
+      {
+        if (component[v] >= 0 && length[component[v]] < shortestFeature)
+        {
+          featureNeighbours[v].clear();
+        }
+      }
+      featureEdges.erase(std::remove_if(featureEdges.begin(), featureEdges.end(),
+                           [&](EdgeKey k) {
+                             const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+                             const auto& na = featureNeighbours[a];
+                             return std::find(na.begin(), na.end(), b) == na.end();
+                           }),
+        featureEdges.end());
     }
     std::sort(featureEdges.begin(), featureEdges.end()); // deterministic curve numbering
 
@@ -492,16 +577,39 @@ struct WorkMesh
   }
 };
 
-/// L(x) = c·(ρ_s(x)/ρ_ref)^(-1/4).
+/// L(x) = c·(ρ_s(x)/ρ_ref)^(-1/4), times the refinement of the spots where
+/// a first result intersected itself.
 struct Sizing
 {
+  struct Spot
+  {
+    Vec3 centre;
+    double radius;
+    double factor; ///< at the centre; 1 at the radius, linear in between
+  };
   const DensityField& Density;
   double Reference;
   double C;
+  /// One list per refinement round; rounds compound, spots of a round do not.
+  std::vector<std::vector<Spot>> Spots;
   double operator()(const Vec3& x) const
   {
     const double rho = std::max(this->Density.Evaluate(x), 1e-300);
-    return this->C * std::pow(rho / this->Reference, -0.25);
+    double scale = 1.0;
+    for (const std::vector<Spot>& round : this->Spots)
+    {
+      double local = 1.0;
+      for (const Spot& s : round)
+      {
+        const double d = (x - s.centre).norm();
+        if (d < s.radius)
+        {
+          local = std::min(local, s.factor + (1.0 - s.factor) * d / s.radius);
+        }
+      }
+      scale *= local;
+    }
+    return scale * this->C * std::pow(rho / this->Reference, -0.25);
   }
 };
 
@@ -510,8 +618,8 @@ class Remesher
 public:
   Remesher(const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters)
     : Parameters(parameters)
-    , Reference(input, parameters.featureAngle)
-    , Size{ density, std::max(density.UpperBound(), 1e-300), 1.0 }
+    , Reference(input, parameters.featureAngle, 2.0 * InitialEdgeLength(input, density, parameters))
+    , Size{ density, std::max(density.UpperBound(), 1e-300), 1.0, {} }
   {
     WorkMesh& w = this->Mesh;
     w.X = input.points;
@@ -531,26 +639,31 @@ public:
     }
     w.Feature = this->Reference.FeatureCurve;
 
+    this->Size.C = InitialEdgeLength(input, density, parameters);
+    this->AdjustCount = !(parameters.targetEdgeLength > 0.0);
+  }
+
+  /// c: the target length, or the one that gives numberOfPoints vertices.
+  static double InitialEdgeLength(
+    const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters)
+  {
     if (parameters.targetEdgeLength > 0.0)
     {
-      this->Size.C = parameters.targetEdgeLength;
-      this->AdjustCount = false;
+      return parameters.targetEdgeLength;
     }
-    else
+    // An equilateral mesh of edge L has √3/2·L² of area per vertex:
+    // N = ∫ 2/(√3 L²) dA = 2/(√3 c²) ∫ (ρ/ρ_ref)^(1/2) dA.
+    const double reference = std::max(density.UpperBound(), 1e-300);
+    double integral = 0.0;
+    for (const Triangle& t : input.triangles)
     {
-      // An equilateral mesh of edge L has √3/2·L² of area per vertex:
-      // N = ∫ 2/(√3 L²) dA = 2/(√3 c²) ∫ (ρ/ρ_ref)^(1/2) dA.
-      double integral = 0.0;
-      for (const Triangle& t : input.triangles)
-      {
-        const Vec3& a = input.points[t[0]];
-        const Vec3& b = input.points[t[1]];
-        const Vec3& c = input.points[t[2]];
-        const double area = 0.5 * AreaVector(a, b, c).norm();
-        integral += area * std::sqrt(std::max(density.Evaluate((a + b + c) / 3.0), 0.0) / this->Size.Reference);
-      }
-      this->Size.C = std::sqrt(2.0 / std::sqrt(3.0) * integral / parameters.numberOfPoints);
+      const Vec3& a = input.points[t[0]];
+      const Vec3& b = input.points[t[1]];
+      const Vec3& c = input.points[t[2]];
+      const double area = 0.5 * AreaVector(a, b, c).norm();
+      integral += area * std::sqrt(std::max(density.Evaluate((a + b + c) / 3.0), 0.0) / reference);
     }
+    return std::sqrt(2.0 / std::sqrt(3.0) * integral / parameters.numberOfPoints);
   }
 
   SurfaceRemeshResult Run(RemeshVisitor* visitor)
@@ -567,19 +680,11 @@ public:
         result.error = "aborted";
         return result;
       }
-      for (int pass = 0; pass < 10 && this->SplitLongEdges() > 0; ++pass)
+      this->Iterate();
+      if (it == 0)
       {
+        this->Jitter(); // after the first splits have made face vertices
       }
-      // Collapses are done on an independent set of edges per pass.
-      for (int pass = 0; pass < 20 && this->CollapseEdges() > 0; ++pass)
-      {
-      }
-      this->FlipToDelaunay();
-      for (int s = 0; s < this->Parameters.relaxationSteps; ++s)
-      {
-        this->Relax();
-      }
-      this->FlipToDelaunay();
       // The count follows c⁻²: correct c while there are iterations left to
       // settle the mesh at the corrected size.
       if (this->AdjustCount && it >= 1 && it + 3 < iterations)
@@ -588,17 +693,80 @@ public:
         this->Size.C *= std::sqrt(std::clamp(ratio, 0.25, 4.0));
       }
       result.iterations = it + 1;
-      if (std::getenv("ODT_REMESH_DEBUG"))
-      {
-        std::fprintf(stderr, "iteration %d: %d vertices, c = %g\n", it, this->Mesh.AliveVertices(), this->Size.C);
-      }
       if (visitor)
       {
-        visitor->OnProgress(static_cast<double>(it + 1) / iterations);
+        visitor->OnProgress(static_cast<double>(it + 1) / (iterations + 1));
       }
     }
-    // Clean-up: remove what is left of the worst triangles, then settle.
-    for (int round = 0; round < 3; ++round)
+    this->CleanUp();
+    result.targetEdgeLength = this->Size.C;
+    this->Compact(result);
+    return result;
+  }
+
+  /**
+   * Where the result intersects itself (the input has details, such as a
+   * thin tunnel, smaller than the target edge length), halves the edge
+   * length around the intersecting triangles of `result` and remeshes a few
+   * more iterations. `result` is replaced by the new output.
+   */
+  void RefineAround(const std::vector<std::array<int, 2>>& pairs, SurfaceRemeshResult& result)
+  {
+    std::vector<Sizing::Spot> round;
+    for (const auto& pair : pairs)
+    {
+      for (int t : pair)
+      {
+        const Triangle& tri = result.surface.triangles[t];
+        const Vec3 centre =
+          (result.surface.points[tri[0]] + result.surface.points[tri[1]] + result.surface.points[tri[2]]) / 3.0;
+        round.push_back({ centre, 4.0 * this->Size(centre), 0.5 });
+      }
+    }
+    this->Size.Spots.push_back(std::move(round));
+    for (int it = 0; it < 4; ++it)
+    {
+      this->Iterate();
+    }
+    this->CleanUp();
+    SurfaceRemeshResult refined;
+    refined.featureEdges = result.featureEdges;
+    refined.featureCurves = result.featureCurves;
+    refined.iterations = result.iterations + 4;
+    refined.targetEdgeLength = result.targetEdgeLength;
+    this->Compact(refined);
+    result = std::move(refined);
+  }
+
+private:
+  SurfaceRemeshParameters Parameters;
+  ReferenceSurface Reference;
+  Sizing Size;
+  bool AdjustCount = true;
+  WorkMesh Mesh;
+
+  /// One remeshing iteration: split, collapse, flip, relax, flip.
+  void Iterate()
+  {
+    for (int pass = 0; pass < 10 && this->SplitLongEdges() > 0; ++pass)
+    {
+    }
+    // Collapses are done on an independent set of edges per pass.
+    for (int pass = 0; pass < 20 && this->CollapseEdges() > 0; ++pass)
+    {
+    }
+    this->FlipToDelaunay();
+    for (int s = 0; s < this->Parameters.relaxationSteps; ++s)
+    {
+      this->Relax();
+    }
+    this->FlipToDelaunay();
+  }
+
+  /// Removes what is left of the worst triangles, then settles.
+  void CleanUp()
+  {
+    for (int round = 0; round < 5; ++round)
     {
       const int removed = this->CollapseEdges(true);
       for (int s = 0; s < this->Parameters.relaxationSteps; ++s)
@@ -611,17 +779,7 @@ public:
         break;
       }
     }
-    result.targetEdgeLength = this->Size.C;
-    this->Compact(result);
-    return result;
   }
-
-private:
-  SurfaceRemeshParameters Parameters;
-  ReferenceSurface Reference;
-  Sizing Size;
-  bool AdjustCount = true;
-  WorkMesh Mesh;
 
   int SplitLongEdges()
   {
@@ -644,16 +802,17 @@ private:
           continue;
         }
         auto f = w.Feature.find(k);
-        if (f != w.Feature.end())
+        const bool feature = f != w.Feature.end();
+        const int owner = feature ? f->second : w.TriPatch[t];
+        const Vec3 q = feature ? this->Reference.ProjectToCurve(m, owner) : this->Reference.ProjectToPatch(m, owner);
+        // A midpoint whose closest input point is far from it (the input
+        // folds back there) would make longer edges, not shorter: keep the edge.
+        if ((q - m).norm() > 0.25 * (w.X[a] - w.X[b]).norm())
         {
-          midpoint[k] =
-            w.AddVertex(this->Reference.ProjectToCurve(m, f->second), SurfaceVertexKind::Feature, f->second);
+          midpoint[k] = -1;
+          continue;
         }
-        else
-        {
-          const int patch = w.TriPatch[t];
-          midpoint[k] = w.AddVertex(this->Reference.ProjectToPatch(m, patch), SurfaceVertexKind::Face, patch);
-        }
+        midpoint[k] = w.AddVertex(q, feature ? SurfaceVertexKind::Feature : SurfaceVertexKind::Face, owner);
       }
     }
     int splits = 0;
@@ -762,7 +921,7 @@ private:
             candidates.push_back({ l, std::min(a, b), std::max(a, b) });
           }
         }
-        if (improveAngles && MinAngle(w.X[t[0]], w.X[t[1]], w.X[t[2]]) < 30.0 * Degree)
+        if (improveAngles && MinAngle(w.X[t[0]], w.X[t[1]], w.X[t[2]]) < 34.0 * Degree)
         {
           int shortest = 0;
           for (int i = 1; i < 3; ++i)
@@ -984,7 +1143,8 @@ private:
       keys.push_back(e.first);
     }
     std::sort(keys.begin(), keys.end());
-    const double flat = std::cos(20.0 * Degree);
+    const double flat = std::cos(45.0 * Degree);
+    const double flatGap = 0.05;
     int flips = 0;
     for (int pass = 0; pass < 10; ++pass)
     {
@@ -1030,12 +1190,20 @@ private:
         {
           continue;
         }
+        // The flip replaces the surface over the quad by the other pair of
+        // triangles: allowed when both pairs are close, i.e. when the two
+        // diagonals nearly meet (distance between their lines, relative to
+        // the new diagonal; 0 for a planar quad), and when the new triangles
+        // face the same way as the old pair. This does not depend on the
+        // normals of thin triangles, so caps can be flipped away.
         const Vec3 n0 = AreaVector(xa, xb, xc), n1 = AreaVector(xb, xa, xd);
         const Vec3 m0 = AreaVector(xc, xa, xd), m1 = AreaVector(xd, xb, xc);
-        if (CosAngle(n0, n1) < flat || CosAngle(m0, m1) < flat || CosAngle(m0, n0 + n1) < flat ||
-          CosAngle(m1, n0 + n1) < flat)
+        const Vec3 across = (xb - xa).cross(xd - xc);
+        const double gap = across.norm() > 0.0 ? std::abs((xc - xa).dot(across)) / across.norm() : 0.0;
+        if (gap > flatGap * std::min((xb - xa).norm(), (xd - xc).norm()) || CosAngle(m0, n0 + n1) < flat ||
+          CosAngle(m1, n0 + n1) < flat || CosAngle(m0, m1) < flat)
         {
-          continue; // not flat enough: the flip would change the shape
+          continue; // the flip would change the shape
         }
         w.Tris[t0] = { c, a, d };
         w.Tris[t1] = { d, b, c };
@@ -1107,7 +1275,14 @@ private:
         n.normalize();
         Vec3 d = g / mass - w.X[v];
         d -= n.dot(d) * n;
-        next[v] = this->Reference.ProjectToPatch(w.X[v] + d, w.Owner[v]);
+        Vec3 landed = n;
+        const Vec3 q = this->Reference.ProjectToPatch(w.X[v] + d, w.Owner[v], &landed);
+        // Where the input folds back closer than the step (a thin sheet, a
+        // tunnel), the closest point can be on the other side: not a move.
+        if (landed.dot(n) > 0.5)
+        {
+          next[v] = q;
+        }
       }
       else
       {
@@ -1142,16 +1317,23 @@ private:
         }
       }
     }
-    // Undo the moves that would fold a triangle (simultaneous moves of
-    // neighbours can), a few times since undoing can fold another.
+    this->ApplyMoves(next);
+  }
+
+  /// Moves the vertices to `next`, except those whose move would fold a
+  /// triangle (simultaneous moves of neighbours can); repeated a few times
+  /// since undoing one move can fold another triangle.
+  void ApplyMoves(std::vector<Vec3>& next)
+  {
+    WorkMesh& w = this->Mesh;
     for (int round = 0; round < 4; ++round)
     {
       bool undone = false;
-      for (std::size_t t = 0; t < w.Tris.size(); ++t)
+      for (const Triangle& tri : w.Tris)
       {
-        const Triangle& tri = w.Tris[t];
+        const Vec3 before = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
         const Vec3 after = AreaVector(next[tri[0]], next[tri[1]], next[tri[2]]);
-        if (CosAngle(triArea[t], after) < 0.5)
+        if (CosAngle(before, after) < 0.5)
         {
           for (int x : tri)
           {
@@ -1166,6 +1348,27 @@ private:
       }
     }
     w.X.swap(next);
+  }
+
+  /// Random moves of the face vertices by up to a fifth of the local edge
+  /// length (fixed seed: the output is reproducible). Splitting a regular
+  /// input gives a regular right-triangle grid, which is a stationary point
+  /// of the Lloyd iteration; this lets the relaxation leave it for the
+  /// near-equilateral arrangement.
+  void Jitter()
+  {
+    WorkMesh& w = this->Mesh;
+    Random random(20090101);
+    std::vector<Vec3> next = w.X;
+    for (std::size_t v = 0; v < w.X.size(); ++v)
+    {
+      const Vec3 offset(random.Uniform(-1.0, 1.0), random.Uniform(-1.0, 1.0), random.Uniform(-1.0, 1.0));
+      if (w.Alive[v] && w.Kind[v] == SurfaceVertexKind::Face)
+      {
+        next[v] = this->Reference.ProjectToPatch(w.X[v] + 0.2 * this->Size(w.X[v]) * offset, w.Owner[v]);
+      }
+    }
+    this->ApplyMoves(next);
   }
 
   void Compact(SurfaceRemeshResult& result)
@@ -1271,19 +1474,27 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
     return result;
   }
   // Never pass a broken surface on: the same checks as the mesher's input.
-  if (std::getenv("ODT_REMESH_NOCHECK"))
+  // Self-intersections (input details below the target size) are refined
+  // away locally, up to three times.
+  for (int attempt = 0;; ++attempt)
   {
-    result.after = SummarizeTriangleAngles(result.surface);
-    return result;
-  }
-  SurfaceMesh checked = result.surface;
-  const SurfaceReport report = CheckAndRepairSurface(checked);
-  if (!report.ok || report.reorientedTriangles > 0 || report.flipped)
-  {
-    result.error = "the remeshed surface failed its check (" +
-      (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
-    result.surface = {};
-    return result;
+    SurfaceMesh checked = result.surface;
+    const SurfaceReport report = CheckAndRepairSurface(checked);
+    if (report.ok && report.reorientedTriangles == 0 && !report.flipped)
+    {
+      break;
+    }
+    if (report.ok || report.selfIntersections == 0 || attempt == 3)
+    {
+      result.error = "the remeshed surface failed its check (" +
+        (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
+      result.surface = {};
+      return result;
+    }
+    const TriangleAngleSummary before = result.before;
+    remesher.RefineAround(report.intersectingPairs, result);
+    result.before = before;
+    ++result.refinements;
   }
   result.after = SummarizeTriangleAngles(result.surface);
   return result;

@@ -124,6 +124,9 @@ struct SurfaceRemeshResult
   int featureCurves = 0; ///< curves they form
   int corners = 0;
   int iterations = 0;
+  /// Times the output intersected itself and was refined around the
+  /// intersections (at most 3; see RemeshSurface).
+  int refinements = 0;
   double targetEdgeLength = 0.0; ///< c, the edge length where ρ_s is largest
   TriangleAngleSummary before, after;
 };
@@ -133,7 +136,11 @@ struct SurfaceRemeshResult
  * left by CheckAndRepairSurface), with density `density` (ρ_s, evaluated at
  * the surface's coordinates, which should be normalised as the rest of the
  * core's). The output is checked to be closed, manifold, oriented and free of
- * self-intersections; if not, `error` says so.
+ * self-intersections. Self-intersections happen where the input has details
+ * (a thin tunnel, two sheets closer than the edge length) that the target
+ * size cannot resolve: the edge length is then halved around them and a few
+ * more iterations run, up to three times. If the output still fails the
+ * check, `error` says why and the surface is empty.
  */
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
   const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor = nullptr);

@@ -28,3 +28,13 @@ target_compile_options(odt_table1 PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -
 # fails to produce a mesh or a finite error. Timings are not checked.
 add_test(NAME bench.table1_reduced COMMAND odt_table1 --vertices 400 --rounds 2)
 set_tests_properties(bench.table1_reduced PROPERTIES TIMEOUT 300)
+
+# The boundary remesher: time, memory, triangle angles before/after, and the
+# slivers of the tet meshes of the raw and the remeshed surface.
+add_executable(odt_remesh_benchmark odt_remesh_benchmark.cxx)
+target_link_libraries(odt_remesh_benchmark PRIVATE
+  odtcore
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML
+  VTK::ImagingCore)
