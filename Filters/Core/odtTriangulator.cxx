@@ -11,6 +11,8 @@ namespace odt
 namespace detail
 {
 bool TetGenTerminateReplaced(); // odtTetGenTerminate.cxx
+/// Runs function(data); false if it called abort() (a failed TetGen assertion).
+bool RunCatchingAbort(void (*function)(void*), void* data); // odtTetGenTerminate.cxx
 }
 
 std::string TetGenErrorMessage(int code)
@@ -99,27 +101,47 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  char switches[] = "pYQ";
-  try
+  struct Call
   {
-    tetrahedralize(switches, &in, &out);
-  }
-  catch (int code)
+    tetgenio* in;
+    tetgenio* out;
+    bool failed = false;
+    std::string message;
+  } call{ &in, &out, false, {} };
+  auto run = [](void* data) {
+    Call& c = *static_cast<Call*>(data);
+    char switches[] = "pYQ";
+    try
+    {
+      tetrahedralize(switches, c.in, c.out);
+    }
+    catch (int code)
+    {
+      c.failed = true;
+      c.message = TetGenErrorMessage(code);
+    }
+    catch (const std::exception& e)
+    {
+      c.failed = true;
+      c.message = std::string("TetGen failed: ") + e.what();
+    }
+    catch (...)
+    {
+      c.failed = true;
+      c.message = "TetGen failed with an unknown exception";
+    }
+  };
+  if (!detail::RunCatchingAbort(run, &call))
   {
     result.status = TriangulationStatus::Failed;
-    result.message = TetGenErrorMessage(code);
+    result.message = "TetGen aborted on an internal assertion (a nearly degenerate boundary configuration; "
+                     "TetGen's message is on the standard error)";
     return result;
   }
-  catch (const std::exception& e)
+  if (call.failed)
   {
     result.status = TriangulationStatus::Failed;
-    result.message = std::string("TetGen failed: ") + e.what();
-    return result;
-  }
-  catch (...)
-  {
-    result.status = TriangulationStatus::Failed;
-    result.message = "TetGen failed with an unknown exception";
+    result.message = call.message;
     return result;
   }
 

@@ -88,7 +88,7 @@ void MeshAndReport(const char* what, const odt::SurfaceMesh& boundary, int point
   }
   const odt::QualitySummary q = odt::SummarizeQuality(r.mesh);
   std::printf("tets from %-9s %7d vertices %8d tets  %6.1f s  mean radius ratio %.4f  dihedral %.2f..%.2f  "
-              "%d below 10, %d below 20, %d below 15 (%d locked)\n",
+              "%d below 10, %d below 20; below 15: %d with a free vertex, %d locked (4 boundary vertices)\n",
     what, q.vertices, q.tets, t, q.meanRadiusRatio, q.minDihedral, q.maxDihedral, q.slivers10, q.slivers20,
     r.slivers, r.lockedSlivers);
 }
