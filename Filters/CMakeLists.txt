@@ -1,5 +1,6 @@
 set(classes
-  vtkODTMesher)
+  vtkODTMesher
+  vtkODTSizingField)
 
 vtk_module_add_module(ODT::FiltersODT
   CLASSES ${classes})

@@ -7,6 +7,7 @@ add_library(odtcore STATIC
   odtMesher.cxx
   odtQuality.cxx
   odtSampler.cxx
+  odtSizingField.cxx
   odtSliverPerturbation.cxx
   odtSurfaceCheck.cxx
   odtTetGenTerminate.cxx

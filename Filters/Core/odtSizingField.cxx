@@ -1,0 +1,733 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtSizingField.h"
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace odt
+{
+namespace detail
+{
+bool TetGenTerminateReplaced(); // odtTetGenTerminate.cxx
+}
+
+std::string TetGenErrorMessage(int code); // odtTriangulator.cxx
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+/// Static kd-tree for nearest-point queries (median split on the widest axis).
+class KdTree
+{
+public:
+  explicit KdTree(const std::vector<Vec3>& points)
+    : Points(points)
+    , Index(points.size())
+    , Axis(points.size(), 0)
+  {
+    for (size_t i = 0; i < this->Index.size(); ++i)
+    {
+      this->Index[i] = static_cast<int>(i);
+    }
+    this->Build(0, static_cast<int>(this->Index.size()));
+  }
+
+  /// Distance from q to the nearest point (infinity when empty).
+  double NearestDistance(const Vec3& q) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    this->Search(q, 0, static_cast<int>(this->Index.size()), best);
+    return std::sqrt(best);
+  }
+
+private:
+  static constexpr int Leaf = 8;
+
+  void Build(int lo, int hi)
+  {
+    if (hi - lo <= Leaf)
+    {
+      return;
+    }
+    Vec3 a = this->Points[this->Index[lo]], b = a;
+    for (int i = lo; i < hi; ++i)
+    {
+      a = a.cwiseMin(this->Points[this->Index[i]]);
+      b = b.cwiseMax(this->Points[this->Index[i]]);
+    }
+    int axis = 0;
+    (b - a).maxCoeff(&axis);
+    const int mid = (lo + hi) / 2;
+    std::nth_element(this->Index.begin() + lo, this->Index.begin() + mid, this->Index.begin() + hi,
+      [&](int p, int q) { return this->Points[p][axis] < this->Points[q][axis]; });
+    this->Axis[mid] = static_cast<unsigned char>(axis);
+    this->Build(lo, mid);
+    this->Build(mid + 1, hi);
+  }
+
+  void Search(const Vec3& q, int lo, int hi, double& best) const
+  {
+    if (hi - lo <= Leaf)
+    {
+      for (int i = lo; i < hi; ++i)
+      {
+        best = std::min(best, (this->Points[this->Index[i]] - q).squaredNorm());
+      }
+      return;
+    }
+    const int mid = (lo + hi) / 2;
+    const Vec3& p = this->Points[this->Index[mid]];
+    best = std::min(best, (p - q).squaredNorm());
+    const double diff = q[this->Axis[mid]] - p[this->Axis[mid]];
+    if (diff < 0)
+    {
+      this->Search(q, lo, mid, best);
+      if (diff * diff < best)
+      {
+        this->Search(q, mid + 1, hi, best);
+      }
+    }
+    else
+    {
+      this->Search(q, mid + 1, hi, best);
+      if (diff * diff < best)
+      {
+        this->Search(q, lo, mid, best);
+      }
+    }
+  }
+
+  const std::vector<Vec3>& Points;
+  std::vector<int> Index;
+  std::vector<unsigned char> Axis;
+};
+
+int Subdivisions(double length, double spacing)
+{
+  return std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
+}
+
+std::uint64_t EdgeKey(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+/// Upper bound of the number of samples SampleSurface() makes.
+double EstimateSampleCount(const SurfaceMesh& s, double h)
+{
+  double count = static_cast<double>(s.points.size());
+  for (const Triangle& t : s.triangles)
+  {
+    int n = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+      n = std::max(n, Subdivisions((s.points[t[(k + 1) % 3]] - s.points[t[k]]).norm(), h));
+    }
+    count += 0.5 * (n + 1.0) * (n + 2.0);
+  }
+  return count;
+}
+
+} // namespace
+
+std::string SizingFieldParameters::check() const
+{
+  if (!(this->featureScale > 0.0) || !std::isfinite(this->featureScale))
+  {
+    return "FeatureScale must be a positive number (got " + std::to_string(this->featureScale) + ")";
+  }
+  if (!(this->gradation > 0.0) || !std::isfinite(this->gradation))
+  {
+    return "Gradation must be a positive number (got " + std::to_string(this->gradation) + ")";
+  }
+  if (!(this->minimumSize >= 0.0) || !std::isfinite(this->minimumSize))
+  {
+    return "MinimumSize must be positive, or 0 for automatic (got " + std::to_string(this->minimumSize) + ")";
+  }
+  if (!(this->maximumSize >= 0.0) || !std::isfinite(this->maximumSize))
+  {
+    return "MaximumSize must be positive, or 0 for automatic (got " + std::to_string(this->maximumSize) + ")";
+  }
+  if (this->minimumSize > 0.0 && this->maximumSize > 0.0 && this->minimumSize > this->maximumSize)
+  {
+    return "MinimumSize (" + std::to_string(this->minimumSize) + ") is larger than MaximumSize (" +
+      std::to_string(this->maximumSize) + ")";
+  }
+  if (!(this->sampleSpacing >= 0.0) || !std::isfinite(this->sampleSpacing))
+  {
+    return "the surface sample spacing must be positive, or 0 for automatic (got " +
+      std::to_string(this->sampleSpacing) + ")";
+  }
+  if (!(this->creaseAngle >= 0.0 && this->creaseAngle <= 180.0))
+  {
+    return "the crease angle must be in [0, 180] degrees (got " + std::to_string(this->creaseAngle) + ")";
+  }
+  if (this->maximumSamples < 4)
+  {
+    return "the maximum number of surface samples must be at least 4";
+  }
+  return {};
+}
+
+SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double creaseAngle)
+{
+  SurfaceSamples out;
+  const int nv = static_cast<int>(surface.points.size());
+  const int nt = static_cast<int>(surface.triangles.size());
+  const auto& P = surface.points;
+  const auto unit = [](const Vec3& v) {
+    const double n = v.norm();
+    return n > 0.0 ? Vec3(v / n) : Vec3(0.0, 0.0, 1.0);
+  };
+  // Area-weighted normals: the cross product has twice the area as norm.
+  std::vector<Vec3> vertexNormal(nv, Vec3::Zero());
+  std::vector<Vec3> faceNormal(nt);
+  struct EdgeInfo
+  {
+    Vec3 sum;
+    int faces[2];
+  };
+  std::unordered_map<std::uint64_t, EdgeInfo> edgeNormal;
+  edgeNormal.reserve(3 * surface.triangles.size() / 2 + 1);
+  std::vector<int> fanStart(nv + 1, 0);
+  for (int f = 0; f < nt; ++f)
+  {
+    const Triangle& t = surface.triangles[f];
+    const Vec3 cr = (P[t[1]] - P[t[0]]).cross(P[t[2]] - P[t[0]]);
+    faceNormal[f] = cr;
+    for (int k = 0; k < 3; ++k)
+    {
+      vertexNormal[t[k]] += cr;
+      ++fanStart[t[k] + 1];
+      auto [it, inserted] = edgeNormal.try_emplace(EdgeKey(t[k], t[(k + 1) % 3]), EdgeInfo{ cr, { f, f } });
+      if (!inserted)
+      {
+        it->second.sum += cr;
+        it->second.faces[1] = f;
+      }
+    }
+  }
+  // Corner normals for the curved (Phong) sample positions: at each corner,
+  // the area-weighted normal of the triangles around the vertex within
+  // creaseAngle of this triangle (so that sharp edges stay sharp).
+  for (int v = 0; v < nv; ++v)
+  {
+    fanStart[v + 1] += fanStart[v];
+  }
+  std::vector<int> fan(fanStart[nv]);
+  {
+    std::vector<int> fill(fanStart.begin(), fanStart.end() - 1);
+    for (int f = 0; f < nt; ++f)
+    {
+      for (int v : surface.triangles[f])
+      {
+        fan[fill[v]++] = f;
+      }
+    }
+  }
+  const double cosCrease = std::cos(creaseAngle);
+  std::vector<std::array<Vec3, 3>> cornerNormal(nt);
+  for (int f = 0; f < nt; ++f)
+  {
+    const Vec3 nf = unit(faceNormal[f]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = surface.triangles[f][k];
+      Vec3 sum = Vec3::Zero();
+      for (int q = fanStart[v]; q < fanStart[v + 1]; ++q)
+      {
+        if (unit(faceNormal[fan[q]]).dot(nf) >= cosCrease)
+        {
+          sum += faceNormal[fan[q]];
+        }
+      }
+      cornerNormal[f][k] = unit(sum);
+    }
+  }
+  // Phong tessellation with shape factor 1/2: p* = p - 1/2 sum_i w_i ((p - p_i).n_i) n_i,
+  // which puts the edge midpoints of a sphere's inscribed polyhedron back on
+  // the sphere to leading order.
+  const auto phong = [&](int f, const double w[3]) {
+    const Triangle& t = surface.triangles[f];
+    const Vec3 p = w[0] * P[t[0]] + w[1] * P[t[1]] + w[2] * P[t[2]];
+    Vec3 d = Vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+      d += w[k] * (p - P[t[k]]).dot(cornerNormal[f][k]) * cornerNormal[f][k];
+    }
+    return Vec3(p - 0.5 * d);
+  };
+  // 1. The vertices used by triangles, in their order.
+  for (int v = 0; v < nv; ++v)
+  {
+    if (vertexNormal[v].squaredNorm() > 0.0)
+    {
+      out.points.push_back(P[v]);
+      out.normals.push_back(unit(vertexNormal[v]));
+    }
+  }
+  out.numberOfVertices = static_cast<int>(out.points.size());
+  // 2. Edge points, made at the first triangle meeting the edge (straight
+  // along a crease); 3. the interior lattice points of each triangle.
+  std::unordered_map<std::uint64_t, char> edgeDone;
+  edgeDone.reserve(edgeNormal.size());
+  for (int f = 0; f < nt; ++f)
+  {
+    const Triangle& t = surface.triangles[f];
+    int n = 1;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const int m = Subdivisions((P[b] - P[a]).norm(), h);
+      n = std::max(n, m);
+      if (!edgeDone.emplace(EdgeKey(a, b), 1).second)
+      {
+        continue;
+      }
+      const EdgeInfo& edge = edgeNormal[EdgeKey(a, b)];
+      const Vec3 normal = unit(edge.sum);
+      const bool crease = unit(faceNormal[edge.faces[0]]).dot(unit(faceNormal[edge.faces[1]])) < cosCrease;
+      for (int q = 1; q < m; ++q)
+      {
+        const double s = static_cast<double>(q) / m;
+        // Along the edge from a to b, in the order of the lower index.
+        const double along = a < b ? s : 1.0 - s;
+        double w[3] = { 0, 0, 0 };
+        w[k] = 1.0 - along;
+        w[(k + 1) % 3] = along;
+        out.points.push_back(crease ? Vec3((1.0 - along) * P[a] + along * P[b]) : phong(f, w));
+        out.normals.push_back(normal);
+      }
+    }
+    const Vec3 normal = unit(faceNormal[f]);
+    for (int i = 1; i < n; ++i)
+    {
+      for (int j = 1; i + j < n; ++j)
+      {
+        const double w[3] = { static_cast<double>(i) / n, static_cast<double>(j) / n,
+          static_cast<double>(n - i - j) / n };
+        out.points.push_back(phong(f, w));
+        out.normals.push_back(normal);
+      }
+    }
+  }
+  return out;
+}
+
+long DelaunayTetrahedraCount(const std::vector<Vec3>& points)
+{
+  static const bool replaced = detail::TetGenTerminateReplaced();
+  (void)replaced;
+  const Normalisation norm = Normalisation::FromPoints(points);
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const Vec3 u = norm.ToUnit(points[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = u[k];
+    }
+  }
+  char switches[] = "QJ";
+  try
+  {
+    tetrahedralize(switches, &in, &out);
+  }
+  catch (...)
+  {
+    return -1;
+  }
+  return out.numberoftetrahedra;
+}
+
+std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings)
+{
+  static const bool replaced = detail::TetGenTerminateReplaced();
+  (void)replaced;
+  const int n = static_cast<int>(samples.points.size());
+  if (n < 4)
+  {
+    return "fewer than 4 surface samples";
+  }
+  // --- Delaunay tetrahedralisation, in the unit box ------------------------
+  auto start = Clock::now();
+  const Normalisation norm = Normalisation::FromPoints(samples.points);
+  // The samples in the unit box, then 8 far-away dummy points (the corners of
+  // [-2, 2]^3) that bound the Voronoi cells of the samples on the convex hull:
+  // their outer poles are then far (about a unit) instead of at infinity,
+  // and samples that rounding puts just inside a flat hull face get a far
+  // outer pole too instead of the circumcentre of a flat tet next to them.
+  const int dummies = 8;
+  const int total = n + dummies;
+  std::vector<Vec3> unitPoints(total);
+  for (int i = 0; i < n; ++i)
+  {
+    unitPoints[i] = norm.ToUnit(samples.points[i]);
+  }
+  for (int d = 0; d < dummies; ++d)
+  {
+    unitPoints[n + d] = Vec3(d & 1 ? 2.0 : -2.0, d & 2 ? 2.0 : -2.0, d & 4 ? 2.0 : -2.0);
+  }
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = total;
+  in.pointlist = new REAL[3 * static_cast<size_t>(total)];
+  for (int i = 0; i < total; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = unitPoints[i][k];
+    }
+  }
+  // Q: quiet; J: keep every input point (no renumbering).
+  char switches[] = "QJ";
+  try
+  {
+    tetrahedralize(switches, &in, &out);
+  }
+  catch (int code)
+  {
+    return "Delaunay tetrahedralisation of the surface sample failed: " + TetGenErrorMessage(code);
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("Delaunay tetrahedralisation of the surface sample failed: ") + e.what();
+  }
+  catch (...)
+  {
+    return "Delaunay tetrahedralisation of the surface sample failed";
+  }
+  if (out.numberofpoints != total || out.numberoftetrahedra <= 0)
+  {
+    return "Delaunay tetrahedralisation of the surface sample failed (the samples are coplanar, or "
+           "TetGen dropped points)";
+  }
+  samples.tetrahedra = out.numberoftetrahedra;
+  if (timings)
+  {
+    timings->delaunay = Seconds(start);
+  }
+
+  // --- Poles ---------------------------------------------------------------
+  start = Clock::now();
+  std::vector<double> innerRadius2(n, -1.0), outerRadius2(n, -1.0);
+  std::vector<Vec3> innerPole(n), outerPole(n);
+  const int corners = out.numberofcorners;
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    const int* v = out.tetrahedronlist + static_cast<size_t>(corners) * t;
+    const Vec3& a = unitPoints[v[0]];
+    const Vec3 u = unitPoints[v[1]] - a, w1 = unitPoints[v[2]] - a, w2 = unitPoints[v[3]] - a;
+    const Vec3 uxv = u.cross(w1), vxw = w1.cross(w2), wxu = w2.cross(u);
+    const double det = u.dot(vxw);
+    if (det == 0.0)
+    {
+      continue;
+    }
+    const Vec3 c = a + (u.squaredNorm() * vxw + w1.squaredNorm() * wxu + w2.squaredNorm() * uxv) / (2.0 * det);
+    if (!c.allFinite() || c.norm() > 1e3)
+    {
+      continue; // (numerically) at infinity: not a usable pole
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const int s = v[k];
+      if (s >= n)
+      {
+        continue; // a dummy point
+      }
+      const Vec3 d = c - unitPoints[s];
+      const double r2 = d.squaredNorm();
+      if (d.dot(samples.normals[s]) < 0.0)
+      {
+        if (r2 > innerRadius2[s])
+        {
+          innerRadius2[s] = r2;
+          innerPole[s] = c;
+        }
+      }
+      else if (r2 > outerRadius2[s])
+      {
+        outerRadius2[s] = r2;
+        outerPole[s] = c;
+      }
+    }
+  }
+  samples.poles.clear();
+  for (int s = 0; s < n; ++s)
+  {
+    if (innerRadius2[s] >= 0.0)
+    {
+      samples.poles.push_back(norm.FromUnit(innerPole[s]));
+    }
+    if (outerRadius2[s] >= 0.0)
+    {
+      samples.poles.push_back(norm.FromUnit(outerPole[s]));
+    }
+  }
+  if (timings)
+  {
+    timings->poles = Seconds(start);
+  }
+  if (samples.poles.empty())
+  {
+    return "no Voronoi pole found for the surface sample";
+  }
+
+  // --- lfs: distance to the nearest pole -----------------------------------
+  start = Clock::now();
+  KdTree tree(samples.poles);
+  samples.lfs.resize(n);
+  for (int s = 0; s < n; ++s)
+  {
+    samples.lfs[s] = tree.NearestDistance(samples.points[s]);
+  }
+  if (timings)
+  {
+    timings->lfsSearch = Seconds(start);
+  }
+  return {};
+}
+
+/*
+ * Vector propagation. Each node x keeps a source sample src(x) and its value
+ * μ(x) = f_src(x)(x), with f_y(x) = base(y) + G·|x − y|. Nodes are seeded
+ * with the samples in their cell's corners and then processed in increasing
+ * order of value (Dijkstra, lazy deletion); processing a node a tries its
+ * source on each of its 26 neighbours b and takes it when f_src(a)(b) < μ(b).
+ *
+ * Lipschitz bound. Values only decrease. When μ(a) reaches its final value,
+ * a is pushed with it and later popped, so every neighbour b has tried
+ * src(a) at some point and, afterwards, μ(b) <= f_src(a)(b). By the triangle
+ * inequality f_y(b) <= f_y(a) + G·|a − b| for any y, hence
+ *   μ(b) <= f_src(a)(a) + G·|a − b| = μ(a) + G·|a − b|,
+ * and by symmetry |μ(a) − μ(b)| <= G·|a − b| for every pair of 26-neighbours
+ * (face, edge and body diagonals), up to the rounding of the evaluation.
+ * Clamping to [min, max] is 1-Lipschitz, so the clamped field keeps the bound.
+ */
+bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, double featureScale,
+  double gradation, double minimumSize, double maximumSize, std::vector<double>& sizing,
+  std::vector<double>& nodeLfs, const SizingProgress& progress)
+{
+  const int nx = grid.dimensions[0], ny = grid.dimensions[1], nz = grid.dimensions[2];
+  const size_t N = grid.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> value(N, inf);
+  std::vector<int> source(N, -1);
+  const size_t ns = samples.points.size();
+  std::vector<double> base(ns);
+  for (size_t y = 0; y < ns; ++y)
+  {
+    base[y] = samples.lfs[y] / featureScale;
+  }
+  const auto f = [&](int y, const Vec3& x) { return base[y] + gradation * (x - samples.points[y]).norm(); };
+
+  struct Entry
+  {
+    float key;
+    std::uint32_t id;
+    bool operator>(const Entry& o) const { return key > o.key || (key == o.key && id > o.id); }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  const auto offer = [&](size_t id, int y, const Vec3& x) {
+    const double v = f(y, x);
+    if (v < value[id])
+    {
+      value[id] = v;
+      source[id] = y;
+      queue.push({ static_cast<float>(v), static_cast<std::uint32_t>(id) });
+    }
+  };
+  // Seeds: the 8 corners of the cell holding each sample.
+  for (size_t y = 0; y < ns; ++y)
+  {
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const int dim = grid.dimensions[a];
+      const double t = (samples.points[y][a] - grid.origin[a]) / grid.spacing[a];
+      c[a] = std::clamp(static_cast<int>(std::floor(t)), 0, dim - 2);
+    }
+    for (int dk = 0; dk < 2; ++dk)
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di)
+        {
+          const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+          offer(i + static_cast<size_t>(nx) * (j + static_cast<size_t>(ny) * k), static_cast<int>(y),
+            grid.point(i, j, k));
+        }
+  }
+  // Propagation.
+  size_t pops = 0;
+  while (!queue.empty())
+  {
+    const Entry e = queue.top();
+    queue.pop();
+    const size_t id = e.id;
+    if (static_cast<float>(value[id]) != e.key)
+    {
+      continue; // stale (a smaller value was found since)
+    }
+    if ((++pops & 0x3ffff) == 0 && progress &&
+      !progress(std::min(0.99, static_cast<double>(pops) / (1.5 * N)), "Propagating the sizing field"))
+    {
+      return false;
+    }
+    const int i = static_cast<int>(id % nx);
+    const int j = static_cast<int>((id / nx) % ny);
+    const int k = static_cast<int>(id / (static_cast<size_t>(nx) * ny));
+    const int y = source[id];
+    for (int dk = -1; dk <= 1; ++dk)
+    {
+      const int kk = k + dk;
+      if (kk < 0 || kk >= nz)
+        continue;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        const int jj = j + dj;
+        if (jj < 0 || jj >= ny)
+          continue;
+        for (int di = -1; di <= 1; ++di)
+        {
+          const int ii = i + di;
+          if (ii < 0 || ii >= nx || (di == 0 && dj == 0 && dk == 0))
+            continue;
+          const size_t nb = ii + static_cast<size_t>(nx) * (jj + static_cast<size_t>(ny) * kk);
+          offer(nb, y, grid.point(ii, jj, kk));
+        }
+      }
+    }
+  }
+  sizing.resize(N);
+  nodeLfs.resize(N);
+  for (size_t id = 0; id < N; ++id)
+  {
+    sizing[id] = std::clamp(value[id], minimumSize, maximumSize);
+    nodeLfs[id] = source[id] >= 0 ? samples.lfs[source[id]] : 0.0;
+  }
+  return true;
+}
+
+SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGrid& grid,
+  const SizingFieldParameters& parameters, const SizingProgress& progress)
+{
+  SizingFieldResult result;
+  result.error = parameters.check();
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  if (surface.points.empty() || surface.triangles.empty())
+  {
+    result.error = "empty surface";
+    return result;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (grid.dimensions[a] < 2 || !(grid.spacing[a] > 0.0))
+    {
+      result.error = "the grid needs at least 2 points and a positive spacing along each axis";
+      return result;
+    }
+  }
+  if (grid.size() >= static_cast<size_t>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    result.error = "the grid has too many points";
+    return result;
+  }
+  Vec3 lo = surface.points.front(), hi = lo;
+  for (const Triangle& t : surface.triangles)
+  {
+    for (int v : t)
+    {
+      lo = lo.cwiseMin(surface.points[v]);
+      hi = hi.cwiseMax(surface.points[v]);
+    }
+  }
+  const double diagonal = (hi - lo).norm();
+  result.minimumSize = parameters.minimumSize;
+  result.maximumSize = parameters.maximumSize;
+  if (result.maximumSize == 0.0)
+  {
+    result.maximumSize = std::max(0.2 * diagonal, result.minimumSize);
+  }
+  if (result.minimumSize == 0.0)
+  {
+    result.minimumSize = std::min(0.01 * diagonal, result.maximumSize);
+  }
+  result.sampleSpacing =
+    parameters.sampleSpacing > 0.0 ? parameters.sampleSpacing : grid.spacing.minCoeff();
+  const auto report = [&](double fraction, const char* stage) {
+    if (progress && !progress(fraction, stage))
+    {
+      result.aborted = true;
+      return false;
+    }
+    return true;
+  };
+  const double estimate = EstimateSampleCount(surface, result.sampleSpacing);
+  if (estimate > static_cast<double>(parameters.maximumSamples))
+  {
+    result.error = "the surface sample would have about " + std::to_string(static_cast<long long>(estimate)) +
+      " points (more than " + std::to_string(parameters.maximumSamples) +
+      "): use a larger sample spacing or fewer grid points";
+    return result;
+  }
+  if (!report(0.0, "Sampling the surface"))
+  {
+    return result;
+  }
+  auto start = Clock::now();
+  result.samples = SampleSurface(surface, result.sampleSpacing, parameters.creaseAngle * M_PI / 180.0);
+  result.timings.sampling = Seconds(start);
+  if (!report(0.05, "Delaunay tetrahedralisation of the samples"))
+  {
+    return result;
+  }
+  result.error = EstimateLocalFeatureSize(result.samples, &result.timings);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  if (!report(0.5, "Propagating the sizing field"))
+  {
+    return result;
+  }
+  start = Clock::now();
+  const bool done = ComputeSizingGrid(result.samples, grid, parameters.featureScale, parameters.gradation,
+    result.minimumSize, result.maximumSize, result.sizing, result.lfs,
+    [&](double fraction, const char* stage) { return report(0.5 + 0.5 * fraction, stage); });
+  result.timings.propagation = Seconds(start);
+  if (!done)
+  {
+    result.aborted = true;
+    result.sizing.clear();
+    result.lfs.clear();
+  }
+  return result;
+}
+
+} // namespace odt

@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkODTSizingField.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCleanPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTriangleFilter.h"
+
+#include "odtSizingField.h"
+#include "odtSurfaceCheck.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkODTSizingField);
+
+namespace
+{
+constexpr double MaximumGridPoints = 5e7;
+}
+
+vtkODTSizingField::vtkODTSizingField()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkODTSizingField::~vtkODTSizingField() = default;
+
+int vtkODTSizingField::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  return 0;
+}
+
+int vtkODTSizingField::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // With Dimensions the extent is known now; origin and spacing follow from
+  // the input's bounds in RequestData. With SampleSpacing the extent too is
+  // only known in RequestData, which sets it again: a single point here, so
+  // that any update extent requested from it is inside the data produced.
+  int extent[6] = { 0, 0, 0, 0, 0, 0 };
+  if (this->SampleSpacing == 0.0)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a + 1] = std::max(this->Dimensions[a], 1) - 1;
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
+  return 1;
+}
+
+int vtkODTSizingField::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+
+  // --- Parameters ----------------------------------------------------------
+  odt::SizingFieldParameters parameters;
+  parameters.featureScale = this->FeatureScale;
+  parameters.gradation = this->Gradation;
+  parameters.minimumSize = this->MinimumSize;
+  parameters.maximumSize = this->MaximumSize;
+  parameters.sampleSpacing = this->SurfaceSampleSpacing;
+  std::string why = parameters.check();
+  if (why.empty() && !(this->SampleSpacing >= 0.0 && std::isfinite(this->SampleSpacing)))
+  {
+    why = "SampleSpacing must be positive, or 0 to use Dimensions (got " + std::to_string(this->SampleSpacing) + ")";
+  }
+  if (why.empty() && this->SampleSpacing == 0.0 &&
+    (this->Dimensions[0] < 2 || this->Dimensions[1] < 2 || this->Dimensions[2] < 2))
+  {
+    why = "Dimensions must be at least 2 along every axis (got " + std::to_string(this->Dimensions[0]) + " " +
+      std::to_string(this->Dimensions[1]) + " " + std::to_string(this->Dimensions[2]) + ")";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro("Invalid parameters: " << why);
+    return 0;
+  }
+
+  // --- The surface (as vtkODTMesher reads it) -------------------------------
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    vtkErrorMacro("Empty input: a closed triangle surface (polygons) is required.");
+    return 0;
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      vtkErrorMacro("The input surface has non-finite (NaN or infinite) coordinates at point " << i << ".");
+      return 0;
+    }
+  }
+  vtkNew<vtkPolyData> surfaceOnly;
+  surfaceOnly->SetPoints(input->GetPoints());
+  surfaceOnly->SetPolys(input->GetPolys());
+  surfaceOnly->SetStrips(input->GetStrips());
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surfaceOnly);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  vtkNew<vtkStaticCleanPolyData> clean;
+  clean->SetInputConnection(triangulate->GetOutputPort());
+  clean->ToleranceIsAbsoluteOn();
+  clean->SetAbsoluteTolerance(0.0);
+  clean->ConvertLinesToPointsOff();
+  clean->ConvertPolysToLinesOff();
+  clean->ConvertStripsToPolysOff();
+  clean->Update();
+  vtkPolyData* cleaned = clean->GetOutput();
+  if (cleaned->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The input has no non-degenerate polygons.");
+    return 0;
+  }
+  odt::SurfaceMesh surface;
+  surface.points.resize(cleaned->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cleaned->GetPoint(i, p);
+    surface.points[i] = odt::Vec3(p[0], p[1], p[2]);
+  }
+  {
+    auto it = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n == 3)
+      {
+        surface.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      }
+    }
+  }
+  const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface);
+  if (!report.ok)
+  {
+    vtkErrorMacro("Invalid surface: " << report.message);
+    return 0;
+  }
+  for (const std::string& w : report.warnings)
+  {
+    vtkWarningMacro("Surface: " << w);
+  }
+
+  // --- The grid ------------------------------------------------------------
+  double bounds[6];
+  cleaned->GetBounds(bounds);
+  double largest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double margin = this->Margin * largest;
+  odt::UniformGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
+    const double length = std::max(hi - lo, 1e-12 * largest);
+    if (this->SampleSpacing > 0.0)
+    {
+      const double n = std::ceil(length / this->SampleSpacing - 1e-9) + 1.0;
+      if (n > MaximumGridPoints)
+      {
+        grid.dimensions[a] = static_cast<int>(MaximumGridPoints);
+      }
+      else
+      {
+        grid.dimensions[a] = std::max(2, static_cast<int>(n));
+      }
+      grid.spacing[a] = this->SampleSpacing;
+      // Centred on the box.
+      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * this->SampleSpacing;
+    }
+    else
+    {
+      grid.dimensions[a] = this->Dimensions[a];
+      grid.spacing[a] = length / (this->Dimensions[a] - 1);
+      grid.origin[a] = lo;
+    }
+  }
+  const double points = static_cast<double>(grid.dimensions[0]) * grid.dimensions[1] * grid.dimensions[2];
+  if (points > MaximumGridPoints)
+  {
+    vtkErrorMacro("Invalid parameters: the grid would have "
+      << grid.dimensions[0] << " x " << grid.dimensions[1] << " x " << grid.dimensions[2]
+      << " points (more than 50 million): use a larger SampleSpacing or smaller Dimensions.");
+    return 0;
+  }
+
+  // --- The field -----------------------------------------------------------
+  const odt::SizingFieldResult result =
+    odt::ComputeSizingField(surface, grid, parameters, [this](double fraction, const char* stage) {
+      this->SetProgressText(stage);
+      this->UpdateProgress(fraction);
+      return this->GetAbortExecute() == 0;
+    });
+  if (result.aborted)
+  {
+    vtkWarningMacro("Aborted: the output is empty.");
+    return 1;
+  }
+  if (!result.error.empty())
+  {
+    vtkErrorMacro("Sizing field failed: " << result.error);
+    return 0;
+  }
+
+  // --- Output --------------------------------------------------------------
+  const int extent[6] = { 0, grid.dimensions[0] - 1, 0, grid.dimensions[1] - 1, 0, grid.dimensions[2] - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  output->SetExtent(const_cast<int*>(extent));
+  output->SetOrigin(grid.origin.data());
+  output->SetSpacing(grid.spacing.data());
+  const vtkIdType n = static_cast<vtkIdType>(grid.size());
+  const auto newArray = [n](const char* name) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  auto sizing = newArray("Sizing");
+  auto density = newArray("Density");
+  auto surfaceDensity = newArray("SurfaceDensity");
+  auto lfs = newArray("LocalFeatureSize");
+  double smallest = VTK_DOUBLE_MAX, biggest = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    smallest = std::min(smallest, result.sizing[i]);
+    biggest = std::max(biggest, result.sizing[i]);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double mu = result.sizing[i];
+    const double ratio = smallest / mu; // in (0, 1], 1 where μ is smallest
+    sizing->SetValue(i, mu);
+    density->SetValue(i, std::pow(ratio, 5));
+    surfaceDensity->SetValue(i, std::pow(ratio, 4));
+    lfs->SetValue(i, result.lfs[i]);
+  }
+  output->GetPointData()->AddArray(sizing);
+  output->GetPointData()->AddArray(surfaceDensity);
+  output->GetPointData()->AddArray(lfs);
+  output->GetPointData()->SetScalars(density);
+
+  double lfsMin = VTK_DOUBLE_MAX, lfsMax = 0.0;
+  for (double l : result.samples.lfs)
+  {
+    lfsMin = std::min(lfsMin, l);
+    lfsMax = std::max(lfsMax, l);
+  }
+  const auto addField = [output](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addField("FeatureScale", this->FeatureScale);
+  addField("Gradation", this->Gradation);
+  addField("MinimumSize", result.minimumSize);
+  addField("MaximumSize", result.maximumSize);
+  addField("SurfaceSampleSpacing", result.sampleSpacing);
+  addField("SurfaceSamples", static_cast<double>(result.samples.points.size()));
+  addField("Poles", static_cast<double>(result.samples.poles.size()));
+  addField("MinimumLocalFeatureSize", lfsMin);
+  addField("MaximumLocalFeatureSize", lfsMax);
+  addField("MinimumSizing", smallest);
+  addField("MaximumSizing", biggest);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkODTSizingField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureScale: " << this->FeatureScale << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << (this->MinimumSize == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "MaximumSize: " << this->MaximumSize << (this->MaximumSize == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " " << this->Dimensions[2]
+     << "\n";
+  os << indent << "SampleSpacing: " << this->SampleSpacing << (this->SampleSpacing == 0.0 ? " (use Dimensions)" : "")
+     << "\n";
+  os << indent << "SurfaceSampleSpacing: " << this->SurfaceSampleSpacing
+     << (this->SurfaceSampleSpacing == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "Margin: " << this->Margin << "\n";
+}

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkODTSizingField
+ * @brief   Automatic density for vtkODTMesher: a sizing field from the local
+ *          feature size of a closed surface (paper section 5.2).
+ *
+ * vtkODTSizingField computes, on a uniform grid covering the input surface's
+ * bounding box plus a small margin, the sizing function
+ *
+ *     μ(x) = min over surface points y of ( lfs(y)/FeatureScale + Gradation·|x − y| ),
+ *
+ * clamped to [MinimumSize, MaximumSize], where lfs(y) is the local feature
+ * size (distance to the medial axis) of the boundary at y. μ is small where
+ * the part is thin or detailed and grows at most Gradation times the distance
+ * away from there (μ is Gradation-Lipschitz between neighbouring grid nodes).
+ * The output's active point scalars, `Density` = 1/μ⁵, are what vtkODTMesher
+ * expects on its port 1 (ODT equidistributes ∫ρ^(3/5), so the tet size
+ * follows μ): connect this filter's output to vtkODTMesher's port 1 for a
+ * graded mesh without any other step.
+ *
+ * The local feature size is approximated by the Voronoi poles of a dense
+ * sample of the surface (Amenta-Bern), the Voronoi vertices being the
+ * circumcentres of TetGen's Delaunay tetrahedralisation of the samples; lfs(y)
+ * is the distance from y to the nearest pole. μ on the grid is computed by
+ * vector propagation (a Dijkstra-ordered distance transform), not by the
+ * quadratic minimum over all samples. See odtSizingField.h for the method,
+ * its guarantees and its limits: sharp convex edges have lfs → 0 (estimated
+ * at about the sample spacing, then clamped by MinimumSize), and noise of the
+ * size of the sample spacing lowers the estimate locally.
+ *
+ * Ports:
+ * - input 0: vtkPolyData, a closed, manifold, self-intersection free
+ *   triangle surface (polygons are triangulated and coincident points merged
+ *   first; an inconsistently oriented or inward surface is re-oriented with a
+ *   warning), as for vtkODTMesher.
+ * - output 0: vtkImageData with the point arrays
+ *   - `Sizing`: μ, in the input's length units;
+ *   - `Density`: 1/μ⁵ normalised so that its maximum is 1 (the active scalars);
+ *   - `SurfaceDensity`: 1/μ⁴ normalised so that its maximum is 1 (the density
+ *     for a surface mesh of the boundary);
+ *   - `LocalFeatureSize`: the raw lfs estimate of the surface sample whose
+ *     term gives μ at the node (for inspection: it is the feature size that
+ *     controls the node, not a distance to the medial axis from the node);
+ *   and the field data `FeatureScale`, `Gradation`, `MinimumSize`,
+ *   `MaximumSize` (the clamps used, automatic ones resolved),
+ *   `SurfaceSampleSpacing` (used), `SurfaceSamples`, `Poles`,
+ *   `MinimumLocalFeatureSize`, `MaximumLocalFeatureSize` (over the samples),
+ *   `MinimumSizing`, `MaximumSizing`.
+ *
+ * Grid: by default `Dimensions` points per axis over the bounding box grown
+ * by `Margin` × its largest extent on each side. With SampleSpacing > 0 the
+ * spacing is SampleSpacing along every axis instead and the dimensions follow
+ * from the bounds; the extent is then only known once the input is there, so
+ * it is set (WHOLE_EXTENT and the data's extent) in RequestData.
+ *
+ * Bad input (empty input, open, non-manifold or self-intersecting surface,
+ * non-finite coordinates) and bad parameters (FeatureScale or Gradation not
+ * positive, negative MinimumSize, MaximumSize or SampleSpacing, MinimumSize >
+ * MaximumSize, fewer than 2 points along an axis, too large a grid) give a
+ * vtkErrorMacro message and an empty output, and RequestData returns 0. The
+ * parameters that must be positive are checked and refused with a message
+ * rather than silently clamped by their setters. Progress is reported and
+ * AbortExecute stops the run (with a warning and an empty output).
+ */
+#ifndef vtkODTSizingField_h
+#define vtkODTSizingField_h
+
+#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class VTKFILTERSODT_EXPORT vtkODTSizingField : public vtkImageAlgorithm
+{
+public:
+  static vtkODTSizingField* New();
+  vtkTypeMacro(vtkODTSizingField, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Near the surface μ = lfs/FeatureScale: about 2·FeatureScale elements
+   * across a thin wall (whose lfs is half its thickness). Default 1; must be
+   * > 0 (other values are refused when the filter runs).
+   */
+  vtkSetMacro(FeatureScale, double);
+  vtkGetMacro(FeatureScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Lipschitz constant of μ: the size grows by at most Gradation times the
+   * distance (0.4: by 40% of the distance travelled). Smaller values give a
+   * smoother, more uniform field. Default 0.4; must be > 0 (refused
+   * otherwise).
+   */
+  vtkSetMacro(Gradation, double);
+  vtkGetMacro(Gradation, double);
+  ///@}
+
+  ///@{
+  /**
+   * Lower clamp of μ, in the input's units; bounds the refinement at sharp
+   * edges, where the lfs goes to 0. Default 0 = automatic: 1% of the bounding
+   * box diagonal. Must be >= 0 and <= MaximumSize when both are set (refused
+   * otherwise).
+   */
+  vtkSetMacro(MinimumSize, double);
+  vtkGetMacro(MinimumSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Upper clamp of μ, in the input's units. Default 0 = automatic: 20% of
+   * the bounding box diagonal. Must be >= 0 (refused otherwise).
+   */
+  vtkSetMacro(MaximumSize, double);
+  vtkGetMacro(MaximumSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of grid points along x, y and z (used when SampleSpacing is 0).
+   * Default 64 64 64; each must be >= 2 (refused otherwise).
+   */
+  vtkSetVector3Macro(Dimensions, int);
+  vtkGetVector3Macro(Dimensions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Grid spacing (the same along every axis), in the input's units. 0 (the
+   * default) uses Dimensions instead. Must be >= 0 (refused otherwise); grids
+   * above 50 million points are refused.
+   */
+  vtkSetMacro(SampleSpacing, double);
+  vtkGetMacro(SampleSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Spacing of the dense surface sample whose Voronoi poles give the lfs, in
+   * the input's units. Default 0 = automatic: the smallest grid spacing
+   * (a 20,000-triangle surface on a 128³ grid gives about 10⁵ samples).
+   * Must be >= 0 (refused otherwise).
+   */
+  vtkSetMacro(SurfaceSampleSpacing, double);
+  vtkGetMacro(SurfaceSampleSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Margin added to the bounding box on each side, as a fraction of its
+   * largest extent. Default 0.05, range [0, 1].
+   */
+  vtkSetClampMacro(Margin, double, 0.0, 1.0);
+  vtkGetMacro(Margin, double);
+  ///@}
+
+protected:
+  vtkODTSizingField();
+  ~vtkODTSizingField() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double FeatureScale = 1.0;
+  double Gradation = 0.4;
+  double MinimumSize = 0.0;
+  double MaximumSize = 0.0;
+  int Dimensions[3] = { 64, 64, 64 };
+  double SampleSpacing = 0.0;
+  double SurfaceSampleSpacing = 0.0;
+  double Margin = 0.05;
+
+private:
+  vtkODTSizingField(const vtkODTSizingField&) = delete;
+  void operator=(const vtkODTSizingField&) = delete;
+};
+
+#endif
