@@ -114,6 +114,26 @@ def normal_ok_torus(c, n):
     return np.einsum("ij,ij->i", n, torus_normal(c)) > 0.95
 
 
+def inside_thin_thick(p, tol=0.0):
+    """Closed (tol >= 0: grown by tol) or open (tol < 0: shrunk) block + fin."""
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    block = (np.abs(x) <= 1 + tol) & (np.abs(y) <= 1 + tol) & (np.abs(z) <= 1 + tol)
+    fin = ((x >= 1 - abs(tol) if tol < 0 else x >= 1 - tol) & (x <= 2.6 + tol)
+           & (np.abs(y) <= 0.8 + tol) & (np.abs(z) <= 0.1 + tol))
+    if tol < 0:   # open set: also the interior of the union across the root
+        fin = (x > 0.5) & (x < 2.6 + tol) & (np.abs(y) < 0.8 + tol) & (np.abs(z) < 0.1 + tol)
+    return block | fin
+
+
+def on_thin_thick(p):
+    return inside_thin_thick(p, 1e-12) & ~inside_thin_thick(p, -1e-12)
+
+
+def normal_ok_thin_thick(c, n):
+    eps = 1e-6
+    return inside_thin_thick(c - eps * n, -1e-12) & ~inside_thin_thick(c + eps * n, 1e-12)
+
+
 SPHERE_VOL = 4.0 / 3.0 * math.pi
 TORUS_VOL = 2.0 * math.pi ** 2 * R_TORUS * r_TORUS ** 2
 
@@ -140,6 +160,9 @@ SURFACES = {
                               r_TORUS * math.sin(2 * math.pi * 4 / 18)),
                       vol=TORUS_VOL, rtol=0.03, below=True, on=on_torus,
                       normal=normal_ok_torus, min_angle=20.0),
+    "thin_thick.vtp": dict(npts=630, ntri=1256, euler=2, bounds=(-1, 2.6, -1, 1, -1, 1),
+                           vol=8.0 + 1.6 * 1.6 * 0.2, rtol=1e-12, below=False, on=on_thin_thick,
+                           normal=normal_ok_thin_thick, min_angle=30.0),
 }
 
 GRID = dict(dims=(45, 45, 45), origin=(-1.1, -1.1, -1.1), spacing=(0.05, 0.05, 0.05))

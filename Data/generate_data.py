@@ -10,7 +10,7 @@ deterministic: every run writes the same bytes.
 
 Surfaces (.vtp): closed, 2-manifold, triangles only, consistently oriented with
 outward normals, no duplicate points:
-    cube.vtp, cube_coarse.vtp, sphere.vtp, lshape.vtp, torus.vtp
+    cube.vtp, cube_coarse.vtp, sphere.vtp, lshape.vtp, torus.vtp, thin_thick.vtp
 Density grids (.vti, float64 point array "Density", active scalars):
     cube_fig8_density.vti, sphere_r2_density.vti
 
@@ -176,6 +176,40 @@ def lshape_surface():
                                                k[:, 2] / 8.0 - 0.5)))
 
 
+def thin_thick_surface():
+    """A thick block with a thin plate (fin) attached: one closed surface.
+
+    Block [-1,1]^3, fin [1,2.6] x [-0.8,0.8] x [-0.1,0.1] on the block's
+    x = +1 face (thickness 0.2: local feature size 0.1 inside the fin, about
+    1 in the block).  Lattice with per-axis tick tables: x = -1 + 0.25 i
+    (i = 0..8) then 1 + 0.2 (i - 8) (i = 8..16); y = -1 + 0.2 j (j = 0..10);
+    z ticks -1, -0.75, -0.5, -0.25, -0.1, 0.1, 0.25, 0.5, 0.75, 1 (k = 0..9).
+    The fin is i = 8..16, j = 1..9, k = 4..5.
+    """
+    s = LatticeSurface()
+    X = (1, 0, 0)
+    Y = (0, 1, 0)
+    Z = (0, 0, 1)
+    # block (outward: u x v)
+    s.add_face((0, 0, 0), Z, Y, 9, 10)                      # x = -1, -x
+    s.add_face((8, 0, 0), Y, Z, 10, 9,                      # x = +1, +x, minus the fin's root
+               skip=lambda a, b: 1 <= a < 9 and b == 4)
+    s.add_face((0, 0, 0), X, Z, 8, 9)                       # y = -1, -y
+    s.add_face((0, 10, 0), Z, X, 9, 8)                      # y = +1, +y
+    s.add_face((0, 0, 0), Y, X, 10, 8)                      # z = -1, -z
+    s.add_face((0, 0, 9), X, Y, 8, 10)                      # z = +1, +z
+    # fin
+    s.add_face((8, 1, 5), X, Y, 8, 8)                       # top z = 0.1, +z
+    s.add_face((8, 1, 4), Y, X, 8, 8)                       # bottom z = -0.1, -z
+    s.add_face((8, 1, 4), X, Z, 8, 1)                       # y = -0.8, -y
+    s.add_face((8, 9, 4), Z, X, 1, 8)                       # y = +0.8, +y
+    s.add_face((16, 1, 4), Y, Z, 8, 1)                      # tip x = 2.6, +x
+    xs = np.array([-1.0 + 0.25 * i for i in range(9)] + [1.0 + 0.2 * (i - 8) for i in range(9, 17)])
+    ys = np.array([-1.0 + 0.2 * j for j in range(11)])
+    zs = np.array([-1.0, -0.75, -0.5, -0.25, -0.1, 0.1, 0.25, 0.5, 0.75, 1.0])
+    return s.arrays(lambda k: np.column_stack((xs[k[:, 0]], ys[k[:, 1]], zs[k[:, 2]])))
+
+
 def icosphere(levels):
     phi = (1.0 + math.sqrt(5.0)) / 2.0
     verts = [(-1, phi, 0), (1, phi, 0), (-1, -phi, 0), (1, -phi, 0),
@@ -272,6 +306,7 @@ def main(argv):
         ("sphere.vtp", icosphere(3)),
         ("lshape.vtp", lshape_surface()),
         ("torus.vtp", torus_surface()),
+        ("thin_thick.vtp", thin_thick_surface()),
     ]
     for name, (pts, tris) in surfaces:
         write_vtp(out(name), pts, tris)

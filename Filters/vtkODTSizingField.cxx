@@ -239,7 +239,13 @@ int vtkODTSizingField::RequestData(
 
   // --- Output --------------------------------------------------------------
   const int extent[6] = { 0, grid.dimensions[0] - 1, 0, grid.dimensions[1] - 1, 0, grid.dimensions[2] - 1 };
+  // The extent is only known now (SampleSpacing mode): set WHOLE_EXTENT,
+  // and UPDATE_EXTENT too, because the executive crops the output to the
+  // UPDATE_EXTENT requested before RequestData when downstream asks for an
+  // exact extent (which vtkODTMesher's pipeline does), and that request was
+  // made from the provisional one-point extent of RequestInformation.
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   output->SetExtent(const_cast<int*>(extent));
   output->SetOrigin(grid.origin.data());
   output->SetSpacing(grid.spacing.data());

@@ -4,7 +4,8 @@ set(vtk_tests
   TestODTMesherGlobal
   TestODTMesherGradation
   TestODTMesherSlivers
-  TestODTMesherValidity)
+  TestODTMesherValidity
+  TestODTSizingField)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE
