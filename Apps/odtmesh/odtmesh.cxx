@@ -3,6 +3,7 @@
 // (vtkODTMesher), writes it as .vtu and prints a quality summary.
 
 #include "vtkODTMesher.h"
+#include "vtkODTSizingField.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -55,6 +56,18 @@ const char* const Usage =
   "  --density GRID.vti     density grid; the mesh is finer where it is high\n"
   "  --density-array NAME   point array of GRID.vti to use (default: the active\n"
   "                         scalars, else 'Density', else the first point array)\n"
+  "  --auto-density         compute the density from the surface's local feature\n"
+  "                         size (vtkODTSizingField: finer where the part is thin\n"
+  "                         or detailed); not with --density\n"
+  "  --sizing-dimensions N  --auto-density: grid points per axis (default 64)\n"
+  "  --gradation G          --auto-density: growth rate of the size with distance,\n"
+  "                         > 0 (default 0.4)\n"
+  "  --feature-scale F      --auto-density: size = lfs / F near the surface, > 0\n"
+  "                         (default 1)\n"
+  "  --min-size H           --auto-density: smallest size (default 0: 1% of the\n"
+  "                         bounding-box diagonal)\n"
+  "  --max-size H           --auto-density: largest size (default 0: 20% of the\n"
+  "                         diagonal)\n"
   "  --points N             number of interior points (default 1000)\n"
   "  --seed S               random seed of the interior points (default 0)\n"
   "  --optimizer NAME       global (default: L-BFGS + simulated annealing),\n"
@@ -272,13 +285,20 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   std::string surfacePath, densityPath, densityArray, outPath, historyPath;
   vtkNew<vtkODTMesher> mesher;
+  vtkNew<vtkODTSizingField> sizing;
+  bool autoDensity = false;
+  std::string sizingOption; // the first --auto-density tuning option given
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
     const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
       arg == "--optimizer";
+    const bool sizingNumber = arg == "--sizing-dimensions" || arg == "--gradation" || arg == "--feature-scale" ||
+      arg == "--min-size" || arg == "--max-size";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
-      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound";
+      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || sizingNumber;
+    if (sizingNumber && sizingOption.empty())
+      sizingOption = arg;
     if (arg == "-h" || arg == "--help")
     {
       std::cout << Usage;
@@ -286,6 +306,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     }
     else if (arg == "--no-sliver-perturbation")
       mesher->SliverPerturbationOff();
+    else if (arg == "--auto-density")
+      autoDensity = true;
     else if (takesPath || takesNumber)
     {
       // "-o --points 5" forgot the file name, but "--points -3" is a bad number.
@@ -323,6 +345,27 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
           Fail("--sliver-bound: expected a number from 1 to 60, got '" + std::string(value) + "'", 2);
         mesher->SetSliverAngleBound(bound);
       }
+      else if (arg == "--sizing-dimensions")
+      {
+        const int n = static_cast<int>(ParseNumber(arg, value, true));
+        if (n < 2 || n > 1024)
+          Fail("--sizing-dimensions: expected a whole number from 2 to 1024, got '" + std::string(value) + "'", 2);
+        sizing->SetDimensions(n, n, n);
+      }
+      else if (arg == "--gradation" || arg == "--feature-scale")
+      {
+        const double v = ParseNumber(arg, value, false, 100.0);
+        if (!(v > 0.0))
+          Fail(arg + ": expected a positive number, got '" + std::string(value) + "'", 2);
+        if (arg == "--gradation")
+          sizing->SetGradation(v);
+        else
+          sizing->SetFeatureScale(v);
+      }
+      else if (arg == "--min-size")
+        sizing->SetMinimumSize(ParseNumber(arg, value, false, 1e9));
+      else if (arg == "--max-size")
+        sizing->SetMaximumSize(ParseNumber(arg, value, false, 1e9));
       else if (arg == "--points")
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
       else if (arg == "--seed")
@@ -345,6 +388,10 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     Fail("no output file given: use -o OUT.vtu", 2);
   if (!densityArray.empty() && densityPath.empty())
     Fail("--density-array needs --density", 2);
+  if (autoDensity && !densityPath.empty())
+    Fail("--auto-density and --density exclude each other: give one density", 2);
+  if (!sizingOption.empty() && !autoDensity)
+    Fail(sizingOption + " needs --auto-density", 2);
 
   // Readers run on their own first, so that their errors name the file.
   CheckFile(surfacePath, false);
@@ -378,11 +425,20 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
   }
 
+  if (autoDensity)
+  {
+    // The sizing field's Density array is its active scalars, which the
+    // mesher uses by default.
+    sizing->SetInputConnection(surface->GetOutputPort());
+    mesher->SetDensityConnection(sizing->GetOutputPort());
+  }
+
   if (isatty(fileno(stderr)))
   {
     vtkNew<vtkCallbackCommand> progress;
     progress->SetCallback(ShowProgress);
     mesher->AddObserver(vtkCommand::ProgressEvent, progress);
+    sizing->AddObserver(vtkCommand::ProgressEvent, progress);
   }
   const auto start = std::chrono::steady_clock::now();
   mesher->Update();
@@ -450,6 +506,21 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("input              %s\n", surfacePath.c_str());
   if (!densityPath.empty())
     std::printf("density            %s (array '%s')\n", densityPath.c_str(), densityArray.c_str());
+  if (autoDensity)
+  {
+    vtkImageData* field = sizing->GetOutput();
+    int dims[3];
+    field->GetDimensions(dims);
+    const auto value = [field](const char* name) {
+      vtkDataArray* a = field->GetFieldData()->GetArray(name);
+      return a && a->GetNumberOfTuples() ? a->GetTuple1(0) : 0.0;
+    };
+    std::printf("density            automatic (sizing field %dx%dx%d, gradation %g, feature scale %g)\n", dims[0],
+      dims[1], dims[2], sizing->GetGradation(), sizing->GetFeatureScale());
+    std::printf("sizing             %.4g .. %.4g (clamps %.4g .. %.4g), %.0f surface samples\n",
+      value("MinimumSizing"), value("MaximumSizing"), value("MinimumSize"), value("MaximumSize"),
+      value("SurfaceSamples"));
+  }
   std::printf("boundary           %lld vertices, %lld triangles\n", static_cast<long long>(boundaryPoints),
     static_cast<long long>(CountBoundaryFaces(mesh)));
   std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());

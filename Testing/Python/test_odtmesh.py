@@ -8,7 +8,8 @@
 Use Debian's /usr/bin/python3: it has vtkmodules (python3-paraview) and numpy.
 
 Runs odtmesh on Data/cube_coarse.vtp and on Data/sphere.vtp with
-Data/sphere_r2_density.vti, checks the exit status, the printed summary (and
+Data/sphere_r2_density.vti and on Data/thin_thick.vtp with --auto-density
+(the sizing field: the fin's tets must be smaller), checks the exit status, the printed summary (and
 that its numbers agree with the written file), the .vtu (inline binary, not
 appended; tetrahedra only; positive volumes computed with numpy; total
 volume), reads it back with pvpython, and checks that bad command lines and a
@@ -298,6 +299,40 @@ def test_density(args, tmp):
               "mean %.4f near the surface, %.4f near the centre" % (ho, hi))
 
 
+def test_auto_density(args, tmp):
+    print("--- odtmesh --auto-density on thin_thick.vtp (a block with a 0.2 thick fin)")
+    src = os.path.join(args.data, "thin_thick.vtp")
+    out = os.path.join(tmp, "thin_thick_auto.vtu")
+    p = run([args.odtmesh, src, "--auto-density", "--sizing-dimensions", "48", "--gradation", "0.4",
+             "--feature-scale", "1", "--points", "800", "--seed", "1", "--optimizer", "lbfgs",
+             "--max-iterations", "30", "-o", out])
+    print(p.stdout, end="")
+    check(p.returncode == 0, "exit status 0", "status %d, stderr %r" % (p.returncode, p.stderr.strip()[-300:]))
+    check("error" not in p.stderr, "nothing about errors on stderr", repr(p.stderr.strip()[-300:]))
+    m = re.search(r"^density\s+automatic \(sizing field 48x48x48, gradation 0.4, feature scale 1\)\s*$", p.stdout,
+                  re.MULTILINE)
+    check(m is not None, "summary: automatic density on a 48^3 sizing field")
+    m = re.search(r"^sizing\s+(\S+) \.\. (\S+) \(clamps (\S+) \.\. (\S+)\)", p.stdout, re.MULTILINE)
+    if check(m is not None, "summary: sizing range and clamps"):
+        lo, hi, cmin, cmax = (float(g) for g in m.groups())
+        check(cmin <= lo < hi <= cmax, "sizing within the clamps and graded", m.group(0))
+    mesh = check_vtu(out, 8.0 + 1.6 * 1.6 * 0.2, "thin_thick auto-density")
+    if mesh is None:
+        return
+    pts, _, _, conn = mesh_arrays(mesh)
+    tets = conn.reshape(-1, 4)
+    centre = pts[tets].mean(axis=1)
+    edges = np.stack([np.linalg.norm(pts[tets[:, i]] - pts[tets[:, j]], axis=1)
+                      for i in range(4) for j in range(i + 1, 4)], axis=1).mean(axis=1)
+    fin = centre[:, 0] > 1.1
+    core = np.all(np.abs(centre) < 0.7, axis=1)
+    if check(fin.any() and core.any(), "tets in the fin and in the block's core",
+             "%d fin, %d core" % (fin.sum(), core.sum())):
+        ratio = float(edges[core].mean() / edges[fin].mean())
+        check(ratio >= 1.8, "mean tet edge length in the block's core >= 1.8 x in the fin",
+              "core %.4f, fin %.4f, ratio %.3f" % (edges[core].mean(), edges[fin].mean(), ratio))
+
+
 def write_open_surface(data, path):
     """cube_coarse.vtp without its first triangle (3 boundary edges), inline binary."""
     cube = read_surface(os.path.join(data, "cube_coarse.vtp"))
@@ -336,6 +371,18 @@ def test_errors(args, tmp):
         ("missing density grid", [cube, "--density", os.path.join(tmp, "no_such_grid.vti"), "-o", out], 1,
          "no_such_grid.vti"),
         ("open surface", [open_vtp, "--points", "50", "-o", out], 1, "open surface"),
+        ("--auto-density with --density", [cube, "--auto-density", "--density",
+                                           os.path.join(args.data, "cube_fig8_density.vti"), "-o", out], 2,
+         "--auto-density"),
+        ("--gradation without --auto-density", [cube, "--gradation", "0.3", "-o", out], 2, "--gradation"),
+        ("--gradation 0", [cube, "--auto-density", "--gradation", "0", "-o", out], 2, "--gradation"),
+        ("--feature-scale -1", [cube, "--auto-density", "--feature-scale", "-1", "-o", out], 2, "--feature-scale"),
+        ("--sizing-dimensions 1", [cube, "--auto-density", "--sizing-dimensions", "1", "-o", out], 2,
+         "--sizing-dimensions"),
+        ("--min-size > --max-size", [cube, "--auto-density", "--min-size", "0.5", "--max-size", "0.1", "-o", out],
+         1, "larger than MaximumSize"),
+        ("--auto-density on an open surface", [open_vtp, "--auto-density", "--points", "50", "-o", out], 1,
+         "open surface"),
     ]
     for what, argv, code, mention in cases:
         if os.path.exists(out):
@@ -384,6 +431,7 @@ def main():
     uniform = None
     for name, fn in (("uniform", lambda: test_uniform(args, tmp)),
                      ("density", lambda: test_density(args, tmp)),
+                     ("auto density", lambda: test_auto_density(args, tmp)),
                      ("errors", lambda: test_errors(args, tmp))):
         try:
             result = fn()
