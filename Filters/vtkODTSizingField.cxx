@@ -29,6 +29,38 @@ vtkStandardNewMacro(vtkODTSizingField);
 namespace
 {
 constexpr double MaximumGridPoints = 5e7;
+
+/// The grid over `bounds` grown by margin × the largest extent: Dimensions
+/// points per axis, or SampleSpacing (> 0) along every axis, centred.
+odt::UniformGrid MakeGrid(const double bounds[6], double marginFraction, double sampleSpacing, const int dimensions[3])
+{
+  double largest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double margin = marginFraction * largest;
+  odt::UniformGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
+    const double length = std::max(hi - lo, 1e-12 * largest);
+    if (sampleSpacing > 0.0)
+    {
+      const double n = std::ceil(length / sampleSpacing - 1e-9) + 1.0;
+      grid.dimensions[a] = n > MaximumGridPoints ? static_cast<int>(MaximumGridPoints) : std::max(2, static_cast<int>(n));
+      grid.spacing[a] = sampleSpacing;
+      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * sampleSpacing;
+    }
+    else
+    {
+      grid.dimensions[a] = std::max(dimensions[a], 2);
+      grid.spacing[a] = length / (grid.dimensions[a] - 1);
+      grid.origin[a] = lo;
+    }
+  }
+  return grid;
+}
 }
 
 vtkODTSizingField::vtkODTSizingField()
@@ -49,15 +81,43 @@ int vtkODTSizingField::FillInputPortInformation(int port, vtkInformation* info)
   return 0;
 }
 
-int vtkODTSizingField::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkODTSizingField::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   // With Dimensions the extent is known now; origin and spacing follow from
-  // the input's bounds in RequestData. With SampleSpacing the extent too is
-  // only known in RequestData, which sets it again: a single point here, so
-  // that any update extent requested from it is inside the data produced.
+  // the input's bounds in RequestData (as in vtkSignedDistance). With
+  // SampleSpacing the extent depends on the bounds: the input is brought up
+  // to date here to get them (a provisional extent fixed later in
+  // RequestData breaks downstream consumers that ask for an exact extent,
+  // and ParaView re-runs RequestInformation without re-executing, so the
+  // provisional extent would stick). Bad input gives a one-point extent
+  // here and the error in RequestData.
   int extent[6] = { 0, 0, 0, 0, 0, 0 };
-  if (this->SampleSpacing == 0.0)
+  double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  if (this->SampleSpacing > 0.0 && std::isfinite(this->SampleSpacing))
+  {
+    int port = 0;
+    vtkAlgorithm* upstream = this->GetNumberOfInputConnections(0) ? this->GetInputAlgorithm(0, 0, port) : nullptr;
+    if (upstream)
+    {
+      upstream->Update(port);
+    }
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+    if (input && input->GetNumberOfPoints() > 0)
+    {
+      double bounds[6];
+      input->GetBounds(bounds);
+      const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
+      for (int a = 0; a < 3; ++a)
+      {
+        extent[2 * a + 1] = grid.dimensions[a] - 1;
+        origin[a] = grid.origin[a];
+        spacing[a] = grid.spacing[a];
+      }
+    }
+  }
+  else
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -65,7 +125,6 @@ int vtkODTSizingField::RequestInformation(vtkInformation*, vtkInformationVector*
     }
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  const double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
@@ -174,42 +233,10 @@ int vtkODTSizingField::RequestData(
     vtkWarningMacro("Surface: " << w);
   }
 
-  // --- The grid ------------------------------------------------------------
+  // --- The grid (as in RequestInformation) ----------------------------------
   double bounds[6];
-  cleaned->GetBounds(bounds);
-  double largest = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
-  }
-  const double margin = this->Margin * largest;
-  odt::UniformGrid grid;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
-    const double length = std::max(hi - lo, 1e-12 * largest);
-    if (this->SampleSpacing > 0.0)
-    {
-      const double n = std::ceil(length / this->SampleSpacing - 1e-9) + 1.0;
-      if (n > MaximumGridPoints)
-      {
-        grid.dimensions[a] = static_cast<int>(MaximumGridPoints);
-      }
-      else
-      {
-        grid.dimensions[a] = std::max(2, static_cast<int>(n));
-      }
-      grid.spacing[a] = this->SampleSpacing;
-      // Centred on the box.
-      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * this->SampleSpacing;
-    }
-    else
-    {
-      grid.dimensions[a] = this->Dimensions[a];
-      grid.spacing[a] = length / (this->Dimensions[a] - 1);
-      grid.origin[a] = lo;
-    }
-  }
+  input->GetBounds(bounds);
+  const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
   const double points = static_cast<double>(grid.dimensions[0]) * grid.dimensions[1] * grid.dimensions[2];
   if (points > MaximumGridPoints)
   {
@@ -239,11 +266,9 @@ int vtkODTSizingField::RequestData(
 
   // --- Output --------------------------------------------------------------
   const int extent[6] = { 0, grid.dimensions[0] - 1, 0, grid.dimensions[1] - 1, 0, grid.dimensions[2] - 1 };
-  // The extent is only known now (SampleSpacing mode): set WHOLE_EXTENT,
-  // and UPDATE_EXTENT too, because the executive crops the output to the
-  // UPDATE_EXTENT requested before RequestData when downstream asks for an
-  // exact extent (which vtkODTMesher's pipeline does), and that request was
-  // made from the provisional one-point extent of RequestInformation.
+  // The same extent as in RequestInformation. Set again (with UPDATE_EXTENT,
+  // to which the executive crops the output when downstream asks for an
+  // exact extent) in case the input changed without a new information pass.
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   output->SetExtent(const_cast<int*>(extent));

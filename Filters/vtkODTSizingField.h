@@ -50,8 +50,10 @@
  * Grid: by default `Dimensions` points per axis over the bounding box grown
  * by `Margin` × its largest extent on each side. With SampleSpacing > 0 the
  * spacing is SampleSpacing along every axis instead and the dimensions follow
- * from the bounds; the extent is then only known once the input is there, so
- * it is set (WHOLE_EXTENT and the data's extent) in RequestData.
+ * from the bounds (grid centred on the box); RequestInformation then brings
+ * the input up to date to know them, because downstream consumers (the
+ * mesher, ParaView's representations) ask for an exact extent before
+ * RequestData runs.
  *
  * Bad input (empty input, open, non-manifold or self-intersecting surface,
  * non-finite coordinates) and bad parameters (FeatureScale or Gradation not

@@ -6,7 +6,9 @@
 Loads the plugin, meshes Data/cube_coarse.vtp uniformly and with the paper's
 Figure 8 density (Data/cube_fig8_density.vti), and checks the output arrays,
 the volume, the point count, gradation, the proxy's properties, that a bad
-(open) surface gives an empty output instead of a crash, and determinism.
+(open) surface gives an empty output instead of a crash, and determinism; and
+the ODTSizingField proxy on Data/thin_thick.vtp feeding ODTMesher (arrays,
+grading, the SampleSpacing mode, a refused parameter).
 Prints one line per check; exits with status 1 if any check fails.
 """
 import argparse
@@ -317,6 +319,111 @@ def test_bad_input(reader):
     Delete(m)
 
 
+def proxy_label_and_menu(proxy):
+    label = menu = None
+    try:
+        label = proxy.SMProxy.GetXMLLabel()
+        hints = proxy.SMProxy.GetHints()
+        if hints is not None:
+            for i in range(hints.GetNumberOfNestedElements()):
+                e = hints.GetNestedElement(i)
+                if e.GetName() == "ShowInMenu":
+                    menu = e.GetAttribute("category")
+    except Exception:  # noqa: BLE001
+        pass
+    return label, menu
+
+
+def test_sizing_field(data):
+    print("--- ODTSizingField on thin_thick.vtp, feeding ODTMesher's Density input")
+    surface = XMLPolyDataReader(FileName=[os.path.join(data, "thin_thick.vtp")])
+    sizing = ODTSizingField(Input=surface)
+    label, menu = proxy_label_and_menu(sizing)
+    check(label == "ODT Sizing Field", "the proxy's label is 'ODT Sizing Field'", "label %r" % label)
+    check(menu == "Mesh Generation", "ODTSizingField shows in the 'Mesh Generation' category", "category %r" % menu)
+    for name, value in (("FeatureScale", 1.0), ("Gradation", 0.4), ("MinimumSize", 0.0), ("MaximumSize", 0.0),
+                        ("SampleSpacing", 0.0), ("SurfaceSampleSpacing", 0.0), ("Margin", 0.05)):
+        prop = sizing.GetProperty(name)
+        check(prop is not None and math.isclose(float(sizing.GetPropertyValue(name)), value),
+              "property %s exists with default %g" % (name, value))
+    check(list(sizing.Dimensions) == [64, 64, 64], "property Dimensions defaults to 64 64 64")
+    sizing.Dimensions = [48, 32, 32]
+    image = fetch(sizing)
+    check(image is not None and image.IsA("vtkImageData") and list(image.GetDimensions()) == [48, 32, 32],
+          "the output is a 48 x 32 x 32 vtkImageData",
+          "%s" % (list(image.GetDimensions()) if image is not None else None))
+    pd = image.GetPointData()
+    for name in ("Sizing", "Density", "SurfaceDensity", "LocalFeatureSize"):
+        a = pd.GetArray(name)
+        check(a is not None and a.GetNumberOfTuples() == image.GetNumberOfPoints(), "point array %s" % name)
+    scalars = pd.GetScalars()
+    check(scalars is not None and scalars.GetName() == "Density", "Density is the active scalars")
+    if pd.GetArray("Sizing") is not None:
+        mu = vtk_to_numpy(pd.GetArray("Sizing"))
+        rho = vtk_to_numpy(pd.GetArray("Density"))
+        check(abs(rho.max() - 1.0) < 1e-12 and mu.max() > 3 * mu.min(), "Density has maximum 1, Sizing is graded",
+              "sizing %.4g .. %.4g" % (mu.min(), mu.max()))
+        b = image.GetBounds()
+        check(b[0] < -1 and b[1] > 2.6 and b[2] < -1 and b[3] > 1 and b[4] < -1 and b[5] > 1,
+              "the grid covers the surface's bounding box", "%s" % (b,))
+
+    m = ODTMesher(Input=surface, Density=sizing)
+    m.NumberOfInteriorPoints = 600
+    m.Optimizer = "LBFGS"
+    m.MaxIterations = 20
+    m.RandomSeed = 1
+    mesh = fetch(m)
+    nc = mesh.GetNumberOfCells()
+    check(nc > 0 and cell_types(mesh) == {VTK_TETRA}, "ODTSizingField -> ODTMesher gives a tetrahedral mesh",
+          "%d cells" % nc)
+    if nc:
+        pts = points_of(mesh)
+        tets = tets_of(mesh)
+        centre = pts[tets].mean(axis=1)
+        length = np.stack([np.linalg.norm(pts[tets[:, i]] - pts[tets[:, j]], axis=1)
+                           for i in range(4) for j in range(i + 1, 4)], axis=1).mean(axis=1)
+        fin = centre[:, 0] > 1.1
+        core = np.all(np.abs(centre) < 0.7, axis=1)
+        if check(fin.any() and core.any(), "tets in the fin and in the block's core"):
+            ratio = float(length[core].mean() / length[fin].mean())
+            check(ratio > 1.8, "mean tet edge length in the block's core > 1.8 x in the fin", "ratio %.3f" % ratio)
+
+    print("--- ODTSizingField with SampleSpacing 0.1 (extent from the input bounds)")
+    sizing.SampleSpacing = 0.1
+    m.UpdatePipeline()
+    image = fetch(sizing)
+    dims = list(image.GetDimensions())
+    # bounds 3.6 x 2 x 2 plus 2 x 0.05 x 3.6 margin: 3.96 / 0.1 -> 41 points, 2.36 / 0.1 -> 25 points
+    check(dims == [41, 25, 25] and abs(image.GetSpacing()[0] - 0.1) < 1e-15, "41 x 25 x 25 points at spacing 0.1",
+          "%s" % dims)
+    info = sizing.GetDataInformation()
+    check(info.GetNumberOfPoints() == 41 * 25 * 25, "ParaView's data information has 41 x 25 x 25 points",
+          "%d" % info.GetNumberOfPoints())
+    mesh = fetch(m)
+    check(mesh.GetNumberOfCells() > 0, "the mesher meshes from the SampleSpacing field", "%d cells" % mesh.GetNumberOfCells())
+
+    print("--- ODTSizingField: MinimumSize > MaximumSize gives an empty output, not a crash")
+    bad = ODTSizingField(Input=surface)
+    bad.Dimensions = [16, 16, 16]
+    bad.MinimumSize = 0.5
+    bad.MaximumSize = 0.1
+    errors = []
+    algorithm = bad.GetClientSideObject()
+    if algorithm is not None:
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, calldata):
+            errors.append(str(calldata))
+        algorithm.AddObserver("ErrorEvent", on_error)
+    out = fetch(bad)
+    check(out.GetNumberOfPoints() == 0, "empty output", "%d points" % out.GetNumberOfPoints())
+    if algorithm is not None:
+        check(any("larger than MaximumSize" in e for e in errors), "the error says MinimumSize is larger",
+              " ".join(" | ".join(errors).split())[-150:])
+    Delete(bad)
+    Delete(m)
+    Delete(sizing)
+
+
 def test_determinism(reader, first):
     print("--- determinism: the same RandomSeed gives the same points, another seed other points")
     a = points_of(first)
@@ -357,6 +464,7 @@ def main():
         ("density", lambda: test_density(reader, args.data)),
         ("properties", lambda: test_properties(reader)),
         ("bad input", lambda: test_bad_input(reader)),
+        ("sizing field", lambda: test_sizing_field(args.data)),
     ]
     first = None
     for name, fn in tests:
