@@ -27,6 +27,9 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
+/// Poles come only from tets with circumradius <= this × longest edge.
+constexpr double MaximumRadiusEdgeRatio = 2.0;
+
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
@@ -443,7 +446,11 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
     const Vec3 u = unitPoints[v[1]] - a, w1 = unitPoints[v[2]] - a, w2 = unitPoints[v[3]] - a;
     const Vec3 uxv = u.cross(w1), vxw = w1.cross(w2), wxu = w2.cross(u);
     const double det = u.dot(vxw);
-    if (det == 0.0)
+    // Flat tets (four samples coplanar up to rounding, e.g. on a planar face
+    // with the dummies outside it) have a meaningless circumcentre: skip
+    // them. Genuine slivers of a curved surface's sample are far above this
+    // relative volume.
+    if (!(std::abs(det) > 1e-9 * u.norm() * w1.norm() * w2.norm()))
     {
       continue;
     }
@@ -451,6 +458,20 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
     if (!c.allFinite() || c.norm() > 1e3)
     {
       continue; // (numerically) at infinity: not a usable pole
+    }
+    // Reliable circumcentres only: a tet whose circumradius is large against
+    // its edges (a sliver of nearby samples, as on a curved surface) moves
+    // its circumcentre by about δ·(R/ℓ)² when a sample moves by δ, so the
+    // tiny offsets of the samples from the ideal surface scatter such poles
+    // far from the medial axis (on a sphere, by 9% of R). The medial axis is
+    // still reached through the tets that span the domain.
+    {
+      const double e2 = std::max({ u.squaredNorm(), w1.squaredNorm(), w2.squaredNorm(), (w1 - u).squaredNorm(),
+        (w2 - u).squaredNorm(), (w2 - w1).squaredNorm() });
+      if ((c - a).squaredNorm() > MaximumRadiusEdgeRatio * MaximumRadiusEdgeRatio * e2)
+      {
+        continue;
+      }
     }
     for (int k = 0; k < 4; ++k)
     {

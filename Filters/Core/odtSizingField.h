@@ -23,7 +23,11 @@
  * 2. **Poles** (EstimateLocalFeatureSize): the Delaunay tetrahedralisation of
  *    the samples (TetGen 1.5, plain Delaunay: switches -QJ, no PLC) gives the
  *    Voronoi vertices as the tets' circumcentres, computed from determinants
- *    in coordinates normalised to the unit box. For each sample s with
+ *    in coordinates normalised to the unit box. Only reliable circumcentres
+ *    are used: tets whose circumradius exceeds twice their longest edge
+ *    (slivers of nearby samples, whose circumcentre moves by δ·(R/ℓ)² when a
+ *    sample moves by δ: on a sphere such poles scatter by 9% of R) and
+ *    numerically flat tets are skipped. For each sample s with
  *    outward normal n, the inner pole is the farthest circumcentre c of its
  *    incident tets with (c - s)·n < 0 and the outer pole the farthest with
  *    (c - s)·n > 0 (Amenta-Bern, with the known normal choosing the side).
@@ -58,12 +62,9 @@
  *   such (shallow) edges everywhere, which the sampling hides when the
  *   spacing is larger than the facets.
  * - Accuracy (Testing/Core/TestSizingField): on a sphere tessellated with
- *   5120 triangles and sampled at 0.05 R (about 2 samples per edge) the
- *   estimate is within 9% of R everywhere (poles scatter around the centre,
- *   the nearest one decides); sampling much finer than the tessellation
- *   (0.02 R, 4 per edge) lowers it by up to 21% (the Phong surface is only
- *   C0 across edges, and its residual creases have medial-axis branches).
- *   On a 2 x 2 x 0.2 slab sampled at 0.025, within 13% of t/2 on the big faces.
+ *   5120 triangles, sampled at 0.05 R, the estimate is within 0.2% of R at
+ *   every sample (also at 0.02 R); on a 2 x 2 x 0.2 slab sampled at 0.025,
+ *   within 1% of t/2 on the big faces away from the rim.
  * - The vector propagation can keep a non-optimal source where additively
  *   weighted regions are thin: measured at most 3.4% above the exact
  *   minimum over the samples at Gradation 0.4 (10% at 1.3).

@@ -28,3 +28,19 @@ target_compile_options(odt_table1 PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -
 # fails to produce a mesh or a finite error. Timings are not checked.
 add_test(NAME bench.table1_reduced COMMAND odt_table1 --vertices 400 --rounds 2)
 set_tests_properties(bench.table1_reduced PROPERTIES TIMEOUT 300)
+
+# The automatic sizing field (odtSizingField.h): time per stage on one
+# surface and grid, peak memory, and one TetGen Delaunay of the same samples
+# as the peer cost. Run by hand; the reduced run below only checks it works.
+add_executable(odt_sizing_benchmark odt_sizing_benchmark.cxx)
+target_link_libraries(odt_sizing_benchmark PRIVATE
+  odtcore
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::FiltersModeling
+  VTK::IOXML
+  VTK::ImagingCore)
+target_compile_options(odt_sizing_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+add_test(NAME bench.sizing_reduced
+  COMMAND odt_sizing_benchmark "${PROJECT_SOURCE_DIR}/Data/thin_thick.vtp" --dimensions 32)

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The sizing field from the local feature size (odtSizingField.h):
 // - sphere of radius R (5120 triangles, sampled at 0.05 R): the lfs estimate
-//   is within 10% of R at every sample (measured 8.3%), at two scales;
-// - slab of thickness t (2 x 2 x 0.2 box): lfs within 10% of t/2 on the big
-//   faces away from the rim (farther than t from it), and the sizing at the
-//   slab's centre is less than half of the sizing at the centre of a 2 x 2 x 2
-//   cube;
-//   (lfs within 15% of t/2: measured 12.2%)
+//   is within 1% of R at every sample (measured 0.18%), at two scales;
+// - slab of thickness t (2 x 2 x 0.2 box): lfs within 2% of t/2 (measured
+//   0.86%) on the big faces away from the rim (farther than t from it), and
+//   the sizing at the slab's centre is less than half of the sizing at the
+//   centre of a 2 x 2 x 2 cube;
 // - the sizing is Gradation-Lipschitz between all pairs of 26-neighbours of
 //   the grid (face, edge and body diagonals), stays within the clamps and
 //   reaches them when they are active;
@@ -224,7 +223,7 @@ void TestSphere(double radius)
   std::printf("      %zu samples (%d vertices), %zu poles; lfs/R mean %.5f, max |lfs - R|/R = %.4f\n",
     s.points.size(), s.numberOfVertices, s.poles.size(), sum / s.lfs.size() / radius, worst);
   Check(s.points.size() > 3 * static_cast<size_t>(s.numberOfVertices), "the sample is denser than the vertices");
-  Check(worst < 0.10, "lfs within 10% of R at every sample");
+  Check(worst < 0.01, "lfs within 1% of R at every sample");
 }
 
 double CentreSizing(const odt::SurfaceMesh& surface, const odt::Vec3& lo, const odt::Vec3& hi,
@@ -269,7 +268,7 @@ void TestSlab()
   std::printf("      %zu samples, %d on the big faces away from the rim: lfs mean %.5f, max |lfs - t/2|/(t/2) = %.4f\n",
     s.points.size(), count, sum / count, worst);
   Check(count > 1000, "many samples on the big faces");
-  Check(worst < 0.15, "lfs within 15% of t/2 on the big faces");
+  Check(worst < 0.02, "lfs within 2% of t/2 on the big faces");
 
   odt::SizingFieldParameters p;
   const double slabCentre = CentreSizing(slab, lo, hi, p);

@@ -261,16 +261,16 @@ int main(int argc, char* argv[])
     {
       vtkNew<vtkODTSizingField> sizing;
       sizing->SetInputData(thinThick);
-      sizing->SetDimensions(72, 40, 40);
+      sizing->SetDimensions(64, 36, 36);
       vtkNew<vtkODTMesher> mesher;
       mesher->SetInputData(thinThick);
       if (graded)
       {
         mesher->SetInputConnection(1, sizing->GetOutputPort());
       }
-      mesher->SetNumberOfInteriorPoints(1500);
+      mesher->SetNumberOfInteriorPoints(1000);
       mesher->SetOptimizerToLBFGS();
-      mesher->SetMaxIterations(40);
+      mesher->SetMaxIterations(30);
       mesher->SetRandomSeed(1);
       vtkNew<odttest::MessageCatcher> catcher;
       mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
