@@ -51,10 +51,11 @@ public:
     this->Build(0, static_cast<int>(this->Index.size()));
   }
 
-  /// Distance from q to the nearest point (infinity when empty).
-  double NearestDistance(const Vec3& q) const
+  /// Distance from q to the nearest point, or sqrt(bound2) when no point is
+  /// nearer than that (a known candidate's squared distance prunes the search).
+  double NearestDistance(const Vec3& q, double bound2 = std::numeric_limits<double>::infinity()) const
   {
-    double best = std::numeric_limits<double>::infinity();
+    double best = bound2;
     this->Search(q, 0, static_cast<int>(this->Index.size()), best);
     return std::sqrt(best);
   }
@@ -522,9 +523,20 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
   start = Clock::now();
   KdTree tree(samples.poles);
   samples.lfs.resize(n);
+  const double scale2 = norm.scale * norm.scale;
   for (int s = 0; s < n; ++s)
   {
-    samples.lfs[s] = tree.NearestDistance(samples.points[s]);
+    // The sample's own poles are candidates: their distance bounds the search.
+    double own = std::numeric_limits<double>::infinity();
+    if (innerRadius2[s] >= 0.0)
+    {
+      own = std::min(own, innerRadius2[s] * scale2 * (1.0 + 1e-12));
+    }
+    if (outerRadius2[s] >= 0.0)
+    {
+      own = std::min(own, outerRadius2[s] * scale2 * (1.0 + 1e-12));
+    }
+    samples.lfs[s] = tree.NearestDistance(samples.points[s], own);
   }
   if (timings)
   {

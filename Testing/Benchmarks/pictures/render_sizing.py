@@ -22,6 +22,7 @@ from render_mesh import _start_xvfb, quantise  # noqa: E402
 if __name__ == "__main__":
     _start_xvfb()
 
+from paraview.simple import *  # noqa: F401,F403  (LoadPlugin puts the proxies here)
 from paraview.simple import (Calculator, Clip, CreateView, ExtractSurface, FeatureEdges,  # noqa: E402
                              GetColorTransferFunction, GetScalarBar, LoadPlugin, Render, SaveScreenshot,
                              Show, Slice, Text, XMLPolyDataReader, servermanager)
@@ -61,12 +62,14 @@ def camera(view, centre, diag):
 
 
 def colour(rep, array, association, lo, hi, title, view):
-    rep.ColorArrayName = [association, array]
+    simple.ColorBy(rep, (association, array))
     lut = GetColorTransferFunction(array)
-    lut.ApplyPreset("Viridis (matplotlib)", True)
-    lut.UseLogScale = 1
-    lut.RescaleTransferFunction(lo, hi)
     lut.AutomaticRescaleRangeMode = "Never"
+    lut.ApplyPreset("Viridis (matplotlib)", True)
+    lut.RescaleTransferFunction(lo, hi)
+    lut.MapControlPointsToLogSpace()
+    lut.UseLogScale = 1
+    rep.LookupTable = lut
     bar = GetScalarBar(lut, view)
     bar.Title = title
     bar.ComponentTitle = ""
@@ -89,7 +92,7 @@ def main(argv):
     args = parse(argv)
     LoadPlugin(args.plugin, remote=False, ns=globals())
     surface = XMLPolyDataReader(FileName=[os.path.abspath(args.surface)])
-    sizing = simple.ODTSizingField(Input=surface)
+    sizing = ODTSizingField(Input=surface)
     sizing.Dimensions = list(args.dimensions)
     sizing.UpdatePipeline()
     image = servermanager.Fetch(sizing)
@@ -133,7 +136,7 @@ def main(argv):
     print("render_sizing: wrote %s" % out)
 
     # --- the graded mesh
-    mesher = simple.ODTMesher(Input=surface, Density=sizing)
+    mesher = ODTMesher(Input=surface, Density=sizing)
     mesher.NumberOfInteriorPoints = args.points
     mesher.Optimizer = "LBFGS"
     mesher.MaxIterations = args.iterations
