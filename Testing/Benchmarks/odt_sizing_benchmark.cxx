@@ -2,13 +2,14 @@
 // odt_sizing_benchmark: the cost of the automatic sizing field
 // (odtSizingField.h) on one surface, stage by stage.
 //
-//   odt_sizing_benchmark SURFACE.vtp [--dimensions N] [--loop L] [--target-triangles T]
+//   odt_sizing_benchmark SURFACE.vtp [--dimensions N] [--loop L] [--target-triangles T] [--save OUT.vtp]
 //
 // The grid is N points per axis over the bounding box plus 5% of its largest
 // extent on each side (vtkODTSizingField's default layout); the surface
 // sample spacing is the smallest grid spacing (the default). --loop applies
 // L levels of Loop subdivision and --target-triangles a quadric decimation
-// first, to make surfaces of a given size from the ones at hand. Prints the
+// first, to make surfaces of a given size from the ones at hand (--save
+// writes that surface, inline binary, e.g. to time the VTK filter on it). Prints the
 // time of each stage (sampling, TetGen Delaunay, poles, lfs search,
 // propagation), the peak resident memory (getrusage), and as the peer cost
 // one plain TetGen Delaunay tetrahedralisation of the same samples (the
@@ -20,6 +21,7 @@
 #include "vtkLoopSubdivisionFilter.h"
 #include "vtkQuadricDecimation.h"
 #include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <sys/resource.h>
 
@@ -64,13 +66,15 @@ int main(int argc, char* argv[])
 {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
   {
-    std::printf("usage: %s SURFACE.vtp [--dimensions N (128)] [--loop L (0)] [--target-triangles T (0: none)]\n",
+    std::printf("usage: %s SURFACE.vtp [--dimensions N (128)] [--loop L (0)] [--target-triangles T (0: none)] "
+                "[--save OUT.vtp]\n",
       argv[0]);
     return argc < 2 ? 2 : 0;
   }
   const std::string path = argv[1];
   int dimensions = 128, loop = 0;
   long target = 0;
+  std::string save;
   for (int i = 2; i + 1 < argc; i += 2)
   {
     const std::string arg = argv[i];
@@ -80,6 +84,8 @@ int main(int argc, char* argv[])
       loop = std::atoi(argv[i + 1]);
     else if (arg == "--target-triangles")
       target = std::atol(argv[i + 1]);
+    else if (arg == "--save")
+      save = argv[i + 1];
     else
     {
       std::fprintf(stderr, "unknown option %s\n", arg.c_str());
@@ -109,6 +115,14 @@ int main(int argc, char* argv[])
     last = decimate;
   }
   last->Update();
+  if (!save.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputConnection(last->GetOutputPort());
+    writer->SetFileName(save.c_str());
+    writer->SetDataModeToBinary(); // inline: appended mode breaks ParaView 5.11's readers on Debian 12
+    writer->Write();
+  }
   odt::SurfaceMesh surface = FromPolyData(vtkPolyData::SafeDownCast(last->GetOutputDataObject(0)));
   const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface);
   if (!report.ok)
