@@ -271,6 +271,7 @@ void TestSlab()
   Check(worst < 0.02, "lfs within 2% of t/2 on the big faces");
 
   odt::SizingFieldParameters p;
+  p.sampleSpacing = 0.04; // not the slab grid's 0.01 along z
   const double slabCentre = CentreSizing(slab, lo, hi, p);
   const odt::SurfaceMesh cube = GridBox({ 20, 20, 20 }, odt::Vec3(-1, -1, -1), odt::Vec3(1, 1, 1));
   const double cubeCentre = CentreSizing(cube, odt::Vec3(-1, -1, -1), odt::Vec3(1, 1, 1), p);
