@@ -111,8 +111,10 @@ public:
 
   ///@{
   /**
-   * Upper clamp of μ, in the input's units. Default 0 = automatic: 20% of
-   * the bounding box diagonal. Must be >= 0 (refused otherwise).
+   * Upper clamp of μ, in the input's units. Default 0 = automatic: 15% of
+   * the bounding box diagonal (with the automatic MinimumSize a ratio of 15,
+   * so Density = (min μ/μ)⁵ stays above 15⁻⁵ = 1.3e-6, vtkODTMesher's
+   * default DensityFloor being 1e-6). Must be >= 0 (refused otherwise).
    */
   vtkSetMacro(MaximumSize, double);
   vtkGetMacro(MaximumSize, double);

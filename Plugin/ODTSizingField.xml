@@ -85,8 +85,9 @@
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Upper bound of the size, in the input's units. 0: automatic, 20% of
-          the bounding-box diagonal.
+          Upper bound of the size, in the input's units. 0: automatic, 15% of
+          the bounding-box diagonal (15 times the automatic minimum, so that
+          the density stays above ODT Mesher's default Density Floor).
         </Documentation>
       </DoubleVectorProperty>
 

@@ -66,7 +66,7 @@ const char* const Usage =
   "                         (default 1)\n"
   "  --min-size H           --auto-density: smallest size (default 0: 1% of the\n"
   "                         bounding-box diagonal)\n"
-  "  --max-size H           --auto-density: largest size (default 0: 20% of the\n"
+  "  --max-size H           --auto-density: largest size (default 0: 15% of the\n"
   "                         diagonal)\n"
   "  --points N             number of interior points (default 1000)\n"
   "  --seed S               random seed of the interior points (default 0)\n"

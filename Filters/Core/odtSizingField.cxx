@@ -705,7 +705,7 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   result.maximumSize = parameters.maximumSize;
   if (result.maximumSize == 0.0)
   {
-    result.maximumSize = std::max(0.2 * diagonal, result.minimumSize);
+    result.maximumSize = std::max(0.15 * diagonal, result.minimumSize);
   }
   if (result.minimumSize == 0.0)
   {

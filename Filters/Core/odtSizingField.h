@@ -105,7 +105,9 @@ struct SizingFieldParameters
   /// Lower clamp of μ; 0 = automatic: 1% of the bounding-box diagonal.
   /// Must be >= 0.
   double minimumSize = 0.0;
-  /// Upper clamp of μ; 0 = automatic: 20% of the bounding-box diagonal.
+  /// Upper clamp of μ; 0 = automatic: 15% of the bounding-box diagonal
+  /// (a ratio of 15 to the automatic minimum: 1/μ⁵ spans 1.3e-6..1, above
+  /// the mesher's default density floor of 1e-6).
   /// Must be >= 0 and >= minimumSize when both are given.
   double maximumSize = 0.0;
   /// Spacing of the surface sample; 0 = automatic: the smallest spacing of

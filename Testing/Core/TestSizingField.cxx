@@ -343,8 +343,8 @@ void TestLipschitzAndClamps()
   const odt::SizingFieldResult a = odt::ComputeSizingField(slab, g, automatic);
   const double diagonal = (hi - lo).norm();
   std::printf("      automatic clamps: [%.4g, %.4g], diagonal %.4g\n", a.minimumSize, a.maximumSize, diagonal);
-  Check(std::abs(a.minimumSize - 0.01 * diagonal) < 1e-12 && std::abs(a.maximumSize - 0.2 * diagonal) < 1e-12,
-    "automatic clamps: 1% and 20% of the bounding-box diagonal");
+  Check(std::abs(a.minimumSize - 0.01 * diagonal) < 1e-12 && std::abs(a.maximumSize - 0.15 * diagonal) < 1e-12,
+    "automatic clamps: 1% and 15% of the bounding-box diagonal");
 }
 
 } // namespace

@@ -202,8 +202,8 @@ int main(int argc, char* argv[])
       std::printf("      clamps [%g, %g], sizing from %g, lfs on the surface %g .. %g\n", lo, hi, mumin,
         FieldValue(image, "MinimumLocalFeatureSize"), FieldValue(image, "MaximumLocalFeatureSize"));
       Check(clamped, "every Sizing value within [MinimumSize, MaximumSize] of the field data");
-      Check(std::abs(lo - 0.01 * std::sqrt(12.0)) < 1e-12 && std::abs(hi - 0.2 * std::sqrt(12.0)) < 1e-12,
-        "automatic clamps: 1% and 20% of the diagonal");
+      Check(std::abs(lo - 0.01 * std::sqrt(12.0)) < 1e-12 && std::abs(hi - 0.15 * std::sqrt(12.0)) < 1e-12,
+        "automatic clamps: 1% and 15% of the diagonal");
       Check(rhomax == 1.0 && surfmax == 1.0, "Density and SurfaceDensity have maximum 1");
       Check(worst < 1e-12, "Density = (min mu / mu)^5, SurfaceDensity = (min mu / mu)^4");
       // Unit sphere: the lfs is about 1 on the surface (the polyhedron is
