@@ -51,16 +51,20 @@
  * the true minimum over the samples; it is exactly gradation-Lipschitz between
  * any two 26-neighbours of the grid (proof at ComputeSizingGrid). Vector
  * propagation may keep a source that is not the global optimum at a few nodes
- * (the classical error of vector distance transforms, far below a grid
- * spacing × gradation in practice; tested against brute force).
+ * (the classical error of vector distance transforms; measured against brute
+ * force, see below).
  *
  * Known limits:
  * - Sharp convex edges and corners: the medial axis reaches them, so the true
  *   lfs goes to 0 there; the estimate goes to about the sample spacing (the
  *   samples do not resolve closer medial-axis points). The minimumSize clamp
- *   bounds the refinement; a polyhedral approximation of a smooth surface has
- *   such (shallow) edges everywhere, which the sampling hides when the
- *   spacing is larger than the facets.
+ *   bounds the refinement. The shallow edges of a curved surface's
+ *   tessellation (flatter than the crease angle, 45°) are smoothed by the
+ *   Phong placement instead; the Phong surface is only C0 across triangle
+ *   edges, so a very coarse tessellation can still lower the estimate.
+ * - Poles come only from tets with circumradius <= 2 × longest edge: a part
+ *   of the medial axis reached only through such slivers would be missed
+ *   (not observed on the test shapes, where tets spanning the domain reach it).
  * - Accuracy (Testing/Core/TestSizingField): on a sphere tessellated with
  *   5120 triangles, sampled at 0.05 R, the estimate is within 0.2% of R at
  *   every sample (also at 0.02 R); on a 2 x 2 x 0.2 slab sampled at 0.025,
@@ -76,6 +80,9 @@
  *   sample spacing are resolved only down to it.
  * - Lengths are in the caller's units; only the Delaunay step works in
  *   normalised coordinates internally.
+ * - Single-threaded and deterministic. The TetGen call cannot be
+ *   interrupted: the progress callback is polled between stages and during
+ *   the propagation.
  * - The surface must be closed and oriented outward (odt::CheckAndRepairSurface).
  */
 #ifndef odtSizingField_h

@@ -368,6 +368,9 @@ def test_sizing_field(data):
               "the grid covers the surface's bounding box", "%s" % (b,))
 
     m = ODTMesher(Input=surface, Density=sizing)
+    chosen = [str(v) for v in m.GetPropertyValue("DensityArray")]
+    check(chosen[-1:] == ["Density"], "ODTMesher's Density Array defaults to the sizing field's 'Density'",
+          "%s" % chosen)
     m.NumberOfInteriorPoints = 600
     m.Optimizer = "LBFGS"
     m.MaxIterations = 20
