@@ -368,9 +368,6 @@ def test_sizing_field(data):
               "the grid covers the surface's bounding box", "%s" % (b,))
 
     m = ODTMesher(Input=surface, Density=sizing)
-    chosen = [str(v) for v in m.GetPropertyValue("DensityArray")]
-    check(chosen[-1:] == ["Density"], "ODTMesher's Density Array defaults to the sizing field's 'Density'",
-          "%s" % chosen)
     m.NumberOfInteriorPoints = 600
     m.Optimizer = "LBFGS"
     m.MaxIterations = 20
@@ -380,6 +377,12 @@ def test_sizing_field(data):
     check(nc > 0 and cell_types(mesh) == {VTK_TETRA}, "ODTSizingField -> ODTMesher gives a tetrahedral mesh",
           "%d cells" % nc)
     if nc:
+        # Without a Density Array choice the mesher reads the active scalars,
+        # the sizing field's Density (1/mu^5, max 1, down to ~1e-3 here), not
+        # Sizing (mu, 0.05 .. 0.5).
+        rho = vtk_to_numpy(mesh.GetPointData().GetArray("Density"))
+        check(rho.max() > 0.6 and rho.min() < 0.01, "the mesher used the sizing field's Density array by default",
+              "mesh Density %.3g .. %.3g" % (rho.min(), rho.max()))
         pts = points_of(mesh)
         tets = tets_of(mesh)
         centre = pts[tets].mean(axis=1)
