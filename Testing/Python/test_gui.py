@@ -6,7 +6,8 @@
         [--paraview paraview] [--xvfb-run xvfb-run] [--tmp DIR] [--timeout 60]
 
 Writes a ParaView script that loads the plugin, meshes Data/cube_coarse.vtp
-with 200 interior points, shows it coloured by RadiusRatio, renders and saves
+with 200 interior points and computes an ODT Sizing Field (24^3) of it, shows
+the mesh coloured by RadiusRatio, renders and saves
 a screenshot; runs `xvfb-run -a paraview --dr --script=... --exit` with a
 timeout (the whole process group is killed when it expires, so the test fails
 instead of hanging); then checks the script's report and that the PNG exists
@@ -60,6 +61,15 @@ try:
     rr = info.GetCellDataInformation().GetArrayInformation("RadiusRatio")
     report["radius_ratio_range"] = list(rr.GetComponentRange(0)) if rr is not None else None
     report["stage"] = "meshed"; save()
+    sizing = ODTSizingField(Input=reader)
+    sizing.Dimensions = [24, 24, 24]
+    sizing.UpdatePipeline()
+    sinfo = sizing.GetDataInformation()
+    report["sizing_points"] = sinfo.GetNumberOfPoints()
+    report["sizing_label"] = sizing.SMProxy.GetXMLLabel()
+    report["sizing_arrays"] = [sinfo.GetPointDataInformation().GetArrayInformation(i).GetName()
+                               for i in range(sinfo.GetPointDataInformation().GetNumberOfArrays())]
+    report["stage"] = "sizing field"; save()
     view = GetActiveViewOrCreate("RenderView")
     display = Show(mesher, view)
     display.SetRepresentationType("Surface With Edges")
@@ -165,6 +175,13 @@ def main():
               "%d cells, %d points" % (report["cells"], report["points"]))
         check(report["points"] >= 218 + 200, "the mesh has at least 218 + 200 points", "%d" % report["points"])
         check(report.get("label") == "ODT Mesher", "the filter's label is 'ODT Mesher'", repr(report.get("label")))
+    if "sizing_points" in report:
+        check(report["sizing_points"] == 24 ** 3, "ODT Sizing Field gives a 24^3 grid in the GUI session",
+              "%d points" % report["sizing_points"])
+        check(report.get("sizing_label") == "ODT Sizing Field", "the sizing filter's label is 'ODT Sizing Field'",
+              repr(report.get("sizing_label")))
+        check(set(report.get("sizing_arrays", [])) >= {"Sizing", "Density", "SurfaceDensity", "LocalFeatureSize"},
+              "the sizing field has Sizing, Density, SurfaceDensity, LocalFeatureSize", repr(report.get("sizing_arrays")))
         rr = report.get("radius_ratio_range")
         check(rr is not None and 0 < rr[0] <= rr[1] <= 1.0 + 1e-12, "RadiusRatio is there, within (0, 1]",
               "range %r" % (rr,))
