@@ -146,6 +146,7 @@ int vtkODTSizingField::RequestData(
   parameters.minimumSize = this->MinimumSize;
   parameters.maximumSize = this->MaximumSize;
   parameters.sampleSpacing = this->SurfaceSampleSpacing;
+  parameters.minimumPoleAngle = this->MinimumPoleAngle;
   std::string why = parameters.check();
   if (why.empty() && !(this->SampleSpacing >= 0.0 && std::isfinite(this->SampleSpacing)))
   {
@@ -319,6 +320,7 @@ int vtkODTSizingField::RequestData(
   };
   addField("FeatureScale", this->FeatureScale);
   addField("Gradation", this->Gradation);
+  addField("MinimumPoleAngle", this->MinimumPoleAngle);
   addField("MinimumSize", result.minimumSize);
   addField("MaximumSize", result.maximumSize);
   addField("SurfaceSampleSpacing", result.sampleSpacing);
@@ -346,4 +348,6 @@ void vtkODTSizingField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SurfaceSampleSpacing: " << this->SurfaceSampleSpacing
      << (this->SurfaceSampleSpacing == 0.0 ? " (automatic)" : "") << "\n";
   os << indent << "Margin: " << this->Margin << "\n";
+  os << indent << "MinimumPoleAngle: " << this->MinimumPoleAngle << (this->MinimumPoleAngle == 0.0 ? " (off)" : "")
+     << "\n";
 }

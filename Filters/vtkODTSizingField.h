@@ -152,6 +152,20 @@ public:
 
   ///@{
   /**
+   * Optional filter of the Voronoi poles by medial-ball angle, in degrees: a
+   * pole is used only if the surface normals at the samples on its ball
+   * differ by at least this angle. A convex edge of interior dihedral angle
+   * φ gives 180° − φ, a thin wall about 180°: 100 stops edges blunter than
+   * 80° (a box's right-angle edges) from being refined, and keeps thin walls
+   * and sharp wedges. Default 0 (off), range [0, 179]; values above 109°
+   * can lose the centre of round parts.
+   */
+  vtkSetClampMacro(MinimumPoleAngle, double, 0.0, 179.0);
+  vtkGetMacro(MinimumPoleAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Margin added to the bounding box on each side, as a fraction of its
    * largest extent. Default 0.05, range [0, 1].
    */
@@ -175,6 +189,7 @@ protected:
   double SampleSpacing = 0.0;
   double SurfaceSampleSpacing = 0.0;
   double Margin = 0.05;
+  double MinimumPoleAngle = 0.0;
 
 private:
   vtkODTSizingField(const vtkODTSizingField&) = delete;

@@ -140,11 +140,29 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="MinimumPoleAngle"
+                            label="Minimum Pole Angle"
+                            command="SetMinimumPoleAngle"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="179"/>
+        <Documentation>
+          Optional filter of the medial-axis approximation, in degrees (0:
+          off). A pole counts only if the surface normals on its ball differ
+          by at least this angle: a convex edge of interior angle phi gives
+          180 - phi, a thin wall about 180. 100 stops blunt edges (a box's
+          right angles) from being refined while thin walls and sharp wedges
+          still are. Above 109 the centre of round parts can be lost.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Sizing">
         <Property name="FeatureScale"/>
         <Property name="Gradation"/>
         <Property name="MinimumSize"/>
         <Property name="MaximumSize"/>
+        <Property name="MinimumPoleAngle"/>
       </PropertyGroup>
       <PropertyGroup label="Grid">
         <Property name="Dimensions"/>

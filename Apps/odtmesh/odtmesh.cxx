@@ -68,6 +68,9 @@ const char* const Usage =
   "                         bounding-box diagonal)\n"
   "  --max-size H           --auto-density: largest size (default 0: 15% of the\n"
   "                         diagonal)\n"
+  "  --min-pole-angle DEG   --auto-density: ignore medial-axis branches whose ball\n"
+  "                         spans less than DEG (100: blunt edges such as a box's\n"
+  "                         right angles are not refined; default 0: off)\n"
   "  --points N             number of interior points (default 1000)\n"
   "  --seed S               random seed of the interior points (default 0)\n"
   "  --optimizer NAME       global (default: L-BFGS + simulated annealing),\n"
@@ -294,7 +297,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
       arg == "--optimizer";
     const bool sizingNumber = arg == "--sizing-dimensions" || arg == "--gradation" || arg == "--feature-scale" ||
-      arg == "--min-size" || arg == "--max-size";
+      arg == "--min-size" || arg == "--max-size" || arg == "--min-pole-angle";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
       arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || sizingNumber;
     if (sizingNumber && sizingOption.empty())
@@ -366,6 +369,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
         sizing->SetMinimumSize(ParseNumber(arg, value, false, 1e9));
       else if (arg == "--max-size")
         sizing->SetMaximumSize(ParseNumber(arg, value, false, 1e9));
+      else if (arg == "--min-pole-angle")
+        sizing->SetMinimumPoleAngle(ParseNumber(arg, value, false, 179.0));
       else if (arg == "--points")
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
       else if (arg == "--seed")

@@ -186,6 +186,10 @@ std::string SizingFieldParameters::check() const
   {
     return "the crease angle must be in [0, 180] degrees (got " + std::to_string(this->creaseAngle) + ")";
   }
+  if (!(this->minimumPoleAngle >= 0.0 && this->minimumPoleAngle < 180.0))
+  {
+    return "the minimum pole angle must be in [0, 180) degrees (got " + std::to_string(this->minimumPoleAngle) + ")";
+  }
   if (this->maximumSamples < 4)
   {
     return "the maximum number of surface samples must be at least 4";
@@ -367,8 +371,10 @@ long DelaunayTetrahedraCount(const std::vector<Vec3>& points)
   return out.numberoftetrahedra;
 }
 
-std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings)
+std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings, double minimumPoleAngle)
 {
+  // cos of the smallest accepted angle (> 1: every tet accepted).
+  const double cosAngle = minimumPoleAngle > 0.0 ? std::cos(minimumPoleAngle * M_PI / 180.0) : 2.0;
   static const bool replaced = detail::TetGenTerminateReplaced();
   (void)replaced;
   const int n = static_cast<int>(samples.points.size());
@@ -472,6 +478,29 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
       if ((c - a).squaredNorm() > MaximumRadiusEdgeRatio * MaximumRadiusEdgeRatio * e2)
       {
         continue;
+      }
+    }
+    if (cosAngle <= 1.0)
+    {
+      // The angle the ball's touching samples subtend at its centre, measured
+      // by their normals: for a medial ball the normal at a touching point is
+      // along the radius, so both agree, but the normals stay right for small
+      // balls (radius ~ sample spacing, next to a sharp edge) whose four
+      // discrete touching samples are spread all around them.
+      double smallestCos = 1.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          if (v[i] < n && v[j] < n)
+          {
+            smallestCos = std::min(smallestCos, samples.normals[v[i]].dot(samples.normals[v[j]]));
+          }
+        }
+      }
+      if (smallestCos > cosAngle)
+      {
+        continue; // the ball's touching samples subtend less than the angle
       }
     }
     for (int k = 0; k < 4; ++k)
@@ -740,7 +769,7 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   {
     return result;
   }
-  result.error = EstimateLocalFeatureSize(result.samples, &result.timings);
+  result.error = EstimateLocalFeatureSize(result.samples, &result.timings, parameters.minimumPoleAngle);
   if (!result.error.empty())
   {
     return result;

@@ -73,8 +73,13 @@
  *   weighted regions are thin: measured at most 3.4% above the exact
  *   minimum over the samples at Gradation 0.4 (10% at 1.3).
  * - Noise: bumps of the size of the sample spacing create medial-axis
- *   branches (poles close to the surface) and lower the estimate locally
- *   (no pole filtering by medial-ball angle is done).
+ *   branches (poles close to the surface) and lower the estimate locally;
+ *   the optional medial-ball angle filter (minimumPoleAngle) removes the
+ *   shallow ones, but also the lfs of blunt convex edges, on purpose.
+ * - With the angle filter on, every pole must come from a tet spanning at
+ *   least that angle: on a sphere the tet holding the centre spans at least
+ *   109.5° (the regular tet's angle), so filters above that can lose the
+ *   centre and overestimate the lfs of round parts.
  * - The sample must be dense relative to the features (the Amenta-Bern
  *   guarantees need an ε-sample, ε < 0.4): features thinner than about the
  *   sample spacing are resolved only down to it.
@@ -124,6 +129,16 @@ struct SizingFieldParameters
   /// are creases: the sample stays on the flat triangles there. Default 45,
   /// in [0, 180].
   double creaseAngle = 45.0;
+  /// Pole filter by medial-ball angle (degrees, 0 = off, the default): a
+  /// Voronoi vertex is used as a pole only if the samples on its ball (the
+  /// vertices of its Delaunay tet) subtend at least this angle at its
+  /// centre, measured between their normals (robust for balls as small as
+  /// the sample spacing). A convex edge of interior dihedral angle φ has medial balls
+  /// whose touching points subtend 180° − φ; a thin wall gives about 180°.
+  /// 100 ignores the medial-axis branches of edges blunter than 80° (a box's
+  /// 90° edges are then not refined) and keeps thin walls and sharp wedges.
+  /// In [0, 180).
+  double minimumPoleAngle = 0.0;
   /// Refuse samples beyond this count (memory and TetGen time guard).
   /// Default 5,000,000, must be >= 4.
   std::size_t maximumSamples = 5000000;
@@ -193,8 +208,10 @@ SurfaceSamples SampleSurface(const SurfaceMesh& surface, double spacing, double 
  * Stages 2 and 3: poles and lfs of every sample (fills samples.lfs, poles,
  * tetrahedra). Returns an error message, empty on success.
  * When not null, `timings` receives the delaunay, poles and lfsSearch times.
+ * minimumPoleAngle in degrees (see SizingFieldParameters).
  */
-std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings = nullptr);
+std::string EstimateLocalFeatureSize(
+  SurfaceSamples& samples, SizingTimings* timings = nullptr, double minimumPoleAngle = 0.0);
 
 /**
  * Stage 4: μ on `grid` from the samples' lfs, clamped to [minimumSize,

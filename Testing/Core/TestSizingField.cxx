@@ -12,6 +12,9 @@
 // - the propagation never goes below the brute-force minimum over the
 //   samples and stays within 5% of it at Gradation 0.4 (measured 3.4%) and
 //   15% at 1.3 (measured 10.2%) on a small grid;
+// - the optional medial-ball angle filter (MinimumPoleAngle 100) stops the
+//   90-degree edges of a cube from being features (smallest lfs > 0.8 instead
+//   of < 0.1; face centre 1 instead of 0.707) and keeps the sphere's lfs;
 // - SizingFieldParameters::check() refuses non-positive and inconsistent values.
 #include "odtSizingField.h"
 #include "odtTestShapes.h"
@@ -281,6 +284,46 @@ void TestSlab()
     "the sizing inside the slab is less than half of that inside the large cube");
 }
 
+void TestPoleAngleFilter()
+{
+  std::printf("--- medial-ball angle filter (cube 2 x 2 x 2, sphere of radius 1)\n");
+  const odt::SurfaceMesh cube = GridBox({ 10, 10, 10 }, odt::Vec3(-1, -1, -1), odt::Vec3(1, 1, 1));
+  double lowest[2] = { 0, 0 }, face[2] = { 0, 0 };
+  for (int filtered = 0; filtered < 2; ++filtered)
+  {
+    odt::SurfaceSamples s = odt::SampleSurface(cube, 0.05);
+    const std::string error = odt::EstimateLocalFeatureSize(s, nullptr, filtered ? 100.0 : 0.0);
+    Check(error.empty(), filtered ? "lfs with the 100 degree filter" : "lfs without the filter");
+    if (!error.empty())
+      return;
+    lowest[filtered] = *std::min_element(s.lfs.begin(), s.lfs.end());
+    // the sample nearest to the centre of the face z = 1
+    size_t best = 0;
+    for (size_t i = 0; i < s.points.size(); ++i)
+      if ((s.points[i] - odt::Vec3(0, 0, 1)).norm() < (s.points[best] - odt::Vec3(0, 0, 1)).norm())
+        best = i;
+    face[filtered] = s.lfs[best];
+  }
+  std::printf("      lfs: smallest %.4f without the filter, %.4f with it; at a face centre %.4f and %.4f\n", lowest[0],
+    lowest[1], face[0], face[1]);
+  Check(lowest[0] < 0.1, "without the filter the lfs goes to about the sample spacing at the edges");
+  Check(lowest[1] > 0.8, "with MinimumPoleAngle 100 the right-angle edges are not features (lfs > 0.8)");
+  Check(std::abs(face[0] - std::sqrt(0.5)) < 0.02 && std::abs(face[1] - 1.0) < 0.02,
+    "face centre: lfs 0.707 (the 45-degree medial sheets) without, 1 (the centre) with the filter");
+  odt::SurfaceSamples sphere = odt::SampleSurface(Icosphere(4, 1.0), 0.05);
+  odt::EstimateLocalFeatureSize(sphere, nullptr, 100.0);
+  double worst = 0;
+  for (double l : sphere.lfs)
+    worst = std::max(worst, std::abs(l - 1.0));
+  std::printf("      sphere with the filter: max |lfs - R|/R = %.4f\n", worst);
+  Check(worst < 0.01, "the filter keeps the sphere's lfs within 1% of R");
+  odt::SizingFieldParameters p;
+  p.minimumPoleAngle = 180;
+  Check(!p.check().empty(), "MinimumPoleAngle 180 is refused");
+  p.minimumPoleAngle = -1;
+  Check(!p.check().empty(), "MinimumPoleAngle -1 is refused");
+}
+
 void TestLipschitzAndClamps()
 {
   std::printf("--- Lipschitz bound and clamps (slab, anisotropic grid)\n");
@@ -355,6 +398,7 @@ int main()
   TestSphere(1.0);
   TestSphere(250.0);
   TestSlab();
+  TestPoleAngleFilter();
   TestLipschitzAndClamps();
   std::printf("%d failure(s)\n", odt::test::Failures());
   return odt::test::Failures() == 0 ? 0 : 1;

@@ -7,6 +7,8 @@
 // - the output covers the surface's bounding box, has the promised arrays
 //   (Density the active scalars, maximum 1, = (min μ / μ)^5; SurfaceDensity
 //   = (min μ / μ)^4) and stays within the clamps reported in the field data;
+// - MinimumPoleAngle 100 makes the block's right-angle edges coarse and
+//   leaves the fin's sizing unchanged (within 10%);
 // - SampleSpacing mode: the spacing is the one asked for, the extent is set
 //   at RequestData (WHOLE_EXTENT too) and works in a pipeline feeding
 //   vtkODTMesher;
@@ -211,6 +213,27 @@ int main(int argc, char* argv[])
       Check(FieldValue(image, "MinimumLocalFeatureSize") > 0.8 && FieldValue(image, "MaximumLocalFeatureSize") < 1.1,
         "sphere: surface lfs within [0.8, 1.1]");
     }
+  }
+
+  std::printf("--- MinimumPoleAngle 100 on thin_thick.vtp: the block's right-angle edges are no features\n");
+  {
+    double edge[2], fin[2];
+    for (int filtered = 0; filtered < 2; ++filtered)
+    {
+      const Run r = Size(thinThick, [filtered](vtkODTSizingField* f) {
+        f->SetDimensions(64, 36, 36);
+        f->SetMinimumPoleAngle(filtered ? 100.0 : 0.0);
+      });
+      double e[3] = { -1.0, -1.0, 0.0 }, c[3] = { 1.8, 0.0, 0.0 };
+      vtkDataArray* mu = r.output->GetPointData()->GetArray("Sizing");
+      edge[filtered] = mu ? mu->GetTuple1(r.output->FindPoint(e)) : -1;
+      fin[filtered] = mu ? mu->GetTuple1(r.output->FindPoint(c)) : -1;
+      Check(r.errors.empty() && mu, filtered ? "field with the filter" : "field without the filter");
+    }
+    std::printf("      sizing at the block's edge (-1, -1, 0): %.4f without, %.4f with; in the fin %.4f and %.4f\n",
+      edge[0], edge[1], fin[0], fin[1]);
+    Check(edge[1] > 3 * edge[0], "with the filter the block's edge is 3 times coarser or more");
+    Check(std::abs(fin[1] - fin[0]) < 0.1 * fin[0], "the fin's sizing stays within 10%");
   }
 
   std::printf("--- SampleSpacing 0.1 on sphere.vtp, in a pipeline feeding vtkODTMesher\n");

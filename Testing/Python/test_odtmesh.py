@@ -381,6 +381,8 @@ def test_errors(args, tmp):
          "--sizing-dimensions"),
         ("--min-size > --max-size", [cube, "--auto-density", "--min-size", "0.5", "--max-size", "0.1", "-o", out],
          1, "larger than MaximumSize"),
+        ("--min-pole-angle 190", [cube, "--auto-density", "--min-pole-angle", "190", "-o", out], 2,
+         "--min-pole-angle"),
         ("--auto-density on an open surface", [open_vtp, "--auto-density", "--points", "50", "-o", out], 1,
          "open surface"),
     ]
