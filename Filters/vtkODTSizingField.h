@@ -25,8 +25,9 @@
  * vector propagation (a Dijkstra-ordered distance transform), not by the
  * quadratic minimum over all samples. See odtSizingField.h for the method,
  * its guarantees and its limits: sharp convex edges have lfs → 0 (estimated
- * at about the sample spacing, then clamped by MinimumSize), and noise of the
- * size of the sample spacing lowers the estimate locally.
+ * at about the sample spacing, then clamped by MinimumSize, unless the
+ * optional MinimumPoleAngle filter drops those medial-axis branches), and
+ * noise of the size of the sample spacing lowers the estimate locally.
  *
  * Ports:
  * - input 0: vtkPolyData, a closed, manifold, self-intersection free
@@ -41,7 +42,7 @@
  *   - `LocalFeatureSize`: the raw lfs estimate of the surface sample whose
  *     term gives μ at the node (for inspection: it is the feature size that
  *     controls the node, not a distance to the medial axis from the node);
- *   and the field data `FeatureScale`, `Gradation`, `MinimumSize`,
+ *   and the field data `FeatureScale`, `Gradation`, `MinimumPoleAngle`, `MinimumSize`,
  *   `MaximumSize` (the clamps used, automatic ones resolved),
  *   `SurfaceSampleSpacing` (used), `SurfaceSamples`, `Poles`,
  *   `MinimumLocalFeatureSize`, `MaximumLocalFeatureSize` (over the samples),
