@@ -1,5 +1,6 @@
 set(classes
   vtkODTMesher
+  vtkODTSizingField
   vtkODTSurfaceRemesher)
 
 vtk_module_add_module(ODT::FiltersODT

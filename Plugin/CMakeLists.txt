@@ -4,4 +4,5 @@ paraview_add_plugin(ODTMesh
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     ODTMesher.xml
+    ODTSizingField.xml
     ODTSurfaceRemesher.xml)

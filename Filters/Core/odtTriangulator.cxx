@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtTriangulator.h"
+#include "odtTetGenCall.h"
 
 #define TETLIBRARY
 #include <tetgen.h>
@@ -35,6 +36,49 @@ std::string TetGenErrorMessage(int code)
       return "TetGen failed with code " + std::to_string(code);
   }
 }
+
+namespace detail
+{
+std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out)
+{
+  // Links the terminatetetgen() replacement, without which any TetGen error
+  // is a crash (see odtTetGenTerminate.cxx).
+  static const bool replaced = TetGenTerminateReplaced();
+  (void)replaced;
+  struct Call
+  {
+    std::string switches;
+    tetgenio* in;
+    tetgenio* out;
+    std::string message;
+  } call{ switches, &in, &out, {} };
+  auto run = [](void* data) {
+    Call& c = *static_cast<Call*>(data);
+    try
+    {
+      tetrahedralize(&c.switches[0], c.in, c.out);
+    }
+    catch (int code)
+    {
+      c.message = TetGenErrorMessage(code);
+    }
+    catch (const std::exception& e)
+    {
+      c.message = std::string("TetGen failed: ") + e.what();
+    }
+    catch (...)
+    {
+      c.message = "TetGen failed with an unknown exception";
+    }
+  };
+  if (!RunCatchingAbort(run, &call))
+  {
+    return "TetGen aborted on an internal assertion (a nearly degenerate configuration; TetGen's message is on "
+           "the standard error)";
+  }
+  return call.message;
+}
+} // namespace detail
 
 TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints)
   : Triangles(boundaryTriangles)
@@ -101,47 +145,11 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  struct Call
-  {
-    tetgenio* in;
-    tetgenio* out;
-    bool failed = false;
-    std::string message;
-  } call{ &in, &out, false, {} };
-  auto run = [](void* data) {
-    Call& c = *static_cast<Call*>(data);
-    char switches[] = "pYQ";
-    try
-    {
-      tetrahedralize(switches, c.in, c.out);
-    }
-    catch (int code)
-    {
-      c.failed = true;
-      c.message = TetGenErrorMessage(code);
-    }
-    catch (const std::exception& e)
-    {
-      c.failed = true;
-      c.message = std::string("TetGen failed: ") + e.what();
-    }
-    catch (...)
-    {
-      c.failed = true;
-      c.message = "TetGen failed with an unknown exception";
-    }
-  };
-  if (!detail::RunCatchingAbort(run, &call))
+  const std::string failure = detail::CallTetGen("pYQ", in, out);
+  if (!failure.empty())
   {
     result.status = TriangulationStatus::Failed;
-    result.message = "TetGen aborted on an internal assertion (a nearly degenerate boundary configuration; "
-                     "TetGen's message is on the standard error)";
-    return result;
-  }
-  if (call.failed)
-  {
-    result.status = TriangulationStatus::Failed;
-    result.message = call.message;
+    result.message = failure;
     return result;
   }
 

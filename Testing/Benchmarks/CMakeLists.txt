@@ -38,3 +38,18 @@ target_link_libraries(odt_remesh_benchmark PRIVATE
   VTK::CommonDataModel
   VTK::IOXML
   VTK::ImagingCore)
+# The automatic sizing field (odtSizingField.h): time per stage on one
+# surface and grid, peak memory, and one TetGen Delaunay of the same samples
+# as the peer cost. Run by hand; the reduced run below only checks it works.
+add_executable(odt_sizing_benchmark odt_sizing_benchmark.cxx)
+target_link_libraries(odt_sizing_benchmark PRIVATE
+  odtcore
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::FiltersCore
+  VTK::FiltersModeling
+  VTK::IOXML
+  VTK::ImagingCore)
+target_compile_options(odt_sizing_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+add_test(NAME bench.sizing_reduced
+  COMMAND odt_sizing_benchmark "${PROJECT_SOURCE_DIR}/Data/thin_thick.vtp" --dimensions 32)

@@ -5,6 +5,7 @@ set(vtk_tests
   TestODTMesherGradation
   TestODTMesherSlivers
   TestODTMesherValidity
+  TestODTSizingField
   TestODTSurfaceRemesher)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)

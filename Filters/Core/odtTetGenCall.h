@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtTetGenCall.h
+ * @brief Private to the core: the one way the core calls TetGen.
+ *
+ * TetGen reports errors by terminatetetgen() (replaced in
+ * odtTetGenTerminate.cxx so that it throws instead of double-freeing) and, in
+ * Debian's build, by failed assert()s, which abort() the process. CallTetGen
+ * turns both into an error message, so no TetGen failure ever takes the host
+ * application down.
+ */
+#ifndef odtTetGenCall_h
+#define odtTetGenCall_h
+
+#include <string>
+
+class tetgenio;
+
+namespace odt
+{
+namespace detail
+{
+
+/// tetrahedralize(switches, &in, &out); empty on success, otherwise why not.
+std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
+
+} // namespace detail
+} // namespace odt
+
+#endif

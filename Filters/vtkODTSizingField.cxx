@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkODTSizingField.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include "odtSizingField.h"
+#include "odtSurfaceCheck.h"
+#include "odtVTKAdaptors.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkODTSizingField);
+
+namespace
+{
+constexpr double MaximumGridPoints = 5e7;
+
+/// The grid over `bounds` grown by margin × the largest extent: Dimensions
+/// points per axis, or SampleSpacing (> 0) along every axis, centred.
+odt::UniformGrid MakeGrid(const double bounds[6], double marginFraction, double sampleSpacing, const int dimensions[3])
+{
+  double largest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double margin = marginFraction * largest;
+  odt::UniformGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
+    const double length = std::max(hi - lo, 1e-12 * largest);
+    if (sampleSpacing > 0.0)
+    {
+      const double n = std::ceil(length / sampleSpacing - 1e-9) + 1.0;
+      grid.dimensions[a] = n > MaximumGridPoints ? static_cast<int>(MaximumGridPoints) : std::max(2, static_cast<int>(n));
+      grid.spacing[a] = sampleSpacing;
+      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * sampleSpacing;
+    }
+    else
+    {
+      grid.dimensions[a] = std::max(dimensions[a], 2);
+      grid.spacing[a] = length / (grid.dimensions[a] - 1);
+      grid.origin[a] = lo;
+    }
+  }
+  return grid;
+}
+}
+
+vtkODTSizingField::vtkODTSizingField()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkODTSizingField::~vtkODTSizingField() = default;
+
+int vtkODTSizingField::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  return 0;
+}
+
+int vtkODTSizingField::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // With Dimensions the extent is known now; origin and spacing follow from
+  // the input's bounds in RequestData (as in vtkSignedDistance). With
+  // SampleSpacing the extent depends on the bounds: the input is brought up
+  // to date here to get them (a provisional extent fixed later in
+  // RequestData breaks downstream consumers that ask for an exact extent,
+  // and ParaView re-runs RequestInformation without re-executing, so the
+  // provisional extent would stick). Bad input gives a one-point extent
+  // here and the error in RequestData.
+  int extent[6] = { 0, 0, 0, 0, 0, 0 };
+  double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  if (this->SampleSpacing > 0.0 && std::isfinite(this->SampleSpacing))
+  {
+    int port = 0;
+    vtkAlgorithm* upstream = this->GetNumberOfInputConnections(0) ? this->GetInputAlgorithm(0, 0, port) : nullptr;
+    if (upstream)
+    {
+      upstream->Update(port);
+    }
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+    if (input && input->GetNumberOfPoints() > 0)
+    {
+      double bounds[6];
+      input->GetBounds(bounds);
+      const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
+      for (int a = 0; a < 3; ++a)
+      {
+        extent[2 * a + 1] = grid.dimensions[a] - 1;
+        origin[a] = grid.origin[a];
+        spacing[a] = grid.spacing[a];
+      }
+    }
+  }
+  else
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a + 1] = std::max(this->Dimensions[a], 1) - 1;
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
+  return 1;
+}
+
+int vtkODTSizingField::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  output->Initialize();
+
+  // --- Parameters ----------------------------------------------------------
+  odt::SizingFieldParameters parameters;
+  parameters.featureScale = this->FeatureScale;
+  parameters.gradation = this->Gradation;
+  parameters.minimumSize = this->MinimumSize;
+  parameters.maximumSize = this->MaximumSize;
+  parameters.sampleSpacing = this->SurfaceSampleSpacing;
+  parameters.minimumPoleAngle = this->MinimumPoleAngle;
+  std::string why = parameters.check();
+  if (why.empty() && !(this->SampleSpacing >= 0.0 && std::isfinite(this->SampleSpacing)))
+  {
+    why = "SampleSpacing must be positive, or 0 to use Dimensions (got " + std::to_string(this->SampleSpacing) + ")";
+  }
+  if (why.empty() && this->SampleSpacing == 0.0 &&
+    (this->Dimensions[0] < 2 || this->Dimensions[1] < 2 || this->Dimensions[2] < 2))
+  {
+    why = "Dimensions must be at least 2 along every axis (got " + std::to_string(this->Dimensions[0]) + " " +
+      std::to_string(this->Dimensions[1]) + " " + std::to_string(this->Dimensions[2]) + ")";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro("Invalid parameters: " << why);
+    return 0;
+  }
+
+  // --- The surface (as vtkODTMesher reads it) -------------------------------
+  odt::vtkadaptors::InputSurface read;
+  std::string problem;
+  if (!odt::vtkadaptors::ReadSurface(input, read, problem))
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  odt::SurfaceMesh surface{ read.userPoints, read.unit.triangles };
+  const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface);
+  if (!report.ok)
+  {
+    vtkErrorMacro("Invalid surface: " << report.message);
+    return 0;
+  }
+  for (const std::string& w : report.warnings)
+  {
+    vtkWarningMacro("Surface: " << w);
+  }
+
+  // --- The grid (as in RequestInformation) ----------------------------------
+  double bounds[6];
+  input->GetBounds(bounds);
+  const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
+  const double points = static_cast<double>(grid.dimensions[0]) * grid.dimensions[1] * grid.dimensions[2];
+  if (points > MaximumGridPoints)
+  {
+    vtkErrorMacro("Invalid parameters: the grid would have "
+      << grid.dimensions[0] << " x " << grid.dimensions[1] << " x " << grid.dimensions[2]
+      << " points (more than 50 million): use a larger SampleSpacing or smaller Dimensions.");
+    return 0;
+  }
+
+  // --- The field -----------------------------------------------------------
+  const odt::SizingFieldResult result =
+    odt::ComputeSizingField(surface, grid, parameters, [this](double fraction, const char* stage) {
+      this->SetProgressText(stage);
+      this->UpdateProgress(fraction);
+      return this->GetAbortExecute() == 0;
+    });
+  if (result.aborted)
+  {
+    vtkWarningMacro("Aborted: the output is empty.");
+    return 1;
+  }
+  if (!result.error.empty())
+  {
+    vtkErrorMacro("Sizing field failed: " << result.error);
+    return 0;
+  }
+
+  // --- Output --------------------------------------------------------------
+  const int extent[6] = { 0, grid.dimensions[0] - 1, 0, grid.dimensions[1] - 1, 0, grid.dimensions[2] - 1 };
+  // The same extent as in RequestInformation. Set again (with UPDATE_EXTENT,
+  // to which the executive crops the output when downstream asks for an
+  // exact extent) in case the input changed without a new information pass.
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  output->SetExtent(const_cast<int*>(extent));
+  output->SetOrigin(grid.origin.data());
+  output->SetSpacing(grid.spacing.data());
+  const vtkIdType n = static_cast<vtkIdType>(grid.size());
+  const auto newArray = [n](const char* name) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  auto sizing = newArray("Sizing");
+  auto density = newArray("Density");
+  auto surfaceDensity = newArray("SurfaceDensity");
+  auto lfs = newArray("LocalFeatureSize");
+  double smallest = VTK_DOUBLE_MAX, biggest = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    smallest = std::min(smallest, result.sizing[i]);
+    biggest = std::max(biggest, result.sizing[i]);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double mu = result.sizing[i];
+    const double ratio = smallest / mu; // in (0, 1], 1 where μ is smallest
+    sizing->SetValue(i, mu);
+    density->SetValue(i, std::pow(ratio, 5));
+    surfaceDensity->SetValue(i, std::pow(ratio, 4));
+    lfs->SetValue(i, result.lfs[i]);
+  }
+  output->GetPointData()->AddArray(sizing);
+  output->GetPointData()->AddArray(surfaceDensity);
+  output->GetPointData()->AddArray(lfs);
+  output->GetPointData()->SetScalars(density);
+
+  double lfsMin = VTK_DOUBLE_MAX, lfsMax = 0.0;
+  for (double l : result.samples.lfs)
+  {
+    lfsMin = std::min(lfsMin, l);
+    lfsMax = std::max(lfsMax, l);
+  }
+  const auto addField = [output](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addField("FeatureScale", this->FeatureScale);
+  addField("Gradation", this->Gradation);
+  addField("MinimumPoleAngle", this->MinimumPoleAngle);
+  addField("MinimumSize", result.minimumSize);
+  addField("MaximumSize", result.maximumSize);
+  addField("SurfaceSampleSpacing", result.sampleSpacing);
+  addField("SurfaceSamples", static_cast<double>(result.samples.points.size()));
+  addField("Poles", static_cast<double>(result.samples.poles.size()));
+  addField("MinimumLocalFeatureSize", lfsMin);
+  addField("MaximumLocalFeatureSize", lfsMax);
+  addField("MinimumSizing", smallest);
+  addField("MaximumSizing", biggest);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkODTSizingField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureScale: " << this->FeatureScale << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << (this->MinimumSize == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "MaximumSize: " << this->MaximumSize << (this->MaximumSize == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " " << this->Dimensions[2]
+     << "\n";
+  os << indent << "SampleSpacing: " << this->SampleSpacing << (this->SampleSpacing == 0.0 ? " (use Dimensions)" : "")
+     << "\n";
+  os << indent << "SurfaceSampleSpacing: " << this->SurfaceSampleSpacing
+     << (this->SurfaceSampleSpacing == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "Margin: " << this->Margin << "\n";
+  os << indent << "MinimumPoleAngle: " << this->MinimumPoleAngle << (this->MinimumPoleAngle == 0.0 ? " (off)" : "")
+     << "\n";
+}
