@@ -134,6 +134,22 @@ def normal_ok_thin_thick(c, n):
     return inside_thin_thick(c - eps * n, -1e-12) & ~inside_thin_thick(c + eps * n, 1e-12)
 
 
+def on_cad_cylinder(p):
+    """On the side (radius 0.5, |z| < 1) or a cap (|z| = 1, radius <= 0.5)."""
+    rho = np.hypot(p[:, 0], p[:, 1])
+    return (np.abs(rho - 0.5) < 1e-14) & (np.abs(np.abs(p[:, 2]) - 1.0) < 1e-14)
+
+
+def normal_ok_cad_cylinder(c, n):
+    cap = np.abs(np.abs(c[:, 2]) - 1.0) < 1e-12
+    side = ~cap
+    ok = np.zeros(len(c), dtype=bool)
+    ok[cap] = n[cap, 2] * np.sign(c[cap, 2]) > 0.99
+    radial = c[side, :2] / np.hypot(c[side, 0], c[side, 1])[:, None]
+    ok[side] = np.einsum("ij,ij->i", n[side, :2], radial) > 0.99
+    return ok
+
+
 SPHERE_VOL = 4.0 / 3.0 * math.pi
 TORUS_VOL = 2.0 * math.pi ** 2 * R_TORUS * r_TORUS ** 2
 
@@ -163,6 +179,11 @@ SURFACES = {
     "thin_thick.vtp": dict(npts=630, ntri=1256, euler=2, bounds=(-1, 2.6, -1, 1, -1, 1),
                            vol=8.0 + 1.6 * 1.6 * 0.2, rtol=1e-12, below=False, on=on_thin_thick,
                            normal=normal_ok_thin_thick, min_angle=30.0),
+    # Deliberately bad (CAD-export style): every vertex is on a rim, the
+    # triangles are slivers; the volume is that of the 48-gon prism.
+    "cad_cylinder.vtp": dict(npts=96, ntri=188, euler=2, bounds=None,
+                             vol=1.5661508749469142, rtol=1e-12, below=False, on=on_cad_cylinder,
+                             normal=normal_ok_cad_cylinder, min_angle=1.5),
 }
 
 GRID = dict(dims=(45, 45, 45), origin=(-1.1, -1.1, -1.1), spacing=(0.05, 0.05, 0.05))
@@ -272,7 +293,7 @@ def check_surface(path, spec):
     check(dmin > 1e-6, "no duplicate points (min point-point distance %.6g)" % dmin)
     b = (P[:, 0].min(), P[:, 0].max(), P[:, 1].min(), P[:, 1].max(),
          P[:, 2].min(), P[:, 2].max())
-    check(np.allclose(b, spec["bounds"], atol=1e-12, rtol=0),
+    check(spec["bounds"] is None or np.allclose(b, spec["bounds"], atol=1e-12, rtol=0),
           "bounds (%s) == %s" % (", ".join("%.15g" % v for v in b), spec["bounds"]))
     on = spec["on"](P)
     check(on.all(), "all points on the analytic surface (%d off)" % (~on).sum())

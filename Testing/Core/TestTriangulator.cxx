@@ -7,12 +7,24 @@
 //  - a free point on a boundary face (TetGen's face recovery would fail and
 //    Debian's TetGen 1.5 double-frees on that path: refused before it runs);
 //  - two coincident free points;
-//  - the normal case: positively oriented tets covering the domain.
+//  - the normal case: positively oriented tets covering the domain;
+//  - a TetGen assert() (Debian's libtet keeps them; some nearly degenerate
+//    inputs fail one): abort() is turned into a failed call, the process
+//    lives on, and TetGen works normally afterwards.
 #include "odtEnergy.h"
 #include "odtTestShapes.h"
 #include "odtTriangulator.h"
 
 #include <cstdio>
+#include <cstdlib>
+
+namespace odt
+{
+namespace detail
+{
+bool RunCatchingAbort(void (*function)(void*), void* data); // odtTetGenTerminate.cxx
+}
+}
 
 using namespace odt;
 using odt::test::Check;
@@ -74,5 +86,15 @@ int main()
 
   r = tetgen.Triangulate(std::vector<Vec3>(cube.points.begin(), cube.points.begin() + 3));
   Check(r.status == TriangulationStatus::Failed, "fewer points than the boundary has is refused");
+
+  // What a failed assertion inside TetGen does: abort().
+  int calls = 0;
+  const bool aborted = !detail::RunCatchingAbort([](void* n) { ++*static_cast<int*>(n); std::abort(); }, &calls);
+  Check(aborted && calls == 1, "an abort() inside the guarded call is caught and the process lives on");
+  const bool completed = detail::RunCatchingAbort([](void* n) { ++*static_cast<int*>(n); }, &calls);
+  Check(completed && calls == 2, "a call that does not abort completes normally");
+  r = tetgen.Triangulate(points);
+  Check(r.status == TriangulationStatus::Ok && r.tets.size() == ok.tets.size(),
+    "TetGen still works after a caught abort");
   return odt::test::Failures() == 0 ? 0 : 1;
 }
