@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtVTKAdaptors.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -54,6 +55,23 @@ double ImageDensity::Evaluate(const Vec3& unitPoint) const
 double ImageDensity::UpperBound() const
 {
   return std::pow(1.25 * this->Maximum, this->Exponent);
+}
+
+RemeshProgress::RemeshProgress(vtkAlgorithm* algorithm, double share)
+  : Algorithm(algorithm)
+  , Share(share)
+{
+}
+
+void RemeshProgress::OnProgress(double fraction)
+{
+  this->Algorithm->SetProgressText("remeshing the surface");
+  this->Algorithm->UpdateProgress(this->Share * fraction);
+}
+
+bool RemeshProgress::ShouldAbort()
+{
+  return this->Algorithm->GetAbortExecute() != 0;
 }
 
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
@@ -163,6 +181,11 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
     error = "The density array is zero everywhere; the density must be positive somewhere.";
     return nullptr;
   }
+  vtkIdType floored = 0;
+  for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i)
+  {
+    floored += rho->GetTuple1(i) < floorFraction * maximum;
+  }
   double gridBounds[6];
   grid->GetBounds(gridBounds);
   double covered = 1.0;
@@ -183,13 +206,19 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
       covered *= (hi - lo) / extent;
     }
   }
+  std::ostringstream w;
   if (covered < 1.0 - 1e-9)
   {
-    std::ostringstream w;
     w << "The density grid covers only " << 100.0 * covered
       << "% of the domain's bounding box; outside the grid the nearest grid value is used.";
-    warning = w.str();
   }
+  if (floored > rho->GetNumberOfTuples() / 100)
+  {
+    w << (covered < 1.0 - 1e-9 ? " " : "") << 100.0 * floored / rho->GetNumberOfTuples()
+      << "% of the density grid is below DensityFloor (" << floorFraction
+      << ") times its maximum and is raised to it: elements there will be smaller than the grid asks.";
+  }
+  warning = w.str();
   vtkNew<vtkImageData> copy;
   copy->CopyStructure(grid);
   copy->GetPointData()->SetScalars(rho);

@@ -10,6 +10,7 @@
 #define odtVTKAdaptors_h
 
 #include "odtDensity.h"
+#include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
 
 #include "vtkImageBSplineInterpolator.h"
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkPolyData;
 
@@ -50,6 +52,20 @@ private:
   double Maximum;
   double Exponent;
   double Bounds[6];
+};
+
+/// The remesher's progress and abort polling, forwarded to an algorithm:
+/// its progress goes from 0 to `share` (the rest of the run follows).
+class RemeshProgress : public RemeshVisitor
+{
+public:
+  RemeshProgress(vtkAlgorithm* algorithm, double share);
+  void OnProgress(double fraction) override;
+  bool ShouldAbort() override;
+
+private:
+  vtkAlgorithm* Algorithm;
+  double Share;
 };
 
 /// The boundary surface of a filter's input, in the core's terms.

@@ -64,25 +64,6 @@ private:
   double Start;
 };
 
-/// The remesher's progress is the first tenth of the run.
-class RemeshProgress : public odt::RemeshVisitor
-{
-public:
-  explicit RemeshProgress(vtkODTMesher* self)
-    : Self(self)
-  {
-  }
-  void OnProgress(double fraction) override
-  {
-    this->Self->SetProgressText("remeshing the boundary");
-    this->Self->UpdateProgress(0.1 * fraction);
-  }
-  bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
-
-private:
-  vtkODTMesher* Self;
-};
-
 vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, vtkIdType n)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -224,7 +205,7 @@ int vtkODTMesher::RequestData(
                     "volume; set NumberOfSurfacePoints explicitly.");
       return 0;
     }
-    RemeshProgress progress(this);
+    odt::vtkadaptors::RemeshProgress progress(this, 0.1);
     odt::SurfaceRemeshResult remeshed = odt::RemeshSurface(boundary, rhoS, remesh, &progress);
     if (remeshed.aborted)
     {

@@ -28,20 +28,6 @@ vtkStandardNewMacro(vtkODTSurfaceRemesher);
 namespace
 {
 
-class RemeshProgress : public odt::RemeshVisitor
-{
-public:
-  explicit RemeshProgress(vtkODTSurfaceRemesher* self)
-    : Self(self)
-  {
-  }
-  void OnProgress(double fraction) override { this->Self->UpdateProgress(fraction); }
-  bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
-
-private:
-  vtkODTSurfaceRemesher* Self;
-};
-
 void AddFieldValue(vtkPolyData* output, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> a;
@@ -144,7 +130,7 @@ int vtkODTSurfaceRemesher::RequestData(
     vtkErrorMacro("Invalid parameters: " << why);
     return 0;
   }
-  RemeshProgress progress(this);
+  odt::vtkadaptors::RemeshProgress progress(this, 1.0);
   const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
   if (result.aborted)
   {

@@ -79,14 +79,9 @@ private:
   double Bounds[6];
 };
 
-/// The points and triangles of a .vtp surface, in its own coordinates
-/// (empty when the file cannot be read).
-inline odt::SurfaceMesh ReadSurface(const std::string& path)
+/// The points and triangles of a polydata's triangles, in its coordinates.
+inline odt::SurfaceMesh FromPolyData(vtkPolyData* pd)
 {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* pd = reader->GetOutput();
   odt::SurfaceMesh s;
   for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
   {
@@ -100,9 +95,22 @@ inline odt::SurfaceMesh ReadSurface(const std::string& path)
     vtkIdType n;
     const vtkIdType* ids;
     it->GetCurrentCell(n, ids);
-    s.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    if (n == 3)
+    {
+      s.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    }
   }
   return s;
+}
+
+/// The points and triangles of a .vtp surface, in its own coordinates
+/// (empty when the file cannot be read).
+inline odt::SurfaceMesh ReadSurface(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return FromPolyData(reader->GetOutput());
 }
 
 } // namespace bench

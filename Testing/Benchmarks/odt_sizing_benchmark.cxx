@@ -40,26 +40,6 @@ double PeakMegabytes()
   return usage.ru_maxrss / 1024.0;
 }
 
-odt::SurfaceMesh FromPolyData(vtkPolyData* pd)
-{
-  odt::SurfaceMesh s;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    pd->GetPoint(i, p);
-    s.points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n == 3)
-      s.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-  }
-  return s;
-}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -123,7 +103,7 @@ int main(int argc, char* argv[])
     writer->SetDataModeToBinary(); // inline: appended mode breaks ParaView 5.11's readers on Debian 12
     writer->Write();
   }
-  odt::SurfaceMesh surface = FromPolyData(vtkPolyData::SafeDownCast(last->GetOutputDataObject(0)));
+  odt::SurfaceMesh surface = odt::bench::FromPolyData(vtkPolyData::SafeDownCast(last->GetOutputDataObject(0)));
   const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface);
   if (!report.ok)
   {
