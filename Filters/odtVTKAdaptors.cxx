@@ -181,11 +181,6 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
     error = "The density array is zero everywhere; the density must be positive somewhere.";
     return nullptr;
   }
-  vtkIdType floored = 0;
-  for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i)
-  {
-    floored += rho->GetTuple1(i) < floorFraction * maximum;
-  }
   double gridBounds[6];
   grid->GetBounds(gridBounds);
   double covered = 1.0;
@@ -211,12 +206,6 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
   {
     w << "The density grid covers only " << 100.0 * covered
       << "% of the domain's bounding box; outside the grid the nearest grid value is used.";
-  }
-  if (floored > rho->GetNumberOfTuples() / 100)
-  {
-    w << (covered < 1.0 - 1e-9 ? " " : "") << 100.0 * floored / rho->GetNumberOfTuples()
-      << "% of the density grid is below DensityFloor (" << floorFraction
-      << ") times its maximum and is raised to it: elements there will be smaller than the grid asks.";
   }
   warning = w.str();
   vtkNew<vtkImageData> copy;
