@@ -52,6 +52,16 @@ def test_cube_corners(data):
     feature = vtk_to_numpy(out.GetPointData().GetArray("FeatureType"))
     check(int(np.sum(feature == 2)) == 8, "FeatureType marks 8 corners")
 
+    # TargetEdgeLength instead of a count: edges within the split/collapse band.
+    remesher.TargetEdgeLength = 0.2
+    out = fetch(remesher)
+    pts = vtk_to_numpy(out.GetPoints().GetData())
+    tris = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    edges = np.linalg.norm(pts[tris] - pts[np.roll(tris, 1, axis=1)], axis=2).ravel()
+    check(0.8 * 0.2 <= float(np.median(edges)) <= 1.2 * 0.2,
+          "TargetEdgeLength 0.2: the median edge length is within 20% of it", "median %.4f" % np.median(edges))
+    check(abs(field_scalar(out, "TargetEdgeLength") - 0.2) < 1e-12, "the TargetEdgeLength field value is 0.2")
+
 
 def test_bad_input(data):
     cube = XMLPolyDataReader(FileName=[os.path.join(data, "cube_coarse.vtp")])
