@@ -14,6 +14,7 @@
 #include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkODTMesher.h"
+#include "vtkODTSizingField.h"
 #include "vtkODTSurfaceRemesher.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -206,6 +207,52 @@ void TestBadInput(const std::string& data)
     "negative density: error, empty output");
 }
 
+/// The sizing field's SurfaceDensity drives the remesher: the thin fin of
+/// Data/thin_thick.vtp gets a finer boundary than the block.
+void TestSizingFieldSurfaceDensity(const std::string& data)
+{
+  auto thinThick = odttest::ReadSurface(data + "/thin_thick.vtp");
+  vtkNew<vtkODTSizingField> sizing;
+  sizing->SetInputData(thinThick);
+  sizing->SetDimensions(48, 28, 28);
+  vtkNew<vtkODTSurfaceRemesher> remesher;
+  remesher->SetInputData(thinThick);
+  remesher->SetInputConnection(1, sizing->GetOutputPort());
+  remesher->SetNumberOfSurfacePoints(3000);
+  vtkNew<odttest::MessageCatcher> catcher;
+  remesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+  remesher->Update();
+  vtkPolyData* out = remesher->GetOutput();
+  Check(catcher->Errors.empty() && out->GetNumberOfPolys() > 0, "thin_thick with the sizing field: remeshed");
+  // Mean edge length on the fin (x > 1.05) and on the block's faces away
+  // from the fin and from the block's edges (x < 0.5, |y|, |z| < 0.7).
+  double sum[2] = { 0, 0 };
+  int count[2] = { 0, 0 };
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (out->GetPolys()->InitTraversal(); out->GetPolys()->GetNextCell(npts, ids);)
+  {
+    double a[3], b[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      out->GetPoint(ids[i], a);
+      out->GetPoint(ids[(i + 1) % 3], b);
+      const double m[3] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
+      const int where = m[0] > 1.05 ? 0 : (m[0] < 0.5 && std::abs(m[1]) < 0.7 && std::abs(m[2]) < 0.7 ? 1 : -1);
+      if (where >= 0)
+      {
+        sum[where] += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        ++count[where];
+      }
+    }
+  }
+  const double fin = sum[0] / std::max(1, count[0]), block = sum[1] / std::max(1, count[1]);
+  std::printf("thin_thick: %lld vertices; mean boundary edge %.4f on the fin, %.4f on the block (ratio %.2f)\n",
+    static_cast<long long>(out->GetNumberOfPoints()), fin, block, block / fin);
+  Check(count[0] > 0 && count[1] > 0 && block > 2.0 * fin,
+    "thin_thick: boundary edges on the block are over twice as long as on the fin");
+}
+
 /// Slivers of the tet mesh of a raw CAD surface, without and with boundary remeshing.
 void TestMesherRemeshBoundary(const std::string& data)
 {
@@ -248,6 +295,7 @@ int main(int argc, char* argv[])
   TestBadInput(data);
   TestCube(data);
   TestDensity(data);
+  TestSizingFieldSurfaceDensity(data);
   TestMesherRemeshBoundary(data);
   return odttest::Failures() == 0 ? 0 : 1;
 }
