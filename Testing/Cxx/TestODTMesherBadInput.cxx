@@ -98,17 +98,7 @@ int main(int argc, char* argv[])
   }
   // Open surface: one triangle removed.
   {
-    auto open = Copy(cube);
-    vtkNew<vtkCellArray> polys;
-    for (vtkIdType c = 1; c < cube->GetNumberOfCells(); ++c)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      cube->GetCellPoints(c, n, ids);
-      polys->InsertNextCell(n, ids);
-    }
-    open->SetPolys(polys);
-    ExpectError(Mesh(open), "open surface", "open surface");
+    ExpectError(Mesh(odttest::WithoutFirstTriangle(cube)), "open surface", "open surface");
   }
   // Non-manifold: a triangle glued onto an existing edge (3 triangles there).
   {

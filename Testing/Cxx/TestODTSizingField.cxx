@@ -123,18 +123,7 @@ int main(int argc, char* argv[])
     ExpectError(Size(empty, [](vtkODTSizingField*) {}), "Empty input", "empty polydata");
   }
   {
-    auto open = vtkSmartPointer<vtkPolyData>::New();
-    open->DeepCopy(cube);
-    vtkNew<vtkCellArray> polys;
-    for (vtkIdType c = 1; c < cube->GetNumberOfCells(); ++c)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      cube->GetCellPoints(c, n, ids);
-      polys->InsertNextCell(n, ids);
-    }
-    open->SetPolys(polys);
-    ExpectError(Size(open, [](vtkODTSizingField*) {}), "open surface", "open surface (cube minus a triangle)");
+    ExpectError(Size(odttest::WithoutFirstTriangle(cube), [](vtkODTSizingField*) {}), "open surface", "open surface (cube minus a triangle)");
   }
   ExpectError(Size(cube,
                 [](vtkODTSizingField* f) {

@@ -164,20 +164,7 @@ void TestBadInput(const std::string& data)
     "empty input: error, empty output");
 
   auto cube = odttest::ReadSurface(data + "/cube_coarse.vtp");
-  vtkNew<vtkPolyData> open;
-  open->DeepCopy(cube);
-  vtkNew<vtkCellArray> polys;
-  vtkIdType npts;
-  const vtkIdType* ids;
-  int c = 0;
-  for (cube->GetPolys()->InitTraversal(); cube->GetPolys()->GetNextCell(npts, ids); ++c)
-  {
-    if (c != 7)
-    {
-      polys->InsertNextCell(npts, ids);
-    }
-  }
-  open->SetPolys(polys);
+  auto open = odttest::WithoutFirstTriangle(cube);
   r = Remesh(open, 500);
   Check(r.errors.find("open surface") != std::string::npos && r.output->GetNumberOfPoints() == 0,
     "open surface: error mentioning 'open surface', empty output");

@@ -202,6 +202,24 @@ inline std::pair<double, double> DihedralRange(const double p[4][3])
   return { lo, hi };
 }
 
+/// A copy of a closed surface without its first triangle: the open surface
+/// every filter must refuse.
+inline vtkSmartPointer<vtkPolyData> WithoutFirstTriangle(vtkPolyData* closed)
+{
+  auto open = vtkSmartPointer<vtkPolyData>::New();
+  open->DeepCopy(closed);
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType c = 1; c < closed->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    closed->GetCellPoints(c, n, ids);
+    polys->InsertNextCell(n, ids);
+  }
+  open->SetPolys(polys);
+  return open;
+}
+
 inline double EnclosedVolume(vtkPolyData* surface)
 {
   vtkNew<vtkMassProperties> mass;
