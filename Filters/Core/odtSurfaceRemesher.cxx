@@ -126,9 +126,21 @@ public:
               }
             }
           }
-      // Everything in rings > r is at least r cells away from p.
-      const double reach = r * this->CellSize;
-      if (best <= reach * reach)
+      // Everything not visited yet lies outside the box of cells within ring
+      // r: its distance from p bounds the distance to any such triangle.
+      double reach = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k)
+      {
+        if (c[k] - r > 0)
+        {
+          reach = std::min(reach, p[k] - (this->Origin[k] + (c[k] - r) * this->CellSize));
+        }
+        if (c[k] + r < this->Dims[k] - 1)
+        {
+          reach = std::min(reach, this->Origin[k] + (c[k] + r + 1) * this->CellSize - p[k]);
+        }
+      }
+      if (best <= reach * reach || std::isinf(reach))
       {
         break;
       }
