@@ -123,6 +123,10 @@ void TestCube()
   // angles near 30° are forced there: the bound is lower than on smooth parts.
   Check(r.after.minAngle >= 25.0, "cube: minimum triangle angle >= 25 degrees");
   Check(r.after.meanMinAngle >= 48.0, "cube: mean smallest angle >= 48 degrees (near-equilateral)");
+  // Reproducible: the jitter has a fixed seed and every pass a fixed order.
+  const odt::SurfaceRemeshResult again = odt::RemeshSurface(cube, uniform, p);
+  Check(again.surface.points == r.surface.points && again.surface.triangles == r.surface.triangles,
+    "cube: a second run gives the identical surface");
 }
 
 void TestSphere()
