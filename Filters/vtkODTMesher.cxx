@@ -401,6 +401,12 @@ int vtkODTMesher::RequestData(
   addField("SliversBelowBound", belowBound);
   addField("LockedSlivers", locked);
   addField("SliverAngleBound", this->SliverAngleBound);
+  // The boundary the mesh has (remeshed or as given): what limits the tets
+  // next to it.
+  const odt::TriangleAngleSummary boundaryAngles = odt::SummarizeTriangleAngles(boundary);
+  addField("BoundaryRemeshed", this->RemeshBoundary ? 1.0 : 0.0);
+  addField("BoundaryMinTriangleAngle", boundaryAngles.minAngle);
+  addField("BoundaryMeanMinTriangleAngle", boundaryAngles.meanMinAngle);
 
   // --- Convergence history -------------------------------------------------
   const vtkIdType rows = static_cast<vtkIdType>(result.history.size());

@@ -63,7 +63,10 @@
  *   `MinRadiusRatio`, `SliversBelow10`, `SliversBelow20`,
  *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
  *   them whose four vertices are on the boundary: only a better boundary
- *   mesh removes them), `SliverAngleBound`.
+ *   mesh removes them), `SliverAngleBound`; and of the boundary:
+ *   `BoundaryRemeshed` (1 with RemeshBoundary), `BoundaryMinTriangleAngle`
+ *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
+ *   triangles of their smallest angle).
  *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
  * non-finite coordinates, a missing or invalid density array, a density grid

@@ -12,14 +12,17 @@
         Wang, Levy, Liu, Sun 2014): by global ODT (L-BFGS plus simulated
         annealing, Algorithm 2, the default), local L-BFGS (Algorithm 1) or
         the AVV baseline. The input triangles are kept exactly as the boundary
-        of the output. Cells carry RadiusRatio (3r/R, 1 = regular),
+        of the output (unless Remesh Boundary is on). Cells carry RadiusRatio (3r/R, 1 = regular),
         MinDihedralAngle, MaxDihedralAngle (degrees) and Volume; points carry
         Density and BoundaryPoint; field data ODTEnergy, Iterations,
         StopReason, SteinerPoints, Optimizer, AcceptedRounds and the quality
         summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
         MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
-        LockedSlivers); a Sliver cell array marks the tets below the sliver
-        angle bound. The second
+        LockedSlivers) and of the boundary (BoundaryRemeshed,
+        BoundaryMinTriangleAngle, BoundaryMeanMinTriangleAngle); a Sliver
+        cell array marks the tets below the sliver angle bound. With Remesh
+        Boundary the input surface is first remeshed (as by the ODT Surface
+        Remesher) and the remeshed triangles are the boundary. The second
         output is the convergence history (one row per iteration), shown in a
         Line Chart View.
       </Documentation>

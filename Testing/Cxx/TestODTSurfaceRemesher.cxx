@@ -265,6 +265,10 @@ void TestMesherRemeshBoundary(const std::string& data)
     Check(range[0] > 0.0, std::string("cad cylinder: every tet has positive volume (") +
         (remesh ? "remeshed" : "raw") + ")");
     slivers[remesh] = Field(mesh, "SliversBelow10");
+    const double boundaryAngle = Field(mesh, "BoundaryMinTriangleAngle");
+    Check(Field(mesh, "BoundaryRemeshed") == remesh && (remesh ? boundaryAngle >= 30.0 : boundaryAngle < 5.0),
+      std::string("cad cylinder: field data BoundaryRemeshed and BoundaryMinTriangleAngle (") +
+        std::to_string(boundaryAngle) + ")");
     std::printf("  %s boundary: %lld vertices, %lld tets, min dihedral %.2f, %g tets below 10 degrees, "
                 "%g below 20\n",
       remesh ? "remeshed" : "raw", static_cast<long long>(mesh->GetNumberOfPoints()),
