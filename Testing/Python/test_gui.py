@@ -6,7 +6,8 @@
         [--paraview paraview] [--xvfb-run xvfb-run] [--tmp DIR] [--timeout 60]
 
 Writes a ParaView script that loads the plugin, meshes Data/cube_coarse.vtp
-with 200 interior points and computes an ODT Sizing Field (24^3) of it, shows
+with 200 interior points, computes an ODT Sizing Field (24^3) of it and
+remeshes it with the ODT Surface Remesher (400 vertices), shows
 the mesh coloured by RadiusRatio, renders and saves
 a screenshot; runs `xvfb-run -a paraview --dr --script=... --exit` with a
 timeout (the whole process group is killed when it expires, so the test fails
@@ -70,6 +71,13 @@ try:
     report["sizing_arrays"] = [sinfo.GetPointDataInformation().GetArrayInformation(i).GetName()
                                for i in range(sinfo.GetPointDataInformation().GetNumberOfArrays())]
     report["stage"] = "sizing field"; save()
+    remesher = ODTSurfaceRemesher(Input=reader)
+    remesher.NumberOfSurfacePoints = 400
+    remesher.UpdatePipeline()
+    rinfo = remesher.GetDataInformation()
+    report["remesh_points"] = rinfo.GetNumberOfPoints()
+    report["remesh_label"] = remesher.SMProxy.GetXMLLabel()
+    report["stage"] = "surface remesher"; save()
     view = GetActiveViewOrCreate("RenderView")
     display = Show(mesher, view)
     display.SetRepresentationType("Surface With Edges")
@@ -182,6 +190,10 @@ def main():
               repr(report.get("sizing_label")))
         check(set(report.get("sizing_arrays", [])) >= {"Sizing", "Density", "SurfaceDensity", "LocalFeatureSize"},
               "the sizing field has Sizing, Density, SurfaceDensity, LocalFeatureSize", repr(report.get("sizing_arrays")))
+        check(report.get("remesh_label") == "ODT Surface Remesher" and
+              abs(report.get("remesh_points", 0) - 400) <= 40,
+              "ODT Surface Remesher gives about 400 vertices in the GUI session",
+              "%r, %r points" % (report.get("remesh_label"), report.get("remesh_points")))
         rr = report.get("radius_ratio_range")
         check(rr is not None and 0 < rr[0] <= rr[1] <= 1.0 + 1e-12, "RadiusRatio is there, within (0, 1]",
               "range %r" % (rr,))
