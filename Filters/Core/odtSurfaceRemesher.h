@@ -42,13 +42,19 @@
  * their curve (1D density-weighted Lloyd) and are projected onto it; all other
  * vertices stay on the faces ("patches") between feature curves and are
  * projected onto their own patch only, so no triangle is ever folded over a
- * sharp edge. A cube's 12 edges and 8 corners come out exactly.
+ * sharp edge. A cube's 12 edges and 8 corners come out exactly. Feature
+ * chains that end without meeting another feature, and feature networks
+ * shorter in all than two target edge lengths, are dropped as noise (a 60°
+ * test finds many on scanned surfaces; a CAD part's sharp edges form closed
+ * networks).
  *
  * Known limits: vertices lie on the *input* polyhedron, so a coarse input of
  * a curved shape stays as faceted as it was (only finer); features with a
  * normal angle below `featureAngle` are smoothed over; feature curves
  * closer together than the target edge length cannot be separated and the
- * triangles between them stay small.
+ * triangles between them stay thin; input details below the edge length
+ * (thin tunnels, crumpled scan regions) are refined locally only up to three
+ * halvings of the size, after which the output check fails with a message.
  */
 #ifndef odtSurfaceRemesher_h
 #define odtSurfaceRemesher_h
