@@ -23,12 +23,11 @@ namespace vtkadaptors
 {
 
 ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
-  double maximum, double exponent)
+  double maximum)
   : Coefficients(coefficients)
   , Frame(normalisation)
   , Floor(floor)
   , Maximum(maximum)
-  , Exponent(exponent)
 {
   this->Interpolator->SetSplineDegree(3);
   this->Interpolator->SetBorderModeToClamp();
@@ -48,13 +47,12 @@ double ImageDensity::Evaluate(const Vec3& unitPoint) const
   double value = 0.0;
   double point[3] = { p[0], p[1], p[2] };
   this->Interpolator->Interpolate(point, &value);
-  const double rho = std::isfinite(value) ? std::max(value, this->Floor) : this->Floor;
-  return this->Exponent == 1.0 ? rho : std::pow(rho, this->Exponent);
+  return std::isfinite(value) ? std::max(value, this->Floor) : this->Floor;
 }
 
 double ImageDensity::UpperBound() const
 {
-  return std::pow(1.25 * this->Maximum, this->Exponent);
+  return 1.25 * this->Maximum;
 }
 
 RemeshProgress::RemeshProgress(vtkAlgorithm* algorithm, double share)
@@ -148,7 +146,7 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
 }
 
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
-  const Normalisation& normalisation, double floorFraction, double exponent, std::string& error, std::string& warning)
+  const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning)
 {
   std::ostringstream m;
   if (!rho || grid->GetNumberOfPoints() == 0)
@@ -218,7 +216,24 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
   coefficients->SetOutputScalarTypeToDouble();
   coefficients->Update();
   return std::make_unique<ImageDensity>(
-    coefficients->GetOutput(), normalisation, floorFraction * maximum, maximum, exponent);
+    coefficients->GetOutput(), normalisation, floorFraction * maximum, maximum);
+}
+
+std::unique_ptr<ImageDensity> MakeGivenSurfaceDensity(vtkImageData* grid, const double domainBounds[6],
+  const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning)
+{
+  vtkDataArray* given = grid ? grid->GetPointData()->GetArray("SurfaceDensity") : nullptr;
+  if (!given)
+  {
+    return nullptr;
+  }
+  std::unique_ptr<ImageDensity> density =
+    MakeImageDensity(grid, given, domainBounds, normalisation, floorFraction, error, warning);
+  if (!density)
+  {
+    error = "SurfaceDensity: " + error;
+  }
+  return density;
 }
 
 } // namespace vtkadaptors

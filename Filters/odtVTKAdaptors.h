@@ -32,14 +32,12 @@ namespace vtkadaptors
 {
 
 /// ρ read from a vtkImageData by cubic B-spline interpolation, seen by the
-/// core in normalised coordinates; optionally raised to a power (ρ^(4/5) is
-/// the surface density of a volume density).
+/// core in normalised coordinates.
 class ImageDensity : public DensityField
 {
 public:
   /// `coefficients`: the B-spline coefficients of the grid (vtkImageBSplineCoefficients).
-  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum,
-    double exponent = 1.0);
+  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum);
   double Evaluate(const Vec3& unitPoint) const override;
   /// Interpolating cubic B-splines overshoot the samples a little.
   double UpperBound() const override;
@@ -50,7 +48,6 @@ private:
   Normalisation Frame;
   double Floor;
   double Maximum;
-  double Exponent;
   double Bounds[6];
 };
 
@@ -89,12 +86,21 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
  * Validates the density array `rho` of `grid` (one component, finite,
  * non-negative, positive somewhere, overlapping the domain `domainBounds`)
  * and makes its interpolant with values clamped below to floorFraction ×
- * max, raised to `exponent`. Returns nullptr with `error` set when invalid;
+ * max. Returns nullptr with `error` set when invalid;
  * `warning` is set when the grid covers only part of the domain's bounding box.
  */
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
-  const Normalisation& normalisation, double floorFraction, double exponent, std::string& error,
-  std::string& warning);
+  const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning);
+
+/**
+ * The surface density ρ_s a grid gives explicitly: its `SurfaceDensity` point
+ * array (vtkODTSizingField makes it), validated like any density. Returns
+ * nullptr with `error` empty when the grid (which may be null) has no such
+ * array: the caller then uses ρ^(4/5) of its volume density
+ * (odt::PowerDensity), the surface density that matches it.
+ */
+std::unique_ptr<ImageDensity> MakeGivenSurfaceDensity(vtkImageData* grid, const double domainBounds[6],
+  const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning);
 
 } // namespace vtkadaptors
 } // namespace odt

@@ -161,7 +161,7 @@ int vtkODTMesher::RequestData(
     }
     std::string warning;
     imageDensity = odt::vtkadaptors::MakeImageDensity(
-      densityGrid, rho, surface.bounds, normalisation, this->DensityFloor, 1.0, problem, warning);
+      densityGrid, rho, surface.bounds, normalisation, this->DensityFloor, problem, warning);
     if (!imageDensity)
     {
       vtkErrorMacro(<< problem);
@@ -179,17 +179,13 @@ int vtkODTMesher::RequestData(
   std::vector<odt::Vec3> boundaryUserPoints = surface.userPoints;
   if (this->RemeshBoundary)
   {
-    vtkDataArray* given = densityGrid ? densityGrid->GetPointData()->GetArray("SurfaceDensity") : nullptr;
-    if (given)
+    std::string warning;
+    surfaceDensity = odt::vtkadaptors::MakeGivenSurfaceDensity(
+      densityGrid, surface.bounds, normalisation, this->DensityFloor, problem, warning);
+    if (!problem.empty())
     {
-      std::string warning;
-      surfaceDensity = odt::vtkadaptors::MakeImageDensity(
-        densityGrid, given, surface.bounds, normalisation, this->DensityFloor, 1.0, problem, warning);
-      if (!surfaceDensity)
-      {
-        vtkErrorMacro("SurfaceDensity: " << problem);
-        return 0;
-      }
+      vtkErrorMacro(<< problem);
+      return 0;
     }
     const odt::PowerDensity fromVolume(density, 0.8);
     const odt::DensityField& rhoS =

@@ -91,32 +91,30 @@ int vtkODTSurfaceRemesher::RequestData(
 
   // ρ_s: SurfaceDensity as given, else ρ^(4/5) of the selected array.
   odt::UniformDensity uniform;
-  std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity;
-  if (densityGrid)
+  std::string warning;
+  std::unique_ptr<odt::vtkadaptors::ImageDensity> surfaceDensity = odt::vtkadaptors::MakeGivenSurfaceDensity(
+    densityGrid, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
+  std::unique_ptr<odt::vtkadaptors::ImageDensity> volumeDensity;
+  if (densityGrid && !surfaceDensity && problem.empty())
   {
-    vtkDataArray* rho = densityGrid->GetPointData()->GetArray("SurfaceDensity");
-    double exponent = 1.0;
-    if (!rho)
-    {
-      rho = this->GetInputArrayToProcess(0, inputVector);
-      rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
-      exponent = 0.8;
-    }
-    std::string warning;
-    imageDensity = odt::vtkadaptors::MakeImageDensity(
-      densityGrid, rho, surface.bounds, surface.normalisation, this->DensityFloor, exponent, problem, warning);
-    if (!imageDensity)
-    {
-      vtkErrorMacro(<< problem);
-      return 0;
-    }
-    if (!warning.empty())
-    {
-      vtkWarningMacro(<< warning);
-    }
+    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
+    rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
+    volumeDensity = odt::vtkadaptors::MakeImageDensity(
+      densityGrid, rho, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
   }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
+  const odt::PowerDensity fromVolume(
+    volumeDensity ? static_cast<const odt::DensityField&>(*volumeDensity) : uniform, 0.8);
   const odt::DensityField& density =
-    imageDensity ? static_cast<const odt::DensityField&>(*imageDensity) : uniform;
+    surfaceDensity ? static_cast<const odt::DensityField&>(*surfaceDensity) : fromVolume;
 
   odt::SurfaceRemeshParameters parameters;
   parameters.numberOfPoints = this->NumberOfSurfacePoints;
