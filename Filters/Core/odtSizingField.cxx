@@ -340,18 +340,13 @@ SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double crease
 long DelaunayTetrahedraCount(const std::vector<Vec3>& points)
 {
   const Normalisation norm = Normalisation::FromPoints(points);
-  tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(points.size());
-  in.pointlist = new REAL[3 * points.size()];
-  for (size_t i = 0; i < points.size(); ++i)
+  std::vector<Vec3> unitPoints(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    const Vec3 u = norm.ToUnit(points[i]);
-    for (int k = 0; k < 3; ++k)
-    {
-      in.pointlist[3 * i + k] = u[k];
-    }
+    unitPoints[i] = norm.ToUnit(points[i]);
   }
+  tetgenio in, out;
+  detail::SetTetGenPoints(in, unitPoints);
   if (!detail::CallTetGen("QJ", in, out).empty())
   {
     return -1;
@@ -388,16 +383,7 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
     unitPoints[n + d] = Vec3(d & 1 ? 2.0 : -2.0, d & 2 ? 2.0 : -2.0, d & 4 ? 2.0 : -2.0);
   }
   tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = total;
-  in.pointlist = new REAL[3 * static_cast<size_t>(total)];
-  for (int i = 0; i < total; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      in.pointlist[3 * i + k] = unitPoints[i][k];
-    }
-  }
+  detail::SetTetGenPoints(in, unitPoints);
   // Q: quiet; J: keep every input point (no renumbering).
   const std::string failure = detail::CallTetGen("QJ", in, out);
   if (!failure.empty())

@@ -649,8 +649,6 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
   }
   std::sort(cellEntries.begin(), cellEntries.end());
 
-  int firstS = -1;
-  int firstT = -1;
   for (std::size_t begin = 0; begin < cellEntries.size();)
   {
     const std::int64_t cell = cellEntries[begin].first;
@@ -676,11 +674,7 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
         {
           continue;
         }
-        if (report.selfIntersections++ == 0)
-        {
-          firstS = s;
-          firstT = t;
-        }
+        ++report.selfIntersections;
         if (report.intersectingPairs.size() < 1000)
         {
           report.intersectingPairs.push_back({ static_cast<int>(s), static_cast<int>(t) });
@@ -694,7 +688,8 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
     report.message = "self-intersecting surface: " +
       CountOf(report.selfIntersections, "pair", "pairs") +
       " of triangles intersect (first: triangles " +
-      std::to_string(firstS) + " and " + std::to_string(firstT) + ")";
+      std::to_string(report.intersectingPairs.front()[0]) + " and " +
+      std::to_string(report.intersectingPairs.front()[1]) + ")";
   }
   return report.selfIntersections == 0;
 }

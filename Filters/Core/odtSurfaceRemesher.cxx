@@ -613,7 +613,6 @@ public:
     w.Feature = this->Reference.FeatureCurve;
 
     this->Size.C = InitialEdgeLength(input, density, parameters);
-    this->AdjustCount = !(parameters.targetEdgeLength > 0.0);
   }
 
   /// c: the target length, or the one that gives numberOfPoints vertices.
@@ -660,7 +659,7 @@ public:
       }
       // The count follows c⁻²: correct c while there are iterations left to
       // settle the mesh at the corrected size.
-      if (this->AdjustCount && it >= 1 && it + 3 < iterations)
+      if (!(this->Parameters.targetEdgeLength > 0.0) && it >= 1 && it + 3 < iterations)
       {
         const double ratio = static_cast<double>(this->Mesh.AliveVertices()) / this->Parameters.numberOfPoints;
         this->Size.C *= std::sqrt(std::clamp(ratio, 0.25, 4.0));
@@ -715,7 +714,6 @@ private:
   SurfaceRemeshParameters Parameters;
   ReferenceSurface Reference;
   Sizing Size;
-  bool AdjustCount = true;
   WorkMesh Mesh;
 
   /// One remeshing iteration: split, collapse, flip, relax, flip.
@@ -1393,8 +1391,7 @@ std::vector<double> TriangleMinAngles(const SurfaceMesh& surface)
   angles.reserve(surface.triangles.size());
   for (const Triangle& t : surface.triangles)
   {
-    const Vec3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
-    angles.push_back(std::min({ Angle(b - a, c - a), Angle(a - b, c - b), Angle(a - c, b - c) }) / Degree);
+    angles.push_back(MinAngle(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]) / Degree);
   }
   return angles;
 }

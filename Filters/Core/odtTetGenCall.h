@@ -12,7 +12,10 @@
 #ifndef odtTetGenCall_h
 #define odtTetGenCall_h
 
+#include "odtTypes.h"
+
 #include <string>
+#include <vector>
 
 class tetgenio;
 
@@ -23,6 +26,9 @@ namespace detail
 
 /// tetrahedralize(switches, &in, &out); empty on success, otherwise why not.
 std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
+
+/// Sets the (0-based) point list of `in` to `points`.
+void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
 
 } // namespace detail
 } // namespace odt

@@ -78,16 +78,26 @@ std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out)
   }
   return call.message;
 }
+
+void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points)
+{
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = points[i][k];
+    }
+  }
+}
 } // namespace detail
 
 TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints)
   : Triangles(boundaryTriangles)
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
 {
-  // Links the terminatetetgen() replacement, without which any TetGen error
-  // is a crash (see odtTetGenTerminate.cxx).
-  static const bool replaced = detail::TetGenTerminateReplaced();
-  (void)replaced;
 }
 
 TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& points)
@@ -117,16 +127,7 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     }
   }
   tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = n;
-  in.pointlist = new REAL[3 * static_cast<size_t>(n)];
-  for (int i = 0; i < n; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      in.pointlist[3 * i + k] = points[i][k];
-    }
-  }
+  detail::SetTetGenPoints(in, points);
   in.numberoffacets = static_cast<int>(this->Triangles.size());
   in.facetlist = new tetgenio::facet[in.numberoffacets];
   for (int f = 0; f < in.numberoffacets; ++f)
