@@ -26,6 +26,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <string>
 
@@ -78,6 +80,14 @@ private:
   double Max = 1.0;
   double Bounds[6];
 };
+
+/// Peak resident memory of this process so far, in MB (getrusage).
+inline double PeakMemoryMB()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
 
 /// The points and triangles of a polydata's triangles, in its coordinates.
 inline odt::SurfaceMesh FromPolyData(vtkPolyData* pd)

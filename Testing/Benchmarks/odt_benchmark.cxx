@@ -31,7 +31,6 @@
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -53,13 +52,6 @@ using odt::bench::ReadSurface;
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-double PeakMemoryMB()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
 }
 
 } // namespace
@@ -219,6 +211,6 @@ int main(int argc, char* argv[])
       }
     }
   }
-  std::printf("peak memory (max RSS): %.1f MB\n", PeakMemoryMB());
+  std::printf("peak memory (max RSS): %.1f MB\n", odt::bench::PeakMemoryMB());
   return 0;
 }

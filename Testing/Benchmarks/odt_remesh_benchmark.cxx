@@ -26,7 +26,6 @@
 #include "vtkPolyData.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -38,13 +37,6 @@
 
 namespace
 {
-
-double PeakMemoryMB()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
 
 double Seconds(std::chrono::steady_clock::time_point start)
 {
@@ -163,7 +155,7 @@ int main(int argc, char* argv[])
   const double peerSeconds = Seconds(peerStart);
   std::printf("time      remesh %.3f s (includes the output check), peak memory %.1f MB; one TetGen CDT of the "
               "remeshed surface %.3f s (%s); ratio %.1f\n",
-    remeshSeconds, PeakMemoryMB(), peerSeconds, cdt.status == odt::TriangulationStatus::Ok ? "ok" : "failed",
+    remeshSeconds, odt::bench::PeakMemoryMB(), peerSeconds, cdt.status == odt::TriangulationStatus::Ok ? "ok" : "failed",
     remeshSeconds / peerSeconds);
 
   if (!histogramPath.empty())

@@ -23,7 +23,6 @@
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -33,13 +32,6 @@
 
 namespace
 {
-double PeakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
-
 } // namespace
 
 int main(int argc, char* argv[])
@@ -132,7 +124,7 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "sizing field failed: %s\n", r.error.c_str());
     return 1;
   }
-  const double peak = PeakMegabytes();
+  const double peak = odt::bench::PeakMemoryMB();
   const auto peerStart = std::chrono::steady_clock::now();
   const long peerTets = odt::DelaunayTetrahedraCount(r.samples.points);
   const double peer = std::chrono::duration<double>(std::chrono::steady_clock::now() - peerStart).count();

@@ -43,6 +43,17 @@ def check(ok, what, detail=""):
     return ok
 
 
+def summary():
+    """Prints the failed checks (or that all passed); the exit status."""
+    if failures:
+        print("%d check(s) FAILED:" % len(failures))
+        for f in failures:
+            print("  - " + f)
+        return 1
+    print("all checks passed")
+    return 0
+
+
 def parse_args():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--plugin", required=True, help="path of ODTMesh.so")
@@ -488,13 +499,7 @@ def main():
             traceback.print_exc()
             check(False, "determinism checks ran without a Python exception")
 
-    if failures:
-        print("%d check(s) FAILED:" % len(failures))
-        for f in failures:
-            print("  - " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":

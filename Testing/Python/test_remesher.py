@@ -14,7 +14,7 @@ import sys
 import traceback
 
 # The check/fetch helpers of the plugin test (same directory, same rules).
-from test_plugin import check, failures, fetch, field_scalar, parse_args
+from test_plugin import check, failures, fetch, field_scalar, parse_args, summary
 from paraview.simple import *  # noqa: F401,F403
 
 import numpy as np
@@ -106,13 +106,7 @@ def main():
         except Exception:  # noqa: BLE001
             traceback.print_exc()
             check(False, "%s checks ran without a Python exception" % name)
-    if failures:
-        print("%d check(s) FAILED:" % len(failures))
-        for f in failures:
-            print("  - " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":
