@@ -322,8 +322,7 @@ private:
       this->Kind[v] = corner ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
     }
 
-    // Curves: walk from corners, then close loops without corners (whose
-    // first vertex becomes a corner so that every curve has an anchor).
+    // Curves: walk from corners, then around the loops that have none.
     std::unordered_map<EdgeKey, bool> used;
     auto walk = [&](int start, int next) {
       const int curve = static_cast<int>(this->CurveSegments.size());
@@ -357,43 +356,6 @@ private:
       {
         continue;
       }
-      int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
-      if (this->Kind[a] != SurfaceVertexKind::Corner && this->Kind[b] != SurfaceVertexKind::Corner)
-      {
-        // Either an interior piece of a curve that has a corner (reached
-        // later from it) or a closed loop: look for a corner along the loop.
-        int prev = a, cur = b, anchor = -1;
-        for (std::size_t steps = 0; steps <= featureEdges.size(); ++steps)
-        {
-          if (this->Kind[cur] == SurfaceVertexKind::Corner)
-          {
-            anchor = cur;
-            break;
-          }
-          if (cur == a)
-          {
-            break;
-          }
-          const auto& nb = featureNeighbours[cur];
-          const int after = nb[0] == prev ? nb[1] : nb[0];
-          prev = cur;
-          cur = after;
-        }
-        if (anchor < 0)
-        {
-          this->Kind[a] = SurfaceVertexKind::Corner; // a closed loop
-          this->Owner[a] = -1;
-          walk(a, b);
-        }
-        continue; // reached from its anchor below
-      }
-    }
-    for (EdgeKey k : featureEdges)
-    {
-      if (used[k])
-      {
-        continue;
-      }
       const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
       if (this->Kind[a] == SurfaceVertexKind::Corner)
       {
@@ -404,7 +366,9 @@ private:
         walk(b, a);
       }
     }
-    for (EdgeKey k : featureEdges) // anything left (cannot happen, but never leave an edge without a curve)
+    // What is left are closed loops without a corner: the first vertex of
+    // each becomes one, so that every curve has an anchor.
+    for (EdgeKey k : featureEdges)
     {
       if (!used[k])
       {
