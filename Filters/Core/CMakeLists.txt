@@ -1,23 +1,33 @@
-# The mesh-generation core: no VTK types. Static and position independent,
-# linked into the VTK module and into the core tests.
+# The mesh-generation core: plain C++17 with Eigen, TetGen and LBFGS++; no
+# VTK types. Static and position independent, linked into the VTK module and
+# into the core tests. One folder per layer, each using only those above it:
+#   Common/   types, geometry, density interface, random numbers, the
+#             boundary guard (distance to / crossing of the boundary surface)
+#   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
+#   Surface/  the boundary surface: checks and repair, remeshing
+#   Sizing/   the automatic sizing field (local feature size, gradation)
+#   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
+#             and the driver
+set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
-  odtBoundaryGuard.cxx
-  odtEnergy.cxx
-  odtLBFGS.cxx
-  odtMesher.cxx
-  odtQuality.cxx
-  odtSampler.cxx
-  odtSizingField.cxx
-  odtSliverPerturbation.cxx
-  odtSurfaceCheck.cxx
-  odtSurfaceRemesher.cxx
-  odtTetGenTerminate.cxx
-  odtTriangulator.cxx
-  odtTypes.cxx)
+  Common/odtBoundaryGuard.cxx
+  Common/odtTypes.cxx
+  Mesh/odtQuality.cxx
+  Mesh/odtTetGenTerminate.cxx
+  Mesh/odtTriangulator.cxx
+  Sizing/odtSizingField.cxx
+  Surface/odtSurfaceCheck.cxx
+  Surface/odtSurfaceRemesher.cxx
+  Volume/odtEnergy.cxx
+  Volume/odtLBFGS.cxx
+  Volume/odtMesher.cxx
+  Volume/odtSampler.cxx
+  Volume/odtSliverPerturbation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(odtcore
-  PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
-  PRIVATE "${TETGEN_INCLUDE_DIR}")
+foreach (folder IN LISTS odt_core_folders)
+  target_include_directories(odtcore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${folder}")
+endforeach ()
+target_include_directories(odtcore PRIVATE "${TETGEN_INCLUDE_DIR}")
 target_include_directories(odtcore SYSTEM PUBLIC "${LBFGSPP_INCLUDE_DIR}")
 target_link_libraries(odtcore PUBLIC Eigen3::Eigen PRIVATE "${TETGEN_LIBRARY}")
 target_compile_options(odtcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
