@@ -13,10 +13,12 @@ add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtTypes.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtRegions.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
+  Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
   Volume/odtEnergy.cxx
   Volume/odtLBFGS.cxx

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtGeometry.h
- * @brief Small geometric helpers shared by the core: closest points on
- *        segments and triangles.
+ * @brief Small geometric helpers shared by the core: area vectors, closest
+ *        points on segments and triangles.
  */
 #ifndef odtGeometry_h
 #define odtGeometry_h
@@ -13,6 +13,12 @@
 
 namespace odt
 {
+
+/// Twice the area vector of triangle abc: (b − a) × (c − a), along its normal.
+inline Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return (b - a).cross(c - a);
+}
 
 /// Closest point to p on the segment ab (a when the segment is degenerate).
 inline Vec3 ClosestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)

@@ -30,6 +30,14 @@ std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
 /// Sets the (0-based) point list of `in` to `points`.
 void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
 
+/**
+ * The one setup of the piecewise linear complex every constrained TetGen
+ * call of the core uses: one facet per boundary triangle (0-based point
+ * indices) and one hole point inside each cavity, whose region TetGen then
+ * removes (without them a cavity is filled with tets like the material).
+ */
+void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles, const std::vector<Vec3>& holes);
+
 } // namespace detail
 } // namespace odt
 

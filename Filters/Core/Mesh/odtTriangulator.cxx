@@ -92,10 +92,41 @@ void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points)
     }
   }
 }
+
+void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles, const std::vector<Vec3>& holes)
+{
+  in.numberoffacets = static_cast<int>(triangles.size());
+  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  for (int f = 0; f < in.numberoffacets; ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    facet.numberofholes = 0;
+    facet.holelist = nullptr;
+    facet.polygonlist[0].numberofvertices = 3;
+    facet.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      facet.polygonlist[0].vertexlist[k] = triangles[f][k];
+    }
+  }
+  in.numberofholes = static_cast<int>(holes.size());
+  in.holelist = holes.empty() ? nullptr : new REAL[3 * holes.size()];
+  for (std::size_t h = 0; h < holes.size(); ++h)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.holelist[3 * h + k] = holes[h][k];
+    }
+  }
+}
 } // namespace detail
 
-TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints)
+TetGenTriangulator::TetGenTriangulator(
+  const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints, const std::vector<Vec3>& holes)
   : Triangles(boundaryTriangles)
+  , Holes(holes)
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
 {
 }
@@ -128,22 +159,7 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
   tetgenio in, out;
   detail::SetTetGenPoints(in, points);
-  in.numberoffacets = static_cast<int>(this->Triangles.size());
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
-  for (int f = 0; f < in.numberoffacets; ++f)
-  {
-    tetgenio::facet& facet = in.facetlist[f];
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    facet.numberofholes = 0;
-    facet.holelist = nullptr;
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      facet.polygonlist[0].vertexlist[k] = this->Triangles[f][k];
-    }
-  }
+  detail::SetTetGenFacets(in, this->Triangles, this->Holes);
 
   // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
   const std::string failure = detail::CallTetGen("pYQ", in, out);

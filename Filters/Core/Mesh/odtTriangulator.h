@@ -62,7 +62,9 @@ public:
 /**
  * From-scratch constrained Delaunay tetrahedralisation by TetGen 1.5
  * (switches -pYQ: PLC, boundary preserved without Steiner points on it,
- * quiet). TetGen's fatal errors (thrown as int from terminatetetgen) are
+ * quiet), with the PLC of detail::SetTetGenFacets (cavities removed by
+ * their hole points; disjoint bodies are all kept, TetGen only carves the
+ * space connected to the outside). TetGen's fatal errors (thrown as int from terminatetetgen) are
  * caught and turned into TriangulationStatus::Failed with TetGen's reason;
  * odtTetGenTerminate.cxx replaces TetGen 1.5's terminatetetgen(), whose
  * double free would otherwise crash the process before the catch.
@@ -77,7 +79,10 @@ public:
 class TetGenTriangulator : public Triangulator
 {
 public:
-  explicit TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints);
+  /// `holes`: one point inside each cavity of the domain (the hole points
+  /// of SurfaceNesting::HolePoints()); none for a domain without cavities.
+  TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints,
+    const std::vector<Vec3>& holes = {});
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override;
 
   /// The clearance below which free points are refused, relative to the
@@ -86,6 +91,7 @@ public:
 
 private:
   std::vector<Triangle> Triangles;
+  std::vector<Vec3> Holes;
   int NumberOfBoundaryPoints;
   std::unique_ptr<BoundaryGuard> Safety; ///< built from the first call's boundary points
 };

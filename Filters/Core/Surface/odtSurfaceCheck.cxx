@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSurfaceCheck.h"
 
+#include "odtSurfaceComponents.h"
+
 #include <Eigen/Geometry>
 #include <tetgen.h> // Shewchuk's exact predicates, compiled into TetGen
 
@@ -35,7 +37,6 @@ constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
 
 constexpr double kDegenerateAreaFactor = 1e-14;
-constexpr double kPi = 3.14159265358979323846;
 
 /// Sign of det[a - d, b - d, c - d]: positive when d is below the plane of
 /// a, b, c seen counter-clockwise from above; 0 when not certain.
@@ -571,7 +572,8 @@ bool OrientConsistently(const SurfaceMesh& surface, const std::vector<int>& neig
  * triangle is listed in the cells its bounding box overlaps, and a pair is
  * tested only in the lowest cell shared by both boxes, so once.
  */
-bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, SurfaceReport& report)
+bool CheckSelfIntersections(
+  const SurfaceMesh& surface, const std::vector<int>& componentOf, const Box3& bounds, SurfaceReport& report)
 {
   const std::vector<Triangle>& triangles = surface.triangles;
   const int numberOfTriangles = static_cast<int>(triangles.size());
@@ -683,7 +685,19 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
     }
     begin = end;
   }
-  if (report.selfIntersections > 0)
+  // Two closed components that cross each other (overlapping bodies) are
+  // not a domain with cavities: say so rather than just "self-intersecting".
+  const auto across = std::find_if(report.intersectingPairs.begin(), report.intersectingPairs.end(),
+    [&](const std::array<int, 2>& pair) { return componentOf[pair[0]] != componentOf[pair[1]]; });
+  if (across != report.intersectingPairs.end())
+  {
+    const int a = componentOf[(*across)[0]], b = componentOf[(*across)[1]];
+    report.message = "components " + std::to_string(std::min(a, b)) + " and " + std::to_string(std::max(a, b)) +
+      " of the surface intersect each other (closed parts may nest but not cross): " +
+      CountOf(report.selfIntersections, "pair", "pairs") + " of triangles intersect (first across them: triangles " +
+      std::to_string((*across)[0]) + " and " + std::to_string((*across)[1]) + ")";
+  }
+  else if (report.selfIntersections > 0)
   {
     report.message = "self-intersecting surface: " +
       CountOf(report.selfIntersections, "pair", "pairs") +
@@ -694,83 +708,44 @@ bool CheckSelfIntersections(const SurfaceMesh& surface, const Box3& bounds, Surf
   return report.selfIntersections == 0;
 }
 
-/// Solid angle subtended by triangle abc (relative to the viewpoint), signed
-/// by its orientation (Van Oosterom & Strackee 1983).
-double SolidAngle(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  const double la = a.norm();
-  const double lb = b.norm();
-  const double lc = c.norm();
-  const double numerator = a.dot(b.cross(c));
-  const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-  return 2.0 * std::atan2(numerator, denominator);
-}
-
 /**
  * Flips whole (consistently oriented) components so that normals face out
- * of the domain: a component enclosed by an even number of others bounds
- * material on its inside (positive volume), one enclosed by an odd number
- * bounds a cavity (negative volume). Enclosure is decided by the winding
- * number of one vertex, which is exact for disjoint closed surfaces.
+ * of the domain: a component at odd depth (odtSurfaceComponents.h) bounds
+ * material on its inside (positive volume), one at even depth bounds a
+ * cavity (negative volume).
  */
 void OrientOutward(SurfaceMesh& surface, const std::vector<int>& componentOf, SurfaceReport& report)
 {
   const int numberOfComponents = report.components;
   std::vector<Triangle>& triangles = surface.triangles;
+  std::vector<int> depth, parent;
+  NestComponents(surface, componentOf, numberOfComponents, depth, parent);
   const Vec3 origin = surface.points[triangles[0][0]];
   std::vector<double> volume(numberOfComponents, 0.0);
-  std::vector<Box3> boxes(numberOfComponents);
-  std::vector<int> membersBegin(numberOfComponents + 1, 0);
   for (std::size_t t = 0; t < triangles.size(); ++t)
   {
-    const int c = componentOf[t];
     const Vec3 a = surface.points[triangles[t][0]] - origin;
     const Vec3 b = surface.points[triangles[t][1]] - origin;
     const Vec3 d = surface.points[triangles[t][2]] - origin;
-    volume[c] += a.dot(b.cross(d)) / 6.0;
-    boxes[c].extend(surface.points[triangles[t][0]]);
-    boxes[c].extend(surface.points[triangles[t][1]]);
-    boxes[c].extend(surface.points[triangles[t][2]]);
-    ++membersBegin[c + 1];
+    volume[componentOf[t]] += a.dot(b.cross(d)) / 6.0;
   }
-  std::partial_sum(membersBegin.begin(), membersBegin.end(), membersBegin.begin());
-  std::vector<int> members(triangles.size());
-  std::vector<int> fill(membersBegin.begin(), membersBegin.end() - 1);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    members[fill[componentOf[t]]++] = static_cast<int>(t);
-  }
-
+  std::vector<char> flip(numberOfComponents, 0);
   int flippedComponents = 0;
   for (int c = 0; c < numberOfComponents; ++c)
   {
-    const Vec3& probe = surface.points[triangles[members[membersBegin[c]]][0]];
-    int enclosingComponents = 0;
-    for (int other = 0; other < numberOfComponents; ++other)
-    {
-      if (other == c || !boxes[other].contains(probe))
-      {
-        continue;
-      }
-      double solidAngle = 0.0;
-      for (int m = membersBegin[other]; m < membersBegin[other + 1]; ++m)
-      {
-        const Triangle& triangle = triangles[members[m]];
-        solidAngle += SolidAngle(surface.points[triangle[0]] - probe,
-          surface.points[triangle[1]] - probe, surface.points[triangle[2]] - probe);
-      }
-      // The winding number solidAngle / 4π is ±1 inside, 0 outside.
-      enclosingComponents += std::abs(solidAngle) > 2.0 * kPi ? 1 : 0;
-    }
-    const bool shouldBePositive = enclosingComponents % 2 == 0;
+    const bool shouldBePositive = depth[c] % 2 == 1;
     if ((volume[c] > 0.0) != shouldBePositive)
     {
-      for (int m = membersBegin[c]; m < membersBegin[c + 1]; ++m)
-      {
-        std::swap(triangles[members[m]][1], triangles[members[m]][2]);
-      }
+      flip[c] = 1;
       volume[c] = -volume[c];
       ++flippedComponents;
+    }
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (flip[componentOf[t]])
+    {
+      std::swap(triangles[t][1], triangles[t][2]);
     }
   }
 
@@ -810,7 +785,7 @@ SurfaceReport CheckAndRepairSurface(SurfaceMesh& surface)
   // Intersections do not depend on orientation, so they are checked before
   // any repair: the surface is only modified when it is usable.
   if (!OrientConsistently(surface, neighbours, componentOf, reverse, report) ||
-    !CheckSelfIntersections(surface, bounds, report))
+    !CheckSelfIntersections(surface, componentOf, bounds, report))
   {
     return report;
   }

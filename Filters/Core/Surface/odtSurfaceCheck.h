@@ -30,10 +30,12 @@
  * When all checks pass, the orientation is repaired in place: the smaller
  * set of triangles of each component is re-oriented to agree with the rest,
  * then whole components are flipped so that every normal points out of the
- * domain. Nested components are supported: a component enclosed by an odd
- * number of others bounds a cavity and faces inward (the inner sphere of a
- * hollow ball), one enclosed by an even number faces outward. The surface is
- * left untouched when a fatal problem is found.
+ * domain, each component by its own nesting depth (odtSurfaceComponents.h):
+ * a component enclosed by an odd number of others bounds a cavity and faces
+ * inward (the inner sphere of a hollow ball), one enclosed by an even number
+ * faces outward. Components that cross each other are self-intersections,
+ * reported as such ("components i and j ... intersect each other"). The
+ * surface is left untouched when a fatal problem is found.
  *
  * Known limits:
  * - Geometric predicates are floating point with Shewchuk's static error

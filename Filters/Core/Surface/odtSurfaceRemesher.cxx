@@ -35,12 +35,6 @@ EdgeKey Key(int a, int b)
   return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
 }
 
-/// Twice the area vector of a triangle.
-Vec3 AreaVector(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  return (b - a).cross(c - a);
-}
-
 /// Angle between two vectors in [0, π], stable for small and large angles.
 double Angle(const Vec3& u, const Vec3& v)
 {
