@@ -55,19 +55,20 @@ double ImageDensity::UpperBound() const
   return 1.25 * this->Maximum;
 }
 
-RemeshProgress::RemeshProgress(vtkAlgorithm* algorithm, double share)
+AlgorithmVisitor::AlgorithmVisitor(vtkAlgorithm* algorithm, double start, double share)
   : Algorithm(algorithm)
+  , Start(start)
   , Share(share)
 {
 }
 
-void RemeshProgress::OnProgress(double fraction)
+void AlgorithmVisitor::OnProgress(double fraction, const char* stage)
 {
-  this->Algorithm->SetProgressText("remeshing the surface");
-  this->Algorithm->UpdateProgress(this->Share * fraction);
+  this->Algorithm->SetProgressText(stage);
+  this->Algorithm->UpdateProgress(this->Start + this->Share * fraction);
 }
 
-bool RemeshProgress::ShouldAbort()
+bool AlgorithmVisitor::ShouldAbort()
 {
   return this->Algorithm->GetAbortExecute() != 0;
 }

@@ -12,6 +12,7 @@
 #include "odtDensity.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include "vtkImageBSplineInterpolator.h"
 #include "vtkImageData.h"
@@ -51,18 +52,20 @@ private:
   double Bounds[6];
 };
 
-/// The remesher's progress and abort polling, forwarded to an algorithm:
-/// its progress goes from 0 to `share` (the rest of the run follows).
-class RemeshProgress : public RemeshVisitor
+/// The core's progress and abort polling (odt::Visitor), forwarded to an
+/// algorithm: the core's [0, 1] becomes [start, start + share] of the
+/// algorithm's progress, with the core's stage as the progress text; the
+/// algorithm's AbortExecute stops the core.
+class AlgorithmVisitor : public Visitor
 {
 public:
-  RemeshProgress(vtkAlgorithm* algorithm, double share);
-  void OnProgress(double fraction) override;
+  explicit AlgorithmVisitor(vtkAlgorithm* algorithm, double start = 0.0, double share = 1.0);
+  void OnProgress(double fraction, const char* stage) override;
   bool ShouldAbort() override;
 
 private:
   vtkAlgorithm* Algorithm;
-  double Share;
+  double Start, Share;
 };
 
 /// The boundary surface of a filter's input, in the core's terms.

@@ -42,27 +42,8 @@ vtkStandardNewMacro(vtkODTMesher);
 namespace
 {
 
-/// Forwards the core's progress and abort polling to the algorithm.
-class AlgorithmVisitor : public odt::MesherVisitor
-{
-public:
-  /// `start`: the progress already reported (the boundary remeshing's share).
-  AlgorithmVisitor(vtkODTMesher* self, double start)
-    : Self(self)
-    , Start(start)
-  {
-  }
-  void OnProgress(double fraction, const char* stage) override
-  {
-    this->Self->SetProgressText(stage);
-    this->Self->UpdateProgress(this->Start + (1.0 - this->Start) * fraction);
-  }
-  bool ShouldAbort() override { return this->Self->GetAbortExecute() != 0; }
-
-private:
-  vtkODTMesher* Self;
-  double Start;
-};
+/// The boundary remeshing's share of the progress bar.
+constexpr double RemeshShare = 0.1;
 
 vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, vtkIdType n)
 {
@@ -201,7 +182,7 @@ int vtkODTMesher::RequestData(
                     "volume; set NumberOfSurfacePoints explicitly.");
       return 0;
     }
-    odt::vtkadaptors::RemeshProgress progress(this, 0.1);
+    odt::vtkadaptors::AlgorithmVisitor progress(this, 0.0, RemeshShare);
     odt::SurfaceRemeshResult remeshed = odt::RemeshSurface(boundary, rhoS, remesh, &progress);
     if (remeshed.aborted)
     {
@@ -250,7 +231,8 @@ int vtkODTMesher::RequestData(
     vtkErrorMacro("Invalid parameters: " << why);
     return 0;
   }
-  AlgorithmVisitor visitor(this, this->RemeshBoundary ? 0.1 : 0.0);
+  const double remeshed = this->RemeshBoundary ? RemeshShare : 0.0;
+  odt::vtkadaptors::AlgorithmVisitor visitor(this, remeshed, 1.0 - remeshed);
   odt::MesherResult result;
   odt::GenerateMesh(boundary, density, parameters, result, &visitor);
   if (!result.error.empty())

@@ -196,12 +196,8 @@ int vtkODTSizingField::RequestData(
   }
 
   // --- The field -----------------------------------------------------------
-  const odt::SizingFieldResult result =
-    odt::ComputeSizingField(surface, grid, parameters, [this](double fraction, const char* stage) {
-      this->SetProgressText(stage);
-      this->UpdateProgress(fraction);
-      return this->GetAbortExecute() == 0;
-    });
+  odt::vtkadaptors::AlgorithmVisitor visitor(this);
+  const odt::SizingFieldResult result = odt::ComputeSizingField(surface, grid, parameters, &visitor);
   if (result.aborted)
   {
     vtkWarningMacro("Aborted: the output is empty.");

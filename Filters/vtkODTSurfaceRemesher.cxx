@@ -128,7 +128,7 @@ int vtkODTSurfaceRemesher::RequestData(
     vtkErrorMacro("Invalid parameters: " << why);
     return 0;
   }
-  odt::vtkadaptors::RemeshProgress progress(this, 1.0);
+  odt::vtkadaptors::AlgorithmVisitor progress(this);
   const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
   if (result.aborted)
   {

@@ -12,15 +12,20 @@ set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtTypes.cxx
+  Common/odtVisitor.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceRemesher.cxx
+  Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
+  Volume/odtGlobalODT.cxx
   Volume/odtLBFGS.cxx
+  Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
+  Volume/odtOptimizationState.cxx
   Volume/odtSampler.cxx
   Volume/odtSliverPerturbation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)

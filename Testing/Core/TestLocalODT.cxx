@@ -22,7 +22,7 @@ using odt::test::Check;
 namespace
 {
 
-class AbortAfter : public MesherVisitor
+class AbortAfter : public Visitor
 {
 public:
   explicit AbortAfter(int n)

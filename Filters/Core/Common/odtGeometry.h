@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtGeometry.h
- * @brief Small geometric helpers shared by the core: closest points on
+ * @brief Small geometric helpers shared by the core: signed volumes and
+ *        circumcentres of tetrahedra in determinant form, closest points on
  *        segments and triangles.
  */
 #ifndef odtGeometry_h
@@ -13,6 +14,22 @@
 
 namespace odt
 {
+
+/// Signed volume of (x0, x1, x2, x3); positive for VTK_TETRA orientation.
+inline double SignedVolume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
+{
+  return (x1 - x0).dot((x2 - x0).cross(x3 - x0)) / 6.0;
+}
+
+/// |τ|·(c_τ − x0) for the tetrahedron (x0, x1, x2, x3), from determinants:
+/// (|a|² b×c + |b|² c×a + |c|² a×b) / 12 with a = x1 − x0, b = x2 − x0,
+/// c = x3 − x0. Finite for flat tets, where c_τ itself is not: callers
+/// that need c_τ keep the factor |τ| (no division by a near-zero volume).
+inline Vec3 WeightedCircumcentreOffset(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
+{
+  const Vec3 a = x1 - x0, b = x2 - x0, c = x3 - x0;
+  return (a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) / 12.0;
+}
 
 /// Closest point to p on the segment ab (a when the segment is degenerate).
 inline Vec3 ClosestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)

@@ -8,6 +8,11 @@
 #ifndef odtRandom_h
 #define odtRandom_h
 
+#include "odtConstants.h"
+#include "odtTypes.h"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -29,6 +34,15 @@ public:
 private:
   std::mt19937_64 Engine;
 };
+
+/// A direction uniformly distributed on the unit sphere (z = cos θ uniform
+/// in [-1, 1), φ uniform in [0, 2π)): two draws, in that order.
+inline Vec3 RandomUnitVector(Random& random)
+{
+  const double z = random.Uniform(-1.0, 1.0), phi = random.Uniform(0.0, 2.0 * Pi);
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+}
 
 } // namespace odt
 

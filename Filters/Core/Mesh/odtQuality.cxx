@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtQuality.h"
 
-#include "odtEnergy.h"
+#include "odtConstants.h"
+#include "odtGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +52,7 @@ TetQuality ComputeTetQuality(const Vec3& x0, const Vec3& x1, const Vec3& x2, con
       if (nn > 0.0)
       {
         const double c = std::clamp(normal[k].dot(normal[l]) / nn, -1.0, 1.0);
-        angle = 180.0 - std::acos(c) * 180.0 / M_PI;
+        angle = 180.0 - std::acos(c) * 180.0 / Pi;
       }
       q.minDihedral = std::min(q.minDihedral, angle);
       q.maxDihedral = std::max(q.maxDihedral, angle);

@@ -552,7 +552,7 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
  */
 bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, double featureScale,
   double gradation, double minimumSize, double maximumSize, std::vector<double>& sizing,
-  std::vector<double>& nodeLfs, const SizingProgress& progress)
+  std::vector<double>& nodeLfs, Visitor* visitor)
 {
   const int nx = grid.dimensions[0], ny = grid.dimensions[1], nz = grid.dimensions[2];
   const size_t N = grid.size();
@@ -613,10 +613,13 @@ bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, d
     {
       continue; // stale (a smaller value was found since)
     }
-    if ((++pops & 0x3ffff) == 0 && progress &&
-      !progress(std::min(0.99, static_cast<double>(pops) / (1.5 * N)), "Propagating the sizing field"))
+    if ((++pops & 0x3ffff) == 0 && visitor)
     {
-      return false;
+      visitor->OnProgress(std::min(0.99, static_cast<double>(pops) / (1.5 * N)), "Propagating the sizing field");
+      if (visitor->ShouldAbort())
+      {
+        return false;
+      }
     }
     const int i = static_cast<int>(id % nx);
     const int j = static_cast<int>((id / nx) % ny);
@@ -654,7 +657,7 @@ bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, d
 }
 
 SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGrid& grid,
-  const SizingFieldParameters& parameters, const SizingProgress& progress)
+  const SizingFieldParameters& parameters, Visitor* visitor)
 {
   SizingFieldResult result;
   result.error = parameters.check();
@@ -703,7 +706,11 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   result.sampleSpacing =
     parameters.sampleSpacing > 0.0 ? parameters.sampleSpacing : grid.spacing.minCoeff();
   const auto report = [&](double fraction, const char* stage) {
-    if (progress && !progress(fraction, stage))
+    if (visitor)
+    {
+      visitor->OnProgress(fraction, stage);
+    }
+    if (visitor && visitor->ShouldAbort())
     {
       result.aborted = true;
       return false;
@@ -739,9 +746,9 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
     return result;
   }
   start = Clock::now();
+  PartVisitor propagation(visitor, 0.5, 0.5);
   const bool done = ComputeSizingGrid(result.samples, grid, parameters.featureScale, parameters.gradation,
-    result.minimumSize, result.maximumSize, result.sizing, result.lfs,
-    [&](double fraction, const char* stage) { return report(0.5 + 0.5 * fraction, stage); });
+    result.minimumSize, result.maximumSize, result.sizing, result.lfs, &propagation);
   result.timings.propagation = Seconds(start);
   if (!done)
   {

@@ -94,6 +94,7 @@
 #define odtSizingField_h
 
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <array>
 #include <cstddef>
@@ -196,10 +197,6 @@ struct SizingFieldResult
   SizingTimings timings;
 };
 
-/// Polled between stages and inside the long loops: fraction of the whole
-/// run in [0, 1] and a stage name; return false to abort.
-using SizingProgress = std::function<bool(double fraction, const char* stage)>;
-
 /// Stage 1: dense sample of a closed, outward-oriented surface at spacing h > 0;
 /// creaseAngle in radians.
 SurfaceSamples SampleSurface(const SurfaceMesh& surface, double spacing, double creaseAngle = 0.7853981633974483);
@@ -216,15 +213,16 @@ std::string EstimateLocalFeatureSize(
 /**
  * Stage 4: μ on `grid` from the samples' lfs, clamped to [minimumSize,
  * maximumSize] (both > 0, already resolved). Fills sizing and lfs (per node).
- * Returns false when aborted through `progress`.
+ * Returns false when aborted through `visitor` (may be null; it also gets
+ * the progress).
  */
 bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, double featureScale,
   double gradation, double minimumSize, double maximumSize, std::vector<double>& sizing,
-  std::vector<double>& nodeLfs, const SizingProgress& progress = {});
+  std::vector<double>& nodeLfs, Visitor* visitor = nullptr);
 
 /// The whole pipeline: sample, poles, lfs, sizing grid.
 SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGrid& grid,
-  const SizingFieldParameters& parameters, const SizingProgress& progress = {});
+  const SizingFieldParameters& parameters, Visitor* visitor = nullptr);
 
 /// One plain Delaunay tetrahedralisation of `points` by TetGen (-QJ), for
 /// benchmarks: the peer cost of the Delaunay stage. Returns the number of

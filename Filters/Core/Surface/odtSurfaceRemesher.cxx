@@ -602,7 +602,7 @@ public:
     return std::sqrt(2.0 / std::sqrt(3.0) * integral / parameters.numberOfPoints);
   }
 
-  SurfaceRemeshResult Run(RemeshVisitor* visitor)
+  SurfaceRemeshResult Run(Visitor* visitor)
   {
     SurfaceRemeshResult result;
     result.featureEdges = static_cast<int>(this->Reference.FeatureCurve.size());
@@ -631,7 +631,7 @@ public:
       result.iterations = it + 1;
       if (visitor)
       {
-        visitor->OnProgress(static_cast<double>(it + 1) / (iterations + 1));
+        visitor->OnProgress(static_cast<double>(it + 1) / (iterations + 1), "remeshing the surface");
       }
     }
     this->CleanUp();
@@ -1386,7 +1386,7 @@ TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface)
 }
 
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
-  const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor)
+  const SurfaceRemeshParameters& parameters, Visitor* visitor)
 {
   SurfaceRemeshResult result;
   result.error = parameters.check();

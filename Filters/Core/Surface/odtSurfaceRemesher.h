@@ -61,6 +61,7 @@
 
 #include "odtDensity.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <string>
 #include <vector>
@@ -84,15 +85,6 @@ struct SurfaceRemeshParameters
 
   /// Empty when valid, otherwise what is wrong.
   std::string check() const;
-};
-
-/// Polled by the remesher for progress and abort.
-class RemeshVisitor
-{
-public:
-  virtual ~RemeshVisitor() = default;
-  virtual void OnProgress(double /*fraction*/) {}
-  virtual bool ShouldAbort() { return false; }
 };
 
 /// Triangle angle statistics, in degrees.
@@ -149,7 +141,7 @@ struct SurfaceRemeshResult
  * check, `error` says why and the surface is empty.
  */
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
-  const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor = nullptr);
+  const SurfaceRemeshParameters& parameters, Visitor* visitor = nullptr);
 
 /**
  * The number of boundary vertices that matches `interiorPoints` free vertices

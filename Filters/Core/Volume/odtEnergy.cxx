@@ -6,17 +6,6 @@
 namespace odt
 {
 
-Vec3 WeightedCircumcentreOffset(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
-{
-  const Vec3 a = x1 - x0, b = x2 - x0, c = x3 - x0;
-  return (a.squaredNorm() * b.cross(c) + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) / 12.0;
-}
-
-double SignedVolume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3)
-{
-  return (x1 - x0).dot((x2 - x0).cross(x3 - x0)) / 6.0;
-}
-
 double MeshEnergy(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
   const std::vector<double>& density, std::vector<Vec3>* gradient)
 {

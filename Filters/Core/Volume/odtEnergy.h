@@ -30,6 +30,7 @@
 #define odtEnergy_h
 
 #include "odtDensity.h"
+#include "odtGeometry.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
 
@@ -39,13 +40,6 @@
 
 namespace odt
 {
-
-/// |τ|·(c_τ − x0) for the tetrahedron (x0, x1, x2, x3), from determinants:
-/// (|a|² b×c + |b|² c×a + |c|² a×b) / 12 with a = x1 − x0, b = x2 − x0, c = x3 − x0.
-Vec3 WeightedCircumcentreOffset(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
-
-/// Signed volume of (x0, x1, x2, x3); positive for VTK_TETRA orientation.
-double SignedVolume(const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
 
 /**
  * Energy of a fixed mesh, and optionally its gradient (one Vec3 per point,

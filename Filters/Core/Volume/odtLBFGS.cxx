@@ -11,24 +11,6 @@
 namespace odt
 {
 
-const char* ToString(StopReason reason)
-{
-  switch (reason)
-  {
-    case StopReason::Converged:
-      return "converged";
-    case StopReason::IterationLimit:
-      return "iteration limit";
-    case StopReason::Aborted:
-      return "aborted";
-    case StopReason::Stalled:
-      return "line search stalled";
-    case StopReason::Failed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 std::string LBFGSParameters::check() const
 {
   if (this->memory < 1 || this->memory > 100)

@@ -23,6 +23,8 @@
 #ifndef odtLBFGS_h
 #define odtLBFGS_h
 
+#include "odtVisitor.h"
+
 #include <Eigen/Core>
 
 #include <functional>
@@ -30,18 +32,6 @@
 
 namespace odt
 {
-
-/// Why an optimisation stage stopped.
-enum class StopReason
-{
-  Converged,      ///< gradient norm below the tolerance
-  IterationLimit, ///< the iteration budget is spent
-  Aborted,        ///< the observer asked to stop
-  Stalled,        ///< the line search failed again right after a memory reset
-  Failed          ///< the objective is not finite at the start point
-};
-
-const char* ToString(StopReason reason);
 
 /// Plain parameters of the L-BFGS stage, with their defaults.
 struct LBFGSParameters

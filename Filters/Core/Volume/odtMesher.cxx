@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
-#include "odtBoundaryGuard.h"
-#include "odtEnergy.h"
-#include "odtRandom.h"
+#include "odtOptimizationState.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
+#include "odtStages.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,44 +82,6 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
-/// A signature of each vertex's star (its incident tetrahedra): the sum of a
-/// hash of each incident tet's sorted vertex ids. Order independent, so no
-/// sort of the whole mesh is needed; equal signatures mean (up to a 2^-64
-/// collision) an unchanged 1-ring.
-std::vector<std::uint64_t> OneRingSignatures(int numberOfPoints, const std::vector<Tetrahedron>& tets)
-{
-  std::vector<std::uint64_t> signature(numberOfPoints, 0);
-  for (Tetrahedron t : tets)
-  {
-    std::sort(t.begin(), t.end());
-    std::uint64_t h = 1469598103934665603ULL;
-    for (int v : t)
-    {
-      h = (h ^ static_cast<std::uint64_t>(v + 1)) * 1099511628211ULL;
-    }
-    h ^= h >> 29; // mix the last multiplication's high bits down
-    for (int v : t)
-    {
-      if (v < numberOfPoints)
-      {
-        signature[v] += h;
-      }
-    }
-  }
-  return signature;
-}
-
-int CountChangedSignatures(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b)
-{
-  int changed = 0;
-  const size_t n = std::min(a.size(), b.size());
-  for (size_t i = 0; i < n; ++i)
-  {
-    changed += a[i] != b[i];
-  }
-  return changed + static_cast<int>(std::max(a.size(), b.size()) - n);
-}
-
 /// Measures the time spent in the wrapped triangulator.
 class TimedTriangulator : public Triangulator
 {
@@ -152,453 +113,158 @@ double DomainVolume(const std::vector<Vec3>& points, const std::vector<Tetrahedr
   return v;
 }
 
-/// The state the optimisation stages share and the stages themselves.
-class Driver
+/// Shares of the progress bar: the boundary CDT and the sampling before
+/// the stages, the output after them.
+constexpr double InitialisationShare = 0.05;
+constexpr double FinalisationShare = 0.0;
+
+/// Initialisation: the boundary's CDT and the interior samples into
+/// state.X; false (with Result.error set) on failure.
+bool Initialise(OptimizationState& state, Visitor* visitor)
 {
-public:
-  Driver(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-    MesherResult& result, MesherVisitor* visitor, Triangulator& triangulator)
-    : Boundary(boundary)
-    , Density(density)
-    , Parameters(parameters)
-    , Result(result)
-    , Visitor(visitor)
-    , Tri(triangulator)
-    , Guard(boundary)
-    , Energy(boundary.points, triangulator, density)
+  const SurfaceMesh& boundary = state.Boundary;
+  const int nb = state.NumberOfBoundaryPoints();
+  PartVisitor progress(visitor, 0.0, InitialisationShare);
+  progress.OnProgress(0.0, "boundary CDT");
+  TriangulationResult cdt = state.Tri.Triangulate(boundary.points);
+  if (cdt.status != TriangulationStatus::Ok)
   {
+    state.Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
+    return false;
   }
-
-  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
-  void Progress(double f, const char* stage)
+  std::vector<Vec3> all = boundary.points;
+  all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+  state.Result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
+  const double volume = DomainVolume(all, cdt.tets);
+  if (!(volume > 0.0))
   {
-    if (this->Visitor)
-    {
-      this->Visitor->OnProgress(std::clamp(f, 0.0, 1.0), stage);
-    }
+    state.Result.error = "the boundary encloses no volume";
+    return false;
   }
-  bool Aborted() { return this->Visitor && this->Visitor->ShouldAbort(); }
-
-  /// Stages 1 and 2; false (with Result.error set) on failure.
-  bool Initialise()
+  progress.OnProgress(0.4, "sampling");
+  std::vector<Vec3> freePoints(cdt.steinerPoints);
+  const BoundaryGuard& guard = state.Guard;
+  const std::vector<Vec3> samples = SampleInteriorPoints(all, cdt.tets, state.Density,
+    state.Parameters.numberOfInteriorPoints, state.Rng, [&]() { return !state.Aborted(); },
+    [&](const Vec3& q) { return guard.DistanceToBoundary(q, guard.GetMargin()) >= guard.GetMargin(); });
+  freePoints.insert(freePoints.end(), samples.begin(), samples.end());
+  if (state.Aborted())
   {
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    this->Progress(0.0, "boundary CDT");
-    TriangulationResult cdt = this->Tri.Triangulate(this->Boundary.points);
-    if (cdt.status != TriangulationStatus::Ok)
-    {
-      this->Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
-      return false;
-    }
-    std::vector<Vec3> all = this->Boundary.points;
-    all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-    this->Result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
-    const double volume = DomainVolume(all, cdt.tets);
-    if (!(volume > 0.0))
-    {
-      this->Result.error = "the boundary encloses no volume";
-      return false;
-    }
-    this->Progress(0.02, "sampling");
-    std::vector<Vec3> freePoints(cdt.steinerPoints);
-    const std::vector<Vec3> samples = SampleInteriorPoints(all, cdt.tets, this->Density,
-      this->Parameters.numberOfInteriorPoints, this->Rng, [&]() { return !this->Aborted(); },
-      [&](const Vec3& q) { return this->Guard.DistanceToBoundary(q, this->Guard.GetMargin()) >= this->Guard.GetMargin(); });
-    freePoints.insert(freePoints.end(), samples.begin(), samples.end());
-    if (this->Aborted())
-    {
-      this->Result.stopReason = StopReason::Aborted;
-      this->Result.error = "aborted while sampling the interior points";
-      return false;
-    }
-    this->X = ODTEnergy::Pack(freePoints);
-    this->Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
-    return true;
+    state.Result.stopReason = StopReason::Aborted;
+    state.Result.error = "aborted while sampling the interior points";
+    return false;
   }
+  state.X = ODTEnergy::Pack(freePoints);
+  state.Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
+  return true;
+}
 
-  /// Appends one history row for the objective's current state.
-  void Record(double energy, double gradientNorm, int round)
+/// The stage list of a run: the optimiser's vertex stages, then the mesh
+/// stages.
+std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
+{
+  std::vector<std::unique_ptr<Stage>> stages;
+  switch (P.optimizer)
   {
-    IterationRecord record;
-    record.iteration = this->Iteration;
-    record.round = round;
-    record.energy = energy;
-    record.gradientNorm = gradientNorm;
-    const auto rings =
-      OneRingSignatures(static_cast<int>(this->Energy.GetPoints().size()), this->Energy.GetTets());
-    record.connectivityChanges = this->Rings.empty() ? 0 : CountChangedSignatures(this->Rings, rings);
-    this->Rings = rings;
-    record.seconds = this->Elapsed();
-    this->Result.history.push_back(record);
-    if (this->Visitor)
-    {
-      this->Visitor->OnIteration(record);
-    }
-    this->Progress(0.05 + 0.9 * this->Iteration / std::max(1, this->PlannedIterations), this->Stage);
+    case Optimizer::LBFGS:
+      stages.push_back(std::make_unique<LocalODTStage>("local ODT (L-BFGS)", P.maxIterations, 0, P.maxIterations));
+      break;
+    case Optimizer::AVV:
+      stages.push_back(std::make_unique<AVVStage>(P.maxIterations));
+      break;
+    case Optimizer::GlobalODT:
+      // The local phase usually converges well within its budget: its
+      // progress share counts half of it.
+      stages.push_back(
+        std::make_unique<LocalODTStage>("local ODT (L-BFGS)", P.maxIterations, 0, P.maxIterations / 2));
+      stages.push_back(std::make_unique<AnnealingStage>(P));
+      if (P.finalIterations > 0)
+      {
+        stages.push_back(std::make_unique<LocalODTStage>(
+          "global ODT (final L-BFGS)", P.finalIterations, P.globalRounds + 1, P.finalIterations));
+      }
+      break;
   }
-
-  /// Folds Steiner points of the last triangulation into the free points.
-  bool AbsorbSteinerPoints()
+  if (P.sliverPerturbation)
   {
-    const std::vector<Vec3>& steiner = this->Energy.GetLastTriangulation().steinerPoints;
-    if (steiner.empty())
-    {
-      return false;
-    }
-    this->Result.steinerPoints += static_cast<int>(steiner.size());
-    std::vector<Vec3> grown = ODTEnergy::Unpack(this->X);
-    grown.insert(grown.end(), steiner.begin(), steiner.end());
-    this->X = ODTEnergy::Pack(grown);
-    return true;
+    stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  return stages;
+}
 
-  /// L-BFGS for at most `iterations` iterations from X. The tolerance is
-  /// relative to the first gradient norm of the whole run. Rows get `round`.
-  LBFGSOutcome RunLBFGS(int iterations, int round, bool recordStart)
+/// Runs the stages in order: the vertex stages until one aborts or fails,
+/// then the mesh on which the mesh stages run. Returns false (with
+/// Result.error set) when the first vertex stage could not start.
+bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
+{
+  MesherResult& result = state.Result;
+  double planned = 0.0;
+  for (const auto& stage : stages)
   {
-    LBFGSParameters lbfgs;
-    lbfgs.memory = this->Parameters.lbfgsMemory;
-    lbfgs.gradientTolerance = this->Parameters.gradientTolerance;
-    lbfgs.referenceGradientNorm = this->ReferenceGradient;
-    lbfgs.initialStepLength = this->Parameters.initialStepFraction * this->Spacing;
-    const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) { return this->Energy(v, g); };
-    const Projection keepInside = [&](const Eigen::VectorXd& from, Eigen::VectorXd& to) {
-      this->Guard.Project(from, to);
-    };
-    LBFGSOutcome total;
-    for (int restart = 0;; ++restart)
-    {
-      lbfgs.maxIterations = iterations - total.iterations;
-      const IterateObserver observer = [&](const LBFGSIterate& it) {
-        if (it.iteration > 0 || (recordStart && restart == 0))
-        {
-          // A recorded start point after other rows (the final phase's
-          // restored best state) is a step of its own.
-          this->Iteration += it.iteration > 0 || !this->Result.history.empty();
-          this->Record(it.energy, it.gradientNorm, round);
-        }
-        return !this->Aborted();
-      };
-      const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
-      LBFGSOutcome outcome = MinimizeLBFGS(objective, this->X, lbfgs, observer, keepInside);
-      this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
-      if (this->ReferenceGradient == 0.0)
-      {
-        this->ReferenceGradient = lbfgs.referenceGradientNorm = outcome.startGradientNorm;
-        this->Result.initialGradientNorm = outcome.startGradientNorm;
-        this->Result.initialEnergy = outcome.startEnergy;
-      }
-      this->Result.memoryResets += outcome.memoryResets;
-      total.iterations += outcome.iterations;
-      total.reason = outcome.reason;
-      total.energy = outcome.energy;
-      total.gradientNorm = outcome.gradientNorm;
-      if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted || restart >= 10 ||
-        !this->AbsorbSteinerPoints())
-      {
-        break;
-      }
-    }
-    return total;
+    planned += std::max(1, stage->PlannedIterations());
   }
-
-  /// AVV: all free vertices to the ρ-weighted mean of incident circumcentres.
-  LBFGSOutcome RunAVV(int iterations)
+  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  double start = InitialisationShare;
+  StageOutcome outcome;
+  bool frozen = false;
+  for (size_t i = 0; i < stages.size(); ++i)
   {
-    LBFGSOutcome outcome;
-    Eigen::VectorXd grad;
-    const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
-    double energy = this->Energy(this->X, grad);
-    if (!std::isfinite(energy))
+    Stage& stage = *stages[i];
+    if (stage.IsMeshStage() && !frozen)
     {
-      outcome.reason = StopReason::Failed;
-      return outcome;
+      state.FreezeMesh();
+      frozen = true;
     }
-    this->ReferenceGradient = this->Result.initialGradientNorm = grad.norm();
-    this->Result.initialEnergy = energy;
-    this->Record(energy, grad.norm(), 0);
-    const double tolerance = this->Parameters.gradientTolerance * this->ReferenceGradient;
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    outcome.reason = StopReason::IterationLimit;
-    for (int k = 0; k < iterations; ++k)
+    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
+    start += share;
+    const double stageStart = state.Elapsed();
+    const StageOutcome previous = outcome;
+    outcome = stage.Run(state, previous);
+    result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
+    if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {
-      if (grad.norm() <= tolerance)
+      if (i == 0)
       {
-        outcome.reason = StopReason::Converged;
-        break;
+        result.error =
+          "the initial configuration could not be triangulated: " + state.Energy.GetLastTriangulation().message;
+        return false;
       }
-      const std::vector<Vec3>& p = this->Energy.GetPoints();
-      const std::vector<double>& rho = this->Energy.GetDensity();
-      std::vector<Vec3> weighted(p.size(), Vec3::Zero());
-      std::vector<double> mass(p.size(), 0.0);
-      for (const Tetrahedron& t : this->Energy.GetTets())
-      {
-        const double vol = SignedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-        const double meanRho = 0.25 * (rho[t[0]] + rho[t[1]] + rho[t[2]] + rho[t[3]]);
-        // ρ̄|τ|·c_τ = ρ̄(|τ|·x0 + |τ|(c_τ − x0)), both from determinants.
-        const Vec3 centre = vol * p[t[0]] + WeightedCircumcentreOffset(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-        for (int v : t)
-        {
-          weighted[v] += meanRho * centre;
-          mass[v] += meanRho * vol;
-        }
-      }
-      Eigen::VectorXd next = this->X;
-      const Eigen::Index nf = this->X.size() / 3;
-      for (Eigen::Index i = 0; i < nf; ++i)
-      {
-        const size_t v = nb + i;
-        if (mass[v] > 0.0)
-        {
-          next.segment<3>(3 * i) = weighted[v] / mass[v];
-        }
-      }
-      this->Guard.Project(this->X, next);
-      Eigen::VectorXd nextGrad;
-      const double nextEnergy = this->Energy(next, nextGrad);
-      if (!std::isfinite(nextEnergy))
-      {
-        this->Energy(this->X, grad); // restore the state of X
-        outcome.reason = StopReason::Stalled;
-        break;
-      }
-      this->X.swap(next);
-      grad.swap(nextGrad);
-      energy = nextEnergy;
-      ++outcome.iterations;
-      ++this->Iteration;
-      this->Record(energy, grad.norm(), 0);
-      if (this->AbsorbSteinerPoints())
-      {
-        energy = this->Energy(this->X, grad);
-      }
-      if (this->Aborted())
-      {
-        outcome.reason = StopReason::Aborted;
-        break;
-      }
-    }
-    this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
-    outcome.energy = energy;
-    outcome.gradientNorm = grad.norm();
-    return outcome;
-  }
-
-  /// Each free vertex moves along a uniformly random direction by a uniform
-  /// fraction of perturbationScale × the mean length of its edges (measured
-  /// on the current triangulation), kept inside the domain.
-  Eigen::VectorXd Perturbed()
-  {
-    const std::vector<Vec3>& p = this->Energy.GetPoints();
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    std::vector<double> length(p.size(), 0.0);
-    std::vector<int> count(p.size(), 0);
-    for (const Tetrahedron& t : this->Energy.GetTets())
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          // Each interior edge is seen by several tets: the mean is over
-          // (edge, tet) pairs, a mild weighting that needs no edge table.
-          const double l = (p[t[i]] - p[t[j]]).norm();
-          length[t[i]] += l;
-          length[t[j]] += l;
-          ++count[t[i]];
-          ++count[t[j]];
-        }
-      }
-    }
-    Eigen::VectorXd moved = this->X;
-    const Eigen::Index nf = this->X.size() / 3;
-    for (Eigen::Index i = 0; i < nf; ++i)
-    {
-      const size_t v = nb + i;
-      // Uniform direction on the sphere: z = cos θ uniform, φ uniform.
-      const double z = this->Rng.Uniform(-1.0, 1.0), phi = this->Rng.Uniform(0.0, 2.0 * M_PI);
-      const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-      const Vec3 direction(r * std::cos(phi), r * std::sin(phi), z);
-      const double magnitude = this->Rng.Uniform() * this->Parameters.perturbationScale *
-        (count[v] ? length[v] / count[v] : this->Spacing);
-      moved.segment<3>(3 * i) += magnitude * direction;
-    }
-    this->Guard.Project(this->X, moved);
-    return moved;
-  }
-
-  /// Paper Algorithm 2.
-  LBFGSOutcome RunGlobal()
-  {
-    const MesherParameters& P = this->Parameters;
-    this->Stage = "local ODT (L-BFGS)";
-    LBFGSOutcome outcome = this->RunLBFGS(P.maxIterations, 0, true);
-    if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted)
-    {
-      return outcome;
-    }
-    double energy = outcome.energy;
-    this->Result.localEnergy = energy;
-    Eigen::VectorXd best = this->X;
-    double bestEnergy = energy;
-    Eigen::VectorXd current = this->X;
-    const double referenceEnergy = energy;
-    double temperature = P.temperature;
-    for (int round = 1; round <= P.globalRounds; ++round)
-    {
-      this->Stage = "global ODT (annealing)";
-      this->X = this->Perturbed();
-      const size_t firstRow = this->Result.history.size();
-      LBFGSOutcome trial = this->RunLBFGS(P.iterationsPerRound, round, false);
-      if (trial.reason == StopReason::Failed)
-      {
-        this->X = current; // the perturbed state could not be triangulated
-        continue;
-      }
-      if (trial.reason == StopReason::Aborted)
-      {
-        break;
-      }
-      // Acceptance is decided on the relative energy gap: scale free.
-      const double gap = (energy - trial.energy) / referenceEnergy;
-      const bool accept = trial.energy < energy ||
-        (temperature > 0.0 && std::exp(gap / temperature) > this->Rng.Uniform());
-      for (size_t r = firstRow; r < this->Result.history.size(); ++r)
-      {
-        this->Result.history[r].accepted = accept;
-      }
-      if (accept)
-      {
-        current = this->X;
-        energy = trial.energy;
-        ++this->Result.acceptedRounds;
-        if (energy < bestEnergy)
-        {
-          best = current;
-          bestEnergy = energy;
-        }
-      }
-      else
-      {
-        temperature *= P.coolingFactor;
-        // The objective keeps the rejected state's triangulation; the next
-        // perturbation only reads edge lengths from it, which are those of
-        // a nearby local minimum: not worth a re-triangulation.
-        this->X = current;
-      }
-    }
-    // Final L-BFGS from the best state; it cannot end above it (monotone).
-    this->Stage = "global ODT (final L-BFGS)";
-    this->X = best;
-    Eigen::VectorXd grad;
-    if (P.finalIterations > 0 && !this->Aborted())
-    {
-      outcome = this->RunLBFGS(P.finalIterations, P.globalRounds + 1, true);
-    }
-    else
-    {
-      outcome.energy = this->Energy(this->X, grad);
-      outcome.gradientNorm = grad.norm();
-      outcome.reason = this->Aborted() ? StopReason::Aborted : StopReason::IterationLimit;
-    }
-    if (outcome.reason == StopReason::Failed)
-    {
-      this->X = best;
-      outcome.energy = this->Energy(this->X, grad);
+      // A later vertex stage could not start from the state it was given
+      // (X is unchanged): keep that state, as its own result.
+      Eigen::VectorXd grad;
+      outcome.energy = state.Energy(state.X, grad);
       outcome.gradientNorm = grad.norm();
       outcome.reason = StopReason::IterationLimit;
     }
-    return outcome;
-  }
-
-  void Run()
-  {
-    if (!this->Initialise())
+    if (!stage.IsMeshStage())
     {
-      return;
+      result.stopReason = outcome.reason;
+      result.energy = result.optimizerEnergy = outcome.energy;
+      result.finalGradientNorm = outcome.gradientNorm;
     }
-    const MesherParameters& P = this->Parameters;
-    LBFGSOutcome outcome;
-    switch (P.optimizer)
+    else
     {
-      case Optimizer::LBFGS:
-        this->PlannedIterations = P.maxIterations;
-        this->Stage = "local ODT (L-BFGS)";
-        outcome = this->RunLBFGS(P.maxIterations, 0, true);
-        break;
-      case Optimizer::AVV:
-        this->PlannedIterations = P.maxIterations;
-        this->Stage = "AVV";
-        outcome = this->RunAVV(P.maxIterations);
-        break;
-      case Optimizer::GlobalODT:
-        // Progress counts the local phase as if it used half its budget.
-        this->PlannedIterations =
-          P.maxIterations / 2 + P.globalRounds * P.iterationsPerRound + P.finalIterations;
-        outcome = this->RunGlobal();
-        break;
-    }
-    if (outcome.reason == StopReason::Failed)
-    {
-      this->Result.error =
-        "the initial configuration could not be triangulated: " + this->Energy.GetLastTriangulation().message;
-      return;
-    }
-    this->Result.stopReason = outcome.reason;
-    this->Result.energy = outcome.energy;
-    this->Result.finalGradientNorm = outcome.gradientNorm;
-    this->Result.iterations = this->Iteration;
-    // The objective's state is that of the last accepted iterate.
-    this->Result.mesh.points = this->Energy.GetPoints();
-    this->Result.mesh.tets = this->Energy.GetTets();
-    this->Result.mesh.numberOfBoundaryPoints = static_cast<int>(this->Boundary.points.size());
-    this->Result.density = this->Energy.GetDensity();
-    this->Result.optimizerEnergy = outcome.energy;
-    if (P.sliverPerturbation && outcome.reason != StopReason::Aborted)
-    {
-      this->Progress(0.95, "sliver perturbation");
-      SliverParameters sliver;
-      sliver.angleBound = P.sliverAngleBound;
-      sliver.maxRounds = P.sliverRounds;
-      sliver.randomSeed = P.randomSeed;
-      const SliverOutcome s = PerturbSlivers(this->Result.mesh, this->Result.density, this->Density, this->Tri,
-        this->Guard, sliver, [&]() { return !this->Aborted(); });
-      this->Result.sliverRounds = s.rounds;
-      this->Result.sliverMovesKept = s.movesKept;
-      this->Result.slivers = s.slivers;
-      this->Result.lockedSlivers = s.lockedSlivers;
-      this->Result.sliverSeconds = s.seconds;
-      this->Result.energy = MeshEnergy(this->Result.mesh.points, this->Result.mesh.tets, this->Result.density);
-      if (s.reason == StopReason::Aborted)
+      result.energy = outcome.energy;
+      if (outcome.reason == StopReason::Aborted)
       {
-        this->Result.stopReason = StopReason::Aborted;
+        result.stopReason = StopReason::Aborted;
       }
     }
-    this->Result.seconds = this->Elapsed();
-    this->Progress(1.0, "done");
+    if (outcome.reason == StopReason::Aborted)
+    {
+      break;
+    }
   }
-
-private:
-  const SurfaceMesh& Boundary;
-  const DensityField& Density;
-  const MesherParameters& Parameters;
-  MesherResult& Result;
-  MesherVisitor* Visitor;
-  Triangulator& Tri;
-  const BoundaryGuard Guard;
-  ODTEnergy Energy;
-  Random Rng{ Parameters.randomSeed };
-  Clock::time_point Start = Clock::now();
-  Eigen::VectorXd X;
-  double Spacing = 0.0;
-  double ReferenceGradient = 0.0;
-  int Iteration = 0;
-  int PlannedIterations = 1;
-  const char* Stage = "";
-  std::vector<std::uint64_t> Rings;
-};
+  if (!frozen)
+  {
+    state.FreezeMesh();
+  }
+  return true;
+}
 
 void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor, Triangulator* userTriangulator)
+  MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
 {
   const std::string why = parameters.check();
   if (!why.empty())
@@ -619,15 +285,25 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
-  Driver driver(boundary, density, parameters, result, visitor, triangulator);
-  driver.Run();
+  OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
+  if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
+  {
+    result.iterations = state.Iteration;
+    result.mesh = std::move(state.Mesh);
+    result.density = std::move(state.PointDensity);
+    result.seconds = state.Elapsed();
+    if (visitor)
+    {
+      visitor->OnProgress(1.0, "done");
+    }
+  }
   result.triangulationSeconds = triangulator.Seconds;
 }
 
 } // namespace
 
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor, Triangulator* triangulator)
+  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
 {
   result = MesherResult();
   try
@@ -649,12 +325,6 @@ void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, cons
     result.mesh = TetMesh();
     result.density.clear();
   }
-}
-
-int CountConnectivityChanges(
-  int numberOfPoints, const std::vector<Tetrahedron>& before, const std::vector<Tetrahedron>& after)
-{
-  return CountChangedSignatures(OneRingSignatures(numberOfPoints, before), OneRingSignatures(numberOfPoints, after));
 }
 
 } // namespace odt

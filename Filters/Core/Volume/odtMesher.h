@@ -1,39 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtMesher.h
- * @brief The mesh-generation driver: boundary CDT, density sampling, then one
- *        of three optimisers: local ODT by L-BFGS (paper Algorithm 1), global
- *        ODT (Algorithm 2) or the AVV baseline (eq. 2.3, section 2.3).
+ * @brief The volume mesher: its parameters, its result, and the driver that
+ *        runs the stages (odtStages.h) on a shared OptimizationState.
  *
- * The driver runs stages on a shared state (the free points, their density
- * and current triangulation) and reports to a MesherVisitor: progress, the
- * record of every iteration, and a chance to abort. Each stage returns why it
- * stopped (odt::StopReason). Stages:
- *  1. the constrained Delaunay tetrahedralisation of the boundary alone;
- *  2. rejection sampling of the interior points (odtSampler.h);
- *  3. the optimiser:
- *     - LBFGS: L-BFGS on the energy of odtEnergy.h, re-triangulating at every
- *       evaluation, trial points kept inside the domain (odtBoundaryGuard.h);
- *     - GlobalODT: LBFGS, then `globalRounds` rounds of simulated annealing:
- *       every free vertex is moved along a random direction by up to
- *       perturbationScale × the mean length of its edges, `iterationsPerRound`
- *       L-BFGS iterations follow, and the round's result is accepted if its
- *       energy E* is lower than the current E, or with probability
- *       exp((E − E*)/(T·E₀)); on rejection T ← coolingFactor·T. The
- *       temperature is relative to E₀, the energy of the first local
- *       minimum, so the same settings behave the same at any scale of the
- *       domain or the density (the paper's absolute T = 1e-4 at E ≈ 403, its
- *       Figure 6 model, is T = 2.5e-7 here). The best state seen is kept, and
- *       `finalIterations` L-BFGS iterations run from it;
- *     - AVV: every free vertex moves to the ρ-weighted average of its incident
- *       circumcentres, Σ|τ|_ρ c_τ / Σ|τ|_ρ with |τ|_ρ = |τ|·mean(ρ), computed
- *       from the determinant form |τ|·c_τ (no division by |τ|); the same
- *       stopping rule as L-BFGS (relative gradient norm or iteration limit).
- *  4. optionally, sliver perturbation (odtSliverPerturbation.h).
- *  Steiner points TetGen adds (possible with -Y only inside the domain)
- *  become free vertices and the stage restarts with them; they are counted in
- *  MesherResult::steinerPoints.
- * All coordinates are normalised (odt::Normalisation); the caller maps back.
+ * GenerateMesh runs:
+ *  1. initialisation: the constrained Delaunay tetrahedralisation of the
+ *     boundary alone, then rejection sampling of the interior points
+ *     (odtSampler.h);
+ *  2. the vertex stages of the chosen optimiser:
+ *     - LBFGS: LocalODTStage (paper Algorithm 1);
+ *     - GlobalODT: LocalODTStage, AnnealingStage (the rounds of Algorithm
+ *       2), then a final LocalODTStage from the best state;
+ *     - AVV: AVVStage (the baseline, eq. 2.3);
+ *  3. the mesh stages on the frozen mesh: SliverPerturbationStage when
+ *     sliverPerturbation is on.
+ * Every stage returns why it stopped (MesherResult::stages); progress,
+ * history and abort go through one odt::Visitor. Steiner points TetGen adds
+ * (possible with -Y only inside the domain) become free vertices and the
+ * L-BFGS run restarts with them; they are counted in
+ * MesherResult::steinerPoints. All coordinates are normalised
+ * (odt::Normalisation); the caller maps back.
  */
 #ifndef odtMesher_h
 #define odtMesher_h
@@ -42,6 +29,7 @@
 #include "odtLBFGS.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <cstdint>
 #include <string>
@@ -108,31 +96,13 @@ struct MesherParameters
   std::string check() const;
 };
 
-/// One row of the convergence history.
-struct IterationRecord
+/// What one stage of a run did (MesherResult::stages).
+struct StageReport
 {
-  int iteration = 0;  ///< counted over the whole run; 0 is the initial state
-  /// 0 for the initial local phase (and AVV); 1..M for the annealing rounds;
-  /// M + 1 for the final L-BFGS iterations of GlobalODT.
-  int round = 0;
-  double energy = 0.0;
-  double gradientNorm = 0.0;
-  int connectivityChanges = 0; ///< vertices whose incident tets changed since the previous row
-  /// Rows of an annealing round: whether the round's result was accepted.
-  /// Other rows: true.
-  bool accepted = true;
-  double seconds = 0.0; ///< since the start of GenerateMesh
-};
-
-class MesherVisitor
-{
-public:
-  virtual ~MesherVisitor() = default;
-  /// fraction in [0, 1] of the whole run.
-  virtual void OnProgress(double /*fraction*/, const char* /*stage*/) {}
-  virtual void OnIteration(const IterationRecord& /*record*/) {}
-  /// Polled between iterations; true stops the run with StopReason::Aborted.
-  virtual bool ShouldAbort() { return false; }
+  const char* name = "";
+  StopReason reason = StopReason::Failed;
+  int iterations = 0; ///< iterations, or rounds for the mesh stages
+  double seconds = 0.0;
 };
 
 struct MesherResult
@@ -165,6 +135,8 @@ struct MesherResult
   double sliverSeconds = 0.0;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
+  /// The stages that ran, in order, with why each stopped.
+  std::vector<StageReport> stages;
 };
 
 /**
@@ -173,12 +145,7 @@ struct MesherResult
  * (TetGen is used). Never throws; on failure `result.error` says why.
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor = nullptr, Triangulator* triangulator = nullptr);
-
-/// Number of vertices whose 1-ring (set of incident tetrahedra) differs
-/// between two triangulations of the same points (the paper's Figure 6(e)).
-int CountConnectivityChanges(
-  int numberOfPoints, const std::vector<Tetrahedron>& before, const std::vector<Tetrahedron>& after);
+  MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);
 
 } // namespace odt
 

@@ -4,6 +4,7 @@
 #include "odtEnergy.h"
 #include "odtQuality.h"
 #include "odtRandom.h"
+#include "odtStages.h"
 
 #include <algorithm>
 #include <chrono>
@@ -62,8 +63,7 @@ double SquaredCircumradius(const Vec3& a, const Vec3& b, const Vec3& c, const Ve
 } // namespace
 
 SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  Triangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters,
-  const std::function<bool()>& keepGoing)
+  Triangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters, Visitor* visitor)
 {
   const auto start = std::chrono::steady_clock::now();
   SliverOutcome outcome;
@@ -91,7 +91,11 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
 
   for (int round = 0; round < parameters.maxRounds && outcome.slivers > 0; ++round)
   {
-    if (keepGoing && !keepGoing())
+    if (visitor)
+    {
+      visitor->OnProgress(static_cast<double>(round) / parameters.maxRounds, "sliver perturbation");
+    }
+    if (visitor && visitor->ShouldAbort())
     {
       outcome.reason = StopReason::Aborted;
       break;
@@ -185,9 +189,7 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
         directions.push_back(n.dot(corners[slot] - a) < 0.0 ? -n : n);
         for (int k = 0; k < 6; ++k)
         {
-          const double z = random.Uniform(-1.0, 1.0), phi = random.Uniform(0.0, 2.0 * M_PI);
-          const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-          directions.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+          directions.push_back(RandomUnitVector(random));
         }
       }
       std::vector<std::array<int, 3>> link;
@@ -352,6 +354,55 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
     outcome.reason = outcome.slivers == 0 ? StopReason::Converged : StopReason::IterationLimit;
   }
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+} // namespace odt
+
+namespace odt
+{
+
+namespace
+{
+/// The stage's view of the run's visitor: its rounds drive the progress of
+/// the stage's share, aborts come from the run.
+class StageProgress : public Visitor
+{
+public:
+  StageProgress(OptimizationState& state, int rounds)
+    : State(state)
+    , Rounds(rounds)
+  {
+  }
+  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Rounds); }
+  bool ShouldAbort() override { return this->State.Aborted(); }
+
+private:
+  OptimizationState& State;
+  int Rounds;
+};
+} // namespace
+
+StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageOutcome& previous)
+{
+  const MesherParameters& P = state.Parameters;
+  SliverParameters sliver;
+  sliver.angleBound = P.sliverAngleBound;
+  sliver.maxRounds = this->Rounds;
+  sliver.randomSeed = P.randomSeed;
+  StageProgress progress(state, this->Rounds);
+  const SliverOutcome s =
+    PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
+  MesherResult& result = state.Result;
+  result.sliverRounds = s.rounds;
+  result.sliverMovesKept = s.movesKept;
+  result.slivers = s.slivers;
+  result.lockedSlivers = s.lockedSlivers;
+  result.sliverSeconds = s.seconds;
+  StageOutcome outcome = previous;
+  outcome.reason = s.reason;
+  outcome.iterations = s.rounds;
+  outcome.energy = MeshEnergy(state.Mesh.points, state.Mesh.tets, state.PointDensity);
   return outcome;
 }
 

@@ -35,9 +35,9 @@
 #include "odtLBFGS.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -71,11 +71,12 @@ struct SliverOutcome
 /**
  * Perturbs the free vertices (index >= mesh.numberOfBoundaryPoints) of
  * `mesh` in place; `density` (ρ per point) is updated for moved points.
- * `keepGoing` is polled once per round (false: StopReason::Aborted).
+ * `visitor` (may be null) gets the progress (rounds over maxRounds) and is
+ * polled once per round (ShouldAbort: StopReason::Aborted).
  */
 SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
   Triangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters,
-  const std::function<bool()>& keepGoing = {});
+  Visitor* visitor = nullptr);
 
 } // namespace odt
 
