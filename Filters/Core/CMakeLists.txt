@@ -29,6 +29,7 @@ add_library(odtcore STATIC
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
   Volume/odtSampler.cxx
+  Volume/odtSizeControl.cxx
   Volume/odtSliverPerturbation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach (folder IN LISTS odt_core_folders)

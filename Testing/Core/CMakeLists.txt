@@ -2,6 +2,7 @@
 set(core_tests
   TestGlobalODT
   TestLocalODT
+  TestNestedDomains
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

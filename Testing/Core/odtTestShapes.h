@@ -132,6 +132,23 @@ inline SurfaceMesh CadCylinder(int segments, double radius = 0.5, double height 
   return s;
 }
 
+/// `part` appended to `surface` as a separate component, moved by `offset`
+/// and turned inside out when `inward` (the orientation repair's job).
+inline void AddComponent(SurfaceMesh& surface, const SurfaceMesh& part, const Vec3& offset = Vec3::Zero(),
+  bool inward = false)
+{
+  const int base = static_cast<int>(surface.points.size());
+  for (const Vec3& p : part.points)
+  {
+    surface.points.push_back(p + offset);
+  }
+  for (const Triangle& t : part.triangles)
+  {
+    surface.triangles.push_back(
+      inward ? Triangle{ t[0] + base, t[2] + base, t[1] + base } : Triangle{ t[0] + base, t[1] + base, t[2] + base });
+  }
+}
+
 /// What a user checks on an output mesh.
 struct MeshValidity
 {

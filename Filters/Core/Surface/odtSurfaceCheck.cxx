@@ -692,8 +692,8 @@ bool CheckSelfIntersections(
   if (across != report.intersectingPairs.end())
   {
     const int a = componentOf[(*across)[0]], b = componentOf[(*across)[1]];
-    report.message = "components " + std::to_string(std::min(a, b)) + " and " + std::to_string(std::max(a, b)) +
-      " of the surface intersect each other (closed parts may nest but not cross): " +
+    report.message = "self-intersecting surface: components " + std::to_string(std::min(a, b)) + " and " +
+      std::to_string(std::max(a, b)) + " of the surface intersect each other (closed parts may nest but not cross): " +
       CountOf(report.selfIntersections, "pair", "pairs") + " of triangles intersect (first across them: triangles " +
       std::to_string((*across)[0]) + " and " + std::to_string((*across)[1]) + ")";
   }

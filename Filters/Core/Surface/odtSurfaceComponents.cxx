@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSurfaceComponents.h"
 
+#include "odtConstants.h"
 #include "odtGeometry.h"
 
 #include <algorithm>
@@ -15,8 +16,6 @@ namespace
 {
 
 using Box3 = Eigen::AlignedBox3d;
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Triangles tried as the start of the inner-point ray, the largest of the
 /// component: more candidates give a point farther from the surface on
@@ -287,7 +286,7 @@ void NestComponents(const SurfaceMesh& surface, const std::vector<int>& componen
         solidAngle += SolidAngle(surface.points[T[0]] - p, surface.points[T[1]] - p, surface.points[T[2]] - p);
       }
       // The winding number solidAngle / 4π is ±1 inside, 0 outside.
-      if (std::abs(solidAngle) > 2.0 * kPi)
+      if (std::abs(solidAngle) > 2.0 * Pi)
       {
         enclosing[c].push_back(other);
       }

@@ -3,9 +3,8 @@
 
 #include "odtGeometry.h"
 #include "odtRandom.h"
-#include "odtSampler.h"
+#include "odtSizeControl.h"
 #include "odtSurfaceCheck.h"
-#include "odtTriangulator.h"
 
 #include <algorithm>
 #include <array>
@@ -1430,22 +1429,13 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
 
 int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints)
 {
-  TetGenTriangulator tetgen(boundary.triangles, static_cast<int>(boundary.points.size()));
-  const TriangulationResult cdt = tetgen.Triangulate(boundary.points);
-  if (cdt.status != TriangulationStatus::Ok || cdt.tets.empty())
+  const DomainSample domain = SampleDomain(boundary);
+  if (!domain.error.empty() || domain.points.empty())
   {
     return 0;
   }
-  std::vector<Vec3> points = boundary.points;
-  points.insert(points.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-  double volume = 0.0;
-  for (const Tetrahedron& t : cdt.tets)
-  {
-    volume += (points[t[1]] - points[t[0]]).dot((points[t[2]] - points[t[0]]).cross(points[t[3]] - points[t[0]])) / 6.0;
-  }
-  UniformDensity uniform;
-  Random random(20141);
-  const std::vector<Vec3> samples = SampleInteriorPoints(points, cdt.tets, uniform, 20000, random);
+  const std::vector<Vec3>& samples = domain.points;
+  const double volume = domain.volume;
   double mean = 0.0;
   for (const Vec3& p : samples)
   {

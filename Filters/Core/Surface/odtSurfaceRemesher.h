@@ -150,9 +150,9 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
  * mesh spacing h ∝ ρ^(-1/5) and the boundary's ρ_s = ρ^(4/5),
  * N_s = k·∫ρ^(2/5) dA · (N_i / ∫ρ^(3/5) dV)^(2/3), k = 1.14 measured on
  * our cube (2402 boundary and 6607 interior vertices at matching spacing).
- * The volume integral is a Monte Carlo estimate (20000 fixed-seed samples in
- * the constrained Delaunay tetrahedralisation of the boundary). Returns 0 if
- * that tetrahedralisation fails.
+ * The volume integral is a Monte Carlo estimate (odt::SampleDomain: 20000
+ * fixed-seed samples of the domain, cavities excluded). Returns 0 if the
+ * domain cannot be sampled.
  */
 int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints);
 

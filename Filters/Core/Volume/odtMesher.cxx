@@ -2,9 +2,11 @@
 #include "odtMesher.h"
 
 #include "odtOptimizationState.h"
+#include "odtRegions.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
 #include "odtStages.h"
+#include "odtSurfaceComponents.h"
 
 #include <algorithm>
 #include <chrono>
@@ -278,10 +280,16 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     result.error = "the boundary needs at least 4 points and 4 triangles";
     return;
   }
+  const SurfaceNesting nesting = AnalyseNesting(boundary);
+  if (!nesting.error.empty())
+  {
+    result.error = nesting.error;
+    return;
+  }
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb);
+    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb, nesting.HolePoints());
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
@@ -291,6 +299,8 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     result.iterations = state.Iteration;
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
+    result.regions = LabelRegions(result.mesh.tets, boundary.triangles, nesting.RegionOfTriangles());
+    result.numberOfRegions = nesting.regions;
     result.seconds = state.Elapsed();
     if (visitor)
     {

@@ -137,12 +137,20 @@ struct MesherResult
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
   /// The stages that ran, in order, with why each stopped.
   std::vector<StageReport> stages;
+  /// Per tet: its solid region (odtSurfaceComponents.h: one per odd-depth
+  /// component of the boundary, in their order), and how many there are.
+  std::vector<int> regions;
+  int numberOfRegions = 0;
 };
 
 /**
  * Mesh the domain bounded by `boundary` (normalised coordinates, closed,
- * oriented, validated by CheckAndRepairSurface). `triangulator` may be null
- * (TetGen is used). Never throws; on failure `result.error` says why.
+ * oriented, validated by CheckAndRepairSurface). The boundary may have
+ * several components: every body is meshed, cavities stay empty (TetGen
+ * gets a hole point in each, and the sampler draws only in the tets that
+ * remain). `triangulator` may be null (TetGen is used); a caller's own
+ * triangulator must know the cavities itself. Never throws; on failure
+ * `result.error` says why.
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
   MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtSizeControl.h
+ * @brief Absolute sizes: the edge length, the number of points and the
+ *        density, and how one follows from the others.
+ *
+ * The relation (derived here, measured in vtk.TestODTMesherSizes):
+ * - ODT equidistributes ρ·h⁵ (odtConstants.h), so the local edge length is
+ *   h(x) = h₀·(ρ(x)/ρ_max)^(-1/5), h₀ being the edge length where the
+ *   density is largest (`edgeLength` below; for a uniform density the edge
+ *   length everywhere).
+ * - A mesh of near-regular tets with mean edge length h has a volume per
+ *   vertex V/N = κ·h³. For regular tets of edge h (volume h³/(6√2)) and
+ *   the 5.1 tets per vertex of a good 3D Delaunay mesh, κ = 5.1/(6√2) ≈ 0.60;
+ *   measured on our meshes (every edge counted, boundary included):
+ *   VolumePerVertex below.
+ * - So a domain needs N = ∫ dV / (κ·h(x)³) = ∫ (ρ/ρ_max)^(3/5) dV / (κ·h₀³)
+ *   vertices. Boundary vertices sit on the surface, where only about half
+ *   of their cell is inside: the interior points are
+ *   N_i = ∫ (ρ/ρ_max)^(3/5) dV / (κ·h₀³) − β·N_b with N_b the boundary
+ *   vertices and β = BoundaryVertexShare.
+ * - A maximum edge length H caps h(x): h = min(h₀·(ρ/ρ_max)^(-1/5), H), the
+ *   same as raising ρ to at least ρ_max·(h₀/H)⁵ (FlooredDensity).
+ * Either the interior point count is given (h₀ follows, and with a cap it
+ * is found by bisection, since the cap changes the integral; a cap that
+ * needs more points than given raises the count, with a warning) or h₀ is
+ * (the count follows). The integral is a Monte Carlo estimate over fixed-seed
+ * samples of the domain (cavities excluded), ρ_max the largest density seen
+ * at them and at the boundary vertices.
+ */
+#ifndef odtSizeControl_h
+#define odtSizeControl_h
+
+#include "odtDensity.h"
+#include "odtTypes.h"
+
+#include <string>
+#include <vector>
+
+namespace odt
+{
+
+/// κ in V/N = κ·h̄³, h̄ the mean edge length of the tet mesh (all edges).
+/// Measured on the default meshes (global ODT, sliver perturbation) of the
+/// cube and the sphere with remeshed boundaries: see README "Sizes".
+constexpr double VolumePerVertex = 0.60;
+/// β: boundary vertices count as this fraction of an interior vertex in
+/// the count (half of a boundary vertex's cell is outside the domain).
+constexpr double BoundaryVertexShare = 0.5;
+
+/// Monte Carlo samples of a domain, uniform in its volume.
+struct DomainSample
+{
+  std::string error; ///< empty on success
+  double volume = 0.0;
+  std::vector<Vec3> points;
+};
+
+/// `count` fixed-seed uniform samples of the domain bounded by `boundary`
+/// (closed, oriented; its cavities excluded), from the constrained Delaunay
+/// tetrahedralisation of the boundary alone.
+DomainSample SampleDomain(const SurfaceMesh& boundary, int count = 20000);
+
+/// What the user asks for (normalised units).
+struct SizeParameters
+{
+  /// Interior points when targetEdgeLength is 0. Default 1000, range [0, ∞).
+  int numberOfInteriorPoints = 1000;
+  /// h₀, the edge length where the density is largest; 0 (default) means
+  /// "follow numberOfInteriorPoints". Range [0, ∞).
+  double targetEdgeLength = 0.0;
+  /// H, the largest edge length wanted; 0 (default) means no cap. Range [0, ∞).
+  double maximumEdgeLength = 0.0;
+
+  /// Empty when usable, else the reason.
+  std::string check() const;
+};
+
+/// What follows from SizeParameters for one domain and density.
+struct SizePlan
+{
+  std::string error; ///< empty on success
+  /// Set when the plan departs from what was asked (a cap that needs more
+  /// points than the count given).
+  std::string warning;
+  /// Interior points to sample.
+  int numberOfInteriorPoints = 0;
+  /// h₀: the edge length expected where the density is largest.
+  double edgeLength = 0.0;
+  /// ρ_max, the largest density seen in the domain.
+  double densityMaximum = 0.0;
+  /// With a cap: the density is raised to at least this (absolute); else 0.
+  double densityFloor = 0.0;
+  /// Volume of the domain.
+  double volume = 0.0;
+};
+
+/**
+ * The interior point count, h₀ and the density floor for the domain
+ * bounded by `boundary` (normalised, validated; its vertices are the
+ * mesh's boundary vertices) with density ρ and the user's `size`. See the
+ * file comment.
+ */
+SizePlan PlanSizes(const SurfaceMesh& boundary, const DensityField& density, const SizeParameters& size);
+
+/// ρ raised to at least a floor: the density of a size cap.
+class FlooredDensity : public DensityField
+{
+public:
+  FlooredDensity(const DensityField& base, double floor);
+  double Evaluate(const Vec3& p) const override;
+  double UpperBound() const override;
+
+private:
+  const DensityField& Base;
+  double Floor;
+};
+
+} // namespace odt
+
+#endif
