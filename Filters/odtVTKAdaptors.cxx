@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -144,6 +145,45 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
     }
   }
   return true;
+}
+
+vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error)
+{
+  vtkPointData* pd = grid->GetPointData();
+  std::ostringstream arrays;
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    arrays << (a ? ", " : "") << (pd->GetArrayName(a) ? pd->GetArrayName(a) : "(unnamed)");
+  }
+  const std::string available = pd->GetNumberOfArrays() ? "its point arrays: " + arrays.str() : "it has no point arrays";
+  vtkInformation* selection = algorithm->GetInputArrayInformation(0);
+  const char* name = selection && selection->Has(vtkDataObject::FIELD_NAME())
+    ? selection->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (name && *name)
+  {
+    if (selection->Has(vtkDataObject::FIELD_ASSOCIATION()) &&
+      selection->Get(vtkDataObject::FIELD_ASSOCIATION()) != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      error = std::string("The density array '") + name + "' must be a point array of the density grid (port 1).";
+      return nullptr;
+    }
+    vtkDataArray* named = pd->GetArray(name);
+    if (!named)
+    {
+      error = std::string("The density grid (port 1) has no point array '") + name + "' (" + available +
+        "). Select one (SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name); in "
+        "ParaView the Density Array property, which is '0' when the density input had not run yet when the "
+        "filter was created).";
+    }
+    return named;
+  }
+  if (!pd->GetScalars())
+  {
+    error = "The density grid (port 1) has no active point scalars and no density array is selected (" + available +
+      ").";
+  }
+  return pd->GetScalars();
 }
 
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],

@@ -86,6 +86,20 @@ struct InputSurface
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
 
 /**
+ * The point array of `grid` that `algorithm`'s input-array selection 0
+ * names (SetInputArrayToProcess(0, 1, 0, FIELD_ASSOCIATION_POINTS, name);
+ * ParaView's DensityArray property). The name is looked up in the grid's
+ * point data whatever input port the selection records (ParaView's array
+ * properties record port 0 unless told otherwise, which made the filters
+ * read the surface's arrays, find nothing and silently fall back to the
+ * grid's active scalars). No name: the grid's active point scalars. A name
+ * the grid does not have, a non-point association, or no active scalars
+ * when no name is given: nullptr with `error` saying so and listing the
+ * grid's point arrays.
+ */
+vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error);
+
+/**
  * Validates the density array `rho` of `grid` (one component, finite,
  * non-negative, positive somewhere, overlapping the domain `domainBounds`)
  * and makes its interpolant with values clamped below to floorFraction ×

@@ -27,9 +27,11 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "odtConstants.h"
 #include "odtMesher.h"
 #include "odtVTKAdaptors.h"
 #include "odtQuality.h"
+#include "odtSizeControl.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
 
@@ -135,10 +137,11 @@ int vtkODTMesher::RequestData(
   std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity, surfaceDensity;
   if (densityGrid)
   {
-    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
+    vtkDataArray* rho = odt::vtkadaptors::SelectedDensityArray(this, densityGrid, problem);
     if (!rho)
     {
-      rho = densityGrid->GetPointData()->GetScalars();
+      vtkErrorMacro(<< problem);
+      return 0;
     }
     std::string warning;
     imageDensity = odt::vtkadaptors::MakeImageDensity(
@@ -156,7 +159,37 @@ int vtkODTMesher::RequestData(
   const odt::DensityField& density =
     imageDensity ? static_cast<const odt::DensityField&>(*imageDensity) : uniform;
 
-  // --- Boundary remeshing (optional) ---------------------------------------
+  // --- Sizes (odtSizeControl.h) and boundary remeshing ---------------------
+  // The plan needs the boundary vertex count: the input's when it is kept;
+  // when it is remeshed, the count matched to the interior (count mode) or
+  // whatever the remesher makes at h₀ (TargetEdgeLength mode).
+  odt::SizeParameters size;
+  size.numberOfInteriorPoints = this->NumberOfInteriorPoints;
+  size.targetEdgeLength = this->TargetEdgeLength / normalisation.scale;
+  size.maximumEdgeLength = this->MaximumEdgeLength / normalisation.scale;
+  const odt::DomainSample domain = odt::SampleDomain(boundary);
+  const int inputBoundaryPoints = static_cast<int>(boundary.points.size());
+  odt::SizePlan plan = odt::PlanSizes(domain, boundary, density, size, this->RemeshBoundary ? 0 : inputBoundaryPoints);
+  if (!plan.error.empty())
+  {
+    vtkErrorMacro("Cannot size the mesh: " << plan.error);
+    return 0;
+  }
+  int surfacePoints = std::max(4, this->NumberOfSurfacePoints);
+  if (this->RemeshBoundary && this->NumberOfSurfacePoints == 0 && !(size.targetEdgeLength > 0.0))
+  {
+    const odt::FlooredDensity capped(density, plan.densityFloor);
+    surfacePoints = odt::MatchingSurfacePoints(domain, boundary, capped, std::max(1, plan.numberOfInteriorPoints));
+    plan = odt::PlanSizes(domain, boundary, density, size, surfacePoints);
+  }
+  if (!plan.warning.empty())
+  {
+    vtkWarningMacro(<< plan.warning);
+  }
+  // With a cap the density is raised to the cap's (FlooredDensity); the
+  // floor of 0 leaves it as it is.
+  const odt::FlooredDensity sized(density, plan.densityFloor);
+
   std::vector<odt::Vec3> boundaryUserPoints = surface.userPoints;
   if (this->RemeshBoundary)
   {
@@ -168,15 +201,18 @@ int vtkODTMesher::RequestData(
       vtkErrorMacro(<< problem);
       return 0;
     }
-    const odt::PowerDensity fromVolume(density, 0.8);
-    const odt::DensityField& rhoS =
-      surfaceDensity ? static_cast<const odt::DensityField&>(*surfaceDensity) : fromVolume;
+    const odt::PowerDensity fromVolume(sized, odt::SurfaceDensityExponent);
+    const odt::FlooredDensity givenCapped(surfaceDensity ? *surfaceDensity : static_cast<const odt::DensityField&>(sized),
+      std::pow(plan.densityFloor, odt::SurfaceDensityExponent));
+    const odt::DensityField& rhoS = surfaceDensity ? static_cast<const odt::DensityField&>(givenCapped) : fromVolume;
     odt::SurfaceRemeshParameters remesh;
     remesh.featureAngle = this->FeatureAngle;
-    remesh.numberOfPoints = this->NumberOfSurfacePoints > 0
-      ? std::max(4, this->NumberOfSurfacePoints)
-      : odt::MatchingSurfacePoints(boundary, density, std::max(1, this->NumberOfInteriorPoints));
-    if (remesh.numberOfPoints <= 0)
+    remesh.numberOfPoints = surfacePoints;
+    if (this->NumberOfSurfacePoints == 0 && size.targetEdgeLength > 0.0)
+    {
+      remesh.targetEdgeLength = odt::SurfaceEdgeLengthScale(plan, rhoS);
+    }
+    if (remesh.numberOfPoints <= 0 && !(remesh.targetEdgeLength > 0.0))
     {
       vtkErrorMacro("Boundary remeshing failed: the input surface could not be tetrahedralised to measure its "
                     "volume; set NumberOfSurfacePoints explicitly.");
@@ -204,11 +240,16 @@ int vtkODTMesher::RequestData(
       const int source = remeshed.sourceVertex[i];
       boundaryUserPoints[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(boundary.points[i]);
     }
+    if (size.targetEdgeLength > 0.0)
+    {
+      // The interior count for the boundary the remesher made.
+      plan = odt::PlanSizes(domain, boundary, density, size, static_cast<int>(boundary.points.size()));
+    }
   }
 
   // --- Mesh generation -----------------------------------------------------
   odt::MesherParameters parameters;
-  parameters.numberOfInteriorPoints = this->NumberOfInteriorPoints;
+  parameters.numberOfInteriorPoints = plan.numberOfInteriorPoints;
   parameters.maxIterations = this->MaxIterations;
   parameters.gradientTolerance = this->GradientTolerance;
   parameters.randomSeed = static_cast<std::uint64_t>(this->RandomSeed);
@@ -234,7 +275,7 @@ int vtkODTMesher::RequestData(
   const double remeshed = this->RemeshBoundary ? RemeshShare : 0.0;
   odt::vtkadaptors::AlgorithmVisitor visitor(this, remeshed, 1.0 - remeshed);
   odt::MesherResult result;
-  odt::GenerateMesh(boundary, density, parameters, result, &visitor);
+  odt::GenerateMesh(boundary, sized, parameters, result, &visitor);
   if (!result.error.empty())
   {
     vtkErrorMacro("Mesh generation failed: " << result.error);
@@ -334,6 +375,14 @@ int vtkODTMesher::RequestData(
   output->GetCellData()->AddArray(maxDihedral);
   output->GetCellData()->AddArray(volume);
   output->GetCellData()->AddArray(sliver);
+  vtkNew<vtkIntArray> regionId;
+  regionId->SetName("RegionId");
+  regionId->SetNumberOfTuples(nt);
+  for (vtkIdType c = 0; c < nt; ++c)
+  {
+    regionId->SetValue(c, result.regions[c]);
+  }
+  output->GetCellData()->AddArray(regionId);
   output->GetCellData()->SetActiveScalars("RadiusRatio");
 
   // The energy scales as length^5 and its gradient as length^4 for a fixed
@@ -379,6 +428,9 @@ int vtkODTMesher::RequestData(
   addField("SliversBelowBound", belowBound);
   addField("LockedSlivers", locked);
   addField("SliverAngleBound", this->SliverAngleBound);
+  addField("Regions", result.numberOfRegions);
+  addField("TargetEdgeLength", plan.edgeLength * normalisation.scale);
+  addField("InteriorPoints", plan.numberOfInteriorPoints);
   // The boundary the mesh has (remeshed or as given): what limits the tets
   // next to it.
   const odt::TriangleAngleSummary boundaryAngles = odt::SummarizeTriangleAngles(boundary);
@@ -417,6 +469,8 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfInteriorPoints: " << this->NumberOfInteriorPoints << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";

@@ -11,8 +11,14 @@
  * of perturbation + short L-BFGS runs, paper Algorithm 2), LBFGS (local
  * L-BFGS only, Algorithm 1) or AVV (the averaged-Voronoi-vertex iteration of
  * Alliez et al. 2005, the classical baseline). See odtMesher.h for the exact
- * algorithms. The boundary vertices and triangles are kept exactly: they are
- * the boundary of the output.
+ * algorithms. By default the boundary is remeshed first (RemeshBoundary,
+ * paper Algorithm 1 step 1) and the remeshed triangles are the boundary of
+ * the output; with RemeshBoundary off the input's vertices and triangles
+ * are kept exactly. The surface may have several closed components: nested
+ * ones are cavities and bodies inside cavities (odd depth solid, even depth
+ * cavity), disjoint ones separate bodies; every body is meshed, cavities
+ * stay empty. The size follows NumberOfInteriorPoints, or TargetEdgeLength
+ * in the input's units, capped by MaximumEdgeLength (odtSizeControl.h).
  *
  * Ports:
  * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
@@ -21,7 +27,8 @@
  *   warning); inward-facing surfaces are flipped.
  * - input 1 (optional): vtkImageData whose point scalar array (selected with
  *   SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
- *   name), default: the active scalars) is the density ρ. It is read through
+ *   name), default: the active scalars; a name the grid does not have is an
+ *   error) is the density ρ. It is read through
  *   trivariate cubic B-spline interpolation (vtkImageBSplineCoefficients +
  *   vtkImageBSplineInterpolator). Values are clamped below to
  *   DensityFloor × max(ρ); outside the grid the nearest grid value is used and
@@ -50,6 +57,9 @@
  *   of the tets (checked against an independent computation).
  * - cell `Volume`: signed volume in the input's units (Verdict); positive.
  * - cell `Sliver`: 1 where MinDihedralAngle < SliverAngleBound, else 0.
+ * - cell `RegionId`: the solid region of the tet, 0..Regions − 1, one per
+ *   odd-depth component of the boundary in their order (a body; its
+ *   cavities belong to it).
  * - point `Density`: ρ at the vertex (after clamping).
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
@@ -64,6 +74,9 @@
  *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
  *   them whose four vertices are on the boundary: only a better boundary
  *   mesh removes them), `SliverAngleBound`; and of the boundary:
+ *   `Regions` (solid regions), `TargetEdgeLength` (the edge length h₀
+ *   expected where the density is largest, input units: the one asked, or
+ *   the one NumberOfInteriorPoints gives), `InteriorPoints` (sampled),
  *   `BoundaryRemeshed` (1 with RemeshBoundary), `BoundaryMinTriangleAngle`
  *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
  *   triangles of their smallest angle).
@@ -97,6 +110,31 @@ public:
    */
   vtkSetClampMacro(NumberOfInteriorPoints, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfInteriorPoints, int);
+  ///@}
+
+  ///@{
+  /**
+   * Absolute size instead of NumberOfInteriorPoints: the edge length where
+   * the density is largest (everywhere for a uniform density), in the
+   * input's units; the interior point count follows from the domain's
+   * volume and the density (odtSizeControl.h), and with RemeshBoundary the
+   * boundary edges get the same length. 0 (default) uses
+   * NumberOfInteriorPoints. Range [0, VTK_DOUBLE_MAX].
+   */
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest edge length wanted, in the input's units: caps the size where
+   * the density is low (the density is raised to the value whose edge
+   * length is this). With NumberOfInteriorPoints, a cap that needs more
+   * points than asked raises the count (with a warning). 0 (default): no
+   * cap. Range [0, VTK_DOUBLE_MAX].
+   */
+  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumEdgeLength, double);
   ///@}
 
   ///@{
@@ -263,9 +301,9 @@ public:
    * method): the input surface is replaced by near-equilateral triangles
    * whose size follows ρ_s (the grid's `SurfaceDensity` array when it has
    * one, else ρ^(4/5)), sharp edges (FeatureAngle) kept exactly; the volume
-   * mesh then keeps that boundary fixed. Use it for raw CAD or scan
-   * surfaces, whose thin triangles otherwise end up in slivers. Default
-   * false (the input triangles are the boundary of the output).
+   * mesh then keeps that boundary fixed. Raw CAD or scan surfaces have
+   * thin triangles that otherwise end up in slivers. Default true; false
+   * keeps the input triangles as the boundary of the output.
    */
   vtkSetMacro(RemeshBoundary, bool);
   vtkGetMacro(RemeshBoundary, bool);
@@ -308,6 +346,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfInteriorPoints = 1000;
+  double TargetEdgeLength = 0.0;
+  double MaximumEdgeLength = 0.0;
   int MaxIterations = 200;
   double GradientTolerance = 1e-3;
   int RandomSeed = 0;
@@ -323,7 +363,7 @@ protected:
   bool SliverPerturbation = true;
   double SliverAngleBound = 15.0;
   int SliverRounds = 60;
-  bool RemeshBoundary = false;
+  bool RemeshBoundary = true;
   int NumberOfSurfacePoints = 0;
   double FeatureAngle = 60.0;
 

@@ -95,10 +95,12 @@ int vtkODTSurfaceRemesher::RequestData(
   std::unique_ptr<odt::vtkadaptors::ImageDensity> surfaceDensity = odt::vtkadaptors::MakeGivenSurfaceDensity(
     densityGrid, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
   std::unique_ptr<odt::vtkadaptors::ImageDensity> volumeDensity;
-  if (densityGrid && !surfaceDensity && problem.empty())
+  // The selected array must exist whenever a grid is given, also when its
+  // SurfaceDensity is used instead: a wrong name is the user's mistake.
+  vtkDataArray* rho =
+    densityGrid && problem.empty() ? odt::vtkadaptors::SelectedDensityArray(this, densityGrid, problem) : nullptr;
+  if (rho && !surfaceDensity)
   {
-    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
-    rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
     volumeDensity = odt::vtkadaptors::MakeImageDensity(
       densityGrid, rho, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
   }

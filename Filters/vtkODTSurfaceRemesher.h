@@ -26,7 +26,8 @@
  *   made by vtkODTSizingField); otherwise ρ_s = ρ^(4/5) of the array selected
  *   with SetInputArrayToProcess(0, 1, 0, FIELD_ASSOCIATION_POINTS, name)
  *   (default the active scalars), the surface density matching a volume
- *   density ρ. Without it ρ_s ≡ 1.
+ *   density ρ. A selected name the grid does not have is an error (also
+ *   when SurfaceDensity is used). Without it ρ_s ≡ 1.
  * - output 0: vtkPolyData of triangles, closed, manifold and outward oriented
  *   (checked, including self-intersections: if the check fails the output is
  *   empty and an error says why). Point array `FeatureType` (0 on a face,

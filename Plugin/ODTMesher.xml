@@ -76,7 +76,8 @@
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
-                            default_values="0">
+                            default_values="0;1;0;0;Density"
+                            default_values_delimiter=";">
         <ArrayListDomain name="array_list"
                          attribute_type="Scalars"
                          input_domain_name="input_array">
@@ -85,9 +86,11 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The point array of the density grid used as the density. Values
-          must be finite and non-negative; values below DensityFloor times
-          the maximum are raised to it.
+          The point array of the density grid (port 1) used as the density.
+          Default: Density when the grid has it, else its active scalars.
+          The named array must exist in the grid, otherwise the filter
+          reports an error. Values must be finite and non-negative; values
+          below DensityFloor times the maximum are raised to it.
         </Documentation>
       </StringVectorProperty>
 

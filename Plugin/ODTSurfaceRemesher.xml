@@ -68,7 +68,8 @@
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
-                            default_values="0">
+                            default_values="0;1;0;0;Density"
+                            default_values_delimiter=";">
         <ArrayListDomain name="array_list"
                          attribute_type="Scalars"
                          input_domain_name="input_array">
@@ -77,8 +78,10 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The volume density array of the grid, used (to the power 4/5) when
-          the grid has no SurfaceDensity array.
+          The volume density array of the grid (port 1), used (to the power
+          4/5) when the grid has no SurfaceDensity array. Default: Density
+          when the grid has it, else its active scalars. The named array
+          must exist in the grid, otherwise the filter reports an error.
         </Documentation>
       </StringVectorProperty>
 

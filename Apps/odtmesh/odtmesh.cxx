@@ -72,6 +72,9 @@ const char* const Usage =
   "                         spans less than DEG (100: blunt edges such as a box's\n"
   "                         right angles are not refined; default 0: off)\n"
   "  --points N             number of interior points (default 1000)\n"
+  "  --edge-length H        edge length where the density is largest, in the\n"
+  "                         input's units, instead of --points (the count follows)\n"
+  "  --max-edge-length H    cap the edge length where the density is low\n"
   "  --seed S               random seed of the interior points (default 0)\n"
   "  --optimizer NAME       global (default: L-BFGS + simulated annealing),\n"
   "                         lbfgs (local L-BFGS only) or avv (the AVV baseline)\n"
@@ -79,12 +82,14 @@ const char* const Usage =
   "  --max-iterations K     iterations of the local phase (default 200)\n"
   "  --sliver-bound DEG     sliver perturbation angle bound (default 15)\n"
   "  --no-sliver-perturbation   skip the sliver perturbation post-process\n"
-  "  --remesh-boundary      remesh the surface first (near-equilateral triangles\n"
-  "                         following the density, sharp edges kept); for raw\n"
-  "                         CAD/scan surfaces with thin triangles\n"
-  "  --surface-points N     with --remesh-boundary: boundary vertices (default:\n"
-  "                         matched to --points)\n"
-  "  --feature-angle DEG    with --remesh-boundary: sharp-edge angle (default 60)\n"
+  "  --keep-boundary        keep the input triangles as the boundary of the mesh\n"
+  "                         (default: the surface is remeshed first into\n"
+  "                         near-equilateral triangles following the density,\n"
+  "                         sharp edges kept)\n"
+  "  --remesh-boundary      remesh the surface first (the default)\n"
+  "  --surface-points N     boundary vertices of the remeshed surface (default:\n"
+  "                         matched to --points or --edge-length)\n"
+  "  --feature-angle DEG    sharp-edge angle of the remeshing (default 60)\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
   "  --history FILE.csv     write the convergence history (one row per iteration)\n"
   "  -o OUT.vtu             output file (required)\n"
@@ -293,10 +298,10 @@ vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   std::string surfacePath, densityPath, densityArray, outPath, historyPath;
-  bool surfacePointsGiven = false, featureAngleGiven = false;
+  bool surfacePointsGiven = false, featureAngleGiven = false, remeshGiven = false, keepGiven = false;
   vtkNew<vtkODTMesher> mesher;
   vtkNew<vtkODTSizingField> sizing;
-  bool autoDensity = false;
+  bool autoDensity = false, pointsGiven = false;
   std::string sizingOption; // the first --auto-density tuning option given
   for (int i = 1; i < argc; ++i)
   {
@@ -307,7 +312,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       arg == "--min-size" || arg == "--max-size" || arg == "--min-pole-angle";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
       arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || arg == "--surface-points" ||
-      arg == "--feature-angle" || sizingNumber;
+      arg == "--feature-angle" || arg == "--edge-length" || arg == "--max-edge-length" || sizingNumber;
     if (sizingNumber && sizingOption.empty())
       sizingOption = arg;
     if (arg == "-h" || arg == "--help")
@@ -318,7 +323,9 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     else if (arg == "--no-sliver-perturbation")
       mesher->SliverPerturbationOff();
     else if (arg == "--remesh-boundary")
-      mesher->RemeshBoundaryOn();
+      remeshGiven = true;
+    else if (arg == "--keep-boundary")
+      keepGiven = true;
     else if (arg == "--auto-density")
       autoDensity = true;
     else if (takesPath || takesNumber)
@@ -395,7 +402,20 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       else if (arg == "--min-pole-angle")
         sizing->SetMinimumPoleAngle(ParseNumber(arg, value, false, 179.0));
       else if (arg == "--points")
+      {
+        pointsGiven = true;
         mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
+      }
+      else if (arg == "--edge-length" || arg == "--max-edge-length")
+      {
+        const double h = ParseNumber(arg, value, false, 1e9);
+        if (!(h > 0.0))
+          Fail(arg + ": expected a positive length, got '" + std::string(value) + "'", 2);
+        if (arg == "--edge-length")
+          mesher->SetTargetEdgeLength(h);
+        else
+          mesher->SetMaximumEdgeLength(h);
+      }
       else if (arg == "--seed")
         mesher->SetRandomSeed(ParseNumber(arg, value, true));
       else if (arg == "--max-iterations")
@@ -416,8 +436,15 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     Fail("no output file given: use -o OUT.vtu", 2);
   if (!densityArray.empty() && densityPath.empty())
     Fail("--density-array needs --density", 2);
-  if ((surfacePointsGiven || featureAngleGiven) && !mesher->GetRemeshBoundary())
-    Fail(std::string(surfacePointsGiven ? "--surface-points" : "--feature-angle") + " needs --remesh-boundary", 2);
+  if (remeshGiven && keepGiven)
+    Fail("--keep-boundary and --remesh-boundary exclude each other", 2);
+  mesher->SetRemeshBoundary(!keepGiven);
+  if ((surfacePointsGiven || featureAngleGiven) && keepGiven)
+    Fail(std::string(surfacePointsGiven ? "--surface-points" : "--feature-angle") +
+        " remeshes the boundary: not with --keep-boundary",
+      2);
+  if (pointsGiven && mesher->GetTargetEdgeLength() > 0.0)
+    Fail("--points and --edge-length exclude each other: give one size", 2);
   if (autoDensity && !densityPath.empty())
     Fail("--auto-density and --density exclude each other: give one density", 2);
   if (!sizingOption.empty() && !autoDensity)
@@ -553,9 +580,17 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       value("MinimumSizing"), value("MaximumSizing"), value("MinimumSize"), value("MaximumSize"),
       value("SurfaceSamples"));
   }
-  std::printf("boundary           %lld vertices, %lld triangles\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)));
-  std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());
+  const double interior = RequiredArray(fd, "InteriorPoints")->GetTuple1(0);
+  if (mesher->GetTargetEdgeLength() > 0.0)
+    std::printf("interior points    %.0f (for edge length %g)\n", interior, mesher->GetTargetEdgeLength());
+  else if (interior != mesher->GetNumberOfInteriorPoints())
+    std::printf("interior points    %.0f (%d requested, raised by --max-edge-length)\n", interior,
+      mesher->GetNumberOfInteriorPoints());
+  else
+    std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());
+  std::printf("edge length        %.4g expected where the density is largest\n",
+    RequiredArray(fd, "TargetEdgeLength")->GetTuple1(0));
+  std::printf("regions            %.0f solid\n", RequiredArray(fd, "Regions")->GetTuple1(0));
   std::printf("output             %lld vertices, %lld tetrahedra", static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(nt));
   std::printf(steiner ? " (%.0f Steiner points)\n" : "\n", steiner ? steiner->GetTuple1(0) : 0.0);

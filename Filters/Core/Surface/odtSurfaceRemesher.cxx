@@ -3,7 +3,6 @@
 
 #include "odtGeometry.h"
 #include "odtRandom.h"
-#include "odtSizeControl.h"
 #include "odtSurfaceCheck.h"
 
 #include <algorithm>
@@ -1425,31 +1424,6 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   }
   result.after = SummarizeTriangleAngles(result.surface);
   return result;
-}
-
-int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints)
-{
-  const DomainSample domain = SampleDomain(boundary);
-  if (!domain.error.empty() || domain.points.empty())
-  {
-    return 0;
-  }
-  const std::vector<Vec3>& samples = domain.points;
-  const double volume = domain.volume;
-  double mean = 0.0;
-  for (const Vec3& p : samples)
-  {
-    mean += std::pow(density.Evaluate(p), 0.6);
-  }
-  mean /= std::max<std::size_t>(1, samples.size());
-  double area = 0.0;
-  for (const Triangle& t : boundary.triangles)
-  {
-    const Vec3 &a = boundary.points[t[0]], &b = boundary.points[t[1]], &c = boundary.points[t[2]];
-    area += 0.5 * AreaVector(a, b, c).norm() * std::pow(density.Evaluate((a + b + c) / 3.0), 0.4);
-  }
-  const double n = 1.14 * area * std::pow(interiorPoints / (mean * volume), 2.0 / 3.0);
-  return std::max(4, static_cast<int>(std::lround(n)));
 }
 
 PowerDensity::PowerDensity(const DensityField& base, double exponent)

@@ -143,19 +143,6 @@ struct SurfaceRemeshResult
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
   const SurfaceRemeshParameters& parameters, Visitor* visitor = nullptr);
 
-/**
- * The number of boundary vertices that matches `interiorPoints` free vertices
- * in the domain bounded by `boundary` with volume density ρ: the boundary
- * edge length then equals the interior one where they meet. With the volume
- * mesh spacing h ∝ ρ^(-1/5) and the boundary's ρ_s = ρ^(4/5),
- * N_s = k·∫ρ^(2/5) dA · (N_i / ∫ρ^(3/5) dV)^(2/3), k = 1.14 measured on
- * our cube (2402 boundary and 6607 interior vertices at matching spacing).
- * The volume integral is a Monte Carlo estimate (odt::SampleDomain: 20000
- * fixed-seed samples of the domain, cavities excluded). Returns 0 if the
- * domain cannot be sampled.
- */
-int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& density, int interiorPoints);
-
 /// ρ^exponent of another density (ρ_s = ρ^(4/5) from a volume density).
 class PowerDensity : public DensityField
 {

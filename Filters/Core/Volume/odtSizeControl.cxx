@@ -85,18 +85,13 @@ std::string SizeParameters::check() const
   return {};
 }
 
-SizePlan PlanSizes(const SurfaceMesh& boundary, const DensityField& density, const SizeParameters& size)
+SizePlan PlanSizes(const DomainSample& sample, const SurfaceMesh& boundary, const DensityField& density,
+  const SizeParameters& size, int numberOfBoundaryPoints)
 {
   SizePlan plan;
-  plan.error = size.check();
+  plan.error = !sample.error.empty() ? sample.error : size.check();
   if (!plan.error.empty())
   {
-    return plan;
-  }
-  const DomainSample sample = SampleDomain(boundary);
-  if (!sample.error.empty())
-  {
-    plan.error = sample.error;
     return plan;
   }
   plan.volume = sample.volume;
@@ -121,7 +116,7 @@ SizePlan PlanSizes(const SurfaceMesh& boundary, const DensityField& density, con
     return EffectiveVolume(rho, rhoMax, CapFloor(rhoMax, h0, cap), plan.volume) /
       (VolumePerVertex * h0 * h0 * h0);
   };
-  const double boundaryShare = BoundaryVertexShare * static_cast<double>(boundary.points.size());
+  const double boundaryShare = BoundaryVertexShare * static_cast<double>(numberOfBoundaryPoints);
   if (size.targetEdgeLength > 0.0)
   {
     // Beyond the cap, the cap is the edge length everywhere.
@@ -160,6 +155,36 @@ SizePlan PlanSizes(const SurfaceMesh& boundary, const DensityField& density, con
   }
   plan.densityFloor = cap > 0.0 ? CapFloor(rhoMax, plan.edgeLength, cap) : 0.0;
   return plan;
+}
+
+double SurfaceEdgeLengthScale(const SizePlan& plan, const DensityField& surfaceDensity)
+{
+  const double bound = std::max(surfaceDensity.UpperBound(), 1e-300);
+  return plan.edgeLength * std::pow(std::pow(plan.densityMaximum, SurfaceDensityExponent) / bound, 0.25);
+}
+
+int MatchingSurfacePoints(
+  const DomainSample& domain, const SurfaceMesh& boundary, const DensityField& density, int interiorPoints)
+{
+  if (!domain.error.empty() || domain.points.empty())
+  {
+    return 0;
+  }
+  double mean = 0.0;
+  for (const Vec3& p : domain.points)
+  {
+    mean += std::pow(density.Evaluate(p), VolumeCountExponent);
+  }
+  mean /= static_cast<double>(domain.points.size());
+  double area = 0.0;
+  for (const Triangle& t : boundary.triangles)
+  {
+    const Vec3 &a = boundary.points[t[0]], &b = boundary.points[t[1]], &c = boundary.points[t[2]];
+    area += 0.5 * AreaVector(a, b, c).norm() * std::pow(density.Evaluate((a + b + c) / 3.0), SurfaceCountExponent);
+  }
+  // k = 1.14: measured (see the header).
+  const double n = 1.14 * area * std::pow(interiorPoints / (mean * domain.volume), 2.0 / 3.0);
+  return std::max(4, static_cast<int>(std::lround(n)));
 }
 
 FlooredDensity::FlooredDensity(const DensityField& base, double floor)

@@ -9,11 +9,13 @@
  *   h(x) = h₀·(ρ(x)/ρ_max)^(-1/5), h₀ being the edge length where the
  *   density is largest (`edgeLength` below; for a uniform density the edge
  *   length everywhere).
- * - A mesh of near-regular tets with mean edge length h has a volume per
- *   vertex V/N = κ·h³. For regular tets of edge h (volume h³/(6√2)) and
- *   the 5.1 tets per vertex of a good 3D Delaunay mesh, κ = 5.1/(6√2) ≈ 0.60;
- *   measured on our meshes (every edge counted, boundary included):
- *   VolumePerVertex below.
+ * - A mesh of near-regular tets with mean edge length h̄ has a volume per
+ *   vertex V/N = κ·h̄³, κ = (T/N)·(mean tet volume)/h̄³: regular tets of
+ *   edge h̄ (volume h̄³/(6√2) = 0.118·h̄³) at the 4.7–5.1 tets per vertex of
+ *   our meshes give κ ≈ 0.55–0.60. Measured (VolumePerVertex below), with
+ *   N counting boundary vertices at the share β: 0.598–0.616 on the cube,
+ *   the sphere and the L-shape, remeshed boundaries, 1000–4000 interior
+ *   points; 0.633 on the cube with its kept 2402-vertex boundary.
  * - So a domain needs N = ∫ dV / (κ·h(x)³) = ∫ (ρ/ρ_max)^(3/5) dV / (κ·h₀³)
  *   vertices. Boundary vertices sit on the surface, where only about half
  *   of their cell is inside: the interior points are
@@ -40,10 +42,12 @@
 namespace odt
 {
 
-/// κ in V/N = κ·h̄³, h̄ the mean edge length of the tet mesh (all edges).
-/// Measured on the default meshes (global ODT, sliver perturbation) of the
-/// cube and the sphere with remeshed boundaries: see README "Sizes".
-constexpr double VolumePerVertex = 0.60;
+/// κ in V/(N_i + β·N_b) = κ·h̄³, h̄ the mean edge length of the tet mesh
+/// (all edges): the mean of the default meshes (global ODT, sliver
+/// perturbation, remeshed boundary) of the cube at 1000 and 4000, the
+/// sphere and the L-shape at 2000 interior points (0.598, 0.616, 0.613,
+/// 0.604).
+constexpr double VolumePerVertex = 0.61;
 /// β: boundary vertices count as this fraction of an interior vertex in
 /// the count (half of a boundary vertex's cell is outside the domain).
 constexpr double BoundaryVertexShare = 0.5;
@@ -96,12 +100,33 @@ struct SizePlan
 };
 
 /**
- * The interior point count, h₀ and the density floor for the domain
- * bounded by `boundary` (normalised, validated; its vertices are the
- * mesh's boundary vertices) with density ρ and the user's `size`. See the
- * file comment.
+ * The interior point count, h₀ and the density floor for the domain of
+ * `domain` (SampleDomain of `boundary`, normalised and validated) with
+ * density ρ and the user's `size`, when the mesh will have
+ * `numberOfBoundaryPoints` boundary vertices. See the file comment.
  */
-SizePlan PlanSizes(const SurfaceMesh& boundary, const DensityField& density, const SizeParameters& size);
+SizePlan PlanSizes(const DomainSample& domain, const SurfaceMesh& boundary, const DensityField& density,
+  const SizeParameters& size, int numberOfBoundaryPoints);
+
+/**
+ * The remesher's edge length scale (SurfaceRemeshParameters::
+ * targetEdgeLength, the edge where ρ_s equals its UpperBound()) that gives
+ * boundary edges of h₀ where the volume density is ρ_max, for a surface
+ * density ρ_s ≈ ρ^(4/5): h₀·(ρ_max^(4/5) / UB(ρ_s))^(1/4).
+ */
+double SurfaceEdgeLengthScale(const SizePlan& plan, const DensityField& surfaceDensity);
+
+/**
+ * The number of boundary vertices that matches `interiorPoints` free vertices
+ * in the domain sampled by `domain`, bounded by `boundary`, with volume
+ * density ρ: the boundary edge length then equals the interior one where
+ * they meet. With the volume mesh spacing h ∝ ρ^(-1/5) and the boundary's
+ * ρ_s = ρ^(4/5), N_s = k·∫ρ^(2/5) dA · (N_i / ∫ρ^(3/5) dV)^(2/3), k = 1.14
+ * measured on our cube (2402 boundary and 6607 interior vertices at
+ * matching spacing). Returns 0 if the domain has no samples.
+ */
+int MatchingSurfacePoints(
+  const DomainSample& domain, const SurfaceMesh& boundary, const DensityField& density, int interiorPoints);
 
 /// ρ raised to at least a floor: the density of a size cap.
 class FlooredDensity : public DensityField
