@@ -180,8 +180,9 @@ vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, 
   }
   if (!pd->GetScalars())
   {
-    error = "The density grid (port 1) has no active point scalars and no density array is selected (" + available +
-      ").";
+    error = "The density grid (port 1) has no point scalar array to use as the density: none is selected and it "
+            "has no active scalars (" +
+      available + ").";
   }
   return pd->GetScalars();
 }

@@ -313,8 +313,9 @@ public:
   ///@{
   /**
    * With RemeshBoundary: the number of boundary vertices. 0 (default)
-   * matches NumberOfInteriorPoints, so the boundary edges are as long as the
-   * interior ones where they meet (odt::MatchingSurfacePoints). Range
+   * matches NumberOfInteriorPoints (odt::MatchingSurfacePoints) or
+   * TargetEdgeLength, so the boundary edges are as long as the interior
+   * ones where they meet. Range
    * [0, VTK_INT_MAX]; values 1..3 are raised to 4.
    */
   vtkSetClampMacro(NumberOfSurfacePoints, int, 0, VTK_INT_MAX);

@@ -11,14 +11,19 @@
         the interior vertices by minimising the weighted ODT energy (Chen,
         Wang, Levy, Liu, Sun 2014): by global ODT (L-BFGS plus simulated
         annealing, Algorithm 2, the default), local L-BFGS (Algorithm 1) or
-        the AVV baseline. The input triangles are kept exactly as the boundary
-        of the output (unless Remesh Boundary is on). Cells carry RadiusRatio (3r/R, 1 = regular),
-        MinDihedralAngle, MaxDihedralAngle (degrees) and Volume; points carry
+        the AVV baseline. By default the boundary is remeshed first (Remesh
+        Boundary); turned off, the input triangles are kept exactly as the
+        boundary of the output. A surface with several closed components is
+        meshed as nested bodies and cavities (odd depth solid, even depth
+        cavity) and separate bodies. Cells carry RadiusRatio (3r/R, 1 = regular),
+        MinDihedralAngle, MaxDihedralAngle (degrees), Volume and RegionId
+        (the solid region); points carry
         Density and BoundaryPoint; field data ODTEnergy, Iterations,
         StopReason, SteinerPoints, Optimizer, AcceptedRounds and the quality
         summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
         MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
-        LockedSlivers) and of the boundary (BoundaryRemeshed,
+        LockedSlivers), Regions, TargetEdgeLength, InteriorPoints and of the
+        boundary (BoundaryRemeshed,
         BoundaryMinTriangleAngle, BoundaryMeanMinTriangleAngle); a Sliver
         cell array marks the tets below the sliver angle bound. With Remesh
         Boundary the input surface is first remeshed (as by the ODT Surface
@@ -104,9 +109,38 @@
           Number of free points sampled inside the surface with probability
           proportional to the density. The output has these plus the surface
           points. 0 gives the constrained Delaunay tetrahedralisation of the
-          surface alone.
+          surface alone. Not used when Target Edge Length is set.
         </Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="TargetEdgeLength"
+                            label="Target Edge Length"
+                            command="SetTargetEdgeLength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Absolute size instead of a point count: the edge length wanted
+          where the density is largest (everywhere for a uniform density), in
+          the input's units. The number of interior points follows from the
+          volume and the density (edge length ~ density^(-1/5)), and the
+          remeshed boundary gets the same edge length. 0 uses Number Of
+          Interior Points.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumEdgeLength"
+                            label="Maximum Edge Length"
+                            command="SetMaximumEdgeLength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Caps the (local mean) edge length where the density is low, in the
+          input's units. With Number Of Interior Points, a cap that needs more
+          points than asked raises the count (with a warning). 0: no cap.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="Optimizer"
                          command="SetOptimizer"
@@ -336,14 +370,14 @@
                          label="Remesh Boundary"
                          command="SetRemeshBoundary"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
           Remesh the boundary first (Algorithm 1 step 1, as the ODT Surface
           Remesher does): near-equilateral triangles whose size follows the
           density (the grid's SurfaceDensity array when present, else
-          density^(4/5)), sharp edges kept exactly. Turn it on for raw CAD or
-          scan surfaces, whose thin triangles otherwise end up in slivers.
+          density^(4/5)), sharp edges kept exactly. On by default: raw CAD or
+          scan surfaces have thin triangles that otherwise end up in slivers.
           Off: the input triangles are the boundary of the output.
         </Documentation>
       </IntVectorProperty>
@@ -359,8 +393,8 @@
         </Hints>
         <Documentation>
           Number of boundary vertices of the remeshed surface. 0 matches the
-          number of interior points, so that boundary and interior edges have
-          the same length where they meet.
+          number of interior points (or the Target Edge Length), so that
+          boundary and interior edges have the same length where they meet.
         </Documentation>
       </IntVectorProperty>
 
@@ -391,6 +425,8 @@
       </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="NumberOfInteriorPoints"/>
+        <Property name="TargetEdgeLength"/>
+        <Property name="MaximumEdgeLength"/>
         <Property name="RandomSeed"/>
       </PropertyGroup>
       <PropertyGroup label="Optimisation">

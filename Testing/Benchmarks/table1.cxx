@@ -19,7 +19,8 @@
 // volume bound tuned to the vertex count, the same followed by TetGen's mesh
 // optimisation at its highest level, our mesher (odt::GenerateMesh on
 // Data/cube.vtp) with the L-BFGS and the global optimiser, with and without
-// sliver perturbation, and Gmsh when a `gmsh` executable is on PATH. Columns:
+// sliver perturbation, on the boundary as given and remeshed first (the
+// mesher's default mode, the same total vertex count), and Gmsh when a `gmsh` executable is on PATH. Columns:
 // the quality summary (odt::SummarizeQuality), the meshing time, and the L2 /
 // H1 errors of the P1 solution of the paper's Poisson problem u = xyz
 // (odt::fem::SolvePoisson). The paper's own numbers follow as a separate,
@@ -37,8 +38,11 @@
 #include "odtBenchmarkUtilities.h"
 #include "odtMesher.h"
 #include "odtPoisson.h"
+#include "odtConstants.h"
 #include "odtQuality.h"
+#include "odtSizeControl.h"
 #include "odtStructuredCube.h"
+#include "odtSurfaceRemesher.h"
 #include "odtSurfaceCheck.h"
 #include "odtTriangulator.h"
 
@@ -591,6 +595,35 @@ Domain LoadDomain(const std::string& path)
   return d;
 }
 
+/**
+ * `domain` with its boundary remeshed first (paper Algorithm 1 step 1, as
+ * vtkODTMesher does by default): ρ_s = ρ^(4/5), the boundary vertex count
+ * matched to the interior at `totalVertices` vertices in all (N_s =
+ * MatchingSurfacePoints(N − N_s), a few fixed-point steps). `seconds`: the
+ * time of the remeshing, part of the rows' time.
+ */
+Domain RemeshedDomain(const Domain& domain, const odt::DensityField& density, int totalVertices, double& seconds)
+{
+  const auto start = Clock::now();
+  Domain remeshed = domain;
+  remeshed.path += " (boundary remeshed)";
+  const odt::DomainSample sample = odt::SampleDomain(domain.boundary);
+  int surfacePoints = static_cast<int>(domain.boundary.points.size());
+  for (int step = 0; step < 4; ++step)
+  {
+    surfacePoints =
+      odt::MatchingSurfacePoints(sample, domain.boundary, density, std::max(1, totalVertices - surfacePoints));
+  }
+  const odt::PowerDensity surfaceDensity(density, odt::SurfaceDensityExponent);
+  odt::SurfaceRemeshParameters parameters;
+  parameters.numberOfPoints = std::max(4, surfacePoints);
+  const odt::SurfaceRemeshResult r = odt::RemeshSurface(domain.boundary, surfaceDensity, parameters);
+  remeshed.error = r.error.empty() ? sample.error : "remeshing: " + r.error;
+  remeshed.boundary = r.surface;
+  seconds = Seconds(start);
+  return remeshed;
+}
+
 /// odt::GenerateMesh with `totalVertices` − boundary interior points, the
 /// mesh mapped back to user coordinates (the FEM problem lives on (-1,1)^3).
 bool RunODT(const Domain& domain, const odt::DensityField& density, odt::MesherParameters p, int totalVertices,
@@ -616,19 +649,27 @@ bool RunODT(const Domain& domain, const odt::DensityField& density, odt::MesherP
 }
 
 /// One of our rows: an optimiser, then sliver perturbation at `sliver`
-/// degrees (0: none).
+/// degrees (0: none), on the boundary as given or remeshed.
 struct OdtRowSpec
 {
   const char* method;
   const char* slug;
   odt::Optimizer optimizer;
   double sliver;
+  bool remeshed = false;
 };
 
-Row RunOdtRow(const OdtRowSpec& spec, const Domain& domain, const odt::DensityField& density, int rounds,
-  int totalVertices)
+/// `remeshed`: the domain with its boundary remeshed, made in `remeshSeconds`.
+Row RunOdtRow(const OdtRowSpec& spec, const Domain& kept, const Domain& remeshed, double remeshSeconds,
+  const odt::DensityField& density, int rounds, int totalVertices)
 {
   Row row{ spec.method, spec.slug };
+  const Domain& domain = spec.remeshed ? remeshed : kept;
+  if (!domain.error.empty())
+  {
+    row.error = domain.error;
+    return row;
+  }
   odt::MesherParameters p;
   p.optimizer = spec.optimizer;
   p.globalRounds = rounds;
@@ -638,6 +679,7 @@ Row RunOdtRow(const OdtRowSpec& spec, const Domain& domain, const odt::DensityFi
     p.sliverAngleBound = spec.sliver;
   }
   row.ok = RunODT(domain, density, p, totalVertices, row.mesh, row.seconds, row.error);
+  row.seconds += spec.remeshed ? remeshSeconds : 0.0;
   return row;
 }
 
@@ -920,11 +962,17 @@ int main(int argc, char* argv[])
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
-      { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 } };
+      { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 },
+      { "ODT global, boundary remeshed", "odt_global_remeshed", odt::Optimizer::GlobalODT, 0.0, true },
+      { "ODT global + sliver 15°, boundary remeshed", "odt_global_sliver15_remeshed", odt::Optimizer::GlobalODT,
+        15.0, true } };
+    std::fprintf(stderr, "odt_table1: remeshing the boundary\n");
+    double remeshSeconds = 0.0;
+    const Domain remeshed = RemeshedDomain(domain, uniform, target, remeshSeconds);
     for (const OdtRowSpec& o : odtRows)
     {
       std::fprintf(stderr, "odt_table1: %s\n", o.method);
-      rows.push_back(RunOdtRow(o, domain, uniform, rounds, target));
+      rows.push_back(RunOdtRow(o, domain, remeshed, remeshSeconds, uniform, rounds, target));
       finish(rows.back(), target);
     }
 
@@ -1021,6 +1069,13 @@ int main(int argc, char* argv[])
                 "rounds; the mesh is mapped back to user coordinates before the FEM. Time: GenerateMesh (sampling, "
                 "optimisation, sliver perturbation).\n",
       domain.path.c_str(), nb, target - nb, rounds);
+    if (remeshed.error.empty())
+    {
+      std::printf("- Rows \"boundary remeshed\" (vtkODTMesher's default mode): the same boundary remeshed first "
+                  "(odt::RemeshSurface, %zu vertices matched to the %zu interior points), in %.2f s, counted in "
+                  "their time.\n",
+        remeshed.boundary.points.size(), target - remeshed.boundary.points.size(), remeshSeconds);
+    }
     std::printf("- %s\n", gmsh ? gmshNote.c_str() : "Gmsh: not installed, row skipped.");
     std::printf("- Errors: P1 solution of −Δu = 0, u = xyz on the boundary (odt::fem::SolvePoisson, CG + IC, "
                 "rtol 1e-12), ‖u − u_h‖_L2 and |u − u_h|_H1 by the 14-point degree-5 rule.\n");
@@ -1077,11 +1132,16 @@ int main(int argc, char* argv[])
     std::vector<Row> rows;
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "graded_odt_global", odt::Optimizer::GlobalODT, 0.0 },
-      { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 } };
+      { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
+      { "ODT global + sliver 15°, boundary remeshed", "graded_odt_global_sliver15_remeshed",
+        odt::Optimizer::GlobalODT, 15.0, true } };
+    std::fprintf(stderr, "odt_table1: graded: remeshing the boundary\n");
+    double remeshSeconds = 0.0;
+    const Domain remeshed = RemeshedDomain(domain, density, target, remeshSeconds);
     for (const OdtRowSpec& o : odtRows)
     {
       std::fprintf(stderr, "odt_table1: graded %s\n", o.method);
-      rows.push_back(RunOdtRow(o, domain, density, rounds, target));
+      rows.push_back(RunOdtRow(o, domain, remeshed, remeshSeconds, density, rounds, target));
       finish(rows.back(), target);
     }
     std::string tetgenNote;
@@ -1141,6 +1201,12 @@ int main(int argc, char* argv[])
       densityPath.c_str());
     std::printf("- ODT rows: %s (%d boundary vertices) with %d interior points, seed 0, %d global rounds.\n",
       domain.path.c_str(), nb, target - nb, rounds);
+    if (remeshed.error.empty())
+    {
+      std::printf("- Row \"boundary remeshed\": the boundary remeshed first with ρ_s = ρ^(4/5) (%zu vertices, %zu "
+                  "interior points), in %.2f s, counted in its time.\n",
+        remeshed.boundary.points.size(), target - remeshed.boundary.points.size(), remeshSeconds);
+    }
     std::printf("- %s, on the bare cube PLC: the ungraded contrast.\n", tetgenNote.c_str());
     std::printf("- CV: std/mean over the tets of |τ|·ρ(centroid)^(3/5), which the ODT optimum equidistributes "
                 "(lower is better). Slope: least-squares slope of log(mean edge length of the tet) against "

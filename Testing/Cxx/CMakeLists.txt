@@ -1,8 +1,11 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherDefaults
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherRegions
+  TestODTMesherSizes
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTSizingField
@@ -16,7 +19,10 @@ foreach (test IN LISTS vtk_tests)
     VTK::CommonDataModel
     VTK::FiltersCore
     VTK::FiltersGeneral
+    VTK::CommonTransforms
     VTK::FiltersSources
     VTK::IOXML)
+  # The core tests' shapes (odtTestShapes.h) for surfaces built in code.
+  target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core" "${PROJECT_SOURCE_DIR}/Testing")
   add_test(NAME vtk.${test} COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data")
 endforeach ()

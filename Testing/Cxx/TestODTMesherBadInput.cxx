@@ -25,7 +25,8 @@ struct Run
   std::string errors, warnings;
 };
 
-Run Mesh(vtkPolyData* surface, vtkImageData* density = nullptr, int points = 100)
+Run Mesh(vtkPolyData* surface, vtkImageData* density = nullptr, int points = 100, bool remesh = false,
+  const char* arrayName = nullptr)
 {
   vtkNew<vtkODTMesher> mesher;
   mesher->SetInputData(surface);
@@ -35,6 +36,13 @@ Run Mesh(vtkPolyData* surface, vtkImageData* density = nullptr, int points = 100
   }
   mesher->SetNumberOfInteriorPoints(points);
   mesher->SetMaxIterations(30);
+  // The input triangles kept unless asked: the refusals are the mesher's
+  // own (the default, remeshed mode is checked at the end).
+  mesher->SetRemeshBoundary(remesh);
+  if (arrayName)
+  {
+    mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName);
+  }
   vtkNew<odttest::MessageCatcher> catcher;
   mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
   mesher->AddObserver(vtkCommand::WarningEvent, catcher);
@@ -189,6 +197,41 @@ int main(int argc, char* argv[])
     Check(partial.errors.empty() && partial.warnings.find("covers only") != std::string::npos &&
         partial.output->GetNumberOfCells() > 0,
       "density grid covering part of the domain: warning, mesh produced");
+  }
+  // The density array by name: an unknown name is an error (it used to
+  // fall back to the active scalars silently); a known one that is not the
+  // active scalars is used.
+  {
+    auto two = Grid(-1.2, 1.2, 1.0, "Flat");
+    vtkNew<vtkDoubleArray> steep;
+    steep->SetName("Steep");
+    steep->SetNumberOfTuples(two->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < two->GetNumberOfPoints(); ++i)
+    {
+      steep->SetValue(i, std::exp(3.0 * two->GetPoint(i)[0]));
+    }
+    two->GetPointData()->AddArray(steep);
+    ExpectError(Mesh(cube, two, 50, false, "NoSuchArray"), "no point array 'NoSuchArray'", "unknown density array");
+    Run steepRun = Mesh(cube, two, 50, false, "Steep");
+    vtkDataArray* rho = steepRun.output->GetPointData()->GetArray("Density");
+    double range[2] = { 0, 0 };
+    if (rho)
+    {
+      rho->GetRange(range);
+    }
+    Check(steepRun.errors.empty() && rho && range[1] > 100 * range[0],
+      "a named density array that is not the active scalars is the one used");
+  }
+  // The same refusals in the default mode (boundary remeshed first).
+  {
+    ExpectError(Mesh(odttest::WithoutFirstTriangle(cube), nullptr, 100, true), "open surface",
+      "default mode: open surface");
+    auto nan = Copy(cube);
+    nan->GetPoints()->SetPoint(5, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    ExpectError(Mesh(nan, nullptr, 100, true), "non-finite", "default mode: NaN coordinates");
+    ExpectError(Mesh(cube, Grid(-1.2, 1.2, 1.0), 100, true, "NoSuchArray"), "no point array 'NoSuchArray'",
+      "default mode: unknown density array");
+    ExpectError(Mesh(cube, Grid(-1.2, 1.2, 0.0), 100, true), "zero everywhere", "default mode: zero density");
   }
   // 0 interior points: the boundary's CDT, with the quality arrays.
   {

@@ -36,6 +36,7 @@ Output Mesh(vtkPolyData* surface, int optimizer, int points, int seed = 5)
   mesher->SetOptimizer(optimizer);
   mesher->SetNumberOfInteriorPoints(points);
   mesher->SetRandomSeed(seed);
+  mesher->RemeshBoundaryOff(); // the same fixed boundary for every optimiser compared
   mesher->SetGlobalRounds(6);
   mesher->SetIterationsPerRound(15);
   mesher->SetFinalIterations(20);

@@ -35,6 +35,7 @@ int main(int argc, char* argv[])
   mesher->SetInputData(cube);
   mesher->SetInputConnection(1, density->GetOutputPort());
   mesher->SetNumberOfInteriorPoints(4000);
+  mesher->RemeshBoundaryOff(); // the slope is measured against the uniform input boundary
   mesher->SetOptimizerToLBFGS();
   mesher->SetMaxIterations(150);
   mesher->SetRandomSeed(1);

@@ -83,6 +83,7 @@ void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* den
     }
     mesher->SetNumberOfInteriorPoints(points);
     mesher->SetOptimizerToLBFGS(); // the post-process does not depend on the optimiser
+    mesher->RemeshBoundaryOff();   // the raw boundaries whose slivers are counted
     mesher->SetRandomSeed(4);
     mesher->SetSliverPerturbation(perturb);
     mesher->SetSliverAngleBound(15.0);

@@ -29,6 +29,7 @@ void MeshAndCheck(const std::string& dataDir, const std::string& surfaceName, co
     mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Density");
   }
   mesher->SetNumberOfInteriorPoints(points);
+  mesher->RemeshBoundaryOff(); // kept-boundary mode: the input triangles are the output's boundary
   mesher->SetOptimizerToLBFGS(); // GlobalODT is covered by TestODTMesherGlobal
   mesher->SetMaxIterations(100);
   mesher->SetRandomSeed(3);

@@ -234,6 +234,7 @@ int main(int argc, char* argv[])
     mesher->SetInputData(sphere);
     mesher->SetInputConnection(1, sizing->GetOutputPort());
     mesher->SetNumberOfInteriorPoints(200);
+    mesher->RemeshBoundaryOff(); // the sizing field's input reaches the mesher unchanged
     mesher->SetOptimizerToLBFGS();
     mesher->SetMaxIterations(10);
     vtkNew<odttest::MessageCatcher> catcher;
@@ -281,6 +282,7 @@ int main(int argc, char* argv[])
         mesher->SetInputConnection(1, sizing->GetOutputPort());
       }
       mesher->SetNumberOfInteriorPoints(1000);
+      mesher->RemeshBoundaryOff(); // the grading is the interior points' alone
       mesher->SetOptimizerToLBFGS();
       mesher->SetMaxIterations(30);
       mesher->SetRandomSeed(1);

@@ -17,10 +17,15 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
+
+#include "odtGeometry.h"
+#include "odtSurfaceCheck.h"
+#include "odtTypes.h"
 
 #include <algorithm>
 #include <array>
@@ -29,6 +34,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace odttest
 {
@@ -218,6 +224,130 @@ inline vtkSmartPointer<vtkPolyData> WithoutFirstTriangle(vtkPolyData* closed)
   }
   open->SetPolys(polys);
   return open;
+}
+
+/// A core surface (odtTestShapes.h) as vtkPolyData, points and triangles in order.
+inline vtkSmartPointer<vtkPolyData> ToPolyData(const odt::SurfaceMesh& s)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const odt::Vec3& p : s.points)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const odt::Triangle& t : s.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+/// What the default (remeshed-boundary) mode promises about the output's boundary.
+struct RemeshedBoundaryCheck
+{
+  bool closedManifold = false; ///< the faces used by one tet pass the mesher's own surface check
+  std::string problem;         ///< that check's message when not
+  int components = 0;          ///< closed components of the boundary
+  bool flagsMatch = false;     ///< BoundaryPoint is 1 exactly on the boundary faces' vertices
+  double maxDistance = 0.0;    ///< largest distance of a boundary vertex to the input surface
+  double enclosedVolume = 0.0; ///< volume the boundary faces enclose
+};
+
+/// The faces of `mesh` used by exactly one tet, as a surface on the mesh's points.
+inline odt::SurfaceMesh BoundaryFaces(vtkUnstructuredGrid* mesh)
+{
+  std::map<std::array<vtkIdType, 3>, std::pair<int, std::array<vtkIdType, 3>>> faces; // sorted -> (count, oriented)
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(cell, n, ids);
+    // Outward faces of a positively oriented tet.
+    const int f[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+    for (const auto& face : f)
+    {
+      std::array<vtkIdType, 3> oriented = { ids[face[0]], ids[face[1]], ids[face[2]] };
+      std::array<vtkIdType, 3> key = oriented;
+      std::sort(key.begin(), key.end());
+      auto& entry = faces[key];
+      ++entry.first;
+      entry.second = oriented;
+    }
+  }
+  odt::SurfaceMesh s;
+  s.points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, s.points[i].data());
+  }
+  for (const auto& [key, entry] : faces)
+  {
+    if (entry.first == 1)
+    {
+      s.triangles.push_back({ static_cast<int>(entry.second[0]), static_cast<int>(entry.second[1]),
+        static_cast<int>(entry.second[2]) });
+    }
+  }
+  return s;
+}
+
+inline RemeshedBoundaryCheck CheckRemeshedBoundary(vtkUnstructuredGrid* mesh, vtkPolyData* input)
+{
+  RemeshedBoundaryCheck c;
+  odt::SurfaceMesh boundary = BoundaryFaces(mesh);
+  std::vector<char> onBoundary(boundary.points.size(), 0);
+  for (const odt::Triangle& t : boundary.triangles)
+  {
+    for (const int v : t)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  vtkDataArray* flags = mesh->GetPointData()->GetArray("BoundaryPoint");
+  c.flagsMatch = flags != nullptr;
+  for (vtkIdType i = 0; flags && i < flags->GetNumberOfTuples(); ++i)
+  {
+    c.flagsMatch = c.flagsMatch && (flags->GetTuple1(i) != 0) == (onBoundary[i] != 0);
+  }
+  odt::SurfaceMesh checked = boundary;
+  const odt::SurfaceReport report = odt::CheckAndRepairSurface(checked);
+  c.closedManifold = report.ok && report.reorientedTriangles == 0 && !report.flipped;
+  c.problem = report.ok ? (c.closedManifold ? "" : "the boundary faces needed an orientation repair") : report.message;
+  c.components = report.components;
+  c.enclosedVolume = report.enclosedVolume;
+  std::vector<std::array<odt::Vec3, 3>> triangles;
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    std::array<odt::Vec3, 3> t;
+    for (int k = 0; k < 3; ++k)
+    {
+      input->GetPoint(ids[k], t[k].data());
+    }
+    triangles.push_back(t);
+  }
+  for (std::size_t v = 0; v < boundary.points.size(); ++v)
+  {
+    if (!onBoundary[v])
+    {
+      continue;
+    }
+    double best = VTK_DOUBLE_MAX;
+    for (const auto& t : triangles)
+    {
+      best = std::min(best, (odt::ClosestPointOnTriangle(boundary.points[v], t[0], t[1], t[2]) - boundary.points[v]).norm());
+    }
+    c.maxDistance = std::max(c.maxDistance, best);
+  }
+  return c;
 }
 
 inline double EnclosedVolume(vtkPolyData* surface)

@@ -229,10 +229,10 @@ def pvpython_cells(pvpython, path):
 
 # ---------------------------------------------------------------- tests
 def test_uniform(args, tmp):
-    print("--- odtmesh on cube_coarse.vtp, 300 points, seed 1")
+    print("--- odtmesh --keep-boundary on cube_coarse.vtp, 300 points, seed 1")
     src = os.path.join(args.data, "cube_coarse.vtp")
     out = os.path.join(tmp, "cube_coarse.vtu")
-    p = run([args.odtmesh, src, "--points", "300", "--seed", "1", "-o", out])
+    p = run([args.odtmesh, src, "--keep-boundary", "--points", "300", "--seed", "1", "-o", out])
     print(p.stdout, end="")
     check(p.returncode == 0, "exit status 0", "status %d, stderr %r" % (p.returncode, p.stderr.strip()[-300:]))
     check("error" not in p.stderr, "nothing about errors on stderr", repr(p.stderr.strip()[-300:]))
@@ -256,11 +256,12 @@ def test_uniform(args, tmp):
 
 
 def test_density(args, tmp):
-    print("--- odtmesh on sphere.vtp with --density sphere_r2_density.vti")
+    print("--- odtmesh --keep-boundary on sphere.vtp with --density sphere_r2_density.vti")
     src = os.path.join(args.data, "sphere.vtp")
     grid = os.path.join(args.data, "sphere_r2_density.vti")
     out = os.path.join(tmp, "sphere_graded.vtu")
-    p = run([args.odtmesh, src, "--density", grid, "--points", "300", "--seed", "1", "-o", out])
+    p = run([args.odtmesh, src, "--keep-boundary", "--density", grid, "--points", "300", "--seed", "1", "-o",
+             out])
     print(p.stdout, end="")
     check(p.returncode == 0, "exit status 0", "status %d, stderr %r" % (p.returncode, p.stderr.strip()[-300:]))
     check("error" not in p.stderr, "nothing about errors on stderr", repr(p.stderr.strip()[-300:]))
@@ -392,8 +393,14 @@ def test_errors(args, tmp):
         ("missing density grid", [cube, "--density", os.path.join(tmp, "no_such_grid.vti"), "-o", out], 1,
          "no_such_grid.vti"),
         ("open surface", [open_vtp, "--points", "50", "-o", out], 1, "open surface"),
-        ("--surface-points without --remesh-boundary", [cube, "--surface-points", "500", "-o", out], 2,
-         "--remesh-boundary"),
+        ("--surface-points with --keep-boundary", [cube, "--keep-boundary", "--surface-points", "500", "-o",
+                                                   out], 2, "--keep-boundary"),
+        ("--keep-boundary with --remesh-boundary", [cube, "--keep-boundary", "--remesh-boundary", "-o", out], 2,
+         "exclude each other"),
+        ("--points with --edge-length", [cube, "--points", "100", "--edge-length", "0.3", "-o", out], 2,
+         "--edge-length"),
+        ("--edge-length 0", [cube, "--edge-length", "0", "-o", out], 2, "--edge-length"),
+        ("--max-edge-length -1", [cube, "--max-edge-length", "-1", "-o", out], 2, "--max-edge-length"),
         ("open surface, remeshed", [open_vtp, "--remesh-boundary", "-o", out], 1, "open surface"),
         ("--auto-density with --density", [cube, "--auto-density", "--density",
                                            os.path.join(args.data, "cube_fig8_density.vti"), "-o", out], 2,

@@ -68,6 +68,8 @@ def fetch(proxy):
 
 def mesher(surface, points=300, seed=2, iterations=60, density=None):
     m = ODTMesher(Input=surface)
+    # Kept-boundary mode: the checks count the input's 218 boundary vertices.
+    m.RemeshBoundary = 0
     m.NumberOfInteriorPoints = points
     m.RandomSeed = seed
     m.MaxIterations = iterations
@@ -211,6 +213,87 @@ def test_density(reader, data):
     Delete(m)
 
 
+def density_range(mesh):
+    a = mesh.GetPointData().GetArray("Density")
+    return tuple(a.GetRange()) if a is not None else None
+
+
+def errors_of(proxy):
+    """Records the VTK error messages of the proxy's filter (pvbatch: same process)."""
+    errors = []
+    algorithm = proxy.GetClientSideObject()
+
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, calldata):
+        errors.append(str(calldata))
+    algorithm.AddObserver("ErrorEvent", on_error)
+    return errors
+
+
+def test_density_array(reader, data):
+    print("--- the Density Array choice is honoured: a grid whose active scalars are not the density")
+    fig8 = XMLImageDataReader(FileName=[os.path.join(data, "cube_fig8_density.vti")])
+    # Each Calculator's result becomes the active scalars: Graded = exp(2x)
+    # (graded on the surface too), then a Flat array, the active one.
+    graded = Calculator(Input=fig8)
+    graded.ResultArrayName = "Graded"
+    graded.Function = "exp(2*coordsX)"
+    grid = Calculator(Input=graded)
+    grid.ResultArrayName = "Flat"
+    grid.Function = "1 + 0*Graded"
+    image = fetch(grid)
+    active = image.GetPointData().GetScalars()
+    check(active is not None and active.GetName() == "Flat" and image.GetPointData().GetArray("Graded") is not None,
+          "the grid has Graded and the active scalars Flat", active.GetName() if active is not None else "none")
+    ranges = {}
+    for name in ("Graded", "Flat"):
+        m = mesher(reader, points=150, iterations=10, density=grid)
+        m.DensityArray = ["POINTS", name]
+        mesh = fetch(m)
+        ranges[name] = density_range(mesh)
+        check(mesh.GetNumberOfCells() > 0, "DensityArray %s: a mesh" % name, "%d cells" % mesh.GetNumberOfCells())
+        Delete(m)
+    g, flat = ranges["Graded"], ranges["Flat"]
+    check(g is not None and g[1] > 10 * g[0], "DensityArray Graded (not the active scalars): the mesh's Density is "
+          "exp(2x), max/min > 10", "range %s" % (g,))
+    check(flat is not None and abs(flat[0] - 1) < 1e-9 and abs(flat[1] - 1) < 1e-9,
+          "DensityArray Flat: the mesh's Density is 1 everywhere (1e-9)", "range %s" % (flat,))
+
+    m = mesher(reader, points=150, iterations=10, density=grid)
+    m.DensityArray = ["POINTS", "NoSuchArray"]
+    errors = errors_of(m)
+    mesh = fetch(m)
+    text = " ".join(" | ".join(errors).split())
+    check(mesh.GetNumberOfCells() == 0 and "no point array 'NoSuchArray'" in text,
+          "DensityArray NoSuchArray: an error naming the array and an empty output",
+          "%d cells; %s" % (mesh.GetNumberOfCells(), text[-160:]))
+    Delete(m)
+
+    mean_x = {}
+    for name in ("Graded", "Flat"):
+        r = ODTSurfaceRemesher(Input=reader, Density=grid)
+        r.NumberOfSurfacePoints = 600
+        r.DensityArray = ["POINTS", name]
+        mean_x[name] = float(np.mean(points_of(fetch(r))[:, 0]))
+        Delete(r)
+    # exp(2x) puts more vertices at large x; the flat density spreads them
+    # evenly (mean x about 0).
+    check(mean_x["Graded"] > mean_x["Flat"] + 0.1,
+          "ODTSurfaceRemesher: DensityArray Graded moves the vertices to large x, Flat does not (mean x > +0.1)",
+          "mean x: Graded %.3f, Flat %.3f" % (mean_x["Graded"], mean_x["Flat"]))
+    r = ODTSurfaceRemesher(Input=reader, Density=grid)
+    r.DensityArray = ["POINTS", "NoSuchArray"]
+    errors = errors_of(r)
+    out = fetch(r)
+    text = " ".join(" | ".join(errors).split())
+    check(out.GetNumberOfPoints() == 0 and "no point array 'NoSuchArray'" in text,
+          "ODTSurfaceRemesher DensityArray NoSuchArray: an error naming the array and an empty output",
+          "%d points; %s" % (out.GetNumberOfPoints(), text[-160:]))
+    Delete(r)
+    Delete(grid)
+    Delete(graded)
+
+
 def test_properties(reader):
     print("--- the proxy's properties")
     m = ODTMesher(Input=reader)
@@ -261,6 +344,14 @@ def test_properties(reader):
             check(ok, "property %s is settable" % name, "set %r, read %r" % (value, got_s))
         except Exception as e:  # noqa: BLE001
             check(False, "property %s is settable" % name, repr(e))
+    # Issue 12: the boundary is remeshed by default; absolute sizes are off.
+    for name, default in (("RemeshBoundary", 1), ("TargetEdgeLength", 0.0), ("MaximumEdgeLength", 0.0)):
+        fresh = ODTMesher(Input=reader)
+        prop = fresh.GetProperty(name)
+        check(prop is not None and float(fresh.GetPropertyValue(name)) == default,
+              "property %s exists with default %g" % (name, default),
+              "%r" % (fresh.GetPropertyValue(name) if prop is not None else None))
+        Delete(fresh)
     # Input and Density are input properties.
     for name in ("Input", "Density"):
         check(m.GetProperty(name) is not None, "input property %s exists" % name)
@@ -480,6 +571,7 @@ def main():
         ("uniform", lambda: test_uniform(reader)),
         ("density", lambda: test_density(reader, args.data)),
         ("properties", lambda: test_properties(reader)),
+        ("density array", lambda: test_density_array(reader, args.data)),
         ("bad input", lambda: test_bad_input(reader)),
         ("sizing field", lambda: test_sizing_field(args.data)),
     ]

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkODTMesher on surfaces with several closed components (issue 12):
+// nested spheres (a cavity: the volume is the difference), two disjoint
+// cubes, a cube with two cavities, a sphere inside a cavity inside a sphere.
+// With the input triangles kept: tets only, positive volumes, the boundary
+// faces are exactly the input triangles, the volume is that between the
+// surfaces (1e-9 relative), the RegionId cell array has one id per body and
+// each region's tets add up to that body's volume; some components come
+// inside out and are repaired with a warning. The cube with two cavities
+// also in the default mode (boundary remeshed): every component remeshed,
+// closed, on the input. Crossing components are refused with a clear error.
+#include "odtTestShapes.h"
+#include "odtVTKTestUtilities.h"
+#include "vtkFieldData.h"
+#include "vtkODTMesher.h"
+
+#include <cmath>
+#include <vector>
+
+using odttest::Check;
+
+namespace
+{
+
+struct Body
+{
+  std::string name;
+  odt::SurfaceMesh surface;
+  int regions;
+  std::vector<double> regionVolumes; ///< expected, in RegionId order
+};
+
+vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, bool remesh, int points, odttest::MessageCatcher* catcher)
+{
+  vtkNew<vtkODTMesher> mesher;
+  mesher->SetInputData(surface);
+  mesher->SetRemeshBoundary(remesh);
+  mesher->SetNumberOfInteriorPoints(points);
+  mesher->SetOptimizerToLBFGS();
+  mesher->SetMaxIterations(20);
+  mesher->SetRandomSeed(2);
+  mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+  mesher->AddObserver(vtkCommand::WarningEvent, catcher);
+  mesher->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> out = mesher->GetOutput();
+  return out;
+}
+
+void RunKept(const Body& body, int points)
+{
+  std::printf("--- %s, input triangles kept\n", body.name.c_str());
+  vtkSmartPointer<vtkPolyData> surface = odttest::ToPolyData(body.surface);
+  vtkNew<odttest::MessageCatcher> catcher;
+  vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, false, points, catcher);
+  Check(catcher->Errors.empty() && mesh->GetNumberOfCells() > 0, "a mesh, no error (" + catcher->Errors + ")");
+  if (!catcher->Warnings.empty())
+  {
+    std::printf("  warnings: %s", catcher->Warnings.c_str());
+  }
+  const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
+  double expected = 0.0;
+  for (const double v : body.regionVolumes)
+  {
+    expected += v;
+  }
+  std::printf("  %lld points, %lld tets, volume %.12f, expected %.12f\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()), c.volume,
+    expected);
+  Check(c.nonTetra == 0 && c.nonPositive == 0, "tetrahedra only, every one of positive volume");
+  Check(c.boundaryIsInput, "the boundary faces are exactly the input triangles, cavity walls included");
+  Check(std::abs(c.volume - expected) <= 1e-9 * expected,
+    "the volume is that between the surfaces (1e-9 relative): every body meshed, cavities empty");
+  vtkDataArray* region = mesh->GetCellData()->GetArray("RegionId");
+  vtkDataArray* volume = mesh->GetCellData()->GetArray("Volume");
+  vtkDataArray* regions = mesh->GetFieldData()->GetArray("Regions");
+  Check(region && volume && regions && regions->GetTuple1(0) == body.regions,
+    "RegionId per cell, field data Regions = " + std::to_string(body.regions));
+  if (!region || !volume)
+  {
+    return;
+  }
+  std::vector<double> sum(body.regions, 0.0);
+  bool inRange = true;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    const int r = static_cast<int>(region->GetTuple1(cell));
+    inRange = inRange && r >= 0 && r < body.regions;
+    if (r >= 0 && r < body.regions)
+    {
+      sum[r] += volume->GetTuple1(cell);
+    }
+  }
+  bool volumes = inRange;
+  for (int r = 0; r < body.regions; ++r)
+  {
+    std::printf("  region %d: volume %.12f, expected %.12f\n", r, sum[r], body.regionVolumes[r]);
+    volumes = volumes && std::abs(sum[r] - body.regionVolumes[r]) <= 1e-9 * body.regionVolumes[r];
+  }
+  Check(volumes, "each RegionId's tets add up to its body's volume (1e-9 relative)");
+}
+
+double Volume(const odt::SurfaceMesh& s)
+{
+  return std::abs(odt::SignedVolume(s));
+}
+
+} // namespace
+
+int main(int, char*[])
+{
+  using odt::test::AddComponent;
+  using odt::test::GridCube;
+  using odt::test::Icosphere;
+  const odt::SurfaceMesh unitSphere = Icosphere(3, 1.0), cavity = Icosphere(2, 0.4);
+
+  Body nested{ "nested spheres (radius 1 and a 0.4 cavity given facing outward)", {}, 1, {} };
+  AddComponent(nested.surface, unitSphere);
+  AddComponent(nested.surface, cavity);
+  nested.regionVolumes = { Volume(unitSphere) - Volume(cavity) };
+  RunKept(nested, 400);
+
+  Body cubes{ "two disjoint cubes (the second inside out)", {}, 2, { 1.0, 1.0 } };
+  AddComponent(cubes.surface, GridCube(2, 0.0, 1.0));
+  AddComponent(cubes.surface, GridCube(2, 0.0, 1.0), odt::Vec3(1.5, 0.0, 0.25), true);
+  RunKept(cubes, 300);
+
+  Body holes{ "a cube with two cavities", {}, 1, { 8.0 - 0.216 - 0.125 } };
+  AddComponent(holes.surface, GridCube(4, -1.0, 1.0));
+  AddComponent(holes.surface, GridCube(2, -0.3, 0.3), odt::Vec3(-0.45, 0.1, 0.0));
+  AddComponent(holes.surface, GridCube(2, -0.25, 0.25), odt::Vec3(0.5, -0.2, 0.3), true);
+  RunKept(holes, 400);
+
+  const odt::SurfaceMesh shell = Icosphere(2, 0.6), core = Icosphere(2, 0.25);
+  Body island{ "a sphere inside a cavity inside a sphere", {}, 2, {} };
+  AddComponent(island.surface, unitSphere);
+  AddComponent(island.surface, shell, odt::Vec3::Zero(), true);
+  AddComponent(island.surface, core);
+  island.regionVolumes = { Volume(unitSphere) - Volume(shell), Volume(core) };
+  RunKept(island, 400);
+
+  std::printf("--- a cube with two cavities, default mode (boundary remeshed)\n");
+  {
+    vtkSmartPointer<vtkPolyData> surface = odttest::ToPolyData(holes.surface);
+    vtkNew<odttest::MessageCatcher> catcher;
+    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, 400, catcher);
+    Check(catcher->Errors.empty() && mesh->GetNumberOfCells() > 0, "a mesh, no error (" + catcher->Errors + ")");
+    const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
+    const odttest::RemeshedBoundaryCheck b = odttest::CheckRemeshedBoundary(mesh, surface);
+    std::printf("  %lld points, %lld tets, volume %.12f, boundary: %d components, farthest vertex %.3g from the "
+                "input\n",
+      static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()), c.volume,
+      b.components, b.maxDistance);
+    Check(c.nonPositive == 0, "every tet has positive volume");
+    Check(b.closedManifold && b.components == 3,
+      "the boundary is closed, manifold, outward, free of self-intersections, in 3 components (" + b.problem + ")");
+    Check(b.maxDistance <= 1e-12, "every boundary vertex is on the input surface (1e-12)");
+    Check(std::abs(c.volume - holes.regionVolumes[0]) <= 1e-9 * holes.regionVolumes[0],
+      "the volume is the cube's minus the cavities' (1e-9: flat faces, corners and edges kept)");
+  }
+
+  std::printf("--- bad input: two spheres crossing each other\n");
+  {
+    odt::SurfaceMesh crossing;
+    AddComponent(crossing, Icosphere(2, 1.0));
+    AddComponent(crossing, Icosphere(2, 1.0), odt::Vec3(1.2, 0.1, 0.05));
+    vtkSmartPointer<vtkPolyData> surface = odttest::ToPolyData(crossing);
+    for (const bool remesh : { true, false })
+    {
+      vtkNew<odttest::MessageCatcher> catcher;
+      vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, remesh, 100, catcher);
+      std::printf("  %s", catcher->Errors.c_str());
+      Check(mesh->GetNumberOfCells() == 0 && mesh->GetNumberOfPoints() == 0 &&
+          catcher->Errors.find("intersect each other") != std::string::npos,
+        std::string(remesh ? "default mode" : "kept boundary") +
+          ": an error saying the components intersect each other, and an empty output");
+    }
+  }
+  return odttest::Failures() == 0 ? 0 : 1;
+}
