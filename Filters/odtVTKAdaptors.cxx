@@ -4,12 +4,21 @@
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 
@@ -235,6 +244,140 @@ std::unique_ptr<ImageDensity> MakeGivenSurfaceDensity(vtkImageData* grid, const 
     error = "SurfaceDensity: " + error;
   }
   return density;
+}
+
+void AddFieldValue(vtkFieldData* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->AddArray(a);
+}
+
+void AddFieldInteger(vtkFieldData* data, const char* name, int value)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->AddArray(a);
+}
+
+void AddFieldString(vtkFieldData* data, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->AddArray(a);
+}
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> NewDoubleArray(const char* name, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+
+vtkSmartPointer<vtkPoints> NewPoints(const std::vector<Vec3>& points)
+{
+  auto result = vtkSmartPointer<vtkPoints>::New();
+  result->SetDataTypeToDouble();
+  result->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    result->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  return result;
+}
+} // namespace
+
+void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructuredGrid* output)
+{
+  const vtkIdType nt = static_cast<vtkIdType>(mesh.tets.size());
+  output->SetPoints(NewPoints(mesh.points));
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(nt, 4 * nt);
+  for (const Tetrahedron& t : mesh.tets)
+  {
+    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
+    cells->InsertNextCell(4, ids);
+  }
+  output->SetCells(VTK_TETRA, cells);
+
+  const QualitySummary& summary = quality.summary;
+  auto radiusRatio = NewDoubleArray("RadiusRatio", nt);
+  auto minDihedral = NewDoubleArray("MinDihedralAngle", nt);
+  auto maxDihedral = NewDoubleArray("MaxDihedralAngle", nt);
+  auto volume = NewDoubleArray("Volume", nt);
+  vtkNew<vtkUnsignedCharArray> sliver;
+  sliver->SetName("Sliver");
+  sliver->SetNumberOfTuples(nt);
+  for (vtkIdType c = 0; c < nt; ++c)
+  {
+    const TetQuality& q = quality.tets[c];
+    radiusRatio->SetValue(c, q.radiusRatio);
+    minDihedral->SetValue(c, q.minDihedral);
+    maxDihedral->SetValue(c, q.maxDihedral);
+    volume->SetValue(c, q.volume);
+    sliver->SetValue(c, q.minDihedral < summary.sliverBound ? 1 : 0);
+  }
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(radiusRatio);
+  cd->AddArray(minDihedral);
+  cd->AddArray(maxDihedral);
+  cd->AddArray(volume);
+  cd->AddArray(sliver);
+  cd->SetActiveScalars("RadiusRatio");
+
+  vtkFieldData* fd = output->GetFieldData();
+  AddFieldValue(fd, "MinDihedralAngle", summary.minDihedral);
+  AddFieldValue(fd, "MaxDihedralAngle", summary.maxDihedral);
+  AddFieldValue(fd, "MeanRadiusRatio", summary.meanRadiusRatio);
+  AddFieldValue(fd, "MinRadiusRatio", summary.minRadiusRatio);
+  AddFieldValue(fd, "SliversBelow10", summary.slivers10);
+  AddFieldValue(fd, "SliversBelow20", summary.slivers20);
+  AddFieldValue(fd, "SliversBelowBound", summary.slivers);
+  AddFieldValue(fd, "LockedSlivers", summary.lockedSlivers);
+  AddFieldValue(fd, "SliverAngleBound", summary.sliverBound);
+}
+
+void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output)
+{
+  output->SetPoints(NewPoints(surface.points));
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType n = static_cast<vtkIdType>(surface.triangles.size());
+  polys->AllocateExact(n, 3 * n);
+  for (const Triangle& t : surface.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPolys(polys);
+}
+
+void WriteTable(const std::vector<HistoryColumn>& columns, vtkTable* table)
+{
+  for (const HistoryColumn& column : columns)
+  {
+    vtkSmartPointer<vtkDataArray> array;
+    if (column.integer)
+    {
+      array = vtkSmartPointer<vtkIntArray>::New();
+    }
+    else
+    {
+      array = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    array->SetName(column.name);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(column.values.size()));
+    for (std::size_t r = 0; r < column.values.size(); ++r)
+    {
+      array->SetTuple1(static_cast<vtkIdType>(r), column.values[r]);
+    }
+    table->AddColumn(array);
+  }
 }
 
 } // namespace vtkadaptors

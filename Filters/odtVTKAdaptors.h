@@ -4,12 +4,16 @@
  * @brief Private to the ODT filters: VTK inputs turned into the core's plain
  *        types (the boundary surface in normalised coordinates, a density grid
  *        read by cubic B-spline interpolation), with the same validation and
- *        messages in every filter.
+ *        messages in every filter; and the core's results written as VTK
+ *        outputs (meshes, quality arrays, field data, histories), so that
+ *        each filter's RequestData only reads, converts, calls the core and
+ *        writes.
  */
 #ifndef odtVTKAdaptors_h
 #define odtVTKAdaptors_h
 
 #include "odtDensity.h"
+#include "odtQuality.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
@@ -25,7 +29,10 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkFieldData;
 class vtkPolyData;
+class vtkTable;
+class vtkUnstructuredGrid;
 
 namespace odt
 {
@@ -104,6 +111,40 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
  */
 std::unique_ptr<ImageDensity> MakeGivenSurfaceDensity(vtkImageData* grid, const double domainBounds[6],
   const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning);
+
+// --- Outputs ---------------------------------------------------------------
+
+/// Appends a one-value double array `name` to `data`.
+void AddFieldValue(vtkFieldData* data, const char* name, double value);
+/// Appends a one-value int array `name` to `data`.
+void AddFieldInteger(vtkFieldData* data, const char* name, int value);
+/// Appends a one-value string array `name` to `data`.
+void AddFieldString(vtkFieldData* data, const char* name, const std::string& value);
+
+/**
+ * `mesh` (points in the output's coordinates) as VTK_TETRA cells of
+ * `output`, with the cell arrays of `quality` (RadiusRatio,
+ * MinDihedralAngle, MaxDihedralAngle, Volume, Sliver below its sliver
+ * bound; RadiusRatio active) and its summary in the field data
+ * (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio, MinRadiusRatio,
+ * SliversBelow10, SliversBelow20, SliversBelowBound, LockedSlivers,
+ * SliverAngleBound).
+ */
+void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructuredGrid* output);
+
+/// `surface` (points in the output's coordinates) as the triangles of `output`.
+void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output);
+
+/// One column of a history table.
+struct HistoryColumn
+{
+  const char* name;
+  bool integer;
+  std::vector<double> values;
+};
+
+/// The columns as the table's (all of the same length).
+void WriteTable(const std::vector<HistoryColumn>& columns, vtkTable* table);
 
 } // namespace vtkadaptors
 } // namespace odt

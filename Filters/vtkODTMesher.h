@@ -68,6 +68,11 @@
  *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
  *   triangles of their smallest angle).
  *
+ * Parameters: the defaults and ranges are odt::MesherParameters' (its member
+ * initialisers and MesherParameterTable(), the one home of both, which the
+ * ParaView XML and odtmesh follow). Setters do not clamp: a value outside
+ * its range makes RequestData fail with an error naming the property.
+ *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
  * non-finite coordinates, a missing or invalid density array, a density grid
  * that does not overlap the domain, TetGen failures) gives a vtkErrorMacro
@@ -80,6 +85,11 @@
 
 #include "vtkFiltersODTModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
+
+namespace odt
+{
+struct MesherParameters;
+}
 
 class VTKFILTERSODT_EXPORT vtkODTMesher : public vtkUnstructuredGridAlgorithm
 {
@@ -95,7 +105,7 @@ public:
    * tetrahedralisation of the boundary alone. Default 1000, range
    * [0, VTK_INT_MAX].
    */
-  vtkSetClampMacro(NumberOfInteriorPoints, int, 0, VTK_INT_MAX);
+  vtkSetMacro(NumberOfInteriorPoints, int);
   vtkGetMacro(NumberOfInteriorPoints, int);
   ///@}
 
@@ -103,9 +113,9 @@ public:
   /**
    * Maximum number of iterations of the local phase (L-BFGS, or AVV; each
    * one re-triangulates). 0 keeps the random initial points (LBFGS, AVV).
-   * Default 200, range [0, VTK_INT_MAX].
+   * Default 200, range [0, ∞).
    */
-  vtkSetClampMacro(MaxIterations, int, 0, VTK_INT_MAX);
+  vtkSetMacro(MaxIterations, int);
   vtkGetMacro(MaxIterations, int);
   ///@}
 
@@ -116,7 +126,7 @@ public:
    * relative, it does not depend on the units or the density scale.
    * Default 1e-3, range [0, 1].
    */
-  vtkSetClampMacro(GradientTolerance, double, 0.0, 1.0);
+  vtkSetMacro(GradientTolerance, double);
   vtkGetMacro(GradientTolerance, double);
   ///@}
 
@@ -125,7 +135,7 @@ public:
    * Seed of the random sampling of the interior points. The same seed gives
    * the same mesh. Default 0, range [0, VTK_INT_MAX].
    */
-  vtkSetClampMacro(RandomSeed, int, 0, VTK_INT_MAX);
+  vtkSetMacro(RandomSeed, int);
   vtkGetMacro(RandomSeed, int);
   ///@}
 
@@ -136,7 +146,7 @@ public:
    * B-splines can undershoot, and ρ must stay positive). Default 1e-6, range
    * [1e-12, 1].
    */
-  vtkSetClampMacro(DensityFloor, double, 1e-12, 1.0);
+  vtkSetMacro(DensityFloor, double);
   vtkGetMacro(DensityFloor, double);
   ///@}
 
@@ -145,7 +155,7 @@ public:
    * Number of L-BFGS correction pairs kept (the memory m of L-BFGS).
    * Default 7, range [1, 100].
    */
-  vtkSetClampMacro(LBFGSMemory, int, 1, 100);
+  vtkSetMacro(LBFGSMemory, int);
   vtkGetMacro(LBFGSMemory, int);
   ///@}
 
@@ -161,7 +171,7 @@ public:
   /**
    * The optimiser: AVV, LBFGS or GLOBAL_ODT (default).
    */
-  vtkSetClampMacro(Optimizer, int, AVV, GLOBAL_ODT);
+  vtkSetMacro(Optimizer, int);
   vtkGetMacro(Optimizer, int);
   void SetOptimizerToAVV() { this->SetOptimizer(AVV); }
   void SetOptimizerToLBFGS() { this->SetOptimizer(LBFGS); }
@@ -171,26 +181,26 @@ public:
   ///@{
   /**
    * GLOBAL_ODT: number of annealing rounds (the paper's M). Default 20,
-   * range [0, 10000].
+   * range [0, ∞).
    */
-  vtkSetClampMacro(GlobalRounds, int, 0, 10000);
+  vtkSetMacro(GlobalRounds, int);
   vtkGetMacro(GlobalRounds, int);
   ///@}
 
   ///@{
   /**
-   * GLOBAL_ODT: L-BFGS iterations in each round. Default 20, range [1, 10000].
+   * GLOBAL_ODT: L-BFGS iterations in each round. Default 20, range [1, ∞).
    */
-  vtkSetClampMacro(IterationsPerRound, int, 1, 10000);
+  vtkSetMacro(IterationsPerRound, int);
   vtkGetMacro(IterationsPerRound, int);
   ///@}
 
   ///@{
   /**
    * GLOBAL_ODT: L-BFGS iterations after the last round, from the best state
-   * seen. Default 30, range [0, 10000].
+   * seen. Default 30, range [0, ∞).
    */
-  vtkSetClampMacro(FinalIterations, int, 0, 10000);
+  vtkSetMacro(FinalIterations, int);
   vtkGetMacro(FinalIterations, int);
   ///@}
 
@@ -199,7 +209,7 @@ public:
    * GLOBAL_ODT: largest random move of a vertex in a round, as a fraction of
    * the mean length of its edges. Default 0.2, range (0, 1].
    */
-  vtkSetClampMacro(PerturbationScale, double, 1e-6, 1.0);
+  vtkSetMacro(PerturbationScale, double);
   vtkGetMacro(PerturbationScale, double);
   ///@}
 
@@ -209,9 +219,9 @@ public:
    * the first local minimum: a round ending at E* > E is accepted with
    * probability exp((E − E*)/(Temperature·E₀)). Relative, so the same value
    * behaves the same at any scale. Default 2.5e-7 (the paper's T = 1e-4 at
-   * its E ≈ 403), range [0, 1].
+   * its E ≈ 403), range [0, ∞).
    */
-  vtkSetClampMacro(Temperature, double, 0.0, 1.0);
+  vtkSetMacro(Temperature, double);
   vtkGetMacro(Temperature, double);
   ///@}
 
@@ -220,7 +230,7 @@ public:
    * GLOBAL_ODT: the temperature is multiplied by this after a rejected round.
    * Default 0.9, range (0, 1].
    */
-  vtkSetClampMacro(CoolingFactor, double, 1e-6, 1.0);
+  vtkSetMacro(CoolingFactor, double);
   vtkGetMacro(CoolingFactor, double);
   ///@}
 
@@ -242,18 +252,18 @@ public:
   /**
    * Dihedral-angle bound of the sliver perturbation, in degrees; also the
    * threshold of the `Sliver` cell array and `SliversBelowBound`. Default 15
-   * (the paper also uses 20), range [1, 60].
+   * (the paper also uses 20), range (0, 60].
    */
-  vtkSetClampMacro(SliverAngleBound, double, 1.0, 60.0);
+  vtkSetMacro(SliverAngleBound, double);
   vtkGetMacro(SliverAngleBound, double);
   ///@}
 
   ///@{
   /**
    * Round budget of the sliver perturbation (each round at most two
-   * triangulations), so it always terminates. Default 60, range [0, 10000].
+   * triangulations), so it always terminates. Default 60, range [0, ∞).
    */
-  vtkSetClampMacro(SliverRounds, int, 0, 10000);
+  vtkSetMacro(SliverRounds, int);
   vtkGetMacro(SliverRounds, int);
   ///@}
 
@@ -279,7 +289,7 @@ public:
    * interior ones where they meet (odt::MatchingSurfacePoints). Range
    * [0, VTK_INT_MAX]; values 1..3 are raised to 4.
    */
-  vtkSetClampMacro(NumberOfSurfacePoints, int, 0, VTK_INT_MAX);
+  vtkSetMacro(NumberOfSurfacePoints, int);
   vtkGetMacro(NumberOfSurfacePoints, int);
   ///@}
 
@@ -289,7 +299,7 @@ public:
    * by more than this angle (degrees) is a sharp feature and is kept.
    * Default 60, range [0, 180].
    */
-  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkSetMacro(FeatureAngle, double);
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
@@ -299,6 +309,19 @@ public:
    */
   void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
 
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * All the parameters at once, as the core's parameter struct
+   * (odtMesher.h): its member initialisers are this filter's defaults and
+   * its table the properties' ranges. Values are not clamped: RequestData
+   * refuses out-of-range values with an error (odt::MesherParameters::check).
+   */
+  void SetCoreParameters(const odt::MesherParameters& parameters);
+  odt::MesherParameters GetCoreParameters();
+  ///@}
+#endif
+
 protected:
   vtkODTMesher();
   ~vtkODTMesher() override;
@@ -307,25 +330,26 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfInteriorPoints = 1000;
-  int MaxIterations = 200;
-  double GradientTolerance = 1e-3;
-  int RandomSeed = 0;
-  double DensityFloor = 1e-6;
-  int LBFGSMemory = 7;
-  int Optimizer = GLOBAL_ODT;
-  int GlobalRounds = 20;
-  int IterationsPerRound = 20;
-  int FinalIterations = 30;
-  double PerturbationScale = 0.2;
-  double Temperature = 2.5e-7;
-  double CoolingFactor = 0.9;
-  bool SliverPerturbation = true;
-  double SliverAngleBound = 15.0;
-  int SliverRounds = 60;
-  bool RemeshBoundary = false;
-  int NumberOfSurfacePoints = 0;
-  double FeatureAngle = 60.0;
+  // The defaults are odt::MesherParameters' (set by the constructor).
+  int NumberOfInteriorPoints{};
+  int MaxIterations{};
+  double GradientTolerance{};
+  int RandomSeed{};
+  double DensityFloor{};
+  int LBFGSMemory{};
+  int Optimizer{};
+  int GlobalRounds{};
+  int IterationsPerRound{};
+  int FinalIterations{};
+  double PerturbationScale{};
+  double Temperature{};
+  double CoolingFactor{};
+  bool SliverPerturbation{};
+  double SliverAngleBound{};
+  int SliverRounds{};
+  bool RemeshBoundary{};
+  int NumberOfSurfacePoints{};
+  double FeatureAngle{};
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

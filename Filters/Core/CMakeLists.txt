@@ -26,6 +26,7 @@ add_library(odtcore STATIC
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
+  Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
   Volume/odtSliverPerturbation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)

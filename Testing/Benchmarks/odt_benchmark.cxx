@@ -146,6 +146,7 @@ int main(int argc, char* argv[])
   {
     odt::MesherParameters p;
     p.numberOfInteriorPoints = points;
+    p.sliverPerturbation = false; // these measure the optimiser alone
     p.maxIterations = maxIterations;
     p.gradientTolerance = tolerance;
     p.globalRounds = rounds;

@@ -41,6 +41,7 @@ void Compare(const SurfaceMesh& shape, const char* name, int points)
   UniformDensity uniform;
   MesherParameters p;
   p.numberOfInteriorPoints = points;
+  p.sliverPerturbation = false; // these measure the optimiser alone
   p.randomSeed = 11;
   p.maxIterations = 200;
   p.globalRounds = 8;

@@ -90,6 +90,7 @@ int main()
   UniformDensity uniform;
   MesherParameters params;
   params.optimizer = Optimizer::LBFGS;
+  params.sliverPerturbation = false; // these measure the optimiser alone
   params.numberOfInteriorPoints = 400;
   params.maxIterations = 150;
   params.gradientTolerance = 1e-3;

@@ -198,12 +198,33 @@ int main(int argc, char* argv[])
         r.output->GetCellData()->GetArray("RadiusRatio") != nullptr,
       "0 interior points: the boundary's constrained Delaunay tetrahedralisation with quality arrays");
   }
-  // Negative counts cannot reach the core: the setter clamps to 0 (VTK
-  // convention), ParaView's range domain and odtmesh refuse them.
+  // Out-of-range parameters are refused with a message naming the property
+  // (the one policy of every filter: no silent clamping), never run.
   {
-    vtkNew<vtkODTMesher> m;
-    m->SetNumberOfInteriorPoints(-5);
-    Check(m->GetNumberOfInteriorPoints() == 0, "SetNumberOfInteriorPoints(-5) clamps to 0");
+    const struct
+    {
+      const char* property;
+      void (*set)(vtkODTMesher*);
+    } cases[] = {
+      { "NumberOfInteriorPoints", [](vtkODTMesher* m) { m->SetNumberOfInteriorPoints(-5); } },
+      { "GradientTolerance", [](vtkODTMesher* m) { m->SetGradientTolerance(1.5); } },
+      { "SliverAngleBound", [](vtkODTMesher* m) { m->SetSliverAngleBound(0.0); } },
+      { "CoolingFactor", [](vtkODTMesher* m) { m->SetCoolingFactor(2.0); } },
+      { "FeatureAngle", [](vtkODTMesher* m) { m->SetFeatureAngle(-1.0); } },
+      { "Optimizer", [](vtkODTMesher* m) { m->SetOptimizer(7); } },
+      { "RandomSeed", [](vtkODTMesher* m) { m->SetRandomSeed(-1); } },
+    };
+    for (const auto& c : cases)
+    {
+      vtkNew<vtkODTMesher> mesher;
+      mesher->SetInputData(cube);
+      c.set(mesher);
+      vtkNew<odttest::MessageCatcher> catcher;
+      mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+      mesher->Update();
+      Run r{ mesher->GetOutput(), catcher->Errors, catcher->Warnings };
+      ExpectError(r, c.property, std::string("out-of-range ") + c.property);
+    }
   }
   return odttest::Failures() == 0 ? 0 : 1;
 }

@@ -61,22 +61,27 @@ TetQuality ComputeTetQuality(const Vec3& x0, const Vec3& x1, const Vec3& x2, con
   return q;
 }
 
-QualitySummary SummarizeQuality(const TetMesh& mesh)
+MeshQuality MeasureQuality(const TetMesh& mesh, double sliverBound)
 {
-  QualitySummary s;
+  MeshQuality m;
+  QualitySummary& s = m.summary;
   s.vertices = static_cast<int>(mesh.points.size());
   s.tets = static_cast<int>(mesh.tets.size());
+  s.sliverBound = sliverBound;
+  m.tets.resize(mesh.tets.size());
   if (mesh.tets.empty())
   {
-    return s;
+    return m;
   }
   s.minRadiusRatio = std::numeric_limits<double>::infinity();
   s.minDihedral = 180.0;
   double sum = 0.0;
-  for (const Tetrahedron& t : mesh.tets)
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i)
   {
+    const Tetrahedron& t = mesh.tets[i];
     const TetQuality q =
       ComputeTetQuality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+    m.tets[i] = q;
     sum += q.radiusRatio;
     s.minRadiusRatio = std::min(s.minRadiusRatio, q.radiusRatio);
     s.minDihedral = std::min(s.minDihedral, q.minDihedral);
@@ -85,9 +90,20 @@ QualitySummary SummarizeQuality(const TetMesh& mesh)
     s.slivers20 += q.minDihedral < 20.0;
     s.totalVolume += q.volume;
     s.nonPositive += q.volume <= 0.0;
+    if (q.minDihedral < sliverBound)
+    {
+      ++s.slivers;
+      s.lockedSlivers +=
+        std::all_of(t.begin(), t.end(), [&](int v) { return v < mesh.numberOfBoundaryPoints; });
+    }
   }
   s.meanRadiusRatio = sum / mesh.tets.size();
-  return s;
+  return m;
+}
+
+QualitySummary SummarizeQuality(const TetMesh& mesh, double sliverBound)
+{
+  return MeasureQuality(mesh, sliverBound).summary;
 }
 
 } // namespace odt

@@ -43,9 +43,27 @@ struct QualitySummary
   int slivers20 = 0; ///< tets with a dihedral angle below 20°
   double totalVolume = 0.0;
   int nonPositive = 0; ///< tets with volume <= 0
+  /// The bound `slivers` and `lockedSlivers` are counted against (degrees).
+  double sliverBound = 15.0;
+  int slivers = 0;       ///< tets with a dihedral angle below sliverBound
+  int lockedSlivers = 0; ///< those of them whose 4 vertices are boundary points
 };
 
-QualitySummary SummarizeQuality(const TetMesh& mesh);
+/// Every tet's quality and their summary: what the output arrays and the
+/// field data (and odtmesh's report) show, computed once.
+struct MeshQuality
+{
+  std::vector<TetQuality> tets;
+  QualitySummary summary;
+};
+
+/// The quality of every tet of `mesh` (in whatever units its points are:
+/// volumes are in those units cubed) and the summary, with slivers counted
+/// below `sliverBound` degrees.
+MeshQuality MeasureQuality(const TetMesh& mesh, double sliverBound = 15.0);
+
+/// MeasureQuality(mesh, sliverBound).summary.
+QualitySummary SummarizeQuality(const TetMesh& mesh, double sliverBound = 15.0);
 
 } // namespace odt
 

@@ -29,52 +29,68 @@ const char* ToString(Optimizer optimizer)
   return "unknown";
 }
 
+const ParameterTable<MesherParameters>& MesherParameterTable()
+{
+  using P = MesherParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
+      { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
+      "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
+    MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
+      "number of interior points"),
+    MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
+      "iterations of the local phase"),
+    MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
+      "relative gradient tolerance of L-BFGS"),
+    MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
+      "random seed (the same seed gives the same mesh)"),
+    MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
+    MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
+      "global: number of annealing rounds"),
+    MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
+      "global: L-BFGS iterations per round"),
+    MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
+      "global: L-BFGS iterations after the last round"),
+    MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
+      "global: largest random move, a fraction of the mean edge length"),
+    MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
+      "global: initial temperature relative to the first local minimum's energy"),
+    MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
+      "global: temperature factor after a rejected round"),
+    MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
+      "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
+    MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
+      "sliver perturbation angle bound, degrees"),
+    MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
+      "round budget of the sliver perturbation"),
+    MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
+      "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
+    MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
+      "with --remesh-boundary: boundary vertices (0: matched to --points)"),
+    MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
+      "with --remesh-boundary: sharp-edge angle, degrees"),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(1e-12, 1),
+      "lower bound of the density, relative to its maximum"),
+  };
+  return table;
+}
+
 std::string MesherParameters::check() const
 {
-  if (this->numberOfInteriorPoints < 0)
+  if (std::string why = CheckRanges(MesherParameterTable(), *this); !why.empty())
   {
-    return "the number of interior points must be non-negative";
-  }
-  if (this->maxIterations < 0)
-  {
-    return "the iteration limit must be non-negative";
-  }
-  if (!(this->gradientTolerance >= 0.0 && this->gradientTolerance <= 1.0))
-  {
-    return "the relative gradient tolerance must be in [0, 1]";
-  }
-  if (this->lbfgsMemory < 1 || this->lbfgsMemory > 100)
-  {
-    return "the L-BFGS memory must be in [1, 100]";
+    return why;
   }
   if (!(this->initialStepFraction > 0.0 && this->initialStepFraction <= 1.0))
   {
     return "the initial step fraction must be in (0, 1]";
   }
-  if (this->globalRounds < 0 || this->iterationsPerRound < 1 || this->finalIterations < 0)
-  {
-    return "global ODT needs rounds >= 0, iterations per round >= 1 and final iterations >= 0";
-  }
-  if (!(this->perturbationScale > 0.0 && this->perturbationScale <= 1.0))
-  {
-    return "the perturbation scale must be in (0, 1]";
-  }
-  if (!(this->temperature >= 0.0) || !std::isfinite(this->temperature))
-  {
-    return "the temperature must be finite and non-negative";
-  }
-  if (!(this->coolingFactor > 0.0 && this->coolingFactor <= 1.0))
-  {
-    return "the cooling factor must be in (0, 1]";
-  }
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  if (const std::string why = sliver.check(); !why.empty())
-  {
-    return why;
-  }
-  return {};
+  return sliver.check();
 }
 
 namespace

@@ -27,6 +27,7 @@
 
 #include "odtDensity.h"
 #include "odtLBFGS.h"
+#include "odtParameters.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
@@ -48,18 +49,28 @@ enum class Optimizer
 
 const char* ToString(Optimizer optimizer);
 
-/// Parameters of the mesher, with their defaults.
+/**
+ * Parameters of the mesher, with their defaults (the member initialisers,
+ * which every layer uses: the VTK class, the ParaView XML, odtmesh). The
+ * ranges are in MesherParameterTable() (odtParameters.h), which check()
+ * enforces. The first group is the driver's (GenerateMesh); the boundary
+ * and density groups are the pipeline's (the VTK layer and odtmesh:
+ * density floor, boundary remeshing).
+ */
 struct MesherParameters
 {
   /// Which optimiser runs. Default GlobalODT.
   Optimizer optimizer = Optimizer::GlobalODT;
-  /// Free points sampled inside. 0: the boundary's CDT alone. Default 1000.
+  /// Free points sampled inside. 0: the boundary's CDT alone. Default 1000,
+  /// range [0, ∞).
   int numberOfInteriorPoints = 1000;
-  /// L-BFGS iteration budget. Default 200, range [0, ∞).
+  /// L-BFGS (or AVV) iteration budget of the local phase. Default 200,
+  /// range [0, ∞).
   int maxIterations = 200;
   /// Stop when ‖∇E‖ ≤ gradientTolerance·‖∇E(X⁽⁰⁾)‖. Default 1e-3, range [0, 1].
   double gradientTolerance = 1e-3;
-  /// Seed of the interior sampling. Default 0.
+  /// Seed of the interior sampling (and of every random choice after it).
+  /// Default 0, range [0, 2³¹ − 1].
   std::uint64_t randomSeed = 0;
   /// L-BFGS memory. Default 7, range [1, 100].
   int lbfgsMemory = 7;
@@ -85,16 +96,35 @@ struct MesherParameters
   double coolingFactor = 0.9;
 
   /// Run the sliver perturbation post-process (odtSliverPerturbation.h)
-  /// after the optimiser. Default false in the core (vtkODTMesher: true).
-  bool sliverPerturbation = false;
+  /// after the optimiser. Default true.
+  bool sliverPerturbation = true;
   /// Its dihedral-angle bound in degrees. Default 15, range (0, 60].
   double sliverAngleBound = 15.0;
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h). Default
+  /// false.
+  bool remeshBoundary = false;
+  /// Pipeline, with remeshBoundary: boundary vertices; 0 matches
+  /// numberOfInteriorPoints (MatchingSurfacePoints); 1..3 are raised to 4.
+  /// Default 0, range [0, ∞).
+  int numberOfSurfacePoints = 0;
+  /// Pipeline, with remeshBoundary: sharp-edge angle in degrees (the angle
+  /// between the normals of an edge's two triangles). Default 60, range
+  /// [0, 180].
+  double featureAngle = 60.0;
+  /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
+  /// undershoot; ρ must stay positive). Default 1e-6, range [1e-12, 1].
+  double densityFloor = 1e-6;
+
   /// Empty when usable, else the reason.
   std::string check() const;
 };
+
+/// The user-visible parameters of MesherParameters: properties, flags,
+/// ranges, help (see odtParameters.h).
+const ParameterTable<MesherParameters>& MesherParameterTable();
 
 /// What one stage of a run did (MesherResult::stages).
 struct StageReport

@@ -29,15 +29,15 @@ std::string SliverParameters::check() const
 namespace
 {
 
-struct MeshQuality
+struct DihedralQuality
 {
   std::vector<double> tetMin;  ///< smallest dihedral angle per tet
   std::vector<double> starMin; ///< smallest dihedral angle around each vertex
 };
 
-MeshQuality Measure(const TetMesh& mesh)
+DihedralQuality Measure(const TetMesh& mesh)
 {
-  MeshQuality q;
+  DihedralQuality q;
   q.tetMin.resize(mesh.tets.size());
   q.starMin.assign(mesh.points.size(), 180.0);
   for (size_t t = 0; t < mesh.tets.size(); ++t)
@@ -70,8 +70,8 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
   const int nb = mesh.numberOfBoundaryPoints;
   const double bound = parameters.angleBound;
   Random random(parameters.randomSeed ^ 0x5bd1e995ULL);
-  MeshQuality quality = Measure(mesh);
-  const auto countSlivers = [&](const TetMesh& m, const MeshQuality& q, int* locked) {
+  DihedralQuality quality = Measure(mesh);
+  const auto countSlivers = [&](const TetMesh& m, const DihedralQuality& q, int* locked) {
     int fixable = 0, fixed = 0;
     for (size_t t = 0; t < m.tets.size(); ++t)
     {
@@ -294,7 +294,7 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
       }
       return m;
     }();
-    const MeshQuality beforeQuality = quality;
+    const DihedralQuality beforeQuality = quality;
     const auto triangulate = [&]() {
       TriangulationResult r = triangulator.Triangulate(mesh.points);
       if (r.status != TriangulationStatus::Ok || !r.steinerPoints.empty())
@@ -308,7 +308,7 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
     if (ok)
     {
       // Keep the moves that improved their vertex's star; undo the others.
-      const MeshQuality after = Measure(mesh);
+      const DihedralQuality after = Measure(mesh);
       bool undone = false;
       for (size_t i = 0; i < moved.size(); ++i)
       {

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtPipeline.h
+ * @brief From a closed input surface to a tetrahedral mesh: the data flow
+ *        that the VTK mesher and odtmesh run, in one place.
+ *
+ *   surface → check and repair (odtSurfaceCheck.h)
+ *           → boundary remeshing, when asked (odtSurfaceRemesher.h)
+ *           → GenerateMesh: sampling, the optimiser's stages, the mesh
+ *             stages (odtMesher.h, odtStages.h)
+ *           → the mesh, its quality (odtQuality.h) and the boundary it has.
+ * The caller adapts its inputs (normalised coordinates, density fields) and
+ * writes the outputs; everything between is here.
+ */
+#ifndef odtPipeline_h
+#define odtPipeline_h
+
+#include "odtDensity.h"
+#include "odtMesher.h"
+#include "odtSurfaceRemesher.h"
+#include "odtTypes.h"
+#include "odtVisitor.h"
+
+#include <string>
+#include <vector>
+
+namespace odt
+{
+
+struct PipelineResult
+{
+  /// Empty on success; otherwise why there is no mesh (one sentence).
+  std::string error;
+  /// Repairs of the input surface (orientation), one sentence each.
+  std::vector<std::string> warnings;
+  /// The run was aborted while the boundary was remeshed: there is no mesh,
+  /// and no error either.
+  bool abortedWhileRemeshing = false;
+  /// The boundary the mesh has: the repaired input, or the remeshed surface.
+  SurfaceMesh boundary;
+  /// Per boundary vertex: the input vertex it is (every vertex when the
+  /// boundary is kept; the corners when remeshed), else -1.
+  std::vector<int> boundarySource;
+  bool boundaryRemeshed = false;
+  /// Triangle angles of `boundary`.
+  TriangleAngleSummary boundaryAngles;
+  /// With boundary remeshing: the remesher's report (angles before/after).
+  SurfaceRemeshResult remeshing;
+  /// The mesher's result (mesh.points[i] for i < mesh.numberOfBoundaryPoints
+  /// are boundary.points[i]).
+  MesherResult mesher;
+};
+
+/**
+ * Meshes the domain bounded by `surface` (normalised coordinates; any
+ * orientation, checked and repaired here) with volume density `density`.
+ * With parameters.remeshBoundary the surface is remeshed first, with surface
+ * density `surfaceDensity` when given, else ρ^(4/5) of `density` (the
+ * surface density that matches it). `visitor` may be null. Never throws.
+ */
+PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
+  const DensityField* surfaceDensity, const MesherParameters& parameters, Visitor* visitor = nullptr);
+
+} // namespace odt
+
+#endif
