@@ -341,6 +341,8 @@ void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructur
   AddFieldValue(fd, "SliversBelowBound", summary.slivers);
   AddFieldValue(fd, "LockedSlivers", summary.lockedSlivers);
   AddFieldValue(fd, "SliverAngleBound", summary.sliverBound);
+  AddFieldValue(fd, "TotalVolume", summary.totalVolume);
+  AddFieldValue(fd, "NonPositiveTetrahedra", summary.nonPositive);
 }
 
 void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output)

@@ -128,7 +128,7 @@ void AddFieldString(vtkFieldData* data, const char* name, const std::string& val
  * bound; RadiusRatio active) and its summary in the field data
  * (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio, MinRadiusRatio,
  * SliversBelow10, SliversBelow20, SliversBelowBound, LockedSlivers,
- * SliverAngleBound).
+ * SliverAngleBound, TotalVolume, NonPositiveTetrahedra).
  */
 void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructuredGrid* output);
 

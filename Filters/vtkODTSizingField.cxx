@@ -15,6 +15,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "odtConstants.h"
 #include "odtSizingField.h"
 #include "odtSurfaceCheck.h"
 #include "odtVTKAdaptors.h"
@@ -26,45 +27,76 @@ vtkStandardNewMacro(vtkODTSizingField);
 
 namespace
 {
-constexpr double MaximumGridPoints = 5e7;
 
-/// The grid over `bounds` grown by margin × the largest extent: Dimensions
-/// points per axis, or SampleSpacing (> 0) along every axis, centred.
-odt::UniformGrid MakeGrid(const double bounds[6], double marginFraction, double sampleSpacing, const int dimensions[3])
+/// The filter's properties as the core's parameters (lengths in the
+/// input's units; RequestData scales them to the core's normalised ones).
+odt::SizingFieldParameters ToCoreParameters(vtkODTSizingField* self)
 {
-  double largest = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
-  }
-  const double margin = marginFraction * largest;
-  odt::UniformGrid grid;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
-    const double length = std::max(hi - lo, 1e-12 * largest);
-    if (sampleSpacing > 0.0)
-    {
-      const double n = std::ceil(length / sampleSpacing - 1e-9) + 1.0;
-      grid.dimensions[a] = n > MaximumGridPoints ? static_cast<int>(MaximumGridPoints) : std::max(2, static_cast<int>(n));
-      grid.spacing[a] = sampleSpacing;
-      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * sampleSpacing;
-    }
-    else
-    {
-      grid.dimensions[a] = std::max(dimensions[a], 2);
-      grid.spacing[a] = length / (grid.dimensions[a] - 1);
-      grid.origin[a] = lo;
-    }
-  }
-  return grid;
+  odt::SizingFieldParameters p;
+  p.featureScale = self->GetFeatureScale();
+  p.gradation = self->GetGradation();
+  p.minimumSize = self->GetMinimumSize();
+  p.maximumSize = self->GetMaximumSize();
+  p.sampleSpacing = self->GetSurfaceSampleSpacing();
+  p.minimumPoleAngle = self->GetMinimumPoleAngle();
+  p.dimensions = self->GetDimensions()[0];
+  p.gridSpacing = self->GetSampleSpacing();
+  p.margin = self->GetMargin();
+  return p;
 }
+
+/// check(), and every component of Dimensions in the range of its entry.
+std::string CheckParameters(vtkODTSizingField* self, const odt::SizingFieldParameters& p)
+{
+  std::string why = p.check();
+  const auto& entry = *odt::FindParameter(odt::SizingFieldParameterTable(), "Dimensions");
+  for (int a = 0; a < 3 && why.empty() && p.gridSpacing == 0.0; ++a)
+  {
+    if (!entry.range.Contains(self->GetDimensions()[a]))
+    {
+      why = "Dimensions must be in " + entry.range.ToString() + " along every axis (got " +
+        std::to_string(self->GetDimensions()[0]) + " " + std::to_string(self->GetDimensions()[1]) + " " +
+        std::to_string(self->GetDimensions()[2]) + ")";
+    }
+  }
+  return why;
+}
+
+/// The lengths of `p` divided by `scale` (the core's normalised units).
+odt::SizingFieldParameters Scaled(odt::SizingFieldParameters p, double scale)
+{
+  p.minimumSize /= scale;
+  p.maximumSize /= scale;
+  p.sampleSpacing /= scale;
+  p.gridSpacing /= scale;
+  return p;
+}
+
+} // namespace
+
+void vtkODTSizingField::SetCoreParameters(const odt::SizingFieldParameters& p)
+{
+  this->SetFeatureScale(p.featureScale);
+  this->SetGradation(p.gradation);
+  this->SetMinimumSize(p.minimumSize);
+  this->SetMaximumSize(p.maximumSize);
+  this->SetSurfaceSampleSpacing(p.sampleSpacing);
+  this->SetMinimumPoleAngle(p.minimumPoleAngle);
+  this->SetDimensions(p.dimensions, p.dimensions, p.dimensions);
+  this->SetSampleSpacing(p.gridSpacing);
+  this->SetMargin(p.margin);
+}
+
+odt::SizingFieldParameters vtkODTSizingField::GetCoreParameters()
+{
+  return ToCoreParameters(this);
 }
 
 vtkODTSizingField::vtkODTSizingField()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
+  this->SetCoreParameters(odt::SizingFieldParameters());
 }
 
 vtkODTSizingField::~vtkODTSizingField() = default;
@@ -106,7 +138,7 @@ int vtkODTSizingField::RequestInformation(
     {
       double bounds[6];
       input->GetBounds(bounds);
-      const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
+      const odt::UniformGrid grid = odt::SizingGrid(bounds, ToCoreParameters(this), this->Dimensions);
       for (int a = 0; a < 3; ++a)
       {
         extent[2 * a + 1] = grid.dimensions[a] - 1;
@@ -137,40 +169,21 @@ int vtkODTSizingField::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
 
-  // --- Parameters ----------------------------------------------------------
-  odt::SizingFieldParameters parameters;
-  parameters.featureScale = this->FeatureScale;
-  parameters.gradation = this->Gradation;
-  parameters.minimumSize = this->MinimumSize;
-  parameters.maximumSize = this->MaximumSize;
-  parameters.sampleSpacing = this->SurfaceSampleSpacing;
-  parameters.minimumPoleAngle = this->MinimumPoleAngle;
-  std::string why = parameters.check();
-  if (why.empty() && !(this->SampleSpacing >= 0.0 && std::isfinite(this->SampleSpacing)))
+  // --- Read and convert ----------------------------------------------------
+  const odt::SizingFieldParameters parameters = ToCoreParameters(this);
+  std::string problem = CheckParameters(this, parameters);
+  if (!problem.empty())
   {
-    why = "SampleSpacing must be positive, or 0 to use Dimensions (got " + std::to_string(this->SampleSpacing) + ")";
-  }
-  if (why.empty() && this->SampleSpacing == 0.0 &&
-    (this->Dimensions[0] < 2 || this->Dimensions[1] < 2 || this->Dimensions[2] < 2))
-  {
-    why = "Dimensions must be at least 2 along every axis (got " + std::to_string(this->Dimensions[0]) + " " +
-      std::to_string(this->Dimensions[1]) + " " + std::to_string(this->Dimensions[2]) + ")";
-  }
-  if (!why.empty())
-  {
-    vtkErrorMacro("Invalid parameters: " << why);
+    vtkErrorMacro("Invalid parameters: " << problem);
     return 0;
   }
-
-  // --- The surface (as vtkODTMesher reads it) -------------------------------
   odt::vtkadaptors::InputSurface read;
-  std::string problem;
   if (!odt::vtkadaptors::ReadSurface(input, read, problem))
   {
     vtkErrorMacro(<< problem);
     return 0;
   }
-  odt::SurfaceMesh surface{ read.userPoints, read.unit.triangles };
+  odt::SurfaceMesh& surface = read.unit;
   const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface);
   if (!report.ok)
   {
@@ -181,23 +194,28 @@ int vtkODTSizingField::RequestData(
   {
     vtkWarningMacro("Surface: " << w);
   }
-
-  // --- The grid (as in RequestInformation) ----------------------------------
+  // The grid in the input's units (as in RequestInformation), and the same
+  // grid in the core's normalised units.
   double bounds[6];
   input->GetBounds(bounds);
-  const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
-  const double points = static_cast<double>(grid.dimensions[0]) * grid.dimensions[1] * grid.dimensions[2];
-  if (points > MaximumGridPoints)
+  const odt::UniformGrid grid = odt::SizingGrid(bounds, parameters, this->Dimensions);
+  if (static_cast<double>(grid.dimensions[0]) * grid.dimensions[1] * grid.dimensions[2] >
+    odt::MaximumSizingGridPoints)
   {
     vtkErrorMacro("Invalid parameters: the grid would have "
       << grid.dimensions[0] << " x " << grid.dimensions[1] << " x " << grid.dimensions[2]
       << " points (more than 50 million): use a larger SampleSpacing or smaller Dimensions.");
     return 0;
   }
+  const double scale = read.normalisation.scale;
+  odt::UniformGrid unitGrid = grid;
+  unitGrid.origin = read.normalisation.ToUnit(grid.origin);
+  unitGrid.spacing = grid.spacing / scale;
 
-  // --- The field -----------------------------------------------------------
+  // --- The core ------------------------------------------------------------
   odt::vtkadaptors::AlgorithmVisitor visitor(this);
-  const odt::SizingFieldResult result = odt::ComputeSizingField(surface, grid, parameters, &visitor);
+  const odt::SizingFieldResult result =
+    odt::ComputeSizingField(surface, unitGrid, Scaled(parameters, scale), &visitor);
   if (result.aborted)
   {
     vtkWarningMacro("Aborted: the output is empty.");
@@ -240,10 +258,11 @@ int vtkODTSizingField::RequestData(
   {
     const double mu = result.sizing[i];
     const double ratio = smallest / mu; // in (0, 1], 1 where μ is smallest
-    sizing->SetValue(i, mu);
-    density->SetValue(i, std::pow(ratio, 5));
-    surfaceDensity->SetValue(i, std::pow(ratio, 4));
-    lfs->SetValue(i, result.lfs[i]);
+    sizing->SetValue(i, mu * scale);
+    // ρ = (μ_min/μ)^5 and ρ_s = ρ^(4/5): h ∝ ρ^(-1/5) gives h ∝ μ.
+    density->SetValue(i, std::pow(ratio, odt::EnergyLengthPower));
+    surfaceDensity->SetValue(i, std::pow(ratio, odt::EnergyLengthPower - 1));
+    lfs->SetValue(i, result.lfs[i] * scale);
   }
   output->GetPointData()->AddArray(sizing);
   output->GetPointData()->AddArray(surfaceDensity);
@@ -253,27 +272,23 @@ int vtkODTSizingField::RequestData(
   double lfsMin = VTK_DOUBLE_MAX, lfsMax = 0.0;
   for (double l : result.samples.lfs)
   {
-    lfsMin = std::min(lfsMin, l);
-    lfsMax = std::max(lfsMax, l);
+    lfsMin = std::min(lfsMin, l * scale);
+    lfsMax = std::max(lfsMax, l * scale);
   }
-  const auto addField = [output](const char* name, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    output->GetFieldData()->AddArray(a);
-  };
-  addField("FeatureScale", this->FeatureScale);
-  addField("Gradation", this->Gradation);
-  addField("MinimumPoleAngle", this->MinimumPoleAngle);
-  addField("MinimumSize", result.minimumSize);
-  addField("MaximumSize", result.maximumSize);
-  addField("SurfaceSampleSpacing", result.sampleSpacing);
-  addField("SurfaceSamples", static_cast<double>(result.samples.points.size()));
-  addField("Poles", static_cast<double>(result.samples.poles.size()));
-  addField("MinimumLocalFeatureSize", lfsMin);
-  addField("MaximumLocalFeatureSize", lfsMax);
-  addField("MinimumSizing", smallest);
-  addField("MaximumSizing", biggest);
+  vtkFieldData* fd = output->GetFieldData();
+  using odt::vtkadaptors::AddFieldValue;
+  AddFieldValue(fd, "FeatureScale", parameters.featureScale);
+  AddFieldValue(fd, "Gradation", parameters.gradation);
+  AddFieldValue(fd, "MinimumPoleAngle", parameters.minimumPoleAngle);
+  AddFieldValue(fd, "MinimumSize", result.minimumSize * scale);
+  AddFieldValue(fd, "MaximumSize", result.maximumSize * scale);
+  AddFieldValue(fd, "SurfaceSampleSpacing", result.sampleSpacing * scale);
+  AddFieldValue(fd, "SurfaceSamples", static_cast<double>(result.samples.points.size()));
+  AddFieldValue(fd, "Poles", static_cast<double>(result.samples.poles.size()));
+  AddFieldValue(fd, "MinimumLocalFeatureSize", lfsMin);
+  AddFieldValue(fd, "MaximumLocalFeatureSize", lfsMax);
+  AddFieldValue(fd, "MinimumSizing", smallest * scale);
+  AddFieldValue(fd, "MaximumSizing", biggest * scale);
   this->UpdateProgress(1.0);
   return 1;
 }

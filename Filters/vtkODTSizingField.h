@@ -71,6 +71,11 @@
 #include "vtkFiltersODTModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+namespace odt
+{
+struct SizingFieldParameters;
+}
+
 class VTKFILTERSODT_EXPORT vtkODTSizingField : public vtkImageAlgorithm
 {
 public:
@@ -124,7 +129,7 @@ public:
   ///@{
   /**
    * Number of grid points along x, y and z (used when SampleSpacing is 0).
-   * Default 64 64 64; each must be >= 2 (refused otherwise).
+   * Default 64 64 64; each in [2, 1024] (refused otherwise).
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
@@ -158,21 +163,35 @@ public:
    * differ by at least this angle. A convex edge of interior dihedral angle
    * φ gives 180° − φ, a thin wall about 180°: 100 stops edges blunter than
    * 80° (a box's right-angle edges) from being refined, and keeps thin walls
-   * and sharp wedges. Default 0 (off), range [0, 179]; values above 109°
-   * can lose the centre of round parts.
+   * and sharp wedges. Default 0 (off), range [0, 179] (refused otherwise);
+   * values above 109° can lose the centre of round parts.
    */
-  vtkSetClampMacro(MinimumPoleAngle, double, 0.0, 179.0);
+  vtkSetMacro(MinimumPoleAngle, double);
   vtkGetMacro(MinimumPoleAngle, double);
   ///@}
 
   ///@{
   /**
    * Margin added to the bounding box on each side, as a fraction of its
-   * largest extent. Default 0.05, range [0, 1].
+   * largest extent. Default 0.05, range [0, 1] (refused otherwise).
    */
-  vtkSetClampMacro(Margin, double, 0.0, 1.0);
+  vtkSetMacro(Margin, double);
   vtkGetMacro(Margin, double);
   ///@}
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * All the parameters at once, as the core's struct (odtSizingField.h):
+   * its member initialisers are this filter's defaults and
+   * SizingFieldParameterTable() the properties' ranges (lengths here in the
+   * input's units). Values are not clamped: RequestData refuses
+   * out-of-range values with an error.
+   */
+  void SetCoreParameters(const odt::SizingFieldParameters& parameters);
+  odt::SizingFieldParameters GetCoreParameters();
+  ///@}
+#endif
 
 protected:
   vtkODTSizingField();
@@ -182,15 +201,16 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double FeatureScale = 1.0;
-  double Gradation = 0.4;
-  double MinimumSize = 0.0;
-  double MaximumSize = 0.0;
-  int Dimensions[3] = { 64, 64, 64 };
-  double SampleSpacing = 0.0;
-  double SurfaceSampleSpacing = 0.0;
-  double Margin = 0.05;
-  double MinimumPoleAngle = 0.0;
+  // The defaults are odt::SizingFieldParameters' (set by the constructor).
+  double FeatureScale{};
+  double Gradation{};
+  double MinimumSize{};
+  double MaximumSize{};
+  int Dimensions[3] = { 0, 0, 0 };
+  double SampleSpacing{};
+  double SurfaceSampleSpacing{};
+  double Margin{};
+  double MinimumPoleAngle{};
 
 private:
   vtkODTSizingField(const vtkODTSizingField&) = delete;

@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "odtConstants.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
 #include "odtVTKAdaptors.h"
@@ -28,18 +29,40 @@ vtkStandardNewMacro(vtkODTSurfaceRemesher);
 namespace
 {
 
-void AddFieldValue(vtkPolyData* output, const char* name, double value)
+/// The filter's properties as the core's parameters (TargetEdgeLength in
+/// the input's units; RequestData scales it).
+odt::SurfaceRemeshParameters ToCoreParameters(vtkODTSurfaceRemesher* self)
 {
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  output->GetFieldData()->AddArray(a);
+  odt::SurfaceRemeshParameters p;
+  p.numberOfPoints = self->GetNumberOfSurfacePoints();
+  p.targetEdgeLength = self->GetTargetEdgeLength();
+  p.featureAngle = self->GetFeatureAngle();
+  p.iterations = self->GetNumberOfIterations();
+  p.relaxationSteps = self->GetRelaxationSteps();
+  p.densityFloor = self->GetDensityFloor();
+  return p;
 }
 
 } // namespace
 
+void vtkODTSurfaceRemesher::SetCoreParameters(const odt::SurfaceRemeshParameters& p)
+{
+  this->SetNumberOfSurfacePoints(p.numberOfPoints);
+  this->SetTargetEdgeLength(p.targetEdgeLength);
+  this->SetFeatureAngle(p.featureAngle);
+  this->SetNumberOfIterations(p.iterations);
+  this->SetRelaxationSteps(p.relaxationSteps);
+  this->SetDensityFloor(p.densityFloor);
+}
+
+odt::SurfaceRemeshParameters vtkODTSurfaceRemesher::GetCoreParameters()
+{
+  return ToCoreParameters(this);
+}
+
 vtkODTSurfaceRemesher::vtkODTSurfaceRemesher()
 {
+  this->SetCoreParameters(odt::SurfaceRemeshParameters());
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -71,8 +94,14 @@ int vtkODTSurfaceRemesher::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
 
+  odt::SurfaceRemeshParameters parameters = ToCoreParameters(this);
+  std::string problem = parameters.check();
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Invalid parameters: " << problem);
+    return 0;
+  }
   odt::vtkadaptors::InputSurface surface;
-  std::string problem;
   if (!odt::vtkadaptors::ReadSurface(input, surface, problem))
   {
     vtkErrorMacro(<< problem);
@@ -93,14 +122,14 @@ int vtkODTSurfaceRemesher::RequestData(
   odt::UniformDensity uniform;
   std::string warning;
   std::unique_ptr<odt::vtkadaptors::ImageDensity> surfaceDensity = odt::vtkadaptors::MakeGivenSurfaceDensity(
-    densityGrid, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
+    densityGrid, surface.bounds, surface.normalisation, parameters.densityFloor, problem, warning);
   std::unique_ptr<odt::vtkadaptors::ImageDensity> volumeDensity;
   if (densityGrid && !surfaceDensity && problem.empty())
   {
     vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
     rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
     volumeDensity = odt::vtkadaptors::MakeImageDensity(
-      densityGrid, rho, surface.bounds, surface.normalisation, this->DensityFloor, problem, warning);
+      densityGrid, rho, surface.bounds, surface.normalisation, parameters.densityFloor, problem, warning);
   }
   if (!problem.empty())
   {
@@ -112,22 +141,11 @@ int vtkODTSurfaceRemesher::RequestData(
     vtkWarningMacro(<< warning);
   }
   const odt::PowerDensity fromVolume(
-    volumeDensity ? static_cast<const odt::DensityField&>(*volumeDensity) : uniform, 0.8);
+    volumeDensity ? static_cast<const odt::DensityField&>(*volumeDensity) : uniform, odt::SurfaceDensityExponent);
   const odt::DensityField& density =
     surfaceDensity ? static_cast<const odt::DensityField&>(*surfaceDensity) : fromVolume;
 
-  odt::SurfaceRemeshParameters parameters;
-  parameters.numberOfPoints = this->NumberOfSurfacePoints;
-  parameters.targetEdgeLength = this->TargetEdgeLength / surface.normalisation.scale;
-  parameters.featureAngle = this->FeatureAngle;
-  parameters.iterations = this->NumberOfIterations;
-  parameters.relaxationSteps = this->RelaxationSteps;
-  const std::string why = parameters.check();
-  if (!why.empty())
-  {
-    vtkErrorMacro("Invalid parameters: " << why);
-    return 0;
-  }
+  parameters.targetEdgeLength /= surface.normalisation.scale;
   odt::vtkadaptors::AlgorithmVisitor progress(this);
   const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
   if (result.aborted)
@@ -141,35 +159,24 @@ int vtkODTSurfaceRemesher::RequestData(
     return 0;
   }
 
-  const odt::SurfaceMesh& s = result.surface;
-  const vtkIdType np = static_cast<vtkIdType>(s.points.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(np);
+  // Corners are input vertices: their coordinates are kept bit for bit.
+  odt::SurfaceMesh userSurface = result.surface;
+  const vtkIdType np = static_cast<vtkIdType>(userSurface.points.size());
   vtkNew<vtkUnsignedCharArray> featureType;
   featureType->SetName("FeatureType");
   featureType->SetNumberOfTuples(np);
   for (vtkIdType i = 0; i < np; ++i)
   {
-    // Corners are input vertices: their coordinates are kept bit for bit.
     const int source = result.sourceVertex[i];
-    const odt::Vec3 p = source >= 0 ? surface.userPoints[source] : surface.normalisation.FromUnit(s.points[i]);
-    points->SetPoint(i, p.data());
+    userSurface.points[i] =
+      source >= 0 ? surface.userPoints[source] : surface.normalisation.FromUnit(userSurface.points[i]);
     featureType->SetValue(i, static_cast<unsigned char>(result.kinds[i]));
   }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(s.triangles.size()), 3 * static_cast<vtkIdType>(s.triangles.size()));
-  for (const odt::Triangle& t : s.triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    polys->InsertNextCell(3, ids);
-  }
-  output->SetPoints(points);
-  output->SetPolys(polys);
+  odt::vtkadaptors::WriteSurface(userSurface, output);
   output->GetPointData()->AddArray(featureType);
   vtkNew<vtkDoubleArray> minAngle;
   minAngle->SetName("MinAngle");
-  const std::vector<double> angles = odt::TriangleMinAngles(s);
+  const std::vector<double> angles = odt::TriangleMinAngles(result.surface);
   minAngle->SetNumberOfTuples(static_cast<vtkIdType>(angles.size()));
   for (std::size_t c = 0; c < angles.size(); ++c)
   {
@@ -177,14 +184,16 @@ int vtkODTSurfaceRemesher::RequestData(
   }
   output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->SetActiveScalars("MinAngle");
-  AddFieldValue(output, "MinTriangleAngle", result.after.minAngle);
-  AddFieldValue(output, "MeanMinTriangleAngle", result.after.meanMinAngle);
-  AddFieldValue(output, "InputMinTriangleAngle", result.before.minAngle);
-  AddFieldValue(output, "InputMeanMinTriangleAngle", result.before.meanMinAngle);
-  AddFieldValue(output, "FeatureEdges", result.featureEdges);
-  AddFieldValue(output, "FeatureCurves", result.featureCurves);
-  AddFieldValue(output, "Corners", result.corners);
-  AddFieldValue(output, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
+  vtkFieldData* fd = output->GetFieldData();
+  using odt::vtkadaptors::AddFieldValue;
+  AddFieldValue(fd, "MinTriangleAngle", result.after.minAngle);
+  AddFieldValue(fd, "MeanMinTriangleAngle", result.after.meanMinAngle);
+  AddFieldValue(fd, "InputMinTriangleAngle", result.before.minAngle);
+  AddFieldValue(fd, "InputMeanMinTriangleAngle", result.before.meanMinAngle);
+  AddFieldValue(fd, "FeatureEdges", result.featureEdges);
+  AddFieldValue(fd, "FeatureCurves", result.featureCurves);
+  AddFieldValue(fd, "Corners", result.corners);
+  AddFieldValue(fd, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
   return 1;
 }
 

@@ -47,6 +47,11 @@
 #include "vtkFiltersODTModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+namespace odt
+{
+struct SurfaceRemeshParameters;
+}
+
 class VTKFILTERSODT_EXPORT vtkODTSurfaceRemesher : public vtkPolyDataAlgorithm
 {
 public:
@@ -59,7 +64,7 @@ public:
    * Number of output vertices wanted (met within a few percent). Ignored
    * when TargetEdgeLength > 0. Default 2000, range [4, VTK_INT_MAX].
    */
-  vtkSetClampMacro(NumberOfSurfacePoints, int, 4, VTK_INT_MAX);
+  vtkSetMacro(NumberOfSurfacePoints, int);
   vtkGetMacro(NumberOfSurfacePoints, int);
   ///@}
 
@@ -68,7 +73,7 @@ public:
    * Edge length where ρ_s is largest, in the input's units; 0 (default)
    * derives it from NumberOfSurfacePoints. Range [0, VTK_DOUBLE_MAX].
    */
-  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(TargetEdgeLength, double);
   vtkGetMacro(TargetEdgeLength, double);
   ///@}
 
@@ -78,23 +83,23 @@ public:
    * (degrees) is a sharp feature, as in vtkFeatureEdges. Default 60, range
    * [0, 180].
    */
-  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkSetMacro(FeatureAngle, double);
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
   ///@{
   /**
-   * Split / collapse / flip / relax iterations. Default 10, range [1, 1000].
+   * Split / collapse / flip / relax iterations. Default 10, range [1, ∞).
    */
-  vtkSetClampMacro(NumberOfIterations, int, 1, 1000);
+  vtkSetMacro(NumberOfIterations, int);
   vtkGetMacro(NumberOfIterations, int);
   ///@}
 
   ///@{
   /**
-   * Lloyd relaxation sweeps per iteration. Default 5, range [1, 100].
+   * Lloyd relaxation sweeps per iteration. Default 5, range [1, ∞).
    */
-  vtkSetClampMacro(RelaxationSteps, int, 1, 100);
+  vtkSetMacro(RelaxationSteps, int);
   vtkGetMacro(RelaxationSteps, int);
   ///@}
 
@@ -104,12 +109,26 @@ public:
    * it (cubic splines can undershoot to zero or below). Default 1e-6, range
    * [1e-12, 1].
    */
-  vtkSetClampMacro(DensityFloor, double, 1e-12, 1.0);
+  vtkSetMacro(DensityFloor, double);
   vtkGetMacro(DensityFloor, double);
   ///@}
 
   /// Set the density grid (input port 1).
   void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * All the parameters at once, as the core's struct (odtSurfaceRemesher.h):
+   * its member initialisers are this filter's defaults and
+   * SurfaceRemeshParameterTable() the properties' ranges (TargetEdgeLength
+   * here in the input's units). Values are not clamped: RequestData refuses
+   * out-of-range values with an error.
+   */
+  void SetCoreParameters(const odt::SurfaceRemeshParameters& parameters);
+  odt::SurfaceRemeshParameters GetCoreParameters();
+  ///@}
+#endif
 
 protected:
   vtkODTSurfaceRemesher();
@@ -118,12 +137,13 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfSurfacePoints = 2000;
-  double TargetEdgeLength = 0.0;
-  double FeatureAngle = 60.0;
-  int NumberOfIterations = 10;
-  int RelaxationSteps = 5;
-  double DensityFloor = 1e-6;
+  // The defaults are odt::SurfaceRemeshParameters' (set by the constructor).
+  int NumberOfSurfacePoints{};
+  double TargetEdgeLength{};
+  double FeatureAngle{};
+  int NumberOfIterations{};
+  int RelaxationSteps{};
+  double DensityFloor{};
 
 private:
   vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;

@@ -96,7 +96,7 @@
                          command="SetNumberOfInteriorPoints"
                          number_of_elements="1"
                          default_values="1000">
-        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Number of free points sampled inside the surface with probability
           proportional to the density. The output has these plus the surface
@@ -129,7 +129,7 @@
                          command="SetMaxIterations"
                          number_of_elements="1"
                          default_values="200">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Maximum number of iterations of the local phase (L-BFGS, or AVV);
           each one re-triangulates the points. 0 keeps the random initial
@@ -155,7 +155,7 @@
                          command="SetRandomSeed"
                          number_of_elements="1"
                          default_values="0">
-        <IntRangeDomain name="range" min="0"/>
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>
           Seed of the random sampling of the interior points. The same seed
           gives the same mesh.
@@ -193,7 +193,7 @@
                          command="SetGlobalRounds"
                          number_of_elements="1"
                          default_values="20">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -209,7 +209,7 @@
                          number_of_elements="1"
                          default_values="20"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="10000"/>
+        <IntRangeDomain name="range" min="1"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -224,7 +224,7 @@
                          number_of_elements="1"
                          default_values="30"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -255,7 +255,7 @@
                             number_of_elements="1"
                             default_values="2.5e-07"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -306,7 +306,7 @@
                             command="SetSliverAngleBound"
                             number_of_elements="1"
                             default_values="15">
-        <DoubleRangeDomain name="range" min="1" max="60"/>
+        <DoubleRangeDomain name="range" min="0.01" max="60"/>
         <Documentation>
           Smallest acceptable dihedral angle, in degrees (the paper uses 15
           and 20). Also the threshold of the Sliver cell array.
@@ -319,7 +319,7 @@
                          number_of_elements="1"
                          default_values="60"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SliverPerturbation" value="1"/>
         </Hints>
@@ -350,7 +350,7 @@
                          command="SetNumberOfSurfacePoints"
                          number_of_elements="1"
                          default_values="0">
-        <IntRangeDomain name="range" min="0" max="10000000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshBoundary" value="1"/>
         </Hints>

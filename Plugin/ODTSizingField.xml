@@ -44,7 +44,7 @@
                             command="SetFeatureScale"
                             number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <DoubleRangeDomain name="range" min="0.001"/>
         <Documentation>
           Near the surface the size is the local feature size divided by
           this: about 2 x Feature Scale elements across a thin wall. Must be
@@ -56,7 +56,7 @@
                             command="SetGradation"
                             number_of_elements="1"
                             default_values="0.4">
-        <DoubleRangeDomain name="range" min="0.01" max="10"/>
+        <DoubleRangeDomain name="range" min="0.001"/>
         <Documentation>
           Largest growth rate of the size with distance (the Lipschitz
           constant of mu): 0.4 lets the size grow by 40% of the distance

@@ -87,7 +87,7 @@
                          command="SetNumberOfSurfacePoints"
                          number_of_elements="1"
                          default_values="2000">
-        <IntRangeDomain name="range" min="4" max="10000000"/>
+        <IntRangeDomain name="range" min="4"/>
         <Documentation>
           Number of output vertices wanted (met within a few percent).
           Ignored when Target Edge Length is positive.
@@ -125,7 +125,7 @@
                          number_of_elements="1"
                          default_values="10"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="1000"/>
+        <IntRangeDomain name="range" min="1"/>
         <Documentation>
           Split / collapse / flip / relax iterations.
         </Documentation>
@@ -137,7 +137,7 @@
                          number_of_elements="1"
                          default_values="5"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="100"/>
+        <IntRangeDomain name="range" min="1"/>
         <Documentation>
           Lloyd relaxation sweeps per iteration.
         </Documentation>

@@ -1,6 +1,7 @@
-add_executable(odtmesh odtmesh.cxx)
+add_executable(odtmesh odtmesh.cxx odtmeshOptions.cxx)
 target_link_libraries(odtmesh PRIVATE
   ODT::FiltersODT
+  odtcore
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

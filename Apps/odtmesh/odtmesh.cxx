@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // odtmesh: fills a closed surface with an Optimal Delaunay tetrahedral mesh
-// (vtkODTMesher), writes it as .vtu and prints a quality summary.
+// (vtkODTMesher), writes it as .vtu and prints the quality summary of its
+// field data. The command line comes from the core's parameter tables
+// (odtmeshOptions.h).
 
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
+
+#include "odtmeshOptions.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -45,53 +49,6 @@
 
 namespace
 {
-const char* const Usage =
-  "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
-  "       odtmesh --help\n"
-  "\n"
-  "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-  "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu.\n"
-  "\n"
-  "options:\n"
-  "  --density GRID.vti     density grid; the mesh is finer where it is high\n"
-  "  --density-array NAME   point array of GRID.vti to use (default: the active\n"
-  "                         scalars, else 'Density', else the first point array)\n"
-  "  --auto-density         compute the density from the surface's local feature\n"
-  "                         size (vtkODTSizingField: finer where the part is thin\n"
-  "                         or detailed); not with --density\n"
-  "  --sizing-dimensions N  --auto-density: grid points per axis (default 64)\n"
-  "  --gradation G          --auto-density: growth rate of the size with distance,\n"
-  "                         > 0 (default 0.4)\n"
-  "  --feature-scale F      --auto-density: size = lfs / F near the surface, > 0\n"
-  "                         (default 1)\n"
-  "  --min-size H           --auto-density: smallest size (default 0: 1% of the\n"
-  "                         bounding-box diagonal)\n"
-  "  --max-size H           --auto-density: largest size (default 0: 15% of the\n"
-  "                         diagonal)\n"
-  "  --min-pole-angle DEG   --auto-density: ignore medial-axis branches whose ball\n"
-  "                         spans less than DEG (100: blunt edges such as a box's\n"
-  "                         right angles are not refined; default 0: off)\n"
-  "  --points N             number of interior points (default 1000)\n"
-  "  --seed S               random seed of the interior points (default 0)\n"
-  "  --optimizer NAME       global (default: L-BFGS + simulated annealing),\n"
-  "                         lbfgs (local L-BFGS only) or avv (the AVV baseline)\n"
-  "  --rounds M             global: number of annealing rounds (default 20)\n"
-  "  --max-iterations K     iterations of the local phase (default 200)\n"
-  "  --sliver-bound DEG     sliver perturbation angle bound (default 15)\n"
-  "  --no-sliver-perturbation   skip the sliver perturbation post-process\n"
-  "  --remesh-boundary      remesh the surface first (near-equilateral triangles\n"
-  "                         following the density, sharp edges kept); for raw\n"
-  "                         CAD/scan surfaces with thin triangles\n"
-  "  --surface-points N     with --remesh-boundary: boundary vertices (default:\n"
-  "                         matched to --points)\n"
-  "  --feature-angle DEG    with --remesh-boundary: sharp-edge angle (default 60)\n"
-  "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
-  "  --history FILE.csv     write the convergence history (one row per iteration)\n"
-  "  -o OUT.vtu             output file (required)\n"
-  "  -h, --help             show this help\n"
-  "\n"
-  "Exit status: 0 on success, 1 on a meshing or I/O error, 2 on a usage error.\n";
-
 struct Failure
 {
   std::string reason;
@@ -163,25 +120,6 @@ public:
   std::string FirstError;
 };
 vtkStandardNewMacro(odtOutputWindow);
-
-// Strict: strtoll/strtod alone would accept " 5", "+5", "-0", "nan" or "5x".
-/// A whole number in [0, INT_MAX], or a real number in [0, `largest`].
-double ParseNumber(const std::string& option, const char* text, bool whole, double largest = 1.0)
-{
-  char* end = nullptr;
-  errno = 0;
-  const double v = whole ? static_cast<double>(std::strtoll(text, &end, 10)) : std::strtod(text, &end);
-  const bool plain = std::isdigit(static_cast<unsigned char>(text[0])) || (!whole && text[0] == '.');
-  if (!plain || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v > (whole ? VTK_INT_MAX : largest))
-  {
-    Fail(option +
-        (whole ? std::string(": expected a whole number from 0 to 2147483647")
-               : ": expected a number from 0 to " + std::to_string(static_cast<int>(largest))) +
-        ", got '" + text + "'",
-      2);
-  }
-  return v;
-}
 
 // Checked up front so that the messages name the file and the system's
 // reason, and so that an unwritable output fails before a long meshing.
@@ -290,179 +228,184 @@ vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
   return count;
 }
 
+/// A one-value field array of the mesher's output (the quality summary and
+/// the run's report are there, as ParaView shows them).
+double FieldValue(vtkFieldData* data, const char* name)
+{
+  vtkDataArray* array = data->GetArray(name);
+  if (!array || array->GetNumberOfTuples() == 0)
+  {
+    Fail(std::string("the mesher's output has no '") + name + "' array");
+  }
+  return array->GetTuple1(0);
+}
+
+std::string FieldString(vtkFieldData* data, const char* name)
+{
+  auto* array = vtkStringArray::SafeDownCast(data->GetAbstractArray(name));
+  return array && array->GetNumberOfValues() > 0 ? array->GetValue(0) : "unknown";
+}
+
+/// The density grid's array: the one asked for, else the active scalars,
+/// else 'Density', else the first point array.
+std::string ChooseDensityArray(vtkImageData* grid, const odtmesh::Options& options)
+{
+  vtkPointData* pd = grid->GetPointData();
+  if (!options.densityArray.empty())
+  {
+    if (!pd->GetArray(options.densityArray.c_str()))
+      Fail("the density grid '" + options.density + "' has no point array '" + options.densityArray + "'");
+    return options.densityArray;
+  }
+  if (pd->GetScalars() && pd->GetScalars()->GetName())
+    return pd->GetScalars()->GetName();
+  if (pd->GetArray("Density"))
+    return "Density";
+  if (pd->GetNumberOfArrays() > 0 && pd->GetArrayName(0))
+    return pd->GetArrayName(0);
+  Fail("the density grid '" + options.density + "' has no point arrays");
+}
+
+void WriteMesh(vtkUnstructuredGrid* mesh, const std::string& path, odtOutputWindow* messages)
+{
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  // Inline binary, never appended: ParaView 5.11 with Debian 12's expat
+  // cannot read appended raw data.
+  writer->SetDataModeToBinary();
+  writer->SetHeaderTypeToUInt64();
+  writer->SetCompressorTypeToZLib();
+  const int written = writer->Write();
+  messages->Check("cannot write '" + path + "': ");
+  if (!written)
+    Fail("cannot write '" + path + "'");
+}
+
+void WriteHistory(vtkAlgorithm* mesher, const std::string& path, odtOutputWindow* messages)
+{
+  vtkNew<vtkDelimitedTextWriter> csv;
+  csv->SetInputConnection(mesher->GetOutputPort(1));
+  csv->SetFileName(path.c_str());
+  csv->SetUseStringDelimiter(false);
+  const int ok = csv->Write();
+  messages->Check("cannot write '" + path + "': ");
+  if (!ok)
+    Fail("cannot write '" + path + "'");
+}
+
+/// What the run made, from the output's field data: the numbers a user then
+/// sees in ParaView.
+void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSizingField* sizing,
+  const std::string& densityArray, double seconds)
+{
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  vtkFieldData* fd = mesh->GetFieldData();
+  vtkDataArray* locked = mesh->GetPointData()->GetArray("BoundaryPoint");
+  vtkIdType boundaryPoints = 0;
+  for (vtkIdType p = 0; locked && p < locked->GetNumberOfTuples(); ++p)
+    boundaryPoints += locked->GetTuple1(p) != 0;
+  const odt::MesherParameters& P = options.mesher;
+  std::printf("input              %s\n", options.surface.c_str());
+  if (!options.density.empty())
+    std::printf("density            %s (array '%s')\n", options.density.c_str(), densityArray.c_str());
+  if (options.autoDensity)
+  {
+    vtkImageData* field = sizing->GetOutput();
+    int dims[3];
+    field->GetDimensions(dims);
+    vtkFieldData* sf = field->GetFieldData();
+    std::printf("density            automatic (sizing field %dx%dx%d, gradation %g, feature scale %g)\n", dims[0],
+      dims[1], dims[2], options.sizing.gradation, options.sizing.featureScale);
+    std::printf("sizing             %.4g .. %.4g (clamps %.4g .. %.4g), %.0f surface samples\n",
+      FieldValue(sf, "MinimumSizing"), FieldValue(sf, "MaximumSizing"), FieldValue(sf, "MinimumSize"),
+      FieldValue(sf, "MaximumSize"), FieldValue(sf, "SurfaceSamples"));
+  }
+  std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
+    static_cast<long long>(CountBoundaryFaces(mesh)), P.remeshBoundary ? " (remeshed)" : "");
+  std::printf("interior points    %d requested\n", P.numberOfInteriorPoints);
+  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
+    FieldValue(fd, "SteinerPoints"));
+  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
+  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
+    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
+  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
+    FieldString(fd, "StopReason").c_str());
+  std::printf("ODT energy         %.6g\n", FieldValue(fd, "ODTEnergy"));
+  std::printf("radius ratio       average %.4f, minimum %.4f\n", FieldValue(fd, "MeanRadiusRatio"),
+    FieldValue(fd, "MinRadiusRatio"));
+  std::printf("dihedral angles    minimum %.2f°, maximum %.2f°\n", FieldValue(fd, "MinDihedralAngle"),
+    FieldValue(fd, "MaxDihedralAngle"));
+  std::printf("min dihedral       %.0f tets < 10°, %.0f tets < 20°\n", FieldValue(fd, "SliversBelow10"),
+    FieldValue(fd, "SliversBelow20"));
+  if (P.sliverPerturbation)
+    std::printf("sliver bound       %g°: %.0f tets below it, %.0f of them locked (all 4 vertices on the boundary)\n",
+      P.sliverAngleBound, FieldValue(fd, "SliversBelowBound"), FieldValue(fd, "LockedSlivers"));
+  else
+    std::printf("sliver bound       perturbation off\n");
+  std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));
+  std::printf("meshing time       %.2f s\n", seconds);
+  std::printf("output file        %s\n", options.output.c_str());
+  if (!options.history.empty())
+    std::printf("history            %s\n", options.history.c_str());
+}
+
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
-  std::string surfacePath, densityPath, densityArray, outPath, historyPath;
-  bool surfacePointsGiven = false, featureAngleGiven = false;
-  vtkNew<vtkODTMesher> mesher;
-  vtkNew<vtkODTSizingField> sizing;
-  bool autoDensity = false;
-  std::string sizingOption; // the first --auto-density tuning option given
-  for (int i = 1; i < argc; ++i)
+  odtmesh::Options options;
+  try
   {
-    const std::string arg = argv[i];
-    const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
-      arg == "--optimizer";
-    const bool sizingNumber = arg == "--sizing-dimensions" || arg == "--gradation" || arg == "--feature-scale" ||
-      arg == "--min-size" || arg == "--max-size" || arg == "--min-pole-angle";
-    const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
-      arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || arg == "--surface-points" ||
-      arg == "--feature-angle" || sizingNumber;
-    if (sizingNumber && sizingOption.empty())
-      sizingOption = arg;
-    if (arg == "-h" || arg == "--help")
-    {
-      std::cout << Usage;
-      return 0;
-    }
-    else if (arg == "--no-sliver-perturbation")
-      mesher->SliverPerturbationOff();
-    else if (arg == "--remesh-boundary")
-      mesher->RemeshBoundaryOn();
-    else if (arg == "--auto-density")
-      autoDensity = true;
-    else if (takesPath || takesNumber)
-    {
-      // "-o --points 5" forgot the file name, but "--points -3" is a bad number.
-      if (i + 1 >= argc || (takesPath && argv[i + 1][0] == '-' && argv[i + 1][1] != '\0'))
-      {
-        Fail("option '" + arg + "' needs a value", 2);
-      }
-      const char* value = argv[++i];
-      if (arg == "-o")
-        outPath = value;
-      else if (arg == "--density")
-        densityPath = value;
-      else if (arg == "--density-array")
-        densityArray = value;
-      else if (arg == "--history")
-        historyPath = value;
-      else if (arg == "--optimizer")
-      {
-        const std::string name = value;
-        if (name == "global")
-          mesher->SetOptimizerToGlobalODT();
-        else if (name == "lbfgs")
-          mesher->SetOptimizerToLBFGS();
-        else if (name == "avv")
-          mesher->SetOptimizerToAVV();
-        else
-          Fail("--optimizer: expected global, lbfgs or avv, got '" + name + "'", 2);
-      }
-      else if (arg == "--rounds")
-        mesher->SetGlobalRounds(ParseNumber(arg, value, true));
-      else if (arg == "--sliver-bound")
-      {
-        const double bound = ParseNumber(arg, value, false, 60.0);
-        if (bound < 1.0)
-          Fail("--sliver-bound: expected a number from 1 to 60, got '" + std::string(value) + "'", 2);
-        mesher->SetSliverAngleBound(bound);
-      }
-      else if (arg == "--surface-points")
-      {
-        surfacePointsGiven = true;
-        const double n = ParseNumber(arg, value, true);
-        if (n < 4)
-          Fail("--surface-points: expected at least 4, got '" + std::string(value) + "'", 2);
-        mesher->SetNumberOfSurfacePoints(static_cast<int>(n));
-      }
-      else if (arg == "--feature-angle")
-      {
-        featureAngleGiven = true;
-        mesher->SetFeatureAngle(ParseNumber(arg, value, false, 180.0));
-      }
-      else if (arg == "--sizing-dimensions")
-      {
-        const int n = static_cast<int>(ParseNumber(arg, value, true));
-        if (n < 2 || n > 1024)
-          Fail("--sizing-dimensions: expected a whole number from 2 to 1024, got '" + std::string(value) + "'", 2);
-        sizing->SetDimensions(n, n, n);
-      }
-      else if (arg == "--gradation" || arg == "--feature-scale")
-      {
-        const double v = ParseNumber(arg, value, false, 100.0);
-        if (!(v > 0.0))
-          Fail(arg + ": expected a positive number, got '" + std::string(value) + "'", 2);
-        if (arg == "--gradation")
-          sizing->SetGradation(v);
-        else
-          sizing->SetFeatureScale(v);
-      }
-      else if (arg == "--min-size")
-        sizing->SetMinimumSize(ParseNumber(arg, value, false, 1e9));
-      else if (arg == "--max-size")
-        sizing->SetMaximumSize(ParseNumber(arg, value, false, 1e9));
-      else if (arg == "--min-pole-angle")
-        sizing->SetMinimumPoleAngle(ParseNumber(arg, value, false, 179.0));
-      else if (arg == "--points")
-        mesher->SetNumberOfInteriorPoints(ParseNumber(arg, value, true));
-      else if (arg == "--seed")
-        mesher->SetRandomSeed(ParseNumber(arg, value, true));
-      else if (arg == "--max-iterations")
-        mesher->SetMaxIterations(ParseNumber(arg, value, true));
-      else
-        mesher->SetGradientTolerance(ParseNumber(arg, value, false));
-    }
-    else if (arg.size() > 1 && arg[0] == '-')
-      Fail("unknown option '" + arg + "' (see odtmesh --help)", 2);
-    else if (!surfacePath.empty())
-      Fail("more than one input surface: '" + surfacePath + "' and '" + arg + "'", 2);
-    else
-      surfacePath = arg;
+    options = odtmesh::ParseCommandLine(argc, argv);
   }
-  if (surfacePath.empty())
-    Fail("no input surface given (see odtmesh --help)", 2);
-  if (outPath.empty())
-    Fail("no output file given: use -o OUT.vtu", 2);
-  if (!densityArray.empty() && densityPath.empty())
-    Fail("--density-array needs --density", 2);
-  if ((surfacePointsGiven || featureAngleGiven) && !mesher->GetRemeshBoundary())
-    Fail(std::string(surfacePointsGiven ? "--surface-points" : "--feature-angle") + " needs --remesh-boundary", 2);
-  if (autoDensity && !densityPath.empty())
-    Fail("--auto-density and --density exclude each other: give one density", 2);
-  if (!sizingOption.empty() && !autoDensity)
-    Fail(sizingOption + " needs --auto-density", 2);
+  catch (const odtmesh::UsageError& e)
+  {
+    Fail(e.message, 2);
+  }
+  if (options.help)
+  {
+    std::cout << odtmesh::Usage();
+    return 0;
+  }
+  if (options.listParameters)
+  {
+    odtmesh::ListParameters(std::cout);
+    return 0;
+  }
 
   // Readers run on their own first, so that their errors name the file.
-  CheckFile(surfacePath, false);
-  CheckFile(outPath, true);
-  if (!historyPath.empty())
-    CheckFile(historyPath, true);
-  vtkSmartPointer<vtkAlgorithm> surface = SurfaceReader(surfacePath);
+  CheckFile(options.surface, false);
+  CheckFile(options.output, true);
+  if (!options.history.empty())
+    CheckFile(options.history, true);
+  vtkSmartPointer<vtkAlgorithm> surface = SurfaceReader(options.surface);
   surface->Update();
-  messages->Check("cannot read '" + surfacePath + "': ");
+  messages->Check("cannot read '" + options.surface + "': ");
+  vtkNew<vtkODTMesher> mesher;
+  mesher->SetCoreParameters(options.mesher);
   mesher->SetInputConnection(surface->GetOutputPort());
 
   vtkNew<vtkXMLImageDataReader> grid;
-  if (!densityPath.empty())
+  std::string densityArray;
+  if (!options.density.empty())
   {
-    CheckFile(densityPath, false);
-    grid->SetFileName(densityPath.c_str());
+    CheckFile(options.density, false);
+    grid->SetFileName(options.density.c_str());
     grid->Update();
-    messages->Check("cannot read '" + densityPath + "': ");
-    vtkPointData* pd = grid->GetOutput()->GetPointData();
-    if (densityArray.empty() && pd->GetScalars() && pd->GetScalars()->GetName())
-      densityArray = pd->GetScalars()->GetName();
-    else if (densityArray.empty() && pd->GetArray("Density"))
-      densityArray = "Density";
-    else if (densityArray.empty() && pd->GetNumberOfArrays() > 0 && pd->GetArrayName(0))
-      densityArray = pd->GetArrayName(0);
-    else if (densityArray.empty())
-      Fail("the density grid '" + densityPath + "' has no point arrays");
-    else if (!pd->GetArray(densityArray.c_str()))
-      Fail("the density grid '" + densityPath + "' has no point array '" + densityArray + "'");
+    messages->Check("cannot read '" + options.density + "': ");
+    densityArray = ChooseDensityArray(grid->GetOutput(), options);
     mesher->SetDensityConnection(grid->GetOutputPort());
     mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
   }
-
-  if (autoDensity)
+  vtkNew<vtkODTSizingField> sizing;
+  sizing->SetCoreParameters(options.sizing);
+  if (options.autoDensity)
   {
     // The sizing field's Density array is its active scalars, which the
     // mesher uses by default.
     sizing->SetInputConnection(surface->GetOutputPort());
     mesher->SetDensityConnection(sizing->GetOutputPort());
   }
-
   if (isatty(fileno(stderr)))
   {
     vtkNew<vtkCallbackCommand> progress;
@@ -470,117 +413,21 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     mesher->AddObserver(vtkCommand::ProgressEvent, progress);
     sizing->AddObserver(vtkCommand::ProgressEvent, progress);
   }
+
   const auto start = std::chrono::steady_clock::now();
   mesher->Update();
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   ClearProgressLine();
   messages->Check("");
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
-  const vtkIdType nt = mesh->GetNumberOfCells();
-  if (nt == 0)
+  if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");
-
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileName(outPath.c_str());
-  // Inline binary, never appended: ParaView 5.11 with Debian 12's expat
-  // cannot read appended raw data.
-  writer->SetDataModeToBinary();
-  writer->SetHeaderTypeToUInt64();
-  writer->SetCompressorTypeToZLib();
-  const int written = writer->Write();
-  messages->Check("cannot write '" + outPath + "': ");
-  if (!written)
-    Fail("cannot write '" + outPath + "'");
-
-  if (!historyPath.empty())
-  {
-    vtkNew<vtkDelimitedTextWriter> csv;
-    csv->SetInputConnection(mesher->GetOutputPort(1));
-    csv->SetFileName(historyPath.c_str());
-    csv->SetUseStringDelimiter(false);
-    const int ok = csv->Write();
-    messages->Check("cannot write '" + historyPath + "': ");
-    if (!ok)
-      Fail("cannot write '" + historyPath + "'");
-  }
-
-  // The summary comes from the output arrays: the numbers a user then sees
-  // in ParaView.
-  vtkDataArray* radius = RequiredArray(mesh->GetCellData(), "RadiusRatio");
-  vtkDataArray* minAngle = RequiredArray(mesh->GetCellData(), "MinDihedralAngle");
-  vtkDataArray* maxAngle = RequiredArray(mesh->GetCellData(), "MaxDihedralAngle");
-  vtkDataArray* volume = RequiredArray(mesh->GetCellData(), "Volume");
-  vtkDataArray* locked = RequiredArray(mesh->GetPointData(), "BoundaryPoint");
-  double sumRadius = 0, minRadius = VTK_DOUBLE_MAX, minDihedral = 180, maxDihedral = 0, total = 0;
-  vtkIdType below10 = 0, below20 = 0, inverted = 0, boundaryPoints = 0;
-  for (vtkIdType c = 0; c < nt; ++c)
-  {
-    sumRadius += radius->GetTuple1(c);
-    minRadius = std::min(minRadius, radius->GetTuple1(c));
-    minDihedral = std::min(minDihedral, minAngle->GetTuple1(c));
-    maxDihedral = std::max(maxDihedral, maxAngle->GetTuple1(c));
-    below10 += minAngle->GetTuple1(c) < 10.0;
-    below20 += minAngle->GetTuple1(c) < 20.0;
-    total += volume->GetTuple1(c);
-    inverted += volume->GetTuple1(c) <= 0.0;
-  }
-  for (vtkIdType p = 0; p < locked->GetNumberOfTuples(); ++p)
-    boundaryPoints += locked->GetTuple1(p) != 0;
-  if (inverted > 0)
+  WriteMesh(mesh, options.output, messages);
+  if (!options.history.empty())
+    WriteHistory(mesher, options.history, messages);
+  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
     std::cerr << "odtmesh: warning: " << inverted << " tetrahedra have a non-positive volume" << std::endl;
-  vtkFieldData* fd = mesh->GetFieldData();
-  auto* reason = vtkStringArray::SafeDownCast(fd->GetAbstractArray("StopReason"));
-  vtkDataArray* steiner = fd->GetArray("SteinerPoints");
-
-  std::printf("input              %s\n", surfacePath.c_str());
-  if (!densityPath.empty())
-    std::printf("density            %s (array '%s')\n", densityPath.c_str(), densityArray.c_str());
-  std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)), mesher->GetRemeshBoundary() ? " (remeshed)" : "");
-  if (autoDensity)
-  {
-    vtkImageData* field = sizing->GetOutput();
-    int dims[3];
-    field->GetDimensions(dims);
-    const auto value = [field](const char* name) {
-      vtkDataArray* a = field->GetFieldData()->GetArray(name);
-      return a && a->GetNumberOfTuples() ? a->GetTuple1(0) : 0.0;
-    };
-    std::printf("density            automatic (sizing field %dx%dx%d, gradation %g, feature scale %g)\n", dims[0],
-      dims[1], dims[2], sizing->GetGradation(), sizing->GetFeatureScale());
-    std::printf("sizing             %.4g .. %.4g (clamps %.4g .. %.4g), %.0f surface samples\n",
-      value("MinimumSizing"), value("MaximumSizing"), value("MinimumSize"), value("MaximumSize"),
-      value("SurfaceSamples"));
-  }
-  std::printf("boundary           %lld vertices, %lld triangles\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)));
-  std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());
-  std::printf("output             %lld vertices, %lld tetrahedra", static_cast<long long>(mesh->GetNumberOfPoints()),
-    static_cast<long long>(nt));
-  std::printf(steiner ? " (%.0f Steiner points)\n" : "\n", steiner ? steiner->GetTuple1(0) : 0.0);
-  auto* optimizer = vtkStringArray::SafeDownCast(fd->GetAbstractArray("Optimizer"));
-  std::printf("optimizer          %s", optimizer ? optimizer->GetValue(0).c_str() : "unknown");
-  std::printf(mesher->GetOptimizer() == vtkODTMesher::GLOBAL_ODT ? ", %.0f of %d rounds accepted\n" : "\n",
-    RequiredArray(fd, "AcceptedRounds")->GetTuple1(0), mesher->GetGlobalRounds());
-  std::printf("iterations         %.0f, stopped: %s\n", RequiredArray(fd, "Iterations")->GetTuple1(0),
-    reason && reason->GetNumberOfValues() > 0 ? reason->GetValue(0).c_str() : "unknown");
-  std::printf("ODT energy         %.6g\n", RequiredArray(fd, "ODTEnergy")->GetTuple1(0));
-  std::printf("radius ratio       average %.4f, minimum %.4f\n", sumRadius / nt, minRadius);
-  std::printf("dihedral angles    minimum %.2f°, maximum %.2f°\n", minDihedral, maxDihedral);
-  std::printf("min dihedral       %lld tets < 10°, %lld tets < 20°\n", static_cast<long long>(below10),
-    static_cast<long long>(below20));
-  if (mesher->GetSliverPerturbation())
-    std::printf("sliver bound       %g°: %.0f tets below it, %.0f of them locked (all 4 vertices on the boundary)\n",
-      mesher->GetSliverAngleBound(), RequiredArray(fd, "SliversBelowBound")->GetTuple1(0),
-      RequiredArray(fd, "LockedSlivers")->GetTuple1(0));
-  else
-    std::printf("sliver bound       perturbation off\n");
-  std::printf("total volume       %.6g\n", total);
-  std::printf("meshing time       %.2f s\n", wall.count());
-  std::printf("output file        %s\n", outPath.c_str());
-  if (!historyPath.empty())
-    std::printf("history            %s\n", historyPath.c_str());
+  PrintReport(options, mesher, sizing, densityArray, wall.count());
   return 0;
 }
 } // namespace

@@ -193,7 +193,7 @@ void TestParameters()
   refused(q, "larger than MaximumSize", "MinimumSize > MaximumSize is refused");
   q = {};
   q.sampleSpacing = -1;
-  refused(q, "spacing", "negative sample spacing is refused");
+  refused(q, "SurfaceSampleSpacing", "negative sample spacing is refused");
   q = {};
   q.featureScale = std::nan("");
   refused(q, "FeatureScale", "NaN FeatureScale is refused");

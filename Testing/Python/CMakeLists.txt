@@ -37,6 +37,14 @@ if (PARAVIEW_EXECUTABLE AND XVFB_RUN_EXECUTABLE)
   set_tests_properties(pv.gui PROPERTIES TIMEOUT 300)
 endif ()
 
+# cli.parameters: the ParaView XML's defaults and domains are the core's
+# parameter tables' (and odtmesh --help documents every flag).
+add_test(NAME cli.parameters
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_parameters.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --plugin-dir ${PROJECT_SOURCE_DIR}/Plugin)
+set_tests_properties(cli.parameters PROPERTIES TIMEOUT 60)
+
 # cli.odtmesh: the command-line program, its output file and its errors.
 add_test(NAME cli.odtmesh
   COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_odtmesh.py

@@ -26,17 +26,8 @@ import time
 
 import numpy as np
 
-failures = []
-
-
-def check(ok, what, detail=""):
-    line = "[%s] %s" % ("PASS" if ok else "FAIL", what)
-    if detail:
-        line += " (%s)" % detail
-    print(line, flush=True)
-    if not ok:
-        failures.append(what)
-    return ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from odt_test_support import check, failures, summary  # noqa: E402
 
 
 GUI_SCRIPT = r'''
@@ -212,11 +203,7 @@ def main():
                   "%.1f%% differ" % (100 * fraction))
             check(colours > 50, "the PNG shows a colour map (> 50 distinct colours)", "%d colours" % colours)
 
-    if failures:
-        print("%d check(s) FAILED" % len(failures))
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":

@@ -33,26 +33,8 @@ from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
 
 VTK_TETRA = 10
-failures = []
-
-
-def check(ok, what, detail=""):
-    line = "[%s] %s" % ("PASS" if ok else "FAIL", what)
-    if detail:
-        line += " (%s)" % detail
-    print(line, flush=True)
-    if not ok:
-        failures.append(what)
-    return ok
-
-
-def run(cmd, timeout=120):
-    print("$ " + " ".join(cmd), flush=True)
-    start = time.monotonic()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
-                       universal_newlines=True)
-    print("  exit %d in %.2f s" % (p.returncode, time.monotonic() - start), flush=True)
-    return p
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from odt_test_support import check, run, summary  # noqa: E402
 
 
 # ---------------------------------------------------------------- helpers
@@ -476,13 +458,7 @@ def main():
     else:
         check(False, "pvpython read-back (skipped: no .vtu from the uniform run)")
 
-    if failures:
-        print("%d check(s) FAILED:" % len(failures))
-        for f in failures:
-            print("  - " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":

@@ -97,7 +97,7 @@ def main():
     args = parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
     check("ODTSurfaceRemesher" in globals(), "the plugin defines ODTSurfaceRemesher in paraview.simple")
-    if failures:
+    if failures():
         return 1
     for name, fn in (("cylinder", test_cylinder), ("cube corners", test_cube_corners),
                      ("bad input", test_bad_input), ("mesher", test_mesher_remesh_boundary)):

@@ -30,6 +30,14 @@ public:
   virtual double UpperBound() const = 0;
 };
 
+/// The default lower bound of a density read from a grid, relative to its
+/// maximum: interpolating cubic B-splines undershoot, and ρ must stay
+/// positive. 1e-6 is a size ratio of 1e-6^(-1/5) ≈ 16 (h ∝ ρ^(-1/5)),
+/// above what the automatic sizing field spans (15).
+constexpr double DefaultDensityFloor = 1e-6;
+/// The range of that bound.
+constexpr double MinimumDensityFloor = 1e-12;
+
 /// ρ ≡ 1.
 class UniformDensity : public DensityField
 {

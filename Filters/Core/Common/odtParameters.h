@@ -67,6 +67,7 @@ struct ParameterRange
   std::string ToString() const
   {
     std::ostringstream s;
+    s.precision(12);
     const auto bound = [&](double b) {
       if (std::isinf(b))
       {
@@ -191,7 +192,7 @@ std::string CheckRanges(const ParameterTable<P>& table, const P& parameters)
   {
     const double v = p.get(parameters);
     const bool whole = p.kind != ParameterKind::Real;
-    if (!p.range.Contains(v) || (whole && v != std::floor(v)))
+    if (!std::isfinite(v) || !p.range.Contains(v) || (whole && v != std::floor(v)))
     {
       std::ostringstream s;
       s << ParameterName(p) << " must be " << (whole ? "a whole number " : "") << "in " << p.range.ToString()

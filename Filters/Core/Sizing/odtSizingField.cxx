@@ -149,47 +149,87 @@ double EstimateSampleCount(const SurfaceMesh& s, double h)
 
 } // namespace
 
+const ParameterTable<SizingFieldParameters>& SizingFieldParameterTable()
+{
+  using P = SizingFieldParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeParameter(&P::featureScale, "FeatureScale", "--feature-scale", K::Real, R::Above(0),
+      "--auto-density: size = lfs / F near the surface"),
+    MakeParameter(&P::gradation, "Gradation", "--gradation", K::Real, R::Above(0),
+      "--auto-density: growth rate of the size with distance"),
+    MakeParameter(&P::minimumSize, "MinimumSize", "--min-size", K::Real, R::AtLeast(0),
+      "--auto-density: smallest size (0: 1% of the bounding-box diagonal)"),
+    MakeParameter(&P::maximumSize, "MaximumSize", "--max-size", K::Real, R::AtLeast(0),
+      "--auto-density: largest size (0: 15% of the diagonal)"),
+    MakeParameter(&P::sampleSpacing, "SurfaceSampleSpacing", "", K::Real, R::AtLeast(0),
+      "spacing of the surface sample (0: the smallest grid spacing)"),
+    MakeParameter(&P::minimumPoleAngle, "MinimumPoleAngle", "--min-pole-angle", K::Real, R::Closed(0, 179),
+      "--auto-density: ignore medial-axis branches whose ball spans less than this angle (degrees; 0: off)"),
+    MakeParameter(&P::dimensions, "Dimensions", "--sizing-dimensions", K::Integer, R::Closed(2, 1024),
+      "--auto-density: grid points per axis"),
+    MakeParameter(&P::gridSpacing, "SampleSpacing", "", K::Real, R::AtLeast(0),
+      "grid spacing along every axis (0: use Dimensions)"),
+    MakeParameter(&P::margin, "Margin", "", K::Real, R::Closed(0, 1),
+      "margin around the bounding box, a fraction of its largest extent"),
+  };
+  return table;
+}
+
 std::string SizingFieldParameters::check() const
 {
-  if (!(this->featureScale > 0.0) || !std::isfinite(this->featureScale))
+  if (std::string why = CheckRanges(SizingFieldParameterTable(), *this); !why.empty())
   {
-    return "FeatureScale must be a positive number (got " + std::to_string(this->featureScale) + ")";
-  }
-  if (!(this->gradation > 0.0) || !std::isfinite(this->gradation))
-  {
-    return "Gradation must be a positive number (got " + std::to_string(this->gradation) + ")";
-  }
-  if (!(this->minimumSize >= 0.0) || !std::isfinite(this->minimumSize))
-  {
-    return "MinimumSize must be positive, or 0 for automatic (got " + std::to_string(this->minimumSize) + ")";
-  }
-  if (!(this->maximumSize >= 0.0) || !std::isfinite(this->maximumSize))
-  {
-    return "MaximumSize must be positive, or 0 for automatic (got " + std::to_string(this->maximumSize) + ")";
+    return why;
   }
   if (this->minimumSize > 0.0 && this->maximumSize > 0.0 && this->minimumSize > this->maximumSize)
   {
     return "MinimumSize (" + std::to_string(this->minimumSize) + ") is larger than MaximumSize (" +
       std::to_string(this->maximumSize) + ")";
   }
-  if (!(this->sampleSpacing >= 0.0) || !std::isfinite(this->sampleSpacing))
-  {
-    return "the surface sample spacing must be positive, or 0 for automatic (got " +
-      std::to_string(this->sampleSpacing) + ")";
-  }
   if (!(this->creaseAngle >= 0.0 && this->creaseAngle <= 180.0))
   {
     return "the crease angle must be in [0, 180] degrees (got " + std::to_string(this->creaseAngle) + ")";
-  }
-  if (!(this->minimumPoleAngle >= 0.0 && this->minimumPoleAngle < 180.0))
-  {
-    return "the minimum pole angle must be in [0, 180) degrees (got " + std::to_string(this->minimumPoleAngle) + ")";
   }
   if (this->maximumSamples < 4)
   {
     return "the maximum number of surface samples must be at least 4";
   }
   return {};
+}
+
+UniformGrid SizingGrid(const double bounds[6], const SizingFieldParameters& parameters, const int dimensions[3])
+{
+  double largest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double margin = parameters.margin * largest;
+  const double spacing = parameters.gridSpacing;
+  UniformGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
+    // A flat bounding box still gets a non-degenerate axis.
+    const double length = std::max(hi - lo, 1e-12 * largest);
+    if (spacing > 0.0)
+    {
+      const double n = std::ceil(length / spacing - 1e-9) + 1.0;
+      grid.dimensions[a] = n > MaximumSizingGridPoints ? static_cast<int>(MaximumSizingGridPoints)
+                                                       : std::max(2, static_cast<int>(n));
+      grid.spacing[a] = spacing;
+      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * spacing;
+    }
+    else
+    {
+      grid.dimensions[a] = std::max(dimensions[a], 2);
+      grid.spacing[a] = length / (grid.dimensions[a] - 1);
+      grid.origin[a] = lo;
+    }
+  }
+  return grid;
 }
 
 SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double creaseAngle)

@@ -93,6 +93,7 @@
 #ifndef odtSizingField_h
 #define odtSizingField_h
 
+#include "odtParameters.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -144,9 +145,21 @@ struct SizingFieldParameters
   /// Default 5,000,000, must be >= 4.
   std::size_t maximumSamples = 5000000;
 
+  /// The grid (see SizingGrid): points per axis when gridSpacing is 0.
+  /// Default 64, range [2, 1024].
+  int dimensions = 64;
+  /// The grid spacing along every axis; 0 (default) uses `dimensions`.
+  /// Range [0, ∞).
+  double gridSpacing = 0.0;
+  /// Margin added to the bounding box on each side, as a fraction of its
+  /// largest extent. Default 0.05, range [0, 1].
+  double margin = 0.05;
+
   /// Empty when the parameters are valid, else a one-line reason.
   std::string check() const;
 };
+
+
 
 /// The dense surface sample and its local feature size.
 struct SurfaceSamples
@@ -176,6 +189,20 @@ struct UniformGrid
     return origin + Vec3(i * spacing[0], j * spacing[1], k * spacing[2]);
   }
 };
+
+/// The user-visible parameters of SizingFieldParameters (odtParameters.h).
+const ParameterTable<SizingFieldParameters>& SizingFieldParameterTable();
+
+/// Grids above this many points are refused (memory: about 50 bytes a point).
+constexpr double MaximumSizingGridPoints = 5e7;
+
+/**
+ * The sizing grid over `bounds` (xmin, xmax, ymin, ...) grown by margin ×
+ * the largest extent: `dimensions[a]` points along axis a, or, when
+ * parameters.gridSpacing > 0, that spacing along every axis, centred.
+ * Callers check its size against MaximumSizingGridPoints.
+ */
+UniformGrid SizingGrid(const double bounds[6], const SizingFieldParameters& parameters, const int dimensions[3]);
 
 /// Wall-clock seconds of each stage.
 struct SizingTimings

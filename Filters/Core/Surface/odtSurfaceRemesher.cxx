@@ -1333,20 +1333,30 @@ private:
 
 } // namespace
 
+const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
+{
+  using P = SurfaceRemeshParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeParameter(&P::numberOfPoints, "NumberOfSurfacePoints", "", K::Integer, R::AtLeast(4),
+      "target number of output vertices (when TargetEdgeLength is 0)"),
+    MakeParameter(&P::targetEdgeLength, "TargetEdgeLength", "", K::Real, R::AtLeast(0),
+      "target edge length where the density is largest (0: from NumberOfSurfacePoints)"),
+    MakeParameter(&P::featureAngle, "FeatureAngle", "", K::Real, R::Closed(0, 180), "sharp-edge angle, degrees"),
+    MakeParameter(&P::iterations, "NumberOfIterations", "", K::Integer, R::AtLeast(1),
+      "split / collapse / flip / relax iterations"),
+    MakeParameter(&P::relaxationSteps, "RelaxationSteps", "", K::Integer, R::AtLeast(1),
+      "Lloyd relaxation sweeps per iteration"),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
+      "lower bound of the density, relative to its maximum"),
+  };
+  return table;
+}
+
 std::string SurfaceRemeshParameters::check() const
 {
-  std::ostringstream why;
-  if (!(this->targetEdgeLength > 0.0) && this->numberOfPoints < 4)
-    why << "the number of surface points must be at least 4 (got " << this->numberOfPoints << ")";
-  else if (!std::isfinite(this->targetEdgeLength) || this->targetEdgeLength < 0.0)
-    why << "the target edge length must be finite and non-negative (got " << this->targetEdgeLength << ")";
-  else if (!(this->featureAngle >= 0.0 && this->featureAngle <= 180.0))
-    why << "the feature angle must be in [0, 180] degrees (got " << this->featureAngle << ")";
-  else if (this->iterations < 1)
-    why << "the number of remeshing iterations must be at least 1 (got " << this->iterations << ")";
-  else if (this->relaxationSteps < 1)
-    why << "the number of relaxation steps must be at least 1 (got " << this->relaxationSteps << ")";
-  return why.str();
+  return CheckRanges(SurfaceRemeshParameterTable(), *this);
 }
 
 std::vector<double> TriangleMinAngles(const SurfaceMesh& surface)

@@ -60,6 +60,7 @@
 #define odtSurfaceRemesher_h
 
 #include "odtDensity.h"
+#include "odtParameters.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -82,10 +83,16 @@ struct SurfaceRemeshParameters
   int iterations = 10;
   /// Lloyd relaxation sweeps per iteration (≥ 1; 5).
   int relaxationSteps = 5;
+  /// Pipeline (the VTK layer's density grid): ρ_s is raised to at least
+  /// densityFloor × max ρ_s. Default DefaultDensityFloor, range [1e-12, 1].
+  double densityFloor = DefaultDensityFloor;
 
   /// Empty when valid, otherwise what is wrong.
   std::string check() const;
 };
+
+/// The user-visible parameters of SurfaceRemeshParameters (odtParameters.h).
+const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable();
 
 /// Triangle angle statistics, in degrees.
 struct TriangleAngleSummary

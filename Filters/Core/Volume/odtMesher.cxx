@@ -71,7 +71,7 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "with --remesh-boundary: boundary vertices (0: matched to --points)"),
     MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
       "with --remesh-boundary: sharp-edge angle, degrees"),
-    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(1e-12, 1),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
   };
   return table;

@@ -115,8 +115,9 @@ struct MesherParameters
   /// [0, 180].
   double featureAngle = 60.0;
   /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
-  /// undershoot; ρ must stay positive). Default 1e-6, range [1e-12, 1].
-  double densityFloor = 1e-6;
+  /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
+  /// range [1e-12, 1].
+  double densityFloor = DefaultDensityFloor;
 
   /// Empty when usable, else the reason.
   std::string check() const;

@@ -27,7 +27,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
   SurfaceRemeshParameters remesh;
   remesh.featureAngle = parameters.featureAngle;
   remesh.numberOfPoints = parameters.numberOfSurfacePoints > 0
-    ? std::max(MinimumSurfacePoints, parameters.numberOfSurfacePoints)
+    ? parameters.numberOfSurfacePoints
     : MatchingSurfacePoints(result.boundary, density, std::max(1, parameters.numberOfInteriorPoints));
   if (remesh.numberOfPoints <= 0)
   {
@@ -35,6 +35,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
                    "volume; set NumberOfSurfacePoints explicitly.";
     return false;
   }
+  remesh.numberOfPoints = std::max(MinimumSurfacePoints, remesh.numberOfPoints);
   PartVisitor progress(visitor, 0.0, RemeshShare);
   result.remeshing = RemeshSurface(result.boundary, rhoS, remesh, &progress);
   if (result.remeshing.aborted)
