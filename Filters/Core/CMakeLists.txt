@@ -28,6 +28,7 @@ add_library(odtcore STATIC
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
+  Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
   Volume/odtSizeControl.cxx
   Volume/odtSliverPerturbation.cxx)

@@ -68,28 +68,11 @@ DomainSample SampleDomain(const SurfaceMesh& boundary, int count)
   return sample;
 }
 
-std::string SizeParameters::check() const
-{
-  if (this->numberOfInteriorPoints < 0)
-  {
-    return "the number of interior points must be non-negative";
-  }
-  if (!(std::isfinite(this->targetEdgeLength) && this->targetEdgeLength >= 0.0))
-  {
-    return "the target edge length must be finite and non-negative (0: use the number of interior points)";
-  }
-  if (!(std::isfinite(this->maximumEdgeLength) && this->maximumEdgeLength >= 0.0))
-  {
-    return "the maximum edge length must be finite and non-negative (0: no maximum)";
-  }
-  return {};
-}
-
 SizePlan PlanSizes(const DomainSample& sample, const SurfaceMesh& boundary, const DensityField& density,
-  const SizeParameters& size, int numberOfBoundaryPoints)
+  const MesherParameters& size, int numberOfBoundaryPoints)
 {
   SizePlan plan;
-  plan.error = !sample.error.empty() ? sample.error : size.check();
+  plan.error = sample.error;
   if (!plan.error.empty())
   {
     return plan;

@@ -34,6 +34,7 @@
 #define odtSizeControl_h
 
 #include "odtDensity.h"
+#include "odtMesher.h"
 #include "odtTypes.h"
 
 #include <string>
@@ -65,22 +66,7 @@ struct DomainSample
 /// tetrahedralisation of the boundary alone.
 DomainSample SampleDomain(const SurfaceMesh& boundary, int count = 20000);
 
-/// What the user asks for (normalised units).
-struct SizeParameters
-{
-  /// Interior points when targetEdgeLength is 0. Default 1000, range [0, ∞).
-  int numberOfInteriorPoints = 1000;
-  /// h₀, the edge length where the density is largest; 0 (default) means
-  /// "follow numberOfInteriorPoints". Range [0, ∞).
-  double targetEdgeLength = 0.0;
-  /// H, the largest edge length wanted; 0 (default) means no cap. Range [0, ∞).
-  double maximumEdgeLength = 0.0;
-
-  /// Empty when usable, else the reason.
-  std::string check() const;
-};
-
-/// What follows from SizeParameters for one domain and density.
+/// What follows from the size parameters for one domain and density.
 struct SizePlan
 {
   std::string error; ///< empty on success
@@ -102,11 +88,13 @@ struct SizePlan
 /**
  * The interior point count, h₀ and the density floor for the domain of
  * `domain` (SampleDomain of `boundary`, normalised and validated) with
- * density ρ and the user's `size`, when the mesh will have
+ * density ρ and the sizes of `parameters` (numberOfInteriorPoints,
+ * targetEdgeLength, maximumEdgeLength, in the boundary's coordinates, as
+ * checked by MesherParameters::check()), when the mesh will have
  * `numberOfBoundaryPoints` boundary vertices. See the file comment.
  */
 SizePlan PlanSizes(const DomainSample& domain, const SurfaceMesh& boundary, const DensityField& density,
-  const SizeParameters& size, int numberOfBoundaryPoints);
+  const MesherParameters& parameters, int numberOfBoundaryPoints);
 
 /**
  * The remesher's edge length scale (SurfaceRemeshParameters::

@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtPipeline.h"
+
+#include "odtConstants.h"
+#include "odtSizeControl.h"
+#include "odtSurfaceCheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace odt
+{
+
+namespace
+{
+/// The boundary remeshing's share of the progress bar.
+constexpr double RemeshShare = 0.1;
+/// The fewest vertices a closed triangle surface has (a tetrahedron).
+constexpr int MinimumSurfacePoints = 4;
+
+/// Replaces result.boundary by its remeshing at `surfacePoints` vertices,
+/// or at the size of `plan` when surfacePoints is 0; false when there is no
+/// mesh to make (error, or aborted).
+bool RemeshBoundary(PipelineResult& result, const DensityField& density, const DensityField* surfaceDensity,
+  const MesherParameters& parameters, const SizePlan& plan, int surfacePoints, Visitor* visitor)
+{
+  const PowerDensity fromVolume(density, SurfaceDensityExponent);
+  // A given surface density gets the cap too, at its own exponent.
+  const FlooredDensity givenCapped(
+    surfaceDensity ? *surfaceDensity : density, std::pow(plan.densityFloor, SurfaceDensityExponent));
+  const DensityField& rhoS = surfaceDensity ? static_cast<const DensityField&>(givenCapped) : fromVolume;
+  SurfaceRemeshParameters remesh;
+  remesh.featureAngle = parameters.featureAngle;
+  remesh.numberOfPoints = std::max(MinimumSurfacePoints, surfacePoints);
+  if (surfacePoints == 0)
+  {
+    remesh.targetEdgeLength = SurfaceEdgeLengthScale(plan, rhoS);
+  }
+  PartVisitor progress(visitor, 0.0, RemeshShare);
+  result.remeshing = RemeshSurface(result.boundary, rhoS, remesh, &progress);
+  if (result.remeshing.aborted)
+  {
+    result.abortedWhileRemeshing = true;
+    return false;
+  }
+  if (!result.remeshing.error.empty())
+  {
+    result.error = "Boundary remeshing failed: " + result.remeshing.error;
+    return false;
+  }
+  result.boundary = result.remeshing.surface;
+  result.boundarySource = result.remeshing.sourceVertex;
+  result.boundaryRemeshed = true;
+  return true;
+}
+
+/**
+ * The sizes (odtSizeControl.h) and the boundary vertex count the remeshing
+ * aims at (0: the plan's edge length), before the remeshing. The plan needs
+ * the boundary vertex count: the input's when it is kept, the one matched
+ * to the interior in count mode. Without a target or a cap the plan is only
+ * reported, and a domain that cannot be sampled is left to the mesher to
+ * report.
+ */
+bool PlanBeforeRemeshing(PipelineResult& result, const DomainSample& domain, const DensityField& density,
+  const MesherParameters& parameters, int& surfacePoints)
+{
+  const bool sized = parameters.targetEdgeLength > 0.0 || parameters.maximumEdgeLength > 0.0;
+  const int keptPoints = static_cast<int>(result.boundary.points.size());
+  SizePlan& plan = result.sizes;
+  plan = PlanSizes(domain, result.boundary, density, parameters, parameters.remeshBoundary ? 0 : keptPoints);
+  if (!plan.error.empty())
+  {
+    if (sized)
+    {
+      result.error = "Cannot size the mesh: " + plan.error;
+      return false;
+    }
+    plan = SizePlan();
+    plan.numberOfInteriorPoints = parameters.numberOfInteriorPoints;
+  }
+  surfacePoints = parameters.numberOfSurfacePoints;
+  if (parameters.remeshBoundary && surfacePoints == 0 && !(parameters.targetEdgeLength > 0.0))
+  {
+    const FlooredDensity capped(density, plan.densityFloor);
+    surfacePoints = MatchingSurfacePoints(domain, result.boundary, capped, std::max(1, plan.numberOfInteriorPoints));
+    if (surfacePoints <= 0)
+    {
+      result.error = "Boundary remeshing failed: the input surface could not be tetrahedralised to measure its "
+                     "volume; set NumberOfSurfacePoints explicitly.";
+      return false;
+    }
+    if (plan.error.empty() && domain.error.empty())
+    {
+      plan = PlanSizes(domain, result.boundary, density, parameters, surfacePoints);
+    }
+  }
+  return true;
+}
+} // namespace
+
+PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
+  const DensityField* surfaceDensity, const MesherParameters& parameters, Visitor* visitor)
+{
+  PipelineResult result;
+  if (const std::string why = parameters.check(); !why.empty())
+  {
+    result.error = "Invalid parameters: " + why;
+    return result;
+  }
+  result.boundary = surface;
+  const SurfaceReport report = CheckAndRepairSurface(result.boundary);
+  if (!report.ok)
+  {
+    result.error = "Invalid boundary surface: " + report.message;
+    return result;
+  }
+  result.warnings = report.warnings;
+  result.boundarySource.resize(result.boundary.points.size());
+  std::iota(result.boundarySource.begin(), result.boundarySource.end(), 0);
+  const DomainSample domain = SampleDomain(result.boundary);
+  int surfacePoints = 0;
+  if (!PlanBeforeRemeshing(result, domain, density, parameters, surfacePoints))
+  {
+    return result;
+  }
+  // With a cap the density is raised to the cap's (FlooredDensity); a floor
+  // of 0 leaves it as it is.
+  const FlooredDensity sized(density, result.sizes.densityFloor);
+  if (parameters.remeshBoundary &&
+    !RemeshBoundary(result, sized, surfaceDensity, parameters, result.sizes, surfacePoints, visitor))
+  {
+    return result;
+  }
+  if (parameters.remeshBoundary && parameters.targetEdgeLength > 0.0)
+  {
+    // The interior count for the boundary the remesher made.
+    result.sizes = PlanSizes(domain, result.boundary, density, parameters, static_cast<int>(result.boundary.points.size()));
+  }
+  if (!result.sizes.warning.empty())
+  {
+    result.warnings.push_back(result.sizes.warning);
+  }
+  result.boundaryAngles = SummarizeTriangleAngles(result.boundary);
+  const double start = parameters.remeshBoundary ? RemeshShare : 0.0;
+  PartVisitor meshing(visitor, start, 1.0 - start);
+  MesherParameters sizedParameters = parameters;
+  sizedParameters.numberOfInteriorPoints = result.sizes.numberOfInteriorPoints;
+  GenerateMesh(result.boundary, sized, sizedParameters, result.mesher, &meshing);
+  if (!result.mesher.error.empty())
+  {
+    result.error = "Mesh generation failed: " + result.mesher.error;
+  }
+  return result;
+}
+
+} // namespace odt
