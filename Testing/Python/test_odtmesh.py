@@ -381,7 +381,7 @@ def test_errors(args, tmp):
          "exclude each other"),
         ("--points with --edge-length", [cube, "--points", "100", "--edge-length", "0.3", "-o", out], 2,
          "--edge-length"),
-        ("--edge-length 0", [cube, "--edge-length", "0", "-o", out], 2, "--edge-length"),
+        ("--edge-length -0.5", [cube, "--edge-length", "-0.5", "-o", out], 2, "--edge-length"),
         ("--max-edge-length -1", [cube, "--max-edge-length", "-1", "-o", out], 2, "--max-edge-length"),
         ("open surface, remeshed", [open_vtp, "--remesh-boundary", "-o", out], 1, "open surface"),
         ("--auto-density with --density", [cube, "--auto-density", "--density",

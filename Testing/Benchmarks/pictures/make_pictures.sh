@@ -5,7 +5,7 @@
 #
 #   bash Testing/Benchmarks/pictures/make_pictures.sh
 #
-# Meshes Data/cube.vtp (odtmesh --points 6607 --seed 0: 9009 vertices, global
+# Meshes Data/cube.vtp (odtmesh --keep-boundary --points 6607 --seed 0: 9009 vertices, global
 # ODT with its default sliver perturbation, ~1 min) and Data/lshape.vtp
 # (--points 3000, ~40 s), then TetGen's quality mesher (tetgen -pq1.414a<V>)
 # on the same surfaces, with V searched so that TetGen's vertex count is close
@@ -62,8 +62,10 @@ run_odt() {
     echo "== $shape: reusing $WORK/${shape}_odt.vtu"
     return
   fi
-  echo "== $shape: odtmesh --points $points --seed 0 (global ODT, sliver perturbation on)"
-  "$ODTMESH" "$DATA/$shape.vtp" --points "$points" --seed 0 \
+  # The input's boundary kept, as in the pictures' captions (9009 vertices
+  # on the cube: its 2402 boundary vertices plus 6607).
+  echo "== $shape: odtmesh --keep-boundary --points $points --seed 0 (global ODT, sliver perturbation on)"
+  "$ODTMESH" "$DATA/$shape.vtp" --keep-boundary --points "$points" --seed 0 \
     --history "$WORK/${shape}_odt.csv" -o "$WORK/${shape}_odt.vtu" > "$WORK/${shape}_odt.log"
   grep -E "^(output|optimizer|iterations|radius ratio|dihedral angles|meshing time)" \
     "$WORK/${shape}_odt.log" | sed 's/^/   /'

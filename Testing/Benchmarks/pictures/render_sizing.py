@@ -137,6 +137,8 @@ def main(argv):
 
     # --- the graded mesh
     mesher = ODTMesher(Input=surface, Density=sizing)
+    mesher.DensityArray = ["POINTS", "Density"]
+    mesher.RemeshBoundary = 0  # the README's picture: the sizing field alone grades the mesh
     mesher.NumberOfInteriorPoints = args.points
     mesher.Optimizer = "LBFGS"
     mesher.MaxIterations = args.iterations
