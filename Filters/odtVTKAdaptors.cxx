@@ -156,6 +156,12 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   return true;
 }
 
+namespace
+{
+/// The array name ParaView's array properties hold when nothing was chosen.
+constexpr const char* ParaViewUnsetArrayName = "0";
+}
+
 vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error)
 {
   vtkPointData* pd = grid->GetPointData();
@@ -169,7 +175,12 @@ vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, 
   const char* name = selection && selection->Has(vtkDataObject::FIELD_NAME())
     ? selection->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  if (name && *name)
+  // ParaView leaves the name at "0" when the density input had not run yet
+  // when the filter was created (its array domain knew no arrays then): no
+  // choice was made, so the default applies, unless the grid really has an
+  // array called "0".
+  const bool unchosen = !name || !*name || (std::string(name) == ParaViewUnsetArrayName && !pd->GetArray(name));
+  if (!unchosen)
   {
     if (selection->Has(vtkDataObject::FIELD_ASSOCIATION()) &&
       selection->Get(vtkDataObject::FIELD_ASSOCIATION()) != vtkDataObject::FIELD_ASSOCIATION_POINTS)
@@ -181,9 +192,8 @@ vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, 
     if (!named)
     {
       error = std::string("The density grid (port 1) has no point array '") + name + "' (" + available +
-        "). Select one (SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name); in "
-        "ParaView the Density Array property, which is '0' when the density input had not run yet when the "
-        "filter was created).";
+        "): select one of those (Density Array; SetInputArrayToProcess(0, 1, 0, "
+        "vtkDataObject::FIELD_ASSOCIATION_POINTS, name)).";
     }
     return named;
   }

@@ -99,10 +99,11 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
  * point data whatever input port the selection records (ParaView's array
  * properties record port 0 unless told otherwise, which made the filters
  * read the surface's arrays, find nothing and silently fall back to the
- * grid's active scalars). No name: the grid's active point scalars. A name
- * the grid does not have, a non-point association, or no active scalars
- * when no name is given: nullptr with `error` saying so and listing the
- * grid's point arrays.
+ * grid's active scalars). No name (or ParaView's "0", which its array
+ * properties hold when nothing was chosen because the input had not run
+ * yet): the grid's active point scalars. A name the grid does not have, a
+ * non-point association, or no active scalars when no name is given:
+ * nullptr with `error` saying so and listing the grid's point arrays.
  */
 vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error);
 

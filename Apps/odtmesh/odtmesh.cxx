@@ -322,7 +322,8 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
       FieldValue(sf, "MaximumSize"), FieldValue(sf, "SurfaceSamples"));
   }
   std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)), P.remeshBoundary ? " (remeshed)" : "");
+    static_cast<long long>(CountBoundaryFaces(mesh)),
+    FieldValue(fd, "BoundaryRemeshed") != 0.0 ? " (remeshed)" : (P.remeshBoundary ? " (kept: see the warning)" : ""));
   const double interior = FieldValue(fd, "InteriorPoints");
   if (P.targetEdgeLength > 0.0)
     std::printf("interior points    %.0f (for edge length %g)\n", interior, P.targetEdgeLength);

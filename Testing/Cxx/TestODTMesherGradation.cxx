@@ -48,20 +48,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  std::set<std::pair<vtkIdType, vtkIdType>> edges;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, n, ids);
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        edges.insert({ std::min(ids[i], ids[j]), std::max(ids[i], ids[j]) });
-      }
-    }
-  }
+  const std::set<std::pair<vtkIdType, vtkIdType>> edges = odttest::UniqueEdges(mesh);
   double sumHigh = 0, sumLow = 0, rhoHigh = 0, rhoLow = 0;
   int nHigh = 0, nLow = 0;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -8,7 +8,9 @@
 // each region's tets add up to that body's volume; some components come
 // inside out and are repaired with a warning. The cube with two cavities
 // also in the default mode (boundary remeshed): every component remeshed,
-// closed, on the input. Crossing components are refused with a clear error.
+// closed, on the input. A shell too thin for the remesher falls back to the
+// input triangles with a warning. Crossing components are refused with a
+// clear error.
 #include "odtTestShapes.h"
 #include "odtVTKTestUtilities.h"
 #include "vtkFieldData.h"
@@ -156,6 +158,39 @@ int main(int, char*[])
     Check(b.maxDistance <= 1e-12, "every boundary vertex is on the input surface (1e-12)");
     Check(std::abs(c.volume - holes.regionVolumes[0]) <= 1e-9 * holes.regionVolumes[0],
       "the volume is the cube's minus the cavities' (1e-9: flat faces, corners and edges kept)");
+  }
+
+  std::printf("--- a thin spherical shell (gap 1e-3 of the radius), default mode\n");
+  {
+    // The remesher cannot separate sheets closer than its edge length: the
+    // remeshed spheres cross each other. The input triangles are kept, with
+    // a warning, instead of no mesh. (No interior points: sampling inside so
+    // thin a shell is not what this checks.)
+    odt::SurfaceMesh thin;
+    AddComponent(thin, Icosphere(2, 1.0));
+    AddComponent(thin, Icosphere(2, 0.999), odt::Vec3::Zero(), true);
+    vtkSmartPointer<vtkPolyData> surface = odttest::ToPolyData(thin);
+    vtkNew<vtkODTMesher> mesher;
+    mesher->SetInputData(surface);
+    mesher->SetNumberOfInteriorPoints(0);
+    mesher->SetNumberOfSurfacePoints(60);
+    mesher->SliverPerturbationOff();
+    vtkNew<odttest::MessageCatcher> catcher;
+    mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+    mesher->AddObserver(vtkCommand::WarningEvent, catcher);
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
+    vtkDataArray* remeshed = mesh->GetFieldData()->GetArray("BoundaryRemeshed");
+    const double expected = Volume(Icosphere(2, 1.0)) - Volume(Icosphere(2, 0.999));
+    std::printf("  %lld tets, volume %.9f (expected %.9f)\n", static_cast<long long>(mesh->GetNumberOfCells()),
+      c.volume, expected);
+    Check(catcher->Errors.empty() && catcher->Warnings.find("the input triangles are kept") != std::string::npos,
+      "no error; a warning that the remeshing failed and the input triangles are kept");
+    Check(mesh->GetNumberOfCells() > 0 && c.nonPositive == 0 && c.boundaryIsInput && remeshed &&
+        remeshed->GetTuple1(0) == 0.0,
+      "a valid mesh bounded by the input triangles, BoundaryRemeshed = 0");
+    Check(std::abs(c.volume - expected) <= 1e-9 * expected, "the shell's volume (1e-9 relative)");
   }
 
   std::printf("--- bad input: two spheres crossing each other\n");

@@ -34,23 +34,9 @@ struct Edges
 
 Edges MeshEdges(vtkUnstructuredGrid* mesh)
 {
-  std::set<std::pair<vtkIdType, vtkIdType>> unique;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, n, ids);
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        unique.insert(std::minmax(ids[i], ids[j]));
-      }
-    }
-  }
   vtkDataArray* rho = mesh->GetPointData()->GetArray("Density");
   Edges e;
-  for (const auto& [a, b] : unique)
+  for (const auto& [a, b] : odttest::UniqueEdges(mesh))
   {
     double p[3], q[3];
     mesh->GetPoint(a, p);

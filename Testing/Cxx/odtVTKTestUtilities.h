@@ -226,6 +226,26 @@ inline vtkSmartPointer<vtkPolyData> WithoutFirstTriangle(vtkPolyData* closed)
   return open;
 }
 
+/// The edges of a tet mesh, each once, as (smaller id, larger id).
+inline std::set<std::pair<vtkIdType, vtkIdType>> UniqueEdges(vtkUnstructuredGrid* mesh)
+{
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        edges.insert(std::minmax(ids[i], ids[j]));
+      }
+    }
+  }
+  return edges;
+}
+
 /// A core surface (odtTestShapes.h) as vtkPolyData, points and triangles in order.
 inline vtkSmartPointer<vtkPolyData> ToPolyData(const odt::SurfaceMesh& s)
 {

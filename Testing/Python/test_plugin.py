@@ -209,6 +209,18 @@ def errors_of(proxy):
     return errors
 
 
+def expect_unknown_array(proxy, what):
+    """DensityArray names an array the grid does not have: an error naming it, an empty output."""
+    proxy.DensityArray = ["POINTS", "NoSuchArray"]
+    errors = errors_of(proxy)
+    out = fetch(proxy)
+    text = " ".join(" | ".join(errors).split())
+    check(out.GetNumberOfPoints() == 0 and "no point array 'NoSuchArray'" in text,
+          "%s, DensityArray NoSuchArray: an error naming the array and an empty output" % what,
+          "%d points; %s" % (out.GetNumberOfPoints(), text[-160:]))
+    Delete(proxy)
+
+
 def test_density_array(reader, data):
     print("--- the Density Array choice is honoured: a grid whose active scalars are not the density")
     fig8 = XMLImageDataReader(FileName=[os.path.join(data, "cube_fig8_density.vti")])
@@ -238,15 +250,23 @@ def test_density_array(reader, data):
     check(flat is not None and abs(flat[0] - 1) < 1e-9 and abs(flat[1] - 1) < 1e-9,
           "DensityArray Flat: the mesh's Density is 1 everywhere (1e-9)", "range %s" % (flat,))
 
-    m = mesher(reader, points=150, iterations=10, density=grid)
-    m.DensityArray = ["POINTS", "NoSuchArray"]
-    errors = errors_of(m)
+    # A density input that has not run when the mesher is made: ParaView
+    # leaves the choice at its placeholder, which means the active scalars.
+    fresh = Calculator(Input=Calculator(Input=fig8, ResultArrayName="Graded", Function="exp(2*coordsX)"),
+                       ResultArrayName="Flat", Function="1 + 0*Graded")
+    m = ODTMesher(Input=reader, Density=fresh)
+    m.RemeshBoundary = 0
+    m.NumberOfInteriorPoints = 150
+    m.MaxIterations = 10
+    unset = list(m.DensityArray)
     mesh = fetch(m)
-    text = " ".join(" | ".join(errors).split())
-    check(mesh.GetNumberOfCells() == 0 and "no point array 'NoSuchArray'" in text,
-          "DensityArray NoSuchArray: an error naming the array and an empty output",
-          "%d cells; %s" % (mesh.GetNumberOfCells(), text[-160:]))
+    r = density_range(mesh)
+    check(mesh.GetNumberOfCells() > 0 and r is not None and abs(r[0] - 1) < 1e-9 and abs(r[1] - 1) < 1e-9,
+          "no choice made (ParaView's placeholder %r): the active scalars Flat are used" % (unset,),
+          "%d cells, Density range %s" % (mesh.GetNumberOfCells(), r))
     Delete(m)
+
+    expect_unknown_array(mesher(reader, points=150, iterations=10, density=grid), "ODTMesher")
 
     mean_x = {}
     for name in ("Graded", "Flat"):
@@ -260,15 +280,7 @@ def test_density_array(reader, data):
     check(mean_x["Graded"] > mean_x["Flat"] + 0.1,
           "ODTSurfaceRemesher: DensityArray Graded moves the vertices to large x, Flat does not (mean x > +0.1)",
           "mean x: Graded %.3f, Flat %.3f" % (mean_x["Graded"], mean_x["Flat"]))
-    r = ODTSurfaceRemesher(Input=reader, Density=grid)
-    r.DensityArray = ["POINTS", "NoSuchArray"]
-    errors = errors_of(r)
-    out = fetch(r)
-    text = " ".join(" | ".join(errors).split())
-    check(out.GetNumberOfPoints() == 0 and "no point array 'NoSuchArray'" in text,
-          "ODTSurfaceRemesher DensityArray NoSuchArray: an error naming the array and an empty output",
-          "%d points; %s" % (out.GetNumberOfPoints(), text[-160:]))
-    Delete(r)
+    expect_unknown_array(ODTSurfaceRemesher(Input=reader, Density=grid), "ODTSurfaceRemesher")
     Delete(grid)
     Delete(graded)
 

@@ -131,11 +131,20 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   if (parameters.remeshBoundary &&
     !RemeshBoundary(result, sized, surfaceDensity, parameters, result.sizes, surfacePoints, visitor))
   {
-    return result;
+    if (result.abortedWhileRemeshing)
+    {
+      return result;
+    }
+    // The remesher could not make a valid surface at this size (on scans:
+    // details finer than the edge length that three local refinements do
+    // not resolve). The input triangles still bound a valid mesh: keep them,
+    // as RemeshBoundary off would, and say so, rather than give no mesh.
+    result.warnings.push_back(result.error + "; the input triangles are kept as the boundary instead");
+    result.error.clear();
   }
   if (parameters.remeshBoundary && parameters.targetEdgeLength > 0.0)
   {
-    // The interior count for the boundary the remesher made.
+    // The interior count for the boundary the mesh has.
     result.sizes = PlanSizes(domain, result.boundary, density, parameters, static_cast<int>(result.boundary.points.size()));
   }
   if (!result.sizes.warning.empty())

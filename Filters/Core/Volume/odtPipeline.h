@@ -62,7 +62,9 @@ struct PipelineResult
  * orientation, checked and repaired here) with volume density `density`.
  * With parameters.remeshBoundary the surface is remeshed first, with surface
  * density `surfaceDensity` when given, else ρ^(4/5) of `density` (the
- * surface density that matches it). `visitor` may be null. Never throws.
+ * surface density that matches it); when the remesher fails, the input
+ * triangles are kept (boundaryRemeshed false) with a warning saying why.
+ * `visitor` may be null. Never throws.
  */
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
   const DensityField* surfaceDensity, const MesherParameters& parameters, Visitor* visitor = nullptr);
