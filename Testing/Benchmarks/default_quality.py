@@ -24,7 +24,9 @@ locked slivers, the time of the filter, and the time of one vtkDelaunay3D of
 the same points in the same process (the peer: timings on a shared machine
 are noisy, the ratio less so). The targets of issue 12: no tet with a free
 vertex below 15°, average radius ratio >= 0.87. A run that fails is reported
-with its error message. Runs one mesher at a time.
+with its error message; a default run whose remeshing failed (the mesher
+then keeps the input triangles, with a warning) is marked. Runs one mesher
+at a time.
 """
 import argparse
 import csv
@@ -160,6 +162,7 @@ def run(name, proxy, mode):
         "free_below15": int(field(mesh, "SliversBelowBound") - field(mesh, "LockedSlivers")),
         "locked": int(field(mesh, "LockedSlivers")),
         "peer_seconds": delaunay_seconds(mesh),
+        "remeshed": int(field(mesh, "BoundaryRemeshed")),
     })
     Delete(m)
     return row
@@ -171,6 +174,8 @@ def print_table(rows):
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     for r in rows:
         mode = "remeshed (default)" if r["mode"] == "default" else "kept"
+        if r["mode"] == "default" and r.get("remeshed") == 0:
+            mode = "default: remeshing failed, input kept"
         if "error" in r:
             print("| %s | %s | – | – | – | – | – | – | – | – | %.1f | – | failed: %s |" % (
                 r["surface"], mode, r["seconds"], r["error"].replace("|", "/")))
@@ -200,7 +205,7 @@ def main():
     print("\nTotal %.0f s (pvbatch, one mesher at a time)." % (time.perf_counter() - total))
     if args.csv:
         keys = ["surface", "mode", "vertices", "tets", "min_dihedral", "max_dihedral", "mean_radius_ratio",
-                "below10", "free_below15", "locked", "seconds", "peer_seconds", "error"]
+                "below10", "free_below15", "locked", "remeshed", "seconds", "peer_seconds", "error"]
         with open(args.csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=keys)
             w.writeheader()
