@@ -20,7 +20,9 @@
  * Ports:
  * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
  *   free surface (polygons are triangulated, coincident points merged, the
- *   orientation repaired with a warning).
+ *   orientation repaired with a warning). It may have several closed
+ *   components (bodies, cavities): each is remeshed, cavities keep facing
+ *   inward.
  * - input 1 (optional): vtkImageData density grid read by cubic B-spline
  *   interpolation. Its `SurfaceDensity` point array is ρ_s when present (as
  *   made by vtkODTSizingField); otherwise ρ_s = ρ^(4/5) of the array selected

@@ -1133,15 +1133,27 @@ int main(int argc, char* argv[])
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "graded_odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
-      { "ODT global + sliver 15°, boundary remeshed", "graded_odt_global_sliver15_remeshed",
+      { "ODT global + sliver 15°, boundary remeshed, h ≤ 0.5", "graded_odt_global_sliver15_remeshed",
         odt::Optimizer::GlobalODT, 15.0, true } };
+    // The remeshed row caps the size at h ≤ 0.5 (MaximumEdgeLength, issue
+    // 12's setting): on the cube's faces the Figure 8 density is at its
+    // floor, where ρ^(4/5) alone gives the whole boundary 49 vertices.
+    constexpr double GradedCap = 0.5;
+    odt::MesherParameters capSizes;
+    capSizes.numberOfInteriorPoints = target - nb;
+    capSizes.maximumEdgeLength = GradedCap / domain.norm.scale;
+    const odt::SizePlan capPlan =
+      odt::PlanSizes(odt::SampleDomain(domain.boundary), domain.boundary, density, capSizes, nb);
+    const odt::FlooredDensity capped(density, capPlan.densityFloor);
     std::fprintf(stderr, "odt_table1: graded: remeshing the boundary\n");
     double remeshSeconds = 0.0;
-    const Domain remeshed = RemeshedDomain(domain, density, target, remeshSeconds);
+    const Domain remeshed = RemeshedDomain(domain, capped, target, remeshSeconds);
     for (const OdtRowSpec& o : odtRows)
     {
       std::fprintf(stderr, "odt_table1: graded %s\n", o.method);
-      rows.push_back(RunOdtRow(o, domain, remeshed, remeshSeconds, density, rounds, target));
+      const odt::DensityField& rowDensity =
+        o.remeshed ? static_cast<const odt::DensityField&>(capped) : static_cast<const odt::DensityField&>(density);
+      rows.push_back(RunOdtRow(o, domain, remeshed, remeshSeconds, rowDensity, rounds, target));
       finish(rows.back(), target);
     }
     std::string tetgenNote;
@@ -1203,9 +1215,12 @@ int main(int argc, char* argv[])
       domain.path.c_str(), nb, target - nb, rounds);
     if (remeshed.error.empty())
     {
-      std::printf("- Row \"boundary remeshed\": the boundary remeshed first with ρ_s = ρ^(4/5) (%zu vertices, %zu "
-                  "interior points), in %.2f s, counted in its time.\n",
-        remeshed.boundary.points.size(), target - remeshed.boundary.points.size(), remeshSeconds);
+      std::printf("- Row \"boundary remeshed, h ≤ %.1f\": the density capped at the edge length %.1f "
+                  "(MaximumEdgeLength: raised to at least %.3g), the boundary remeshed first with ρ_s = ρ^(4/5) of "
+                  "it (%zu vertices, %zu interior points), in %.2f s, counted in its time; the CV and the slope are "
+                  "against the uncapped density.\n",
+        GradedCap, GradedCap, capPlan.densityFloor, remeshed.boundary.points.size(),
+        target - remeshed.boundary.points.size(), remeshSeconds);
     }
     std::printf("- %s, on the bare cube PLC: the ungraded contrast.\n", tetgenNote.c_str());
     std::printf("- CV: std/mean over the tets of |τ|·ρ(centroid)^(3/5), which the ODT optimum equidistributes "
