@@ -8,10 +8,21 @@
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
-set(odt_core_folders Common Mesh Surface Sizing Volume)
+#   Improve/  mesh improvement after ODT: quality measures, flips, smoothing,
+#             insertion and contraction, the improvement stage
+set(odt_core_folders Common Mesh Surface Sizing Volume Improve)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
+  Common/odtPredicates.cxx
   Common/odtTypes.cxx
+  Improve/odtBoundarySliding.cxx
+  Improve/odtCavity.cxx
+  Improve/odtImproveMesh.cxx
+  Improve/odtImproveQuality.cxx
+  Improve/odtMutableTetMesh.cxx
+  Improve/odtTopologicalMoves.cxx
+  Improve/odtVertexInsertion.cxx
+  Improve/odtVertexSmoothing.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTriangulator.cxx

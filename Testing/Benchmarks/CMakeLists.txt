@@ -53,3 +53,17 @@ target_link_libraries(odt_sizing_benchmark PRIVATE
 target_compile_options(odt_sizing_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 add_test(NAME bench.sizing_reduced
   COMMAND odt_sizing_benchmark "${PROJECT_SOURCE_DIR}/Data/thin_thick.vtp" --dimensions 32)
+
+# The mesh-improvement stage after global ODT + sliver perturbation (issue
+# 13's figures: dihedral range, radius ratio, tets outside the target, the
+# Poisson errors, the stage's time and share). Run by hand.
+add_executable(odt_improve_benchmark odt_improve_benchmark.cxx)
+target_link_libraries(odt_improve_benchmark PRIVATE
+  odtcore
+  odtfem
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML
+  VTK::ImagingCore)
+target_compile_definitions(odt_improve_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_compile_options(odt_improve_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

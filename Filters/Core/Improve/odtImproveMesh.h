@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtImproveMesh.h
+ * @brief The mesh-improvement stage that runs after ODT and sliver
+ *        perturbation: every dihedral angle into [30°, 135°] where the
+ *        operations can get there, the rest of the mesh left as ODT made it.
+ *
+ * After Stellar (Klingner & Shewchuk, "Aggressive tetrahedral mesh
+ * improvement", IMR 2007), restricted to the tetrahedra outside the target:
+ * a pass visits them worst first and, for each, tries in this order
+ *  1. edge removal on its six edges and multi-face removal (the generalised
+ *     2-3 flip) on its four faces (odtTopologicalMoves.h);
+ *  2. smoothing of its vertices that may move (odtVertexSmoothing.h): the
+ *     free ones, and with `boundaryVertexSliding` the boundary ones inside
+ *     a flat patch or along a straight feature line (odtBoundarySliding.h);
+ *  3. contraction of its edges, shortest first, onto a vertex that stays;
+ *  4. insertion of a vertex into its neighbourhood (odtVertexInsertion.h);
+ * and keeps the first operation whose cavity gets better: its sorted
+ * qualities beat the old ones lexicographically (QualityProfile), and the
+ * replacement tiles the cavity exactly (IsValidReplacement: exact
+ * orientations, same boundary faces, no vertex lost). So the worst quality
+ * of the mesh never decreases, the volume and the boundary faces are kept
+ * (boundary triangles move with a sliding vertex but stay in their planes),
+ * and the run is deterministic: no randomness, fixed visiting order.
+ *
+ * Two objectives, one after the other, as Stellar explains its two ranges:
+ * the minimum sine first (raises the smallest angles), then the biased
+ * minimum sine whose threshold is the target range itself
+ * (QualityMeasure::ForTargets: ≥ sin θmin ⇔ every angle in [θmin, θmax]),
+ * which pulls the largest angles down without giving back the smallest
+ * ones below the worst tetrahedron left. Each objective gets at most
+ * `passes` passes, and stops earlier when no tetrahedron is outside the
+ * target or a pass changed nothing.
+ *
+ * Only the tetrahedra outside the target are worked on, so ODT's average
+ * shape (and its energy, nearly) is kept; the output is no longer a
+ * Delaunay triangulation in general (IsConstrainedDelaunay tells).
+ */
+#ifndef odtImproveMesh_h
+#define odtImproveMesh_h
+
+#include "odtDensity.h"
+#include "odtLBFGS.h"
+#include "odtTypes.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace odt
+{
+
+struct ImproveParameters
+{
+  /// The smallest dihedral angle aimed at, degrees. Default 30, range
+  /// (0, 70] (the regular tetrahedron has 70.53°).
+  double minimumDihedralTarget = 30.0;
+  /// The largest dihedral angle aimed at, degrees. Default 135, range
+  /// (90, 180).
+  double maximumDihedralTarget = 135.0;
+  /// Passes per objective (see the file comment). Default 8, range [0, ∞).
+  int passes = 8;
+  /// Let boundary vertices slide inside flat patches and along straight
+  /// feature lines. Default false: the boundary triangles are kept exactly
+  /// (vtkODTMesher turns it on when it remeshed the boundary).
+  bool boundaryVertexSliding = false;
+  /// The operations (all on by default; for experiments and tests).
+  bool topological = true;
+  bool smoothing = true;
+  bool contraction = true;
+  bool insertion = true;
+
+  /// Empty when usable, else the reason.
+  std::string check() const;
+};
+
+/// One row per pass.
+struct ImprovePassRecord
+{
+  int pass = 0;      ///< counted over both objectives, from 1
+  int objective = 0; ///< 0: minimum sine, 1: biased minimum sine
+  double worstQuality = 0.0; ///< in the pass's objective, after the pass
+  double minDihedral = 0.0;  ///< degrees, after the pass
+  double maxDihedral = 0.0;
+  int outside = 0;    ///< tetrahedra outside the target range after the pass
+  int operations = 0; ///< operations kept in the pass
+};
+
+struct ImproveOutcome
+{
+  StopReason reason = StopReason::Converged; ///< Converged: nothing outside the target
+  int passes = 0;
+  int edgeRemovals = 0;
+  int faceRemovals = 0;
+  int smoothings = 0;         ///< free vertices moved
+  int boundarySmoothings = 0; ///< boundary vertices slid
+  int contractions = 0;
+  int insertions = 0;
+  int outsideBefore = 0; ///< tetrahedra outside the target range at the start
+  int outsideAfter = 0;
+  double minDihedralBefore = 0.0, maxDihedralBefore = 0.0;
+  double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;
+  std::vector<ImprovePassRecord> history;
+  double seconds = 0.0;
+
+  int Operations() const
+  {
+    return this->edgeRemovals + this->faceRemovals + this->smoothings + this->boundarySmoothings +
+      this->contractions + this->insertions;
+  }
+};
+
+/// Polled between operations with the fraction done; false aborts (the mesh
+/// is then valid, and as improved as it got).
+using ImproveCallback = std::function<bool(double fraction)>;
+
+/**
+ * Improves `mesh` in place (normalised coordinates; positive tetrahedra;
+ * boundary vertices first, as GenerateMesh leaves it). Boundary vertices keep
+ * their indices; free vertices may be added, removed and renumbered.
+ * `density` (ρ per point) is rebuilt for the new numbering, from `rho` where
+ * a vertex is new or moved.
+ */
+ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
+  const ImproveParameters& parameters, const ImproveCallback& callback = {});
+
+/// Whether every face shared by two tetrahedra is locally Delaunay (the
+/// opposite vertex of the one tetrahedron is not strictly inside the
+/// other's circumsphere, decided exactly): true for the constrained Delaunay
+/// triangulation TetGen returns.
+bool IsConstrainedDelaunay(const TetMesh& mesh);
+
+/// Tetrahedra with a dihedral angle below minDegrees or above maxDegrees.
+int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees);
+
+} // namespace odt
+
+#endif
