@@ -11,9 +11,11 @@
 set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
+  Common/odtPredicates.cxx
   Common/odtTypes.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
+  Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx

@@ -12,6 +12,7 @@
 #ifndef odtTetGenCall_h
 #define odtTetGenCall_h
 
+#include "odtTriangulator.h"
 #include "odtTypes.h"
 
 #include <string>
@@ -29,6 +30,19 @@ std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
 
 /// Sets the (0-based) point list of `in` to `points`.
 void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
+
+/**
+ * TetGen's constrained Delaunay tetrahedralisation (-pYQ) of `points` with
+ * the PLC `triangles`, through CallTetGen, with the checks every caller
+ * needs: a dropped, renumbered or unused point (index >=
+ * numberOfBoundaryPoints) gives PointRejected, a TetGen error Failed. Tets
+ * are positively oriented. With `neighbours`, also TetGen's neighbour list
+ * (switch n: entry 4t + f is the tet across the face opposite vertex f of
+ * tet t, −1 on the boundary), permuted with the tets' vertices. The
+ * clearance check of TetGenTriangulator is the caller's.
+ */
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours);
 
 } // namespace detail
 } // namespace odt

@@ -126,9 +126,19 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
       return result;
     }
   }
+  return detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, nullptr);
+}
+
+namespace detail
+{
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours)
+{
+  TriangulationResult result;
+  const int n = static_cast<int>(points.size());
   tetgenio in, out;
   detail::SetTetGenPoints(in, points);
-  in.numberoffacets = static_cast<int>(this->Triangles.size());
+  in.numberoffacets = static_cast<int>(triangles.size());
   in.facetlist = new tetgenio::facet[in.numberoffacets];
   for (int f = 0; f < in.numberoffacets; ++f)
   {
@@ -141,12 +151,13 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     facet.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k)
     {
-      facet.polygonlist[0].vertexlist[k] = this->Triangles[f][k];
+      facet.polygonlist[0].vertexlist[k] = triangles[f][k];
     }
   }
 
-  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  const std::string failure = detail::CallTetGen("pYQ", in, out);
+  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles;
+  // n: also the neighbour list.
+  const std::string failure = detail::CallTetGen(neighbours ? "pYQn" : "pYQ", in, out);
   if (!failure.empty())
   {
     result.status = TriangulationStatus::Failed;
@@ -182,6 +193,10 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   result.tets.resize(out.numberoftetrahedra);
+  if (neighbours)
+  {
+    neighbours->assign(out.neighborlist, out.neighborlist + 4 * out.numberoftetrahedra);
+  }
   std::vector<char> used(out.numberofpoints, 0);
   const auto point = [&](int i) {
     return Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
@@ -199,12 +214,16 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     if (det < 0.0)
     {
       std::swap(tet[2], tet[3]);
+      if (neighbours)
+      {
+        std::swap((*neighbours)[4 * t + 2], (*neighbours)[4 * t + 3]);
+      }
     }
     result.tets[t] = tet;
   }
   // A free point inside a hole of the PLC is kept in the point list but not
   // used by any tetrahedron: also a rejected configuration.
-  for (int i = this->NumberOfBoundaryPoints; i < out.numberofpoints; ++i)
+  for (int i = numberOfBoundaryPoints; i < out.numberofpoints; ++i)
   {
     if (!used[i])
     {
@@ -217,5 +236,6 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   result.status = TriangulationStatus::Ok;
   return result;
 }
+} // namespace detail
 
 } // namespace odt
