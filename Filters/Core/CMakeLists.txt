@@ -26,6 +26,7 @@ add_library(odtcore STATIC
   Improve/odtVertexSmoothing.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
+  Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx

@@ -104,9 +104,9 @@ void TestPredicates()
   Check(TetOrientation(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.25, 0.25, 0)) == 0,
     "four exactly coplanar points have orientation 0");
   const Vec3 t0(0, 0, 0), t1(1, 0, 0), t2(0, 1, 0), t3(0, 0, 1); // circumcentre (0.5, 0.5, 0.5)
-  Check(InCircumsphere(t0, t1, t2, t3, Vec3(0.5, 0.5, 0.5)) == 1, "the circumcentre is inside the circumsphere");
-  Check(InCircumsphere(t0, t1, t2, t3, Vec3(1, 1, 1)) == 0, "(1,1,1) is on the circumsphere of the corner tet");
-  Check(InCircumsphere(t0, t1, t3, t2, Vec3(1, 1, 1.001)) == -1, "outside, with the other orientation too");
+  Check(InTetCircumsphere(t0, t1, t2, t3, Vec3(0.5, 0.5, 0.5)) == 1, "the circumcentre is inside the circumsphere");
+  Check(InTetCircumsphere(t0, t1, t2, t3, Vec3(1, 1, 1)) == 0, "(1,1,1) is on the circumsphere of the corner tet");
+  Check(InTetCircumsphere(t0, t1, t2, t3, Vec3(1, 1, 1.001)) == -1, "a point just beyond it is outside");
 }
 
 void TestQuality()

@@ -531,7 +531,7 @@ bool IsConstrainedDelaunay(const TetMesh& mesh)
       }
       const Tetrahedron& S = mesh.tets[it->second.first];
       const Vec3& opposite = x[S[it->second.second]];
-      if (InCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
+      if (InTetCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
       {
         return false;
       }

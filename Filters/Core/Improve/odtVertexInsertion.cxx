@@ -147,7 +147,7 @@ std::vector<int> DelaunayCavity(
       {
         seen[n] = 1;
         const Tetrahedron& t = cavity.tets[n];
-        if (InCircumsphere(x[t[0]], x[t[1]], x[t[2]], x[t[3]], x[p]) > 0)
+        if (InTetCircumsphere(x[t[0]], x[t[1]], x[t[2]], x[t[3]], x[p]) > 0)
         {
           chosen.push_back(n);
         }
