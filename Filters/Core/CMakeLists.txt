@@ -20,7 +20,6 @@ add_library(odtcore STATIC
   Improve/odtCavity.cxx
   Improve/odtImproveMesh.cxx
   Improve/odtImproveQuality.cxx
-  Improve/odtMutableTetMesh.cxx
   Improve/odtTopologicalMoves.cxx
   Improve/odtVertexInsertion.cxx
   Improve/odtVertexSmoothing.cxx

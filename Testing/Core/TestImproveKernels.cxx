@@ -53,6 +53,34 @@ double Worst(const std::vector<Vec3>& x, const std::vector<Tetrahedron>& tets, c
   return w;
 }
 
+/// The boundary faces of a set of tetrahedra, oriented outward (a face
+/// shared by two tetrahedra is met in both orders and cancels), each as
+/// its canonical rotation, sorted: independent of odt::Tetrahedralization.
+std::vector<std::array<int, 3>> BoundaryFaces(const std::vector<Tetrahedron>& tets)
+{
+  std::vector<std::array<int, 3>> faces;
+  for (const Tetrahedron& t : tets)
+  {
+    for (const auto& f : TetFaces)
+    {
+      std::array<int, 3> face = { t[f[0]], t[f[1]], t[f[2]] };
+      std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+      faces.push_back(face);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::array<int, 3>> boundary;
+  for (const auto& f : faces)
+  {
+    const std::array<int, 3> reversed = { f[0], f[2], f[1] };
+    if (!std::binary_search(faces.begin(), faces.end(), reversed))
+    {
+      boundary.push_back(f);
+    }
+  }
+  return boundary;
+}
+
 /// Makes every tetrahedron positive (swaps two vertices of negative ones).
 void Orient(const std::vector<Vec3>& x, std::vector<Tetrahedron>& tets)
 {
@@ -80,7 +108,7 @@ void CheckReplacement(const char* what, const std::vector<Vec3>& x, const std::v
     (std::string(what) + ": the worst quality improves (lexicographically)").c_str());
   Check(std::abs(v1 - v0) <= 1e-14 * std::abs(v0),
     (std::string(what) + ": the new tets fill the same volume (rel. 1e-14)").c_str());
-  Check(OrientedBoundaryFaces(before) == OrientedBoundaryFaces(after),
+  Check(BoundaryFaces(before) == BoundaryFaces(after),
     (std::string(what) + ": the cavity keeps its boundary faces").c_str());
 }
 

@@ -8,22 +8,22 @@
 namespace odt
 {
 
-std::vector<MotionConstraint> ClassifyBoundaryVertices(const MutableTetMesh& mesh)
+std::vector<MotionConstraint> ClassifyBoundaryVertices(const Tetrahedralization& mesh, int numberOfBoundaryPoints)
 {
-  const int nb = mesh.NumberOfBoundaryPoints();
+  const int nb = numberOfBoundaryPoints;
   std::vector<MotionConstraint> motion(nb);
   // The boundary faces around each boundary vertex.
   std::vector<std::vector<std::array<int, 3>>> faces(nb);
-  for (int t = 0; t < mesh.NumberOfTetSlots(); ++t)
+  for (int t = 0; t < mesh.GetTetCapacity(); ++t)
   {
-    if (!mesh.TetAlive(t))
+    if (!mesh.IsAlive(t))
     {
       continue;
     }
-    const Tetrahedron& T = mesh.Tet(t);
+    const Tetrahedron& T = mesh.GetTet(t);
     for (int k = 0; k < 4; ++k)
     {
-      if (mesh.IsBoundaryFace(t, k))
+      if (mesh.GetNeighbour(t, k) == Tetrahedralization::NoTet)
       {
         const std::array<int, 3> f = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
         for (int v : f)
@@ -36,7 +36,7 @@ std::vector<MotionConstraint> ClassifyBoundaryVertices(const MutableTetMesh& mes
       }
     }
   }
-  const std::vector<Vec3>& x = mesh.Points();
+  const std::vector<Vec3>& x = mesh.GetPoints();
   for (int v = 0; v < nb; ++v)
   {
     MotionConstraint& m = motion[v];

@@ -20,7 +20,7 @@
 #ifndef odtBoundarySliding_h
 #define odtBoundarySliding_h
 
-#include "odtMutableTetMesh.h"
+#include "odtTetrahedralization.h"
 #include "odtVertexSmoothing.h"
 
 #include <vector>
@@ -32,9 +32,9 @@ namespace odt
 /// rounding of a flat patch's normals (~1e-15), far below any real crease.
 constexpr double SlidingPlaneTolerance = 1e-9;
 
-/// One constraint per boundary vertex (indices below
-/// mesh.NumberOfBoundaryPoints()).
-std::vector<MotionConstraint> ClassifyBoundaryVertices(const MutableTetMesh& mesh);
+/// One constraint per boundary vertex (the vertices below
+/// `numberOfBoundaryPoints`).
+std::vector<MotionConstraint> ClassifyBoundaryVertices(const Tetrahedralization& mesh, int numberOfBoundaryPoints);
 
 } // namespace odt
 

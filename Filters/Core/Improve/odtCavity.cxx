@@ -2,104 +2,15 @@
 #include "odtCavity.h"
 
 #include "odtImproveQuality.h"
-#include "odtPredicates.h"
+#include "odtTetrahedralization.h"
 
 #include <algorithm>
 
 namespace odt
 {
-namespace
-{
 
-/// The face as (sorted triple, orientation sign): +1 if the triple in its
-/// given order is an even permutation of the sorted one.
-std::pair<std::array<int, 3>, int> Canonical(int a, int b, int c)
+bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex)
 {
-  std::array<int, 3> s = { a, b, c };
-  int sign = 1;
-  // Three compare-swaps sort three items; each swap flips the parity.
-  if (s[0] > s[1])
-  {
-    std::swap(s[0], s[1]);
-    sign = -sign;
-  }
-  if (s[1] > s[2])
-  {
-    std::swap(s[1], s[2]);
-    sign = -sign;
-  }
-  if (s[0] > s[1])
-  {
-    std::swap(s[0], s[1]);
-    sign = -sign;
-  }
-  return { s, sign };
-}
-
-} // namespace
-
-std::vector<std::array<int, 3>> OrientedBoundaryFaces(const std::vector<Tetrahedron>& tets)
-{
-  std::vector<std::pair<std::array<int, 3>, int>> faces;
-  faces.reserve(4 * tets.size());
-  for (const Tetrahedron& t : tets)
-  {
-    for (const auto& f : TetFaces)
-    {
-      faces.push_back(Canonical(t[f[0]], t[f[1]], t[f[2]]));
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::array<int, 3>> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i;
-    int sum = 0;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      sum += faces[j].second;
-      ++j;
-    }
-    // A face of one tetrahedron, or a shared face met twice in the same
-    // order (an overlap): report it with its net multiplicity.
-    for (int k = 0; k < std::abs(sum); ++k)
-    {
-      std::array<int, 3> f = faces[i].first;
-      if (sum < 0)
-      {
-        std::swap(f[1], f[2]);
-      }
-      // Canonical rotation: smallest index first (the sorted triple's
-      // rotation for +1, its odd permutation for −1 starts with it too).
-      boundary.push_back(f);
-    }
-    i = j;
-  }
-  std::sort(boundary.begin(), boundary.end());
-  return boundary;
-}
-
-bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& oldTets,
-  const std::vector<Tetrahedron>& newTets, int removedVertex, std::string* why)
-{
-  const auto fail = [&](const char* reason) {
-    if (why)
-    {
-      *why = reason;
-    }
-    return false;
-  };
-  for (const Tetrahedron& t : newTets)
-  {
-    if (TetOrientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= 0)
-    {
-      return fail("a new tetrahedron is flat or inverted");
-    }
-  }
-  if (OrientedBoundaryFaces(oldTets) != OrientedBoundaryFaces(newTets))
-  {
-    return fail("the new tetrahedra do not have the boundary of the cavity");
-  }
   std::vector<int> before, after;
   for (const Tetrahedron& t : oldTets)
   {
@@ -114,7 +25,61 @@ bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetra
   std::sort(after.begin(), after.end());
   after.erase(std::unique(after.begin(), after.end()), after.end());
   before.erase(std::remove(before.begin(), before.end(), removedVertex), before.end());
-  if (!std::includes(after.begin(), after.end(), before.begin(), before.end()))
+  return !std::includes(after.begin(), after.end(), before.begin(), before.end());
+}
+
+bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& oldTets,
+  const std::vector<Tetrahedron>& newTets, int removedVertex, std::string* why)
+{
+  const auto fail = [&](const std::string& reason) {
+    if (why)
+    {
+      *why = reason;
+    }
+    return false;
+  };
+  // The boundary faces of the old set: the faces met once.
+  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
+  for (const Tetrahedron& t : oldTets)
+  {
+    for (const auto& f : TetFaces)
+    {
+      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
+      std::sort(key.begin(), key.end());
+      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<Triangle> boundary;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      boundary.push_back(faces[i].second);
+    }
+    i = j;
+  }
+  Tetrahedralization cavity;
+  const std::string built = cavity.Build(points, oldTets, boundary);
+  if (!built.empty())
+  {
+    return fail("the old tetrahedra are not a valid mesh: " + built);
+  }
+  std::vector<int> all(oldTets.size());
+  for (size_t i = 0; i < all.size(); ++i)
+  {
+    all[i] = static_cast<int>(i);
+  }
+  if (!cavity.ReplaceCavity(all, newTets))
+  {
+    return fail("the new tetrahedra are not all positive or do not have the boundary of the cavity");
+  }
+  if (LosesVertex(oldTets, newTets, removedVertex))
   {
     return fail("a vertex of the cavity would be lost");
   }

@@ -1,26 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtCavity.h
- * @brief The one validity test every improvement operation goes through:
- *        does a new set of tetrahedra fill exactly the cavity of the old one?
+ * @brief What every improvement operation is checked against, and small
+ *        helpers for the kernels that build cavities.
  *
  * Each operation of the improvement stage removes a connected set of
  * tetrahedra (the cavity) and puts new ones in its place. The replacement is
  * valid when
- *  1. every new tetrahedron is positively oriented, decided exactly
- *     (odt::TetOrientation), and
+ *  1. every new tetrahedron is positively oriented, decided exactly, and
  *  2. the oriented boundary faces of the new set are those of the old set
  *     (faces shared by two tetrahedra of a set cancel, since they appear in
  *     opposite orders), and
  *  3. no vertex is lost, except the one an edge contraction removes.
- * (1) and (2) are enough for the new set to tile the cavity exactly: at any
- * point not on a face, the number of new tetrahedra covering it equals the
- * winding number of their boundary around it, and that boundary is the old
- * one, whose winding number is 1 inside the cavity and 0 outside; with every
- * tetrahedron positive no cancellation can hide an overlap. So the volume is
- * kept, the mesh stays a tiling, and the faces of the cavity that lie on the
- * domain boundary are kept as they are. (3) catches a vertex whose whole star
- * was in the cavity.
+ * (1) and (2) are what odt::Tetrahedralization::ReplaceCavity checks before
+ * it commits, and they are enough for the new set to tile the cavity
+ * exactly: at any point not on a face, the number of new tetrahedra covering
+ * it equals the winding number of their boundary around it, and that
+ * boundary is the old one, whose winding number is 1 inside the cavity and 0
+ * outside; with every tetrahedron positive no cancellation can hide an
+ * overlap. So the volume is kept, the mesh stays a tiling, and the faces of
+ * the cavity on the domain boundary stay as they are. (3) is the stage's own
+ * check (LosesVertex): a vertex whose whole star was in the cavity.
  */
 #ifndef odtCavity_h
 #define odtCavity_h
@@ -34,15 +34,15 @@
 namespace odt
 {
 
-/// The oriented boundary faces of a set of tetrahedra (faces outward for
-/// positive tetrahedra), each as its vertex triple in a canonical rotation
-/// (smallest index first), sorted.
-std::vector<std::array<int, 3>> OrientedBoundaryFaces(const std::vector<Tetrahedron>& tets);
+/// Whether a vertex of `oldTets` other than `removedVertex` (or −1) is in
+/// none of `newTets`.
+bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex);
 
 /**
- * Whether `newTets` can replace `oldTets` (see the file comment).
- * `removedVertex` (or −1) may be present in the old set and absent from the
- * new one. On failure `why` (if given) says which condition failed.
+ * Conditions 1-3 on plain arrays (for kernels and tests): builds the old
+ * tetrahedra as an odt::Tetrahedralization bounded by their own boundary
+ * faces and asks ReplaceCavity. On failure `why` (if given) says which part
+ * failed.
  */
 bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& oldTets,
   const std::vector<Tetrahedron>& newTets, int removedVertex = -1, std::string* why = nullptr);

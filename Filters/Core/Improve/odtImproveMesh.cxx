@@ -4,7 +4,7 @@
 #include "odtBoundarySliding.h"
 #include "odtCavity.h"
 #include "odtImproveQuality.h"
-#include "odtMutableTetMesh.h"
+#include "odtTetrahedralization.h"
 #include "odtPredicates.h"
 #include "odtQuality.h"
 #include "odtTopologicalMoves.h"
@@ -47,23 +47,60 @@ constexpr int InsertionDepth = 2;
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
 
+/// The boundary faces of a mesh (faces of one tetrahedron), oriented as
+/// its tetrahedra list them: the constraints of its Tetrahedralization.
+std::vector<Triangle> BoundaryFaces(const TetMesh& mesh)
+{
+  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
+  faces.reserve(4 * mesh.tets.size());
+  for (const Tetrahedron& t : mesh.tets)
+  {
+    for (const auto& f : TetFaces)
+    {
+      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
+      std::sort(key.begin(), key.end());
+      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<Triangle> boundary;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      boundary.push_back(faces[i].second);
+    }
+    i = j;
+  }
+  return boundary;
+}
+
 class Improver
 {
 public:
   Improver(const TetMesh& mesh, const ImproveParameters& parameters, const ImproveCallback& callback,
     ImproveOutcome& outcome)
-    : Mesh(mesh)
-    , P(parameters)
+    : P(parameters)
     , Callback(callback)
     , Out(outcome)
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
+    , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    if (parameters.boundaryVertexSliding)
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryFaces(mesh));
+    if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
-      this->Sliding = ClassifyBoundaryVertices(this->Mesh);
+      this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
     }
     this->Moved.assign(mesh.points.size(), 0);
   }
+
+  /// Empty when the input could be taken as a mesh, else why not.
+  const std::string& GetError() const { return this->Error; }
 
   /// False when aborted.
   bool Run()
@@ -74,20 +111,20 @@ public:
     for (int objective = 0; objective < 2; ++objective)
     {
       this->Measure = objectives[objective];
-      this->Quality.assign(this->Mesh.NumberOfTetSlots(), 1.0);
-      for (int t = 0; t < this->Mesh.NumberOfTetSlots(); ++t)
+      this->Quality.assign(this->Mesh.GetTetCapacity(), 1.0);
+      for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
       {
-        if (this->Mesh.TetAlive(t))
+        if (this->Mesh.IsAlive(t))
         {
-          this->Quality[t] = this->Measure(this->Mesh.Points(), this->Mesh.Tet(t));
+          this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
         }
       }
       for (int pass = 0; pass < this->P.passes; ++pass)
       {
         std::vector<std::pair<double, int>> bad;
-        for (int t = 0; t < this->Mesh.NumberOfTetSlots(); ++t)
+        for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
         {
-          if (this->Mesh.TetAlive(t) && this->Quality[t] < this->Threshold)
+          if (this->Mesh.IsAlive(t) && this->Quality[t] < this->Threshold)
           {
             bad.emplace_back(this->Quality[t], t);
           }
@@ -108,7 +145,7 @@ public:
           const int t = bad[i].second;
           for (int attempt = 0; attempt < AttemptsPerTet; ++attempt)
           {
-            if (!this->Mesh.TetAlive(t) || !(this->Quality[t] < this->Threshold) || !this->ImproveTet(t))
+            if (!this->Mesh.IsAlive(t) || !(this->Quality[t] < this->Threshold) || !this->ImproveTet(t))
             {
               break;
             }
@@ -126,19 +163,69 @@ public:
     return true;
   }
 
-  TetMesh Result(std::vector<int>& newIndex) const { return this->Mesh.ToTetMesh(&newIndex); }
+  /// The improved mesh: the boundary vertices keep their indices, the free
+  /// vertices that still have tetrahedra are renumbered in order. `newIndex`
+  /// maps old vertex indices to new ones (−1: gone).
+  TetMesh Result(std::vector<int>& newIndex) const
+  {
+    TetMesh out;
+    out.numberOfBoundaryPoints = this->BoundaryPoints;
+    newIndex.assign(this->Mesh.GetNumberOfVertices(), -1);
+    for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
+    {
+      if (v < this->BoundaryPoints || this->Mesh.GetIncidentTet(v) != Tetrahedralization::NoTet)
+      {
+        newIndex[v] = static_cast<int>(out.points.size());
+        out.points.push_back(this->Mesh.GetPoint(v));
+      }
+    }
+    std::vector<Tetrahedron> tets;
+    this->Mesh.GetTets(tets);
+    out.tets.reserve(tets.size());
+    for (const Tetrahedron& T : tets)
+    {
+      out.tets.push_back({ newIndex[T[0]], newIndex[T[1]], newIndex[T[2]], newIndex[T[3]] });
+    }
+    return out;
+  }
+
   bool WasMoved(int v) const { return v >= static_cast<int>(this->Moved.size()) || this->Moved[v]; }
 
 private:
-  MutableTetMesh Mesh;
+  Tetrahedralization Mesh;
   const ImproveParameters& P;
   const ImproveCallback& Callback;
   ImproveOutcome& Out;
   const double Threshold;
+  const int BoundaryPoints;
+  std::string Error;
   QualityMeasure Measure;
   std::vector<double> Quality; ///< per tetrahedron slot, in the current objective
   std::vector<MotionConstraint> Sliding; ///< per boundary vertex, when sliding
   std::vector<char> Moved; ///< per original vertex: its position changed
+  /// A vertex added for an insertion that was not kept (isolated), reused
+  /// by the next insertion; −1 when none.
+  int SpareVertex = -1;
+
+  bool IsBoundaryVertex(int v) const { return v < this->BoundaryPoints; }
+
+  std::vector<int> Star(int v) const
+  {
+    std::vector<int> star;
+    this->Mesh.GetStar(v, star);
+    return star;
+  }
+
+  std::vector<Tetrahedron> Tuples(const std::vector<int>& slots) const
+  {
+    std::vector<Tetrahedron> out;
+    out.reserve(slots.size());
+    for (int t : slots)
+    {
+      out.push_back(this->Mesh.GetTet(t));
+    }
+    return out;
+  }
 
   void RecordPass(int objective, int kept)
   {
@@ -149,12 +236,12 @@ private:
     r.worstQuality = 1.0;
     r.minDihedral = 180.0;
     r.maxDihedral = 0.0;
-    const std::vector<Vec3>& x = this->Mesh.Points();
-    for (int t = 0; t < this->Mesh.NumberOfTetSlots(); ++t)
+    const std::vector<Vec3>& x = this->Mesh.GetPoints();
+    for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
     {
-      if (this->Mesh.TetAlive(t))
+      if (this->Mesh.IsAlive(t))
       {
-        const Tetrahedron& T = this->Mesh.Tet(t);
+        const Tetrahedron& T = this->Mesh.GetTet(t);
         r.worstQuality = std::min(r.worstQuality, this->Quality[t]);
         const TetQuality q = ComputeTetQuality(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
         r.minDihedral = std::min(r.minDihedral, q.minDihedral);
@@ -168,7 +255,7 @@ private:
 
   MotionConstraint MotionOf(int v) const
   {
-    if (!this->Mesh.IsBoundaryVertex(v))
+    if (!this->IsBoundaryVertex(v))
     {
       return MotionConstraint{};
     }
@@ -178,7 +265,7 @@ private:
     }
     MotionConstraint fixed;
     fixed.kind = MotionConstraint::Fixed;
-    fixed.origin = this->Mesh.Point(v);
+    fixed.origin = this->Mesh.GetPoint(v);
     return fixed;
   }
 
@@ -201,23 +288,28 @@ private:
     }
   }
 
-  /// Replaces the tetrahedra `slots` by `tets` if valid and better.
+  /// Replaces the tetrahedra `slots` by `tets` if better and valid
+  /// (odtCavity.h: ReplaceCavity checks orientations and boundary, and no
+  /// vertex but `removedVertex` may be lost).
   bool TryReplace(const std::vector<int>& slots, const std::vector<Tetrahedron>& tets, int removedVertex = -1)
   {
-    const QualityProfile after = QualityProfile::Of(this->Mesh.Points(), tets, this->Measure);
-    if (!after.Improves(this->ProfileOf(slots)) ||
-      !IsValidReplacement(this->Mesh.Points(), this->Mesh.Tuples(slots), tets, removedVertex))
+    const QualityProfile after = QualityProfile::Of(this->Mesh.GetPoints(), tets, this->Measure);
+    if (!after.Improves(this->ProfileOf(slots)) || LosesVertex(this->Tuples(slots), tets, removedVertex))
     {
       return false;
     }
-    const std::vector<int> added = this->Mesh.Replace(slots, tets);
-    if (this->Quality.size() < static_cast<size_t>(this->Mesh.NumberOfTetSlots()))
+    std::vector<int> created;
+    if (!this->Mesh.ReplaceCavity(slots, tets, &created))
     {
-      this->Quality.resize(this->Mesh.NumberOfTetSlots(), 1.0);
+      return false;
     }
-    for (size_t i = 0; i < added.size(); ++i)
+    if (this->Quality.size() < static_cast<size_t>(this->Mesh.GetTetCapacity()))
     {
-      this->Quality[added[i]] = after.Values().empty() ? 1.0 : this->Measure(this->Mesh.Points(), tets[i]);
+      this->Quality.resize(this->Mesh.GetTetCapacity(), 1.0);
+    }
+    for (size_t i = 0; i < created.size(); ++i)
+    {
+      this->Quality[created[i]] = this->Measure(this->Mesh.GetPoints(), tets[i]);
     }
     return true;
   }
@@ -230,7 +322,7 @@ private:
     {
       for (int s : candidates)
       {
-        if (this->Mesh.Tet(s) == T)
+        if (this->Mesh.GetTet(s) == T)
         {
           slots.push_back(s);
           break;
@@ -265,18 +357,19 @@ private:
 
   bool TryTopological(int t)
   {
-    const Tetrahedron T = this->Mesh.Tet(t);
+    const Tetrahedron T = this->Mesh.GetTet(t);
     const double current = this->Quality[t];
-    std::vector<int> ring, tets;
+    std::vector<int> around, ring, order;
     for (const auto& e : TetEdges)
     {
       const int a = T[e[0]], b = T[e[1]];
-      if (!this->Mesh.Ring(a, b, ring, tets))
+      if (!this->Mesh.GetEdgeRing(t, a, b, around) || static_cast<int>(around.size()) > MaxEdgeRemovalRing ||
+        !OrderRing(this->Tuples(around), a, b, ring, order))
       {
         continue;
       }
-      const CavityReplacement r = BestEdgeRemoval(this->Mesh.Points(), a, b, ring, this->Measure);
-      if (r.found && r.worst > current && this->TryReplace(tets, r.added))
+      const CavityReplacement r = BestEdgeRemoval(this->Mesh.GetPoints(), a, b, ring, this->Measure);
+      if (r.found && r.worst > current && this->TryReplace(around, r.added))
       {
         ++this->Out.edgeRemovals;
         return true;
@@ -284,26 +377,17 @@ private:
     }
     for (int k = 0; k < 4; ++k)
     {
-      const int n = this->Mesh.NeighbourAcross(t, k);
-      if (n < 0)
+      const int n = this->Mesh.GetNeighbour(t, k);
+      if (n == Tetrahedralization::NoTet)
       {
         continue;
       }
       const int a = T[k];
-      const Tetrahedron& N = this->Mesh.Tet(n);
-      int b = -1;
-      for (int v : N)
-      {
-        if (SlotOf(T, v) < 0)
-        {
-          b = v;
-        }
-      }
+      const int b = this->Mesh.GetTet(n)[this->Mesh.GetNeighbourFace(t, k)];
       const std::array<int, 3> face = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
-      const std::vector<int>& starA = this->Mesh.Star(a);
-      const std::vector<int>& starB = this->Mesh.Star(b);
+      const std::vector<int> starA = this->Star(a), starB = this->Star(b);
       const CavityReplacement r = BestMultiFaceRemoval(
-        this->Mesh.Points(), a, b, face, this->Mesh.Tuples(starA), this->Mesh.Tuples(starB), this->Measure);
+        this->Mesh.GetPoints(), a, b, face, this->Tuples(starA), this->Tuples(starB), this->Measure);
       if (!r.found || !(r.worst > current))
       {
         continue;
@@ -323,27 +407,27 @@ private:
   /// Moves v to p if its star gets better (and stays positive).
   bool TryMove(int v, const Vec3& p)
   {
-    const std::vector<int> star = this->Mesh.Star(v);
+    const std::vector<int> star = this->Star(v);
     const QualityProfile before = this->ProfileOf(star);
-    const Vec3 old = this->Mesh.Point(v);
-    this->Mesh.Move(v, p);
+    const Vec3 old = this->Mesh.GetPoint(v);
+    this->Mesh.SetPoint(v, p);
     std::vector<double> q;
     bool positive = true;
-    const std::vector<Vec3>& x = this->Mesh.Points();
+    const std::vector<Vec3>& x = this->Mesh.GetPoints();
     for (int s : star)
     {
-      const Tetrahedron& S = this->Mesh.Tet(s);
+      const Tetrahedron& S = this->Mesh.GetTet(s);
       q.push_back(this->Measure(x, S));
       positive = positive && TetOrientation(x[S[0]], x[S[1]], x[S[2]], x[S[3]]) > 0;
     }
     if (!positive || !QualityProfile(q).Improves(before))
     {
-      this->Mesh.Move(v, old);
+      this->Mesh.SetPoint(v, old);
       return false;
     }
-    for (int s : star)
+    for (size_t i = 0; i < star.size(); ++i)
     {
-      this->Quality[s] = this->Measure(x, this->Mesh.Tet(s));
+      this->Quality[star[i]] = q[i];
     }
     this->MarkMoved(v);
     return true;
@@ -351,7 +435,7 @@ private:
 
   bool TrySmoothing(int t)
   {
-    const Tetrahedron T = this->Mesh.Tet(t);
+    const Tetrahedron T = this->Mesh.GetTet(t);
     for (int v : T)
     {
       const MotionConstraint motion = this->MotionOf(v);
@@ -360,10 +444,10 @@ private:
         continue;
       }
       const SmoothingResult r =
-        SmoothVertex(this->Mesh.Points(), v, this->Mesh.Tuples(this->Mesh.Star(v)), this->Measure, motion);
+        SmoothVertex(this->Mesh.GetPoints(), v, this->Tuples(this->Star(v)), this->Measure, motion);
       if (r.improved && this->TryMove(v, r.position))
       {
-        ++(this->Mesh.IsBoundaryVertex(v) ? this->Out.boundarySmoothings : this->Out.smoothings);
+        ++(this->IsBoundaryVertex(v) ? this->Out.boundarySmoothings : this->Out.smoothings);
         return true;
       }
     }
@@ -372,8 +456,8 @@ private:
 
   bool TryContraction(int t)
   {
-    const Tetrahedron T = this->Mesh.Tet(t);
-    const std::vector<Vec3>& x = this->Mesh.Points();
+    const Tetrahedron T = this->Mesh.GetTet(t);
+    const std::vector<Vec3>& x = this->Mesh.GetPoints();
     std::vector<std::pair<double, int>> edges;
     for (int e = 0; e < 6; ++e)
     {
@@ -383,40 +467,38 @@ private:
     for (const auto& edge : edges)
     {
       int u = T[TetEdges[edge.second][0]], v = T[TetEdges[edge.second][1]];
-      if (this->Mesh.IsBoundaryVertex(v))
+      if (this->IsBoundaryVertex(v))
       {
         std::swap(u, v);
       }
-      if (this->Mesh.IsBoundaryVertex(v))
+      if (this->IsBoundaryVertex(v))
       {
         continue; // both on the boundary: contracting would change it
       }
-      std::vector<int> cavity = this->Mesh.Star(u);
-      for (int s : this->Mesh.Star(v))
+      std::vector<int> cavity = this->Star(u);
+      for (int s : this->Star(v))
       {
         if (std::find(cavity.begin(), cavity.end(), s) == cavity.end())
         {
           cavity.push_back(s);
         }
       }
-      const VertexChange r =
-        BestContraction(x, u, v, this->Mesh.Tuples(cavity), this->MotionOf(u), this->Measure);
+      const VertexChange r = BestContraction(x, u, v, this->Tuples(cavity), this->MotionOf(u), this->Measure);
       if (!r.found || !(r.worst > this->Quality[t]))
       {
         continue;
       }
-      const Vec3 old = this->Mesh.Point(u);
-      this->Mesh.Move(u, r.position);
+      const Vec3 old = this->Mesh.GetPoint(u);
+      this->Mesh.SetPoint(u, r.position);
       if (this->TryReplace(cavity, r.added, v))
       {
-        this->Mesh.RemoveVertex(v);
         if (r.position != old)
         {
           this->MarkMoved(u);
         }
         return true;
       }
-      this->Mesh.Move(u, old);
+      this->Mesh.SetPoint(u, old);
     }
     return false;
   }
@@ -434,17 +516,16 @@ private:
       }
       for (int k = 0; k < 4; ++k)
       {
-        const int n = this->Mesh.NeighbourAcross(slots[i], k);
-        if (n >= 0 && std::find(slots.begin(), slots.end(), n) == slots.end())
+        const int n = this->Mesh.GetNeighbour(slots[i], k);
+        if (n != Tetrahedralization::NoTet && std::find(slots.begin(), slots.end(), n) == slots.end())
         {
           slots.push_back(n);
           depth.push_back(depth[i] + 1);
         }
       }
     }
-    const int newVertex = this->Mesh.NumberOfVertexSlots();
-    const VertexChange r =
-      BestInsertion(this->Mesh.Points(), this->Mesh.Tuples(slots), 0, newVertex, this->Measure);
+    const int newVertex = this->SpareVertex >= 0 ? this->SpareVertex : this->Mesh.GetNumberOfVertices();
+    const VertexChange r = BestInsertion(this->Mesh.GetPoints(), this->Tuples(slots), 0, newVertex, this->Measure);
     if (!r.found || !(r.worst > this->Quality[t]))
     {
       return false;
@@ -454,12 +535,20 @@ private:
     {
       return false;
     }
-    this->Mesh.AddVertex(r.position);
+    if (this->SpareVertex >= 0)
+    {
+      this->Mesh.SetPoint(newVertex, r.position);
+    }
+    else
+    {
+      this->Mesh.AddVertex(r.position);
+    }
+    this->SpareVertex = -1;
     if (this->TryReplace(removed, r.added))
     {
       return true;
     }
-    this->Mesh.RemoveLastVertex();
+    this->SpareVertex = newVertex; // isolated: kept for the next insertion
     return false;
   }
 };
@@ -477,6 +566,12 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   outcome.outsideBefore =
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
   Improver improver(mesh, parameters, callback, outcome);
+  if (!improver.GetError().empty())
+  {
+    outcome.error = "the mesh to improve is not valid: " + improver.GetError();
+    outcome.reason = StopReason::Failed;
+    return outcome;
+  }
   const bool finished = improver.Run();
   std::vector<int> newIndex;
   TetMesh improved = improver.Result(newIndex);

@@ -89,6 +89,9 @@ struct ImprovePassRecord
 struct ImproveOutcome
 {
   StopReason reason = StopReason::Converged; ///< Converged: nothing outside the target
+  /// Set (with StopReason::Failed, the mesh untouched) when the input is not
+  /// a valid mesh: a face shared by three tetrahedra, a flat one, ...
+  std::string error;
   int passes = 0;
   int edgeRemovals = 0;
   int faceRemovals = 0;

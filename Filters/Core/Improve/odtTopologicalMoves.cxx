@@ -24,6 +24,75 @@ std::array<int, 3> Sorted(int a, int b, int c)
 
 } // namespace
 
+bool OrderRing(const std::vector<Tetrahedron>& tets, int a, int b, std::vector<int>& ring, std::vector<int>& tetOrder)
+{
+  ring.clear();
+  tetOrder.clear();
+  // Each tetrahedron gives the ring step p → q, where (a, b, p, q) is an
+  // even permutation of its vertices (the same orientation).
+  const size_t m = tets.size();
+  std::vector<std::pair<int, int>> steps(m);
+  for (size_t i = 0; i < m; ++i)
+  {
+    const Tetrahedron& T = tets[i];
+    const int sa = SlotOf(T, a), sb = SlotOf(T, b);
+    if (sa < 0 || sb < 0)
+    {
+      return false;
+    }
+    int others[2], n = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != sa && k != sb)
+      {
+        others[n++] = k;
+      }
+    }
+    const int slots[4] = { sa, sb, others[0], others[1] };
+    int inversions = 0;
+    for (int x = 0; x < 4; ++x)
+    {
+      for (int y = x + 1; y < 4; ++y)
+      {
+        inversions += slots[x] > slots[y];
+      }
+    }
+    steps[i] = inversions % 2 == 0 ? std::make_pair(T[others[0]], T[others[1]])
+                                   : std::make_pair(T[others[1]], T[others[0]]);
+  }
+  if (m < 3)
+  {
+    return false;
+  }
+  // Follow the steps from the first; a closed ring uses each once.
+  std::vector<char> used(m, 0);
+  used[0] = 1;
+  ring.push_back(steps[0].first);
+  tetOrder.push_back(0);
+  int current = steps[0].second;
+  while (ring.size() < m)
+  {
+    size_t next = m;
+    for (size_t i = 0; i < m; ++i)
+    {
+      if (!used[i] && steps[i].first == current)
+      {
+        next = i;
+        break;
+      }
+    }
+    if (next == m)
+    {
+      return false;
+    }
+    used[next] = 1;
+    ring.push_back(current);
+    tetOrder.push_back(static_cast<int>(next));
+    current = steps[next].second;
+  }
+  return current == ring.front();
+}
+
 CavityReplacement BestEdgeRemoval(const std::vector<Vec3>& points, int a, int b, const std::vector<int>& ring,
   const QualityMeasure& measure)
 {

@@ -55,6 +55,15 @@ struct CavityReplacement
 constexpr int MaxEdgeRemovalRing = 12;
 
 /**
+ * The vertices around the edge (a, b) in the order BestEdgeRemoval wants,
+ * from the tetrahedra that contain the edge (in any order): (a, b, ring[i],
+ * ring[i + 1 mod m]) is then one of them, positively oriented, and
+ * `tetOrder[i]` is its index in `tets`. False when the tetrahedra do not
+ * close a ring around the edge (it is on the boundary).
+ */
+bool OrderRing(const std::vector<Tetrahedron>& tets, int a, int b, std::vector<int>& ring, std::vector<int>& tetOrder);
+
+/**
  * The best triangulation of the ring around the edge (a, b). `ring` lists the
  * m ≥ 3 vertices around the edge in order, so that (a, b, ring[i],
  * ring[i + 1 mod m]) is positively oriented for every i (these are the old
