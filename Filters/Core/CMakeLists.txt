@@ -4,13 +4,13 @@
 #   Common/   types, geometry, density interface, random numbers, the
 #             boundary guard (distance to / crossing of the boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
+#   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
+#             smoothing, insertion and contraction, the improvement stage
 #   Surface/  the boundary surface: checks and repair, remeshing
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
-#   Improve/  mesh improvement after ODT: quality measures, flips, smoothing,
-#             insertion and contraction, the improvement stage
-set(odt_core_folders Common Mesh Surface Sizing Volume Improve)
+set(odt_core_folders Common Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
@@ -33,6 +33,7 @@ add_library(odtcore STATIC
   Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
   Volume/odtGlobalODT.cxx
+  Volume/odtImprovementStage.cxx
   Volume/odtLBFGS.cxx
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx

@@ -2,6 +2,7 @@
 set(core_tests
   TestGlobalODT
   TestImproveKernels
+  TestImproveMesh
   TestLocalODT
   TestSizingField
   TestODTEnergy

@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 
 namespace odt
 {
@@ -43,6 +42,9 @@ namespace
 /// two face-rings around the bad tetrahedron (some 20-40 tetrahedra), enough
 /// for the cavities Stellar reports as useful.
 constexpr int InsertionDepth = 2;
+/// Bad tetrahedra between two progress reports and abort polls (each costs
+/// some tens of microseconds).
+constexpr size_t PollInterval = 256;
 /// Attempts per bad tetrahedron and pass (an operation may leave it bad but
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
@@ -83,10 +85,9 @@ std::vector<Triangle> BoundaryFaces(const TetMesh& mesh)
 class Improver
 {
 public:
-  Improver(const TetMesh& mesh, const ImproveParameters& parameters, const ImproveCallback& callback,
-    ImproveOutcome& outcome)
+  Improver(const TetMesh& mesh, const ImproveParameters& parameters, Visitor* visitor, ImproveOutcome& outcome)
     : P(parameters)
-    , Callback(callback)
+    , Visit(visitor)
     , Out(outcome)
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
@@ -137,10 +138,14 @@ public:
         int kept = 0;
         for (size_t i = 0; i < bad.size(); ++i)
         {
-          if (i % 256 == 0 && this->Callback &&
-            !this->Callback((objective * this->P.passes + pass + double(i) / bad.size()) / totalPasses))
+          if (i % PollInterval == 0 && this->Visit)
           {
-            return false;
+            this->Visit->OnProgress(
+              (objective * this->P.passes + pass + double(i) / bad.size()) / totalPasses, "mesh improvement");
+            if (this->Visit->ShouldAbort())
+            {
+              return false;
+            }
           }
           const int t = bad[i].second;
           for (int attempt = 0; attempt < AttemptsPerTet; ++attempt)
@@ -194,7 +199,7 @@ public:
 private:
   Tetrahedralization Mesh;
   const ImproveParameters& P;
-  const ImproveCallback& Callback;
+  Visitor* Visit;
   ImproveOutcome& Out;
   const double Threshold;
   const int BoundaryPoints;
@@ -556,16 +561,22 @@ private:
 } // namespace
 
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, const ImproveCallback& callback)
+  const ImproveParameters& parameters, Visitor* visitor)
 {
   const auto start = std::chrono::steady_clock::now();
   ImproveOutcome outcome;
+  if (const std::string why = parameters.check(); !why.empty())
+  {
+    outcome.error = why;
+    outcome.reason = StopReason::Failed;
+    return outcome;
+  }
   const QualitySummary before = SummarizeQuality(mesh);
   outcome.minDihedralBefore = before.minDihedral;
   outcome.maxDihedralBefore = before.maxDihedral;
   outcome.outsideBefore =
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
-  Improver improver(mesh, parameters, callback, outcome);
+  Improver improver(mesh, parameters, visitor, outcome);
   if (!improver.GetError().empty())
   {
     outcome.error = "the mesh to improve is not valid: " + improver.GetError();
@@ -609,8 +620,9 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
 
 bool IsConstrainedDelaunay(const TetMesh& mesh)
 {
-  std::map<std::array<int, 3>, std::pair<int, int>> open; // face → (tet, slot)
-  const std::vector<Vec3>& x = mesh.points;
+  // Pair up the faces by sorting (face key, 4 × tet + slot).
+  std::vector<std::pair<std::array<int, 3>, int>> faces;
+  faces.reserve(4 * mesh.tets.size());
   for (size_t t = 0; t < mesh.tets.size(); ++t)
   {
     const Tetrahedron& T = mesh.tets[t];
@@ -618,20 +630,25 @@ bool IsConstrainedDelaunay(const TetMesh& mesh)
     {
       std::array<int, 3> f = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
       std::sort(f.begin(), f.end());
-      const auto it = open.find(f);
-      if (it == open.end())
-      {
-        open.emplace(f, std::make_pair(static_cast<int>(t), k));
-        continue;
-      }
-      const Tetrahedron& S = mesh.tets[it->second.first];
-      const Vec3& opposite = x[S[it->second.second]];
-      if (InTetCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
-      {
-        return false;
-      }
-      open.erase(it);
+      faces.emplace_back(f, static_cast<int>(4 * t + k));
     }
+  }
+  std::sort(faces.begin(), faces.end());
+  const std::vector<Vec3>& x = mesh.points;
+  for (size_t i = 0; i + 1 < faces.size(); ++i)
+  {
+    if (faces[i].first != faces[i + 1].first)
+    {
+      continue;
+    }
+    const Tetrahedron& T = mesh.tets[faces[i].second >> 2];
+    const Tetrahedron& S = mesh.tets[faces[i + 1].second >> 2];
+    const Vec3& opposite = x[S[faces[i + 1].second & 3]];
+    if (InTetCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
+    {
+      return false;
+    }
+    ++i;
   }
   return true;
 }

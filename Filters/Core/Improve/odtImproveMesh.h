@@ -40,10 +40,9 @@
 #define odtImproveMesh_h
 
 #include "odtDensity.h"
-#include "odtLBFGS.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -113,19 +112,18 @@ struct ImproveOutcome
   }
 };
 
-/// Polled between operations with the fraction done; false aborts (the mesh
-/// is then valid, and as improved as it got).
-using ImproveCallback = std::function<bool(double fraction)>;
-
 /**
  * Improves `mesh` in place (normalised coordinates; positive tetrahedra;
  * boundary vertices first, as GenerateMesh leaves it). Boundary vertices keep
  * their indices; free vertices may be added, removed and renumbered.
  * `density` (ρ per point) is rebuilt for the new numbering, from `rho` where
- * a vertex is new or moved.
+ * a vertex is new or moved. `visitor` (may be null) gets the progress (the
+ * passes over their budget) and is polled every few hundred operations
+ * (ShouldAbort: StopReason::Aborted, the mesh valid and as improved as it
+ * got).
  */
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, const ImproveCallback& callback = {});
+  const ImproveParameters& parameters, Visitor* visitor = nullptr);
 
 /// Whether every face shared by two tetrahedra is locally Delaunay (the
 /// opposite vertex of the one tetrahedron is not strictly inside the

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtImproveQuality.h"
 
-#include "odtEnergy.h"
+#include "odtGeometry.h"
 
 #include <algorithm>
 #include <cmath>

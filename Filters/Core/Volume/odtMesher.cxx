@@ -74,7 +74,7 @@ std::string MesherParameters::check() const
   {
     return why;
   }
-  return {};
+  return this->improvement.check();
 }
 
 namespace
@@ -189,6 +189,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
   {
     stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  if (P.qualityImprovement)
+  {
+    stages.push_back(std::make_unique<ImprovementStage>(P.improvement));
+  }
   return stages;
 }
 
@@ -289,6 +293,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
+    result.delaunay = IsConstrainedDelaunay(state.Mesh);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.seconds = state.Elapsed();

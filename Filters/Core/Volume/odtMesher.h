@@ -14,7 +14,9 @@
  *       2), then a final LocalODTStage from the best state;
  *     - AVV: AVVStage (the baseline, eq. 2.3);
  *  3. the mesh stages on the frozen mesh: SliverPerturbationStage when
- *     sliverPerturbation is on.
+ *     sliverPerturbation is on, then ImprovementStage when
+ *     qualityImprovement is on (odtImproveMesh.h: the output is then no
+ *     longer Delaunay in general; MesherResult::delaunay says).
  * Every stage returns why it stopped (MesherResult::stages); progress,
  * history and abort go through one odt::Visitor. Steiner points TetGen adds
  * (possible with -Y only inside the domain) become free vertices and the
@@ -26,6 +28,7 @@
 #define odtMesher_h
 
 #include "odtDensity.h"
+#include "odtImproveMesh.h"
 #include "odtLBFGS.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
@@ -92,6 +95,14 @@ struct MesherParameters
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Run the mesh-improvement stage (odtImproveMesh.h) after the optimiser
+  /// and sliver perturbation. Default false in the core (vtkODTMesher:
+  /// true).
+  bool qualityImprovement = false;
+  /// Its parameters (dihedral targets 30° and 135°, 8 passes per objective,
+  /// no boundary sliding by default; ranges in ImproveParameters).
+  ImproveParameters improvement;
+
   /// Empty when usable, else the reason.
   std::string check() const;
 };
@@ -123,8 +134,8 @@ struct MesherResult
   std::vector<IterationRecord> history;
   int acceptedRounds = 0; ///< GlobalODT rounds whose result was accepted
   double localEnergy = 0.0; ///< GlobalODT: energy of the first local minimum
-  /// Energy at the end of the optimiser, before sliver perturbation (energy
-  /// is that of the output mesh).
+  /// Energy at the end of the optimiser, before sliver perturbation and
+  /// improvement (energy is that of the output mesh).
   double optimizerEnergy = 0.0;
   /// Sliver perturbation: rounds run, moves kept, tets below the bound with
   /// a free vertex left, tets below the bound with 4 boundary vertices, time.
@@ -133,6 +144,12 @@ struct MesherResult
   int slivers = 0;
   int lockedSlivers = 0;
   double sliverSeconds = 0.0;
+  /// Mesh improvement: what it did (no passes when it did not run).
+  ImproveOutcome improvement;
+  /// Whether the output is a constrained Delaunay triangulation: every face
+  /// shared by two tetrahedra is locally Delaunay (IsConstrainedDelaunay,
+  /// exact). True for TetGen's CDT; in general false after improvement.
+  bool delaunay = true;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
   /// The stages that ran, in order, with why each stopped.

@@ -100,6 +100,27 @@ private:
   std::vector<std::uint64_t> Rings;
 };
 
+/**
+ * A mesh stage's view of the run's visitor: the stage's own progress
+ * fraction [0, 1] drives its share of the progress bar, aborts come from the
+ * run.
+ */
+class StageVisitor : public Visitor
+{
+public:
+  StageVisitor(OptimizationState& state, int plannedIterations)
+    : State(state)
+    , Planned(plannedIterations)
+  {
+  }
+  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Planned); }
+  bool ShouldAbort() override { return this->State.Aborted(); }
+
+private:
+  OptimizationState& State;
+  int Planned;
+};
+
 } // namespace odt
 
 #endif

@@ -362,27 +362,6 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
 namespace odt
 {
 
-namespace
-{
-/// The stage's view of the run's visitor: its rounds drive the progress of
-/// the stage's share, aborts come from the run.
-class StageProgress : public Visitor
-{
-public:
-  StageProgress(OptimizationState& state, int rounds)
-    : State(state)
-    , Rounds(rounds)
-  {
-  }
-  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Rounds); }
-  bool ShouldAbort() override { return this->State.Aborted(); }
-
-private:
-  OptimizationState& State;
-  int Rounds;
-};
-} // namespace
-
 StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageOutcome& previous)
 {
   const MesherParameters& P = state.Parameters;
@@ -390,7 +369,7 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.angleBound = P.sliverAngleBound;
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
-  StageProgress progress(state, this->Rounds);
+  StageVisitor progress(state, this->Rounds);
   const SliverOutcome s =
     PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
   MesherResult& result = state.Result;

@@ -12,7 +12,7 @@
  *    LocalODTStage (paper Algorithm 1), AnnealingStage (the rounds of
  *    Algorithm 2), AVVStage (the baseline);
  *  - mesh stages work on the frozen mesh (OptimizationState::Mesh) after
- *    them: SliverPerturbationStage.
+ *    them: SliverPerturbationStage, ImprovementStage.
  * A new stage is one more class here, one .cxx next to the others, and one
  * line in the driver's stage list (BuildStages in odtMesher.cxx).
  */
@@ -146,6 +146,31 @@ public:
 
 private:
   int Rounds;
+};
+
+/**
+ * Mesh improvement (odtImproveMesh.h) on the frozen mesh, after sliver
+ * perturbation: flips, smoothing, insertion and contraction until every
+ * dihedral angle is in the target range or the passes are spent. The output
+ * is then no longer a Delaunay triangulation in general, and its energy is
+ * the final mesh's (a little above the optimiser's).
+ */
+class ImprovementStage : public Stage
+{
+public:
+  explicit ImprovementStage(const ImproveParameters& parameters)
+    : Passes(parameters.passes)
+  {
+  }
+  const char* Name() const override { return "mesh improvement"; }
+  /// Two objectives of `passes` passes each; a pass costs about as much as
+  /// a sliver-perturbation round (measured: 0.05-0.1 s at 50,000 tets).
+  int PlannedIterations() const override { return 2 * this->Passes; }
+  bool IsMeshStage() const override { return true; }
+  StageOutcome Run(OptimizationState& state, const StageOutcome& previous) override;
+
+private:
+  int Passes;
 };
 
 } // namespace odt
