@@ -225,6 +225,12 @@ int vtkODTMesher::RequestData(
   parameters.sliverPerturbation = this->SliverPerturbation;
   parameters.sliverAngleBound = this->SliverAngleBound;
   parameters.sliverRounds = this->SliverRounds;
+  parameters.qualityImprovement = this->QualityImprovement;
+  parameters.improvement.minimumDihedralTarget = this->MinimumDihedralTarget;
+  parameters.improvement.maximumDihedralTarget = this->MaximumDihedralTarget;
+  parameters.improvement.passes = this->ImprovementPasses;
+  // The input triangles are kept exactly unless the boundary was remeshed.
+  parameters.improvement.boundaryVertexSliding = this->RemeshBoundary && this->BoundaryVertexSliding;
   const std::string why = parameters.check();
   if (!why.empty())
   {
@@ -245,6 +251,10 @@ int vtkODTMesher::RequestData(
     vtkWarningMacro("Aborted after " << result.iterations
                                      << " iterations: the output is a valid but not fully optimised mesh.");
   }
+  if (!result.improvement.error.empty())
+  {
+    vtkWarningMacro("The mesh improvement did not run: " << result.improvement.error);
+  }
   // Steiner points are normal for non-convex domains (TetGen needs them to
   // recover the boundary without splitting it): no warning, the count is in
   // the field data.
@@ -263,10 +273,13 @@ int vtkODTMesher::RequestData(
     points->SetPoint(i, p.data());
   }
   // The boundary points are the surface's exactly, not a round trip through
-  // the normalisation.
+  // the normalisation (those the improvement slid excepted).
   for (vtkIdType i = 0; i < mesh.numberOfBoundaryPoints; ++i)
   {
-    points->SetPoint(i, boundaryUserPoints[i].data());
+    if (mesh.points[i] == boundary.points[i])
+    {
+      points->SetPoint(i, boundaryUserPoints[i].data());
+    }
   }
   output->SetPoints(points);
   vtkNew<vtkCellArray> cells;
@@ -370,6 +383,13 @@ int vtkODTMesher::RequestData(
     output->GetFieldData()->AddArray(a);
   };
   addField("OptimizerEnergy", result.optimizerEnergy * energyUnit);
+  const odt::ImproveOutcome& improvement = result.improvement;
+  addField("Delaunay", result.delaunay ? 1.0 : 0.0);
+  addField("ImprovementOperations", improvement.Operations());
+  addField("InsertedPoints", improvement.insertions);
+  addField("RemovedPoints", improvement.contractions);
+  addField("TetsOutsideDihedralTargets",
+    odt::CountOutsideDihedralRange(mesh, this->MinimumDihedralTarget, this->MaximumDihedralTarget));
   addField("MinDihedralAngle", nt ? minAngle : 0.0);
   addField("MaxDihedralAngle", maxAngle);
   addField("MeanRadiusRatio", nt ? sumRatio / nt : 0.0);
@@ -433,6 +453,11 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
   os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
   os << indent << "SliverRounds: " << this->SliverRounds << "\n";
+  os << indent << "QualityImprovement: " << (this->QualityImprovement ? "On" : "Off") << "\n";
+  os << indent << "MinimumDihedralTarget: " << this->MinimumDihedralTarget << "\n";
+  os << indent << "MaximumDihedralTarget: " << this->MaximumDihedralTarget << "\n";
+  os << indent << "ImprovementPasses: " << this->ImprovementPasses << "\n";
+  os << indent << "BoundaryVertexSliding: " << (this->BoundaryVertexSliding ? "On" : "Off") << "\n";
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";

@@ -29,7 +29,8 @@
  *   ρ ≡ 1.
  * - output 0: vtkUnstructuredGrid of VTK_TETRA cells. The first points are the
  *   input surface's (merged) points in their order (with RemeshBoundary, the
- *   remeshed surface's), then the interior points.
+ *   remeshed surface's; with BoundaryVertexSliding some of those slide within
+ *   their face or feature line), then the interior points.
  * - output 1: vtkTable, the convergence history, one row per iteration of
  *   every optimiser: `Iteration`, `Round` (0 for the local phase and AVV,
  *   1..GlobalRounds for the annealing rounds, GlobalRounds + 1 for the final
@@ -57,8 +58,14 @@
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
  *   number of points TetGen added (kept as free vertices), `Optimizer`
  *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
- *   energy before sliver perturbation, which may raise it a little; with
- *   SliverPerturbation off it equals ODTEnergy), and the quality summary:
+ *   energy before sliver perturbation and improvement, which may raise it a
+ *   little; with both off it equals ODTEnergy), `Delaunay` (1 when every
+ *   interior face of the output is locally Delaunay, exactly checked; 0 in
+ *   general after QualityImprovement), `ImprovementOperations`,
+ *   `InsertedPoints`, `RemovedPoints` (of the improvement),
+ *   `TetsOutsideDihedralTargets` (tets with an angle outside
+ *   [MinimumDihedralTarget, MaximumDihedralTarget]), and the quality
+ *   summary (all of the final mesh):
  *   `MinDihedralAngle`, `MaxDihedralAngle`, `MeanRadiusRatio`,
  *   `MinRadiusRatio`, `SliversBelow10`, `SliversBelow20`,
  *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
@@ -259,6 +266,65 @@ public:
 
   ///@{
   /**
+   * Run the mesh-improvement stage after the optimiser and the sliver
+   * perturbation (odtImproveMesh.h, after Klingner & Shewchuk's Stellar):
+   * the tets with a dihedral angle outside [MinimumDihedralTarget,
+   * MaximumDihedralTarget] are improved by edge and multi-face removal,
+   * optimisation-based smoothing, contraction and vertex insertion, each
+   * kept only if the worst tet of its cavity gets better. The output is then
+   * no longer Delaunay in general (field data `Delaunay`), and may have a
+   * few points more or fewer (`InsertedPoints`, `RemovedPoints`). Default
+   * on.
+   */
+  vtkSetMacro(QualityImprovement, bool);
+  vtkGetMacro(QualityImprovement, bool);
+  vtkBooleanMacro(QualityImprovement, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The smallest dihedral angle the improvement aims at, degrees. Default 30,
+   * range [1, 70] (the regular tetrahedron has 70.53°).
+   */
+  vtkSetClampMacro(MinimumDihedralTarget, double, 1.0, 70.0);
+  vtkGetMacro(MinimumDihedralTarget, double);
+  ///@}
+
+  ///@{
+  /**
+   * The largest dihedral angle the improvement aims at, degrees. Default
+   * 135, range [91, 179].
+   */
+  vtkSetClampMacro(MaximumDihedralTarget, double, 91.0, 179.0);
+  vtkGetMacro(MaximumDihedralTarget, double);
+  ///@}
+
+  ///@{
+  /**
+   * Passes of the improvement per objective (the minimum sine, then the
+   * max-angle-aware biased minimum sine); it stops earlier when nothing is
+   * left outside the targets or a pass changes nothing. Default 8, range
+   * [0, 1000].
+   */
+  vtkSetClampMacro(ImprovementPasses, int, 0, 1000);
+  vtkGetMacro(ImprovementPasses, int);
+  ///@}
+
+  ///@{
+  /**
+   * With RemeshBoundary, let the improvement slide boundary vertices inside
+   * their flat face or along their straight feature curve (the boundary's
+   * shape is kept, its triangles follow the vertices; corners never move).
+   * Without RemeshBoundary the input triangles are kept and this has no
+   * effect. Default on.
+   */
+  vtkSetMacro(BoundaryVertexSliding, bool);
+  vtkGetMacro(BoundaryVertexSliding, bool);
+  vtkBooleanMacro(BoundaryVertexSliding, bool);
+  ///@}
+
+  ///@{
+  /**
    * Remesh the boundary first (Algorithm 1 step 1, vtkODTSurfaceRemesher's
    * method): the input surface is replaced by near-equilateral triangles
    * whose size follows ρ_s (the grid's `SurfaceDensity` array when it has
@@ -323,6 +389,11 @@ protected:
   bool SliverPerturbation = true;
   double SliverAngleBound = 15.0;
   int SliverRounds = 60;
+  bool QualityImprovement = true;
+  double MinimumDihedralTarget = 30.0;
+  double MaximumDihedralTarget = 135.0;
+  int ImprovementPasses = 8;
+  bool BoundaryVertexSliding = true;
   bool RemeshBoundary = false;
   int NumberOfSurfacePoints = 0;
   double FeatureAngle = 60.0;

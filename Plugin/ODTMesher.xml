@@ -18,9 +18,14 @@
         StopReason, SteinerPoints, Optimizer, AcceptedRounds and the quality
         summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
         MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
-        LockedSlivers) and of the boundary (BoundaryRemeshed,
-        BoundaryMinTriangleAngle, BoundaryMeanMinTriangleAngle); a Sliver
-        cell array marks the tets below the sliver angle bound. With Remesh
+        LockedSlivers), of the improvement (Delaunay, ImprovementOperations,
+        InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets) and of the
+        boundary (BoundaryRemeshed, BoundaryMinTriangleAngle,
+        BoundaryMeanMinTriangleAngle), all of the final mesh; a Sliver cell
+        array marks the tets below the sliver angle bound. With Quality
+        Improvement (on by default) flips, smoothing, insertion and
+        contraction bring the dihedral angles into a target range after the
+        ODT optimisation. With Remesh
         Boundary the input surface is first remeshed (as by the ODT Surface
         Remesher) and the remeshed triangles are the boundary. The second
         output is the convergence history (one row per iteration), shown in a
@@ -329,6 +334,89 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="QualityImprovement"
+                         label="Quality Improvement"
+                         command="SetQualityImprovement"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the optimisation and the sliver perturbation, improve the
+          tets with a dihedral angle outside [Minimum Dihedral Target,
+          Maximum Dihedral Target] by edge and multi-face removal, smoothing
+          that maximises the worst tet around a vertex, edge contraction and
+          vertex insertion (after Klingner and Shewchuk's Stellar); each
+          operation is kept only if the worst tet of its cavity gets better.
+          The output is then no longer Delaunay (field data Delaunay), and may
+          have a few points more or fewer (InsertedPoints, RemovedPoints).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="MinimumDihedralTarget"
+                            label="Minimum Dihedral Target"
+                            command="SetMinimumDihedralTarget"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="70"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          The smallest dihedral angle the improvement aims at, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumDihedralTarget"
+                            label="Maximum Dihedral Target"
+                            command="SetMaximumDihedralTarget"
+                            number_of_elements="1"
+                            default_values="135">
+        <DoubleRangeDomain name="range" min="91" max="179"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          The largest dihedral angle the improvement aims at, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ImprovementPasses"
+                         label="Improvement Passes"
+                         command="SetImprovementPasses"
+                         number_of_elements="1"
+                         default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          Passes over the tets outside the targets, per objective (the
+          minimum sine of the dihedral angles, then a max-angle-aware one).
+          The improvement stops earlier when none is left or a pass changes
+          nothing.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryVertexSliding"
+                         label="Boundary Vertex Sliding"
+                         command="SetBoundaryVertexSliding"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          With Remesh Boundary, let the improvement move boundary vertices
+          inside their flat face or along their straight feature curve: the
+          boundary keeps its shape, its triangles follow the vertices,
+          corners never move. Without Remesh Boundary the input triangles are
+          kept and this has no effect.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="RemeshBoundary"
                          label="Remesh Boundary"
                          command="SetRemeshBoundary"
@@ -400,6 +488,13 @@
         <Property name="SliverPerturbation"/>
         <Property name="SliverAngleBound"/>
         <Property name="SliverRounds"/>
+      </PropertyGroup>
+      <PropertyGroup label="Quality improvement">
+        <Property name="QualityImprovement"/>
+        <Property name="MinimumDihedralTarget"/>
+        <Property name="MaximumDihedralTarget"/>
+        <Property name="ImprovementPasses"/>
+        <Property name="BoundaryVertexSliding"/>
       </PropertyGroup>
       <PropertyGroup label="Global ODT (simulated annealing)">
         <Property name="GlobalRounds"/>

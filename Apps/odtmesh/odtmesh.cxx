@@ -79,6 +79,11 @@ const char* const Usage =
   "  --max-iterations K     iterations of the local phase (default 200)\n"
   "  --sliver-bound DEG     sliver perturbation angle bound (default 15)\n"
   "  --no-sliver-perturbation   skip the sliver perturbation post-process\n"
+  "  --improve, --no-improve    run (default) or skip the mesh improvement after\n"
+  "                         ODT: flips, smoothing, insertion, contraction until\n"
+  "                         every dihedral angle is in the target range\n"
+  "  --dihedral-targets MIN MAX  the improvement's dihedral range in degrees,\n"
+  "                         MIN in [1, 70], MAX in [91, 179] (default 30 135)\n"
   "  --remesh-boundary      remesh the surface first (near-equilateral triangles\n"
   "                         following the density, sharp edges kept); for raw\n"
   "                         CAD/scan surfaces with thin triangles\n"
@@ -317,6 +322,23 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     }
     else if (arg == "--no-sliver-perturbation")
       mesher->SliverPerturbationOff();
+    else if (arg == "--improve")
+      mesher->QualityImprovementOn();
+    else if (arg == "--no-improve")
+      mesher->QualityImprovementOff();
+    else if (arg == "--dihedral-targets")
+    {
+      if (i + 2 >= argc)
+        Fail("option '--dihedral-targets' needs two values, MIN and MAX", 2);
+      const double lo = ParseNumber(arg, argv[++i], false, 180.0);
+      const double hi = ParseNumber(arg, argv[++i], false, 180.0);
+      if (lo < 1.0 || lo > 70.0 || hi < 91.0 || hi > 179.0)
+        Fail("--dihedral-targets: expected MIN in [1, 70] and MAX in [91, 179], got " + std::string(argv[i - 1]) +
+            " " + argv[i],
+          2);
+      mesher->SetMinimumDihedralTarget(lo);
+      mesher->SetMaximumDihedralTarget(hi);
+    }
     else if (arg == "--remesh-boundary")
       mesher->RemeshBoundaryOn();
     else if (arg == "--auto-density")
@@ -576,6 +598,15 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       RequiredArray(fd, "LockedSlivers")->GetTuple1(0));
   else
     std::printf("sliver bound       perturbation off\n");
+  if (mesher->GetQualityImprovement())
+    std::printf("improvement        targets [%g°, %g°]: %.0f tets outside, %.0f operations (%.0f points inserted, "
+                "%.0f removed); Delaunay: %s\n",
+      mesher->GetMinimumDihedralTarget(), mesher->GetMaximumDihedralTarget(),
+      RequiredArray(fd, "TetsOutsideDihedralTargets")->GetTuple1(0),
+      RequiredArray(fd, "ImprovementOperations")->GetTuple1(0), RequiredArray(fd, "InsertedPoints")->GetTuple1(0),
+      RequiredArray(fd, "RemovedPoints")->GetTuple1(0), RequiredArray(fd, "Delaunay")->GetTuple1(0) ? "yes" : "no");
+  else
+    std::printf("improvement        off\n");
   std::printf("total volume       %.6g\n", total);
   std::printf("meshing time       %.2f s\n", wall.count());
   std::printf("output file        %s\n", outPath.c_str());

@@ -3,6 +3,7 @@ set(vtk_tests
   TestODTMesherBadInput
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherImprovement
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTSizingField

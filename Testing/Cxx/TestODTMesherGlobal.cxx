@@ -40,6 +40,7 @@ Output Mesh(vtkPolyData* surface, int optimizer, int points, int seed = 5)
   mesher->SetIterationsPerRound(15);
   mesher->SetFinalIterations(20);
   mesher->SliverPerturbationOff(); // the history is the optimiser's; see TestODTMesherSlivers
+  mesher->QualityImprovementOff(); // and TestODTMesherValidity, TestODTMesherImprovement
   mesher->Update();
   Output o;
   o.mesh = mesher->GetOutput();

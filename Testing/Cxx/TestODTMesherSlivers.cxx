@@ -86,6 +86,7 @@ void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* den
     mesher->SetRandomSeed(4);
     mesher->SetSliverPerturbation(perturb);
     mesher->SetSliverAngleBound(15.0);
+    mesher->QualityImprovementOff(); // the perturbation's own output (the improvement: TestODTMesherImprovement)
     mesher->Update();
     vtkSmartPointer<vtkUnstructuredGrid> out = mesher->GetOutput();
     return out;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkODTMesher on every surface of Data/ (uniform and graded): the output is
-// a valid tetrahedral mesh of exactly the enclosed volume, bounded by exactly
+// vtkODTMesher on every surface of Data/ (uniform and graded), with its
+// defaults' sliver perturbation and quality improvement: the output is a
+// valid tetrahedral mesh of exactly the enclosed volume, bounded by exactly
 // the input triangles, and carries the documented arrays.
 #include "odtVTKTestUtilities.h"
 #include "vtkFieldData.h"
@@ -49,9 +50,17 @@ void MeshAndCheck(const std::string& dataDir, const std::string& surfaceName, co
   Check(c.boundaryIsInput, "the boundary faces of the output are exactly the input triangles");
   Check(std::abs(c.volume - enclosed) <= 1e-9 * enclosed, "the tet volumes add up to the enclosed volume (rel. 1e-9)");
   Check(c.movedInputVertices == 0, "every input vertex is in the output, first and unmoved");
-  Check(mesh->GetNumberOfPoints() == surface->GetNumberOfPoints() + points +
-        mesh->GetFieldData()->GetArray("SteinerPoints")->GetTuple1(0),
-    "the output has the input vertices plus the requested interior points (plus Steiner points)");
+  const auto field = [&](const char* name) {
+    vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
+    return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : std::nan("");
+  };
+  Check(mesh->GetNumberOfPoints() ==
+      surface->GetNumberOfPoints() + points + field("SteinerPoints") + field("InsertedPoints") - field("RemovedPoints"),
+    "the output has the input vertices plus the requested interior points (plus Steiner points, plus the "
+    "improvement's inserted points, minus its removed ones)");
+  std::printf("improvement: %g operations, %g tets outside [30°, 135°], Delaunay %g\n", field("ImprovementOperations"),
+    field("TetsOutsideDihedralTargets"), field("Delaunay"));
+  Check(field("Delaunay") == 0.0 || field("Delaunay") == 1.0, "field data Delaunay is 0 or 1");
   for (const char* name : { "RadiusRatio", "MinDihedralAngle", "MaxDihedralAngle", "Volume" })
   {
     vtkDataArray* a = mesh->GetCellData()->GetArray(name);

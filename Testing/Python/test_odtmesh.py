@@ -249,8 +249,20 @@ def test_uniform(args, tmp):
         return None
     steiner = field_value(mesh, "SteinerPoints")
     steiner = int(steiner) if steiner is not None else 0
-    check(mesh.GetNumberOfPoints() == 218 + 300 + steiner, "cube: 218 + 300 + SteinerPoints vertices",
-          "%d vertices, %d Steiner" % (mesh.GetNumberOfPoints(), steiner))
+    inserted = int(field_value(mesh, "InsertedPoints") or 0)
+    removed = int(field_value(mesh, "RemovedPoints") or 0)
+    check(mesh.GetNumberOfPoints() == 218 + 300 + steiner + inserted - removed,
+          "cube: 218 + 300 + SteinerPoints + InsertedPoints - RemovedPoints vertices (the improvement is on)",
+          "%d vertices, %d Steiner, %d inserted, %d removed" % (mesh.GetNumberOfPoints(), steiner, inserted,
+                                                                removed))
+    m = re.search(r"^improvement\s+targets \[30°, 135°\]: (\d+) tets outside, (\d+) operations .*Delaunay: (yes|no)\s*$",
+                  p.stdout, re.MULTILINE)
+    check(m is not None, "summary: the improvement line with the default targets")
+    if m:
+        check(int(m.group(1)) == int(field_value(mesh, "TetsOutsideDihedralTargets")) and
+              int(m.group(2)) == int(field_value(mesh, "ImprovementOperations")) and
+              (m.group(3) == "yes") == (field_value(mesh, "Delaunay") == 1),
+              "summary improvement line matches the field data", m.group(0))
     check_summary_against_mesh(s, mesh, out)
     return out, mesh.GetNumberOfCells()
 
@@ -376,6 +388,31 @@ def test_remesh_boundary(args, tmp):
         check(vol is not None and float(vol.min()) > 0, "--remesh-boundary: every tet has a positive volume")
 
 
+def test_improve_flags(args, tmp):
+    print("--- --no-improve and --dihedral-targets")
+    src = os.path.join(args.data, "cube_coarse.vtp")
+    results = {}
+    for name, extra in (("off", ["--no-improve"]), ("targets", ["--dihedral-targets", "25", "140"])):
+        out = os.path.join(tmp, "cube_improve_%s.vtu" % name)
+        p = run([args.odtmesh, src, "--points", "300", "--seed", "1", "--optimizer", "lbfgs"] + extra + ["-o", out])
+        check(p.returncode == 0, "%s: exit status 0" % " ".join(extra), "status %d, stderr %r" % (
+            p.returncode, p.stderr.strip()[-300:]))
+        mesh = check_vtu(out, 8.0, "cube %s" % " ".join(extra))
+        results[name] = (p.stdout, mesh)
+    stdout, mesh = results["off"]
+    if mesh is not None:
+        check(re.search(r"^improvement\s+off\s*$", stdout, re.MULTILINE) is not None, "--no-improve: summary says off")
+        check(field_value(mesh, "Delaunay") == 1 and field_value(mesh, "ImprovementOperations") == 0,
+              "--no-improve: the output is Delaunay, no improvement operation")
+    stdout, mesh = results["targets"]
+    if mesh is not None:
+        check(re.search(r"^improvement\s+targets \[25°, 140°\]:", stdout, re.MULTILINE) is not None,
+              "--dihedral-targets 25 140: the summary shows the targets")
+        dmin, dmax = field_value(mesh, "MinDihedralAngle"), field_value(mesh, "MaxDihedralAngle")
+        check(dmin is not None and dmax is not None and dmin >= 20.0 and dmax <= 150.0,
+              "--dihedral-targets 25 140: the dihedral range is close to the targets", "%r-%r" % (dmin, dmax))
+
+
 def test_errors(args, tmp):
     print("--- errors: each must exit non-zero with one 'odtmesh: error:' line on stderr")
     cube = os.path.join(args.data, "cube_coarse.vtp")
@@ -409,6 +446,8 @@ def test_errors(args, tmp):
          "--min-pole-angle"),
         ("--auto-density on an open surface", [open_vtp, "--auto-density", "--points", "50", "-o", out], 1,
          "open surface"),
+        ("--dihedral-targets 80 135", [cube, "--dihedral-targets", "80", "135", "-o", out], 2, "--dihedral-targets"),
+        ("--dihedral-targets 30 (one value)", [cube, "--dihedral-targets", "30"], 2, "--dihedral-targets"),
     ]
     for what, argv, code, mention in cases:
         if os.path.exists(out):
@@ -459,6 +498,7 @@ def main():
                      ("density", lambda: test_density(args, tmp)),
                      ("remesh boundary", lambda: test_remesh_boundary(args, tmp)),
                      ("auto density", lambda: test_auto_density(args, tmp)),
+                     ("improvement flags", lambda: test_improve_flags(args, tmp)),
                      ("errors", lambda: test_errors(args, tmp))):
         try:
             result = fn()

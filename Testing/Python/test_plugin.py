@@ -145,9 +145,16 @@ def test_uniform(reader):
 
     steiner = field_scalar(mesh, "SteinerPoints")
     steiner = int(steiner) if steiner is not None else 0
-    expected = CUBE_COARSE_POINTS + 300 + steiner
-    check(mesh.GetNumberOfPoints() == expected, "number of points is 218 + 300 + SteinerPoints",
-          "%d points, %d Steiner, expected %d" % (mesh.GetNumberOfPoints(), steiner, expected))
+    # QualityImprovement (on by default) may insert and remove free points.
+    inserted = int(field_scalar(mesh, "InsertedPoints") or 0)
+    removed = int(field_scalar(mesh, "RemovedPoints") or 0)
+    expected = CUBE_COARSE_POINTS + 300 + steiner + inserted - removed
+    check(mesh.GetNumberOfPoints() == expected,
+          "number of points is 218 + 300 + SteinerPoints + InsertedPoints - RemovedPoints",
+          "%d points, %d Steiner, %d inserted, %d removed, expected %d"
+          % (mesh.GetNumberOfPoints(), steiner, inserted, removed, expected))
+    delaunay = field_scalar(mesh, "Delaunay")
+    check(delaunay in (0.0, 1.0), "field data Delaunay is 0 or 1", "Delaunay %r" % (delaunay,))
 
     if m.GetProperty("Optimizer") is not None:
         local = mesher(reader)
@@ -233,6 +240,11 @@ def test_properties(reader):
         "PerturbationScale": 0.1,
         "Temperature": 1e-6,
         "CoolingFactor": 0.8,
+        "QualityImprovement": 0,
+        "MinimumDihedralTarget": 25.0,
+        "MaximumDihedralTarget": 140.0,
+        "ImprovementPasses": 3,
+        "BoundaryVertexSliding": 0,
     }
     for name in list(optional):
         if m.GetProperty(name) is None:
