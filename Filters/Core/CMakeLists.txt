@@ -23,6 +23,7 @@ add_library(odtcore STATIC
   Improve/odtTopologicalMoves.cxx
   Improve/odtVertexInsertion.cxx
   Improve/odtVertexSmoothing.cxx
+  Mesh/odtMeshEnergy.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx

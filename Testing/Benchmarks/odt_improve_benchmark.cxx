@@ -9,6 +9,7 @@
 //
 //   odt_improve_benchmark [--case cube|graded|lshape|torus|all] [--rounds M]
 //                         [--targets MIN MAX] [--passes P] [--no-sliding]
+//                         [--without topological,smoothing,contraction,insertion]
 //                         [--cache DIR] [--write DIR]
 //
 // Cases (all with global ODT, `--rounds` annealing rounds (default 20, the
@@ -347,13 +348,16 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     100.0 * o.seconds / (odtSeconds + o.seconds));
   PrintRow("+ improvement", after, buffer);
   std::printf("\noperations kept: %d edge removals, %d multi-face removals, %d smoothings (+%d boundary), %d "
-              "contractions, %d insertions; %d passes, stop: %s; volume %.15g -> %.15g (rel. change %.1e)\n",
-    o.edgeRemovals, o.faceRemovals, o.smoothings, o.boundarySmoothings, o.contractions, o.insertions, o.passes,
+              "contractions, %d insertions, %d relaxation moves; %d passes, stop: %s; volume %.15g -> %.15g (rel. "
+              "change %.1e)\n",
+    o.edgeRemovals, o.faceRemovals, o.smoothings, o.boundarySmoothings, o.contractions, o.insertions,
+    o.relaxationMoves, o.passes,
     odt::ToString(o.reason), volumeBefore, volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
   std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n|---:|---|---:|---|---:|---:|\n");
   for (const odt::ImprovePassRecord& r : o.history)
   {
-    std::printf("| %d | %s | %.4f | %.2f°–%.2f° | %d | %d |\n", r.pass, r.objective == 0 ? "min sine" : "biased",
+    std::printf("| %d | %s | %.4f | %.2f°–%.2f° | %d | %d |\n", r.pass,
+      r.objective == 0 ? "min sine" : r.objective == 1 ? "biased" : "ODT relaxation",
       r.worstQuality, r.minDihedral, r.maxDihedral, r.outside, r.operations);
   }
   std::fflush(stdout);
@@ -396,6 +400,16 @@ int main(int argc, char* argv[])
       improve.passes = std::stoi(value());
     else if (a == "--no-sliding")
       improve.boundaryVertexSliding = false;
+    else if (a == "--without")
+    {
+      // A comma-separated list of operations to leave out, for ablations:
+      // topological, smoothing, contraction, insertion.
+      const std::string list = value();
+      improve.topological = list.find("topological") == std::string::npos;
+      improve.smoothing = list.find("smoothing") == std::string::npos;
+      improve.contraction = list.find("contraction") == std::string::npos;
+      improve.insertion = list.find("insertion") == std::string::npos;
+    }
     else if (a == "--cache")
       cacheDir = value();
     else if (a == "--write")

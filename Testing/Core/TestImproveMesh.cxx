@@ -56,13 +56,15 @@ TetMesh RandomDelaunay(const SurfaceMesh& boundary, int points, std::uint64_t se
   return mesh;
 }
 
-/// Worst quality non-decreasing within each objective.
+/// Worst quality non-decreasing within each objective (the relaxation is
+/// measured in the biased one, as the second objective).
 bool WorstNeverDecreases(const ImproveOutcome& o)
 {
+  const auto measure = [](int objective) { return objective == 0 ? 0 : 1; };
   for (size_t i = 1; i < o.history.size(); ++i)
   {
     const ImprovePassRecord &a = o.history[i - 1], &b = o.history[i];
-    if (a.objective == b.objective && b.worstQuality < a.worstQuality)
+    if (measure(a.objective) == measure(b.objective) && b.worstQuality < a.worstQuality)
     {
       std::printf("  pass %d: worst %.6f after %.6f\n", b.pass, b.worstQuality, a.worstQuality);
       return false;
@@ -76,7 +78,7 @@ void PrintHistory(const ImproveOutcome& o)
   for (const ImprovePassRecord& r : o.history)
   {
     std::printf("  pass %d (%s): worst %.4f, dihedral %.2f-%.2f, %d outside, %d operations\n", r.pass,
-      r.objective == 0 ? "min sine" : "biased", r.worstQuality, r.minDihedral, r.maxDihedral, r.outside,
+      r.objective == 0 ? "min sine" : r.objective == 1 ? "biased" : "ODT relaxation", r.worstQuality, r.minDihedral, r.maxDihedral, r.outside,
       r.operations);
   }
 }
@@ -123,6 +125,13 @@ void TestRandomDelaunay()
   Check(o.edgeRemovals > 0 && o.faceRemovals > 0 && o.smoothings > 0,
     "flips, multi-face removals and smoothing all contribute");
   Check(density.size() == mesh.points.size(), "the density array follows the new numbering");
+  const ImprovePassRecord& relaxation = o.history.back();
+  const ImprovePassRecord& last = o.history[o.history.size() - 2];
+  std::printf("  ODT relaxation: %d vertices moved, %d -> %d outside\n", o.relaxationMoves, last.outside,
+    relaxation.outside);
+  Check(relaxation.objective == 2 && o.relaxationMoves > 0 && relaxation.outside <= last.outside &&
+      relaxation.worstQuality >= last.worstQuality,
+    "the ODT relaxation moves vertices without a new tet outside the target or a lower worst quality");
   Check(!IsConstrainedDelaunay(mesh), "the improved mesh is reported as not Delaunay");
 
   std::printf("--- determinism\n");

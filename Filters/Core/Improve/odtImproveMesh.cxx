@@ -3,7 +3,9 @@
 
 #include "odtBoundarySliding.h"
 #include "odtCavity.h"
+#include "odtGeometry.h"
 #include "odtImproveQuality.h"
+#include "odtMeshEnergy.h"
 #include "odtTetrahedralization.h"
 #include "odtPredicates.h"
 #include "odtQuality.h"
@@ -45,6 +47,10 @@ constexpr int InsertionDepth = 2;
 /// Bad tetrahedra between two progress reports and abort polls (each costs
 /// some tens of microseconds).
 constexpr size_t PollInterval = 256;
+/// The steps of the ODT relaxation towards a vertex's energy minimiser: all
+/// the way, then half and a quarter (the minimiser assumes frozen weights
+/// and circumcentres; a shorter step is often the better one).
+constexpr double RelaxationSteps[] = { 1.0, 0.5, 0.25 };
 /// Attempts per bad tetrahedron and pass (an operation may leave it bad but
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
@@ -85,10 +91,12 @@ std::vector<Triangle> BoundaryFaces(const TetMesh& mesh)
 class Improver
 {
 public:
-  Improver(const TetMesh& mesh, const ImproveParameters& parameters, Visitor* visitor, ImproveOutcome& outcome)
+  Improver(const TetMesh& mesh, const std::vector<double>& density, const DensityField& field,
+    const ImproveParameters& parameters, Visitor* visitor, ImproveOutcome& outcome)
     : P(parameters)
     , Visit(visitor)
     , Out(outcome)
+    , Field(field)
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
@@ -97,7 +105,15 @@ public:
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
     }
-    this->Moved.assign(mesh.points.size(), 0);
+    this->Rho = density;
+    if (this->Rho.size() != mesh.points.size())
+    {
+      this->Rho.resize(mesh.points.size());
+      for (size_t v = 0; v < mesh.points.size(); ++v)
+      {
+        this->Rho[v] = field.Evaluate(mesh.points[v]);
+      }
+    }
   }
 
   /// Empty when the input could be taken as a mesh, else why not.
@@ -165,23 +181,126 @@ public:
         }
       }
     }
+    if (this->P.relaxationSweeps > 0)
+    {
+      if (this->Visit)
+      {
+        this->Visit->OnProgress(1.0, "mesh improvement (ODT relaxation)");
+        if (this->Visit->ShouldAbort())
+        {
+          return false;
+        }
+      }
+      this->Out.relaxationMoves = this->Relax();
+      ++this->Out.passes;
+      this->RecordPass(2, this->Out.relaxationMoves);
+    }
     return true;
   }
 
-  /// The improved mesh: the boundary vertices keep their indices, the free
-  /// vertices that still have tetrahedra are renumbered in order. `newIndex`
-  /// maps old vertex indices to new ones (−1: gone).
-  TetMesh Result(std::vector<int>& newIndex) const
+  /**
+   * The ODT relaxation after the objectives (see the header): each free
+   * vertex is offered the minimiser of the energy of its star for the star's
+   * connectivity, x* = Σ w_τ |τ| c_τ / Σ w_τ |τ| with w_τ = S_τ + ρ_v (the
+   * zero of the gradient (4.6) with the weights frozen), and the points ½ and
+   * ¼ of the way there; the first that lowers the star's energy, keeps every
+   * tetrahedron positive, keeps those at or above the threshold there and
+   * does not lower the star's worst quality is taken. Returns the moves.
+   */
+  int Relax()
+  {
+    const QualityMeasure measure =
+      QualityMeasure::ForTargets(this->P.minimumDihedralTarget, this->P.maximumDihedralTarget);
+    int moves = 0;
+    std::vector<int> star;
+    std::vector<Tetrahedron> tets;
+    std::vector<double> before;
+    for (int sweep = 0; sweep < this->P.relaxationSweeps; ++sweep)
+    {
+      for (int v = this->BoundaryPoints; v < this->Mesh.GetNumberOfVertices(); ++v)
+      {
+        if (this->Mesh.GetIncidentTet(v) == Tetrahedralization::NoTet)
+        {
+          continue;
+        }
+        this->Mesh.GetStar(v, star);
+        tets = this->Tuples(star);
+        const std::vector<Vec3>& x = this->Mesh.GetPoints();
+        Vec3 weightedCentres = Vec3::Zero();
+        double weights = 0.0, worst = 2.0;
+        before.clear();
+        for (const Tetrahedron& T : tets)
+        {
+          const double w = this->Rho[T[0]] + this->Rho[T[1]] + this->Rho[T[2]] + this->Rho[T[3]] + this->Rho[v];
+          const double volume = SignedVolume(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+          // |τ|·c_τ from determinants: no division by a small volume.
+          weightedCentres +=
+            w * (volume * x[T[0]] + WeightedCircumcentreOffset(x[T[0]], x[T[1]], x[T[2]], x[T[3]]));
+          weights += w * volume;
+          before.push_back(measure(x, T));
+          worst = std::min(worst, before.back());
+        }
+        if (!(weights > 0.0))
+        {
+          continue;
+        }
+        const Vec3 target = weightedCentres / weights, old = x[v];
+        const double oldDensity = this->Rho[v];
+        const double energy = MeshEnergy(x, tets, this->Rho);
+        bool moved = false;
+        for (const double fraction : RelaxationSteps)
+        {
+          const Vec3 p = old + fraction * (target - old);
+          this->Mesh.SetPoint(v, p);
+          this->Rho[v] = this->Field.Evaluate(p);
+          bool keeps = true;
+          double newWorst = 2.0;
+          for (size_t i = 0; i < tets.size() && keeps; ++i)
+          {
+            const Tetrahedron& T = tets[i];
+            const double q = measure(x, T);
+            newWorst = std::min(newWorst, q);
+            keeps = TetOrientation(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) > 0 &&
+              !(before[i] >= this->Threshold && q < this->Threshold);
+          }
+          if (keeps && newWorst >= worst && MeshEnergy(x, tets, this->Rho) < energy)
+          {
+            moved = true;
+            break;
+          }
+        }
+        if (!moved)
+        {
+          this->Mesh.SetPoint(v, old);
+          this->Rho[v] = oldDensity;
+          continue;
+        }
+        for (int s : star)
+        {
+          this->Quality[s] = measure(x, this->Mesh.GetTet(s));
+        }
+        ++moves;
+      }
+    }
+    return moves;
+  }
+
+  /// The improved mesh and ρ at its points: the boundary vertices keep
+  /// their indices, the free vertices that still have tetrahedra are
+  /// renumbered in order.
+  TetMesh Result(std::vector<double>& density) const
   {
     TetMesh out;
     out.numberOfBoundaryPoints = this->BoundaryPoints;
-    newIndex.assign(this->Mesh.GetNumberOfVertices(), -1);
+    std::vector<int> newIndex(this->Mesh.GetNumberOfVertices(), -1);
+    density.clear();
     for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
     {
       if (v < this->BoundaryPoints || this->Mesh.GetIncidentTet(v) != Tetrahedralization::NoTet)
       {
         newIndex[v] = static_cast<int>(out.points.size());
         out.points.push_back(this->Mesh.GetPoint(v));
+        density.push_back(this->Rho[v]);
       }
     }
     std::vector<Tetrahedron> tets;
@@ -194,20 +313,20 @@ public:
     return out;
   }
 
-  bool WasMoved(int v) const { return v >= static_cast<int>(this->Moved.size()) || this->Moved[v]; }
-
 private:
   Tetrahedralization Mesh;
   const ImproveParameters& P;
   Visitor* Visit;
   ImproveOutcome& Out;
+  const DensityField& Field;
+  std::vector<double> Rho; ///< ρ at every vertex, kept up to date as vertices move
   const double Threshold;
   const int BoundaryPoints;
   std::string Error;
   QualityMeasure Measure;
   std::vector<double> Quality; ///< per tetrahedron slot, in the current objective
   std::vector<MotionConstraint> Sliding; ///< per boundary vertex, when sliding
-  std::vector<char> Moved; ///< per original vertex: its position changed
+
   /// A vertex added for an insertion that was not kept (isolated), reused
   /// by the next insertion; −1 when none.
   int SpareVertex = -1;
@@ -285,13 +404,6 @@ private:
     return QualityProfile(std::move(q));
   }
 
-  void MarkMoved(int v)
-  {
-    if (v < static_cast<int>(this->Moved.size()))
-    {
-      this->Moved[v] = 1;
-    }
-  }
 
   /// Replaces the tetrahedra `slots` by `tets` if better and valid
   /// (odtCavity.h: ReplaceCavity checks orientations and boundary, and no
@@ -343,7 +455,7 @@ private:
     {
       return true;
     }
-    if (this->P.smoothing && this->TrySmoothing(t))
+    if (this->P.smoothing && this->TrySmoothing(t, false))
     {
       return true;
     }
@@ -357,7 +469,10 @@ private:
       ++this->Out.insertions;
       return true;
     }
-    return false;
+    // Sliding changes the boundary triangles (and, measured on the graded
+    // cube, raises the FEM error more than moving free vertices does): the
+    // last resort.
+    return this->P.smoothing && !this->Sliding.empty() && this->TrySmoothing(t, true);
   }
 
   bool TryTopological(int t)
@@ -434,17 +549,18 @@ private:
     {
       this->Quality[star[i]] = q[i];
     }
-    this->MarkMoved(v);
+    this->Rho[v] = this->Field.Evaluate(p);
     return true;
   }
 
-  bool TrySmoothing(int t)
+  /// Smooths the free vertices of t, or its sliding boundary vertices.
+  bool TrySmoothing(int t, bool boundary)
   {
     const Tetrahedron T = this->Mesh.GetTet(t);
     for (int v : T)
     {
       const MotionConstraint motion = this->MotionOf(v);
-      if (motion.kind == MotionConstraint::Fixed)
+      if (this->IsBoundaryVertex(v) != boundary || motion.kind == MotionConstraint::Fixed)
       {
         continue;
       }
@@ -497,10 +613,7 @@ private:
       this->Mesh.SetPoint(u, r.position);
       if (this->TryReplace(cavity, r.added, v))
       {
-        if (r.position != old)
-        {
-          this->MarkMoved(u);
-        }
+        this->Rho[u] = this->Field.Evaluate(r.position);
         return true;
       }
       this->Mesh.SetPoint(u, old);
@@ -547,7 +660,9 @@ private:
     else
     {
       this->Mesh.AddVertex(r.position);
+      this->Rho.push_back(0.0);
     }
+    this->Rho[newVertex] = this->Field.Evaluate(r.position);
     this->SpareVertex = -1;
     if (this->TryReplace(removed, r.added))
     {
@@ -576,7 +691,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   outcome.maxDihedralBefore = before.maxDihedral;
   outcome.outsideBefore =
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
-  Improver improver(mesh, parameters, visitor, outcome);
+  Improver improver(mesh, density, rho, parameters, visitor, outcome);
   if (!improver.GetError().empty())
   {
     outcome.error = "the mesh to improve is not valid: " + improver.GetError();
@@ -584,28 +699,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
     return outcome;
   }
   const bool finished = improver.Run();
-  std::vector<int> newIndex;
-  TetMesh improved = improver.Result(newIndex);
-  std::vector<double> rebuilt(improved.points.size(), 0.0);
-  std::vector<char> set(improved.points.size(), 0);
-  for (size_t v = 0; v < newIndex.size(); ++v)
-  {
-    const int w = newIndex[v];
-    if (w >= 0 && v < density.size() && !improver.WasMoved(static_cast<int>(v)))
-    {
-      rebuilt[w] = density[v];
-      set[w] = 1;
-    }
-  }
-  for (size_t w = 0; w < improved.points.size(); ++w)
-  {
-    if (!set[w])
-    {
-      rebuilt[w] = rho.Evaluate(improved.points[w]);
-    }
-  }
-  mesh = std::move(improved);
-  density = std::move(rebuilt);
+  mesh = improver.Result(density);
   const QualitySummary after = SummarizeQuality(mesh);
   outcome.minDihedralAfter = after.minDihedral;
   outcome.maxDihedralAfter = after.maxDihedral;

@@ -31,6 +31,7 @@
 
 #include "odtDensity.h"
 #include "odtGeometry.h"
+#include "odtMeshEnergy.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
 
@@ -40,13 +41,6 @@
 
 namespace odt
 {
-
-/**
- * Energy of a fixed mesh, and optionally its gradient (one Vec3 per point,
- * resized and overwritten). `density` holds ρ at every point.
- */
-double MeshEnergy(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
-  const std::vector<double>& density, std::vector<Vec3>* gradient = nullptr);
 
 /**
  * The ODT energy as a function of the free vertices only, for L-BFGS:
