@@ -60,8 +60,11 @@ double Seconds(Clock::time_point since)
 
 /// The size cap of the graded case (issue 12), in the cube's units.
 constexpr double GradedSizeCap = 0.5;
-/// Vertices of the graded case, about (issue 12's ~3300).
-constexpr int GradedInteriorPoints = 2300;
+/// Interior points of the graded case: with the ~100 boundary vertices the
+/// capped density gives, about issue 12's 3300 vertices.
+constexpr int GradedInteriorPoints = 3200;
+/// Boundary vertices of the graded case, about (for the density floor).
+constexpr int GradedBoundaryPoints = 100;
 
 /// ρ with a floor: the cap on the size where ρ is low.
 class FlooredDensity : public odt::DensityField
@@ -279,7 +282,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     reader->SetFileName(c.density.c_str());
     reader->Update();
     grid = std::make_unique<odt::bench::GridDensity>(reader->GetOutput(), norm);
-    const double floor = GradedFloor(*grid, c.interiorPoints + 1000, GradedSizeCap / norm.scale);
+    const double floor = GradedFloor(*grid, c.interiorPoints + GradedBoundaryPoints, GradedSizeCap / norm.scale);
     floored = std::make_unique<FlooredDensity>(*grid, floor);
     rho = floored.get();
     std::fprintf(stderr, "%s: density floor %.3e (size cap %.2f)\n", c.name.c_str(), floor, GradedSizeCap);
@@ -319,6 +322,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
       return 1;
     }
     odtSeconds = Seconds(start);
+    std::fprintf(stderr, "%s: sliver perturbation: %d rounds, %d moves kept; left below 15°: %d with a free vertex, "
+                         "%d locked\n", c.name.c_str(), r.sliverRounds, r.sliverMovesKept, r.slivers, r.lockedSlivers);
     mesh = std::move(r.mesh);
     density = std::move(r.density);
     if (!cache.empty())

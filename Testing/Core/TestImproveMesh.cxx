@@ -177,6 +177,7 @@ void TestDriver()
   p.maxIterations = 60;
   p.sliverPerturbation = true;
   p.randomSeed = 2;
+  p.qualityImprovement = false;
   MesherResult plain;
   GenerateMesh(cube, uniform, p, plain);
   p.qualityImprovement = true;

@@ -20,19 +20,31 @@
 namespace odt
 {
 
+const ParameterTable<ImproveParameters>& ImproveParameterTable()
+{
+  using P = ImproveParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeParameter(&P::minimumDihedralTarget, "MinimumDihedralTarget", "", K::Real, R::AboveUpTo(0, 70),
+      "improvement: smallest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::maximumDihedralTarget, "MaximumDihedralTarget", "", K::Real, R{ 90, 180, true, true },
+      "improvement: largest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::passes, "ImprovementPasses", "--improvement-passes", K::Integer, R::AtLeast(0),
+      "improvement: passes per objective (minimum sine, then the max-angle-aware one)"),
+  };
+  return table;
+}
+
 std::string ImproveParameters::check() const
 {
-  if (!(this->minimumDihedralTarget > 0.0 && this->minimumDihedralTarget <= 70.0))
+  if (std::string why = CheckRanges(ImproveParameterTable(), *this); !why.empty())
   {
-    return "the minimum dihedral target must be in (0, 70] degrees";
+    return why;
   }
-  if (!(this->maximumDihedralTarget > 90.0 && this->maximumDihedralTarget < 180.0))
+  if (this->relaxationSweeps < 0)
   {
-    return "the maximum dihedral target must be in (90, 180) degrees";
-  }
-  if (this->passes < 0)
-  {
-    return "the number of improvement passes must be non-negative";
+    return "the ODT relaxation sweeps must be non-negative";
   }
   return {};
 }
@@ -104,6 +116,13 @@ public:
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
+      for (int v : parameters.fixedVertices)
+      {
+        if (v >= 0 && v < this->BoundaryPoints)
+        {
+          this->Sliding[v].kind = MotionConstraint::Fixed;
+        }
+      }
     }
     this->Rho = density;
     if (this->Rho.size() != mesh.points.size())

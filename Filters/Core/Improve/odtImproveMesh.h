@@ -49,6 +49,7 @@
 #define odtImproveMesh_h
 
 #include "odtDensity.h"
+#include "odtParameters.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -58,6 +59,11 @@
 namespace odt
 {
 
+/**
+ * The stage's parameters, with their defaults (the member initialisers);
+ * the ranges of the user-visible ones are in ImproveParameterTable(), which
+ * check() enforces.
+ */
 struct ImproveParameters
 {
   /// The smallest dihedral angle aimed at, degrees. Default 30, range
@@ -72,6 +78,10 @@ struct ImproveParameters
   /// feature lines. Default false: the boundary triangles are kept exactly
   /// (vtkODTMesher turns it on when it remeshed the boundary).
   bool boundaryVertexSliding = false;
+  /// Boundary vertices that never slide, whatever their classification
+  /// (the pipeline lists the remesher's corners, which it writes back as the
+  /// input's coordinates). Default none.
+  std::vector<int> fixedVertices;
   /// Sweeps of the ODT relaxation over the free vertices after the two
   /// objectives (see the file comment). Default 3, range [0, ∞); 0: none.
   int relaxationSweeps = 3;
@@ -84,6 +94,10 @@ struct ImproveParameters
   /// Empty when usable, else the reason.
   std::string check() const;
 };
+
+/// The user-visible parameters of ImproveParameters: properties, ranges,
+/// help (odtParameters.h); MesherParameterTable() includes them.
+const ParameterTable<ImproveParameters>& ImproveParameterTable();
 
 /// One row per pass.
 struct ImprovePassRecord
