@@ -13,7 +13,10 @@ add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
   Common/odtTypes.cxx
+  Mesh/odtDelaunayRepair.cxx
+  Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx

@@ -1,6 +1,7 @@
 # Tier 1: the core alone, without VTK.
 set(core_tests
   TestGlobalODT
+  TestIncrementalTriangulator
   TestLocalODT
   TestSizingField
   TestODTEnergy

@@ -132,6 +132,131 @@ inline SurfaceMesh CadCylinder(int segments, double radius = 0.5, double height 
   return s;
 }
 
+/// Builds closed surfaces on an integer lattice as Data/generate_data.py
+/// does (LatticeSurface): every lattice point once, each unit square split
+/// along the diagonal through its lattice-minimal corner when that corner's
+/// coordinate sum is even (a global 3D checkerboard), outward oriented when
+/// u × v points outward.
+class LatticeSurface
+{
+public:
+  int Vertex(const std::array<int, 3>& key)
+  {
+    auto it = this->Ids.find(key);
+    if (it != this->Ids.end())
+    {
+      return it->second;
+    }
+    this->Keys.push_back(key);
+    return this->Ids[key] = static_cast<int>(this->Keys.size()) - 1;
+  }
+  template <typename Skip>
+  void AddFace(std::array<int, 3> o, std::array<int, 3> u, std::array<int, 3> v, int ni, int nj, Skip skip)
+  {
+    for (int b = 0; b < nj; ++b)
+    {
+      for (int a = 0; a < ni; ++a)
+      {
+        if (skip(a, b))
+        {
+          continue;
+        }
+        std::array<int, 3> p[4];
+        for (int k = 0; k < 3; ++k)
+        {
+          p[0][k] = o[k] + a * u[k] + b * v[k];
+          p[1][k] = p[0][k] + u[k];
+          p[2][k] = p[0][k] + u[k] + v[k];
+          p[3][k] = p[0][k] + v[k];
+        }
+        const int i0 = this->Vertex(p[0]), i1 = this->Vertex(p[1]), i2 = this->Vertex(p[2]), i3 = this->Vertex(p[3]);
+        if ((p[0][0] + p[0][1] + p[0][2]) % 2 == 0)
+        {
+          this->Triangles.push_back({ i0, i1, i2 });
+          this->Triangles.push_back({ i0, i2, i3 });
+        }
+        else
+        {
+          this->Triangles.push_back({ i0, i1, i3 });
+          this->Triangles.push_back({ i1, i2, i3 });
+        }
+      }
+    }
+  }
+  /// The surface with point = origin + spacing · key.
+  SurfaceMesh Surface(const Vec3& origin, const Vec3& spacing) const
+  {
+    SurfaceMesh s;
+    for (const auto& k : this->Keys)
+    {
+      s.points.emplace_back(origin[0] + spacing[0] * k[0], origin[1] + spacing[1] * k[1], origin[2] + spacing[2] * k[2]);
+    }
+    s.triangles = this->Triangles;
+    return s;
+  }
+
+private:
+  std::map<std::array<int, 3>, int> Ids;
+  std::vector<std::array<int, 3>> Keys;
+  std::vector<Triangle> Triangles;
+};
+
+/// Data/lshape.vtp: [-1,1]x[-1,1]x[-0.5,0.5] minus [0,1]x[0,1]x[-0.5,0.5],
+/// lattice spacing 1/8 (898 points, 1792 triangles), scaled by `scale`.
+inline SurfaceMesh LShape(double scale = 1.0)
+{
+  LatticeSurface s;
+  const std::array<int, 3> X = { 1, 0, 0 }, Y = { 0, 1, 0 }, Z = { 0, 0, 1 };
+  const auto notch = [](int a, int b) { return a >= 8 && b >= 8; };
+  const auto none = [](int, int) { return false; };
+  s.AddFace({ 0, 0, 8 }, X, Y, 16, 16, notch);
+  s.AddFace({ 0, 0, 0 }, Y, X, 16, 16, notch);
+  s.AddFace({ 0, 0, 0 }, Z, Y, 8, 16, none);
+  s.AddFace({ 16, 0, 0 }, Y, Z, 8, 8, none);
+  s.AddFace({ 8, 8, 0 }, Y, Z, 8, 8, none);
+  s.AddFace({ 0, 0, 0 }, X, Z, 16, 8, none);
+  s.AddFace({ 0, 16, 0 }, Z, X, 8, 8, none);
+  s.AddFace({ 8, 8, 0 }, Z, X, 8, 8, none);
+  return s.Surface(scale * Vec3(-1.0, -1.0, -0.5), Vec3::Constant(scale / 8.0));
+}
+
+/// Data/torus.vtp: R = 0.7, r = 0.3, 48 × 18 quads with alternating
+/// diagonals (864 points, 1728 triangles), scaled by `scale`.
+inline SurfaceMesh Torus(double scale = 1.0, double R = 0.7, double r = 0.3, int nu = 48, int nv = 18)
+{
+  SurfaceMesh s;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j < nv; ++j)
+  {
+    const double v = 2.0 * pi * j / nv;
+    for (int i = 0; i < nu; ++i)
+    {
+      const double u = 2.0 * pi * i / nu;
+      const double rho = R + r * std::cos(v);
+      s.points.push_back(scale * Vec3(rho * std::cos(u), rho * std::sin(u), r * std::sin(v)));
+    }
+  }
+  const auto id = [&](int i, int j) { return (j % nv) * nu + (i % nu); };
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const int p0 = id(i, j), p1 = id(i + 1, j), p2 = id(i + 1, j + 1), p3 = id(i, j + 1);
+      if ((i + j) % 2 == 0)
+      {
+        s.triangles.push_back({ p0, p1, p2 });
+        s.triangles.push_back({ p0, p2, p3 });
+      }
+      else
+      {
+        s.triangles.push_back({ p0, p1, p3 });
+        s.triangles.push_back({ p1, p2, p3 });
+      }
+    }
+  }
+  return s;
+}
+
 /// What a user checks on an output mesh.
 struct MeshValidity
 {

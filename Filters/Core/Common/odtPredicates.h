@@ -139,6 +139,31 @@ inline int InTetCircumsphere(const Vec3& a, const Vec3& b, const Vec3& c, const 
   return InSphere(b, a, c, d, e);
 }
 
+/// Flatness below which a tet does not count as positively oriented for
+/// meshing: 6|τ| ≤ RobustVolumeFactor · |a − d||b − d||c − d|. Such tets are
+/// flat up to rounding (e.g. the four corners of a planar boundary quad,
+/// exactly coplanar but for the rounding of their coordinates), and a
+/// floating-point volume or quality of them may have either sign. Far above
+/// rounding (1e4 × machine epsilon), far below any tet TetGen outputs
+/// (measured: 5e-3 and more on random points in the cube, torus, L-shape).
+constexpr double RobustVolumeFactor = 1e-12;
+
+/// Whether (a, b, c, d) is positively oriented (VTK sense) by more than
+/// rounding: det(b − a, c − a, d − a) > RobustVolumeFactor · |a − d||b − d||c − d|.
+/// The sign of such a floating-point determinant is certain, so no exact
+/// stage is needed.
+inline bool IsRobustlyPositive(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  double permanent;
+  const double det = -detail::Orient3dDeterminant(a, b, c, d, permanent);
+  if (!(det > 0.0))
+  {
+    return false;
+  }
+  const double lengths = (a - d).squaredNorm() * (b - d).squaredNorm() * (c - d).squaredNorm();
+  return det * det > RobustVolumeFactor * RobustVolumeFactor * lengths;
+}
+
 } // namespace odt
 
 #endif

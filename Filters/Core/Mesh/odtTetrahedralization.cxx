@@ -52,17 +52,18 @@ bool OrientPositively(const std::vector<Vec3>& p, Tetrahedron& q)
   return s != 0;
 }
 
-} // namespace
-
-std::uint32_t Tetrahedralization::NextStamp() const
+bool RobustlyPositive(const std::vector<Vec3>& p, const Tetrahedron& q)
 {
-  if (++this->Stamp == 0)
-  {
-    std::fill(this->Mark.begin(), this->Mark.end(), 0);
-    this->Stamp = 1;
-  }
-  return this->Stamp;
+  return IsRobustlyPositive(p[q[0]], p[q[1]], p[q[2]], p[q[3]]);
 }
+
+/// Orients a new tet positively; false unless it is robustly positive.
+bool OrientNew(const std::vector<Vec3>& p, Tetrahedron& q)
+{
+  return OrientPositively(p, q) && RobustlyPositive(p, q);
+}
+
+} // namespace
 
 void Tetrahedralization::Clear()
 {
@@ -92,7 +93,6 @@ int Tetrahedralization::NewTet(const Tetrahedron& t)
     this->Adjacent.emplace_back();
     this->Constrained.push_back(0);
     this->Generation.push_back(0);
-    this->Mark.push_back(0);
   }
   this->Adjacent[id] = { -1, -1, -1, -1 };
   this->Constrained[id] = 0;
@@ -321,8 +321,6 @@ std::string Tetrahedralization::FinishBuild(const std::vector<Triangle>& constra
     }
   }
   this->Generation.assign(nt, 0);
-  this->Mark.assign(nt, 0);
-  this->Stamp = 0;
   this->Incident.assign(this->Points.size(), NoTet);
   for (int t = 0; t < nt; ++t)
   {
@@ -482,18 +480,35 @@ void Tetrahedralization::GetCavityBoundary(
 
 // ---------------------------------------------------------- modification
 
-bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement,
-  std::vector<int>* created, bool checkOrientation)
+struct Tetrahedralization::Plan
+{
+  struct OldFace
+  {
+    Key key;
+    Triangle oriented; ///< seen from inside the cavity
+    int outer;         ///< adjacency code of the tet outside, or −1
+    bool constrained;
+  };
+  std::vector<OldFace> boundary;
+  std::vector<Key> innerConstrained;
+  std::vector<std::array<int, 2>> pairs;       ///< new interior faces (replacement codes)
+  std::vector<char> pairConstrained;
+  std::vector<std::pair<int, int>> outerLinks; ///< (new face code, boundary index)
+};
+
+bool Tetrahedralization::MakePlan(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement,
+  bool checkOrientation, Plan& plan) const
 {
   const int n = static_cast<int>(this->Points.size());
-  const std::uint32_t stamp = this->NextStamp();
-  for (int t : cavity)
+  std::vector<int> members(cavity);
+  std::sort(members.begin(), members.end());
+  for (size_t i = 0; i < members.size(); ++i)
   {
-    if (t < 0 || t >= static_cast<int>(this->Tets.size()) || !this->IsAlive(t) || this->Mark[t] == stamp)
+    const int t = members[i];
+    if (t < 0 || t >= static_cast<int>(this->Tets.size()) || !this->IsAlive(t) || (i > 0 && members[i - 1] == t))
     {
       return false;
     }
-    this->Mark[t] = stamp;
   }
   for (const Tetrahedron& q : replacement)
   {
@@ -504,41 +519,30 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
         return false;
       }
     }
-    if (checkOrientation &&
-      TetOrientation(this->Points[q[0]], this->Points[q[1]], this->Points[q[2]], this->Points[q[3]]) <= 0)
+    if (checkOrientation && !RobustlyPositive(this->Points, q))
     {
       return false;
     }
   }
-
-  struct OldFace
-  {
-    Key key;
-    Triangle oriented; ///< seen from inside the cavity
-    int outer;         ///< adjacency code of the tet outside, or −1
-    bool constrained;
-  };
-  std::vector<OldFace> boundary;
-  std::vector<Key> innerConstrained;
   for (int t : cavity)
   {
     for (int f = 0; f < 4; ++f)
     {
       const int a = this->Adjacent[t][f];
-      const bool inside = a >= 0 && this->Mark[a >> 2] == stamp;
-      if (inside)
+      if (a >= 0 && std::binary_search(members.begin(), members.end(), a >> 2))
       {
         if (this->IsConstrained(t, f))
         {
-          innerConstrained.push_back(SortedKey(this->GetFace(t, f)));
+          plan.innerConstrained.push_back(SortedKey(this->GetFace(t, f)));
         }
         continue;
       }
       const Triangle face = this->GetFace(t, f);
-      boundary.push_back({ SortedKey(face), CanonicalRotation(face), a, this->IsConstrained(t, f) });
+      plan.boundary.push_back({ SortedKey(face), CanonicalRotation(face), a, this->IsConstrained(t, f) });
     }
   }
-  std::sort(boundary.begin(), boundary.end(), [](const OldFace& x, const OldFace& y) { return x.key < y.key; });
+  std::sort(plan.boundary.begin(), plan.boundary.end(),
+    [](const Plan::OldFace& x, const Plan::OldFace& y) { return x.key < y.key; });
 
   struct NewFace
   {
@@ -564,9 +568,7 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
   };
 
   // Match: pairs of new faces are interior, single ones the old boundary.
-  std::vector<std::array<int, 2>> pairs;
   std::vector<Key> pairKeys;
-  std::vector<std::pair<int, int>> outerLinks; ///< (new face code, boundary index)
   size_t b = 0;
   for (size_t i = 0; i < faces.size();)
   {
@@ -586,36 +588,55 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
       {
         return false;
       }
-      pairs.push_back({ faces[i].code, faces[i + 1].code });
+      plan.pairs.push_back({ faces[i].code, faces[i + 1].code });
       pairKeys.push_back(faces[i].key);
     }
     else
     {
       // Both lists are sorted: an old boundary face skipped here is one no
       // new tet has.
-      if (b >= boundary.size() || boundary[b].key != faces[i].key ||
-        boundary[b].oriented != CanonicalRotation(orientedFace(faces[i].code)))
+      if (b >= plan.boundary.size() || plan.boundary[b].key != faces[i].key ||
+        plan.boundary[b].oriented != CanonicalRotation(orientedFace(faces[i].code)))
       {
         return false;
       }
-      outerLinks.emplace_back(faces[i].code, static_cast<int>(b));
+      plan.outerLinks.emplace_back(faces[i].code, static_cast<int>(b));
       ++b;
     }
     i = j;
   }
-  if (b != boundary.size())
+  if (b != plan.boundary.size())
   {
     return false;
   }
-  for (const Key& k : innerConstrained)
+  plan.pairConstrained.assign(pairKeys.size(), 0);
+  for (const Key& k : plan.innerConstrained)
   {
-    if (std::find(pairKeys.begin(), pairKeys.end(), k) == pairKeys.end())
+    const auto it = std::find(pairKeys.begin(), pairKeys.end(), k);
+    if (it == pairKeys.end())
     {
       return false;
     }
+    plan.pairConstrained[it - pairKeys.begin()] = 1;
   }
+  return true;
+}
 
-  // Commit.
+bool Tetrahedralization::CanReplaceCavity(
+  const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement, bool checkOrientation) const
+{
+  Plan plan;
+  return this->MakePlan(cavity, replacement, checkOrientation, plan);
+}
+
+bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement,
+  std::vector<int>* created, bool checkOrientation)
+{
+  Plan plan;
+  if (!this->MakePlan(cavity, replacement, checkOrientation, plan))
+  {
+    return false;
+  }
   std::vector<int> cavityVertices;
   for (int t : cavity)
   {
@@ -627,10 +648,10 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
   {
     ids[i] = this->NewTet(replacement[i]);
   }
-  for (const auto& [code, index] : outerLinks)
+  for (const auto& [code, index] : plan.outerLinks)
   {
     const int t = ids[code >> 2], f = code & 3;
-    const OldFace& old = boundary[index];
+    const Plan::OldFace& old = plan.boundary[index];
     if (old.outer >= 0)
     {
       this->Link(t, f, old.outer >> 2, old.outer & 3);
@@ -640,12 +661,12 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
       this->Constrained[t] |= static_cast<std::uint8_t>(1u << f);
     }
   }
-  for (size_t i = 0; i < pairs.size(); ++i)
+  for (size_t i = 0; i < plan.pairs.size(); ++i)
   {
-    const int t = ids[pairs[i][0] >> 2], f = pairs[i][0] & 3;
-    const int u = ids[pairs[i][1] >> 2], g = pairs[i][1] & 3;
+    const int t = ids[plan.pairs[i][0] >> 2], f = plan.pairs[i][0] & 3;
+    const int u = ids[plan.pairs[i][1] >> 2], g = plan.pairs[i][1] & 3;
     this->Link(t, f, u, g);
-    if (std::find(innerConstrained.begin(), innerConstrained.end(), pairKeys[i]) != innerConstrained.end())
+    if (plan.pairConstrained[i])
     {
       this->Constrained[t] |= static_cast<std::uint8_t>(1u << f);
       this->Constrained[u] |= static_cast<std::uint8_t>(1u << g);
@@ -671,7 +692,8 @@ bool Tetrahedralization::ReplaceCavity(const std::vector<int>& cavity, const std
 
 // ------------------------------------------------------------------ flips
 
-bool Tetrahedralization::Flip23(int t, int f, std::vector<int>* created)
+bool Tetrahedralization::PlanFlip23(
+  int t, int f, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const
 {
   const int u = this->GetNeighbour(t, f);
   if (u == NoTet || this->IsConstrained(t, f))
@@ -681,20 +703,27 @@ bool Tetrahedralization::Flip23(int t, int f, std::vector<int>* created)
   const Triangle abc = this->GetFace(t, f); // (a, b, c, p) is positive
   const int p = this->Tets[t][f];
   const int q = this->Tets[u][this->GetNeighbourFace(t, f)];
-  const std::vector<Tetrahedron> replacement = { { abc[0], abc[1], q, p }, { abc[1], abc[2], q, p },
-    { abc[2], abc[0], q, p } };
-  return this->ReplaceCavity({ t, u }, replacement, created, true);
+  cavity = { t, u };
+  replacement = { { abc[0], abc[1], q, p }, { abc[1], abc[2], q, p }, { abc[2], abc[0], q, p } };
+  for (const Tetrahedron& r : replacement)
+  {
+    if (!RobustlyPositive(this->Points, r))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
-bool Tetrahedralization::Flip32(int t, int a, int b, std::vector<int>* created)
+bool Tetrahedralization::PlanFlip32(
+  int t, int a, int b, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const
 {
-  std::vector<int> ring;
-  if (!this->GetEdgeRing(t, a, b, ring) || ring.size() != 3)
+  if (!this->GetEdgeRing(t, a, b, cavity) || cavity.size() != 3)
   {
     return false;
   }
   std::vector<int> apexes;
-  for (int u : ring)
+  for (int u : cavity)
   {
     for (int w : this->Tets[u])
     {
@@ -710,22 +739,23 @@ bool Tetrahedralization::Flip32(int t, int a, int b, std::vector<int>* created)
   }
   Tetrahedron top = { apexes[0], apexes[1], apexes[2], a };
   Tetrahedron bottom = { apexes[0], apexes[1], apexes[2], b };
-  if (!OrientPositively(this->Points, top) || !OrientPositively(this->Points, bottom))
+  if (!OrientNew(this->Points, top) || !OrientNew(this->Points, bottom))
   {
     return false;
   }
-  return this->ReplaceCavity(ring, { top, bottom }, created, false);
+  replacement = { top, bottom };
+  return true;
 }
 
-bool Tetrahedralization::Flip44(int t, int a, int b, int p, int q, std::vector<int>* created)
+bool Tetrahedralization::PlanFlip44(
+  int t, int a, int b, int p, int q, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const
 {
-  std::vector<int> ring;
-  if (!this->GetEdgeRing(t, a, b, ring) || ring.size() != 4)
+  if (!this->GetEdgeRing(t, a, b, cavity) || cavity.size() != 4)
   {
     return false;
   }
   std::vector<int> apexes;
-  for (int u : ring)
+  for (int u : cavity)
   {
     for (int w : this->Tets[u])
     {
@@ -739,20 +769,63 @@ bool Tetrahedralization::Flip44(int t, int a, int b, int p, int q, std::vector<i
   {
     return false; // p and q are not two of the four ring vertices
   }
-  std::vector<Tetrahedron> replacement;
+  replacement.clear();
   for (int c : apexes)
   {
     for (int end : { a, b })
     {
       Tetrahedron r = { p, q, c, end };
-      if (!OrientPositively(this->Points, r))
+      if (!OrientNew(this->Points, r))
       {
         return false;
       }
       replacement.push_back(r);
     }
   }
-  return this->ReplaceCavity(ring, replacement, created, false);
+  return true;
+}
+
+bool Tetrahedralization::Flip23(int t, int f, std::vector<int>* created)
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip23(t, f, cavity, replacement) && this->ReplaceCavity(cavity, replacement, created, false);
+}
+
+bool Tetrahedralization::Flip32(int t, int a, int b, std::vector<int>* created)
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip32(t, a, b, cavity, replacement) && this->ReplaceCavity(cavity, replacement, created, false);
+}
+
+bool Tetrahedralization::Flip44(int t, int a, int b, int p, int q, std::vector<int>* created)
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip44(t, a, b, p, q, cavity, replacement) &&
+    this->ReplaceCavity(cavity, replacement, created, false);
+}
+
+bool Tetrahedralization::CanFlip23(int t, int f) const
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip23(t, f, cavity, replacement) && this->CanReplaceCavity(cavity, replacement, false);
+}
+
+bool Tetrahedralization::CanFlip32(int t, int a, int b) const
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip32(t, a, b, cavity, replacement) && this->CanReplaceCavity(cavity, replacement, false);
+}
+
+bool Tetrahedralization::CanFlip44(int t, int a, int b, int p, int q) const
+{
+  std::vector<int> cavity;
+  std::vector<Tetrahedron> replacement;
+  return this->PlanFlip44(t, a, b, p, q, cavity, replacement) && this->CanReplaceCavity(cavity, replacement, false);
 }
 
 // ----------------------------------------------------------------- checks
@@ -877,7 +950,7 @@ std::size_t Tetrahedralization::MemoryBytes() const
   return this->Points.capacity() * sizeof(Vec3) + this->Incident.capacity() * sizeof(int) +
     this->Tets.capacity() * sizeof(Tetrahedron) + this->Adjacent.capacity() * sizeof(std::array<int, 4>) +
     this->Constrained.capacity() + this->Generation.capacity() * sizeof(std::uint32_t) +
-    this->FreeTets.capacity() * sizeof(int) + this->Mark.capacity() * sizeof(std::uint32_t);
+    this->FreeTets.capacity() * sizeof(int);
 }
 
 } // namespace odt

@@ -18,6 +18,9 @@
  *    tet for a while, e.g. between its removal and its re-insertion);
  *  - tets: 4 vertex ids each, positively oriented in the VTK sense
  *    (det(p1 − p0, p2 − p0, p3 − p0) > 0, checked with exact predicates);
+ *    every tet the local operations create is moreover robustly positive
+ *    (IsRobustlyPositive, odtPredicates.h: not flat up to rounding), so
+ *    that floating-point volumes and qualities downstream keep their sign;
  *    tet ids are slots, stable while the tet lives; deleted slots go to a
  *    free list and are reused, with a generation counter so that a stored
  *    (tet, generation) pair can tell a reused slot from the tet it meant;
@@ -157,8 +160,9 @@ public:
   /**
    * Replaces the tets `cavity` (live, distinct) by `replacement` (vertex
    * quadruples) if and only if the replacement is a valid triangulation of
-   * the same region: every new tet positively oriented (exact; skipped with
-   * checkOrientation = false when the caller has just tested it), the
+   * the same region: every new tet robustly positive (IsRobustlyPositive;
+   * skipped with checkOrientation = false when the caller has just tested
+   * it), the
    * boundary faces of the replacement are those of the cavity seen from the
    * same side, every interior face is shared by exactly two new tets with
    * opposite orientations, and every constrained face inside the cavity is
@@ -171,13 +175,17 @@ public:
   bool ReplaceCavity(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement,
     std::vector<int>* created = nullptr, bool checkOrientation = true);
 
+  /// Whether ReplaceCavity(cavity, replacement) would succeed; changes nothing.
+  bool CanReplaceCavity(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement,
+    bool checkOrientation = true) const;
+
   /// Boundary faces of a set of live tets: (tet, face) pairs whose neighbour
   /// is not in the set (or none), in the order of the set and face index.
   void GetCavityBoundary(const std::vector<int>& cavity, std::vector<std::array<int, 2>>& faces) const;
 
   // ------------------------------------------------------------------ flips
   // Each returns false and changes nothing when the flip is not valid (a new
-  // tet would not be positively oriented, the configuration is not the one
+  // tet would not be robustly positive, the configuration is not the one
   // named, or a constrained face would be removed). `created` receives the
   // new tet ids.
 
@@ -191,6 +199,11 @@ public:
   /// replaced by the edge joining ring vertices p and q (opposite in the
   /// ring); p, q, a, b coplanar.
   bool Flip44(int t, int a, int b, int p, int q, std::vector<int>* created = nullptr);
+
+  /// Whether the flip would succeed; changes nothing.
+  bool CanFlip23(int t, int f) const;
+  bool CanFlip32(int t, int a, int b) const;
+  bool CanFlip44(int t, int a, int b, int p, int q) const;
 
   // ----------------------------------------------------------------- checks
 
@@ -220,10 +233,14 @@ private:
   std::vector<std::uint32_t> Generation;
   std::vector<int> FreeTets;
 
-  // Scratch marks for cavity membership (stamp-based, no clearing).
-  mutable std::vector<std::uint32_t> Mark;
-  mutable std::uint32_t Stamp = 0;
-  std::uint32_t NextStamp() const;
+  /// A checked replacement: the matching of faces ReplaceCavity commits.
+  struct Plan;
+  bool MakePlan(const std::vector<int>& cavity, const std::vector<Tetrahedron>& replacement, bool checkOrientation,
+    Plan& plan) const;
+  bool PlanFlip23(int t, int f, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const;
+  bool PlanFlip32(int t, int a, int b, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const;
+  bool PlanFlip44(
+    int t, int a, int b, int p, int q, std::vector<int>& cavity, std::vector<Tetrahedron>& replacement) const;
 
   int NewTet(const Tetrahedron& t);
   void DeleteTet(int t);

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtIncrementalTriangulator.h
+ * @brief The constrained Delaunay triangulation kept up to date by relocating
+ *        vertices instead of rebuilding it: the same odt::Triangulator
+ *        interface, so the optimisers do not change.
+ *
+ * Why: ODT re-triangulates at every energy evaluation, yet from one
+ * evaluation to the next only about 1% of the tets change (the cube's
+ * convergence history: 492 of 46,500 per iteration on average, 60 of 395
+ * iterations change nothing). The first call builds the mesh with TetGen
+ * (odtTetrahedralization.h holds it, with adjacency and the boundary
+ * triangles as constrained faces); later calls with the same points moved
+ * relocate them:
+ *  1. Certified skip. Every vertex carries a tolerance (odtRelocationTolerance.h):
+ *     a vertex whose move from its reference position is below it cannot
+ *     change any orientation or in-sphere sign, so it is moved with no test.
+ *  2. Orientation check. The other moved vertices are moved and every tet
+ *     of their stars is tested with exact orient3d. A vertex whose move
+ *     inverts (or flattens) a tet is put back for now, and so on until no
+ *     tet is inverted (putting all back gives the previous, valid mesh).
+ *  3. Flip repair (odtDelaunayRepair.h) from the faces of the moved stars:
+ *     2-3, 3-2 and 4-4 flips with exact in-sphere tests; constrained faces
+ *     are never flipped.
+ *  4. The vertices put back are then moved one at a time: stepwise along
+ *     their path (to half-way to the first tet that would invert, flips,
+ *     again); if that does not reach the target, the small region around
+ *     the vertex's star and its target is re-triangulated by a guarded
+ *     TetGen call on that region's faces, then flips on its boundary. Faces
+ *     left non-Delaunay by the flips ("stuck") get the same local
+ *     re-triangulation. Only if that fails, or when so many vertices
+ *     inverted that it would cost more than a rebuild, TetGen rebuilds the
+ *     whole mesh. Each kind of fallback is counted (GetStatistics()).
+ *  5. The tolerances of the vertices whose tests changed are renewed.
+ * The result is the constrained Delaunay triangulation of the points (and of
+ * the Steiner points the mesh already has), which is what TetGen builds from
+ * them, up to the choice among co-spherical ties. Where no constrained
+ * Delaunay triangulation with robustly positive tets exists (the Delaunay
+ * tet of the four corners of a planar boundary quad is flat; curved and
+ * non-convex boundaries), the faces no flip can make Delaunay are kept, as
+ * TetGen's own output keeps them (measured: 404 such faces in TetGen's CDT of
+ * the torus with 600 points; its flips would make flat tets); such a face
+ * away from the boundary first gets a local re-triangulation. After a full
+ * rebuild the same flips polish TetGen's output (it is not always flip-stable:
+ * 151 of those 404 faces flip away). Testing/Core/TestIncrementalTriangulator
+ * compares with TetGen: the same tets wherever TetGen's output is constrained
+ * Delaunay (up to ties), elsewhere no flippable non-Delaunay face and no more
+ * non-Delaunay faces away from the boundary than TetGen's.
+ *
+ * Points. The first numberOfBoundaryPoints are the boundary vertices; they
+ * must not move (if they do, the mesh is rebuilt). A free point within
+ * TetGenTriangulator::SafetyMargin of the boundary, outside the domain or on
+ * another point gives TriangulationStatus::PointRejected, as with
+ * TetGenTriangulator, and leaves the mesh as it was usable for the next
+ * call. Steiner points (TetGen may add some inside non-convex domains, e.g.
+ * the torus) are reported in TriangulationResult::steinerPoints after the
+ * input points, call after call, until the caller passes them back as
+ * points of its own (the driver absorbs them as free vertices): then they
+ * become ordinary vertices. Any other change of the number of points
+ * rebuilds.
+ */
+#ifndef odtIncrementalTriangulator_h
+#define odtIncrementalTriangulator_h
+
+#include "odtBoundaryGuard.h"
+#include "odtDelaunayRepair.h"
+#include "odtTetrahedralization.h"
+#include "odtTriangulator.h"
+
+#include <memory>
+#include <vector>
+
+namespace odt
+{
+
+/// What the relocations did, summed over all calls.
+struct RelocationStatistics
+{
+  long calls = 0;
+  long movedVertices = 0;     ///< vertex moves seen (a vertex once per call)
+  long certifiedMoves = 0;    ///< of those, skipped as certified
+  long checkedMoves = 0;      ///< of those, tested (orientation, in-sphere)
+  long flips23 = 0;
+  long flips32 = 0;
+  long flips44 = 0;
+  long invertedVertices = 0;  ///< moves that inverted a tet (put back, then relocated)
+  long stepwiseMoves = 0;     ///< inverted moves completed stepwise
+  long regionRepairs = 0;     ///< local TetGen re-triangulations that succeeded
+  long regionFailures = 0;    ///< local TetGen re-triangulations that failed
+  long stuckFaces = 0;        ///< non-Delaunay faces no flip could remove
+  /// Of those (and of the ones a rebuild left), the ones kept: next to the
+  /// boundary, which keeps them from being Delaunay (see Repair).
+  long keptNonDelaunayFaces = 0;
+  long pointsRejected = 0;    ///< calls answered PointRejected
+  long rebuilds = 0;          ///< full TetGen builds, all reasons (the first included)
+  long rebuildsInitial = 0;   ///< the first call, or after a failed one
+  long rebuildsPointSet = 0;  ///< the number of points or a boundary point changed
+  long rebuildsManyInversions = 0; ///< more inverted vertices than a rebuild is worth
+  long rebuildsFailedRepair = 0;   ///< a local repair failed
+  double seconds = 0.0;
+  double tetgenSeconds = 0.0; ///< inside TetGen (rebuilds and regions)
+};
+
+struct IncrementalTriangulatorOptions
+{
+  /// Skip the tests of vertices moved less than their certified tolerance.
+  /// Default true (false is for tests and measurements).
+  bool certifiedSkip = true;
+  /// Stepwise relocation attempts for a vertex whose move inverts a tet,
+  /// before the region re-triangulation. Default 8, range [0, ∞); 0 goes
+  /// straight to the region.
+  int relocationSteps = 8;
+  /// Local TetGen re-triangulation of a region as a fallback. Default true;
+  /// false goes straight to a full rebuild.
+  bool regionRepair = true;
+  /// Rebuild instead of relocating when more than this fraction of the free
+  /// vertices inverted a tet (a rebuild then costs less than relocating
+  /// them one by one). Default 0.25, range [0, 1].
+  double rebuildFraction = 0.25;
+  /// Flips one repair may make before the faces left are treated as stuck
+  /// (re-triangulated locally). Default −1: automatic, 64 × max(1000,
+  /// tets / 8) (a guard against cycling, never reached in the tests); 0 sends every non-Delaunay face to the region re-triangulation
+  /// (for tests of that path).
+  long flipBudget = -1;
+  /// Check the whole mesh (Tetrahedralization::Validate, and no face both
+  /// non-Delaunay and flippable) after every call; a failure turns the call
+  /// into Failed with the reason. O(T) per call: for tests. Default false.
+  bool validate = false;
+};
+
+class IncrementalTriangulator : public Triangulator
+{
+public:
+  IncrementalTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints,
+    const IncrementalTriangulatorOptions& options = {});
+  ~IncrementalTriangulator() override;
+
+  TriangulationResult Triangulate(const std::vector<Vec3>& points) override;
+
+  const RelocationStatistics& GetStatistics() const { return this->Statistics; }
+  /// The current mesh (its points are the last call's, then the Steiner points).
+  const Tetrahedralization& GetMesh() const { return this->Mesh; }
+  /// Bytes held by the mesh and the relocation state.
+  std::size_t MemoryBytes() const;
+
+private:
+  enum class Outcome
+  {
+    Done,       ///< valid and Delaunay
+    Rejected,   ///< PointRejected (RejectReason); the mesh is valid
+    Rebuild,    ///< a full rebuild is needed (RebuildReason); the mesh is valid
+    NotReached  ///< stepwise relocation stopped short; the mesh is valid
+  };
+
+  std::vector<Triangle> Triangles;
+  int NumberOfBoundaryPoints;
+  IncrementalTriangulatorOptions Options;
+  RelocationStatistics Statistics;
+  Tetrahedralization Mesh;
+  bool Built = false;
+  int NumberOfInputs = 0; ///< points of the last call; vertices beyond are Steiner points
+  std::unique_ptr<BoundaryGuard> Safety;
+
+  // Certified relocation: per vertex its reference position, tolerance,
+  // the clearance to the boundary known at a reference, and scratch.
+  std::vector<Vec3> Reference;
+  std::vector<double> Tolerance;
+  std::vector<Vec3> ClearanceReference;
+  std::vector<double> Clearance;
+  std::vector<Vec3> Previous;
+  std::vector<std::uint32_t> VertexMark, TetMark;
+  std::uint32_t Stamp = 0;
+
+  // Per call.
+  std::vector<int> Checked;  ///< vertices tested this call
+  std::vector<int> Created;  ///< tets made this call (some dead again)
+  std::vector<int> TetGenCreated; ///< tets of the last region re-triangulation
+  std::vector<int> WalkPath;      ///< tets the last Locate() went through
+  std::string RejectReason;
+  long RelocationStatistics::*RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
+
+  TriangulationResult Rebuild(const std::vector<Vec3>& points, long RelocationStatistics::*reason);
+  TriangulationResult Output(TriangulationStatus status, const std::string& message = {}) const;
+  bool ClearOfBoundary(int v, const Vec3& p);
+  Outcome Relocate(const std::vector<Vec3>& points, const std::vector<int>& moved);
+  /// Flips, then local re-triangulation of the faces left; `budgeted`: with
+  /// Options.flipBudget (not for the polish after a rebuild).
+  Outcome Repair(DelaunayRepair& repair, bool budgeted = true);
+  Outcome MoveInverted(int v, const Vec3& target, DelaunayRepair& repair);
+  Outcome MoveStepwise(int v, const Vec3& target, DelaunayRepair& repair);
+  bool RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target);
+  /// Visibility walk from tet `start` to the tet containing `target`
+  /// (WalkPath: the tets crossed); NoTet when it leaves the domain.
+  int Locate(const Vec3& target, int start);
+  void RenewTolerances(bool all);
+  std::uint32_t NextStamp();
+  void Accumulate(const DelaunayRepair& repair);
+};
+
+} // namespace odt
+
+#endif

@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The incremental triangulator (odtIncrementalTriangulator.h) gives what
+// TetGen builds from scratch from the same points:
+//  - on random perturbations (from 1e-5 to 0.4 of the local spacing, as a
+//    random walk) of points in the cube, the torus (with the Steiner points
+//    of its first CDT absorbed as free points, as the driver does), the
+//    L-shape and a graded cube: the same tets as TetGen, or, where the two
+//    differ, a constrained Delaunay triangulation all the same (every
+//    unconstrained face locally Delaunay by exact insphere, positive tets
+//    filling the domain's volume, the boundary faces exactly the input
+//    triangles), which is the same up to co-spherical ties;
+//  - on a regular grid (every tet has co-spherical neighbours) moved and
+//    moved back: a constrained Delaunay triangulation, ties aside;
+//  - every path runs: certified skips, flips, stepwise relocation, region
+//    re-triangulation (for inverted moves and for stuck faces), full rebuilds
+//    (many inversions, failed local repair, changed point set), rejected
+//    points (outside, on the boundary, coincident), and the mesh stays usable
+//    after a rejection.
+// Every call also runs the triangulator's own full check (validate option).
+#include "odtIncrementalTriangulator.h"
+#include "odtDelaunayRepair.h"
+#include "odtEnergy.h"
+#include "odtRandom.h"
+#include "odtTestShapes.h"
+#include "odtTriangulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <string>
+
+using namespace odt;
+using odt::test::Check;
+
+namespace
+{
+
+struct Shape
+{
+  std::string name;
+  SurfaceMesh surface;
+  std::function<bool(const Vec3&, double)> inside; ///< inside with a clearance
+  std::function<double(const Vec3&)> density;      ///< relative sampling density
+};
+
+std::set<std::array<int, 4>> Sorted(const std::vector<Tetrahedron>& tets)
+{
+  std::set<std::array<int, 4>> s;
+  for (Tetrahedron t : tets)
+  {
+    std::sort(t.begin(), t.end());
+    s.insert(t);
+  }
+  return s;
+}
+
+double Volume(const std::vector<Vec3>& p, const std::vector<Tetrahedron>& tets)
+{
+  double v = 0.0;
+  for (const Tetrahedron& t : tets)
+  {
+    v += SignedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
+  }
+  return v;
+}
+
+struct Tally
+{
+  int calls = 0, identical = 0, ties = 0, tetgenNotCDT = 0, different = 0, statusMismatch = 0;
+};
+
+/// Non-Delaunay faces of a mesh with at most 2 boundary vertices among the
+/// five points of their two tets ("inside" ones).
+int InsideNonDelaunayFaces(const Tetrahedralization& m, int nb)
+{
+  int count = 0;
+  for (int t = 0; t < m.GetTetCapacity(); ++t)
+  {
+    for (int f = 0; m.IsAlive(t) && f < 4; ++f)
+    {
+      const int u = m.GetNeighbour(t, f);
+      if (u > t && !IsLocallyDelaunay(m, t, f))
+      {
+        int locked = m.GetTet(u)[m.GetNeighbourFace(t, f)] < nb;
+        for (int v : m.GetTet(t))
+        {
+          locked += v < nb;
+        }
+        count += locked <= 2;
+      }
+    }
+  }
+  return count;
+}
+
+/// Compares the incremental result with TetGen's for the same points.
+/// Where TetGen's output is constrained Delaunay (every unconstrained face
+/// locally Delaunay), ours must be too: the same tets, or others only where
+/// points are co-spherical. Where it is not (planar boundary quads, curved
+/// or non-convex boundaries: then a CDT with robustly positive tets need not
+/// exist), ours must be valid, have no face that a flip could make Delaunay,
+/// and have no more non-Delaunay faces away from the boundary (at most 2 of
+/// the five points boundary vertices) than TetGen's. Both must be meshes of
+/// the same domain: same volume, boundary faces exactly the input triangles.
+void Compare(const IncrementalTriangulator& inc, const TriangulationResult& a, const TriangulationResult& b,
+  const std::vector<Vec3>& points, const SurfaceMesh& boundary, Tally& tally)
+{
+  ++tally.calls;
+  if (a.status != b.status)
+  {
+    ++tally.statusMismatch;
+    std::printf("  status differs: incremental %d (%s), TetGen %d (%s)\n", static_cast<int>(a.status),
+      a.message.c_str(), static_cast<int>(b.status), b.message.c_str());
+    return;
+  }
+  if (a.status != TriangulationStatus::Ok)
+  {
+    ++tally.identical;
+    return;
+  }
+  if (a.steinerPoints.size() == b.steinerPoints.size() && Sorted(a.tets) == Sorted(b.tets))
+  {
+    ++tally.identical;
+    return;
+  }
+  std::vector<Vec3> all = points;
+  all.insert(all.end(), a.steinerPoints.begin(), a.steinerPoints.end());
+  TetMesh mesh{ all, a.tets, static_cast<int>(boundary.points.size()) };
+  const test::MeshValidity v = test::CheckMesh(mesh, boundary);
+  std::vector<Vec3> allB = points;
+  allB.insert(allB.end(), b.steinerPoints.begin(), b.steinerPoints.end());
+  const double volumeA = Volume(all, a.tets), volumeB = Volume(allB, b.tets);
+  int flippable = 0;
+  const int nonDelaunay = CountNonDelaunayFaces(inc.GetMesh(), &flippable);
+  const int insideNonDelaunay = InsideNonDelaunayFaces(inc.GetMesh(), static_cast<int>(boundary.points.size()));
+  Tetrahedralization theirs;
+  const std::string built = theirs.Build(allB, b.tets, boundary.triangles);
+  const int theirNonDelaunay = built.empty() ? CountNonDelaunayFaces(theirs) : -1;
+  const int theirInside = built.empty() ? InsideNonDelaunayFaces(theirs, static_cast<int>(boundary.points.size())) : -1;
+  const bool valid = a.steinerPoints.size() == b.steinerPoints.size() && v.nonPositiveTets == 0 &&
+    v.boundaryMatches && std::abs(volumeA - volumeB) <= 1e-12 * std::abs(volumeB) && flippable == 0;
+  if (valid && theirNonDelaunay == 0 && nonDelaunay == 0)
+  {
+    ++tally.ties;
+  }
+  else if (valid && theirNonDelaunay > 0 && insideNonDelaunay <= theirInside)
+  {
+    ++tally.tetgenNotCDT;
+  }
+  else
+  {
+    ++tally.different;
+    std::printf("  different: %zu vs %zu tets, %zu vs %zu Steiner points, %d non-positive, boundary %s, %d "
+                "non-Delaunay faces (%d flippable, %d inside) vs TetGen's %d (%d inside), volume %.15g vs %.15g\n",
+      a.tets.size(), b.tets.size(), a.steinerPoints.size(), b.steinerPoints.size(), v.nonPositiveTets,
+      v.boundaryMatches ? "exact" : "NOT exact", nonDelaunay, flippable, insideNonDelaunay, theirNonDelaunay, theirInside, volumeA,
+      volumeB);
+  }
+}
+
+std::vector<Vec3> Sample(const Shape& shape, int count, double clearance, Random& random)
+{
+  std::vector<Vec3> samples;
+  Vec3 lo = shape.surface.points.front(), hi = lo;
+  for (const Vec3& p : shape.surface.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  while (static_cast<int>(samples.size()) < count)
+  {
+    const Vec3 p(random.Uniform(lo.x(), hi.x()), random.Uniform(lo.y(), hi.y()), random.Uniform(lo.z(), hi.z()));
+    if (shape.inside(p, clearance) && random.Uniform() < shape.density(p))
+    {
+      samples.push_back(p);
+    }
+  }
+  return samples;
+}
+
+/// Moves every free point along a random direction by `magnitude` × its
+/// local spacing, unless that leaves the domain (with the clearance).
+void Perturb(const Shape& shape, std::vector<Vec3>& points, int nb, double magnitude, double spacing,
+  double clearance, Random& random)
+{
+  for (size_t i = nb; i < points.size(); ++i)
+  {
+    const double z = random.Uniform(-1.0, 1.0), phi = random.Uniform(0.0, 2.0 * M_PI);
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const Vec3 d(r * std::cos(phi), r * std::sin(phi), z);
+    const double h = spacing / std::cbrt(shape.density(points[i]));
+    const Vec3 q = points[i] + magnitude * h * random.Uniform() * d;
+    if (shape.inside(q, clearance))
+    {
+      points[i] = q;
+    }
+  }
+}
+
+/// The random walk of one shape; returns the triangulator's statistics.
+RelocationStatistics Walk(const Shape& shape, int count, const IncrementalTriangulatorOptions& options,
+  const std::vector<double>& magnitudes, int rounds, Tally& tally, std::uint64_t seed)
+{
+  Random random(seed);
+  const int nb = static_cast<int>(shape.surface.points.size());
+  std::vector<Vec3> points = shape.surface.points;
+  double extent = 0.0;
+  for (const Vec3& p : points)
+  {
+    extent = std::max(extent, p.cwiseAbs().maxCoeff());
+  }
+  const double spacing = 2.0 * extent / std::cbrt(static_cast<double>(count + nb));
+  const double clearance = 0.02 * spacing;
+  const std::vector<Vec3> samples = Sample(shape, count, clearance, random);
+  points.insert(points.end(), samples.begin(), samples.end());
+  IncrementalTriangulatorOptions checked = options;
+  checked.validate = true;
+  IncrementalTriangulator inc(shape.surface.triangles, nb, checked);
+  TetGenTriangulator tetgen(shape.surface.triangles, nb);
+  TriangulationResult a = inc.Triangulate(points);
+  TriangulationResult b = tetgen.Triangulate(points);
+  Compare(inc, a, b, points, shape.surface, tally);
+  // Steiner points of the first CDT become free points, as in the driver.
+  points.insert(points.end(), a.steinerPoints.begin(), a.steinerPoints.end());
+  for (double m : magnitudes)
+  {
+    for (int r = 0; r < rounds; ++r)
+    {
+      Perturb(shape, points, nb, m, spacing, clearance, random);
+      a = inc.Triangulate(points);
+      b = tetgen.Triangulate(points);
+      Compare(inc, a, b, points, shape.surface, tally);
+      if (a.status == TriangulationStatus::Ok && !a.steinerPoints.empty())
+      {
+        points.insert(points.end(), a.steinerPoints.begin(), a.steinerPoints.end());
+      }
+    }
+  }
+  return inc.GetStatistics();
+}
+
+void Print(const std::string& label, const RelocationStatistics& s, const Tally& t)
+{
+  std::printf("%s: %d calls, %d identical to TetGen, %d equal up to ties, %d where TetGen's is not a CDT (ours "
+              "no less Delaunay), %d different, %d status mismatches\n",
+    label.c_str(), t.calls, t.identical, t.ties, t.tetgenNotCDT, t.different, t.statusMismatch);
+  std::printf("  moves %ld (certified %ld, tested %ld), flips 2-3 %ld 3-2 %ld 4-4 %ld, inverted %ld (stepwise "
+              "%ld), regions %ld (failed %ld), stuck faces %ld (kept %ld), rejected %ld, rebuilds %ld (initial %ld, point "
+              "set %ld, inversions %ld, failed repair %ld)\n",
+    s.movedVertices, s.certifiedMoves, s.checkedMoves, s.flips23, s.flips32, s.flips44, s.invertedVertices,
+    s.stepwiseMoves, s.regionRepairs, s.regionFailures, s.stuckFaces, s.keptNonDelaunayFaces, s.pointsRejected, s.rebuilds,
+    s.rebuildsInitial, s.rebuildsPointSet, s.rebuildsManyInversions, s.rebuildsFailedRepair);
+}
+
+bool Same(const Tally& t)
+{
+  return t.calls > 0 && t.different == 0 && t.statusMismatch == 0;
+}
+
+} // namespace
+
+int main()
+{
+  // The shapes in normalised coordinates (the core works in the unit box).
+  const double pi = 3.14159265358979323846;
+  Shape cube{ "cube", test::GridCube(6, -0.5, 0.5),
+    [](const Vec3& p, double c) { return p.cwiseAbs().maxCoeff() < 0.5 - c; }, [](const Vec3&) { return 1.0; } };
+  Shape torus{ "torus", test::Torus(0.5),
+    [&](const Vec3& p, double c) {
+      // Inside the inscribed polyhedron: the tube's and the ring's polygons.
+      const double tube = 0.15 * std::cos(pi / 18.0) * std::cos(pi / 48.0) - c;
+      const double rho = std::hypot(p.x(), p.y()) - 0.35;
+      return rho * rho + p.z() * p.z() < tube * tube;
+    },
+    [](const Vec3&) { return 1.0; } };
+  Shape lshape{ "L-shape", test::LShape(0.5),
+    [](const Vec3& p, double c) {
+      return std::abs(p.x()) < 0.5 - c && std::abs(p.y()) < 0.5 - c && std::abs(p.z()) < 0.25 - c &&
+        !(p.x() > -c && p.y() > -c);
+    },
+    [](const Vec3&) { return 1.0; } };
+  // Graded: density 30 times higher at a corner than at the opposite one.
+  Shape graded{ "graded cube", test::GridCube(6, -0.5, 0.5), cube.inside,
+    [](const Vec3& p) { return std::pow(1.0 / (1.0 + 1.2 * (p - Vec3(-0.5, -0.5, -0.5)).norm()), 3.0); } };
+
+  const std::vector<double> magnitudes = { 1e-5, 1e-3, 1e-2, 0.05, 0.2, 0.4, 1e-3 };
+  const IncrementalTriangulatorOptions defaults;
+  RelocationStatistics total;
+  std::uint64_t seed = 11;
+  for (const Shape* shape : { &cube, &torus, &lshape, &graded })
+  {
+    Tally tally;
+    const RelocationStatistics s = Walk(*shape, 600, defaults, magnitudes, 3, tally, seed++);
+    Print(shape->name, s, tally);
+    Check(Same(tally), (shape->name + ": every relocation gives TetGen's CDT (up to co-spherical ties)").c_str());
+    total.certifiedMoves += s.certifiedMoves;
+    total.flips23 += s.flips23;
+    total.flips32 += s.flips32;
+    total.stepwiseMoves += s.stepwiseMoves;
+    if (shape == &torus)
+    {
+      Check(s.rebuildsPointSet == 0, "torus: absorbing the Steiner points as free points needs no rebuild");
+    }
+  }
+  Check(total.certifiedMoves > 0, "small moves are skipped as certified");
+  Check(total.flips23 > 0 && total.flips32 > 0, "moves are repaired by 2-3 and 3-2 flips");
+  Check(total.stepwiseMoves > 0, "inverting moves are completed stepwise");
+
+  // Without certification, the same answers (the skip changes only the work).
+  {
+    IncrementalTriangulatorOptions o;
+    o.certifiedSkip = false;
+    Tally tally;
+    const RelocationStatistics s = Walk(cube, 600, o, magnitudes, 2, tally, 5);
+    Print("cube, no certified skip", s, tally);
+    Check(Same(tally) && s.certifiedMoves == 0, "without the certified skip: the same CDTs, every move tested");
+  }
+  // Inverted moves by region re-triangulation (no stepwise relocation).
+  {
+    IncrementalTriangulatorOptions o;
+    o.relocationSteps = 0;
+    Tally tally;
+    const RelocationStatistics s = Walk(lshape, 600, o, { 0.2, 0.4 }, 3, tally, 6);
+    Print("L-shape, region re-triangulation", s, tally);
+    Check(Same(tally) && s.regionRepairs > 0 && s.stepwiseMoves == 0,
+      "inverted moves repaired by a local TetGen re-triangulation give TetGen's CDT");
+  }
+  // Stuck faces: with no flip budget every non-Delaunay face goes to the
+  // region re-triangulation, and the flips on its boundary.
+  {
+    IncrementalTriangulatorOptions o;
+    o.flipBudget = 0;
+    Tally tally;
+    const RelocationStatistics s = Walk(cube, 300, o, { 1e-2, 0.05 }, 2, tally, 7);
+    Print("cube, no flip budget", s, tally);
+    Check(Same(tally) && s.stuckFaces > 0 && s.regionRepairs > 0,
+      "faces no flip may fix are re-triangulated locally, and the result is TetGen's CDT");
+  }
+  // Full rebuilds: no local repair at all, and too many inversions.
+  {
+    IncrementalTriangulatorOptions o;
+    o.relocationSteps = 0;
+    o.regionRepair = false;
+    Tally tally;
+    const RelocationStatistics s = Walk(torus, 400, o, { 0.05, 0.4 }, 2, tally, 8);
+    Print("torus, no local repair", s, tally);
+    Check(Same(tally) && s.rebuildsFailedRepair > 0, "when the local repair is off, TetGen rebuilds: the same CDT");
+  }
+  {
+    IncrementalTriangulatorOptions o;
+    o.rebuildFraction = 0.0;
+    Tally tally;
+    const RelocationStatistics s = Walk(graded, 400, o, { 0.4 }, 2, tally, 9);
+    Print("graded, rebuild on any inversion", s, tally);
+    Check(Same(tally) && s.rebuildsManyInversions > 0, "many inversions: a full rebuild, the same CDT");
+  }
+
+  // A regular grid: every interior vertex has co-spherical neighbours.
+  {
+    const SurfaceMesh box = test::GridCube(6, -0.5, 0.5);
+    const int nb = static_cast<int>(box.points.size());
+    std::vector<Vec3> grid = box.points;
+    for (int i = 1; i < 6; ++i)
+      for (int j = 1; j < 6; ++j)
+        for (int k = 1; k < 6; ++k)
+          grid.emplace_back(-0.5 + i / 6.0, -0.5 + j / 6.0, -0.5 + k / 6.0);
+    IncrementalTriangulatorOptions o;
+    o.validate = true;
+    IncrementalTriangulator inc(box.triangles, nb, o);
+    TetGenTriangulator tetgen(box.triangles, nb);
+    Tally tally;
+    // Steiner points TetGen adds (the grid is degenerate) are taken over as
+    // points, so both triangulators see the same point set.
+    const auto run = [&](std::vector<Vec3>& p) {
+      const TriangulationResult a = inc.Triangulate(p);
+      Compare(inc, a, tetgen.Triangulate(p), p, box, tally);
+      return a.steinerPoints;
+    };
+    std::vector<Vec3> steiner = run(grid);
+    grid.insert(grid.end(), steiner.begin(), steiner.end());
+    Random random(3);
+    std::vector<Vec3> moved = grid;
+    for (int round = 0; round < 6; ++round)
+    {
+      // Move a third of the grid points by up to 0.3 spacing, then back.
+      for (size_t i = nb; i < moved.size(); ++i)
+      {
+        if (random.Uniform() < 0.33)
+        {
+          moved[i] = grid[i] + Vec3(random.Uniform(-0.05, 0.05), random.Uniform(-0.05, 0.05),
+                                 random.Uniform(-0.05, 0.05));
+        }
+      }
+      steiner = run(moved);
+      moved.insert(moved.end(), steiner.begin(), steiner.end());
+      grid.insert(grid.end(), steiner.begin(), steiner.end());
+      moved = grid;
+      steiner = run(moved);
+      grid.insert(grid.end(), steiner.begin(), steiner.end());
+    }
+    Print("regular grid", inc.GetStatistics(), tally);
+    Check(Same(tally),
+      "a regular grid moved and moved back: constrained Delaunay (but next to the boundary), as TetGen's, up to ties");
+  }
+
+  // Rejections leave a usable mesh; a changed point set rebuilds.
+  {
+    const SurfaceMesh box = test::GridCube(4, -0.5, 0.5);
+    const int nb = static_cast<int>(box.points.size());
+    Random random(4);
+    std::vector<Vec3> points = box.points;
+    for (int i = 0; i < 200; ++i)
+    {
+      points.emplace_back(random.Uniform(-0.45, 0.45), random.Uniform(-0.45, 0.45), random.Uniform(-0.45, 0.45));
+    }
+    IncrementalTriangulatorOptions o;
+    o.validate = true;
+    IncrementalTriangulator inc(box.triangles, nb, o);
+    TetGenTriangulator tetgen(box.triangles, nb);
+    Tally tally;
+    Compare(inc, inc.Triangulate(points), tetgen.Triangulate(points), points, box, tally);
+    const auto rejected = [&](std::vector<Vec3> p, const char* what) {
+      const TriangulationResult r = inc.Triangulate(p);
+      std::printf("  %s: %s\n", what, r.message.c_str());
+      Check(r.status == TriangulationStatus::PointRejected && tetgen.Triangulate(p).status == r.status, what);
+    };
+    std::vector<Vec3> p = points;
+    p[nb + 5] = Vec3(0.9, 0.0, 0.0);
+    rejected(p, "a point moved outside the domain is rejected, as by TetGen");
+    p = points;
+    p[nb + 6] = Vec3(0.5, 0.1, 0.2);
+    rejected(p, "a point moved onto a boundary face is rejected");
+    p = points;
+    p[nb + 7] = points[nb + 8];
+    rejected(p, "a point moved onto another point is rejected");
+    p = points;
+    p[nb + 9] = Vec3(0.9, 0.9, 0.9);
+    p[nb + 10] += Vec3(0.01, 0.0, 0.0);
+    rejected(p, "a move outside among other moves is rejected");
+    std::vector<Vec3> next = points;
+    Perturb(cube, next, nb, 0.3, 0.1, 0.002, random);
+    Compare(inc, inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
+    next.pop_back();
+    Compare(inc, inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
+    std::vector<Vec3> shifted = next;
+    shifted[0] += Vec3(-0.01, 0.0, 0.0); // a boundary point moved: the boundary itself changed
+    const TriangulationResult r = inc.Triangulate(shifted);
+    Print("rejections and point-set changes", inc.GetStatistics(), tally);
+    Check(Same(tally), "after rejections, relocations still give TetGen's CDT");
+    Check(inc.GetStatistics().rebuildsPointSet == 2 && r.status == TriangulationStatus::Ok,
+      "a removed point and a moved boundary point rebuild the mesh");
+  }
+  return odt::test::Failures() == 0 ? 0 : 1;
+}
