@@ -13,6 +13,7 @@ add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
   Common/odtTypes.cxx
+  Common/odtVisitor.cxx
   Mesh/odtDelaunayRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtQuality.cxx
@@ -23,9 +24,14 @@ add_library(odtcore STATIC
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceRemesher.cxx
+  Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
+  Volume/odtGlobalODT.cxx
   Volume/odtLBFGS.cxx
+  Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
+  Volume/odtOptimizationState.cxx
+  Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
   Volume/odtSliverPerturbation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)

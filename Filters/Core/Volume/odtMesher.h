@@ -1,47 +1,36 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtMesher.h
- * @brief The mesh-generation driver: boundary CDT, density sampling, then one
- *        of three optimisers: local ODT by L-BFGS (paper Algorithm 1), global
- *        ODT (Algorithm 2) or the AVV baseline (eq. 2.3, section 2.3).
+ * @brief The volume mesher: its parameters, its result, and the driver that
+ *        runs the stages (odtStages.h) on a shared OptimizationState.
  *
- * The driver runs stages on a shared state (the free points, their density
- * and current triangulation) and reports to a MesherVisitor: progress, the
- * record of every iteration, and a chance to abort. Each stage returns why it
- * stopped (odt::StopReason). Stages:
- *  1. the constrained Delaunay tetrahedralisation of the boundary alone;
- *  2. rejection sampling of the interior points (odtSampler.h);
- *  3. the optimiser:
- *     - LBFGS: L-BFGS on the energy of odtEnergy.h, re-triangulating at every
- *       evaluation, trial points kept inside the domain (odtBoundaryGuard.h);
- *     - GlobalODT: LBFGS, then `globalRounds` rounds of simulated annealing:
- *       every free vertex is moved along a random direction by up to
- *       perturbationScale × the mean length of its edges, `iterationsPerRound`
- *       L-BFGS iterations follow, and the round's result is accepted if its
- *       energy E* is lower than the current E, or with probability
- *       exp((E − E*)/(T·E₀)); on rejection T ← coolingFactor·T. The
- *       temperature is relative to E₀, the energy of the first local
- *       minimum, so the same settings behave the same at any scale of the
- *       domain or the density (the paper's absolute T = 1e-4 at E ≈ 403, its
- *       Figure 6 model, is T = 2.5e-7 here). The best state seen is kept, and
- *       `finalIterations` L-BFGS iterations run from it;
- *     - AVV: every free vertex moves to the ρ-weighted average of its incident
- *       circumcentres, Σ|τ|_ρ c_τ / Σ|τ|_ρ with |τ|_ρ = |τ|·mean(ρ), computed
- *       from the determinant form |τ|·c_τ (no division by |τ|); the same
- *       stopping rule as L-BFGS (relative gradient norm or iteration limit).
- *  4. optionally, sliver perturbation (odtSliverPerturbation.h).
- *  Steiner points TetGen adds (possible with -Y only inside the domain)
- *  become free vertices and the stage restarts with them; they are counted in
- *  MesherResult::steinerPoints.
- * All coordinates are normalised (odt::Normalisation); the caller maps back.
+ * GenerateMesh runs:
+ *  1. initialisation: the constrained Delaunay tetrahedralisation of the
+ *     boundary alone, then rejection sampling of the interior points
+ *     (odtSampler.h);
+ *  2. the vertex stages of the chosen optimiser:
+ *     - LBFGS: LocalODTStage (paper Algorithm 1);
+ *     - GlobalODT: LocalODTStage, AnnealingStage (the rounds of Algorithm
+ *       2), then a final LocalODTStage from the best state;
+ *     - AVV: AVVStage (the baseline, eq. 2.3);
+ *  3. the mesh stages on the frozen mesh: SliverPerturbationStage when
+ *     sliverPerturbation is on.
+ * Every stage returns why it stopped (MesherResult::stages); progress,
+ * history and abort go through one odt::Visitor. Steiner points TetGen adds
+ * (possible with -Y only inside the domain) become free vertices and the
+ * L-BFGS run restarts with them; they are counted in
+ * MesherResult::steinerPoints. All coordinates are normalised
+ * (odt::Normalisation); the caller maps back.
  */
 #ifndef odtMesher_h
 #define odtMesher_h
 
 #include "odtDensity.h"
 #include "odtLBFGS.h"
+#include "odtParameters.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <cstdint>
 #include <string>
@@ -60,18 +49,28 @@ enum class Optimizer
 
 const char* ToString(Optimizer optimizer);
 
-/// Parameters of the mesher, with their defaults.
+/**
+ * Parameters of the mesher, with their defaults (the member initialisers,
+ * which every layer uses: the VTK class, the ParaView XML, odtmesh). The
+ * ranges are in MesherParameterTable() (odtParameters.h), which check()
+ * enforces. The first group is the driver's (GenerateMesh); the boundary
+ * and density groups are the pipeline's (the VTK layer and odtmesh:
+ * density floor, boundary remeshing).
+ */
 struct MesherParameters
 {
   /// Which optimiser runs. Default GlobalODT.
   Optimizer optimizer = Optimizer::GlobalODT;
-  /// Free points sampled inside. 0: the boundary's CDT alone. Default 1000.
+  /// Free points sampled inside. 0: the boundary's CDT alone. Default 1000,
+  /// range [0, ∞).
   int numberOfInteriorPoints = 1000;
-  /// L-BFGS iteration budget. Default 200, range [0, ∞).
+  /// L-BFGS (or AVV) iteration budget of the local phase. Default 200,
+  /// range [0, ∞).
   int maxIterations = 200;
   /// Stop when ‖∇E‖ ≤ gradientTolerance·‖∇E(X⁽⁰⁾)‖. Default 1e-3, range [0, 1].
   double gradientTolerance = 1e-3;
-  /// Seed of the interior sampling. Default 0.
+  /// Seed of the interior sampling (and of every random choice after it).
+  /// Default 0, range [0, 2³¹ − 1].
   std::uint64_t randomSeed = 0;
   /// L-BFGS memory. Default 7, range [1, 100].
   int lbfgsMemory = 7;
@@ -97,42 +96,43 @@ struct MesherParameters
   double coolingFactor = 0.9;
 
   /// Run the sliver perturbation post-process (odtSliverPerturbation.h)
-  /// after the optimiser. Default false in the core (vtkODTMesher: true).
-  bool sliverPerturbation = false;
+  /// after the optimiser. Default true.
+  bool sliverPerturbation = true;
   /// Its dihedral-angle bound in degrees. Default 15, range (0, 60].
   double sliverAngleBound = 15.0;
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h). Default
+  /// false.
+  bool remeshBoundary = false;
+  /// Pipeline, with remeshBoundary: boundary vertices; 0 matches
+  /// numberOfInteriorPoints (MatchingSurfacePoints); 1..3 are raised to 4.
+  /// Default 0, range [0, ∞).
+  int numberOfSurfacePoints = 0;
+  /// Pipeline, with remeshBoundary: sharp-edge angle in degrees (the angle
+  /// between the normals of an edge's two triangles). Default 60, range
+  /// [0, 180].
+  double featureAngle = 60.0;
+  /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
+  /// undershoot; ρ must stay positive). Default 1e-6, range [1e-12, 1].
+  double densityFloor = 1e-6;
+
   /// Empty when usable, else the reason.
   std::string check() const;
 };
 
-/// One row of the convergence history.
-struct IterationRecord
-{
-  int iteration = 0;  ///< counted over the whole run; 0 is the initial state
-  /// 0 for the initial local phase (and AVV); 1..M for the annealing rounds;
-  /// M + 1 for the final L-BFGS iterations of GlobalODT.
-  int round = 0;
-  double energy = 0.0;
-  double gradientNorm = 0.0;
-  int connectivityChanges = 0; ///< vertices whose incident tets changed since the previous row
-  /// Rows of an annealing round: whether the round's result was accepted.
-  /// Other rows: true.
-  bool accepted = true;
-  double seconds = 0.0; ///< since the start of GenerateMesh
-};
+/// The user-visible parameters of MesherParameters: properties, flags,
+/// ranges, help (see odtParameters.h).
+const ParameterTable<MesherParameters>& MesherParameterTable();
 
-class MesherVisitor
+/// What one stage of a run did (MesherResult::stages).
+struct StageReport
 {
-public:
-  virtual ~MesherVisitor() = default;
-  /// fraction in [0, 1] of the whole run.
-  virtual void OnProgress(double /*fraction*/, const char* /*stage*/) {}
-  virtual void OnIteration(const IterationRecord& /*record*/) {}
-  /// Polled between iterations; true stops the run with StopReason::Aborted.
-  virtual bool ShouldAbort() { return false; }
+  const char* name = "";
+  StopReason reason = StopReason::Failed;
+  int iterations = 0; ///< iterations, or rounds for the mesh stages
+  double seconds = 0.0;
 };
 
 struct MesherResult
@@ -165,6 +165,8 @@ struct MesherResult
   double sliverSeconds = 0.0;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
+  /// The stages that ran, in order, with why each stopped.
+  std::vector<StageReport> stages;
 };
 
 /**
@@ -173,12 +175,7 @@ struct MesherResult
  * (TetGen is used). Never throws; on failure `result.error` says why.
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor = nullptr, Triangulator* triangulator = nullptr);
-
-/// Number of vertices whose 1-ring (set of incident tetrahedra) differs
-/// between two triangulations of the same points (the paper's Figure 6(e)).
-int CountConnectivityChanges(
-  int numberOfPoints, const std::vector<Tetrahedron>& before, const std::vector<Tetrahedron>& after);
+  MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);
 
 } // namespace odt
 
