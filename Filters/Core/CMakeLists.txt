@@ -15,6 +15,7 @@ add_library(odtcore STATIC
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
   Mesh/odtDelaunayRepair.cxx
+  Mesh/odtIncrementalRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRelocationTolerance.cxx

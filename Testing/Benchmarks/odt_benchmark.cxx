@@ -5,6 +5,7 @@
 //   odt_benchmark [--surface FILE.vtp] [--density GRID.vti] [--total-vertices N | --points N]
 //                 [--optimizers lbfgs,global,avv] [--seeds K] [--seed S] [--max-iterations K]
 //                 [--tolerance T] [--rounds M] [--sliver-rounds R] [--history-dir DIR]
+//                 [--triangulator incremental,tetgen]
 //
 // For each optimiser and seed it reports iterations, energy, wall time, the
 // time spent in TetGen, the quality summary, and the peer ratio the project
@@ -13,6 +14,7 @@
 // in the same run. Peak memory (max RSS) of the process is printed at the end.
 // It reports; it asserts nothing (timings are not tests).
 #include "odtBenchmarkUtilities.h"
+#include "odtIncrementalTriangulator.h"
 #include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
@@ -63,6 +65,7 @@ int main(int argc, char* argv[])
   std::uint64_t seed = 0;
   double tolerance = 1e-3;
   std::string optimizers = "lbfgs,global,avv";
+  std::string triangulators = "incremental";
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -96,6 +99,8 @@ int main(int argc, char* argv[])
       rounds = std::stoi(value());
     else if (a == "--sliver-rounds")
       sliverRounds = std::stoi(value());
+    else if (a == "--triangulator")
+      triangulators = value();
     else if (a == "--history-dir")
       historyDir = value();
     else
@@ -161,16 +166,33 @@ int main(int argc, char* argv[])
       p.sliverAngleBound = std::stod(name.substr(plus + 7));
       p.sliverRounds = sliverRounds;
     }
+    std::stringstream kinds(triangulators);
+    std::string kind;
+    while (std::getline(kinds, kind, ','))
     for (int s = 0; s < seeds; ++s)
     {
       p.randomSeed = seed + s;
       odt::MesherResult r;
+      const int nb = static_cast<int>(boundary.points.size());
+      std::unique_ptr<odt::Triangulator> triangulator;
+      odt::IncrementalTriangulator* incremental = nullptr;
+      if (kind == "tetgen")
+      {
+        triangulator = std::make_unique<odt::TetGenTriangulator>(boundary.triangles, nb);
+      }
+      else
+      {
+        auto own = std::make_unique<odt::IncrementalTriangulator>(boundary.triangles, nb);
+        incremental = own.get();
+        triangulator = std::move(own);
+      }
       const auto start = Clock::now();
-      odt::GenerateMesh(boundary, density, p, r);
+      odt::GenerateMesh(boundary, density, p, r, nullptr, triangulator.get());
       const double total = Seconds(start);
+      const std::string label = name + " (" + kind + ")";
       if (!r.error.empty())
       {
-        std::printf("| %s | %llu | error: %s |\n", name.c_str(), static_cast<unsigned long long>(p.randomSeed),
+        std::printf("| %s | %llu | error: %s |\n", label.c_str(), static_cast<unsigned long long>(p.randomSeed),
           r.error.c_str());
         continue;
       }
@@ -187,10 +209,25 @@ int main(int argc, char* argv[])
       const double perIteration = total / std::max(1, r.iterations);
       std::printf("| %s | %llu | %d | %d | %d | %d | %s | %.6e | %.2f | %.0f%% | %.4f | %.2f | %.4f | %.4f | %.2f | "
                   "%.2f | %d | %d |\n",
-        name.c_str(), static_cast<unsigned long long>(p.randomSeed), q.vertices, q.tets, r.iterations,
+        label.c_str(), static_cast<unsigned long long>(p.randomSeed), q.vertices, q.tets, r.iterations,
         r.evaluations, odt::ToString(r.stopReason), r.energy * energyUnit, total,
         100.0 * r.triangulationSeconds / total, cdt, perIteration / cdt, q.meanRadiusRatio, q.minRadiusRatio,
         q.minDihedral, q.maxDihedral, q.slivers10, q.slivers20);
+      if (incremental)
+      {
+        const odt::RelocationStatistics& st = incremental->GetStatistics();
+        const double iterations = std::max(1, r.iterations);
+        std::printf("|  | relocation: %.2f evaluations/iteration, %.1f flips/iteration (2-3 %ld, 3-2 %ld, 4-4 %ld), "
+                    "%.1f%% of %ld moves certified, %ld inverted (%ld stepwise), %ld region re-triangulations "
+                    "(%ld failed), %ld stuck faces (%ld kept), rebuilds %ld (first %ld, point set %ld, many "
+                    "inversions %ld, failed repair %ld), %.2f s inside TetGen, %.0f bytes/tet |\n",
+          r.evaluations / iterations, (st.flips23 + st.flips32 + st.flips44) / iterations, st.flips23, st.flips32,
+          st.flips44, 100.0 * st.certifiedMoves / std::max(1L, st.movedVertices), st.movedVertices,
+          st.invertedVertices, st.stepwiseMoves, st.regionRepairs, st.regionFailures, st.stuckFaces,
+          st.keptNonDelaunayFaces, st.rebuilds, st.rebuildsInitial, st.rebuildsPointSet, st.rebuildsManyInversions,
+          st.rebuildsFailedRepair, st.tetgenSeconds,
+          static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()));
+      }
       if (p.sliverPerturbation)
       {
         std::printf("|  | sliver perturbation at %g°: %d rounds, %d moves kept, %.2f s (%.0f%% of the optimiser's "
@@ -201,7 +238,7 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
       if (!historyDir.empty())
       {
-        std::ofstream csv(historyDir + "/history_" + name + "_seed" + std::to_string(p.randomSeed) + ".csv");
+        std::ofstream csv(historyDir + "/history_" + name + "_" + kind + "_seed" + std::to_string(p.randomSeed) + ".csv");
         csv << "Iteration,Round,Energy,GradientNorm,ConnectivityChanges,Accepted,Seconds\n";
         for (const odt::IterationRecord& h : r.history)
         {

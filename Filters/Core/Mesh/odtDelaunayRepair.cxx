@@ -2,6 +2,7 @@
 #include "odtDelaunayRepair.h"
 
 #include "odtPredicates.h"
+#include "odtRelocationTolerance.h"
 
 #include <algorithm>
 
@@ -19,6 +20,90 @@ bool IsLocallyDelaunay(const Tetrahedralization& mesh, int t, int f)
   const int q = mesh.GetTet(u)[mesh.GetNeighbourFace(t, f)];
   const std::vector<Vec3>& p = mesh.GetPoints();
   return InTetCircumsphere(p[T[0]], p[T[1]], p[T[2]], p[T[3]], p[q]) <= 0;
+}
+
+void FaceTester::Clear()
+{
+  this->CoCircular.clear();
+  this->AllLocked.clear();
+}
+
+FaceTester::Result FaceTester::Test(const Tetrahedralization& mesh, int t, int f, bool withRadius)
+{
+  const Tetrahedron& T = mesh.GetTet(t);
+  const int q = mesh.GetTet(mesh.GetNeighbour(t, f))[mesh.GetNeighbourFace(t, f)];
+  const std::vector<Vec3>& x = mesh.GetPoints();
+  // InTetCircumsphere of the positive (T0, T1, T2, T3) is Shewchuk's
+  // InSphere(T1, T0, T2, T3, q).
+  const Vec3 &a = x[T[1]], &b = x[T[0]], &c = x[T[2]], &d = x[T[3]], &e = x[q];
+  Result result;
+  double permanent;
+  const double det = detail::InSphereDeterminant(a, b, c, d, e, permanent);
+  const double bound = detail::InSphereBound * permanent;
+  if (det > bound || -det > bound)
+  {
+    result.sign = det > 0.0 ? 1 : -1;
+    if (withRadius)
+    {
+      result.radius = InSphereRadius(a, b, c, d, e, det, permanent);
+    }
+    return result;
+  }
+  std::array<int, 5> five = { T[1], T[0], T[2], T[3], q };
+  int locked = 0;
+  for (int v : five)
+  {
+    locked += v < this->Locked;
+  }
+  const auto exact = [&]() {
+    const double s = detail::InSphereAdaptive(a, b, c, d, e, permanent);
+    return s > 0.0 ? 1 : (s < 0.0 ? -1 : 0);
+  };
+  if (locked == 5)
+  {
+    std::array<int, 5> key = five;
+    std::sort(key.begin(), key.end());
+    const auto it = this->AllLocked.find(key);
+    result.sign = it != this->AllLocked.end() ? it->second : (this->AllLocked[key] = exact());
+    return result;
+  }
+  if (locked == 4)
+  {
+    std::array<int, 4> key;
+    int k = 0;
+    for (int v : five)
+    {
+      if (v < this->Locked)
+      {
+        key[k++] = v;
+      }
+    }
+    std::sort(key.begin(), key.end());
+    const auto it = this->CoCircular.find(key);
+    if (it != this->CoCircular.end() && it->second)
+    {
+      return result; // 0: on one circle with the boundary square's corners
+    }
+    result.sign = exact();
+    if (result.sign == 0 && it == this->CoCircular.end())
+    {
+      // Coplanar, and co-spherical with a point off their plane: concyclic,
+      // hence co-spherical with any point. (The free point in their plane
+      // as well would make any four coplanar points "co-spherical".)
+      const int free = five[0] >= this->Locked ? five[0]
+        : five[1] >= this->Locked              ? five[1]
+        : five[2] >= this->Locked              ? five[2]
+        : five[3] >= this->Locked              ? five[3]
+                                               : five[4];
+      if (Orient3d(x[key[0]], x[key[1]], x[key[2]], x[free]) != 0)
+      {
+        this->CoCircular[key] = Orient3d(x[key[0]], x[key[1]], x[key[2]], x[key[3]]) == 0;
+      }
+    }
+    return result;
+  }
+  result.sign = exact();
+  return result;
 }
 
 int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable)
@@ -171,7 +256,7 @@ bool DelaunayRepair::Run(std::vector<int>* created, long maxFlips)
         continue;
       }
       ++this->Count.tests;
-      if (IsLocallyDelaunay(this->Mesh, e.tet, e.face))
+      if (this->Delaunay(e.tet, e.face))
       {
         continue;
       }
@@ -199,7 +284,7 @@ bool DelaunayRepair::Run(std::vector<int>* created, long maxFlips)
       // Nothing changed since these were set aside: they stay stuck.
       for (const Entry& e : this->Aside)
       {
-        if (live(e) && !IsLocallyDelaunay(this->Mesh, e.tet, e.face))
+        if (live(e) && !this->Delaunay(e.tet, e.face))
         {
           this->Stuck.push_back({ e.tet, e.face });
         }

@@ -35,6 +35,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace odt
@@ -53,11 +54,53 @@ bool IsFlippable(const Tetrahedralization& mesh, int t, int f);
 /// remove (0 in a flip-stable mesh). For tests.
 int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable = nullptr);
 
+/**
+ * The in-sphere test of faces, exact, with a memory of the ties that come
+ * from the boundary: four boundary vertices on one circle (the corners of a
+ * planar boundary square of a lattice surface) are co-spherical with any
+ * fifth point, so their test is 0 whatever the free points do, and the
+ * filter sends it to the slow exact stage every time (measured: 15% of a
+ * cube run). Such quadruples, and the signs of tests whose five points are
+ * all boundary vertices, are remembered. Boundary vertices are the ids
+ * below numberOfLockedVertices; they never move.
+ */
+class FaceTester
+{
+public:
+  explicit FaceTester(int numberOfLockedVertices = 0)
+    : Locked(numberOfLockedVertices)
+  {
+  }
+
+  struct Result
+  {
+    int sign = 0;        ///< +1: the apex across is strictly inside (not locally Delaunay)
+    double radius = 0.0; ///< certified radius (odtRelocationTolerance.h), 0 when not computed
+  };
+  /// Face f of t must have a neighbour. `withRadius`: also the radius.
+  Result Test(const Tetrahedralization& mesh, int t, int f, bool withRadius);
+  /// Whether face f of t is locally Delaunay (constrained and boundary faces are).
+  bool IsDelaunay(const Tetrahedralization& mesh, int t, int f)
+  {
+    return mesh.GetNeighbour(t, f) == Tetrahedralization::NoTet || mesh.IsConstrained(t, f) ||
+      this->Test(mesh, t, f, false).sign <= 0;
+  }
+  /// Forgets the ties (the boundary changed).
+  void Clear();
+
+private:
+  int Locked;
+  std::map<std::array<int, 4>, bool> CoCircular; ///< four boundary vertices: on one circle?
+  std::map<std::array<int, 5>, int> AllLocked;   ///< five boundary vertices: the sign
+};
+
 class DelaunayRepair
 {
 public:
-  explicit DelaunayRepair(Tetrahedralization& mesh)
+  /// `tester`: the face test to use (its tie memory); none: IsLocallyDelaunay.
+  explicit DelaunayRepair(Tetrahedralization& mesh, FaceTester* tester = nullptr)
     : Mesh(mesh)
+    , Tester(tester)
   {
   }
 
@@ -101,6 +144,7 @@ private:
     std::uint32_t generation;
   };
   Tetrahedralization& Mesh;
+  FaceTester* Tester;
   std::vector<Entry> Queue;
   std::vector<Entry> Aside;
   std::vector<std::array<int, 2>> Stuck;
@@ -109,6 +153,10 @@ private:
 
   /// Tries the flips for the non-Delaunay face f of t; true when one was made.
   bool Flip(int t, int f);
+  bool Delaunay(int t, int f)
+  {
+    return this->Tester ? this->Tester->IsDelaunay(this->Mesh, t, f) : IsLocallyDelaunay(this->Mesh, t, f);
+  }
 };
 
 } // namespace odt

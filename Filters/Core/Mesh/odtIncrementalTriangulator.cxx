@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtIncrementalTriangulator.h"
 
+#include "odtIncrementalTriangulatorConstants.h"
 #include "odtPredicates.h"
 #include "odtRelocationTolerance.h"
 #include "odtTetGenCall.h"
@@ -13,44 +14,15 @@
 namespace odt
 {
 
-namespace
-{
-using Clock = std::chrono::steady_clock;
+using namespace incremental;
 
-double Since(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// The clearance to the boundary is measured up to this many safety margins
-/// (TetGenTriangulator::SafetyMargin): a vertex that moves less than the
-/// clearance found, minus one margin, needs no new distance query.
-constexpr double ClearanceProbeMargins = 64.0;
-
-/// Flip budget of one repair, per queued face, before it is declared stuck
-/// (a guard against cycling on inconsistent input; never reached in tests).
-constexpr long FlipBudgetPerFace = 64;
-
-/// Rounds of (flips, re-triangulation of the stuck faces' regions) before a
-/// full rebuild.
-constexpr int RepairRounds = 3;
-
-/// A face that no flip makes locally Delaunay is re-triangulated locally when
-/// at most this many of its five points (its two tets) are boundary
-/// vertices; with more, the boundary itself keeps it non-Delaunay (measured:
-/// every such face of TetGen's CDT of the torus and the L-shape has 3 or
-/// more), and it is kept.
-constexpr int MaxLockedVerticesForRegion = 2;
-
-/// Visibility walk steps before a point location gives up.
-constexpr int WalkLimit = 1 << 20;
-} // namespace
 
 IncrementalTriangulator::IncrementalTriangulator(const std::vector<Triangle>& boundaryTriangles,
   int numberOfBoundaryPoints, const IncrementalTriangulatorOptions& options)
   : Triangles(boundaryTriangles)
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
   , Options(options)
+  , Tester(numberOfBoundaryPoints)
 {
 }
 
@@ -74,7 +46,8 @@ std::size_t IncrementalTriangulator::MemoryBytes() const
   return this->Mesh.MemoryBytes() +
     (this->Reference.capacity() + this->ClearanceReference.capacity() + this->Previous.capacity()) * sizeof(Vec3) +
     (this->Tolerance.capacity() + this->Clearance.capacity()) * sizeof(double) +
-    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t);
+    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) +
+    this->TetRadius.capacity() * sizeof(float) + this->FaceRadius.capacity() * sizeof(std::array<float, 4>);
 }
 
 TriangulationResult IncrementalTriangulator::Output(TriangulationStatus status, const std::string& message) const
@@ -261,7 +234,8 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   // away): make it so, keeping the faces no flip removes.
   // The faces no flip removes get the local repair; if that asks for a
   // rebuild, TetGen's (valid) mesh is kept as it is.
-  DelaunayRepair polish(this->Mesh);
+  this->Tester.Clear();
+  DelaunayRepair polish(this->Mesh, &this->Tester);
   for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
   {
     polish.PushTet(t);
@@ -269,8 +243,47 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   this->Repair(polish, false);
   this->Accumulate(polish);
   this->Created.clear();
-  this->RenewTolerances(true);
+  this->RenewAllTolerances();
   return this->Output(TriangulationStatus::Ok);
+}
+
+std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertices, std::uint32_t vertexStamp)
+{
+  std::vector<int> tets;
+  // Many vertices (every L-BFGS step moves all of them): one pass over the
+  // tets beats the stars; few: the stars.
+  if (vertices.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfVertices()))
+  {
+    for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+    {
+      if (!this->Mesh.IsAlive(t))
+      {
+        continue;
+      }
+      const Tetrahedron& T = this->Mesh.GetTet(t);
+      if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
+        this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
+      {
+        tets.push_back(t);
+      }
+    }
+    return tets;
+  }
+  const std::uint32_t stamp = this->NextStamp();
+  std::vector<int> star;
+  for (int v : vertices)
+  {
+    this->Mesh.GetStar(v, star);
+    for (int t : star)
+    {
+      if (this->TetMark[t] != stamp)
+      {
+        this->TetMark[t] = stamp;
+        tets.push_back(t);
+      }
+    }
+  }
+  return tets;
 }
 
 IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
@@ -296,38 +309,50 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   {
     return Outcome::Done;
   }
+  // Tolerances pay only when most vertices of a region stay within theirs (a
+  // test is skipped only when all its 4 or 5 points are): compute them in
+  // this call when they paid in the last one, and on a probe every few
+  // calls. Otherwise the tolerances of the touched vertices become 0 (every
+  // move of theirs is tested), which is always safe.
+  const double certifiedShare =
+    static_cast<double>(moved.size() - this->Checked.size()) / static_cast<double>(moved.size());
+  this->ComputeTolerances = !this->Options.certifiedSkip ? false
+    : this->ToleranceProbe ? true
+                           : certifiedShare >= CertifiedShareWorthTolerances;
+  this->ToleranceProbe = ++this->CallsSinceProbe >= ToleranceProbeInterval;
+  if (this->ToleranceProbe)
+  {
+    this->CallsSinceProbe = 0;
+  }
 
-  // Orientation of the stars of the tested vertices; put back the vertices
-  // of inverted tets until none is left (all put back is the previous mesh,
-  // valid: every other vertex moved within its certified tolerance).
+  // Orientation of the tets of the tested vertices (with their radii); put
+  // back the vertices of inverted tets until none is left (all put back is
+  // the previous mesh, valid: every other vertex moved within its certified
+  // tolerance).
   const std::vector<Vec3>& x = this->Mesh.GetPoints();
-  const auto inverted = [&](int t) {
-    const Tetrahedron& T = this->Mesh.GetTet(t);
-    return !IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
-  };
   const std::uint32_t checkedStamp = this->NextStamp();
   const std::uint32_t backStamp = this->NextStamp();
-  const std::uint32_t tetStamp = this->NextStamp();
   for (int v : this->Checked)
   {
     this->VertexMark[v] = checkedStamp;
   }
   std::vector<int> star, bad, back;
-  for (int v : this->Checked)
+  const std::vector<int> affected = this->TetsOf(this->Checked, checkedStamp);
+  for (int t : affected)
   {
-    this->Mesh.GetStar(v, star);
-    for (int t : star)
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    const double radius = this->ComputeTolerances ? RobustOrientationRadius(x[T[0]], x[T[1]], x[T[2]], x[T[3]])
+                                                  : (IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) ? 0.0 : -1.0);
+    this->TetRadius[t] = static_cast<float>(radius);
+    if (radius < 0.0)
     {
-      if (this->TetMark[t] != tetStamp)
-      {
-        this->TetMark[t] = tetStamp;
-        if (inverted(t))
-        {
-          bad.push_back(t);
-        }
-      }
+      bad.push_back(t);
     }
   }
+  const auto inverted = [&](int t) {
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    return !IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+  };
   while (!bad.empty())
   {
     std::vector<int> now;
@@ -346,7 +371,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     if (now.empty())
     {
       this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-      this->RenewTolerances(false);
+      this->RenewTolerances(affected, affected);
       return Outcome::Rebuild; // cannot happen with valid tolerances
     }
     back.insert(back.end(), now.begin(), now.end());
@@ -370,17 +395,35 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   if (static_cast<double>(back.size()) > this->Options.rebuildFraction * free)
   {
     this->RebuildReason = &RelocationStatistics::rebuildsManyInversions;
-    this->RenewTolerances(false);
+    this->RenewTolerances(affected, affected);
     return Outcome::Rebuild;
   }
 
-  DelaunayRepair repair(this->Mesh);
-  for (int v : this->Checked)
+  // In-sphere test of every face of those tets, once, with its radius; the
+  // non-Delaunay ones seed the flips.
+  DelaunayRepair repair(this->Mesh, &this->Tester);
+  const std::uint32_t affectedStamp = this->NextStamp();
+  for (int t : affected)
   {
-    this->Mesh.GetStar(v, star);
-    for (int t : star)
+    this->TetMark[t] = affectedStamp;
+  }
+  for (int t : affected)
+  {
+    for (int f = 0; f < 4; ++f)
     {
-      repair.PushTet(t);
+      const int u = this->Mesh.GetNeighbour(t, f);
+      if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
+        (this->TetMark[u] == affectedStamp && u < t))
+      {
+        continue; // no test, or done from u
+      }
+      const FaceTester::Result r = this->Tester.Test(this->Mesh, t, f, this->ComputeTolerances);
+      this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
+        static_cast<float>(r.radius);
+      if (r.sign > 0)
+      {
+        repair.Push(t, f);
+      }
     }
   }
   Outcome outcome = this->Repair(repair);
@@ -390,472 +433,93 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     outcome = this->MoveInverted(back[i], points[back[i]], repair);
   }
   this->Accumulate(repair);
-  this->RenewTolerances(false);
+
+  // Radii of what changed after the tests above: the new tets, and the tets
+  // of the vertices put back (tested where they were not left).
+  std::vector<int> stale = this->TetsOf(back, backStamp);
+  for (int t : this->Created)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      stale.push_back(t);
+    }
+  }
+  std::vector<int> touched;
+  touched.reserve(affected.size() + stale.size());
+  for (int t : affected)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      touched.push_back(t);
+    }
+  }
+  touched.insert(touched.end(), stale.begin(), stale.end());
+  this->RenewTolerances(stale, touched);
   return outcome;
 }
 
-void IncrementalTriangulator::Accumulate(const DelaunayRepair& repair)
-{
-  const DelaunayRepair::Counts& c = repair.GetCounts();
-  this->Statistics.flips23 += c.flips23;
-  this->Statistics.flips32 += c.flips32;
-  this->Statistics.flips44 += c.flips44;
-}
-
-IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair& repair, bool budgeted)
-{
-  const int nb = this->NumberOfBoundaryPoints;
-  std::vector<std::array<int, 5>> tried5; ///< the five points of faces re-triangulated by this repair
-  for (int round = 0; round < RepairRounds; ++round)
-  {
-    const long budget = budgeted && this->Options.flipBudget >= 0
-      ? this->Options.flipBudget
-      : FlipBudgetPerFace * std::max(1000, this->Mesh.GetNumberOfTets() / 8);
-    if (repair.Run(&this->Created, budget))
-    {
-      return Outcome::Done;
-    }
-    // Faces no flip removes. Next to the boundary that is often the domain's
-    // doing: a curved or non-convex boundary can make the constrained
-    // Delaunay triangulation not exist without Steiner points (TetGen's own
-    // output then has such faces, and re-triangulating the region gives
-    // them back). Those are kept. Faces further inside are a dead end of the
-    // flips, not of the domain: their region is re-triangulated.
-    std::vector<std::array<int, 2>> inside;
-    for (const auto& [t, f] : repair.GetStuck())
-    {
-      ++this->Statistics.stuckFaces;
-      const int q = this->Mesh.GetTet(this->Mesh.GetNeighbour(t, f))[this->Mesh.GetNeighbourFace(t, f)];
-      const Tetrahedron& T = this->Mesh.GetTet(t);
-      std::array<int, 5> key = { T[0], T[1], T[2], T[3], q };
-      int locked = 0;
-      for (int v : key)
-      {
-        locked += v < nb;
-      }
-      std::sort(key.begin(), key.end());
-      const bool flippable = IsFlippable(this->Mesh, t, f); // left over by the flip budget
-      // Re-triangulated once already this call and still stuck: TetGen's
-      // own local answer has it too, so it is the domain's doing as well.
-      const bool tried = std::find(tried5.begin(), tried5.end(), key) != tried5.end();
-      if (flippable || (locked <= MaxLockedVerticesForRegion && !tried))
-      {
-        inside.push_back({ t, f });
-        tried5.push_back(key);
-      }
-      else
-      {
-        ++this->Statistics.keptNonDelaunayFaces;
-      }
-    }
-    if (inside.empty())
-    {
-      return Outcome::Done;
-    }
-    if (!this->Options.regionRepair)
-    {
-      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-      return Outcome::Rebuild;
-    }
-    for (const auto& [t, f] : inside)
-    {
-      if (!this->Mesh.IsAlive(t) || IsLocallyDelaunay(this->Mesh, t, f))
-      {
-        continue;
-      }
-      // The tets around the face's three edges, then, if TetGen cannot do
-      // that region, the stars of all its vertices.
-      std::vector<int> region, ring;
-      const Triangle face = this->Mesh.GetFace(t, f);
-      for (int k = 0; k < 3; ++k)
-      {
-        this->Mesh.GetEdgeRing(t, face[k], face[(k + 1) % 3], ring);
-        region.insert(region.end(), ring.begin(), ring.end());
-      }
-      bool done = this->RetriangulateRegion(region, -1, Vec3::Zero());
-      if (!done)
-      {
-        std::vector<int> grown, star;
-        for (int u : region)
-        {
-          for (int w : this->Mesh.GetTet(u))
-          {
-            this->Mesh.GetStar(w, star);
-            grown.insert(grown.end(), star.begin(), star.end());
-          }
-        }
-        done = this->RetriangulateRegion(grown, -1, Vec3::Zero());
-      }
-      if (!done)
-      {
-        this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-        return Outcome::Rebuild;
-      }
-      for (int c : this->TetGenCreated)
-      {
-        repair.PushTet(c);
-      }
-    }
-  }
-  this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-  return Outcome::Rebuild;
-}
-
-IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
-  int v, const Vec3& target, DelaunayRepair& repair)
-{
-  if (this->Options.relocationSteps > 0)
-  {
-    const Outcome stepwise = this->MoveStepwise(v, target, repair);
-    if (stepwise != Outcome::NotReached)
-    {
-      this->Statistics.stepwiseMoves += stepwise == Outcome::Done;
-      return stepwise;
-    }
-  }
-  if (!this->Options.regionRepair)
-  {
-    this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-    return Outcome::Rebuild;
-  }
-  // The region: v's star, the tets the walk to the target crosses, and the
-  // stars of the vertices of the tet containing the target (so the target
-  // is inside the region, not on its boundary).
-  std::vector<int> region, star;
-  this->Mesh.GetStar(v, region);
-  const int found = this->Locate(target, this->Mesh.GetIncidentTet(v));
-  if (found == Tetrahedralization::NoTet)
-  {
-    // The walk left the domain: outside, or around a non-convex corner.
-    // The full rebuild tells which.
-    this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-    return Outcome::Rebuild;
-  }
-  for (int w : this->Mesh.GetTet(found))
-  {
-    if (w != v && this->Mesh.GetPoint(w) == target)
-    {
-      this->RejectReason = "two points coincide";
-      return Outcome::Rejected;
-    }
-  }
-  region.insert(region.end(), this->WalkPath.begin(), this->WalkPath.end());
-  for (int w : this->Mesh.GetTet(found))
-  {
-    this->Mesh.GetStar(w, star);
-    region.insert(region.end(), star.begin(), star.end());
-  }
-  for (int attempt = 0; attempt < 2; ++attempt)
-  {
-    if (this->RetriangulateRegion(region, v, target))
-    {
-      for (int c : this->TetGenCreated)
-      {
-        repair.PushTet(c);
-      }
-      return this->Repair(repair);
-    }
-    std::vector<int> grown;
-    for (int u : region)
-    {
-      for (int w : this->Mesh.GetTet(u))
-      {
-        this->Mesh.GetStar(w, star);
-        grown.insert(grown.end(), star.begin(), star.end());
-      }
-    }
-    region.swap(grown);
-  }
-  this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-  return Outcome::Rebuild;
-}
-
-IncrementalTriangulator::Outcome IncrementalTriangulator::MoveStepwise(
-  int v, const Vec3& target, DelaunayRepair& repair)
+void IncrementalTriangulator::ComputeRadii(int t)
 {
   const std::vector<Vec3>& x = this->Mesh.GetPoints();
-  std::vector<int> star;
-  const auto starValid = [&]() {
-    for (int t : star)
-    {
-      const Tetrahedron& T = this->Mesh.GetTet(t);
-      if (!IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]))
-      {
-        return false;
-      }
-    }
-    return true;
-  };
-  for (int step = 0; step < this->Options.relocationSteps; ++step)
+  const Tetrahedron& T = this->Mesh.GetTet(t);
+  this->TetRadius[t] = static_cast<float>(OrientationTolerance(x[T[0]], x[T[1]], x[T[2]], x[T[3]]));
+  for (int f = 0; f < 4; ++f)
   {
-    this->Mesh.GetStar(v, star);
-    const Vec3 here = x[v];
-    this->Mesh.SetPoint(v, target);
-    if (starValid())
+    const int u = this->Mesh.GetNeighbour(t, f);
+    if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f))
     {
-      for (int t : star)
-      {
-        repair.PushTet(t);
-      }
-      return this->Repair(repair);
+      this->FaceRadius[t][f] = std::numeric_limits<float>::infinity(); // no test
+      continue;
     }
-    // Half-way to the first tet of the star that would flatten: the volume
-    // of (face opposite v, v) is affine along the path.
-    double first = 1.0;
-    for (int t : star)
-    {
-      const Triangle f = this->Mesh.GetFace(t, this->Mesh.LocalIndex(t, v));
-      const Vec3 n = (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]);
-      const double v0 = n.dot(here - x[f[0]]), v1 = n.dot(target - x[f[0]]);
-      if (v1 <= 0.0 && v0 > v1)
-      {
-        first = std::min(first, v0 / (v0 - v1));
-      }
-    }
-    double s = 0.5 * first;
-    bool valid = false;
-    for (int halving = 0; halving < 10 && !valid; ++halving, s *= 0.5)
-    {
-      this->Mesh.SetPoint(v, here + s * (target - here));
-      valid = x[v] != here && starValid();
-    }
-    if (!valid)
-    {
-      this->Mesh.SetPoint(v, here);
-      return Outcome::NotReached; // no progress
-    }
-    for (int t : star)
-    {
-      repair.PushTet(t);
-    }
-    const Outcome flips = this->Repair(repair);
-    if (flips != Outcome::Done)
-    {
-      return flips;
-    }
+    this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
+      static_cast<float>(this->Tester.Test(this->Mesh, t, f, true).radius);
   }
-  return Outcome::NotReached; // not within the step budget
 }
 
-int IncrementalTriangulator::Locate(const Vec3& target, int start)
-{
-  this->WalkPath.clear();
-  const std::vector<Vec3>& x = this->Mesh.GetPoints();
-  int t = start;
-  for (int step = 0; step < WalkLimit && t != Tetrahedralization::NoTet; ++step)
-  {
-    this->WalkPath.push_back(t);
-    int next = -2;
-    for (int k = 0; k < 4; ++k)
-    {
-      // Rotating the first face tried keeps the walk from cycling.
-      const int f = (k + step) & 3;
-      const Triangle face = this->Mesh.GetFace(t, f);
-      if (TetOrientation(x[face[0]], x[face[1]], x[face[2]], target) < 0)
-      {
-        next = this->Mesh.GetNeighbour(t, f);
-        break;
-      }
-    }
-    if (next == -2)
-    {
-      return t;
-    }
-    t = next;
-  }
-  return Tetrahedralization::NoTet;
-}
-
-bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target)
-{
-  std::sort(region.begin(), region.end());
-  region.erase(std::unique(region.begin(), region.end()), region.end());
-  std::vector<std::array<int, 2>> boundary;
-  // A union of stars can enclose a few tets it does not contain; TetGen
-  // would fill such a void. Take in every outside tet with three or more
-  // faces on the region (that fills voids of one or two tets; a larger one
-  // makes the replacement fail below, and the caller falls back).
-  for (int pass = 0; pass < 2; ++pass)
-  {
-    this->Mesh.GetCavityBoundary(region, boundary);
-    std::vector<int> outside;
-    for (const auto& [t, f] : boundary)
-    {
-      const int u = this->Mesh.GetNeighbour(t, f);
-      if (u != Tetrahedralization::NoTet)
-      {
-        outside.push_back(u);
-      }
-    }
-    std::sort(outside.begin(), outside.end());
-    std::vector<int> enclosed;
-    for (size_t i = 0; i < outside.size();)
-    {
-      size_t j = i;
-      while (j < outside.size() && outside[j] == outside[i])
-      {
-        ++j;
-      }
-      if (j - i >= 3)
-      {
-        enclosed.push_back(outside[i]);
-      }
-      i = j;
-    }
-    if (enclosed.empty())
-    {
-      break;
-    }
-    region.insert(region.end(), enclosed.begin(), enclosed.end());
-    std::sort(region.begin(), region.end());
-  }
-  this->Mesh.GetCavityBoundary(region, boundary);
-  // Local numbering: vertices of the region's boundary first (TetGen's
-  // "boundary points"), then the vertices inside it.
-  std::vector<int> ids;
-  std::vector<Triangle> faces;
-  const auto local = [&](int w) {
-    auto it = std::find(ids.begin(), ids.end(), w);
-    if (it == ids.end())
-    {
-      ids.push_back(w);
-      return static_cast<int>(ids.size()) - 1;
-    }
-    return static_cast<int>(it - ids.begin());
-  };
-  for (const auto& [t, f] : boundary)
-  {
-    Triangle face = this->Mesh.GetFace(t, f);
-    for (int& w : face)
-    {
-      w = local(w);
-    }
-    faces.push_back(face);
-  }
-  const int onBoundary = static_cast<int>(ids.size());
-  if (moved >= 0 && std::find(ids.begin(), ids.end(), moved) != ids.end())
-  {
-    ++this->Statistics.regionFailures;
-    return false; // the moved vertex must be inside the region
-  }
-  for (int t : region)
-  {
-    for (int f = 0; f < 4; ++f)
-    {
-      // Constrained faces inside the region (interfaces) are kept.
-      const int u = this->Mesh.GetNeighbour(t, f);
-      if (this->Mesh.IsConstrained(t, f) && u != Tetrahedralization::NoTet && t < u &&
-        std::binary_search(region.begin(), region.end(), u))
-      {
-        Triangle face = this->Mesh.GetFace(t, f);
-        for (int& w : face)
-        {
-          w = local(w);
-        }
-        faces.push_back(face);
-      }
-    }
-    for (int w : this->Mesh.GetTet(t))
-    {
-      local(w);
-    }
-  }
-  std::vector<Vec3> points;
-  points.reserve(ids.size());
-  for (int w : ids)
-  {
-    points.push_back(w == moved ? target : this->Mesh.GetPoint(w));
-  }
-  const auto start = Clock::now();
-  const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(points, faces, onBoundary, nullptr);
-  this->Statistics.tetgenSeconds += Since(start);
-  if (cdt.status != TriangulationStatus::Ok || !cdt.steinerPoints.empty())
-  {
-    ++this->Statistics.regionFailures;
-    return false;
-  }
-  std::vector<Tetrahedron> tets = cdt.tets;
-  for (Tetrahedron& q : tets)
-  {
-    for (int& w : q)
-    {
-      w = ids[w];
-    }
-  }
-  const Vec3 before = moved >= 0 ? this->Mesh.GetPoint(moved) : Vec3::Zero();
-  if (moved >= 0)
-  {
-    this->Mesh.SetPoint(moved, target);
-  }
-  if (!this->Mesh.ReplaceCavity(region, tets, &this->TetGenCreated, true))
-  {
-    if (moved >= 0)
-    {
-      this->Mesh.SetPoint(moved, before);
-    }
-    ++this->Statistics.regionFailures;
-    return false;
-  }
-  ++this->Statistics.regionRepairs;
-  this->Created.insert(this->Created.end(), this->TetGenCreated.begin(), this->TetGenCreated.end());
-  return true;
-}
-
-void IncrementalTriangulator::RenewTolerances(bool all)
+void IncrementalTriangulator::RenewTolerances(const std::vector<int>& stale, const std::vector<int>& touched)
 {
   const std::vector<Vec3>& x = this->Mesh.GetPoints();
   const size_t nv = x.size();
   this->Reference.resize(nv, Vec3::Zero());
   this->Tolerance.resize(nv, 0.0);
+  this->TetRadius.resize(this->Mesh.GetTetCapacity(), 0.0f);
+  this->FaceRadius.resize(this->Mesh.GetTetCapacity(), { 0.0f, 0.0f, 0.0f, 0.0f });
+  if (!this->ComputeTolerances)
+  {
+    // No radii this call: every vertex of a changed test gets tolerance 0.
+    for (int t : touched)
+    {
+      for (int v : this->Mesh.GetTet(t))
+      {
+        this->Tolerance[v] = 0.0;
+      }
+      for (int f = 0; f < 4; ++f)
+      {
+        const int u = this->Mesh.GetNeighbour(t, f);
+        if (u != Tetrahedralization::NoTet)
+        {
+          this->Tolerance[this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)]] = 0.0;
+        }
+      }
+    }
+    return;
+  }
+  for (int t : stale)
+  {
+    this->ComputeRadii(t);
+  }
   const std::uint32_t fresh = this->NextStamp();
   const std::uint32_t seen = this->NextStamp();
-  const std::uint32_t touched = seen;
-  std::vector<int> tets;
-  if (all)
+  for (int v : this->Checked)
   {
-    for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
-    {
-      if (this->Mesh.IsAlive(t))
-      {
-        tets.push_back(t);
-      }
-    }
-    for (size_t v = 0; v < nv; ++v)
-    {
-      this->VertexMark[v] = fresh;
-    }
-  }
-  else
-  {
-    std::vector<int> star;
-    for (int v : this->Checked)
-    {
-      this->VertexMark[v] = fresh;
-      this->Mesh.GetStar(v, star);
-      tets.insert(tets.end(), star.begin(), star.end());
-    }
-    for (int t : this->Created)
-    {
-      if (this->Mesh.IsAlive(t))
-      {
-        tets.push_back(t);
-      }
-    }
-  }
-  std::vector<int> unique;
-  unique.reserve(tets.size());
-  for (int t : tets)
-  {
-    if (this->TetMark[t] != touched)
-    {
-      this->TetMark[t] = touched;
-      unique.push_back(t);
-    }
+    this->VertexMark[v] = fresh;
   }
   // Re-reference every vertex of a changed test: a fresh one (tested this
   // call) starts from no bound; another keeps the ball inside its old one
   // (so its untouched tests stay certified) and is then bounded by the new
-  // tests below.
+  // tests below. Radii are stored as floats: one part in 10⁶ off them
+  // covers their rounding.
+  constexpr double FloatMargin = 1.0 - 1e-6;
   const auto reference = [&](int v) {
     if (this->VertexMark[v] == seen)
     {
@@ -872,10 +536,9 @@ void IncrementalTriangulator::RenewTolerances(bool all)
     this->Reference[v] = x[v];
     this->VertexMark[v] = seen;
   };
-  for (int t : unique)
+  for (int t : touched)
   {
-    const Tetrahedron& T = this->Mesh.GetTet(t);
-    for (int v : T)
+    for (int v : this->Mesh.GetTet(t))
     {
       reference(v);
     }
@@ -888,31 +551,48 @@ void IncrementalTriangulator::RenewTolerances(bool all)
       }
     }
   }
-  for (int t : unique)
+  for (int t : touched)
   {
     const Tetrahedron& T = this->Mesh.GetTet(t);
-    const double orientation = OrientationTolerance(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+    double bound = FloatMargin * this->TetRadius[t];
+    for (int f = 0; f < 4; ++f)
+    {
+      bound = std::min(bound, FloatMargin * this->FaceRadius[t][f]);
+    }
     for (int v : T)
     {
-      this->Tolerance[v] = std::min(this->Tolerance[v], orientation);
+      this->Tolerance[v] = std::min(this->Tolerance[v], bound);
     }
     for (int f = 0; f < 4; ++f)
     {
       const int u = this->Mesh.GetNeighbour(t, f);
-      if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
-        (u < t && this->TetMark[u] == touched))
+      if (u != Tetrahedralization::NoTet && !this->Mesh.IsConstrained(t, f))
       {
-        continue; // no test, or done from u
+        const int q = this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)];
+        this->Tolerance[q] = std::min(this->Tolerance[q], FloatMargin * this->FaceRadius[t][f]);
       }
-      const int q = this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)];
-      const double sphere = InSphereTolerance(x[T[0]], x[T[1]], x[T[2]], x[T[3]], x[q]);
-      for (int v : T)
-      {
-        this->Tolerance[v] = std::min(this->Tolerance[v], sphere);
-      }
-      this->Tolerance[q] = std::min(this->Tolerance[q], sphere);
     }
   }
+}
+
+void IncrementalTriangulator::RenewAllTolerances()
+{
+  this->ComputeTolerances = this->Options.certifiedSkip;
+  std::vector<int> all;
+  for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      all.push_back(t);
+    }
+  }
+  this->Checked.clear();
+  for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
+  {
+    this->Checked.push_back(v); // every vertex starts fresh
+  }
+  this->RenewTolerances(all, all);
+  this->Checked.clear();
 }
 
 } // namespace odt

@@ -168,6 +168,12 @@ private:
   std::vector<Vec3> ClearanceReference;
   std::vector<double> Clearance;
   std::vector<Vec3> Previous;
+  std::vector<float> TetRadius;                ///< per tet slot: ρ of its orientation
+  std::vector<std::array<float, 4>> FaceRadius; ///< per tet slot and face: ρ of its in-sphere test
+  FaceTester Tester;
+  bool ComputeTolerances = true; ///< this call computes radii (see Relocate)
+  bool ToleranceProbe = false;   ///< the next call computes them whatever
+  int CallsSinceProbe = 0;
   std::vector<std::uint32_t> VertexMark, TetMark;
   std::uint32_t Stamp = 0;
 
@@ -192,7 +198,15 @@ private:
   /// Visibility walk from tet `start` to the tet containing `target`
   /// (WalkPath: the tets crossed); NoTet when it leaves the domain.
   int Locate(const Vec3& target, int start);
-  void RenewTolerances(bool all);
+  /// Radii of the tests of `stale` tets recomputed, then the tolerance of
+  /// every vertex of a test of `touched` tets renewed (Checked vertices from
+  /// scratch). Step 5.
+  void RenewTolerances(const std::vector<int>& stale, const std::vector<int>& touched);
+  void RenewAllTolerances();
+  /// The radii of the orientation of t and of its faces' in-sphere tests.
+  void ComputeRadii(int t);
+  /// Live tets with a vertex of `vertices` (whose VertexMark is vertexStamp).
+  std::vector<int> TetsOf(const std::vector<int>& vertices, std::uint32_t vertexStamp);
   std::uint32_t NextStamp();
   void Accumulate(const DelaunayRepair& repair);
 };

@@ -19,31 +19,36 @@ constexpr double InSphereSlope = 0.2;
 constexpr double InSphereCap = 0.05;
 }
 
-double OrientationTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+double RobustOrientationRadius(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
   double permanent;
-  const double det = detail::Orient3dDeterminant(a, b, c, d, permanent);
-  const double certain = std::abs(det) - 2.0 * detail::Orient3dBound * permanent;
-  const double ra = (a - d).norm(), rb = (b - d).norm(), rc = (c - d).norm();
-  const double product = ra * rb * rc;
-  if (!(certain > 0.0) || !(product > 0.0))
+  const double det = -detail::Orient3dDeterminant(a, b, c, d, permanent); // VTK sign
+  const double la = (a - d).squaredNorm(), lb = (b - d).squaredNorm(), lc = (c - d).squaredNorm();
+  const double lengths = la * lb * lc;
+  if (!(det > 0.0) || !(det * det > RobustVolumeFactor * RobustVolumeFactor * lengths))
   {
-    return 0.0;
+    return -1.0; // not robustly positive (IsRobustlyPositive)
   }
-  // Also keep the tet robustly positive (IsRobustlyPositive): subtracting
-  // twice its factor from g covers the growth of the edge product.
+  // Also keep the tet robustly positive: subtracting twice its factor from
+  // g covers the growth of the edge product.
+  const double product = std::sqrt(lengths);
+  const double certain = det - 2.0 * detail::Orient3dBound * permanent;
   const double g = std::min(1.0, certain / product) - 2.0 * RobustVolumeFactor;
   if (!(g > 0.0))
   {
     return 0.0;
   }
-  return OrientationFactor * g * std::min({ ra, rb, rc });
+  return OrientationFactor * g * std::sqrt(std::min({ la, lb, lc }));
 }
 
-double InSphereTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e)
+double OrientationTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
-  double permanent;
-  const double det = detail::InSphereDeterminant(a, b, c, d, e, permanent);
+  return std::max(0.0, RobustOrientationRadius(a, b, c, d));
+}
+
+double InSphereRadius(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, double det,
+  double permanent)
+{
   const double certain = std::abs(det) - 2.0 * detail::InSphereBound * permanent;
   const double u[4] = { (a - e).squaredNorm(), (b - e).squaredNorm(), (c - e).squaredNorm(), (d - e).squaredNorm() };
   const double L2 = std::max({ u[0], u[1], u[2], u[3] });
@@ -51,21 +56,27 @@ double InSphereTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3
   {
     return 0.0;
   }
-  const double L = std::sqrt(L2);
-  // |r_i| = |u_i| sqrt(1 + |u_i|²/L²) for the rows (u_i, |u_i|²/L).
-  double product = 1.0, smallest = L * 2.0;
+  // |r_i|² = |u_i|² (1 + |u_i|²/L²) for the rows (u_i, |u_i|²/L).
+  double product2 = 1.0, smallest2 = 4.0 * L2;
   for (double s : u)
   {
-    const double r = std::sqrt(s * (1.0 + s / L2));
-    product *= r;
-    smallest = std::min(smallest, r);
+    const double r2 = s * (1.0 + s / L2);
+    product2 *= r2;
+    smallest2 = std::min(smallest2, r2);
   }
-  if (!(product > 0.0))
+  if (!(product2 > 0.0))
   {
     return 0.0;
   }
-  const double g = std::min(1.0, certain / L / product);
-  return std::min(InSphereSlope * g, InSphereCap) * smallest / InSphereRowGrowth;
+  const double g = std::min(1.0, certain / std::sqrt(L2 * product2));
+  return std::min(InSphereSlope * g, InSphereCap) * std::sqrt(smallest2) / InSphereRowGrowth;
+}
+
+double InSphereTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e)
+{
+  double permanent;
+  const double det = detail::InSphereDeterminant(a, b, c, d, e, permanent);
+  return InSphereRadius(a, b, c, d, e, det, permanent);
 }
 
 } // namespace odt

@@ -39,12 +39,22 @@
 namespace odt
 {
 
-/// ρ for the orientation of (a, b, c, d); 0 when it cannot be certified.
+/// ρ for the orientation of (a, b, c, d) (and its robust positivity); 0
+/// when it cannot be certified.
 double OrientationTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// The same from one evaluation with the check: −1 when (a, b, c, d) is not
+/// robustly positive (IsRobustlyPositive), else ρ ≥ 0.
+double RobustOrientationRadius(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// ρ for the in-sphere test of e against the sphere through a, b, c, d; 0
 /// when it cannot be certified (e.g. five co-spherical points).
 double InSphereTolerance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e);
+
+/// The same from the determinant and permanent of detail::InSphereDeterminant
+/// for these points (when the caller has them already).
+double InSphereRadius(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, double det,
+  double permanent);
 
 } // namespace odt
 
