@@ -14,6 +14,7 @@ add_library(odtcore STATIC
   Common/odtPredicates.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
+  Mesh/odtDelaunayCheck.cxx
   Mesh/odtDelaunayRepair.cxx
   Mesh/odtIncrementalRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
@@ -34,7 +35,8 @@ add_library(odtcore STATIC
   Volume/odtOptimizationState.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
-  Volume/odtSliverPerturbation.cxx)
+  Volume/odtSliverPerturbation.cxx
+  Volume/odtSliverRelocation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach (folder IN LISTS odt_core_folders)
   target_include_directories(odtcore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${folder}")

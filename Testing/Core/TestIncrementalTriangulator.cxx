@@ -17,8 +17,9 @@
 //    points (outside, on the boundary, coincident), and the mesh stays usable
 //    after a rejection.
 // Every call also runs the triangulator's own full check (validate option).
+// The comparison is odtDelaunayCheck.h's.
 #include "odtIncrementalTriangulator.h"
-#include "odtDelaunayRepair.h"
+#include "odtDelaunayCheck.h"
 #include "odtEnergy.h"
 #include "odtRandom.h"
 #include "odtTestShapes.h"
@@ -56,56 +57,16 @@ std::set<std::array<int, 4>> Sorted(const std::vector<Tetrahedron>& tets)
   return s;
 }
 
-double Volume(const std::vector<Vec3>& p, const std::vector<Tetrahedron>& tets)
-{
-  double v = 0.0;
-  for (const Tetrahedron& t : tets)
-  {
-    v += SignedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-  }
-  return v;
-}
-
 struct Tally
 {
   int calls = 0, identical = 0, ties = 0, tetgenNotCDT = 0, different = 0, statusMismatch = 0;
 };
 
-/// Non-Delaunay faces of a mesh with at most 2 boundary vertices among the
-/// five points of their two tets ("inside" ones).
-int InsideNonDelaunayFaces(const Tetrahedralization& m, int nb)
-{
-  int count = 0;
-  for (int t = 0; t < m.GetTetCapacity(); ++t)
-  {
-    for (int f = 0; m.IsAlive(t) && f < 4; ++f)
-    {
-      const int u = m.GetNeighbour(t, f);
-      if (u > t && !IsLocallyDelaunay(m, t, f))
-      {
-        int locked = m.GetTet(u)[m.GetNeighbourFace(t, f)] < nb;
-        for (int v : m.GetTet(t))
-        {
-          locked += v < nb;
-        }
-        count += locked <= 2;
-      }
-    }
-  }
-  return count;
-}
-
-/// Compares the incremental result with TetGen's for the same points.
-/// Where TetGen's output is constrained Delaunay (every unconstrained face
-/// locally Delaunay), ours must be too: the same tets, or others only where
-/// points are co-spherical. Where it is not (planar boundary quads, curved
-/// or non-convex boundaries: then a CDT with robustly positive tets need not
-/// exist), ours must be valid, have no face that a flip could make Delaunay,
-/// and have no more non-Delaunay faces away from the boundary (at most 2 of
-/// the five points boundary vertices) than TetGen's. Both must be meshes of
-/// the same domain: same volume, boundary faces exactly the input triangles.
-void Compare(const IncrementalTriangulator& inc, const TriangulationResult& a, const TriangulationResult& b,
-  const std::vector<Vec3>& points, const SurfaceMesh& boundary, Tally& tally)
+/// Compares the incremental result `a` with TetGen's `b` for the same points
+/// (odtDelaunayCheck.h: identical, equal up to ties, or no less Delaunay
+/// where TetGen's output is not constrained Delaunay).
+void Compare(const TriangulationResult& a, const TriangulationResult& b, const std::vector<Vec3>& points,
+  const SurfaceMesh& boundary, Tally& tally)
 {
   ++tally.calls;
   if (a.status != b.status)
@@ -115,48 +76,37 @@ void Compare(const IncrementalTriangulator& inc, const TriangulationResult& a, c
       a.message.c_str(), static_cast<int>(b.status), b.message.c_str());
     return;
   }
-  if (a.status != TriangulationStatus::Ok)
+  if (a.status != TriangulationStatus::Ok ||
+    (a.steinerPoints.size() == b.steinerPoints.size() && Sorted(a.tets) == Sorted(b.tets)))
   {
     ++tally.identical;
     return;
   }
-  if (a.steinerPoints.size() == b.steinerPoints.size() && Sorted(a.tets) == Sorted(b.tets))
-  {
-    ++tally.identical;
-    return;
-  }
+  // With Steiner points (TetGen added them in this call, both sides have
+  // them): against TetGen's own result; else TetGen on the same points.
   std::vector<Vec3> all = points;
   all.insert(all.end(), a.steinerPoints.begin(), a.steinerPoints.end());
-  TetMesh mesh{ all, a.tets, static_cast<int>(boundary.points.size()) };
-  const test::MeshValidity v = test::CheckMesh(mesh, boundary);
-  std::vector<Vec3> allB = points;
-  allB.insert(allB.end(), b.steinerPoints.begin(), b.steinerPoints.end());
-  const double volumeA = Volume(all, a.tets), volumeB = Volume(allB, b.tets);
-  int flippable = 0;
-  const int nonDelaunay = CountNonDelaunayFaces(inc.GetMesh(), &flippable);
-  const int insideNonDelaunay = InsideNonDelaunayFaces(inc.GetMesh(), static_cast<int>(boundary.points.size()));
-  Tetrahedralization theirs;
-  const std::string built = theirs.Build(allB, b.tets, boundary.triangles);
-  const int theirNonDelaunay = built.empty() ? CountNonDelaunayFaces(theirs) : -1;
-  const int theirInside = built.empty() ? InsideNonDelaunayFaces(theirs, static_cast<int>(boundary.points.size())) : -1;
-  const bool valid = a.steinerPoints.size() == b.steinerPoints.size() && v.nonPositiveTets == 0 &&
-    v.boundaryMatches && std::abs(volumeA - volumeB) <= 1e-12 * std::abs(volumeB) && flippable == 0;
-  if (valid && theirNonDelaunay == 0 && nonDelaunay == 0)
+  const int nb = static_cast<int>(boundary.points.size());
+  std::string why;
+  const CDTAgreement agreement = a.steinerPoints.empty()
+    ? CompareWithTetGen(all, a.tets, boundary.triangles, nb, &why)
+    : (a.steinerPoints == b.steinerPoints ? CompareTriangulations(all, a.tets, b.tets, boundary.triangles, nb, &why)
+                                          : CDTAgreement::Different);
+  switch (agreement)
   {
-    ++tally.ties;
-  }
-  else if (valid && theirNonDelaunay > 0 && insideNonDelaunay <= theirInside)
-  {
-    ++tally.tetgenNotCDT;
-  }
-  else
-  {
-    ++tally.different;
-    std::printf("  different: %zu vs %zu tets, %zu vs %zu Steiner points, %d non-positive, boundary %s, %d "
-                "non-Delaunay faces (%d flippable, %d inside) vs TetGen's %d (%d inside), volume %.15g vs %.15g\n",
-      a.tets.size(), b.tets.size(), a.steinerPoints.size(), b.steinerPoints.size(), v.nonPositiveTets,
-      v.boundaryMatches ? "exact" : "NOT exact", nonDelaunay, flippable, insideNonDelaunay, theirNonDelaunay, theirInside, volumeA,
-      volumeB);
+    case CDTAgreement::Identical:
+      ++tally.identical;
+      break;
+    case CDTAgreement::Ties:
+      ++tally.ties;
+      break;
+    case CDTAgreement::NoLessDelaunay:
+      ++tally.tetgenNotCDT;
+      break;
+    case CDTAgreement::Different:
+      ++tally.different;
+      std::printf("  different: %s\n", why.c_str());
+      break;
   }
 }
 
@@ -221,7 +171,7 @@ RelocationStatistics Walk(const Shape& shape, int count, const IncrementalTriang
   TetGenTriangulator tetgen(shape.surface.triangles, nb);
   TriangulationResult a = inc.Triangulate(points);
   TriangulationResult b = tetgen.Triangulate(points);
-  Compare(inc, a, b, points, shape.surface, tally);
+  Compare(a, b, points, shape.surface, tally);
   // Steiner points of the first CDT become free points, as in the driver.
   points.insert(points.end(), a.steinerPoints.begin(), a.steinerPoints.end());
   for (double m : magnitudes)
@@ -231,7 +181,7 @@ RelocationStatistics Walk(const Shape& shape, int count, const IncrementalTriang
       Perturb(shape, points, nb, m, spacing, clearance, random);
       a = inc.Triangulate(points);
       b = tetgen.Triangulate(points);
-      Compare(inc, a, b, points, shape.surface, tally);
+      Compare(a, b, points, shape.surface, tally);
       if (a.status == TriangulationStatus::Ok && !a.steinerPoints.empty())
       {
         points.insert(points.end(), a.steinerPoints.begin(), a.steinerPoints.end());
@@ -375,7 +325,7 @@ int main()
     // points, so both triangulators see the same point set.
     const auto run = [&](std::vector<Vec3>& p) {
       const TriangulationResult a = inc.Triangulate(p);
-      Compare(inc, a, tetgen.Triangulate(p), p, box, tally);
+      Compare(a, tetgen.Triangulate(p), p, box, tally);
       return a.steinerPoints;
     };
     std::vector<Vec3> steiner = run(grid);
@@ -420,7 +370,7 @@ int main()
     IncrementalTriangulator inc(box.triangles, nb, o);
     TetGenTriangulator tetgen(box.triangles, nb);
     Tally tally;
-    Compare(inc, inc.Triangulate(points), tetgen.Triangulate(points), points, box, tally);
+    Compare(inc.Triangulate(points), tetgen.Triangulate(points), points, box, tally);
     const auto rejected = [&](std::vector<Vec3> p, const char* what) {
       const TriangulationResult r = inc.Triangulate(p);
       std::printf("  %s: %s\n", what, r.message.c_str());
@@ -441,9 +391,9 @@ int main()
     rejected(p, "a move outside among other moves is rejected");
     std::vector<Vec3> next = points;
     Perturb(cube, next, nb, 0.3, 0.1, 0.002, random);
-    Compare(inc, inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
+    Compare(inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
     next.pop_back();
-    Compare(inc, inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
+    Compare(inc.Triangulate(next), tetgen.Triangulate(next), next, box, tally);
     std::vector<Vec3> shifted = next;
     shifted[0] += Vec3(-0.01, 0.0, 0.0); // a boundary point moved: the boundary itself changed
     const TriangulationResult r = inc.Triangulate(shifted);

@@ -9,7 +9,8 @@
 //    15°; the mesh is valid (positive volumes, boundary faces = the input
 //    triangles, volume preserved, boundary vertices unmoved);
 //  - the output is the constrained Delaunay triangulation of its vertices
-//    (TetGen on the output points gives the same tets);
+//    (TetGen on the output points gives the same tets, up to co-spherical
+//    ties; see odtDelaunayCheck.h);
 //  - the Sliver array and the field-data summary agree with the cells;
 //  - with perturbation off, the output is the optimiser's (ODTEnergy =
 //    OptimizerEnergy), and it is where the perturbation starts from.
@@ -18,7 +19,7 @@
 #include "vtkODTMesher.h"
 #include "vtkXMLImageDataReader.h"
 
-#include "odtTriangulator.h"
+#include "odtDelaunayCheck.h"
 
 using odttest::Check;
 
@@ -50,25 +51,24 @@ bool IsConstrainedDelaunay(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
     surface->GetCellPoints(c, n, ids);
     triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
   }
-  odt::TetGenTriangulator tetgen(triangles, static_cast<int>(surface->GetNumberOfPoints()));
-  const odt::TriangulationResult r = tetgen.Triangulate(points);
-  std::set<std::array<int, 4>> expected, actual;
-  for (odt::Tetrahedron t : r.tets)
-  {
-    std::sort(t.begin(), t.end());
-    expected.insert(t);
-  }
+  std::vector<odt::Tetrahedron> tets;
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
     vtkIdType n;
     const vtkIdType* ids;
     mesh->GetCellPoints(c, n, ids);
-    std::array<int, 4> t = { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]),
-      static_cast<int>(ids[3]) };
-    std::sort(t.begin(), t.end());
-    actual.insert(t);
+    tets.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]),
+      static_cast<int>(ids[3]) });
   }
-  return r.status == odt::TriangulationStatus::Ok && expected == actual;
+  // TetGen's CDT of the same points, up to co-spherical ties (the cube's
+  // boundary squares have four concyclic corners) and, where TetGen's own
+  // output is not constrained Delaunay, no less Delaunay (odtDelaunayCheck.h).
+  std::string why;
+  const odt::CDTAgreement agreement =
+    odt::CompareWithTetGen(points, tets, triangles, static_cast<int>(surface->GetNumberOfPoints()), &why);
+  std::printf("compared with TetGen's CDT of the same points: %s%s%s\n", odt::ToString(agreement),
+    why.empty() ? "" : "; ", why.c_str());
+  return agreement != odt::CDTAgreement::Different;
 }
 
 void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* density, int points)

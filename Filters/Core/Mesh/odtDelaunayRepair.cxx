@@ -106,13 +106,9 @@ FaceTester::Result FaceTester::Test(const Tetrahedralization& mesh, int t, int f
   return result;
 }
 
-int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable)
+int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable, int* inside, int numberOfBoundaryVertices)
 {
-  int count = 0;
-  if (flippable)
-  {
-    *flippable = 0;
-  }
+  int count = 0, canFlip = 0, away = 0;
   for (int t = 0; t < mesh.GetTetCapacity(); ++t)
   {
     if (!mesh.IsAlive(t))
@@ -121,15 +117,31 @@ int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable)
     }
     for (int f = 0; f < 4; ++f)
     {
-      if (mesh.GetNeighbour(t, f) > t && !IsLocallyDelaunay(mesh, t, f))
+      const int u = mesh.GetNeighbour(t, f);
+      if (u <= t || IsLocallyDelaunay(mesh, t, f))
       {
-        ++count;
-        if (flippable && IsFlippable(mesh, t, f))
-        {
-          ++*flippable;
-        }
+        continue;
       }
+      ++count;
+      if (flippable && IsFlippable(mesh, t, f))
+      {
+        ++canFlip;
+      }
+      int locked = mesh.GetTet(u)[mesh.GetNeighbourFace(t, f)] < numberOfBoundaryVertices;
+      for (int v : mesh.GetTet(t))
+      {
+        locked += v < numberOfBoundaryVertices;
+      }
+      away += locked <= 2;
     }
+  }
+  if (flippable)
+  {
+    *flippable = canFlip;
+  }
+  if (inside)
+  {
+    *inside = away;
   }
   return count;
 }

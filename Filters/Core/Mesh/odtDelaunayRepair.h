@@ -51,8 +51,11 @@ bool IsFlippable(const Tetrahedralization& mesh, int t, int f);
 
 /// Number of unconstrained interior faces that are not locally Delaunay
 /// (each counted once); with `flippable`, also how many of them a flip could
-/// remove (0 in a flip-stable mesh). For tests.
-int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable = nullptr);
+/// remove (0 in a flip-stable mesh); with `inside`, how many have at most 2
+/// boundary vertices (ids below numberOfBoundaryVertices) among the five
+/// points of their two tets. For tests.
+int CountNonDelaunayFaces(const Tetrahedralization& mesh, int* flippable = nullptr, int* inside = nullptr,
+  int numberOfBoundaryVertices = 0);
 
 /**
  * The in-sphere test of faces, exact, with a memory of the ties that come

@@ -140,6 +140,7 @@ TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>
     this->NumberOfInputs = n;
   }
   std::vector<int> moved;
+  std::vector<Vec3> targets;
   for (int v = nb; v < n; ++v)
   {
     if (points[v] != this->Mesh.GetPoint(v))
@@ -150,10 +151,11 @@ TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>
         return this->Output(TriangulationStatus::PointRejected, "a free point is on or too close to the boundary");
       }
       moved.push_back(v);
+      targets.push_back(points[v]);
     }
   }
   TriangulationResult result;
-  switch (this->Relocate(points, moved))
+  switch (this->Relocate(moved, targets))
   {
     case Outcome::Done:
       result = this->Output(TriangulationStatus::Ok);
@@ -181,6 +183,43 @@ TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>
     }
   }
   return result;
+}
+
+bool IncrementalTriangulator::MoveVertex(int v, const Vec3& p)
+{
+  const auto start = Clock::now();
+  struct Timer
+  {
+    double& total;
+    Clock::time_point start;
+    ~Timer() { total += Since(start); }
+  } timer{ this->Statistics.seconds, start };
+  this->Changed.clear();
+  if (!this->Built || v < this->NumberOfBoundaryPoints || v >= this->NumberOfInputs || !p.allFinite())
+  {
+    return false;
+  }
+  const Vec3 from = this->Mesh.GetPoint(v);
+  if (p == from)
+  {
+    return true;
+  }
+  if (!this->ClearOfBoundary(v, p))
+  {
+    return false;
+  }
+  ++this->Statistics.singleMoves;
+  const Outcome outcome = this->Relocate({ v }, { p });
+  this->Changed = this->Created;
+  if (outcome == Outcome::Done)
+  {
+    return true;
+  }
+  // Rejected, or a rebuild would be needed: back to where it was (always
+  // possible: that mesh was valid), and no change reported.
+  this->Relocate({ v }, { from });
+  this->Changed.clear();
+  return false;
 }
 
 TriangulationResult IncrementalTriangulator::Rebuild(
@@ -287,22 +326,25 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
 }
 
 IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
-  const std::vector<Vec3>& points, const std::vector<int>& moved)
+  const std::vector<int>& moved, const std::vector<Vec3>& targets)
 {
   this->Checked.clear();
   this->Created.clear();
-  for (int v : moved)
+  this->Target.resize(this->Mesh.GetNumberOfVertices(), Vec3::Zero());
+  for (size_t i = 0; i < moved.size(); ++i)
   {
+    const int v = moved[i];
+    this->Target[v] = targets[i];
     ++this->Statistics.movedVertices;
-    if (this->Options.certifiedSkip && (points[v] - this->Reference[v]).norm() < this->Tolerance[v])
+    if (this->Options.certifiedSkip && (targets[i] - this->Reference[v]).norm() < this->Tolerance[v])
     {
-      this->Mesh.SetPoint(v, points[v]);
+      this->Mesh.SetPoint(v, targets[i]);
       ++this->Statistics.certifiedMoves;
       continue;
     }
     ++this->Statistics.checkedMoves;
     this->Previous[v] = this->Mesh.GetPoint(v);
-    this->Mesh.SetPoint(v, points[v]);
+    this->Mesh.SetPoint(v, targets[i]);
     this->Checked.push_back(v);
   }
   if (this->Checked.empty())
@@ -430,7 +472,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   std::sort(back.begin(), back.end());
   for (size_t i = 0; i < back.size() && outcome == Outcome::Done; ++i)
   {
-    outcome = this->MoveInverted(back[i], points[back[i]], repair);
+    outcome = this->MoveInverted(back[i], this->Target[back[i]], repair);
   }
   this->Accumulate(repair);
 

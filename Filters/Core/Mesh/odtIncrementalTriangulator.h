@@ -77,6 +77,7 @@ namespace odt
 struct RelocationStatistics
 {
   long calls = 0;
+  long singleMoves = 0;       ///< MoveVertex calls that moved
   long movedVertices = 0;     ///< vertex moves seen (a vertex once per call)
   long certifiedMoves = 0;    ///< of those, skipped as certified
   long checkedMoves = 0;      ///< of those, tested (orientation, in-sphere)
@@ -137,6 +138,21 @@ public:
 
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override;
 
+  /**
+   * Moves the free vertex v (an index of the last call's points, not a
+   * boundary point) to p and repairs the mesh as Triangulate would with only
+   * v moved: for stages that try moves one by one (the sliver
+   * perturbation), at the cost of v's neighbourhood instead of the whole
+   * mesh. False when p is rejected (too close to the boundary, outside,
+   * on another point) or would need a rebuild: then v is back where it was
+   * and the mesh is the same constrained Delaunay triangulation as before.
+   */
+  bool MoveVertex(int v, const Vec3& p);
+  /// Tets the last successful MoveVertex created (some may be dead again).
+  const std::vector<int>& GetChangedTets() const { return this->Changed; }
+
+  IncrementalTriangulator* GetIncremental() override { return this; }
+
   const RelocationStatistics& GetStatistics() const { return this->Statistics; }
   /// The current mesh (its points are the last call's, then the Steiner points).
   const Tetrahedralization& GetMesh() const { return this->Mesh; }
@@ -168,6 +184,7 @@ private:
   std::vector<Vec3> ClearanceReference;
   std::vector<double> Clearance;
   std::vector<Vec3> Previous;
+  std::vector<Vec3> Target;
   std::vector<float> TetRadius;                ///< per tet slot: ρ of its orientation
   std::vector<std::array<float, 4>> FaceRadius; ///< per tet slot and face: ρ of its in-sphere test
   FaceTester Tester;
@@ -180,6 +197,7 @@ private:
   // Per call.
   std::vector<int> Checked;  ///< vertices tested this call
   std::vector<int> Created;  ///< tets made this call (some dead again)
+  std::vector<int> Changed;  ///< Created of the last MoveVertex
   std::vector<int> TetGenCreated; ///< tets of the last region re-triangulation
   std::vector<int> WalkPath;      ///< tets the last Locate() went through
   std::string RejectReason;
@@ -188,7 +206,8 @@ private:
   TriangulationResult Rebuild(const std::vector<Vec3>& points, long RelocationStatistics::*reason);
   TriangulationResult Output(TriangulationStatus status, const std::string& message = {}) const;
   bool ClearOfBoundary(int v, const Vec3& p);
-  Outcome Relocate(const std::vector<Vec3>& points, const std::vector<int>& moved);
+  /// Steps 1 to 5 for the vertices `moved`, to `targets`.
+  Outcome Relocate(const std::vector<int>& moved, const std::vector<Vec3>& targets);
   /// Flips, then local re-triangulation of the faces left; `budgeted`: with
   /// Options.flipBudget (not for the polish after a rebuild).
   Outcome Repair(DelaunayRepair& repair, bool budgeted = true);

@@ -45,10 +45,17 @@ struct TriangulationResult
   std::string message;
 };
 
+class IncrementalTriangulator;
+
 class Triangulator
 {
 public:
   virtual ~Triangulator() = default;
+
+  /// A triangulator that keeps its mesh between calls
+  /// (odtIncrementalTriangulator.h) returns itself, so stages can move single
+  /// vertices and read the mesh; others return null.
+  virtual IncrementalTriangulator* GetIncremental() { return nullptr; }
 
   /**
    * Constrained Delaunay tetrahedralisation of `points` whose first

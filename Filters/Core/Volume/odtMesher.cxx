@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
+#include "odtIncrementalTriangulator.h"
 #include "odtOptimizationState.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
@@ -106,6 +107,7 @@ public:
     : Inner(inner)
   {
   }
+  IncrementalTriangulator* GetIncremental() override { return this->Inner.GetIncremental(); }
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override
   {
     const auto start = Clock::now();
@@ -297,7 +299,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb);
+    ownTriangulator = std::make_unique<IncrementalTriangulator>(boundary.triangles, nb);
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);

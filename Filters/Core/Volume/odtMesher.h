@@ -171,8 +171,10 @@ struct MesherResult
 
 /**
  * Mesh the domain bounded by `boundary` (normalised coordinates, closed,
- * oriented, validated by CheckAndRepairSurface). `triangulator` may be null
- * (TetGen is used). Never throws; on failure `result.error` says why.
+ * oriented, validated by CheckAndRepairSurface). `triangulator` may be null:
+ * then the incremental triangulator (odtIncrementalTriangulator.h) is used;
+ * pass a TetGenTriangulator to rebuild from scratch at every evaluation.
+ * Never throws; on failure `result.error` says why.
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
   MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);

@@ -2,6 +2,7 @@
 #include "odtSliverPerturbation.h"
 
 #include "odtEnergy.h"
+#include "odtIncrementalTriangulator.h"
 #include "odtQuality.h"
 #include "odtRandom.h"
 #include "odtStages.h"
@@ -391,8 +392,11 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
   StageProgress progress(state, this->Rounds);
-  const SliverOutcome s =
-    PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
+  IncrementalTriangulator* incremental = state.Tri.GetIncremental();
+  const SliverOutcome s = incremental
+    ? PerturbSliversLocally(
+        state.Mesh, state.PointDensity, state.Density, *incremental, state.Guard, sliver, &progress)
+    : PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
   MesherResult& result = state.Result;
   result.sliverRounds = s.rounds;
   result.sliverMovesKept = s.movesKept;

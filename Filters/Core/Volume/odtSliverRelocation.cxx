@@ -1,0 +1,315 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Sliver perturbation on the persistent mesh (odtSliverPerturbation.h,
+// PerturbSliversLocally): every candidate move of a sliver's free vertex is
+// tried on the true constrained Delaunay triangulation, repaired around the
+// vertex only (IncrementalTriangulator::MoveVertex), instead of batching the
+// moves of a round into two whole re-triangulations.
+#include "odtSliverPerturbation.h"
+
+#include "odtGeometry.h"
+#include "odtIncrementalTriangulator.h"
+#include "odtQuality.h"
+#include "odtRandom.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace odt
+{
+
+namespace
+{
+
+/// Candidate steps along each direction, as fractions of the vertex's mean
+/// edge length: the range of Tournois, Srinivasan and Alliez (2009).
+constexpr double StepFractions[] = { 0.05, 0.1, 0.2, 0.3 };
+/// Random directions tried per vertex, besides the two gradients.
+constexpr int RandomDirections = 6;
+
+class LocalSlivers
+{
+public:
+  LocalSlivers(IncrementalTriangulator& tri, const BoundaryGuard& guard, const SliverParameters& parameters)
+    : Tri(tri)
+    , Mesh(tri.GetMesh())
+    , Guard(guard)
+    , Bound(parameters.angleBound)
+    , Rng(parameters.randomSeed ^ 0x5bd1e995ULL)
+  {
+  }
+
+  int NumberOfBoundaryPoints = 0;
+  int NumberOfFree = 0; ///< vertices [NumberOfBoundaryPoints, NumberOfFree) may move
+
+  double Quality(int t)
+  {
+    if (static_cast<size_t>(t) >= this->MinAngle.size())
+    {
+      this->MinAngle.resize(this->Mesh.GetTetCapacity(), -1.0);
+      this->Generation.resize(this->Mesh.GetTetCapacity(), 0);
+    }
+    if (this->MinAngle[t] < 0.0 || this->Generation[t] != this->Mesh.GetGeneration(t))
+    {
+      const Tetrahedron& T = this->Mesh.GetTet(t);
+      const std::vector<Vec3>& x = this->Mesh.GetPoints();
+      this->MinAngle[t] = ComputeTetQuality(x[T[0]], x[T[1]], x[T[2]], x[T[3]]).minDihedral;
+      this->Generation[t] = this->Mesh.GetGeneration(t);
+    }
+    return this->MinAngle[t];
+  }
+  /// The vertex moved: its star's cached qualities are stale.
+  void Invalidate(int v)
+  {
+    this->Mesh.GetStar(v, this->Star);
+    for (int t : this->Star)
+    {
+      if (static_cast<size_t>(t) < this->MinAngle.size())
+      {
+        this->MinAngle[t] = -1.0;
+      }
+    }
+  }
+  bool Free(int v) const { return v >= this->NumberOfBoundaryPoints && v < this->NumberOfFree; }
+  bool IsSliver(int t)
+  {
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    return this->Quality(t) < this->Bound && (this->Free(T[0]) || this->Free(T[1]) || this->Free(T[2]) || this->Free(T[3]));
+  }
+
+  /// Smallest dihedral angle of v's star and of the tets the last move made.
+  double Around(int v, bool withChanged)
+  {
+    double worst = 180.0;
+    this->Mesh.GetStar(v, this->Star);
+    for (int t : this->Star)
+    {
+      worst = std::min(worst, this->Quality(t));
+    }
+    if (withChanged)
+    {
+      for (int t : this->Tri.GetChangedTets())
+      {
+        if (this->Mesh.IsAlive(t))
+        {
+          worst = std::min(worst, this->Quality(t));
+        }
+      }
+    }
+    return worst;
+  }
+
+  bool Move(int v, const Vec3& p)
+  {
+    this->Invalidate(v);
+    const bool moved = this->Tri.MoveVertex(v, p);
+    this->Invalidate(v);
+    return moved;
+  }
+
+  /// Tries the perturbation rules on v, keeps the best move that raises the
+  /// smallest dihedral angle around it; true when one was kept.
+  bool Improve(int v, int sliver, int& tried)
+  {
+    const std::vector<Vec3>& x = this->Mesh.GetPoints();
+    const Vec3 from = x[v];
+    const double before = this->Around(v, false);
+    double meanEdge = 0.0;
+    int edges = 0;
+    for (int t : this->Star)
+    {
+      for (int w : this->Mesh.GetTet(t))
+      {
+        if (w != v)
+        {
+          meanEdge += (x[w] - from).norm();
+          ++edges;
+        }
+      }
+    }
+    meanEdge /= std::max(1, edges);
+    // The rules of Tournois et al.: grow the sliver's circumsphere (flip it
+    // away), grow its volume (away from the opposite face), random.
+    const Tetrahedron S = this->Mesh.GetTet(sliver);
+    const int slot = this->Mesh.LocalIndex(sliver, v);
+    std::vector<Vec3> directions;
+    {
+      Vec3 corners[4] = { x[S[0]], x[S[1]], x[S[2]], x[S[3]] };
+      const double h = 1e-7 * std::max(1e-300, meanEdge);
+      Vec3 g = Vec3::Zero();
+      for (int k = 0; k < 3; ++k)
+      {
+        Vec3 plus[4] = { corners[0], corners[1], corners[2], corners[3] };
+        Vec3 minus[4] = { corners[0], corners[1], corners[2], corners[3] };
+        plus[slot][k] += h;
+        minus[slot][k] -= h;
+        const auto r2 = [](const Vec3* c) {
+          const double volume = SignedVolume(c[0], c[1], c[2], c[3]);
+          const Vec3 w = WeightedCircumcentreOffset(c[0], c[1], c[2], c[3]);
+          return volume != 0.0 ? w.squaredNorm() / (volume * volume) : 0.0;
+        };
+        g[k] = r2(plus) - r2(minus);
+      }
+      directions.push_back(g);
+      const Triangle f = this->Mesh.GetFace(sliver, slot); // (f, v) positive: its normal points to v
+      directions.push_back((x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]));
+      for (int k = 0; k < RandomDirections; ++k)
+      {
+        directions.push_back(RandomUnitVector(this->Rng));
+      }
+    }
+    double best = before;
+    Vec3 bestPosition = from;
+    for (const Vec3& d : directions)
+    {
+      if (!(d.norm() > 0.0) || !d.allFinite())
+      {
+        continue;
+      }
+      for (double fraction : StepFractions)
+      {
+        Eigen::VectorXd a(3), b(3);
+        a = from;
+        b = from + fraction * meanEdge * d.normalized();
+        this->Guard.Project(a, b);
+        const Vec3 p = b;
+        if (p == from)
+        {
+          continue;
+        }
+        ++tried;
+        if (!this->Move(v, p))
+        {
+          continue;
+        }
+        const double after = this->Around(v, true);
+        if (after > best)
+        {
+          best = after;
+          bestPosition = p;
+        }
+        this->Move(v, from);
+      }
+    }
+    if (bestPosition == from)
+    {
+      return false;
+    }
+    return this->Move(v, bestPosition);
+  }
+
+private:
+  IncrementalTriangulator& Tri;
+  const Tetrahedralization& Mesh;
+  const BoundaryGuard& Guard;
+  double Bound;
+  Random Rng;
+  std::vector<double> MinAngle;
+  std::vector<std::uint32_t> Generation;
+  std::vector<int> Star;
+};
+
+} // namespace
+
+SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
+  IncrementalTriangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters,
+  Visitor* visitor)
+{
+  const auto start = std::chrono::steady_clock::now();
+  SliverOutcome outcome;
+  const int nb = mesh.numberOfBoundaryPoints;
+  // The triangulator's mesh is that of the points given (a no-op when they
+  // are its last call's).
+  const TriangulationResult synced = triangulator.Triangulate(mesh.points);
+  if (synced.status != TriangulationStatus::Ok)
+  {
+    outcome.reason = StopReason::Failed;
+    return outcome;
+  }
+  const Tetrahedralization& M = triangulator.GetMesh();
+  LocalSlivers slivers(triangulator, guard, parameters);
+  slivers.NumberOfBoundaryPoints = nb;
+  slivers.NumberOfFree = static_cast<int>(mesh.points.size() - synced.steinerPoints.size());
+  const auto collect = [&]() {
+    std::vector<std::pair<double, int>> list;
+    for (int t = 0; t < M.GetTetCapacity(); ++t)
+    {
+      if (M.IsAlive(t) && slivers.IsSliver(t))
+      {
+        list.emplace_back(slivers.Quality(t), t);
+      }
+    }
+    std::sort(list.begin(), list.end());
+    return list;
+  };
+  std::vector<std::pair<double, int>> list = collect();
+  int idle = 0; // rounds in a row that kept no move
+  for (int round = 0; round < parameters.maxRounds && !list.empty(); ++round)
+  {
+    if (visitor)
+    {
+      visitor->OnProgress(static_cast<double>(round) / parameters.maxRounds, "sliver perturbation");
+    }
+    if (visitor && visitor->ShouldAbort())
+    {
+      outcome.reason = StopReason::Aborted;
+      break;
+    }
+    ++outcome.rounds;
+    bool kept = false;
+    for (const auto& [quality, t] : list)
+    {
+      (void)quality;
+      if (!M.IsAlive(t) || !slivers.IsSliver(t))
+      {
+        continue; // fixed (or replaced) by an earlier move of this round
+      }
+      const Tetrahedron T = M.GetTet(t);
+      for (int k = 0; k < 4; ++k)
+      {
+        const int v = T[(k + round) % 4]; // rotate which vertex is tried first
+        if (slivers.Free(v) && slivers.Improve(v, t, outcome.movesTried))
+        {
+          ++outcome.movesKept;
+          kept = true;
+          break;
+        }
+      }
+    }
+    list = collect();
+    // Nothing kept in two rounds in a row (the random directions and the
+    // vertex tried first change with the round): out of reach of the rules.
+    idle = kept ? 0 : idle + 1;
+    if (idle >= 2)
+    {
+      break;
+    }
+  }
+  // The result: the triangulator's mesh, its points in the mesh's order.
+  const std::vector<Vec3>& x = M.GetPoints();
+  std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(mesh.points.size()), mesh.points.begin());
+  M.GetTets(mesh.tets);
+  for (int v = nb; v < static_cast<int>(mesh.points.size()); ++v)
+  {
+    density[v] = rho.Evaluate(mesh.points[v]);
+  }
+  outcome.slivers = static_cast<int>(list.size());
+  outcome.lockedSlivers = 0;
+  for (int t = 0; t < M.GetTetCapacity(); ++t)
+  {
+    if (!M.IsAlive(t) || slivers.Quality(t) >= parameters.angleBound)
+    {
+      continue;
+    }
+    const Tetrahedron& T = M.GetTet(t);
+    outcome.lockedSlivers += std::all_of(T.begin(), T.end(), [&](int v) { return v < nb; });
+  }
+  if (outcome.reason != StopReason::Aborted)
+  {
+    outcome.reason = outcome.slivers == 0 ? StopReason::Converged : StopReason::IterationLimit;
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+} // namespace odt
