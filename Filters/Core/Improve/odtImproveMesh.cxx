@@ -3,6 +3,7 @@
 
 #include "odtBoundarySliding.h"
 #include "odtCavity.h"
+#include "odtDelaunayRepair.h"
 #include "odtGeometry.h"
 #include "odtImproveQuality.h"
 #include "odtMeshEnergy.h"
@@ -733,37 +734,8 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
 
 bool IsConstrainedDelaunay(const TetMesh& mesh)
 {
-  // Pair up the faces by sorting (face key, 4 × tet + slot).
-  std::vector<std::pair<std::array<int, 3>, int>> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (size_t t = 0; t < mesh.tets.size(); ++t)
-  {
-    const Tetrahedron& T = mesh.tets[t];
-    for (int k = 0; k < 4; ++k)
-    {
-      std::array<int, 3> f = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
-      std::sort(f.begin(), f.end());
-      faces.emplace_back(f, static_cast<int>(4 * t + k));
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  const std::vector<Vec3>& x = mesh.points;
-  for (size_t i = 0; i + 1 < faces.size(); ++i)
-  {
-    if (faces[i].first != faces[i + 1].first)
-    {
-      continue;
-    }
-    const Tetrahedron& T = mesh.tets[faces[i].second >> 2];
-    const Tetrahedron& S = mesh.tets[faces[i + 1].second >> 2];
-    const Vec3& opposite = x[S[faces[i + 1].second & 3]];
-    if (InTetCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
-    {
-      return false;
-    }
-    ++i;
-  }
-  return true;
+  Tetrahedralization t;
+  return t.Build(mesh.points, mesh.tets, BoundaryFaces(mesh)).empty() && CountNonDelaunayFaces(t) == 0;
 }
 
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees)
