@@ -19,6 +19,8 @@
 //   graded  Data/cube.vtp remeshed with the Figure 8 density
 //           (Data/cube_fig8_density.vti) with the size capped at h ≤ 0.5
 //           (a density floor, see GradedFloor), ~3300 vertices, sliding on;
+//   graded_uncapped  the same without the size cap (a remeshed boundary of
+//           ~40 vertices next to a fine interior);
 //   lshape  Data/lshape.vtp, uniform, 3000 interior points, boundary kept;
 //   torus   Data/torus.vtp, uniform, 3000 interior points, boundary kept.
 // --cache DIR keeps the mesh before improvement (DIR/<case>.mesh) and reuses
@@ -242,6 +244,7 @@ struct Case
   int interiorPoints = 0;
   bool remesh = false;
   bool sliding = false;
+  bool capped = true; ///< with a density: the size cap of the graded case
 };
 
 void PrintRow(const char* label, const Figures& f, const std::string& seconds)
@@ -282,7 +285,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     reader->SetFileName(c.density.c_str());
     reader->Update();
     grid = std::make_unique<odt::bench::GridDensity>(reader->GetOutput(), norm);
-    const double floor = GradedFloor(*grid, c.interiorPoints + GradedBoundaryPoints, GradedSizeCap / norm.scale);
+    const double floor =
+      c.capped ? GradedFloor(*grid, c.interiorPoints + GradedBoundaryPoints, GradedSizeCap / norm.scale) : 0.0;
     floored = std::make_unique<FlooredDensity>(*grid, floor);
     rho = floored.get();
     std::fprintf(stderr, "%s: density floor %.3e (size cap %.2f)\n", c.name.c_str(), floor, GradedSizeCap);
@@ -434,6 +438,10 @@ int main(int argc, char* argv[])
   const std::vector<Case> cases = {
     { "cube", data + "/cube.vtp", "", 9009, 0, false, false },
     { "graded", data + "/cube.vtp", data + "/cube_fig8_density.vti", 0, GradedInteriorPoints, true, true },
+    // The same without the size cap: the remeshed boundary gets ~40
+    // vertices (the density is ~1e-6 of its peak there), the hard case.
+    { "graded_uncapped", data + "/cube.vtp", data + "/cube_fig8_density.vti", 0, GradedInteriorPoints, true, true,
+      false },
     { "lshape", data + "/lshape.vtp", "", 0, 3000, false, false },
     { "torus", data + "/torus.vtp", "", 0, 3000, false, false },
   };

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 
 namespace odt
@@ -64,6 +65,11 @@ constexpr size_t PollInterval = 256;
 /// the way, then half and a quarter (the minimiser assumes frozen weights
 /// and circumcentres; a shorter step is often the better one).
 constexpr double RelaxationSteps[] = { 1.0, 0.5, 0.25 };
+/// The progress a pass must make for the next one to run: the worst
+/// quality up by more than this (sine units; about 0.06° at 30°) ...
+constexpr double PassWorstGain = 1e-3;
+/// ... or at most this share of the tetrahedra outside the target left.
+constexpr double PassOutsideShare = 0.98;
 /// Attempts per bad tetrahedron and pass (an operation may leave it bad but
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
@@ -156,6 +162,8 @@ public:
           this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
         }
       }
+      double worstBefore = -2.0;
+      double outsideBefore = std::numeric_limits<double>::infinity();
       for (int pass = 0; pass < this->P.passes; ++pass)
       {
         std::vector<std::pair<double, int>> bad;
@@ -195,7 +203,17 @@ public:
         }
         ++this->Out.passes;
         this->RecordPass(objective, kept);
-        if (kept == 0)
+        // A pass that neither raised the worst quality noticeably nor left
+        // noticeably fewer tetrahedra outside the target only shuffled them
+        // (where the boundary forbids the target, passes go on trading
+        // tetrahedra without end): stop.
+        const ImprovePassRecord& last = this->Out.history.back();
+        const bool progress = last.worstQuality > worstBefore + PassWorstGain ||
+          last.outside <= PassOutsideShare * outsideBefore;
+        worstBefore = last.worstQuality;
+        outsideBefore = last.outside;
+        this->Stalled = kept == 0 || !progress;
+        if (this->Stalled)
         {
           break;
         }
@@ -347,11 +365,18 @@ private:
   std::vector<double> Quality; ///< per tetrahedron slot, in the current objective
   std::vector<MotionConstraint> Sliding; ///< per boundary vertex, when sliding
 
+  /// The last objective stopped because a pass made no progress.
+  bool Stalled = false;
   /// A vertex added for an insertion that was not kept (isolated), reused
   /// by the next insertion; −1 when none.
   int SpareVertex = -1;
 
   bool IsBoundaryVertex(int v) const { return v < this->BoundaryPoints; }
+
+public:
+  bool GetStalled() const { return this->Stalled; }
+
+private:
 
   std::vector<int> Star(int v) const
   {
@@ -431,7 +456,8 @@ private:
   bool TryReplace(const std::vector<int>& slots, const std::vector<Tetrahedron>& tets, int removedVertex = -1)
   {
     const QualityProfile after = QualityProfile::Of(this->Mesh.GetPoints(), tets, this->Measure);
-    if (!after.Improves(this->ProfileOf(slots)) || LosesVertex(this->Tuples(slots), tets, removedVertex))
+    const QualityProfile before = this->ProfileOf(slots);
+    if (!after.Improves(before) || LosesVertex(this->Tuples(slots), tets, removedVertex))
     {
       return false;
     }
@@ -727,6 +753,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
   outcome.reason = !finished ? StopReason::Aborted
     : outcome.outsideAfter == 0 ? StopReason::Converged
+    : improver.GetStalled()     ? StopReason::Stalled
                                 : StopReason::IterationLimit;
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;

@@ -30,7 +30,10 @@
  * which pulls the largest angles down without giving back the smallest
  * ones below the worst tetrahedron left. Each objective gets at most
  * `passes` passes, and stops earlier when no tetrahedron is outside the
- * target or a pass changed nothing.
+ * target or a pass made no progress (its worst quality up by less than
+ * 1e-3 and fewer than 2% of the tetrahedra outside the target fixed:
+ * where the boundary forbids the target, passes would otherwise go on
+ * trading tetrahedra).
  *
  * Then the ODT relaxation gives back what the operations cost ODT's
  * average shape: each free vertex moves towards the minimiser of the ODT
@@ -113,7 +116,9 @@ struct ImprovePassRecord
 
 struct ImproveOutcome
 {
-  StopReason reason = StopReason::Converged; ///< Converged: nothing outside the target
+  /// Converged: nothing outside the target; Stalled: the last objective's
+  /// last pass made no progress; IterationLimit: the passes are spent.
+  StopReason reason = StopReason::Converged;
   /// Set (with StopReason::Failed, the mesh untouched) when the input is not
   /// a valid mesh: a face shared by three tetrahedra, a flat one, ...
   std::string error;
