@@ -152,10 +152,12 @@ int main(int argc, char* argv[])
     odt::MesherParameters p;
     p.numberOfInteriorPoints = points;
     p.sliverPerturbation = false; // these measure the optimiser alone
+    p.qualityImprovement = name.find("+improve") != std::string::npos;
     p.maxIterations = maxIterations;
     p.gradientTolerance = tolerance;
     p.globalRounds = rounds;
-    // "global+sliver20": an optimiser, then sliver perturbation at 20°.
+    // "global+sliver20": an optimiser, then sliver perturbation at 20°;
+    // "+improve" adds the quality improvement (odtImproveMesh.h).
     const std::string base = name.substr(0, name.find('+'));
     p.optimizer = base == "avv" ? odt::Optimizer::AVV
       : base == "lbfgs"         ? odt::Optimizer::LBFGS
@@ -163,7 +165,7 @@ int main(int argc, char* argv[])
     if (const size_t plus = name.find("+sliver"); plus != std::string::npos)
     {
       p.sliverPerturbation = true;
-      p.sliverAngleBound = std::stod(name.substr(plus + 7));
+      p.sliverAngleBound = std::stod(name.substr(plus + 7, name.find('+', plus + 1) - plus - 7));
       p.sliverRounds = sliverRounds;
     }
     std::stringstream kinds(triangulators);

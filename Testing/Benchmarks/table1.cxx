@@ -19,7 +19,8 @@
 // volume bound tuned to the vertex count, the same followed by TetGen's mesh
 // optimisation at its highest level, our mesher (odt::GenerateMesh on
 // Data/cube.vtp) with the L-BFGS and the global optimiser, with and without
-// sliver perturbation, and Gmsh when a `gmsh` executable is on PATH. Columns:
+// sliver perturbation, then with the quality improvement (odtImproveMesh.h),
+// and Gmsh when a `gmsh` executable is on PATH. Columns:
 // the quality summary (odt::SummarizeQuality), the meshing time, and the L2 /
 // H1 errors of the P1 solution of the paper's Poisson problem u = xyz
 // (odt::fem::SolvePoisson). The paper's own numbers follow as a separate,
@@ -616,13 +617,14 @@ bool RunODT(const Domain& domain, const odt::DensityField& density, odt::MesherP
 }
 
 /// One of our rows: an optimiser, then sliver perturbation at `sliver`
-/// degrees (0: none).
+/// degrees (0: none), then the quality improvement when `improve`.
 struct OdtRowSpec
 {
   const char* method;
   const char* slug;
   odt::Optimizer optimizer;
   double sliver;
+  bool improve = false;
 };
 
 Row RunOdtRow(const OdtRowSpec& spec, const Domain& domain, const odt::DensityField& density, int rounds,
@@ -637,6 +639,7 @@ Row RunOdtRow(const OdtRowSpec& spec, const Domain& domain, const odt::DensityFi
   {
     p.sliverAngleBound = spec.sliver;
   }
+  p.qualityImprovement = spec.improve;
   row.ok = RunODT(domain, density, p, totalVertices, row.mesh, row.seconds, row.error);
   return row;
 }
@@ -920,7 +923,9 @@ int main(int argc, char* argv[])
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
-      { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 } };
+      { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 },
+      { "ODT global + sliver 15° + improvement", "odt_global_sliver15_improved", odt::Optimizer::GlobalODT, 15.0,
+        true } };
     for (const OdtRowSpec& o : odtRows)
     {
       std::fprintf(stderr, "odt_table1: %s\n", o.method);
@@ -1018,8 +1023,9 @@ int main(int argc, char* argv[])
                 "nothing left to do: identical rows are expected, not a bug.\n");
     std::printf("- ODT rows: odt::GenerateMesh on %s (%d boundary vertices) with %d interior points, seed 0, %d "
                 "global rounds of 20 L-BFGS iterations, sliver perturbation (when used) with its default 60 "
-                "rounds; the mesh is mapped back to user coordinates before the FEM. Time: GenerateMesh (sampling, "
-                "optimisation, sliver perturbation).\n",
+                "rounds, the quality improvement (odtImproveMesh.h) only where the row says so, with its default "
+                "targets [30°, 135°]; the mesh is mapped back to user coordinates before the FEM. Time: "
+                "GenerateMesh (sampling, optimisation, sliver perturbation, improvement).\n",
       domain.path.c_str(), nb, target - nb, rounds);
     std::printf("- %s\n", gmsh ? gmshNote.c_str() : "Gmsh: not installed, row skipped.");
     std::printf("- Errors: P1 solution of −Δu = 0, u = xyz on the boundary (odt::fem::SolvePoisson, CG + IC, "
@@ -1077,7 +1083,9 @@ int main(int argc, char* argv[])
     std::vector<Row> rows;
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "graded_odt_global", odt::Optimizer::GlobalODT, 0.0 },
-      { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 } };
+      { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
+      { "ODT global + sliver 15° + improvement", "graded_odt_global_sliver15_improved", odt::Optimizer::GlobalODT,
+        15.0, true } };
     for (const OdtRowSpec& o : odtRows)
     {
       std::fprintf(stderr, "odt_table1: graded %s\n", o.method);
