@@ -316,6 +316,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     p.globalRounds = rounds;
     p.sliverPerturbation = true;
     p.sliverAngleBound = 15.0;
+    p.qualityImprovement = false; // run below, on its own, to be measured
     p.numberOfInteriorPoints =
       c.totalVertices > 0 ? c.totalVertices - static_cast<int>(boundary.points.size()) : c.interiorPoints;
     odt::MesherResult r;
@@ -361,7 +362,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
               "change %.1e)\n",
     o.edgeRemovals, o.faceRemovals, o.smoothings, o.boundarySmoothings, o.contractions, o.insertions,
     o.relaxationMoves, o.passes,
-    odt::ToString(o.reason), volumeBefore, volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
+    o.reason == odt::StopReason::Stalled ? "no progress in the last pass" : odt::ToString(o.reason), volumeBefore, volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
   std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n|---:|---|---:|---|---:|---:|\n");
   for (const odt::ImprovePassRecord& r : o.history)
   {
