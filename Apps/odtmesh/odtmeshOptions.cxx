@@ -338,8 +338,8 @@ Options ParseCommandLine(int argc, char* argv[])
         const double v = ParseValue(arg, text, p->kind);
         if (!p->range.Contains(v))
         {
-          Refuse(arg + ": expected " + (std::string(property) == "MinimumDihedralTarget" ? "MIN" : "MAX") + " in " + p->range.ToString() +
-            ", got '" + text + "'");
+          const char* which = std::string(property) == "MinimumDihedralTarget" ? "MIN" : "MAX";
+          Refuse(arg + ": expected " + which + " in " + p->range.ToString() + ", got '" + text + "'");
         }
         p->set(o.mesher.improvement, v);
       }

@@ -347,8 +347,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
   std::printf("\n### %s (%s%s%s, boundary %s%s)\n\n", c.name.c_str(), c.surface.c_str(),
     c.density.empty() ? ", uniform" : ", density ", c.density.c_str(), c.remesh ? "remeshed" : "kept",
     parameters.boundaryVertexSliding ? ", sliding" : "");
-  std::printf("| mesh | vertices | tets | dihedral | avg RR | outside [%g°, %g°] | <10° | <20° | L2 | H1 | ODT energy | "
-              "Delaunay | time (s) |\n",
+  std::printf("| mesh | vertices | tets | dihedral | avg RR | outside [%g°, %g°] | <10° | <20° | L2 | H1 | "
+              "ODT energy | Delaunay | time (s) |\n",
     improve.minimumDihedralTarget, improve.maximumDihedralTarget);
   std::printf("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   char buffer[64];
@@ -362,8 +362,10 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
               "change %.1e)\n",
     o.edgeRemovals, o.faceRemovals, o.smoothings, o.boundarySmoothings, o.contractions, o.insertions,
     o.relaxationMoves, o.passes,
-    o.reason == odt::StopReason::Stalled ? "no progress in the last pass" : odt::ToString(o.reason), volumeBefore, volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
-  std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n|---:|---|---:|---|---:|---:|\n");
+    o.reason == odt::StopReason::Stalled ? "no progress in the last pass" : odt::ToString(o.reason), volumeBefore,
+    volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
+  std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n"
+              "|---:|---|---:|---|---:|---:|\n");
   for (const odt::ImprovePassRecord& r : o.history)
   {
     std::printf("| %d | %s | %.4f | %.2f°–%.2f° | %d | %d |\n", r.pass,

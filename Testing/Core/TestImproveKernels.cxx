@@ -178,7 +178,8 @@ void TestQuality()
   Check(sine(r0, r1, r2, r3) * sine(r0, r1, r3, r2) < 0, "an inverted tetrahedron has negative quality");
   const QualityProfile a(std::vector<double>{ 0.2, 0.5, 0.6 }), b(std::vector<double>{ 0.5, 0.2, 0.7 }),
     c(std::vector<double>{ 0.21, 0.3 });
-  Check(!a.Improves(b) && b.Improves(a), "profiles compare lexicographically from the worst (0.2 0.5 0.6 < 0.2 0.5 0.7)");
+  Check(!a.Improves(b) && b.Improves(a),
+    "profiles compare lexicographically from the worst (0.2 0.5 0.6 < 0.2 0.5 0.7)");
   Check(c.Improves(a) && !a.Improves(c), "a better worst wins whatever follows");
   Check(!a.Improves(a), "a profile does not improve on itself");
 }

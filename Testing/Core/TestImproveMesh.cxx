@@ -78,8 +78,8 @@ void PrintHistory(const ImproveOutcome& o)
   for (const ImprovePassRecord& r : o.history)
   {
     std::printf("  pass %d (%s): worst %.4f, dihedral %.2f-%.2f, %d outside, %d operations\n", r.pass,
-      r.objective == 0 ? "min sine" : r.objective == 1 ? "biased" : "ODT relaxation", r.worstQuality, r.minDihedral, r.maxDihedral, r.outside,
-      r.operations);
+      r.objective == 0 ? "min sine" : r.objective == 1 ? "biased" : "ODT relaxation", r.worstQuality,
+      r.minDihedral, r.maxDihedral, r.outside, r.operations);
   }
 }
 
@@ -90,7 +90,8 @@ void CheckValid(const char* what, const TetMesh& mesh, const SurfaceMesh& bounda
     mesh.tets.size(), v.totalVolume, volume);
   Check(v.nonPositiveTets == 0, (std::string(what) + ": every tet has positive volume").c_str());
   Check(v.boundaryMatches, (std::string(what) + ": the boundary faces are exactly the input triangles").c_str());
-  Check(std::abs(v.totalVolume - volume) <= 1e-12 * volume, (std::string(what) + ": the volume is kept (rel. 1e-12)").c_str());
+  Check(std::abs(v.totalVolume - volume) <= 1e-12 * volume,
+    (std::string(what) + ": the volume is kept (rel. 1e-12)").c_str());
   Check(v.missingInputVertices == 0, (std::string(what) + ": the input vertices are first and unmoved").c_str());
 }
 
