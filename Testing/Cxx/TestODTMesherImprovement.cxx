@@ -103,26 +103,9 @@ void TestKeptBoundary(const std::string& data)
     Check(std::abs(energy - Field(mesh, "ODTEnergy")) <= 1e-10 * energy,
       label + "ODTEnergy is the energy of the output mesh (rel. 1e-10)");
     // The dihedral arrays against an independent computation on the output.
-    double worst = 0.0, lo = 180.0, hi = 0.0;
-    vtkDataArray* minAngle = mesh->GetCellData()->GetArray("MinDihedralAngle");
-    vtkDataArray* maxAngle = mesh->GetCellData()->GetArray("MaxDihedralAngle");
-    for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
-    {
-      vtkIdType n;
-      const vtkIdType* ids;
-      mesh->GetCellPoints(cell, n, ids);
-      double p[4][3];
-      for (int k = 0; k < 4; ++k)
-      {
-        mesh->GetPoint(ids[k], p[k]);
-      }
-      const auto [a, b] = odttest::DihedralRange(p);
-      worst = std::max({ worst, std::abs(a - minAngle->GetTuple1(cell)), std::abs(b - maxAngle->GetTuple1(cell)) });
-      lo = std::min(lo, a);
-      hi = std::max(hi, b);
-    }
-    Check(worst < 1e-6 && std::abs(lo - Field(mesh, "MinDihedralAngle")) < 1e-6 &&
-        std::abs(hi - Field(mesh, "MaxDihedralAngle")) < 1e-6,
+    const odttest::DihedralArrayCheck d = odttest::CheckDihedralArrays(mesh);
+    Check(d.error < 1e-6 && std::abs(d.lo - Field(mesh, "MinDihedralAngle")) < 1e-6 &&
+        std::abs(d.hi - Field(mesh, "MaxDihedralAngle")) < 1e-6,
       label + "the dihedral arrays and their summary describe the output (1e-6 degrees)");
   }
   Check(Field(on, "MinDihedralAngle") >= Field(off, "MinDihedralAngle") + 10.0 &&

@@ -79,24 +79,7 @@ void MeshAndCheck(const std::string& dataDir, const std::string& surfaceName, co
   }
   Check(flagged == surface->GetNumberOfPoints(), "BoundaryPoint is 1 exactly on the input vertices");
   // The dihedral arrays against an independent computation, on every tet.
-  vtkDataArray* minAngle = mesh->GetCellData()->GetArray("MinDihedralAngle");
-  vtkDataArray* maxAngle = mesh->GetCellData()->GetArray("MaxDihedralAngle");
-  double worstAngleError = 0.0;
-  for (vtkIdType cell = 0; minAngle && maxAngle && cell < mesh->GetNumberOfCells(); ++cell)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(cell, n, ids);
-    double p[4][3];
-    for (int k = 0; k < 4; ++k)
-    {
-      mesh->GetPoint(ids[k], p[k]);
-    }
-    const auto [lo, hi] = odttest::DihedralRange(p);
-    worstAngleError = std::max(
-      { worstAngleError, std::abs(lo - minAngle->GetTuple1(cell)), std::abs(hi - maxAngle->GetTuple1(cell)) });
-  }
-  Check(minAngle && maxAngle && worstAngleError < 1e-6,
+  Check(odttest::CheckDihedralArrays(mesh).error < 1e-6,
     "MinDihedralAngle and MaxDihedralAngle are the extremes of the six dihedral angles (1e-6 degrees)");
   vtkDataArray* rr = mesh->GetCellData()->GetArray("RadiusRatio");
   vtkDataArray* vol = mesh->GetCellData()->GetArray("Volume");

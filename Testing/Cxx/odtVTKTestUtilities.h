@@ -202,6 +202,44 @@ inline std::pair<double, double> DihedralRange(const double p[4][3])
   return { lo, hi };
 }
 
+/// The MinDihedralAngle and MaxDihedralAngle cell arrays of an output against
+/// DihedralRange on every tet: the largest difference (NaN without the
+/// arrays), and the extremes over the mesh.
+struct DihedralArrayCheck
+{
+  double error = std::nan("");
+  double lo = 180.0;
+  double hi = 0.0;
+};
+
+inline DihedralArrayCheck CheckDihedralArrays(vtkUnstructuredGrid* mesh)
+{
+  DihedralArrayCheck c;
+  vtkDataArray* minAngle = mesh->GetCellData()->GetArray("MinDihedralAngle");
+  vtkDataArray* maxAngle = mesh->GetCellData()->GetArray("MaxDihedralAngle");
+  if (!minAngle || !maxAngle)
+  {
+    return c;
+  }
+  c.error = 0.0;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(cell, n, ids);
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      mesh->GetPoint(ids[k], p[k]);
+    }
+    const auto [lo, hi] = DihedralRange(p);
+    c.error = std::max({ c.error, std::abs(lo - minAngle->GetTuple1(cell)), std::abs(hi - maxAngle->GetTuple1(cell)) });
+    c.lo = std::min(c.lo, lo);
+    c.hi = std::max(c.hi, hi);
+  }
+  return c;
+}
+
 /// A copy of a closed surface without its first triangle: the open surface
 /// every filter must refuse.
 inline vtkSmartPointer<vtkPolyData> WithoutFirstTriangle(vtkPolyData* closed)

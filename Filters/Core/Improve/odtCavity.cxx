@@ -9,6 +9,37 @@
 namespace odt
 {
 
+std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets)
+{
+  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
+  faces.reserve(4 * tets.size());
+  for (const Tetrahedron& t : tets)
+  {
+    for (const auto& f : TetFaces)
+    {
+      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
+      std::sort(key.begin(), key.end());
+      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<Triangle> boundary;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      boundary.push_back(faces[i].second);
+    }
+    i = j;
+  }
+  return boundary;
+}
+
 bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex)
 {
   std::vector<int> before, after;
@@ -38,32 +69,7 @@ bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetra
     }
     return false;
   };
-  // The boundary faces of the old set: the faces met once.
-  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
-  for (const Tetrahedron& t : oldTets)
-  {
-    for (const auto& f : TetFaces)
-    {
-      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::vector<Triangle> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(faces[i].second);
-    }
-    i = j;
-  }
+  const std::vector<Triangle> boundary = BoundaryFaces(oldTets);
   Tetrahedralization cavity;
   const std::string built = cavity.Build(points, oldTets, boundary);
   if (!built.empty())

@@ -34,6 +34,10 @@
 namespace odt
 {
 
+/// The faces of `tets` that only one of them has (the boundary of the set,
+/// or of the mesh), each oriented as its tetrahedron lists it.
+std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets);
+
 /// Whether a vertex of `oldTets` other than `removedVertex` (or −1) is in
 /// none of `newTets`.
 bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex);

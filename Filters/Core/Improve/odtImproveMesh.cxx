@@ -74,39 +74,6 @@ constexpr double PassOutsideShare = 0.98;
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
 
-/// The boundary faces of a mesh (faces of one tetrahedron), oriented as
-/// its tetrahedra list them: the constraints of its Tetrahedralization.
-std::vector<Triangle> BoundaryFaces(const TetMesh& mesh)
-{
-  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (const Tetrahedron& t : mesh.tets)
-  {
-    for (const auto& f : TetFaces)
-    {
-      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::vector<Triangle> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(faces[i].second);
-    }
-    i = j;
-  }
-  return boundary;
-}
-
 class Improver
 {
 public:
@@ -119,7 +86,7 @@ public:
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryFaces(mesh));
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryFaces(mesh.tets));
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
@@ -762,7 +729,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
 bool IsConstrainedDelaunay(const TetMesh& mesh)
 {
   Tetrahedralization t;
-  return t.Build(mesh.points, mesh.tets, BoundaryFaces(mesh)).empty() && CountNonDelaunayFaces(t) == 0;
+  return t.Build(mesh.points, mesh.tets, BoundaryFaces(mesh.tets)).empty() && CountNonDelaunayFaces(t) == 0;
 }
 
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees)
