@@ -5,6 +5,6 @@ set(classes
 
 vtk_module_add_module(ODT::FiltersODT
   CLASSES ${classes}
-  SOURCES odtVTKAdaptors.cxx
-  PRIVATE_HEADERS odtVTKAdaptors.h)
+  SOURCES odtBoundaryOutput.cxx odtVTKAdaptors.cxx
+  PRIVATE_HEADERS odtBoundaryOutput.h odtVTKAdaptors.h)
 vtk_module_link(ODT::FiltersODT PRIVATE odtcore)

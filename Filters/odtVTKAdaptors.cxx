@@ -6,6 +6,8 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
+#include "vtkCellData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -21,6 +23,12 @@ namespace odt
 {
 namespace vtkadaptors
 {
+namespace
+{
+// Internal arrays of ReadSurface's pipeline; never in an output.
+const char* const InputPointIdArray = "odtInputPointId";
+const char* const InputCellIdArray = "odtInputCellId";
+}
 
 ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
   double maximum)
@@ -96,6 +104,26 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   surfaceOnly->SetPoints(input->GetPoints());
   surfaceOnly->SetPolys(input->GetPolys());
   surfaceOnly->SetStrips(input->GetStrips());
+  // Ids through the triangulation and the merge: the boundary output maps
+  // its triangles and vertices back to the input's cells and points.
+  // Polygons and strips keep their relative order, after the input's
+  // vertices and lines.
+  const vtkIdType firstSurfaceCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkNew<vtkIdTypeArray> pointIds, cellIds;
+  pointIds->SetName(InputPointIdArray);
+  pointIds->SetNumberOfTuples(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    pointIds->SetValue(i, i);
+  }
+  cellIds->SetName(InputCellIdArray);
+  cellIds->SetNumberOfTuples(surfaceOnly->GetNumberOfCells());
+  for (vtkIdType i = 0; i < surfaceOnly->GetNumberOfCells(); ++i)
+  {
+    cellIds->SetValue(i, firstSurfaceCell + i);
+  }
+  surfaceOnly->GetPointData()->AddArray(pointIds);
+  surfaceOnly->GetCellData()->AddArray(cellIds);
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(surfaceOnly);
   triangulate->PassVertsOff();
@@ -118,20 +146,27 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   }
   cleaned->GetBounds(surface.bounds);
   surface.userPoints.resize(cleaned->GetNumberOfPoints());
+  surface.sourcePoint.resize(cleaned->GetNumberOfPoints());
+  vtkIdTypeArray* keptPoints =
+    vtkIdTypeArray::SafeDownCast(cleaned->GetPointData()->GetArray(InputPointIdArray));
   for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
   {
     double p[3];
     cleaned->GetPoint(i, p);
     surface.userPoints[i] = Vec3(p[0], p[1], p[2]);
+    surface.sourcePoint[i] = keptPoints ? keptPoints->GetValue(i) : -1;
   }
   surface.normalisation = Normalisation::FromPoints(surface.userPoints);
   surface.unit.points.clear();
   surface.unit.triangles.clear();
+  surface.sourceCell.clear();
+  vtkIdTypeArray* keptCells = vtkIdTypeArray::SafeDownCast(cleaned->GetCellData()->GetArray(InputCellIdArray));
   surface.unit.points.reserve(surface.userPoints.size());
   for (const Vec3& p : surface.userPoints)
   {
     surface.unit.points.push_back(surface.normalisation.ToUnit(p));
   }
+  // The cleaned output has polygons only: its cell ids are the polygons'.
   auto it = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -141,6 +176,7 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
     if (n == 3)
     {
       surface.unit.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      surface.sourceCell.push_back(keptCells ? keptCells->GetValue(it->GetCurrentCellId()) : -1);
     }
   }
   return true;

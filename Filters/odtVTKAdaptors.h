@@ -18,6 +18,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 #include <string>
@@ -73,6 +74,11 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
+  /// Per point of `unit`: the input point it is (coincident points merged
+  /// into it share their first one's id).
+  std::vector<vtkIdType> sourcePoint;
+  /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
+  std::vector<vtkIdType> sourceCell;
   Normalisation normalisation;
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };

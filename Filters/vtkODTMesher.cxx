@@ -27,6 +27,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "odtBoundaryOutput.h"
 #include "odtMesher.h"
 #include "odtVTKAdaptors.h"
 #include "odtQuality.h"
@@ -69,13 +70,16 @@ vtkSmartPointer<vtkDataArray> VerdictTetMeasure(vtkUnstructuredGrid* mesh, vtkMe
 vtkODTMesher::vtkODTMesher()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   // Default density array: the active point scalars of port 1.
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
-vtkODTMesher::~vtkODTMesher() = default;
+vtkODTMesher::~vtkODTMesher()
+{
+  this->SetBoundaryIdArray(nullptr);
+}
 
 int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -95,7 +99,7 @@ int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 
 int vtkODTMesher::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : port == 1 ? "vtkTable" : "vtkPolyData");
   return 1;
 }
 
@@ -106,8 +110,10 @@ int vtkODTMesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* history = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* boundaryOutput = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
   history->Initialize();
+  boundaryOutput->Initialize();
 
   // --- The boundary surface ------------------------------------------------
   odt::vtkadaptors::InputSurface surface;
@@ -129,6 +135,15 @@ int vtkODTMesher::RequestData(
   {
     vtkWarningMacro("Boundary surface: " << w);
   }
+  // Boundary tags and input points of the meshed boundary's triangles and
+  // vertices (output 2); checked now, not after a long run.
+  std::vector<int> boundaryIds;
+  if (!odt::vtkadaptors::ReadBoundaryIds(input, surface, this->BoundaryIdArray, boundaryIds, problem))
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  std::vector<vtkIdType> boundaryInputPoints = surface.sourcePoint;
 
   // --- The density ---------------------------------------------------------
   odt::UniformDensity uniform;
@@ -196,13 +211,26 @@ int vtkODTMesher::RequestData(
     }
     vtkDebugMacro("Boundary remeshed: " << remeshed.surface.points.size() << " vertices, minimum angle "
                                         << remeshed.before.minAngle << " -> " << remeshed.after.minAngle);
+    if (!boundaryIds.empty())
+    {
+      boundaryIds = odt::vtkadaptors::TransferBoundaryIds(boundary, boundaryIds, remeshed.surface);
+    }
+    else
+    {
+      for (int patch : remeshed.trianglePatch)
+      {
+        boundaryIds.push_back(patch + 1);
+      }
+    }
     boundary = std::move(remeshed.surface);
     boundaryUserPoints.resize(boundary.points.size());
+    boundaryInputPoints.assign(boundary.points.size(), -1);
     for (std::size_t i = 0; i < boundary.points.size(); ++i)
     {
       // Corners are input vertices: keep their coordinates bit for bit.
       const int source = remeshed.sourceVertex[i];
       boundaryUserPoints[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(boundary.points[i]);
+      boundaryInputPoints[i] = source >= 0 ? surface.sourcePoint[source] : -1;
     }
   }
 
@@ -277,6 +305,13 @@ int vtkODTMesher::RequestData(
     cells->InsertNextCell(4, ids);
   }
   output->SetCells(VTK_TETRA, cells);
+  const vtkIdType unmatched = odt::vtkadaptors::BuildBoundaryOutput(
+    mesh, points, boundary.triangles, boundaryIds, boundaryInputPoints, input->GetPointData(), boundaryOutput);
+  if (unmatched > 0)
+  {
+    vtkWarningMacro(<< unmatched << " boundary faces of the mesh are not triangles of its boundary surface; they "
+                                    "have BoundaryId 1.");
+  }
 
   auto densityArray = NewDoubleArray("Density", np);
   vtkNew<vtkUnsignedCharArray> boundaryFlag;
@@ -436,4 +471,5 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "BoundaryIdArray: " << (this->BoundaryIdArray ? this->BoundaryIdArray : "(none)") << "\n";
 }

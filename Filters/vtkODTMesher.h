@@ -38,6 +38,15 @@
  *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
  *   rounds), `Seconds` (elapsed since the start; the only column that is not
  *   reproducible run to run).
+ * - output 2: vtkPolyData, the boundary of the mesh: its boundary triangles
+ *   (faces of exactly one tetrahedron), outward, on the first points of
+ *   output 0 (a boundary vertex has the same id in both), with cell arrays
+ *   `BoundaryId` (the boundary tag, see BoundaryIdArray), `TetId` (the
+ *   tetrahedron of output 0 the face belongs to) and `FaceIndex` (which of
+ *   its faces, in vtkTetra's numbering: TetId and FaceIndex are Exodus side
+ *   sets and Abaqus element surfaces). The input's point arrays pass through
+ *   to the vertices that are input points; new vertices of a remeshed
+ *   boundary get 0.
  *
  * Output arrays:
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
@@ -293,6 +302,21 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Name of an input cell array of whole numbers (1 component, values from
+   * 1 to VTK_INT_MAX) that tags the boundary: the `BoundaryId` of each face
+   * of output 2 is the value on the input triangle it is (with
+   * RemeshBoundary: on the input triangle closest to its centroid). Without
+   * it, BoundaryId numbers the remesher's patches (faces between sharp
+   * edges) from 1 with RemeshBoundary, else is 1. Default nullptr (none);
+   * an empty name or "None" (ParaView's entry for no array) is none too. A
+   * missing array or an invalid value is an error.
+   */
+  vtkSetStringMacro(BoundaryIdArray);
+  vtkGetStringMacro(BoundaryIdArray);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -326,6 +350,7 @@ protected:
   bool RemeshBoundary = false;
   int NumberOfSurfacePoints = 0;
   double FeatureAngle = 60.0;
+  char* BoundaryIdArray = nullptr;
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -24,11 +24,15 @@
         Boundary the input surface is first remeshed (as by the ODT Surface
         Remesher) and the remeshed triangles are the boundary. The second
         output is the convergence history (one row per iteration), shown in a
-        Line Chart View.
+        Line Chart View. The third output, Boundary, holds the boundary
+        triangles of the mesh with BoundaryId (the boundary tag, see Boundary
+        Id Array), TetId and FaceIndex (the tetrahedron and face each belongs
+        to), and the input's point arrays on the input's vertices.
       </Documentation>
 
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Convergence History" index="1"/>
+      <OutputPort name="Boundary" index="2"/>
 
       <InputProperty name="Input"
                      port_index="0"
@@ -40,6 +44,10 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="boundary_id_array"
+                          attribute_type="cell"
+                          number_of_components="1"
+                          optional="1"/>
         <Documentation>
           The domain boundary: a closed, manifold, non self-intersecting
           triangle surface (polygons are triangulated, coincident points
@@ -377,7 +385,32 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="BoundaryIdArray"
+                            label="Boundary Id Array"
+                            command="SetBoundaryIdArray"
+                            number_of_elements="1"
+                            default_values="None">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars"
+                         input_domain_name="boundary_id_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          An input cell array of whole numbers from 1 up (patch or surface
+          ids) that tags the boundary: each face of the Boundary output gets
+          the value of the input triangle it is (with Remesh Boundary, of the
+          closest input triangle) as its BoundaryId, which the FEM file
+          formats write as physical surfaces, surface sets or side sets.
+          None: with Remesh Boundary the faces between sharp edges are
+          numbered from 1, else every face is 1.
+        </Documentation>
+      </StringVectorProperty>
+
       <PropertyGroup label="Boundary">
+        <Property name="BoundaryIdArray"/>
         <Property name="RemeshBoundary"/>
         <Property name="NumberOfSurfacePoints"/>
         <Property name="FeatureAngle"/>

@@ -1,6 +1,8 @@
 add_executable(odtmesh odtmesh.cxx)
 target_link_libraries(odtmesh PRIVATE
   ODT::FiltersODT
+  ODT::IOODT
+  odtcore
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // odtmesh: fills a closed surface with an Optimal Delaunay tetrahedral mesh
-// (vtkODTMesher), writes it as .vtu and prints a quality summary.
+// (vtkODTMesher), writes it in the format of the output's extension
+// (vtkODTMeshWriter: .vtu, .vtk, .msh, .inp, .mesh, .e/.exo) and prints a
+// quality summary.
 
+#include "vtkODTMeshWriter.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
@@ -18,6 +21,7 @@
 #include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -25,10 +29,8 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -43,14 +45,20 @@
 
 #include <unistd.h>
 
+#include "odtSafeFile.h"
+
 namespace
 {
 const char* const Usage =
-  "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
+  "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
   "       odtmesh --help\n"
   "\n"
   "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-  "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu.\n"
+  "tetrahedra by Optimal Delaunay Triangulation and writes the mesh in the\n"
+  "format of OUT's extension: .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh\n"
+  "4.1), .inp (Abaqus), .mesh (Medit), .e or .exo (Exodus II). The .msh, .inp,\n"
+  ".mesh and .exo files carry the boundary tags (--boundary-id-array) and the\n"
+  "volume groups (RegionId).\n"
   "\n"
   "options:\n"
   "  --density GRID.vti     density grid; the mesh is finer where it is high\n"
@@ -86,8 +94,12 @@ const char* const Usage =
   "                         matched to --points)\n"
   "  --feature-angle DEG    with --remesh-boundary: sharp-edge angle (default 60)\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
+  "  --boundary-id-array NAME  cell array of SURFACE (whole numbers from 1) that\n"
+  "                         tags the boundary faces (default: the remeshed\n"
+  "                         boundary's patches, else 1)\n"
+  "  --msh22                write .msh files as Gmsh 2.2 instead of 4.1\n"
   "  --history FILE.csv     write the convergence history (one row per iteration)\n"
-  "  -o OUT.vtu             output file (required)\n"
+  "  -o OUT                 output file (required), format from its extension\n"
   "  -h, --help             show this help\n"
   "\n"
   "Exit status: 0 on success, 1 on a meshing or I/O error, 2 on a usage error.\n";
@@ -261,38 +273,28 @@ vtkDataArray* RequiredArray(vtkFieldData* data, const char* name)
   return array;
 }
 
-// Faces used by exactly one tetrahedron: the boundary triangles of the mesh.
-// A sorted vector, not a map: a million tets would make four million nodes.
-vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
+// Refuses output paths that would overwrite an input, or each other: the
+// overwritten file would be lost and the exit status 0.
+void CheckNoCollision(const std::string& surface, const std::string& density, const std::string& out,
+  const std::string& history)
 {
-  std::vector<std::array<vtkIdType, 3>> faces;
-  faces.reserve(4 * mesh->GetNumberOfCells());
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* p;
-    mesh->GetCellPoints(c, n, p);
-    for (int k = 0; k < 4; ++k)
-    {
-      faces.push_back({ p[(k + 1) % 4], p[(k + 2) % 4], p[(k + 3) % 4] });
-      std::sort(faces.back().begin(), faces.back().end());
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  vtkIdType count = 0;
-  for (size_t i = 0, j = 0; i < faces.size(); i = j)
-  {
-    for (j = i + 1; j < faces.size() && faces[j] == faces[i]; ++j)
-    {
-    }
-    count += j == i + 1;
-  }
-  return count;
+  const auto same = [](const std::string& a, const std::string& b) { return !a.empty() && !b.empty() && odt::SameFile(a, b); };
+  if (same(out, surface))
+    Fail("-o '" + out + "' is the input surface: refusing to overwrite it", 2);
+  if (same(out, density))
+    Fail("-o '" + out + "' is the density grid: refusing to overwrite it", 2);
+  if (same(history, out))
+    Fail("--history '" + history + "' is also the -o file: give two different files", 2);
+  if (same(history, surface))
+    Fail("--history '" + history + "' is the input surface: refusing to overwrite it", 2);
+  if (same(history, density))
+    Fail("--history '" + history + "' is the density grid: refusing to overwrite it", 2);
 }
 
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
-  std::string surfacePath, densityPath, densityArray, outPath, historyPath;
+  std::string surfacePath, densityPath, densityArray, outPath, historyPath, boundaryIdArray;
+  bool msh22 = false;
   bool surfacePointsGiven = false, featureAngleGiven = false;
   vtkNew<vtkODTMesher> mesher;
   vtkNew<vtkODTSizingField> sizing;
@@ -302,7 +304,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   {
     const std::string arg = argv[i];
     const bool takesPath = arg == "-o" || arg == "--density" || arg == "--density-array" || arg == "--history" ||
-      arg == "--optimizer";
+      arg == "--optimizer" || arg == "--boundary-id-array";
     const bool sizingNumber = arg == "--sizing-dimensions" || arg == "--gradation" || arg == "--feature-scale" ||
       arg == "--min-size" || arg == "--max-size" || arg == "--min-pole-angle";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
@@ -321,6 +323,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       mesher->RemeshBoundaryOn();
     else if (arg == "--auto-density")
       autoDensity = true;
+    else if (arg == "--msh22")
+      msh22 = true;
     else if (takesPath || takesNumber)
     {
       // "-o --points 5" forgot the file name, but "--points -3" is a bad number.
@@ -337,6 +341,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
         densityArray = value;
       else if (arg == "--history")
         historyPath = value;
+      else if (arg == "--boundary-id-array")
+        boundaryIdArray = value;
       else if (arg == "--optimizer")
       {
         const std::string name = value;
@@ -413,7 +419,15 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   if (surfacePath.empty())
     Fail("no input surface given (see odtmesh --help)", 2);
   if (outPath.empty())
-    Fail("no output file given: use -o OUT.vtu", 2);
+    Fail("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)", 2);
+  const int format = vtkODTMeshWriter::FormatFromFileName(outPath.c_str());
+  if (format < 0)
+    Fail("-o '" + outPath + "': unknown mesh format '" + std::filesystem::path(outPath).extension().string() +
+        "' (expected " + vtkODTMeshWriter::GetKnownExtensions() + ")",
+      2);
+  if (msh22 && format != vtkODTMeshWriter::GMSH)
+    Fail("--msh22 needs a .msh output file", 2);
+  CheckNoCollision(surfacePath, densityPath, outPath, historyPath);
   if (!densityArray.empty() && densityPath.empty())
     Fail("--density-array needs --density", 2);
   if ((surfacePointsGiven || featureAngleGiven) && !mesher->GetRemeshBoundary())
@@ -422,6 +436,9 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     Fail("--auto-density and --density exclude each other: give one density", 2);
   if (!sizingOption.empty() && !autoDensity)
     Fail(sizingOption + " needs --auto-density", 2);
+
+  if (!boundaryIdArray.empty())
+    mesher->SetBoundaryIdArray(boundaryIdArray.c_str());
 
   // Readers run on their own first, so that their errors name the file.
   CheckFile(surfacePath, false);
@@ -480,29 +497,32 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   if (nt == 0)
     Fail("the mesh has no tetrahedra");
 
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  // Through a temporary file and a rename (vtkODTMeshWriter): a full disk
+  // or a failed write leaves no truncated file.
+  vtkNew<vtkODTMeshWriter> writer;
   writer->SetInputData(mesh);
+  vtkPolyData* boundary = vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2));
+  writer->SetInputData(1, boundary);
   writer->SetFileName(outPath.c_str());
-  // Inline binary, never appended: ParaView 5.11 with Debian 12's expat
-  // cannot read appended raw data.
-  writer->SetDataModeToBinary();
-  writer->SetHeaderTypeToUInt64();
-  writer->SetCompressorTypeToZLib();
-  const int written = writer->Write();
-  messages->Check("cannot write '" + outPath + "': ");
-  if (!written)
-    Fail("cannot write '" + outPath + "'");
+  writer->SetGmshVersion22(msh22);
+  if (!writer->Write())
+    Fail(writer->GetLastError()[0] ? writer->GetLastError() : "cannot write '" + outPath + "'");
+  messages->FirstError.clear(); // reported above, with the file's name
 
   if (!historyPath.empty())
   {
     vtkNew<vtkDelimitedTextWriter> csv;
     csv->SetInputConnection(mesher->GetOutputPort(1));
-    csv->SetFileName(historyPath.c_str());
     csv->SetUseStringDelimiter(false);
-    const int ok = csv->Write();
-    messages->Check("cannot write '" + historyPath + "': ");
-    if (!ok)
-      Fail("cannot write '" + historyPath + "'");
+    csv->WriteToOutputStringOn();
+    if (!csv->Write())
+      Fail("cannot write '" + historyPath + "': the CSV writer failed");
+    char* text = csv->RegisterAndGetOutputString();
+    const std::string content = text ? text : "";
+    delete[] text;
+    const std::string error = odt::WriteStringSafely(historyPath, content);
+    if (!error.empty())
+      Fail(error);
   }
 
   // The summary comes from the output arrays: the numbers a user then sees
@@ -536,8 +556,9 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   std::printf("input              %s\n", surfacePath.c_str());
   if (!densityPath.empty())
     std::printf("density            %s (array '%s')\n", densityPath.c_str(), densityArray.c_str());
+  const vtkIdType boundaryFaces = boundary->GetNumberOfCells();
   std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)), mesher->GetRemeshBoundary() ? " (remeshed)" : "");
+    static_cast<long long>(boundaryFaces), mesher->GetRemeshBoundary() ? " (remeshed)" : "");
   if (autoDensity)
   {
     vtkImageData* field = sizing->GetOutput();
@@ -553,8 +574,6 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       value("MinimumSizing"), value("MaximumSizing"), value("MinimumSize"), value("MaximumSize"),
       value("SurfaceSamples"));
   }
-  std::printf("boundary           %lld vertices, %lld triangles\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)));
   std::printf("interior points    %d requested\n", mesher->GetNumberOfInteriorPoints());
   std::printf("output             %lld vertices, %lld tetrahedra", static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(nt));

@@ -8,11 +8,16 @@
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
-set(odt_core_folders Common Mesh Surface Sizing Volume)
+#   IO/       files: the FEM mesh formats (Gmsh, Abaqus, Medit) and writing a
+#             file safely (temporary file, checks, rename)
+set(odt_core_folders Common IO Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
+  IO/odtMeshFormats.cxx
+  IO/odtSafeFile.cxx
+  Mesh/odtBoundaryFaces.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTriangulator.cxx

@@ -1324,9 +1324,11 @@ private:
         }
       }
     }
-    for (const Triangle& t : w.Tris)
+    for (std::size_t i = 0; i < w.Tris.size(); ++i)
     {
+      const Triangle& t = w.Tris[i];
       result.surface.triangles.push_back({ index[t[0]], index[t[1]], index[t[2]] });
+      result.trianglePatch.push_back(w.TriPatch[i]);
     }
   }
 };

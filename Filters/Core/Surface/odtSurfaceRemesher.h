@@ -118,6 +118,9 @@ struct SurfaceRemeshResult
   std::vector<SurfaceVertexKind> kinds; ///< per output vertex
   /// Per output vertex: the input vertex it is (corners), or -1.
   std::vector<int> sourceVertex;
+  /// Per output triangle: the patch (a face between feature curves, numbered
+  /// from 0 in the order found on the input) it lies on; boundary tags.
+  std::vector<int> trianglePatch;
   int featureEdges = 0;  ///< input feature edges found
   int featureCurves = 0; ///< curves they form
   int corners = 0;
