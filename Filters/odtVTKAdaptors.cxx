@@ -16,6 +16,8 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -25,8 +27,7 @@ namespace vtkadaptors
 {
 namespace
 {
-// Internal arrays of ReadSurface's pipeline; never in an output.
-const char* const InputPointIdArray = "odtInputPointId";
+// Internal array of ReadSurface's pipeline; never in an output.
 const char* const InputCellIdArray = "odtInputCellId";
 }
 
@@ -104,25 +105,17 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   surfaceOnly->SetPoints(input->GetPoints());
   surfaceOnly->SetPolys(input->GetPolys());
   surfaceOnly->SetStrips(input->GetStrips());
-  // Ids through the triangulation and the merge: the boundary output maps
-  // its triangles and vertices back to the input's cells and points.
-  // Polygons and strips keep their relative order, after the input's
-  // vertices and lines.
+  // Cell ids through the triangulation and the merge: the boundary output
+  // maps its triangles back to the input's cells. Polygons and strips keep
+  // their relative order, after the input's vertices and lines.
   const vtkIdType firstSurfaceCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  vtkNew<vtkIdTypeArray> pointIds, cellIds;
-  pointIds->SetName(InputPointIdArray);
-  pointIds->SetNumberOfTuples(input->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    pointIds->SetValue(i, i);
-  }
+  vtkNew<vtkIdTypeArray> cellIds;
   cellIds->SetName(InputCellIdArray);
   cellIds->SetNumberOfTuples(surfaceOnly->GetNumberOfCells());
   for (vtkIdType i = 0; i < surfaceOnly->GetNumberOfCells(); ++i)
   {
     cellIds->SetValue(i, firstSurfaceCell + i);
   }
-  surfaceOnly->GetPointData()->AddArray(pointIds);
   surfaceOnly->GetCellData()->AddArray(cellIds);
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(surfaceOnly);
@@ -147,14 +140,24 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   cleaned->GetBounds(surface.bounds);
   surface.userPoints.resize(cleaned->GetNumberOfPoints());
   surface.sourcePoint.resize(cleaned->GetNumberOfPoints());
-  vtkIdTypeArray* keptPoints =
-    vtkIdTypeArray::SafeDownCast(cleaned->GetPointData()->GetArray(InputPointIdArray));
+  // Input point of each cleaned point, from its coordinates: the merge is
+  // exact (tolerance 0) and keeps them bit for bit, while point data through
+  // vtkStaticCleanPolyData becomes float (ids above 2^24 would be rounded).
+  // Coincident input points map to the first of them.
+  std::map<std::array<double, 3>, vtkIdType> firstAt;
+  for (vtkIdType i = input->GetNumberOfPoints() - 1; i >= 0; --i)
+  {
+    std::array<double, 3> p;
+    input->GetPoint(i, p.data());
+    firstAt[p] = i;
+  }
   for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
   {
     double p[3];
     cleaned->GetPoint(i, p);
     surface.userPoints[i] = Vec3(p[0], p[1], p[2]);
-    surface.sourcePoint[i] = keptPoints ? keptPoints->GetValue(i) : -1;
+    const auto found = firstAt.find({ p[0], p[1], p[2] });
+    surface.sourcePoint[i] = found == firstAt.end() ? -1 : found->second;
   }
   surface.normalisation = Normalisation::FromPoints(surface.userPoints);
   surface.unit.points.clear();

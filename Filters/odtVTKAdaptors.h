@@ -74,8 +74,8 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
-  /// Per point of `unit`: the input point it is (coincident points merged
-  /// into it share their first one's id).
+  /// Per point of `unit`: the input point it is (of coincident input points
+  /// merged into it, the first).
   std::vector<vtkIdType> sourcePoint;
   /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
   std::vector<vtkIdType> sourceCell;

@@ -23,6 +23,7 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLUnstructuredGridWriter.h"
+#include "vtk_exodusII.h"
 
 #include "odtBoundaryFaces.h"
 #include "odtMeshFormats.h"
@@ -292,7 +293,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> ExodusInput(vtkUnstructuredGrid* mesh, con
 
   vtkNew<vtkMultiBlockDataSet> elementBlocks, sideSets, nodeSets;
   elementBlocks->SetBlock(0, volume);
-  elementBlocks->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Tetrahedra");
+  elementBlocks->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "");
   const std::vector<int> ids = fem.BoundaryIds();
   for (unsigned int b = 0; b < ids.size(); ++b)
   {
@@ -323,8 +324,10 @@ vtkSmartPointer<vtkMultiBlockDataSet> ExodusInput(vtkUnstructuredGrid* mesh, con
     sides->GetCellData()->AddArray(sourceElement);
     sides->GetCellData()->AddArray(sourceSide);
     sideSets->SetBlock(b, sides);
-    // The writer takes the set's id from the "ID:" in its name.
-    const std::string name = "Boundary" + std::to_string(id) + " ID:" + std::to_string(id);
+    // The writer takes the set's id from the "ID:" in its name; the set is
+    // renamed "Boundary<id>" afterwards (NameExodusSets), a longer name that
+    // overwrites every byte of this one.
+    const std::string name = "ID:" + std::to_string(id);
     sideSets->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), name.c_str());
 
     vtkNew<vtkUnstructuredGrid> nodes;
@@ -348,6 +351,35 @@ vtkSmartPointer<vtkMultiBlockDataSet> ExodusInput(vtkUnstructuredGrid* mesh, con
   root->SetBlock(2, nodeSets);
   root->GetMetaData(2u)->Set(vtkCompositeDataSet::NAME(), "Node Sets");
   return root;
+}
+
+/// vtkExodusIIWriter names a set by its block's name, which must carry the
+/// id ("ID:1"): give the sets and the element blocks the names that FEM
+/// input decks use ("Boundary1", "Region1"). ex_put_name writes the new
+/// name and its terminating zero only, so the new names are longer than
+/// the old ones, leaving no old bytes behind.
+std::string NameExodusSets(const std::string& path, const odt::FemMesh& fem)
+{
+  int computeWordSize = sizeof(double), ioWordSize = 0;
+  float version = 0.0f;
+  const int file = ex_open(path.c_str(), EX_WRITE, &computeWordSize, &ioWordSize, &version);
+  if (file < 0)
+  {
+    return "cannot reopen the Exodus II file to name its sets";
+  }
+  bool ok = true;
+  for (int id : fem.BoundaryIds())
+  {
+    const std::string name = "Boundary" + std::to_string(id);
+    ok = ex_put_name(file, EX_SIDE_SET, id, name.c_str()) >= 0 && ok;
+    ok = ex_put_name(file, EX_NODE_SET, id, name.c_str()) >= 0 && ok;
+  }
+  for (int r : fem.Regions())
+  {
+    ok = ex_put_name(file, EX_ELEM_BLOCK, r, ("Region" + std::to_string(r)).c_str()) >= 0 && ok;
+  }
+  ok = ex_close(file) >= 0 && ok;
+  return ok ? std::string() : std::string("cannot name the sets of the Exodus II file");
 }
 
 const char* FormatName(int format)
@@ -526,7 +558,7 @@ void vtkODTMeshWriter::WriteData()
       {
         return "the Exodus II writer failed";
       }
-      return {};
+      return NameExodusSets(temporary, fem);
     });
   }
   if (!error.empty())

@@ -1,6 +1,7 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherBoundary
   TestODTMesherGlobal
   TestODTMesherGradation
   TestODTMesherSlivers
