@@ -37,6 +37,8 @@
 #include <map>
 #include <sstream>
 
+#include <sys/statvfs.h>
+
 vtkStandardNewMacro(vtkODTMeshWriter);
 
 namespace
@@ -353,33 +355,118 @@ vtkSmartPointer<vtkMultiBlockDataSet> ExodusInput(vtkUnstructuredGrid* mesh, con
   return root;
 }
 
-/// vtkExodusIIWriter names a set by its block's name, which must carry the
-/// id ("ID:1"): give the sets and the element blocks the names that FEM
-/// input decks use ("Boundary1", "Region1"). ex_put_name writes the new
-/// name and its terminating zero only, so the new names are longer than
-/// the old ones, leaving no old bytes behind.
-std::string NameExodusSets(const std::string& path, const odt::FemMesh& fem)
+/// The reason of a failed exodusII call: errno (ENOSPC for a full disk)
+/// when set, the library's own message otherwise.
+std::string ExodusError(const std::string& what)
 {
-  int computeWordSize = sizeof(double), ioWordSize = 0;
-  float version = 0.0f;
-  const int file = ex_open(path.c_str(), EX_WRITE, &computeWordSize, &ioWordSize, &version);
-  if (file < 0)
+  const int error = errno;
+  return what + (error ? std::string(": ") + std::strerror(error) : std::string());
+}
+
+/// netCDF does not always pass a full disk's ENOSPC on: say so when the
+/// filesystem of `path` has no free block left.
+std::string WithDiskFullHint(const std::string& error, const std::string& path)
+{
+  const std::filesystem::path p(path);
+  struct statvfs fs;
+  const std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
+  if (!error.empty() && error.find(std::strerror(ENOSPC)) == std::string::npos &&
+    statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0)
   {
-    return "cannot reopen the Exodus II file to name its sets";
+    return error + " (" + std::strerror(ENOSPC) + ")";
   }
-  bool ok = true;
-  for (int id : fem.BoundaryIds())
+  return error;
+}
+
+/// The coordinates and each block's connectivity read back from an open
+/// Exodus file are `fem`'s (blocks keep the mesh's order of their tets).
+bool SameExodusContent(int file, const odt::FemMesh& fem)
+{
+  const std::size_t np = fem.points.size();
+  std::vector<double> x(np), y(np), z(np);
+  if (ex_get_coord(file, x.data(), y.data(), z.data()) < 0)
   {
-    const std::string name = "Boundary" + std::to_string(id);
-    ok = ex_put_name(file, EX_SIDE_SET, id, name.c_str()) >= 0 && ok;
-    ok = ex_put_name(file, EX_NODE_SET, id, name.c_str()) >= 0 && ok;
+    return false;
+  }
+  for (std::size_t i = 0; i < np; ++i)
+  {
+    if (x[i] != fem.points[i][0] || y[i] != fem.points[i][1] || z[i] != fem.points[i][2])
+    {
+      return false;
+    }
   }
   for (int r : fem.Regions())
   {
-    ok = ex_put_name(file, EX_ELEM_BLOCK, r, ("Region" + std::to_string(r)).c_str()) >= 0 && ok;
+    std::vector<int> expected;
+    for (std::size_t t = 0; t < fem.tets.size(); ++t)
+    {
+      if (fem.RegionOf(t) == r)
+      {
+        for (std::int64_t v : fem.tets[t])
+        {
+          expected.push_back(static_cast<int>(v + 1));
+        }
+      }
+    }
+    std::vector<int> conn(expected.size());
+    if (ex_get_conn(file, EX_ELEM_BLOCK, r, conn.data(), nullptr, nullptr) < 0 || conn != expected)
+    {
+      return false;
+    }
   }
-  ok = ex_close(file) >= 0 && ok;
-  return ok ? std::string() : std::string("cannot name the sets of the Exodus II file");
+  return true;
+}
+
+/**
+ * Checks the file vtkExodusIIWriter wrote (it ignores the exodusII
+ * library's errors, so a full disk leaves a truncated file and success) by
+ * reading back its sizes, coordinates and connectivity, and names its sets
+ * and blocks. vtkExodusIIWriter
+ * names a set by its block's name, which must carry the id ("ID:1"); they
+ * get the names FEM input decks use ("Boundary1", "Region1"). ex_put_name
+ * writes the new name and its terminating zero only, so the new names are
+ * longer than the old ones, leaving no old bytes behind.
+ */
+std::string FinishExodusFile(const std::string& path, const odt::FemMesh& fem)
+{
+  int computeWordSize = sizeof(double), ioWordSize = 0;
+  float version = 0.0f;
+  errno = 0;
+  const int file = ex_open(path.c_str(), EX_WRITE, &computeWordSize, &ioWordSize, &version);
+  if (file < 0)
+  {
+    return ExodusError("the Exodus II file is unreadable after writing");
+  }
+  ex_init_params sizes;
+  std::string error;
+  if (ex_get_init_ext(file, &sizes) < 0 || sizes.num_nodes != static_cast<int64_t>(fem.points.size()) ||
+    sizes.num_elem != static_cast<int64_t>(fem.tets.size()) ||
+    sizes.num_side_sets != static_cast<int64_t>(fem.BoundaryIds().size()) ||
+    !SameExodusContent(file, fem))
+  {
+    error = ExodusError("the Exodus II file is incomplete after writing");
+  }
+  for (int id : fem.BoundaryIds())
+  {
+    const std::string name = "Boundary" + std::to_string(id);
+    if (error.empty() &&
+      (ex_put_name(file, EX_SIDE_SET, id, name.c_str()) < 0 || ex_put_name(file, EX_NODE_SET, id, name.c_str()) < 0))
+    {
+      error = ExodusError("cannot name the sets of the Exodus II file");
+    }
+  }
+  for (int r : fem.Regions())
+  {
+    if (error.empty() && ex_put_name(file, EX_ELEM_BLOCK, r, ("Region" + std::to_string(r)).c_str()) < 0)
+    {
+      error = ExodusError("cannot name the blocks of the Exodus II file");
+    }
+  }
+  if (ex_close(file) < 0 && error.empty())
+  {
+    error = ExodusError("cannot close the Exodus II file");
+  }
+  return error;
 }
 
 const char* FormatName(int format)
@@ -556,9 +643,9 @@ void vtkODTMeshWriter::WriteData()
       writer->WriteAllTimeStepsOff();
       if (!writer->Write())
       {
-        return "the Exodus II writer failed";
+        return WithDiskFullHint("the Exodus II writer failed", temporary);
       }
-      return NameExodusSets(temporary, fem);
+      return WithDiskFullHint(FinishExodusFile(temporary, fem), temporary);
     });
   }
   if (!error.empty())

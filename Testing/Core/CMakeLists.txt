@@ -2,6 +2,7 @@
 set(core_tests
   TestGlobalODT
   TestLocalODT
+  TestMeshFormats
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

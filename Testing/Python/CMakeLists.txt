@@ -45,3 +45,22 @@ add_test(NAME cli.odtmesh
           --pvpython ${PVPYTHON_EXECUTABLE}
           --tmp ${odt_tmp_root}/cli.odtmesh)
 set_tests_properties(cli.odtmesh PROPERTIES TIMEOUT 300)
+
+# cli.formats: every output format read back by meshio (Debian's, and the
+# current PyPI release in a venv made on first use), Gmsh, VTK's readers,
+# with the boundary tags and volume groups.
+add_test(NAME cli.formats
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_formats.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.formats
+          --venv ${odt_tmp_root}/meshio-venv)
+set_tests_properties(cli.formats PROPERTIES TIMEOUT 900)
+
+# cli.write_safety: no lost or truncated file (collisions, full disk).
+add_test(NAME cli.write_safety
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_write_safety.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.write_safety)
+set_tests_properties(cli.write_safety PROPERTIES TIMEOUT 300)

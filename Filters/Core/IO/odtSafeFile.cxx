@@ -57,13 +57,26 @@ std::string Sync(const std::string& path)
 
 } // namespace
 
-std::string WriteFileSafely(const std::string& path, const std::function<std::string(const std::string&)>& write)
+std::string WriteFileSafely(const std::string& requested, const std::function<std::string(const std::string&)>& write)
 {
   std::string error;
+  struct stat target;
+  const bool exists = stat(requested.c_str(), &target) == 0;
+  if (exists && !S_ISREG(target.st_mode))
+  {
+    // A device, FIFO or terminal (/dev/stdout, a pipe): written in place,
+    // since renaming over it would replace the device with a file.
+    error = write(requested);
+    return error.empty() ? error : "cannot write '" + requested + "': " + error;
+  }
+  // Through a symbolic link: the new file replaces the file it points to,
+  // not the link.
+  std::error_code ec;
+  const std::string path = exists ? std::filesystem::canonical(requested, ec).string() : requested;
   const std::string temporary = TemporaryName(path, error);
   if (temporary.empty())
   {
-    return "cannot write '" + path + "': " + error;
+    return "cannot write '" + requested + "': " + error;
   }
   error = write(temporary);
   struct stat info;
@@ -77,11 +90,12 @@ std::string WriteFileSafely(const std::string& path, const std::function<std::st
   }
   if (error.empty())
   {
-    // mkstemp's 0600 would survive the rename: give the file the mode a
-    // plain create would have (0666 less the umask).
+    // mkstemp's 0600 would survive the rename: give the file the mode of
+    // the file it replaces, or the one a plain create would have (0666 less
+    // the umask).
     const mode_t mask = umask(0);
     umask(mask);
-    chmod(temporary.c_str(), 0666 & ~mask);
+    chmod(temporary.c_str(), exists ? (target.st_mode & 07777) : (0666 & ~mask));
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
     {
       error = SystemError("cannot rename the finished file to it", errno);
@@ -90,7 +104,7 @@ std::string WriteFileSafely(const std::string& path, const std::function<std::st
   if (!error.empty())
   {
     std::remove(temporary.c_str());
-    return "cannot write '" + path + "': " + error;
+    return "cannot write '" + requested + "': " + error;
   }
   return {};
 }

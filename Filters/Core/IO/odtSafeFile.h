@@ -10,7 +10,10 @@
  * to the disk and checked (stream state, close, fsync: a full disk shows in
  * one of them), and only then renamed over the target. On any failure the
  * temporary file is removed, the target is left as it was, and the reason
- * names the file and the system's error.
+ * names the file and the system's error. The new file gets the mode of the
+ * file it replaces; through a symbolic link, the linked file is replaced.
+ * A target that exists and is not a regular file (a device such as
+ * /dev/stdout, a FIFO) is written in place, with the same checks.
  */
 #ifndef odtSafeFile_h
 #define odtSafeFile_h
