@@ -1,9 +1,8 @@
 paraview_add_plugin(ODTMesh
   VERSION "${PROJECT_VERSION}"
+  # Built and installed by the top-level vtk_module_build: the plugin only
+  # wraps them for the server manager.
   MODULES ODT::FiltersODT ODT::IOODT
-  MODULE_FILES
-    "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
-    "${CMAKE_CURRENT_SOURCE_DIR}/../IO/vtk.module"
   SERVER_MANAGER_XML
     ODTMesher.xml
     ODTSizingField.xml

@@ -11,3 +11,6 @@ target_link_libraries(odtmesh PRIVATE
   VTK::IOLegacy
   VTK::IOPLY
   VTK::IOXML)
+# Installed next to the libraries: bin/odtmesh finds lib/ through its RPATH.
+set_target_properties(odtmesh PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS odtmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

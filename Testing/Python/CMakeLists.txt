@@ -64,3 +64,23 @@ add_test(NAME cli.write_safety
           --data ${odt_data_dir}
           --tmp ${odt_tmp_root}/cli.write_safety)
 set_tests_properties(cli.write_safety PROPERTIES TIMEOUT 300)
+
+# py.module.*: the Python package odtmesh, without the plugin, in Debian's
+# python3 (ParaView's vtkmodules), pvpython and pvbatch.
+if (ODT_WRAP_PYTHON)
+  foreach (interpreter python3 pvpython pvbatch)
+    if (interpreter STREQUAL "python3")
+      set(odt_interpreter ${SYSTEM_PYTHON3})
+    elseif (interpreter STREQUAL "pvpython")
+      set(odt_interpreter ${PVPYTHON_EXECUTABLE})
+    else ()
+      set(odt_interpreter ${PVBATCH_EXECUTABLE})
+    endif ()
+    add_test(NAME py.module.${interpreter}
+      COMMAND ${odt_interpreter} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py
+              --data ${odt_data_dir}
+              --tmp ${odt_tmp_root}/py.module.${interpreter})
+    set_tests_properties(py.module.${interpreter} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${ODT_PYTHON_DESTINATION}")
+  endforeach ()
+endif ()
