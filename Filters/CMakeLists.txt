@@ -5,6 +5,6 @@ set(classes
 
 vtk_module_add_module(ODT::FiltersODT
   CLASSES ${classes}
-  SOURCES odtBoundaryOutput.cxx odtVTKAdaptors.cxx
-  PRIVATE_HEADERS odtBoundaryOutput.h odtVTKAdaptors.h)
+  SOURCES odtBoundaryOutput.cxx odtParallel.cxx odtVTKAdaptors.cxx
+  PRIVATE_HEADERS odtBoundaryOutput.h odtParallel.h odtVTKAdaptors.h)
 vtk_module_link(ODT::FiltersODT PRIVATE odtcore)
