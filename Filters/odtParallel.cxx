@@ -81,7 +81,29 @@ bool RequestImageOnRankZero(vtkInformation* inputInfo)
   }
   inputInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
   inputInfo->Set(SDDP::EXACT_EXTENT(), 1);
+  // One piece: with more, the executive splits UPDATE_EXTENT into the
+  // pieces again for algorithms that produce sub-extents (image readers).
+  inputInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+  inputInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
   return true;
+}
+
+void RequestSurfacePiece(vtkInformation* inputInfo)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (!inputInfo)
+  {
+    return;
+  }
+  const Processes p = CurrentProcesses();
+  inputInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), p.rank);
+  inputInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), p.size);
+  inputInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+int KeepRanksInStep(int status)
+{
+  return CurrentProcesses().size > 1 ? 1 : status;
 }
 
 void UniteBoundsOverRanks(double bounds[6])

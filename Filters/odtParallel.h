@@ -15,7 +15,9 @@
  * - asks for the whole extent of its density grid on rank 0 and for nothing
  *   on the other ranks (RequestImageOnRankZero, from RequestUpdateExtent),
  * - computes on rank 0 and leaves the other ranks' outputs empty, without an
- *   error or a warning.
+ *   error or a warning;
+ * - asks each rank for its own piece of the surface (RequestSurfacePiece),
+ *   and keeps the ranks in step after an error (KeepRanksInStep).
  * Without MPI (or with one process) every function is a no-op.
  */
 #ifndef odtParallel_h
@@ -53,6 +55,22 @@ vtkSmartPointer<vtkPolyData> GatherPolyDataToRankZero(vtkPolyData* piece);
  * the input has no whole extent (nothing is changed).
  */
 bool RequestImageOnRankZero(vtkInformation* inputInfo);
+
+/**
+ * For a surface input's information (in RequestUpdateExtent): piece `rank`
+ * of `size`, no ghost cells, whatever downstream asked for (a density
+ * request of one piece must not give every rank the whole surface, which
+ * the gather would then duplicate).
+ */
+void RequestSurfacePiece(vtkInformation* inputInfo);
+
+/**
+ * The status a request returns: `status` without MPI; under MPI always 1,
+ * the error (already reported) leaving empty outputs. A request that fails
+ * on rank 0 stops the pipeline there while the other ranks go on into the
+ * next filter's gather, which then waits for rank 0 forever.
+ */
+int KeepRanksInStep(int status);
 
 /**
  * Bounds (xmin, xmax, ...) united over all ranks, so that every rank derives

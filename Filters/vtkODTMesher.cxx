@@ -245,6 +245,8 @@ int vtkODTMesher::RequestUpdateExtent(
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
   // The whole density grid, on the rank that meshes (odtParallel.h).
   odt::vtkadaptors::RequestImageOnRankZero(inputVector[1]->GetInformationObject(0));
+  // Each rank's own piece of the surface, gathered in RequestData.
+  odt::vtkadaptors::RequestSurfacePiece(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
@@ -379,6 +381,12 @@ int vtkODTMesher::RequestData(
                                     "have BoundaryId 1.");
   }
   return 1;
+}
+
+vtkTypeBool vtkODTMesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)

@@ -107,6 +107,11 @@ public:
   vtkTypeMacro(vtkODTMesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
+
   ///@{
   /**
    * Number of interior (free) points sampled inside the surface with

@@ -17,6 +17,7 @@
 
 #include "odtSizingField.h"
 #include "odtSurfaceCheck.h"
+#include "odtParallel.h"
 #include "odtVTKAdaptors.h"
 
 #include <algorithm>
@@ -102,10 +103,16 @@ int vtkODTSizingField::RequestInformation(
       upstream->Update(port);
     }
     vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+    double bounds[6] = { 1, -1, 1, -1, 1, -1 };
     if (input && input->GetNumberOfPoints() > 0)
     {
-      double bounds[6];
       input->GetBounds(bounds);
+    }
+    // Under MPI each rank has a piece: every rank must announce the extent
+    // of the whole surface's grid (odtParallel.h).
+    odt::vtkadaptors::UniteBoundsOverRanks(bounds);
+    if (bounds[0] <= bounds[1])
+    {
       const odt::UniformGrid grid = MakeGrid(bounds, this->Margin, this->SampleSpacing, this->Dimensions);
       for (int a = 0; a < 3; ++a)
       {
@@ -136,6 +143,16 @@ int vtkODTSizingField::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
+  // Under MPI rank 0 computes the whole grid from the whole surface; the
+  // others stay empty.
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+    output->SetExtent(const_cast<int*>(empty));
+    return 1;
+  }
+  input = whole;
 
   // --- Parameters ----------------------------------------------------------
   odt::SizingFieldParameters parameters;
@@ -275,6 +292,21 @@ int vtkODTSizingField::RequestData(
   addField("MinimumSizing", smallest);
   addField("MaximumSizing", biggest);
   this->UpdateProgress(1.0);
+  return 1;
+}
+
+vtkTypeBool vtkODTSizingField::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
+}
+
+int vtkODTSizingField::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  // Each rank's own piece of the surface, gathered in RequestData.
+  odt::vtkadaptors::RequestSurfacePiece(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 

@@ -78,6 +78,11 @@ public:
   vtkTypeMacro(vtkODTSizingField, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
+
   ///@{
   /**
    * Near the surface μ = lfs/FeatureScale: about 2·FeatureScale elements
@@ -180,6 +185,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double FeatureScale = 1.0;

@@ -19,6 +19,7 @@
 
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
+#include "odtParallel.h"
 #include "odtVTKAdaptors.h"
 
 #include <memory>
@@ -63,6 +64,17 @@ int vtkODTSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* in
   return 0;
 }
 
+int vtkODTSurfaceRemesher::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  // The whole density grid, on the rank that remeshes (odtParallel.h).
+  odt::vtkadaptors::RequestImageOnRankZero(inputVector[1]->GetInformationObject(0));
+  // Each rank's own piece of the surface, gathered in RequestData.
+  odt::vtkadaptors::RequestSurfacePiece(inputVector[0]->GetInformationObject(0));
+  return 1;
+}
+
 int vtkODTSurfaceRemesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -70,6 +82,13 @@ int vtkODTSurfaceRemesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  // Under MPI rank 0 remeshes the whole surface; the others stay empty.
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    return 1;
+  }
+  input = whole;
 
   odt::vtkadaptors::InputSurface surface;
   std::string problem;
@@ -186,6 +205,12 @@ int vtkODTSurfaceRemesher::RequestData(
   AddFieldValue(output, "Corners", result.corners);
   AddFieldValue(output, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
   return 1;
+}
+
+vtkTypeBool vtkODTSurfaceRemesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)

@@ -54,6 +54,11 @@ public:
   vtkTypeMacro(vtkODTSurfaceRemesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
+
   ///@{
   /**
    * Number of output vertices wanted (met within a few percent). Ignored
@@ -117,6 +122,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfSurfacePoints = 2000;
   double TargetEdgeLength = 0.0;

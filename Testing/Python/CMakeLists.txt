@@ -84,3 +84,18 @@ if (ODT_WRAP_PYTHON)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${ODT_PYTHON_DESTINATION}")
   endforeach ()
 endif ()
+
+# pv.mpi: the filters under `mpiexec -n 2 pvbatch --mpi` against a serial
+# pvbatch run (Debian's OpenMPI; as root with --allow-run-as-root).
+find_program(MPIEXEC_PROGRAM mpiexec)
+if (MPIEXEC_PROGRAM)
+  add_test(NAME pv.mpi
+    COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py
+            --mpiexec ${MPIEXEC_PROGRAM}
+            --pvbatch ${PVBATCH_EXECUTABLE}
+            --plugin $<TARGET_FILE:ODTMesh>
+            --data ${odt_data_dir}
+            --tmp ${odt_tmp_root}/pv.mpi)
+  # Two ranks on a 2-core machine: the suite runs it alone.
+  set_tests_properties(pv.mpi PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+endif ()
