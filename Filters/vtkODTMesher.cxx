@@ -125,12 +125,18 @@ void WriteHistory(
   const double gradientUnit = std::pow(normalisation.scale, odt::GradientLengthPower);
   std::vector<odt::vtkadaptors::HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} },
     { "Energy", false, {} }, { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} },
-    { "Accepted", true, {} }, { "Seconds", false, {} } };
+    { "Accepted", true, {} }, { "Seconds", false, {} }, { "RelativeEnergy", false, {} },
+    { "RelativeGradientNorm", false, {} } };
+  // E/E0 and |grad E|/|grad E0| against the first row: unit-free, on one
+  // chart axis (a log axis shows the gradient's decades).
+  const double e0 = mesher.history.empty() ? 0.0 : mesher.history.front().energy;
+  const double g0 = mesher.history.empty() ? 0.0 : mesher.history.front().gradientNorm;
   for (const odt::IterationRecord& record : mesher.history)
   {
     const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
       record.energy * energyUnit, record.gradientNorm * gradientUnit,
-      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds };
+      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds,
+      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0 };
     for (std::size_t c = 0; c < columns.size(); ++c)
     {
       columns[c].values.push_back(row[c]);

@@ -37,7 +37,9 @@
  *   `ConnectivityChanges` (vertices whose 1-ring changed since the previous
  *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
  *   rounds), `Seconds` (elapsed since the start; the only column that is not
- *   reproducible run to run).
+ *   reproducible run to run), `RelativeEnergy` (Energy / the first row's)
+ *   and `RelativeGradientNorm` (GradientNorm / the first row's): unit-free,
+ *   1 at the start.
  * - output 2: vtkPolyData, the boundary of the mesh: its boundary triangles
  *   (faces of exactly one tetrahedron), outward, on the first points of
  *   output 0 (a boundary vertex has the same id in both), with cell arrays

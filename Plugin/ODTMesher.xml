@@ -23,8 +23,9 @@
         cell array marks the tets below the sliver angle bound. With Remesh
         Boundary the input surface is first remeshed (as by the ODT Surface
         Remesher) and the remeshed triangles are the boundary. The second
-        output is the convergence history (one row per iteration), shown in a
-        Line Chart View. The third output, Boundary, holds the boundary
+        output is the convergence history (one row per iteration, with the
+        unit-free RelativeEnergy E/E0 and RelativeGradientNorm |grad E|/|grad E0|
+        columns), shown in a Line Chart View. The third output, Boundary, holds the boundary
         triangles of the mesh with BoundaryId (the boundary tag, see Boundary
         Id Array), TetId and FaceIndex (the tetrahedron and face each belongs
         to), and the input's point arrays on the input's vertices.

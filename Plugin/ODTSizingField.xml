@@ -173,6 +173,8 @@
 
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
+        <!-- A slice through the field, not the bounding-box outline. -->
+        <RepresentationType view="RenderView" type="Slice"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -4,6 +4,7 @@ set(vtk_tests
   TestODTMesherBoundary
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherProgress
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTSizingField

@@ -99,3 +99,10 @@ if (MPIEXEC_PROGRAM)
   # Two ranks on a 2-core machine: the suite runs it alone.
   set_tests_properties(pv.mpi PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif ()
+
+# pv.display_defaults: the sizing field as a slice, the history's relative columns.
+add_test(NAME pv.display_defaults
+  COMMAND ${PVBATCH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_display_defaults.py
+          --plugin $<TARGET_FILE:ODTMesh>
+          --data ${odt_data_dir})
+set_tests_properties(pv.display_defaults PROPERTIES TIMEOUT 300)

@@ -214,12 +214,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
 bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
 {
   MesherResult& result = state.Result;
-  double planned = 0.0;
-  for (const auto& stage : stages)
-  {
-    planned += std::max(1, stage->PlannedIterations());
-  }
-  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  // Each stage gets the part of what is left of the bar that its planned
+  // iterations are of all the remaining stages': a stage that ends early
+  // (converged) hands its unused part on instead of making the bar jump.
+  const double end = 1.0 - FinalisationShare;
   double start = InitialisationShare;
   StageOutcome outcome;
   bool frozen = false;
@@ -231,12 +229,17 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
       state.FreezeMesh();
       frozen = true;
     }
-    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    double remaining = 0.0;
+    for (size_t j = i; j < stages.size(); ++j)
+    {
+      remaining += std::max(1, stages[j]->PlannedIterations());
+    }
+    const double share = (end - start) * std::max(1, stage.PlannedIterations()) / remaining;
     state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
-    start += share;
     const double stageStart = state.Elapsed();
     const StageOutcome previous = outcome;
     outcome = stage.Run(state, previous);
+    start = std::max(start, state.ProgressReached());
     result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
     if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {

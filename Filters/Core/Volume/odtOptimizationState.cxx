@@ -95,7 +95,8 @@ void OptimizationState::Progress(double done)
   if (this->Visit)
   {
     const double fraction = std::clamp(done / this->StagePlanned, 0.0, 1.0);
-    this->Visit->OnProgress(this->StageStart + this->StageShare * fraction, this->StageName);
+    this->Reached = this->StageStart + this->StageShare * fraction;
+    this->Visit->OnProgress(this->Reached, this->StageName);
   }
 }
 

@@ -71,6 +71,9 @@ public:
   void BeginStage(const char* name, double start, double share, int plannedIterations);
   /// Progress within the current stage, `done` of its planned iterations.
   void Progress(double done);
+  /// The overall progress last reported (where the next stage starts, so
+  /// that a stage that ends early makes no jump).
+  double ProgressReached() const { return this->Reached; }
 
   /// Appends a history row for the objective's current state (and reports
   /// it to the visitor and the progress bar).
@@ -94,7 +97,7 @@ private:
   Visitor* Visit;
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
   const char* StageName = "";
-  double StageStart = 0.0, StageShare = 1.0;
+  double StageStart = 0.0, StageShare = 1.0, Reached = 0.0;
   int StagePlanned = 1;
   int StageFirstIteration = 0;
   std::vector<std::uint64_t> Rings;

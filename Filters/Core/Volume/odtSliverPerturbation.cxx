@@ -88,12 +88,16 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
     return fixable;
   };
   outcome.slivers = countSlivers(mesh, quality, &outcome.lockedSlivers);
+  const int initialSlivers = outcome.slivers;
 
   for (int round = 0; round < parameters.maxRounds && outcome.slivers > 0; ++round)
   {
     if (visitor)
     {
-      visitor->OnProgress(static_cast<double>(round) / parameters.maxRounds, "sliver perturbation");
+      // The round budget is rarely used up: the slivers removed say more
+      // about how far the stage is.
+      const double removed = 1.0 - static_cast<double>(outcome.slivers) / initialSlivers;
+      visitor->OnProgress(std::max(static_cast<double>(round) / parameters.maxRounds, removed), "sliver perturbation");
     }
     if (visitor && visitor->ShouldAbort())
     {
@@ -390,7 +394,7 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.angleBound = P.sliverAngleBound;
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
-  StageProgress progress(state, this->Rounds);
+  StageProgress progress(state, this->PlannedIterations());
   const SliverOutcome s =
     PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
   MesherResult& result = state.Result;

@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 namespace odt
 {
 
@@ -132,6 +134,11 @@ private:
 };
 
 /// Sliver perturbation (odtSliverPerturbation.h) on the frozen mesh.
+/// Rounds the sliver perturbation usually takes (measured: 1, 16, 3 and 6
+/// on the default runs of Data/cube_coarse, cube, lshape and torus, 15°
+/// bound), for its share of the progress bar; its budget is SliverRounds.
+constexpr int TypicalSliverRounds = 10;
+
 class SliverPerturbationStage : public Stage
 {
 public:
@@ -140,7 +147,9 @@ public:
   {
   }
   const char* Name() const override { return "sliver perturbation"; }
-  int PlannedIterations() const override { return this->Rounds; }
+  /// Its progress share: the rounds it usually takes, not its budget
+  /// (TypicalSliverRounds).
+  int PlannedIterations() const override { return std::min(this->Rounds, TypicalSliverRounds); }
   bool IsMeshStage() const override { return true; }
   StageOutcome Run(OptimizationState& state, const StageOutcome& previous) override;
 
