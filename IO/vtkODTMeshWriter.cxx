@@ -68,6 +68,14 @@ bool WholeNumberAtLeastOne(double v)
   return v >= 1.0 && v <= VTK_INT_MAX && v == std::floor(v);
 }
 
+std::string NotAnId(const char* array, double value, const std::string& where)
+{
+  std::ostringstream m;
+  m << "the " << array << " array has the value " << value << " on " << where
+    << "; ids must be whole numbers from 1 up";
+  return m.str();
+}
+
 /// A copy of `fields` that meshio can read: text arrays become the UTF-8
 /// bytes of their values (joined by newlines). Returns the names of the
 /// arrays dropped (none for field data).
@@ -98,15 +106,14 @@ vtkSmartPointer<vtkFieldData> NumericFieldData(vtkFieldData* fields)
   return copy;
 }
 
-/// A shallow copy of `mesh` that meshio reads: text field arrays as bytes,
-/// text point and cell arrays left out (their names in `dropped`).
-vtkSmartPointer<vtkUnstructuredGrid> MeshioReadableCopy(vtkUnstructuredGrid* mesh, std::string& dropped)
+/// Removes the point and cell arrays of `data` that are not numeric (text
+/// arrays: neither meshio nor Exodus variables can hold them); returns their
+/// names, comma separated.
+std::string RemoveTextArrays(vtkDataSet* data)
 {
-  auto copy = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  copy->ShallowCopy(mesh);
-  copy->SetFieldData(NumericFieldData(mesh->GetFieldData()));
+  std::string dropped;
   for (vtkDataSetAttributes* attributes :
-    { static_cast<vtkDataSetAttributes*>(copy->GetPointData()), static_cast<vtkDataSetAttributes*>(copy->GetCellData()) })
+    { static_cast<vtkDataSetAttributes*>(data->GetPointData()), static_cast<vtkDataSetAttributes*>(data->GetCellData()) })
   {
     for (int i = attributes->GetNumberOfArrays() - 1; i >= 0; --i)
     {
@@ -118,6 +125,17 @@ vtkSmartPointer<vtkUnstructuredGrid> MeshioReadableCopy(vtkUnstructuredGrid* mes
       }
     }
   }
+  return dropped;
+}
+
+/// A shallow copy of `mesh` that meshio reads: text field arrays as bytes,
+/// text point and cell arrays left out (their names in `dropped`).
+vtkSmartPointer<vtkUnstructuredGrid> MeshioReadableCopy(vtkUnstructuredGrid* mesh, std::string& dropped)
+{
+  auto copy = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  copy->ShallowCopy(mesh);
+  copy->SetFieldData(NumericFieldData(mesh->GetFieldData()));
+  dropped = RemoveTextArrays(copy);
   return copy;
 }
 
@@ -185,10 +203,7 @@ std::string ToFemMesh(vtkUnstructuredGrid* mesh, vtkPolyData* boundary, odt::Fem
       const double v = regions->GetComponent(c, 0);
       if (!WholeNumberAtLeastOne(v))
       {
-        std::ostringstream m;
-        m << "the RegionId array has the value " << v << " on cell " << c
-          << "; region ids must be whole numbers from 1 up";
-        return m.str();
+        return NotAnId("RegionId", v, "cell " + std::to_string(c));
       }
       fem.regionIds[c] = static_cast<int>(v);
     }
@@ -213,10 +228,7 @@ std::string ToFemMesh(vtkUnstructuredGrid* mesh, vtkPolyData* boundary, odt::Fem
       const double id = ids->GetComponent(i, 0);
       if (!WholeNumberAtLeastOne(id))
       {
-        std::ostringstream m;
-        m << "the BoundaryId array has the value " << id << " on boundary face " << i
-          << "; boundary ids must be whole numbers from 1 up";
-        return m.str();
+        return NotAnId("BoundaryId", id, "boundary face " + std::to_string(i));
       }
       f.id = static_cast<int>(id);
       vtkIdType n;
@@ -280,18 +292,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> ExodusInput(vtkUnstructuredGrid* mesh, con
   volume->GetCellData()->AddArray(blockIds);
   volume->GetCellData()->AddArray(elementIds);
   volume->GetPointData()->AddArray(nodeIds);
-  // Text arrays are not Exodus variables.
-  for (vtkDataSetAttributes* attributes :
-    { static_cast<vtkDataSetAttributes*>(volume->GetPointData()), static_cast<vtkDataSetAttributes*>(volume->GetCellData()) })
-  {
-    for (int i = attributes->GetNumberOfArrays() - 1; i >= 0; --i)
-    {
-      if (!vtkDataArray::SafeDownCast(attributes->GetAbstractArray(i)))
-      {
-        attributes->RemoveArray(i);
-      }
-    }
-  }
+  RemoveTextArrays(volume); // not Exodus variables
 
   vtkNew<vtkMultiBlockDataSet> elementBlocks, sideSets, nodeSets;
   elementBlocks->SetBlock(0, volume);

@@ -121,11 +121,12 @@ int main(int argc, char* argv[])
   const Output global = Mesh(cube, vtkODTMesher::GLOBAL_ODT, 300);
   bool columns = true;
   for (const char* name :
-    { "Iteration", "Round", "Energy", "GradientNorm", "ConnectivityChanges", "Accepted", "Seconds" })
+    { "Iteration", "Round", "Energy", "GradientNorm", "ConnectivityChanges", "Accepted", "Seconds", "RelativeEnergy",
+      "RelativeGradientNorm" })
   {
     columns = columns && global.history->GetColumnByName(name) != nullptr;
   }
-  Check(columns && global.history->GetNumberOfColumns() == 7, "the history has the 7 documented columns");
+  Check(columns && global.history->GetNumberOfColumns() == 9, "the history has the 9 documented columns");
   const vtkIdType rows = global.history->GetNumberOfRows();
   Check(rows > 1 && Column(global.history, "Round", rows - 1) == 7, "the final L-BFGS rows have Round = rounds + 1");
 

@@ -26,17 +26,8 @@ import time
 
 import numpy as np
 
-failures = []
-
-
-def check(ok, what, detail=""):
-    line = "[%s] %s" % ("PASS" if ok else "FAIL", what)
-    if detail:
-        line += " (%s)" % detail
-    print(line, flush=True)
-    if not ok:
-        failures.append(what)
-    return ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from odt_check import check, failures  # noqa: E402
 
 
 GUI_SCRIPT = r'''

@@ -33,26 +33,8 @@ from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
 
 VTK_TETRA = 10
-failures = []
-
-
-def check(ok, what, detail=""):
-    line = "[%s] %s" % ("PASS" if ok else "FAIL", what)
-    if detail:
-        line += " (%s)" % detail
-    print(line, flush=True)
-    if not ok:
-        failures.append(what)
-    return ok
-
-
-def run(cmd, timeout=120):
-    print("$ " + " ".join(cmd), flush=True)
-    start = time.monotonic()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
-                       universal_newlines=True)
-    print("  exit %d in %.2f s" % (p.returncode, time.monotonic() - start), flush=True)
-    return p
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from odt_check import check, failures, run  # noqa: E402
 
 
 # ---------------------------------------------------------------- helpers
@@ -102,6 +84,9 @@ def field_value(mesh, name):
     a = mesh.GetFieldData().GetAbstractArray(name)
     if a is None or a.GetNumberOfTuples() == 0:
         return None
+    if a.GetDataTypeAsString() == "unsigned char" and a.GetNumberOfTuples() > 1:
+        # Text fields are written as their UTF-8 bytes (meshio cannot read text arrays).
+        return bytes(int(a.GetTuple1(i)) for i in range(a.GetNumberOfTuples())).decode()
     return a.GetTuple1(0) if hasattr(a, "GetTuple1") else a.GetValue(0)
 
 

@@ -29,29 +29,9 @@ VTK_TETRA = 10
 CUBE_COARSE_POINTS = 218  # Data/README.md
 CUBE_VOLUME = 8.0
 
-failures = []
-
-
-def check(ok, what, detail=""):
-    status = "PASS" if ok else "FAIL"
-    line = "[%s] %s" % (status, what)
-    if detail:
-        line += " (%s)" % detail
-    print(line, flush=True)
-    if not ok:
-        failures.append(what)
-    return ok
-
-
-def summary():
-    """Prints the failed checks (or that all passed); the exit status."""
-    if failures:
-        print("%d check(s) FAILED:" % len(failures))
-        for f in failures:
-            print("  - " + f)
-        return 1
-    print("all checks passed")
-    return 0
+# The shared check helpers (re-exported for test_remesher.py).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from odt_check import check, failures, summary  # noqa: E402,F401
 
 
 def parse_args():

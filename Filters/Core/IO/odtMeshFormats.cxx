@@ -39,6 +39,22 @@ std::string BoundaryName(int id)
   return "Boundary" + std::to_string(id);
 }
 
+/// The physical groups of both Gmsh versions: a surface per boundary id, a
+/// volume per region.
+void WritePhysicalNames(std::ostream& out, const std::vector<int>& ids, const std::vector<int>& regions)
+{
+  out << "$PhysicalNames\n" << ids.size() + regions.size() << "\n";
+  for (int id : ids)
+  {
+    out << "2 " << id << " \"" << BoundaryName(id) << "\"\n";
+  }
+  for (int r : regions)
+  {
+    out << "3 " << r << " \"" << RegionName(r) << "\"\n";
+  }
+  out << "$EndPhysicalNames\n";
+}
+
 /// The Gmsh entity each node is classified on: the smallest boundary id of
 /// its faces for a boundary node (dimension 2), else the smallest region of
 /// its tetrahedra (dimension 3).
@@ -132,16 +148,7 @@ void WriteGmsh41(std::ostream& out, const FemMesh& mesh)
     }
   }
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  out << "$PhysicalNames\n" << ids.size() + regions.size() << "\n";
-  for (int id : ids)
-  {
-    out << "2 " << id << " \"" << BoundaryName(id) << "\"\n";
-  }
-  for (int r : regions)
-  {
-    out << "3 " << r << " \"" << RegionName(r) << "\"\n";
-  }
-  out << "$EndPhysicalNames\n";
+  WritePhysicalNames(out, ids, regions);
   out << "$Entities\n0 0 " << ids.size() << " " << regions.size() << "\n";
   for (int id : ids)
   {
@@ -227,16 +234,7 @@ void WriteGmsh22(std::ostream& out, const FemMesh& mesh)
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tets.size());
   const std::int64_t nf = static_cast<std::int64_t>(mesh.boundary.size());
   out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
-  out << "$PhysicalNames\n" << ids.size() + regions.size() << "\n";
-  for (int id : ids)
-  {
-    out << "2 " << id << " \"" << BoundaryName(id) << "\"\n";
-  }
-  for (int r : regions)
-  {
-    out << "3 " << r << " \"" << RegionName(r) << "\"\n";
-  }
-  out << "$EndPhysicalNames\n";
+  WritePhysicalNames(out, ids, regions);
   out << "$Nodes\n" << mesh.points.size() << "\n";
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
   {
