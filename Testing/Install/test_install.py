@@ -23,7 +23,7 @@ import shutil
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-from odt_check import check, run, summary  # noqa: E402
+from odt_test_support import check, run, summary  # noqa: E402
 
 
 def ldd_lines(path, name):

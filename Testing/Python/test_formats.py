@@ -91,7 +91,7 @@ from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLPolyDataWriter,  # 
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader  # noqa: E402
 from vtkmodules.vtkIOExodus import vtkExodusIIReader  # noqa: E402
 
-from odt_check import check, run, summary  # noqa: E402
+from odt_test_support import check, run, summary  # noqa: E402
 
 
 def cube_face(v):

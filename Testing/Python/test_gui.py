@@ -27,7 +27,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from odt_check import check, failures  # noqa: E402
+from odt_test_support import check, failures, summary  # noqa: E402
 
 
 GUI_SCRIPT = r'''
@@ -203,11 +203,7 @@ def main():
                   "%.1f%% differ" % (100 * fraction))
             check(colours > 50, "the PNG shows a colour map (> 50 distinct colours)", "%d colours" % colours)
 
-    if failures:
-        print("%d check(s) FAILED" % len(failures))
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":

@@ -32,7 +32,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from odt_check import check, run, summary  # noqa: E402
+from odt_test_support import check, run, summary  # noqa: E402
 
 IDENTICAL = ["mesher.vtu", "mesher_boundary.vtp", "remesher.vtp", "sizing.vti", "sized_mesher.vtu"]
 

@@ -34,7 +34,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
 
 VTK_TETRA = 10
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from odt_check import check, failures, run  # noqa: E402
+from odt_test_support import check, run, summary  # noqa: E402
 
 
 # ---------------------------------------------------------------- helpers
@@ -461,13 +461,7 @@ def main():
     else:
         check(False, "pvpython read-back (skipped: no .vtu from the uniform run)")
 
-    if failures:
-        print("%d check(s) FAILED:" % len(failures))
-        for f in failures:
-            print("  - " + f)
-        return 1
-    print("all checks passed")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":

@@ -29,9 +29,8 @@ VTK_TETRA = 10
 CUBE_COARSE_POINTS = 218  # Data/README.md
 CUBE_VOLUME = 8.0
 
-# The shared check helpers (re-exported for test_remesher.py).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from odt_check import check, failures, summary  # noqa: E402,F401
+from odt_test_support import check, failures, summary  # noqa: E402,F401
 
 
 def parse_args():
@@ -448,7 +447,7 @@ def main():
         check(False, "the plugin loads", repr(e))
         return 1
     check("ODTMesher" in globals(), "the plugin defines ODTMesher in paraview.simple")
-    if failures:
+    if failures():
         return 1
 
     reader = XMLPolyDataReader(FileName=[os.path.join(args.data, "cube_coarse.vtp")])

@@ -21,7 +21,7 @@ import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from odt_check import check, summary  # noqa: E402
+from odt_test_support import check, summary  # noqa: E402
 
 
 def main():

@@ -33,7 +33,7 @@ import traceback
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 
-from odt_check import check, run, summary
+from odt_test_support import check, run, summary
 
 FAST = ["--points", "150", "--optimizer", "lbfgs", "--max-iterations", "3", "--no-sliver-perturbation"]
 TMPFS_SIZE = "16k"  # smaller than any mesh below (the smallest, the .msh, is about 50 KB)
