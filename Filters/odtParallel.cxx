@@ -4,6 +4,7 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCommunicator.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -99,6 +100,12 @@ void RequestSurfacePiece(vtkInformation* inputInfo)
   inputInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), p.rank);
   inputInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), p.size);
   inputInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+void RequestSurfaceAndGrid(vtkInformationVector** inputVector)
+{
+  RequestSurfacePiece(inputVector[0]->GetInformationObject(0));
+  RequestImageOnRankZero(inputVector[1]->GetInformationObject(0));
 }
 
 int KeepRanksInStep(int status)

@@ -26,6 +26,7 @@
 #include "vtkSmartPointer.h"
 
 class vtkInformation;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace odt
@@ -63,6 +64,13 @@ bool RequestImageOnRankZero(vtkInformation* inputInfo);
  * the gather would then duplicate).
  */
 void RequestSurfacePiece(vtkInformation* inputInfo);
+
+/**
+ * The requests of a filter with a surface on input port 0 and an optional
+ * density grid on port 1: each rank's own piece of the surface (gathered in
+ * RequestData), the whole grid on rank 0.
+ */
+void RequestSurfaceAndGrid(vtkInformationVector** inputVector);
 
 /**
  * The status a request returns: `status` without MPI; under MPI always 1,

@@ -91,10 +91,7 @@ int vtkODTSurfaceRemesher::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  // The whole density grid, on the rank that remeshes (odtParallel.h).
-  odt::vtkadaptors::RequestImageOnRankZero(inputVector[1]->GetInformationObject(0));
-  // Each rank's own piece of the surface, gathered in RequestData.
-  odt::vtkadaptors::RequestSurfacePiece(inputVector[0]->GetInformationObject(0));
+  odt::vtkadaptors::RequestSurfaceAndGrid(inputVector);
   return 1;
 }
 
