@@ -22,6 +22,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 #include <string>
@@ -80,6 +81,11 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
+  /// Per point of `unit`: the input point it is (of coincident input points
+  /// merged into it, the first).
+  std::vector<vtkIdType> sourcePoint;
+  /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
+  std::vector<vtkIdType> sourceCell;
   Normalisation normalisation;
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };

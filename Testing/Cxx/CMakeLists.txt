@@ -1,8 +1,10 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherBoundary
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherProgress
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTSizingField
