@@ -10,6 +10,8 @@
 #include "vtkIntArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
+#include "vtkCellData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -23,6 +25,8 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +34,11 @@ namespace odt
 {
 namespace vtkadaptors
 {
+namespace
+{
+// Internal array of ReadSurface's pipeline; never in an output.
+const char* const InputCellIdArray = "odtInputCellId";
+}
 
 ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
   double maximum)
@@ -105,6 +114,18 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   surfaceOnly->SetPoints(input->GetPoints());
   surfaceOnly->SetPolys(input->GetPolys());
   surfaceOnly->SetStrips(input->GetStrips());
+  // Cell ids through the triangulation and the merge: the boundary output
+  // maps its triangles back to the input's cells. Polygons and strips keep
+  // their relative order, after the input's vertices and lines.
+  const vtkIdType firstSurfaceCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName(InputCellIdArray);
+  cellIds->SetNumberOfTuples(surfaceOnly->GetNumberOfCells());
+  for (vtkIdType i = 0; i < surfaceOnly->GetNumberOfCells(); ++i)
+  {
+    cellIds->SetValue(i, firstSurfaceCell + i);
+  }
+  surfaceOnly->GetCellData()->AddArray(cellIds);
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(surfaceOnly);
   triangulate->PassVertsOff();
@@ -127,20 +148,37 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   }
   cleaned->GetBounds(surface.bounds);
   surface.userPoints.resize(cleaned->GetNumberOfPoints());
+  surface.sourcePoint.resize(cleaned->GetNumberOfPoints());
+  // Input point of each cleaned point, from its coordinates: the merge is
+  // exact (tolerance 0) and keeps them bit for bit, while point data through
+  // vtkStaticCleanPolyData becomes float (ids above 2^24 would be rounded).
+  // Coincident input points map to the first of them.
+  std::map<std::array<double, 3>, vtkIdType> firstAt;
+  for (vtkIdType i = input->GetNumberOfPoints() - 1; i >= 0; --i)
+  {
+    std::array<double, 3> p;
+    input->GetPoint(i, p.data());
+    firstAt[p] = i;
+  }
   for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
   {
     double p[3];
     cleaned->GetPoint(i, p);
     surface.userPoints[i] = Vec3(p[0], p[1], p[2]);
+    const auto found = firstAt.find({ p[0], p[1], p[2] });
+    surface.sourcePoint[i] = found == firstAt.end() ? -1 : found->second;
   }
   surface.normalisation = Normalisation::FromPoints(surface.userPoints);
   surface.unit.points.clear();
   surface.unit.triangles.clear();
+  surface.sourceCell.clear();
+  vtkIdTypeArray* keptCells = vtkIdTypeArray::SafeDownCast(cleaned->GetCellData()->GetArray(InputCellIdArray));
   surface.unit.points.reserve(surface.userPoints.size());
   for (const Vec3& p : surface.userPoints)
   {
     surface.unit.points.push_back(surface.normalisation.ToUnit(p));
   }
+  // The cleaned output has polygons only: its cell ids are the polygons'.
   auto it = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
@@ -150,6 +188,7 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
     if (n == 3)
     {
       surface.unit.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+      surface.sourceCell.push_back(keptCells ? keptCells->GetValue(it->GetCurrentCellId()) : -1);
     }
   }
   return true;

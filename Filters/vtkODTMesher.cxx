@@ -11,12 +11,15 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "odtBoundaryOutput.h"
 #include "odtConstants.h"
 #include "odtImproveMesh.h"
+#include "odtParallel.h"
 #include "odtPipeline.h"
 #include "odtQuality.h"
 #include "odtVTKAdaptors.h"
@@ -135,18 +138,57 @@ void WriteHistory(
   const double gradientUnit = std::pow(normalisation.scale, odt::GradientLengthPower);
   std::vector<odt::vtkadaptors::HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} },
     { "Energy", false, {} }, { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} },
-    { "Accepted", true, {} }, { "Seconds", false, {} } };
+    { "Accepted", true, {} }, { "Seconds", false, {} }, { "RelativeEnergy", false, {} },
+    { "RelativeGradientNorm", false, {} } };
+  // E/E0 and |grad E|/|grad E0| against the first row: unit-free, on one
+  // chart axis (a log axis shows the gradient's decades).
+  const double e0 = mesher.history.empty() ? 0.0 : mesher.history.front().energy;
+  const double g0 = mesher.history.empty() ? 0.0 : mesher.history.front().gradientNorm;
   for (const odt::IterationRecord& record : mesher.history)
   {
     const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
       record.energy * energyUnit, record.gradientNorm * gradientUnit,
-      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds };
+      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds,
+      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0 };
     for (std::size_t c = 0; c < columns.size(); ++c)
     {
       columns[c].values.push_back(row[c]);
     }
   }
   odt::vtkadaptors::WriteTable(columns, history);
+}
+
+/// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the
+/// number of boundary faces that match no boundary triangle (0 unless broken).
+vtkIdType WriteBoundary(vtkPolyData* input, const odt::vtkadaptors::InputSurface& surface,
+  const std::vector<int>& inputBoundaryIds, const odt::PipelineResult& result, const odt::TetMesh& mesh,
+  vtkUnstructuredGrid* output, vtkPolyData* boundaryOutput)
+{
+  // Tags of the meshed boundary's triangles (odtBoundaryOutput.h): from the
+  // input array (through the remeshing: closest input triangle), else the
+  // remesher's patches, else 1.
+  std::vector<int> triangleIds;
+  if (!inputBoundaryIds.empty())
+  {
+    triangleIds = result.boundaryRemeshed
+      ? odt::vtkadaptors::TransferBoundaryIds(surface.unit, inputBoundaryIds, result.boundary)
+      : inputBoundaryIds;
+  }
+  else if (result.boundaryRemeshed)
+  {
+    for (int patch : result.remeshing.trianglePatch)
+    {
+      triangleIds.push_back(patch + 1);
+    }
+  }
+  std::vector<vtkIdType> inputPoints(result.boundarySource.size(), -1);
+  for (std::size_t i = 0; i < inputPoints.size(); ++i)
+  {
+    const int source = result.boundarySource[i];
+    inputPoints[i] = source >= 0 ? surface.sourcePoint[source] : -1;
+  }
+  return odt::vtkadaptors::BuildBoundaryOutput(mesh, output->GetPoints(), result.boundary.triangles, triangleIds,
+    inputPoints, input->GetPointData(), boundaryOutput);
 }
 
 } // namespace
@@ -187,14 +229,17 @@ odt::MesherParameters vtkODTMesher::GetCoreParameters()
 vtkODTMesher::vtkODTMesher()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   // Default density array: the active point scalars of port 1.
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->SetCoreParameters(odt::MesherParameters());
 }
 
-vtkODTMesher::~vtkODTMesher() = default;
+vtkODTMesher::~vtkODTMesher()
+{
+  this->SetBoundaryIdArray(nullptr);
+}
 
 int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -214,7 +259,15 @@ int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 
 int vtkODTMesher::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : port == 1 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
+int vtkODTMesher::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  odt::vtkadaptors::RequestSurfaceAndGrid(inputVector);
   return 1;
 }
 
@@ -225,8 +278,18 @@ int vtkODTMesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* history = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* boundaryOutput = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
   history->Initialize();
+  boundaryOutput->Initialize();
+  // Under MPI the whole surface goes to rank 0, which meshes; the other
+  // ranks' outputs stay empty (odtParallel.h).
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    return 1;
+  }
+  input = whole;
 
   // --- Read and convert ----------------------------------------------------
   const odt::MesherParameters parameters = ToCoreParameters(this);
@@ -247,6 +310,14 @@ int vtkODTMesher::RequestData(
     return 0;
   }
   const odt::Normalisation& normalisation = surface.normalisation;
+  // Boundary tags of the input triangles (output 2); checked now, not after
+  // a long run.
+  std::vector<int> inputBoundaryIds;
+  if (!odt::vtkadaptors::ReadBoundaryIds(input, surface, this->BoundaryIdArray, inputBoundaryIds, problem))
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
   std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity, surfaceDensity;
   if (densityGrid)
   {
@@ -330,7 +401,19 @@ int vtkODTMesher::RequestData(
   WriteMeshArrays(mesh, quality, mesher.density, output);
   WriteFieldData(result, parameters, normalisation, output->GetFieldData());
   WriteHistory(mesher, normalisation, history);
+  const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);
+  if (unmatched > 0)
+  {
+    vtkWarningMacro(<< unmatched << " boundary faces of the mesh are not triangles of its boundary surface; they "
+                                    "have BoundaryId 1.");
+  }
   return 1;
+}
+
+vtkTypeBool vtkODTMesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
@@ -361,4 +444,5 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "BoundaryIdArray: " << (this->BoundaryIdArray ? this->BoundaryIdArray : "(none)") << "\n";
 }

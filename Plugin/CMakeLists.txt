@@ -1,7 +1,8 @@
 paraview_add_plugin(ODTMesh
   VERSION "${PROJECT_VERSION}"
-  MODULES ODT::FiltersODT
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  # Built and installed by the top-level vtk_module_build: the plugin only
+  # wraps them for the server manager.
+  MODULES ODT::FiltersODT ODT::IOODT
   SERVER_MANAGER_XML
     ODTMesher.xml
     ODTSizingField.xml

@@ -61,7 +61,7 @@ std::vector<std::array<int, 3>> BoundaryFaces(const std::vector<Tetrahedron>& te
   std::vector<std::array<int, 3>> faces;
   for (const Tetrahedron& t : tets)
   {
-    for (const auto& f : TetFaces)
+    for (const auto& f : OppositeFaces)
     {
       std::array<int, 3> face = { t[f[0]], t[f[1]], t[f[2]] };
       std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());

@@ -53,3 +53,64 @@ add_test(NAME cli.odtmesh
           --pvpython ${PVPYTHON_EXECUTABLE}
           --tmp ${odt_tmp_root}/cli.odtmesh)
 set_tests_properties(cli.odtmesh PROPERTIES TIMEOUT 300)
+
+# cli.formats: every output format read back by meshio (Debian's, and the
+# current PyPI release in a venv made on first use), Gmsh, VTK's readers,
+# with the boundary tags and volume groups.
+add_test(NAME cli.formats
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_formats.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.formats
+          --venv ${odt_tmp_root}/meshio-venv)
+set_tests_properties(cli.formats PROPERTIES TIMEOUT 900)
+
+# cli.write_safety: no lost or truncated file (collisions, full disk).
+add_test(NAME cli.write_safety
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_write_safety.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.write_safety)
+set_tests_properties(cli.write_safety PROPERTIES TIMEOUT 300)
+
+# py.module.*: the Python package odtmesh, without the plugin, in Debian's
+# python3 (ParaView's vtkmodules), pvpython and pvbatch.
+if (ODT_WRAP_PYTHON)
+  foreach (interpreter python3 pvpython pvbatch)
+    if (interpreter STREQUAL "python3")
+      set(odt_interpreter ${SYSTEM_PYTHON3})
+    elseif (interpreter STREQUAL "pvpython")
+      set(odt_interpreter ${PVPYTHON_EXECUTABLE})
+    else ()
+      set(odt_interpreter ${PVBATCH_EXECUTABLE})
+    endif ()
+    add_test(NAME py.module.${interpreter}
+      COMMAND ${odt_interpreter} ${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py
+              --data ${odt_data_dir}
+              --tmp ${odt_tmp_root}/py.module.${interpreter})
+    set_tests_properties(py.module.${interpreter} PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${ODT_PYTHON_DESTINATION}")
+  endforeach ()
+endif ()
+
+# pv.mpi: the filters under `mpiexec -n 2 pvbatch --mpi` against a serial
+# pvbatch run (Debian's OpenMPI; as root with --allow-run-as-root).
+find_program(MPIEXEC_PROGRAM mpiexec)
+if (MPIEXEC_PROGRAM)
+  add_test(NAME pv.mpi
+    COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.py
+            --mpiexec ${MPIEXEC_PROGRAM}
+            --pvbatch ${PVBATCH_EXECUTABLE}
+            --plugin $<TARGET_FILE:ODTMesh>
+            --data ${odt_data_dir}
+            --tmp ${odt_tmp_root}/pv.mpi)
+  # Two ranks on a 2-core machine: the suite runs it alone.
+  set_tests_properties(pv.mpi PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+endif ()
+
+# pv.display_defaults: the sizing field as a slice, the history's relative columns.
+add_test(NAME pv.display_defaults
+  COMMAND ${PVBATCH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_display_defaults.py
+          --plugin $<TARGET_FILE:ODTMesh>
+          --data ${odt_data_dir})
+set_tests_properties(pv.display_defaults PROPERTIES TIMEOUT 300)

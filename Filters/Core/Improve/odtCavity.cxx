@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtCavity.h"
 
+#include "odtBoundaryFaces.h"
 #include "odtImproveQuality.h"
 #include "odtTetrahedralization.h"
 
@@ -9,35 +10,14 @@
 namespace odt
 {
 
-std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets)
+std::vector<Triangle> BoundaryTriangles(const std::vector<Tetrahedron>& tets)
 {
-  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
-  faces.reserve(4 * tets.size());
-  for (const Tetrahedron& t : tets)
+  std::vector<Triangle> triangles;
+  for (const BoundaryFace& f : ExtractBoundaryFaces(tets))
   {
-    for (const auto& f : TetFaces)
-    {
-      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
-    }
+    triangles.push_back(f.vertices);
   }
-  std::sort(faces.begin(), faces.end());
-  std::vector<Triangle> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(faces[i].second);
-    }
-    i = j;
-  }
-  return boundary;
+  return triangles;
 }
 
 bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex)
@@ -69,7 +49,7 @@ bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetra
     }
     return false;
   };
-  const std::vector<Triangle> boundary = BoundaryFaces(oldTets);
+  const std::vector<Triangle> boundary = BoundaryTriangles(oldTets);
   Tetrahedralization cavity;
   const std::string built = cavity.Build(points, oldTets, boundary);
   if (!built.empty())

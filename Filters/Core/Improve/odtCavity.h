@@ -35,8 +35,9 @@ namespace odt
 {
 
 /// The faces of `tets` that only one of them has (the boundary of the set,
-/// or of the mesh), each oriented as its tetrahedron lists it.
-std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets);
+/// or of the mesh), as triangles (ExtractBoundaryFaces, odtBoundaryFaces.h):
+/// the constraints of a Tetrahedralization built from them.
+std::vector<Triangle> BoundaryTriangles(const std::vector<Tetrahedron>& tets);
 
 /// Whether a vertex of `oldTets` other than `removedVertex` (or −1) is in
 /// none of `newTets`.

@@ -86,7 +86,7 @@ public:
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryFaces(mesh.tets));
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryTriangles(mesh.tets));
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
@@ -517,7 +517,7 @@ private:
       }
       const int a = T[k];
       const int b = this->Mesh.GetTet(n)[this->Mesh.GetNeighbourFace(t, k)];
-      const std::array<int, 3> face = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
+      const std::array<int, 3> face = { T[OppositeFaces[k][0]], T[OppositeFaces[k][1]], T[OppositeFaces[k][2]] };
       const std::vector<int> starA = this->Star(a), starB = this->Star(b);
       const CavityReplacement r = BestMultiFaceRemoval(
         this->Mesh.GetPoints(), a, b, face, this->Tuples(starA), this->Tuples(starB), this->Measure);
@@ -729,7 +729,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
 bool IsConstrainedDelaunay(const TetMesh& mesh)
 {
   Tetrahedralization t;
-  return t.Build(mesh.points, mesh.tets, BoundaryFaces(mesh.tets)).empty() && CountNonDelaunayFaces(t) == 0;
+  return t.Build(mesh.points, mesh.tets, BoundaryTriangles(mesh.tets)).empty() && CountNonDelaunayFaces(t) == 0;
 }
 
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees)

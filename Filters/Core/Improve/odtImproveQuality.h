@@ -50,7 +50,7 @@ constexpr int TetEdgeOthers[6][2] = { { 2, 3 }, { 1, 3 }, { 1, 2 }, { 0, 3 }, { 
 /// The faces opposite each slot, ordered so that their normals point out of
 /// a positively oriented tetrahedron (and two tetrahedra sharing a face list
 /// it in opposite orders).
-constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+constexpr int OppositeFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 
 struct QualityMeasure
 {

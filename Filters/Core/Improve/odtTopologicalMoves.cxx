@@ -177,7 +177,7 @@ CavityReplacement BestMultiFaceRemoval(const std::vector<Vec3>& points, int a, i
       const int slot = SlotOf(t, apex);
       if (slot >= 0)
       {
-        const auto& f = TetFaces[slot];
+        const auto& f = OppositeFaces[slot];
         link.emplace(Sorted(t[f[0]], t[f[1]], t[f[2]]), t);
       }
     }
