@@ -86,6 +86,19 @@ struct MeshCheck
   vtkIdType movedInputVertices = 0;
 };
 
+/// The corners of cell `cell` (a tetrahedron) into p; returns its point ids.
+inline const vtkIdType* TetPoints(vtkUnstructuredGrid* mesh, vtkIdType cell, double p[4][3])
+{
+  vtkIdType n;
+  const vtkIdType* ids;
+  mesh->GetCellPoints(cell, n, ids);
+  for (int k = 0; k < 4; ++k)
+  {
+    mesh->GetPoint(ids[k], p[k]);
+  }
+  return ids;
+}
+
 /// The properties promised by vtkODTMesher, against the (clean, closed)
 /// input surface: tetrahedra only, positive volumes, the boundary faces are
 /// exactly the input triangles (as vertex triples), the input vertices come
@@ -101,14 +114,8 @@ inline MeshCheck CheckMesh(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
       ++c.nonTetra;
       continue;
     }
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(cell, n, ids);
     double p[4][3];
-    for (int k = 0; k < 4; ++k)
-    {
-      mesh->GetPoint(ids[k], p[k]);
-    }
+    const vtkIdType* ids = TetPoints(mesh, cell, p);
     double a[3], b[3], d[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -224,14 +231,8 @@ inline DihedralArrayCheck CheckDihedralArrays(vtkUnstructuredGrid* mesh)
   c.error = 0.0;
   for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
   {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(cell, n, ids);
     double p[4][3];
-    for (int k = 0; k < 4; ++k)
-    {
-      mesh->GetPoint(ids[k], p[k]);
-    }
+    TetPoints(mesh, cell, p);
     const auto [lo, hi] = DihedralRange(p);
     c.error = std::max({ c.error, std::abs(lo - minAngle->GetTuple1(cell)), std::abs(hi - maxAngle->GetTuple1(cell)) });
     c.lo = std::min(c.lo, lo);
