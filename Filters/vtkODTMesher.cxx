@@ -18,6 +18,7 @@
 
 #include "odtBoundaryOutput.h"
 #include "odtConstants.h"
+#include "odtImproveMesh.h"
 #include "odtParallel.h"
 #include "odtPipeline.h"
 #include "odtQuality.h"
@@ -53,6 +54,11 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   p.sliverPerturbation = self->GetSliverPerturbation();
   p.sliverAngleBound = self->GetSliverAngleBound();
   p.sliverRounds = self->GetSliverRounds();
+  p.qualityImprovement = self->GetQualityImprovement();
+  p.improvement.minimumDihedralTarget = self->GetMinimumDihedralTarget();
+  p.improvement.maximumDihedralTarget = self->GetMaximumDihedralTarget();
+  p.improvement.passes = self->GetImprovementPasses();
+  p.boundaryVertexSliding = self->GetBoundaryVertexSliding();
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
@@ -109,6 +115,13 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldString(fd, "Optimizer", odt::ToString(parameters.optimizer));
   AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
   AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
+  AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
+  AddFieldInteger(fd, "ImprovementOperations", mesher.improvement.Operations());
+  AddFieldInteger(fd, "InsertedPoints", mesher.improvement.insertions);
+  AddFieldInteger(fd, "RemovedPoints", mesher.improvement.contractions);
+  AddFieldInteger(fd, "TetsOutsideDihedralTargets",
+    odt::CountOutsideDihedralRange(mesher.mesh, parameters.improvement.minimumDihedralTarget,
+      parameters.improvement.maximumDihedralTarget));
   // The boundary the mesh has (remeshed or as given): what limits the tets
   // next to it.
   AddFieldValue(fd, "BoundaryRemeshed", result.boundaryRemeshed ? 1.0 : 0.0);
@@ -197,6 +210,11 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetSliverPerturbation(p.sliverPerturbation);
   this->SetSliverAngleBound(p.sliverAngleBound);
   this->SetSliverRounds(p.sliverRounds);
+  this->SetQualityImprovement(p.qualityImprovement);
+  this->SetMinimumDihedralTarget(p.improvement.minimumDihedralTarget);
+  this->SetMaximumDihedralTarget(p.improvement.maximumDihedralTarget);
+  this->SetImprovementPasses(p.improvement.passes);
+  this->SetBoundaryVertexSliding(p.boundaryVertexSliding);
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
@@ -353,6 +371,10 @@ int vtkODTMesher::RequestData(
     return 0;
   }
   const odt::MesherResult& mesher = result.mesher;
+  if (!mesher.improvement.error.empty())
+  {
+    vtkWarningMacro("The mesh improvement did not run: " << mesher.improvement.error);
+  }
   if (mesher.stopReason == odt::StopReason::Aborted)
   {
     vtkWarningMacro("Aborted after " << mesher.iterations
@@ -366,12 +388,14 @@ int vtkODTMesher::RequestData(
   // --- Write ---------------------------------------------------------------
   // The mesh in the input's coordinates; the boundary points are the
   // input's exactly (corners of a remeshed boundary too), not a round trip
-  // through the normalisation.
+  // through the normalisation (the improvement never moves them: the kept
+  // boundary does not slide, the remesher's corners are fixed).
   odt::TetMesh mesh = mesher.mesh;
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
   {
     const int source = i < result.boundarySource.size() ? result.boundarySource[i] : -1;
-    mesh.points[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
+    const bool unmoved = source >= 0 && mesh.points[i] == result.boundary.points[i];
+    mesh.points[i] = unmoved ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
   }
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
   WriteMeshArrays(mesh, quality, mesher.density, output);
@@ -412,6 +436,11 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
   os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
   os << indent << "SliverRounds: " << this->SliverRounds << "\n";
+  os << indent << "QualityImprovement: " << (this->QualityImprovement ? "On" : "Off") << "\n";
+  os << indent << "MinimumDihedralTarget: " << this->MinimumDihedralTarget << "\n";
+  os << indent << "MaximumDihedralTarget: " << this->MaximumDihedralTarget << "\n";
+  os << indent << "ImprovementPasses: " << this->ImprovementPasses << "\n";
+  os << indent << "BoundaryVertexSliding: " << (this->BoundaryVertexSliding ? "On" : "Off") << "\n";
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";

@@ -168,6 +168,28 @@ Parameter<P> MakeChoice(E P::*member, const char* property, const char* flag, st
   return p;
 }
 
+/**
+ * The entry `inner` of a nested parameter struct S (a member `group` of P),
+ * as an entry of P's table: the same names, range and help, read and
+ * written through the member. So a stage's own parameter struct stays the
+ * one home of its parameters when a larger struct holds it.
+ */
+template <typename P, typename S>
+Parameter<P> MakeNested(S P::*group, const Parameter<S>& inner)
+{
+  Parameter<P> p;
+  p.property = inner.property;
+  p.flag = inner.flag;
+  p.offFlag = inner.offFlag;
+  p.kind = inner.kind;
+  p.range = inner.range;
+  p.help = inner.help;
+  p.choices = inner.choices;
+  p.get = [group, get = inner.get](const P& s) { return get(s.*group); };
+  p.set = [group, set = inner.set](P& s, double v) { set(s.*group, v); };
+  return p;
+}
+
 /// The property, then the odtmesh flag in parentheses when there is one.
 template <typename P>
 std::string ParameterName(const Parameter<P>& p)

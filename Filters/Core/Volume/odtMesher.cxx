@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
+#include "odtIncrementalTriangulator.h"
 #include "odtOptimizationState.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
@@ -65,6 +66,13 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "sliver perturbation angle bound, degrees"),
     MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
       "round budget of the sliver perturbation"),
+    MakeFlag(&P::qualityImprovement, "QualityImprovement", "--improve", "--no-improve",
+      "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets"),
+    MakeNested(&P::improvement, ImproveParameterTable()[0]),
+    MakeNested(&P::improvement, ImproveParameterTable()[1]),
+    MakeNested(&P::improvement, ImproveParameterTable()[2]),
+    MakeFlag(&P::boundaryVertexSliding, "BoundaryVertexSliding", "", "",
+      "with --remesh-boundary: the improvement may slide boundary vertices in their face or feature line"),
     MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
       "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
     MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
@@ -90,7 +98,11 @@ std::string MesherParameters::check() const
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  return sliver.check();
+  if (std::string why = sliver.check(); !why.empty())
+  {
+    return why;
+  }
+  return this->improvement.check();
 }
 
 namespace
@@ -106,6 +118,7 @@ public:
     : Inner(inner)
   {
   }
+  IncrementalTriangulator* GetIncremental() override { return this->Inner.GetIncremental(); }
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override
   {
     const auto start = Clock::now();
@@ -205,6 +218,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
   {
     stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  if (P.qualityImprovement)
+  {
+    stages.push_back(std::make_unique<ImprovementStage>(P.improvement));
+  }
   return stages;
 }
 
@@ -300,7 +317,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb);
+    ownTriangulator = std::make_unique<IncrementalTriangulator>(boundary.triangles, nb);
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
@@ -308,6 +325,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
+    result.delaunay = IsConstrainedDelaunay(state.Mesh);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.seconds = state.Elapsed();

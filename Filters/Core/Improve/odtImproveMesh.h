@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtImproveMesh.h
+ * @brief The mesh-improvement stage that runs after ODT and sliver
+ *        perturbation: every dihedral angle into [30°, 135°] where the
+ *        operations can get there, the rest of the mesh left as ODT made it.
+ *
+ * After Stellar (Klingner & Shewchuk, "Aggressive tetrahedral mesh
+ * improvement", IMR 2007), restricted to the tetrahedra outside the target:
+ * a pass visits them worst first and, for each, tries in this order
+ *  1. edge removal on its six edges and multi-face removal (the generalised
+ *     2-3 flip) on its four faces (odtTopologicalMoves.h);
+ *  2. smoothing of its vertices that may move (odtVertexSmoothing.h): the
+ *     free ones, and with `boundaryVertexSliding` the boundary ones inside
+ *     a flat patch or along a straight feature line (odtBoundarySliding.h);
+ *  3. contraction of its edges, shortest first, onto a vertex that stays;
+ *  4. insertion of a vertex into its neighbourhood (odtVertexInsertion.h);
+ * and keeps the first operation whose cavity gets better: its sorted
+ * qualities beat the old ones lexicographically (QualityProfile), and the
+ * replacement tiles the cavity exactly (IsValidReplacement: exact
+ * orientations, same boundary faces, no vertex lost). So the worst quality
+ * of the mesh never decreases, the volume and the boundary faces are kept
+ * (boundary triangles move with a sliding vertex but stay in their planes),
+ * and the run is deterministic: no randomness, fixed visiting order.
+ *
+ * Two objectives, one after the other, as Stellar explains its two ranges:
+ * the minimum sine first (raises the smallest angles), then the biased
+ * minimum sine whose threshold is the target range itself
+ * (QualityMeasure::ForTargets: ≥ sin θmin ⇔ every angle in [θmin, θmax]),
+ * which pulls the largest angles down without giving back the smallest
+ * ones below the worst tetrahedron left. Each objective gets at most
+ * `passes` passes, and stops earlier when no tetrahedron is outside the
+ * target or a pass made no progress (its worst quality up by less than
+ * 1e-3 and fewer than 2% of the tetrahedra outside the target fixed:
+ * where the boundary forbids the target, passes would otherwise go on
+ * trading tetrahedra).
+ *
+ * Then the ODT relaxation gives back what the operations cost ODT's
+ * average shape: each free vertex moves towards the minimiser of the ODT
+ * energy of its star (the zero of the gradient (4.6) for the current
+ * connectivity), if that lowers the star's energy without pushing a
+ * tetrahedron below the target or lowering the star's worst quality
+ * (`relaxationSweeps` sweeps). Measured: the mean radius ratio of the
+ * Table 1 cube ends at 0.906 against ODT's 0.901, the torus's at 0.862
+ * against 0.861.
+ *
+ * Only the tetrahedra outside the target are worked on by the operations,
+ * so ODT's average shape (and its energy, nearly) is kept; the output is no
+ * longer a Delaunay triangulation in general (IsConstrainedDelaunay tells).
+ */
+#ifndef odtImproveMesh_h
+#define odtImproveMesh_h
+
+#include "odtDensity.h"
+#include "odtParameters.h"
+#include "odtTypes.h"
+#include "odtVisitor.h"
+
+#include <string>
+#include <vector>
+
+namespace odt
+{
+
+/**
+ * The stage's parameters, with their defaults (the member initialisers);
+ * the ranges of the user-visible ones are in ImproveParameterTable(), which
+ * check() enforces.
+ */
+struct ImproveParameters
+{
+  /// The smallest dihedral angle aimed at, degrees. Default 30, range
+  /// (0, 70] (the regular tetrahedron has 70.53°).
+  double minimumDihedralTarget = 30.0;
+  /// The largest dihedral angle aimed at, degrees. Default 135, range
+  /// (90, 180).
+  double maximumDihedralTarget = 135.0;
+  /// Passes per objective (see the file comment). Default 8, range [0, ∞).
+  int passes = 8;
+  /// Let boundary vertices slide inside flat patches and along straight
+  /// feature lines. Default false: the boundary triangles are kept exactly
+  /// (vtkODTMesher turns it on when it remeshed the boundary).
+  bool boundaryVertexSliding = false;
+  /// Boundary vertices that never slide, whatever their classification
+  /// (the pipeline lists the remesher's corners, which it writes back as the
+  /// input's coordinates). Default none.
+  std::vector<int> fixedVertices;
+  /// Sweeps of the ODT relaxation over the free vertices after the two
+  /// objectives (see the file comment). Default 3, range [0, ∞); 0: none.
+  int relaxationSweeps = 3;
+  /// The operations (all on by default; for experiments and tests).
+  bool topological = true;
+  bool smoothing = true;
+  bool contraction = true;
+  bool insertion = true;
+
+  /// Empty when usable, else the reason.
+  std::string check() const;
+};
+
+/// The user-visible parameters of ImproveParameters: properties, ranges,
+/// help (odtParameters.h); MesherParameterTable() includes them.
+const ParameterTable<ImproveParameters>& ImproveParameterTable();
+
+/// One row per pass.
+struct ImprovePassRecord
+{
+  int pass = 0;      ///< counted over both objectives, from 1
+  int objective = 0; ///< 0: minimum sine, 1: biased minimum sine, 2: ODT relaxation
+  double worstQuality = 0.0; ///< in the pass's objective, after the pass
+  double minDihedral = 0.0;  ///< degrees, after the pass
+  double maxDihedral = 0.0;
+  int outside = 0;    ///< tetrahedra outside the target range after the pass
+  int operations = 0; ///< operations kept in the pass
+};
+
+struct ImproveOutcome
+{
+  /// Converged: nothing outside the target; Stalled: the last objective's
+  /// last pass made no progress; IterationLimit: the passes are spent.
+  StopReason reason = StopReason::Converged;
+  /// Set (with StopReason::Failed, the mesh untouched) when the input is not
+  /// a valid mesh: a face shared by three tetrahedra, a flat one, ...
+  std::string error;
+  int passes = 0;
+  int edgeRemovals = 0;
+  int faceRemovals = 0;
+  int smoothings = 0;         ///< free vertices moved
+  int boundarySmoothings = 0; ///< boundary vertices slid
+  int contractions = 0;
+  int insertions = 0;
+  int relaxationMoves = 0;    ///< vertices moved by the ODT relaxation
+  int outsideBefore = 0; ///< tetrahedra outside the target range at the start
+  int outsideAfter = 0;
+  double minDihedralBefore = 0.0, maxDihedralBefore = 0.0;
+  double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;
+  std::vector<ImprovePassRecord> history;
+  double seconds = 0.0;
+
+  int Operations() const
+  {
+    return this->edgeRemovals + this->faceRemovals + this->smoothings + this->boundarySmoothings +
+      this->contractions + this->insertions;
+  }
+};
+
+/**
+ * Improves `mesh` in place (normalised coordinates; positive tetrahedra;
+ * boundary vertices first, as GenerateMesh leaves it). Boundary vertices keep
+ * their indices; free vertices may be added, removed and renumbered.
+ * `density` (ρ per point) is rebuilt for the new numbering, from `rho` where
+ * a vertex is new or moved. `visitor` (may be null) gets the progress (the
+ * passes over their budget) and is polled every few hundred operations
+ * (ShouldAbort: StopReason::Aborted, the mesh valid and as improved as it
+ * got).
+ */
+ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
+  const ImproveParameters& parameters, Visitor* visitor = nullptr);
+
+/// Whether every face shared by two tetrahedra is locally Delaunay (the
+/// opposite vertex of the one tetrahedron is not strictly inside the
+/// other's circumsphere, decided exactly): true for the constrained Delaunay
+/// triangulation TetGen returns.
+bool IsConstrainedDelaunay(const TetMesh& mesh);
+
+/// Tetrahedra with a dihedral angle below minDegrees or above maxDegrees.
+int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees);
+
+} // namespace odt
+
+#endif

@@ -1,0 +1,640 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtIncrementalTriangulator.h"
+
+#include "odtIncrementalTriangulatorConstants.h"
+#include "odtPredicates.h"
+#include "odtRelocationTolerance.h"
+#include "odtTetGenCall.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace odt
+{
+
+using namespace incremental;
+
+
+IncrementalTriangulator::IncrementalTriangulator(const std::vector<Triangle>& boundaryTriangles,
+  int numberOfBoundaryPoints, const IncrementalTriangulatorOptions& options)
+  : Triangles(boundaryTriangles)
+  , NumberOfBoundaryPoints(numberOfBoundaryPoints)
+  , Options(options)
+  , Tester(numberOfBoundaryPoints)
+{
+}
+
+IncrementalTriangulator::~IncrementalTriangulator() = default;
+
+std::uint32_t IncrementalTriangulator::NextStamp()
+{
+  if (++this->Stamp == 0)
+  {
+    std::fill(this->VertexMark.begin(), this->VertexMark.end(), 0);
+    std::fill(this->TetMark.begin(), this->TetMark.end(), 0);
+    this->Stamp = 1;
+  }
+  this->VertexMark.resize(this->Mesh.GetNumberOfVertices(), 0);
+  this->TetMark.resize(this->Mesh.GetTetCapacity(), 0);
+  return this->Stamp;
+}
+
+std::size_t IncrementalTriangulator::MemoryBytes() const
+{
+  return this->Mesh.MemoryBytes() +
+    (this->Reference.capacity() + this->ClearanceReference.capacity() + this->Previous.capacity()) * sizeof(Vec3) +
+    (this->Tolerance.capacity() + this->Clearance.capacity()) * sizeof(double) +
+    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) +
+    this->TetRadius.capacity() * sizeof(float) + this->FaceRadius.capacity() * sizeof(std::array<float, 4>);
+}
+
+TriangulationResult IncrementalTriangulator::Output(TriangulationStatus status, const std::string& message) const
+{
+  TriangulationResult result;
+  result.status = status;
+  result.message = message;
+  if (status == TriangulationStatus::Ok)
+  {
+    this->Mesh.GetTets(result.tets);
+    const std::vector<Vec3>& p = this->Mesh.GetPoints();
+    result.steinerPoints.assign(p.begin() + this->NumberOfInputs, p.end());
+  }
+  return result;
+}
+
+bool IncrementalTriangulator::ClearOfBoundary(int v, const Vec3& p)
+{
+  const double margin = this->Safety->GetMargin();
+  if (this->Clearance[v] >= 0.0 && (p - this->ClearanceReference[v]).norm() <= this->Clearance[v] - margin)
+  {
+    return true;
+  }
+  const double d = this->Safety->DistanceToBoundary(p, ClearanceProbeMargins * margin);
+  if (d < margin)
+  {
+    return false;
+  }
+  this->ClearanceReference[v] = p;
+  this->Clearance[v] = d;
+  return true;
+}
+
+TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>& points)
+{
+  const auto start = Clock::now();
+  ++this->Statistics.calls;
+  struct Timer
+  {
+    double& total;
+    Clock::time_point start;
+    ~Timer() { total += Since(start); }
+  } timer{ this->Statistics.seconds, start };
+
+  const int n = static_cast<int>(points.size());
+  const int nb = this->NumberOfBoundaryPoints;
+  if (n < nb)
+  {
+    return this->Output(TriangulationStatus::Failed, "fewer points than boundary points");
+  }
+  for (const Vec3& p : points)
+  {
+    if (!p.allFinite())
+    {
+      ++this->Statistics.pointsRejected;
+      return this->Output(TriangulationStatus::PointRejected, "non-finite coordinates");
+    }
+  }
+  if (!this->Safety)
+  {
+    SurfaceMesh boundary;
+    boundary.points.assign(points.begin(), points.begin() + nb);
+    boundary.triangles = this->Triangles;
+    this->Safety = std::make_unique<BoundaryGuard>(boundary, TetGenTriangulator::SafetyMargin);
+  }
+  if (!this->Built)
+  {
+    return this->Rebuild(points, &RelocationStatistics::rebuildsInitial);
+  }
+  for (int i = 0; i < nb; ++i)
+  {
+    if (points[i] != this->Mesh.GetPoint(i))
+    {
+      return this->Rebuild(points, &RelocationStatistics::rebuildsPointSet);
+    }
+  }
+  if (n != this->NumberOfInputs)
+  {
+    // The caller took over Steiner points as its own (same positions, same
+    // order): they become ordinary vertices. Anything else: rebuild.
+    bool absorbed = n > this->NumberOfInputs && n <= this->Mesh.GetNumberOfVertices();
+    for (int i = this->NumberOfInputs; absorbed && i < n; ++i)
+    {
+      absorbed = points[i] == this->Mesh.GetPoint(i);
+    }
+    if (!absorbed)
+    {
+      return this->Rebuild(points, &RelocationStatistics::rebuildsPointSet);
+    }
+    this->NumberOfInputs = n;
+  }
+  std::vector<int> moved;
+  std::vector<Vec3> targets;
+  for (int v = nb; v < n; ++v)
+  {
+    if (points[v] != this->Mesh.GetPoint(v))
+    {
+      if (!this->ClearOfBoundary(v, points[v]))
+      {
+        ++this->Statistics.pointsRejected;
+        return this->Output(TriangulationStatus::PointRejected, "a free point is on or too close to the boundary");
+      }
+      moved.push_back(v);
+      targets.push_back(points[v]);
+    }
+  }
+  TriangulationResult result;
+  switch (this->Relocate(moved, targets))
+  {
+    case Outcome::Done:
+      result = this->Output(TriangulationStatus::Ok);
+      break;
+    case Outcome::Rejected:
+      ++this->Statistics.pointsRejected;
+      return this->Output(TriangulationStatus::PointRejected, this->RejectReason);
+    case Outcome::Rebuild:
+    case Outcome::NotReached:
+      result = this->Rebuild(points, this->RebuildReason);
+      break;
+  }
+  if (this->Options.validate && result.status == TriangulationStatus::Ok)
+  {
+    std::string why = this->Mesh.Validate(&this->Triangles);
+    int flippable = 0;
+    CountNonDelaunayFaces(this->Mesh, &flippable);
+    if (why.empty() && flippable > 0)
+    {
+      why = std::to_string(flippable) + " faces are not locally Delaunay and could be flipped";
+    }
+    if (!why.empty())
+    {
+      return this->Output(TriangulationStatus::Failed, "incremental triangulation invalid: " + why);
+    }
+  }
+  return result;
+}
+
+bool IncrementalTriangulator::MoveVertex(int v, const Vec3& p)
+{
+  const auto start = Clock::now();
+  struct Timer
+  {
+    double& total;
+    Clock::time_point start;
+    ~Timer() { total += Since(start); }
+  } timer{ this->Statistics.seconds, start };
+  this->Changed.clear();
+  if (!this->Built || v < this->NumberOfBoundaryPoints || v >= this->NumberOfInputs || !p.allFinite())
+  {
+    return false;
+  }
+  const Vec3 from = this->Mesh.GetPoint(v);
+  if (p == from)
+  {
+    return true;
+  }
+  if (!this->ClearOfBoundary(v, p))
+  {
+    return false;
+  }
+  ++this->Statistics.singleMoves;
+  const Outcome outcome = this->Relocate({ v }, { p });
+  this->Changed = this->Created;
+  if (outcome == Outcome::Done)
+  {
+    return true;
+  }
+  // Rejected, or a rebuild would be needed: back to where it was (always
+  // possible: that mesh was valid), and no change reported.
+  this->Relocate({ v }, { from });
+  this->Changed.clear();
+  return false;
+}
+
+TriangulationResult IncrementalTriangulator::Rebuild(
+  const std::vector<Vec3>& points, long RelocationStatistics::*reason)
+{
+  const int n = static_cast<int>(points.size());
+  const double margin = this->Safety->GetMargin();
+  for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
+  {
+    if (this->Safety->DistanceToBoundary(points[i], margin) < margin)
+    {
+      ++this->Statistics.pointsRejected;
+      return this->Output(TriangulationStatus::PointRejected, "a free point is on or too close to the boundary");
+    }
+  }
+  ++this->Statistics.rebuilds;
+  ++(this->Statistics.*reason);
+  std::vector<int> neighbours;
+  const auto start = Clock::now();
+  TriangulationResult cdt =
+    detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, &neighbours);
+  this->Statistics.tetgenSeconds += Since(start);
+  if (cdt.status != TriangulationStatus::Ok)
+  {
+    // The mesh (if any) stays as it was: valid for the next call.
+    this->Statistics.pointsRejected += cdt.status == TriangulationStatus::PointRejected;
+    return cdt;
+  }
+  std::vector<Vec3> all = points;
+  all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+  const std::string why = this->Mesh.BuildFromNeighbours(all, cdt.tets, neighbours, this->Triangles);
+  if (!why.empty())
+  {
+    // TetGen's mesh is a valid answer for this call; the next one rebuilds.
+    this->Built = false;
+    this->Mesh.Clear();
+    return cdt;
+  }
+  this->Built = true;
+  this->NumberOfInputs = n;
+  const size_t nv = all.size();
+  this->Reference.assign(all.begin(), all.end());
+  this->Tolerance.assign(nv, 0.0);
+  this->ClearanceReference.assign(nv, Vec3::Zero());
+  this->Clearance.assign(nv, -1.0);
+  this->Previous.assign(nv, Vec3::Zero());
+  this->Checked.clear();
+  this->Created.clear();
+  // TetGen's -pY output is not always constrained Delaunay where it could
+  // be (measured on the torus: 151 of its 404 non-Delaunay faces flip
+  // away): make it so, keeping the faces no flip removes.
+  // The faces no flip removes get the local repair; if that asks for a
+  // rebuild, TetGen's (valid) mesh is kept as it is.
+  this->Tester.Clear();
+  DelaunayRepair polish(this->Mesh, &this->Tester);
+  for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+  {
+    polish.PushTet(t);
+  }
+  this->Repair(polish, false);
+  this->Accumulate(polish);
+  this->Created.clear();
+  this->RenewAllTolerances();
+  return this->Output(TriangulationStatus::Ok);
+}
+
+std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertices, std::uint32_t vertexStamp)
+{
+  std::vector<int> tets;
+  // Many vertices (every L-BFGS step moves all of them): one pass over the
+  // tets beats the stars; few: the stars.
+  if (vertices.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfVertices()))
+  {
+    for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+    {
+      if (!this->Mesh.IsAlive(t))
+      {
+        continue;
+      }
+      const Tetrahedron& T = this->Mesh.GetTet(t);
+      if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
+        this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
+      {
+        tets.push_back(t);
+      }
+    }
+    return tets;
+  }
+  const std::uint32_t stamp = this->NextStamp();
+  std::vector<int> star;
+  for (int v : vertices)
+  {
+    this->Mesh.GetStar(v, star);
+    for (int t : star)
+    {
+      if (this->TetMark[t] != stamp)
+      {
+        this->TetMark[t] = stamp;
+        tets.push_back(t);
+      }
+    }
+  }
+  return tets;
+}
+
+IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
+  const std::vector<int>& moved, const std::vector<Vec3>& targets)
+{
+  this->Checked.clear();
+  this->Created.clear();
+  this->Target.resize(this->Mesh.GetNumberOfVertices(), Vec3::Zero());
+  for (size_t i = 0; i < moved.size(); ++i)
+  {
+    const int v = moved[i];
+    this->Target[v] = targets[i];
+    ++this->Statistics.movedVertices;
+    if (this->Options.certifiedSkip && (targets[i] - this->Reference[v]).norm() < this->Tolerance[v])
+    {
+      this->Mesh.SetPoint(v, targets[i]);
+      ++this->Statistics.certifiedMoves;
+      continue;
+    }
+    ++this->Statistics.checkedMoves;
+    this->Previous[v] = this->Mesh.GetPoint(v);
+    this->Mesh.SetPoint(v, targets[i]);
+    this->Checked.push_back(v);
+  }
+  if (this->Checked.empty())
+  {
+    return Outcome::Done;
+  }
+  // Tolerances pay only when most vertices of a region stay within theirs (a
+  // test is skipped only when all its 4 or 5 points are): compute them in
+  // this call when they paid in the last one, and on a probe every few
+  // calls. Otherwise the tolerances of the touched vertices become 0 (every
+  // move of theirs is tested), which is always safe.
+  const double certifiedShare =
+    static_cast<double>(moved.size() - this->Checked.size()) / static_cast<double>(moved.size());
+  this->ComputeTolerances = !this->Options.certifiedSkip ? false
+    : this->ToleranceProbe ? true
+                           : certifiedShare >= CertifiedShareWorthTolerances;
+  this->ToleranceProbe = ++this->CallsSinceProbe >= ToleranceProbeInterval;
+  if (this->ToleranceProbe)
+  {
+    this->CallsSinceProbe = 0;
+  }
+
+  // Orientation of the tets of the tested vertices (with their radii); put
+  // back the vertices of inverted tets until none is left (all put back is
+  // the previous mesh, valid: every other vertex moved within its certified
+  // tolerance).
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  const std::uint32_t checkedStamp = this->NextStamp();
+  const std::uint32_t backStamp = this->NextStamp();
+  for (int v : this->Checked)
+  {
+    this->VertexMark[v] = checkedStamp;
+  }
+  std::vector<int> star, bad, back;
+  const std::vector<int> affected = this->TetsOf(this->Checked, checkedStamp);
+  for (int t : affected)
+  {
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    const double radius = this->ComputeTolerances ? RobustOrientationRadius(x[T[0]], x[T[1]], x[T[2]], x[T[3]])
+                                                  : (IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) ? 0.0 : -1.0);
+    this->TetRadius[t] = static_cast<float>(radius);
+    if (radius < 0.0)
+    {
+      bad.push_back(t);
+    }
+  }
+  const auto inverted = [&](int t) {
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    return !IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+  };
+  while (!bad.empty())
+  {
+    std::vector<int> now;
+    for (int t : bad)
+    {
+      for (int w : this->Mesh.GetTet(t))
+      {
+        if (this->VertexMark[w] == checkedStamp)
+        {
+          this->VertexMark[w] = backStamp;
+          this->Mesh.SetPoint(w, this->Previous[w]);
+          now.push_back(w);
+        }
+      }
+    }
+    if (now.empty())
+    {
+      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
+      this->RenewTolerances(affected, affected);
+      return Outcome::Rebuild; // cannot happen with valid tolerances
+    }
+    back.insert(back.end(), now.begin(), now.end());
+    bad.clear();
+    for (int w : now)
+    {
+      this->Mesh.GetStar(w, star);
+      for (int t : star)
+      {
+        if (inverted(t))
+        {
+          bad.push_back(t);
+        }
+      }
+    }
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+  }
+  this->Statistics.invertedVertices += static_cast<long>(back.size());
+  const double free = std::max(1, this->NumberOfInputs - this->NumberOfBoundaryPoints);
+  if (static_cast<double>(back.size()) > this->Options.rebuildFraction * free)
+  {
+    this->RebuildReason = &RelocationStatistics::rebuildsManyInversions;
+    this->RenewTolerances(affected, affected);
+    return Outcome::Rebuild;
+  }
+
+  // In-sphere test of every face of those tets, once, with its radius; the
+  // non-Delaunay ones seed the flips.
+  DelaunayRepair repair(this->Mesh, &this->Tester);
+  const std::uint32_t affectedStamp = this->NextStamp();
+  for (int t : affected)
+  {
+    this->TetMark[t] = affectedStamp;
+  }
+  for (int t : affected)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = this->Mesh.GetNeighbour(t, f);
+      if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
+        (this->TetMark[u] == affectedStamp && u < t))
+      {
+        continue; // no test, or done from u
+      }
+      const FaceTester::Result r = this->Tester.Test(this->Mesh, t, f, this->ComputeTolerances);
+      this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
+        static_cast<float>(r.radius);
+      if (r.sign > 0)
+      {
+        repair.Push(t, f);
+      }
+    }
+  }
+  Outcome outcome = this->Repair(repair);
+  std::sort(back.begin(), back.end());
+  for (size_t i = 0; i < back.size() && outcome == Outcome::Done; ++i)
+  {
+    outcome = this->MoveInverted(back[i], this->Target[back[i]], repair);
+  }
+  this->Accumulate(repair);
+
+  // Radii of what changed after the tests above: the new tets, and the tets
+  // of the vertices put back (tested where they were not left).
+  std::vector<int> stale = this->TetsOf(back, backStamp);
+  for (int t : this->Created)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      stale.push_back(t);
+    }
+  }
+  std::vector<int> touched;
+  touched.reserve(affected.size() + stale.size());
+  for (int t : affected)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      touched.push_back(t);
+    }
+  }
+  touched.insert(touched.end(), stale.begin(), stale.end());
+  this->RenewTolerances(stale, touched);
+  return outcome;
+}
+
+void IncrementalTriangulator::ComputeRadii(int t)
+{
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  const Tetrahedron& T = this->Mesh.GetTet(t);
+  this->TetRadius[t] = static_cast<float>(OrientationTolerance(x[T[0]], x[T[1]], x[T[2]], x[T[3]]));
+  for (int f = 0; f < 4; ++f)
+  {
+    const int u = this->Mesh.GetNeighbour(t, f);
+    if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f))
+    {
+      this->FaceRadius[t][f] = std::numeric_limits<float>::infinity(); // no test
+      continue;
+    }
+    this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
+      static_cast<float>(this->Tester.Test(this->Mesh, t, f, true).radius);
+  }
+}
+
+void IncrementalTriangulator::RenewTolerances(const std::vector<int>& stale, const std::vector<int>& touched)
+{
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  const size_t nv = x.size();
+  this->Reference.resize(nv, Vec3::Zero());
+  this->Tolerance.resize(nv, 0.0);
+  this->TetRadius.resize(this->Mesh.GetTetCapacity(), 0.0f);
+  this->FaceRadius.resize(this->Mesh.GetTetCapacity(), { 0.0f, 0.0f, 0.0f, 0.0f });
+  if (!this->ComputeTolerances)
+  {
+    // No radii this call: every vertex of a changed test gets tolerance 0.
+    for (int t : touched)
+    {
+      for (int v : this->Mesh.GetTet(t))
+      {
+        this->Tolerance[v] = 0.0;
+      }
+      for (int f = 0; f < 4; ++f)
+      {
+        const int u = this->Mesh.GetNeighbour(t, f);
+        if (u != Tetrahedralization::NoTet)
+        {
+          this->Tolerance[this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)]] = 0.0;
+        }
+      }
+    }
+    return;
+  }
+  for (int t : stale)
+  {
+    this->ComputeRadii(t);
+  }
+  const std::uint32_t fresh = this->NextStamp();
+  const std::uint32_t seen = this->NextStamp();
+  for (int v : this->Checked)
+  {
+    this->VertexMark[v] = fresh;
+  }
+  // Re-reference every vertex of a changed test: a fresh one (tested this
+  // call) starts from no bound; another keeps the ball inside its old one
+  // (so its untouched tests stay certified) and is then bounded by the new
+  // tests below. Radii are stored as floats: one part in 10⁶ off them
+  // covers their rounding.
+  constexpr double FloatMargin = 1.0 - 1e-6;
+  const auto reference = [&](int v) {
+    if (this->VertexMark[v] == seen)
+    {
+      return;
+    }
+    if (this->VertexMark[v] == fresh)
+    {
+      this->Tolerance[v] = std::numeric_limits<double>::infinity();
+    }
+    else
+    {
+      this->Tolerance[v] = std::max(0.0, this->Tolerance[v] - (x[v] - this->Reference[v]).norm());
+    }
+    this->Reference[v] = x[v];
+    this->VertexMark[v] = seen;
+  };
+  for (int t : touched)
+  {
+    for (int v : this->Mesh.GetTet(t))
+    {
+      reference(v);
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = this->Mesh.GetNeighbour(t, f);
+      if (u != Tetrahedralization::NoTet)
+      {
+        reference(this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)]);
+      }
+    }
+  }
+  for (int t : touched)
+  {
+    const Tetrahedron& T = this->Mesh.GetTet(t);
+    double bound = FloatMargin * this->TetRadius[t];
+    for (int f = 0; f < 4; ++f)
+    {
+      bound = std::min(bound, FloatMargin * this->FaceRadius[t][f]);
+    }
+    for (int v : T)
+    {
+      this->Tolerance[v] = std::min(this->Tolerance[v], bound);
+    }
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = this->Mesh.GetNeighbour(t, f);
+      if (u != Tetrahedralization::NoTet && !this->Mesh.IsConstrained(t, f))
+      {
+        const int q = this->Mesh.GetTet(u)[this->Mesh.GetNeighbourFace(t, f)];
+        this->Tolerance[q] = std::min(this->Tolerance[q], FloatMargin * this->FaceRadius[t][f]);
+      }
+    }
+  }
+}
+
+void IncrementalTriangulator::RenewAllTolerances()
+{
+  this->ComputeTolerances = this->Options.certifiedSkip;
+  std::vector<int> all;
+  for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+  {
+    if (this->Mesh.IsAlive(t))
+    {
+      all.push_back(t);
+    }
+  }
+  this->Checked.clear();
+  for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
+  {
+    this->Checked.push_back(v); // every vertex starts fresh
+  }
+  this->RenewTolerances(all, all);
+  this->Checked.clear();
+}
+
+} // namespace odt
