@@ -36,7 +36,8 @@
  *   ρ ≡ 1.
  * - output 0: vtkUnstructuredGrid of VTK_TETRA cells. The first points are the
  *   input surface's (merged) points in their order (with RemeshBoundary, the
- *   remeshed surface's), then the interior points.
+ *   remeshed surface's; with BoundaryVertexSliding some of those slide within
+ *   their face or feature line), then the interior points.
  * - output 1: vtkTable, the convergence history, one row per iteration of
  *   every optimiser: `Iteration`, `Round` (0 for the local phase and AVV,
  *   1..GlobalRounds for the annealing rounds, GlobalRounds + 1 for the final
@@ -44,7 +45,18 @@
  *   `ConnectivityChanges` (vertices whose 1-ring changed since the previous
  *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
  *   rounds), `Seconds` (elapsed since the start; the only column that is not
- *   reproducible run to run).
+ *   reproducible run to run), `RelativeEnergy` (Energy / the first row's)
+ *   and `RelativeGradientNorm` (GradientNorm / the first row's): unit-free,
+ *   1 at the start.
+ * - output 2: vtkPolyData, the boundary of the mesh: its boundary triangles
+ *   (faces of exactly one tetrahedron), outward, on the first points of
+ *   output 0 (a boundary vertex has the same id in both), with cell arrays
+ *   `BoundaryId` (the boundary tag, see BoundaryIdArray), `TetId` (the
+ *   tetrahedron of output 0 the face belongs to) and `FaceIndex` (which of
+ *   its faces, in vtkTetra's numbering: TetId and FaceIndex are Exodus side
+ *   sets and Abaqus element surfaces). The input's point arrays pass through
+ *   to the vertices that are input points; new vertices of a remeshed
+ *   boundary get 0.
  *
  * Output arrays:
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
@@ -57,9 +69,9 @@
  *   of the tets (checked against an independent computation).
  * - cell `Volume`: signed volume in the input's units (Verdict); positive.
  * - cell `Sliver`: 1 where MinDihedralAngle < SliverAngleBound, else 0.
- * - cell `RegionId`: the solid region of the tet, 0..Regions − 1, one per
+ * - cell `RegionId`: the solid region of the tet, 1..Regions, one per
  *   odd-depth component of the boundary in their order (a body; its
- *   cavities belong to it).
+ *   cavities belong to it); from 1 like the FEM writers' volume groups.
  * - point `Density`: ρ at the vertex (after clamping).
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
@@ -67,8 +79,14 @@
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
  *   number of points TetGen added (kept as free vertices), `Optimizer`
  *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
- *   energy before sliver perturbation, which may raise it a little; with
- *   SliverPerturbation off it equals ODTEnergy), and the quality summary:
+ *   energy before sliver perturbation and improvement, which may raise it a
+ *   little; with both off it equals ODTEnergy), `Delaunay` (1 when every
+ *   interior face of the output is locally Delaunay, exactly checked; 0 in
+ *   general after QualityImprovement), `ImprovementOperations`,
+ *   `InsertedPoints`, `RemovedPoints` (of the improvement),
+ *   `TetsOutsideDihedralTargets` (tets with an angle outside
+ *   [MinimumDihedralTarget, MaximumDihedralTarget]), and the quality
+ *   summary (all of the final mesh):
  *   `MinDihedralAngle`, `MaxDihedralAngle`, `MeanRadiusRatio`,
  *   `MinRadiusRatio`, `SliversBelow10`, `SliversBelow20`,
  *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
@@ -110,6 +128,11 @@ public:
   static vtkODTMesher* New();
   vtkTypeMacro(vtkODTMesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
 
   ///@{
   /**
@@ -307,6 +330,66 @@ public:
 
   ///@{
   /**
+   * Run the mesh-improvement stage after the optimiser and the sliver
+   * perturbation (odtImproveMesh.h, after Klingner & Shewchuk's Stellar):
+   * the tets with a dihedral angle outside [MinimumDihedralTarget,
+   * MaximumDihedralTarget] are improved by edge and multi-face removal,
+   * optimisation-based smoothing, contraction and vertex insertion, each
+   * kept only if the worst tet of its cavity gets better; an ODT relaxation
+   * then moves free vertices towards their star's energy minimum where the
+   * targets allow. The output is then no longer Delaunay in general (field
+   * data `Delaunay`), and may have a few points more or fewer
+   * (`InsertedPoints`, `RemovedPoints`). Default on.
+   */
+  vtkSetMacro(QualityImprovement, bool);
+  vtkGetMacro(QualityImprovement, bool);
+  vtkBooleanMacro(QualityImprovement, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The smallest dihedral angle the improvement aims at, degrees. Default 30,
+   * range (0, 70] (the regular tetrahedron has 70.53°).
+   */
+  vtkSetMacro(MinimumDihedralTarget, double);
+  vtkGetMacro(MinimumDihedralTarget, double);
+  ///@}
+
+  ///@{
+  /**
+   * The largest dihedral angle the improvement aims at, degrees. Default
+   * 135, range (90, 180).
+   */
+  vtkSetMacro(MaximumDihedralTarget, double);
+  vtkGetMacro(MaximumDihedralTarget, double);
+  ///@}
+
+  ///@{
+  /**
+   * Passes of the improvement per objective (the minimum sine, then the
+   * max-angle-aware biased minimum sine); it stops earlier when nothing is
+   * left outside the targets or a pass changes nothing. Default 8, range
+   * [0, ∞).
+   */
+  vtkSetMacro(ImprovementPasses, int);
+  vtkGetMacro(ImprovementPasses, int);
+  ///@}
+
+  ///@{
+  /**
+   * With RemeshBoundary, let the improvement slide boundary vertices inside
+   * their flat face or along their straight feature curve (the boundary's
+   * shape is kept, its triangles follow the vertices; the remesher's
+   * corners never move). Without RemeshBoundary the input triangles are
+   * kept and this has no effect. Default on.
+   */
+  vtkSetMacro(BoundaryVertexSliding, bool);
+  vtkGetMacro(BoundaryVertexSliding, bool);
+  vtkBooleanMacro(BoundaryVertexSliding, bool);
+  ///@}
+
+  ///@{
+  /**
    * Remesh the boundary first (Algorithm 1 step 1, vtkODTSurfaceRemesher's
    * method): the input surface is replaced by near-equilateral triangles
    * whose size follows ρ_s (the grid's `SurfaceDensity` array when it has
@@ -342,6 +425,21 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Name of an input cell array of whole numbers (1 component, values from
+   * 1 to VTK_INT_MAX) that tags the boundary: the `BoundaryId` of each face
+   * of output 2 is the value on the input triangle it is (with
+   * RemeshBoundary: on the input triangle closest to its centroid). Without
+   * it, BoundaryId numbers the remesher's patches (faces between sharp
+   * edges) from 1 with RemeshBoundary, else is 1. Default nullptr (none);
+   * an empty name or "None" (ParaView's entry for no array) is none too. A
+   * missing array or an invalid value is an error.
+   */
+  vtkSetStringMacro(BoundaryIdArray);
+  vtkGetStringMacro(BoundaryIdArray);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -368,6 +466,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   // The defaults are odt::MesherParameters' (set by the constructor).
   int NumberOfInteriorPoints{};
@@ -388,9 +487,15 @@ protected:
   bool SliverPerturbation{};
   double SliverAngleBound{};
   int SliverRounds{};
+  bool QualityImprovement{};
+  double MinimumDihedralTarget{};
+  double MaximumDihedralTarget{};
+  int ImprovementPasses{};
+  bool BoundaryVertexSliding{};
   bool RemeshBoundary{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
+  char* BoundaryIdArray = nullptr; ///< not a core parameter: the boundary output's tags
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

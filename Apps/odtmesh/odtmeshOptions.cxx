@@ -32,7 +32,14 @@ struct PlainOption
 };
 
 const PlainOption PlainOptions[] = {
-  { "-o", "OUT.vtu", "output file (required)" },
+  { "-o", "OUT",
+    "output file (required), in the format of its extension: .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), "
+    ".inp (Abaqus), .mesh (Medit), .e or .exo (Exodus II); .msh, .inp, .mesh and .exo carry the boundary tags and "
+    "the volume groups (RegionId)" },
+  { "--msh22", nullptr, "write .msh files as Gmsh 2.2 instead of 4.1" },
+  { "--boundary-id-array", "NAME",
+    "cell array of SURFACE (whole numbers from 1) that tags the boundary faces (default: the remeshed boundary's "
+    "patches, else 1)" },
   { "--density", "GRID.vti", "density grid; the mesh is finer where it is high" },
   { "--density-array", "NAME",
     "point array of GRID.vti to use (default: the active scalars, else 'Density', else the first point array)" },
@@ -40,6 +47,9 @@ const PlainOption PlainOptions[] = {
     "compute the density from the surface's local feature size (ODT Sizing Field: finer where the part is thin "
     "or detailed); not with --density" },
   { "--history", "FILE.csv", "write the convergence history (one row per iteration)" },
+  { "--dihedral-targets", "MIN MAX",
+    "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
+    "135)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -278,7 +288,7 @@ void CheckCombinations(const Options& o)
   if (o.surface.empty())
     Refuse("no input surface given (see odtmesh --help)");
   if (o.output.empty())
-    Refuse("no output file given: use -o OUT.vtu");
+    Refuse("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)");
   if (!o.densityArray.empty() && o.density.empty())
     Refuse("--density-array needs --density");
   if (given("--keep-boundary") && given("--remesh-boundary"))
@@ -323,6 +333,32 @@ Options ParseCommandLine(int argc, char* argv[])
     {
       o.autoDensity = true;
     }
+    else if (arg == "--dihedral-targets")
+    {
+      // Two table parameters behind one option: each value is read and
+      // range-checked as its own entry.
+      if (i + 2 >= argc)
+      {
+        Refuse("option '--dihedral-targets' needs two values, MIN and MAX");
+      }
+      const odt::ParameterTable<odt::ImproveParameters>& table = odt::ImproveParameterTable();
+      for (const char* property : { "MinimumDihedralTarget", "MaximumDihedralTarget" })
+      {
+        const odt::Parameter<odt::ImproveParameters>* p = odt::FindParameter(table, property);
+        const std::string text = argv[++i];
+        const double v = ParseValue(arg, text, p->kind);
+        if (!p->range.Contains(v))
+        {
+          const char* which = std::string(property) == "MinimumDihedralTarget" ? "MIN" : "MAX";
+          Refuse(arg + ": expected " + which + " in " + p->range.ToString() + ", got '" + text + "'");
+        }
+        p->set(o.mesher.improvement, v);
+      }
+    }
+    else if (arg == "--msh22")
+    {
+      o.msh22 = true;
+    }
     else if (const PlainOption* plain = FindPlain(arg); plain && plain->value)
     {
       // "-o --points 5" forgot the file name.
@@ -331,8 +367,11 @@ Options ParseCommandLine(int argc, char* argv[])
         Refuse("option '" + arg + "' needs a value");
       }
       const std::string value = argv[++i];
-      (arg == "-o" ? o.output : arg == "--density" ? o.density : arg == "--density-array" ? o.densityArray
-                                                                                         : o.history) = value;
+      (arg == "-o"                    ? o.output
+          : arg == "--density"          ? o.density
+          : arg == "--density-array"    ? o.densityArray
+          : arg == "--boundary-id-array" ? o.boundaryIdArray
+                                         : o.history) = value;
     }
     else if (ParseParameter(odt::MesherParameterTable(), arg, i, argc, argv, o.mesher) ||
       ParseParameter(odt::SizingFieldParameterTable(), arg, i, argc, argv, o.sizing))
@@ -358,11 +397,12 @@ Options ParseCommandLine(int argc, char* argv[])
 std::string Usage()
 {
   std::ostringstream out;
-  out << "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
+  out << "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --help | --list-parameters\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-         "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu.\n"
+         "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"
+         "of its extension.\n"
          "\n"
          "options:\n";
   for (const PlainOption& o : PlainOptions)

@@ -19,8 +19,9 @@
 // volume bound tuned to the vertex count, the same followed by TetGen's mesh
 // optimisation at its highest level, our mesher (odt::GenerateMesh on
 // Data/cube.vtp) with the L-BFGS and the global optimiser, with and without
-// sliver perturbation, on the boundary as given and remeshed first (the
-// mesher's default mode, the same total vertex count), and Gmsh when a `gmsh` executable is on PATH. Columns:
+// sliver perturbation, then with the quality improvement (odtImproveMesh.h),
+// on the boundary as given and remeshed first (the mesher's default mode,
+// the same total vertex count), and Gmsh when a `gmsh` executable is on PATH. Columns:
 // the quality summary (odt::SummarizeQuality), the meshing time, and the L2 /
 // H1 errors of the P1 solution of the paper's Poisson problem u = xyz
 // (odt::fem::SolvePoisson). The paper's own numbers follow as a separate,
@@ -649,13 +650,15 @@ bool RunODT(const Domain& domain, const odt::DensityField& density, odt::MesherP
 }
 
 /// One of our rows: an optimiser, then sliver perturbation at `sliver`
-/// degrees (0: none), on the boundary as given or remeshed.
+/// degrees (0: none), then the quality improvement when `improve`, on the
+/// boundary as given or remeshed.
 struct OdtRowSpec
 {
   const char* method;
   const char* slug;
   odt::Optimizer optimizer;
   double sliver;
+  bool improve = false;
   bool remeshed = false;
 };
 
@@ -678,6 +681,7 @@ Row RunOdtRow(const OdtRowSpec& spec, const Domain& kept, const Domain& remeshed
   {
     p.sliverAngleBound = spec.sliver;
   }
+  p.qualityImprovement = spec.improve;
   row.ok = RunODT(domain, density, p, totalVertices, row.mesh, row.seconds, row.error);
   row.seconds += spec.remeshed ? remeshSeconds : 0.0;
   return row;
@@ -963,9 +967,13 @@ int main(int argc, char* argv[])
       { "ODT global", "odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
       { "ODT global + sliver 20°", "odt_global_sliver20", odt::Optimizer::GlobalODT, 20.0 },
-      { "ODT global, boundary remeshed", "odt_global_remeshed", odt::Optimizer::GlobalODT, 0.0, true },
+      { "ODT global + sliver 15° + improvement", "odt_global_sliver15_improved", odt::Optimizer::GlobalODT, 15.0,
+        true },
+      { "ODT global, boundary remeshed", "odt_global_remeshed", odt::Optimizer::GlobalODT, 0.0, false, true },
       { "ODT global + sliver 15°, boundary remeshed", "odt_global_sliver15_remeshed", odt::Optimizer::GlobalODT,
-        15.0, true } };
+        15.0, false, true },
+      { "ODT global + sliver 15° + improvement, boundary remeshed (the defaults)",
+        "odt_global_sliver15_improved_remeshed", odt::Optimizer::GlobalODT, 15.0, true, true } };
     std::fprintf(stderr, "odt_table1: remeshing the boundary\n");
     double remeshSeconds = 0.0;
     const Domain remeshed = RemeshedDomain(domain, uniform, target, remeshSeconds);
@@ -1066,8 +1074,9 @@ int main(int argc, char* argv[])
                 "nothing left to do: identical rows are expected, not a bug.\n");
     std::printf("- ODT rows: odt::GenerateMesh on %s (%d boundary vertices) with %d interior points, seed 0, %d "
                 "global rounds of 20 L-BFGS iterations, sliver perturbation (when used) with its default 60 "
-                "rounds; the mesh is mapped back to user coordinates before the FEM. Time: GenerateMesh (sampling, "
-                "optimisation, sliver perturbation).\n",
+                "rounds, the quality improvement (odtImproveMesh.h) only where the row says so, with its default "
+                "targets [30°, 135°]; the mesh is mapped back to user coordinates before the FEM. Time: "
+                "GenerateMesh (sampling, optimisation, sliver perturbation, improvement).\n",
       domain.path.c_str(), nb, target - nb, rounds);
     if (remeshed.error.empty())
     {
@@ -1133,8 +1142,12 @@ int main(int argc, char* argv[])
     const OdtRowSpec odtRows[] = { { "ODT L-BFGS", "graded_odt_lbfgs", odt::Optimizer::LBFGS, 0.0 },
       { "ODT global", "graded_odt_global", odt::Optimizer::GlobalODT, 0.0 },
       { "ODT global + sliver 15°", "graded_odt_global_sliver15", odt::Optimizer::GlobalODT, 15.0 },
+      { "ODT global + sliver 15° + improvement", "graded_odt_global_sliver15_improved", odt::Optimizer::GlobalODT,
+        15.0, true },
       { "ODT global + sliver 15°, boundary remeshed, h ≤ 0.5", "graded_odt_global_sliver15_remeshed",
-        odt::Optimizer::GlobalODT, 15.0, true } };
+        odt::Optimizer::GlobalODT, 15.0, false, true },
+      { "ODT global + sliver 15° + improvement, boundary remeshed, h ≤ 0.5", "graded_odt_global_sliver15_improved_remeshed",
+        odt::Optimizer::GlobalODT, 15.0, true, true } };
     // The remeshed row caps the size at h ≤ 0.5 (MaximumEdgeLength, issue
     // 12's setting): on the cube's faces the Figure 8 density is at its
     // floor, where ρ^(4/5) alone gives the whole boundary 49 vertices.

@@ -1,12 +1,17 @@
 # Tier 1: the core alone, without VTK.
 set(core_tests
   TestGlobalODT
+  TestImproveKernels
+  TestImproveMesh
+  TestIncrementalTriangulator
   TestLocalODT
+  TestMeshFormats
   TestNestedDomains
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck
   TestSurfaceRemesher
+  TestTetrahedralization
   TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

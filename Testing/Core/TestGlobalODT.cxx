@@ -42,6 +42,7 @@ void Compare(const SurfaceMesh& shape, const char* name, int points)
   MesherParameters p;
   p.numberOfInteriorPoints = points;
   p.sliverPerturbation = false; // these measure the optimiser alone
+  p.qualityImprovement = false;
   p.randomSeed = 11;
   p.maxIterations = 200;
   p.globalRounds = 8;

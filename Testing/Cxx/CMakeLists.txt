@@ -1,9 +1,12 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherBoundary
   TestODTMesherDefaults
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherImprovement
+  TestODTMesherProgress
   TestODTMesherRegions
   TestODTMesherSizes
   TestODTMesherSlivers

@@ -85,7 +85,7 @@ void RunKept(const Body& body, int points)
   bool inRange = true;
   for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
   {
-    const int r = static_cast<int>(region->GetTuple1(cell));
+    const int r = static_cast<int>(region->GetTuple1(cell)) - 1; // RegionId counts from 1
     inRange = inRange && r >= 0 && r < body.regions;
     if (r >= 0 && r < body.regions)
     {
@@ -95,10 +95,10 @@ void RunKept(const Body& body, int points)
   bool volumes = inRange;
   for (int r = 0; r < body.regions; ++r)
   {
-    std::printf("  region %d: volume %.12f, expected %.12f\n", r, sum[r], body.regionVolumes[r]);
+    std::printf("  RegionId %d: volume %.12f, expected %.12f\n", r + 1, sum[r], body.regionVolumes[r]);
     volumes = volumes && std::abs(sum[r] - body.regionVolumes[r]) <= 1e-9 * body.regionVolumes[r];
   }
-  Check(volumes, "each RegionId's tets add up to its body's volume (1e-9 relative)");
+  Check(volumes, "RegionId runs from 1 to Regions and each id's tets add up to its body's volume (1e-9 relative)");
 }
 
 double Volume(const odt::SurfaceMesh& s)

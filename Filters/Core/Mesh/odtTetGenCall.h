@@ -12,6 +12,7 @@
 #ifndef odtTetGenCall_h
 #define odtTetGenCall_h
 
+#include "odtTriangulator.h"
 #include "odtTypes.h"
 
 #include <string>
@@ -37,6 +38,20 @@ void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
  * removes (without them a cavity is filled with tets like the material).
  */
 void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles, const std::vector<Vec3>& holes);
+
+/**
+ * TetGen's constrained Delaunay tetrahedralisation (-pYQ) of `points` with
+ * the PLC `triangles`, through CallTetGen, with the checks every caller
+ * needs: a dropped, renumbered or unused point (index >=
+ * numberOfBoundaryPoints) gives PointRejected, a TetGen error Failed. Tets
+ * are positively oriented. With `neighbours`, also TetGen's neighbour list
+ * (switch n: entry 4t + f is the tet across the face opposite vertex f of
+ * tet t, −1 on the boundary), permuted with the tets' vertices. `holes`:
+ * one point inside each cavity (SetTetGenFacets). The clearance check of
+ * TetGenTriangulator is the caller's.
+ */
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours, const std::vector<Vec3>& holes = {});
 
 } // namespace detail
 } // namespace odt

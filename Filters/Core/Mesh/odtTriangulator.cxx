@@ -157,12 +157,23 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
       return result;
     }
   }
+  return detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, nullptr, this->Holes);
+}
+
+namespace detail
+{
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours, const std::vector<Vec3>& holes)
+{
+  TriangulationResult result;
+  const int n = static_cast<int>(points.size());
   tetgenio in, out;
   detail::SetTetGenPoints(in, points);
-  detail::SetTetGenFacets(in, this->Triangles, this->Holes);
+  detail::SetTetGenFacets(in, triangles, holes);
 
-  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  const std::string failure = detail::CallTetGen("pYQ", in, out);
+  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles;
+  // n: also the neighbour list.
+  const std::string failure = detail::CallTetGen(neighbours ? "pYQn" : "pYQ", in, out);
   if (!failure.empty())
   {
     result.status = TriangulationStatus::Failed;
@@ -198,6 +209,10 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   result.tets.resize(out.numberoftetrahedra);
+  if (neighbours)
+  {
+    neighbours->assign(out.neighborlist, out.neighborlist + 4 * out.numberoftetrahedra);
+  }
   std::vector<char> used(out.numberofpoints, 0);
   const auto point = [&](int i) {
     return Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
@@ -215,12 +230,16 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     if (det < 0.0)
     {
       std::swap(tet[2], tet[3]);
+      if (neighbours)
+      {
+        std::swap((*neighbours)[4 * t + 2], (*neighbours)[4 * t + 3]);
+      }
     }
     result.tets[t] = tet;
   }
   // A free point inside a hole of the PLC is kept in the point list but not
   // used by any tetrahedron: also a rejected configuration.
-  for (int i = this->NumberOfBoundaryPoints; i < out.numberofpoints; ++i)
+  for (int i = numberOfBoundaryPoints; i < out.numberofpoints; ++i)
   {
     if (!used[i])
     {
@@ -233,5 +252,6 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   result.status = TriangulationStatus::Ok;
   return result;
 }
+} // namespace detail
 
 } // namespace odt

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
+#include "odtIncrementalTriangulator.h"
 #include "odtOptimizationState.h"
 #include "odtRegions.h"
 #include "odtSampler.h"
@@ -67,6 +68,13 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "sliver perturbation angle bound, degrees"),
     MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
       "round budget of the sliver perturbation"),
+    MakeFlag(&P::qualityImprovement, "QualityImprovement", "--improve", "--no-improve",
+      "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets"),
+    MakeNested(&P::improvement, ImproveParameterTable()[0]),
+    MakeNested(&P::improvement, ImproveParameterTable()[1]),
+    MakeNested(&P::improvement, ImproveParameterTable()[2]),
+    MakeFlag(&P::boundaryVertexSliding, "BoundaryVertexSliding", "", "",
+      "with the boundary remeshed: the improvement may slide boundary vertices in their face or feature line"),
     MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "--keep-boundary",
       "remesh the surface first (near-equilateral triangles following the density, sharp edges kept); "
       "--keep-boundary keeps the input triangles as the mesh's boundary"),
@@ -97,7 +105,11 @@ std::string MesherParameters::check() const
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  return sliver.check();
+  if (std::string why = sliver.check(); !why.empty())
+  {
+    return why;
+  }
+  return this->improvement.check();
 }
 
 namespace
@@ -113,6 +125,7 @@ public:
     : Inner(inner)
   {
   }
+  IncrementalTriangulator* GetIncremental() override { return this->Inner.GetIncremental(); }
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override
   {
     const auto start = Clock::now();
@@ -212,6 +225,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
   {
     stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  if (P.qualityImprovement)
+  {
+    stages.push_back(std::make_unique<ImprovementStage>(P.improvement));
+  }
   return stages;
 }
 
@@ -221,12 +238,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
 bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
 {
   MesherResult& result = state.Result;
-  double planned = 0.0;
-  for (const auto& stage : stages)
-  {
-    planned += std::max(1, stage->PlannedIterations());
-  }
-  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  // Each stage gets the part of what is left of the bar that its planned
+  // iterations are of all the remaining stages': a stage that ends early
+  // (converged) hands its unused part on instead of making the bar jump.
+  const double end = 1.0 - FinalisationShare;
   double start = InitialisationShare;
   StageOutcome outcome;
   bool frozen = false;
@@ -238,12 +253,17 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
       state.FreezeMesh();
       frozen = true;
     }
-    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    double remaining = 0.0;
+    for (size_t j = i; j < stages.size(); ++j)
+    {
+      remaining += std::max(1, stages[j]->PlannedIterations());
+    }
+    const double share = (end - start) * std::max(1, stage.PlannedIterations()) / remaining;
     state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
-    start += share;
     const double stageStart = state.Elapsed();
     const StageOutcome previous = outcome;
     outcome = stage.Run(state, previous);
+    start = std::max(start, state.ProgressReached());
     result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
     if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {
@@ -310,7 +330,8 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb, nesting.HolePoints());
+    ownTriangulator =
+      std::make_unique<IncrementalTriangulator>(boundary.triangles, nb, IncrementalTriangulatorOptions(), nesting.HolePoints());
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
@@ -318,6 +339,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
+    result.delaunay = IsConstrainedDelaunay(state.Mesh);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.regions = LabelRegions(result.mesh.tets, boundary.triangles, nesting.RegionOfTriangles());

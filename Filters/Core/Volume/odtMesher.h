@@ -14,7 +14,9 @@
  *       2), then a final LocalODTStage from the best state;
  *     - AVV: AVVStage (the baseline, eq. 2.3);
  *  3. the mesh stages on the frozen mesh: SliverPerturbationStage when
- *     sliverPerturbation is on.
+ *     sliverPerturbation is on, then ImprovementStage when
+ *     qualityImprovement is on (odtImproveMesh.h: the output is then no
+ *     longer Delaunay in general; MesherResult::delaunay says).
  * Every stage returns why it stopped (MesherResult::stages); progress,
  * history and abort go through one odt::Visitor. Steiner points TetGen adds
  * (possible with -Y only inside the domain) become free vertices and the
@@ -26,6 +28,7 @@
 #define odtMesher_h
 
 #include "odtDensity.h"
+#include "odtImproveMesh.h"
 #include "odtLBFGS.h"
 #include "odtParameters.h"
 #include "odtTriangulator.h"
@@ -103,6 +106,15 @@ struct MesherParameters
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Run the mesh-improvement stage (odtImproveMesh.h) after the optimiser
+  /// and the sliver perturbation. Default true.
+  bool qualityImprovement = true;
+  /// Its parameters: dihedral targets (30° and 135°), passes (8 per
+  /// objective), ODT relaxation sweeps (3), boundary sliding (off here; the
+  /// pipeline turns it on with remeshBoundary and
+  /// boundaryVertexSliding). Defaults and ranges in ImproveParameters.
+  ImproveParameters improvement;
+
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h; paper
   /// Algorithm 1 step 1); false keeps the input triangles. Default true.
   bool remeshBoundary = true;
@@ -123,6 +135,11 @@ struct MesherParameters
   /// between the normals of an edge's two triangles). Default 60, range
   /// [0, 180].
   double featureAngle = 60.0;
+  /// Pipeline, with remeshBoundary and qualityImprovement: let the
+  /// improvement slide boundary vertices inside their flat face or along
+  /// their straight feature line (improvement.boundaryVertexSliding). Without
+  /// remeshBoundary the input triangles are kept. Default true.
+  bool boundaryVertexSliding = true;
   /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
   /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
   /// range [1e-12, 1].
@@ -163,8 +180,8 @@ struct MesherResult
   std::vector<IterationRecord> history;
   int acceptedRounds = 0; ///< GlobalODT rounds whose result was accepted
   double localEnergy = 0.0; ///< GlobalODT: energy of the first local minimum
-  /// Energy at the end of the optimiser, before sliver perturbation (energy
-  /// is that of the output mesh).
+  /// Energy at the end of the optimiser, before sliver perturbation and
+  /// improvement (energy is that of the output mesh).
   double optimizerEnergy = 0.0;
   /// Sliver perturbation: rounds run, moves kept, tets below the bound with
   /// a free vertex left, tets below the bound with 4 boundary vertices, time.
@@ -173,6 +190,12 @@ struct MesherResult
   int slivers = 0;
   int lockedSlivers = 0;
   double sliverSeconds = 0.0;
+  /// Mesh improvement: what it did (no passes when it did not run).
+  ImproveOutcome improvement;
+  /// Whether the output is a constrained Delaunay triangulation: every face
+  /// shared by two tetrahedra is locally Delaunay (IsConstrainedDelaunay,
+  /// exact). True for TetGen's CDT; in general false after improvement.
+  bool delaunay = true;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
   /// The stages that ran, in order, with why each stopped.
@@ -188,9 +211,11 @@ struct MesherResult
  * oriented, validated by CheckAndRepairSurface). The boundary may have
  * several components: every body is meshed, cavities stay empty (TetGen
  * gets a hole point in each, and the sampler draws only in the tets that
- * remain). `triangulator` may be null (TetGen is used); a caller's own
- * triangulator must know the cavities itself. Never throws; on failure
- * `result.error` says why.
+ * remain). `triangulator` may be null: then the incremental triangulator
+ * (odtIncrementalTriangulator.h) is used, with the hole points; pass a
+ * TetGenTriangulator to rebuild from scratch at every evaluation (a
+ * caller's own triangulator must know the cavities itself). Never throws;
+ * on failure `result.error` says why.
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
   MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);

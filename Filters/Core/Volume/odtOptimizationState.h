@@ -71,6 +71,9 @@ public:
   void BeginStage(const char* name, double start, double share, int plannedIterations);
   /// Progress within the current stage, `done` of its planned iterations.
   void Progress(double done);
+  /// The overall progress last reported (where the next stage starts, so
+  /// that a stage that ends early makes no jump).
+  double ProgressReached() const { return this->Reached; }
 
   /// Appends a history row for the objective's current state (and reports
   /// it to the visitor and the progress bar).
@@ -94,10 +97,31 @@ private:
   Visitor* Visit;
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
   const char* StageName = "";
-  double StageStart = 0.0, StageShare = 1.0;
+  double StageStart = 0.0, StageShare = 1.0, Reached = 0.0;
   int StagePlanned = 1;
   int StageFirstIteration = 0;
   std::vector<std::uint64_t> Rings;
+};
+
+/**
+ * A mesh stage's view of the run's visitor: the stage's own progress
+ * fraction [0, 1] drives its share of the progress bar, aborts come from the
+ * run.
+ */
+class StageVisitor : public Visitor
+{
+public:
+  StageVisitor(OptimizationState& state, int plannedIterations)
+    : State(state)
+    , Planned(plannedIterations)
+  {
+  }
+  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Planned); }
+  bool ShouldAbort() override { return this->State.Aborted(); }
+
+private:
+  OptimizationState& State;
+  int Planned;
 };
 
 } // namespace odt
