@@ -40,6 +40,7 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   // A negative seed is kept negative (and refused by check()), not wrapped.
   p.randomSeed = static_cast<std::uint64_t>(std::max(0, self->GetRandomSeed()));
   p.lbfgsMemory = self->GetLBFGSMemory();
+  p.numberOfThreads = self->GetNumberOfThreads();
   p.optimizer = static_cast<odt::Optimizer>(self->GetOptimizer());
   p.globalRounds = self->GetGlobalRounds();
   p.iterationsPerRound = self->GetIterationsPerRound();
@@ -145,6 +146,7 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetGradientTolerance(p.gradientTolerance);
   this->SetRandomSeed(static_cast<int>(p.randomSeed));
   this->SetLBFGSMemory(p.lbfgsMemory);
+  this->SetNumberOfThreads(p.numberOfThreads);
   this->SetOptimizer(static_cast<int>(p.optimizer));
   this->SetGlobalRounds(p.globalRounds);
   this->SetIterationsPerRound(p.iterationsPerRound);
@@ -318,6 +320,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "DensityFloor: " << this->DensityFloor << "\n";
   os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Optimizer: "
      << (this->Optimizer == AVV ? "AVV" : this->Optimizer == LBFGS ? "LBFGS" : "GlobalODT") << "\n";
   os << indent << "GlobalRounds: " << this->GlobalRounds << "\n";

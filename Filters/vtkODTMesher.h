@@ -159,6 +159,16 @@ public:
   vtkGetMacro(LBFGSMemory, int);
   ///@}
 
+  ///@{
+  /**
+   * Threads of the energy, its gradient and the triangulation tests; 0 uses
+   * all cores. The mesh and the convergence history do not depend on it.
+   * Default 0, range [0, 1024].
+   */
+  vtkSetMacro(NumberOfThreads, int);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /// The optimisers.
   enum OptimizerType
   {
@@ -337,6 +347,7 @@ protected:
   int RandomSeed{};
   double DensityFloor{};
   int LBFGSMemory{};
+  int NumberOfThreads{};
   int Optimizer{};
   int GlobalRounds{};
   int IterationsPerRound{};

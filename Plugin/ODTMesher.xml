@@ -96,12 +96,13 @@
                          command="SetNumberOfInteriorPoints"
                          number_of_elements="1"
                          default_values="1000">
-        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <IntRangeDomain name="range" min="0" max="100000000"/>
         <Documentation>
           Number of free points sampled inside the surface with probability
           proportional to the density. The output has these plus the surface
-          points. 0 gives the constrained Delaunay tetrahedralisation of the
-          surface alone.
+          points (about 6.5 tets per point). 0 gives the constrained Delaunay
+          tetrahedralisation of the surface alone. The slider stops at 100
+          million; memory is about 0.4 kB per tet during meshing.
         </Documentation>
       </IntVectorProperty>
 
@@ -185,6 +186,20 @@
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>
           Number of correction pairs L-BFGS keeps to model the Hessian.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads of the energy, its gradient and the triangulation tests; 0
+          uses all cores. The mesh and the convergence history are the same
+          for any number of threads.
         </Documentation>
       </IntVectorProperty>
 
@@ -395,6 +410,7 @@
         <Property name="MaxIterations"/>
         <Property name="GradientTolerance"/>
         <Property name="LBFGSMemory"/>
+        <Property name="NumberOfThreads"/>
       </PropertyGroup>
       <PropertyGroup label="Sliver perturbation">
         <Property name="SliverPerturbation"/>

@@ -86,6 +86,8 @@ const char* const Usage =
   "                         matched to --points)\n"
   "  --feature-angle DEG    with --remesh-boundary: sharp-edge angle (default 60)\n"
   "  --tolerance T          relative gradient tolerance in [0,1] (default 1e-3)\n"
+  "  --threads N            threads, 0 for all cores (default 0); the mesh is the\n"
+  "                         same for any number\n"
   "  --history FILE.csv     write the convergence history (one row per iteration)\n"
   "  -o OUT.vtu             output file (required)\n"
   "  -h, --help             show this help\n"
@@ -307,7 +309,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
       arg == "--min-size" || arg == "--max-size" || arg == "--min-pole-angle";
     const bool takesNumber = arg == "--points" || arg == "--seed" || arg == "--max-iterations" ||
       arg == "--tolerance" || arg == "--rounds" || arg == "--sliver-bound" || arg == "--surface-points" ||
-      arg == "--feature-angle" || sizingNumber;
+      arg == "--feature-angle" || arg == "--threads" || sizingNumber;
     if (sizingNumber && sizingOption.empty())
       sizingOption = arg;
     if (arg == "-h" || arg == "--help")
@@ -400,6 +402,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
         mesher->SetRandomSeed(ParseNumber(arg, value, true));
       else if (arg == "--max-iterations")
         mesher->SetMaxIterations(ParseNumber(arg, value, true));
+      else if (arg == "--threads")
+        mesher->SetNumberOfThreads(static_cast<int>(ParseNumber(arg, value, true)));
       else
         mesher->SetGradientTolerance(ParseNumber(arg, value, false));
     }

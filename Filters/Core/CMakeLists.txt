@@ -12,6 +12,7 @@ set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
+  Common/odtThreads.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
   Mesh/odtDelaunayCheck.cxx
@@ -43,5 +44,6 @@ foreach (folder IN LISTS odt_core_folders)
 endforeach ()
 target_include_directories(odtcore PRIVATE "${TETGEN_INCLUDE_DIR}")
 target_include_directories(odtcore SYSTEM PUBLIC "${LBFGSPP_INCLUDE_DIR}")
-target_link_libraries(odtcore PUBLIC Eigen3::Eigen PRIVATE "${TETGEN_LIBRARY}")
+find_package(Threads REQUIRED)
+target_link_libraries(odtcore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE "${TETGEN_LIBRARY}")
 target_compile_options(odtcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -8,6 +8,7 @@ set(core_tests
   TestSurfaceCheck
   TestSurfaceRemesher
   TestTetrahedralization
+  TestThreads
   TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

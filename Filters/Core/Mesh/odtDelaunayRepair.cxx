@@ -28,7 +28,7 @@ void FaceTester::Clear()
   this->AllLocked.clear();
 }
 
-FaceTester::Result FaceTester::Test(const Tetrahedralization& mesh, int t, int f, bool withRadius)
+FaceTester::Result FaceTester::TestFiltered(const Tetrahedralization& mesh, int t, int f, bool withRadius)
 {
   const Tetrahedron& T = mesh.GetTet(t);
   const int q = mesh.GetTet(mesh.GetNeighbour(t, f))[mesh.GetNeighbourFace(t, f)];
@@ -49,6 +49,24 @@ FaceTester::Result FaceTester::Test(const Tetrahedralization& mesh, int t, int f
     }
     return result;
   }
+  result.sign = Uncertain;
+  return result;
+}
+
+FaceTester::Result FaceTester::Test(const Tetrahedralization& mesh, int t, int f, bool withRadius)
+{
+  Result result = TestFiltered(mesh, t, f, withRadius);
+  if (result.sign != Uncertain)
+  {
+    return result;
+  }
+  result.sign = 0;
+  const Tetrahedron& T = mesh.GetTet(t);
+  const int q = mesh.GetTet(mesh.GetNeighbour(t, f))[mesh.GetNeighbourFace(t, f)];
+  const std::vector<Vec3>& x = mesh.GetPoints();
+  const Vec3 &a = x[T[1]], &b = x[T[0]], &c = x[T[2]], &d = x[T[3]], &e = x[q];
+  double permanent;
+  detail::InSphereDeterminant(a, b, c, d, e, permanent);
   std::array<int, 5> five = { T[1], T[0], T[2], T[3], q };
   int locked = 0;
   for (int v : five)

@@ -82,6 +82,10 @@ public:
   };
   /// Face f of t must have a neighbour. `withRadius`: also the radius.
   Result Test(const Tetrahedralization& mesh, int t, int f, bool withRadius);
+  /// The floating-point filter alone (thread safe): sign Uncertain when it
+  /// does not decide; then Test() does.
+  static constexpr int Uncertain = 2;
+  static Result TestFiltered(const Tetrahedralization& mesh, int t, int f, bool withRadius);
   /// Whether face f of t is locally Delaunay (constrained and boundary faces are).
   bool IsDelaunay(const Tetrahedralization& mesh, int t, int f)
   {

@@ -5,6 +5,7 @@
 #include "odtPredicates.h"
 #include "odtRelocationTolerance.h"
 #include "odtTetGenCall.h"
+#include "odtThreads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -380,13 +381,19 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   }
   std::vector<int> star, bad, back;
   const std::vector<int> affected = this->TetsOf(this->Checked, checkedStamp);
+  const bool radii = this->ComputeTolerances;
+  ParallelFor(this->Pool, static_cast<int>(affected.size()), TestGrain, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
+    {
+      const Tetrahedron& T = this->Mesh.GetTet(affected[i]);
+      const double radius = radii ? RobustOrientationRadius(x[T[0]], x[T[1]], x[T[2]], x[T[3]])
+                                  : (IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) ? 0.0 : -1.0);
+      this->TetRadius[affected[i]] = static_cast<float>(radius);
+    }
+  });
   for (int t : affected)
   {
-    const Tetrahedron& T = this->Mesh.GetTet(t);
-    const double radius = this->ComputeTolerances ? RobustOrientationRadius(x[T[0]], x[T[1]], x[T[2]], x[T[3]])
-                                                  : (IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) ? 0.0 : -1.0);
-    this->TetRadius[t] = static_cast<float>(radius);
-    if (radius < 0.0)
+    if (this->TetRadius[t] < 0.0f)
     {
       bad.push_back(t);
     }
@@ -395,7 +402,9 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     const Tetrahedron& T = this->Mesh.GetTet(t);
     return !IsRobustlyPositive(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
   };
-  while (!bad.empty())
+  const double free = std::max(1, this->NumberOfInputs - this->NumberOfBoundaryPoints);
+  const double manyInversions = this->Options.rebuildFraction * free;
+  while (!bad.empty() && static_cast<double>(back.size()) <= manyInversions)
   {
     std::vector<int> now;
     for (int t : bad)
@@ -433,11 +442,16 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
   }
   this->Statistics.invertedVertices += static_cast<long>(back.size());
-  const double free = std::max(1, this->NumberOfInputs - this->NumberOfBoundaryPoints);
-  if (static_cast<double>(back.size()) > this->Options.rebuildFraction * free)
+  if (static_cast<double>(back.size()) > manyInversions)
   {
+    // A rebuild costs less. Until it succeeds the mesh must stay valid: all
+    // tested vertices back (the previous mesh), every tolerance 0.
+    for (int v : this->Checked)
+    {
+      this->Mesh.SetPoint(v, this->Previous[v]);
+    }
+    std::fill(this->Tolerance.begin(), this->Tolerance.end(), 0.0);
     this->RebuildReason = &RelocationStatistics::rebuildsManyInversions;
-    this->RenewTolerances(affected, affected);
     return Outcome::Rebuild;
   }
 
@@ -449,22 +463,46 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   {
     this->TetMark[t] = affectedStamp;
   }
-  for (int t : affected)
+  // The filter on the threads (each face written by its one owner); the
+  // few it leaves undecided, and the queue, in order on this thread.
+  constexpr std::int8_t NoTest = 3;
+  this->FaceSign.resize(4 * affected.size());
+  ParallelFor(this->Pool, static_cast<int>(affected.size()), TestGrain, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
+    {
+      const int t = affected[i];
+      for (int f = 0; f < 4; ++f)
+      {
+        const int u = this->Mesh.GetNeighbour(t, f);
+        if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
+          (this->TetMark[u] == affectedStamp && u < t))
+        {
+          this->FaceSign[4 * i + f] = NoTest; // no test, or done from u
+          continue;
+        }
+        const FaceTester::Result r = FaceTester::TestFiltered(this->Mesh, t, f, radii);
+        this->FaceSign[4 * i + f] = static_cast<std::int8_t>(r.sign);
+        this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
+          static_cast<float>(r.radius);
+      }
+    }
+  });
+  for (size_t i = 0; i < affected.size(); ++i)
   {
     for (int f = 0; f < 4; ++f)
     {
-      const int u = this->Mesh.GetNeighbour(t, f);
-      if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
-        (this->TetMark[u] == affectedStamp && u < t))
+      int sign = this->FaceSign[4 * i + f];
+      if (sign == NoTest)
       {
-        continue; // no test, or done from u
+        continue;
       }
-      const FaceTester::Result r = this->Tester.Test(this->Mesh, t, f, this->ComputeTolerances);
-      this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
-        static_cast<float>(r.radius);
-      if (r.sign > 0)
+      if (sign == FaceTester::Uncertain)
       {
-        repair.Push(t, f);
+        sign = this->Tester.Test(this->Mesh, affected[i], f, false).sign; // radius 0: not certified
+      }
+      if (sign > 0)
+      {
+        repair.Push(affected[i], f);
       }
     }
   }

@@ -73,6 +73,8 @@
 namespace odt
 {
 
+class ThreadPool;
+
 /// What the relocations did, summed over all calls.
 struct RelocationStatistics
 {
@@ -153,6 +155,11 @@ public:
 
   IncrementalTriangulator* GetIncremental() override { return this; }
 
+  /// Threads for the orientation and in-sphere tests (odtThreads.h; none:
+  /// this thread only). The result does not depend on their number.
+  void SetThreadPool(ThreadPool* pool) { this->Pool = pool; }
+  ThreadPool* GetThreadPool() const { return this->Pool; }
+
   const RelocationStatistics& GetStatistics() const { return this->Statistics; }
   /// The current mesh (its points are the last call's, then the Steiner points).
   const Tetrahedralization& GetMesh() const { return this->Mesh; }
@@ -174,6 +181,7 @@ private:
   RelocationStatistics Statistics;
   Tetrahedralization Mesh;
   bool Built = false;
+  ThreadPool* Pool = nullptr;
   int NumberOfInputs = 0; ///< points of the last call; vertices beyond are Steiner points
   std::unique_ptr<BoundaryGuard> Safety;
 
@@ -200,6 +208,7 @@ private:
   std::vector<int> Changed;  ///< Created of the last MoveVertex
   std::vector<int> TetGenCreated; ///< tets of the last region re-triangulation
   std::vector<int> WalkPath;      ///< tets the last Locate() went through
+  std::vector<std::int8_t> FaceSign; ///< per call: the in-sphere signs of the affected tets' faces
   std::string RejectReason;
   long RelocationStatistics::*RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
 

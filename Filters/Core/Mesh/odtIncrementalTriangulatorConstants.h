@@ -53,6 +53,10 @@ constexpr double CertifiedShareWorthTolerances = 0.5;
 /// ... and once every this many calls regardless, to see whether they pay.
 constexpr int ToleranceProbeInterval = 8;
 
+/// Tets per chunk of the parallel test loops (fixed: the results do not
+/// depend on the number of threads).
+constexpr int TestGrain = 1024;
+
 /// Visibility walk steps before a point location gives up.
 constexpr int WalkLimit = 1 << 20;
 } // namespace incremental

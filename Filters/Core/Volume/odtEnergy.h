@@ -31,6 +31,7 @@
 
 #include "odtDensity.h"
 #include "odtGeometry.h"
+#include "odtThreads.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
 
@@ -43,10 +44,13 @@ namespace odt
 
 /**
  * Energy of a fixed mesh, and optionally its gradient (one Vec3 per point,
- * resized and overwritten). `density` holds ρ at every point.
+ * resized and overwritten). `density` holds ρ at every point. With a
+ * `pool`, the terms of the tets are computed on its threads and summed in
+ * tet order afterwards: the result is the same to the last bit for any
+ * number of threads (and without a pool).
  */
 double MeshEnergy(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
-  const std::vector<double>& density, std::vector<Vec3>* gradient = nullptr);
+  const std::vector<double>& density, std::vector<Vec3>* gradient = nullptr, ThreadPool* pool = nullptr);
 
 /**
  * The ODT energy as a function of the free vertices only, for L-BFGS:
@@ -69,6 +73,9 @@ public:
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad);
 
+  /// Threads for the energy and gradient (none: this thread only).
+  void SetThreadPool(ThreadPool* pool) { this->Pool = pool; }
+
   /// Evaluations done so far (each one is a triangulation).
   int GetNumberOfEvaluations() const { return this->Evaluations; }
 
@@ -86,6 +93,7 @@ private:
   std::vector<double> BoundaryDensity;
   Triangulator& Tri;
   const DensityField& Rho;
+  ThreadPool* Pool = nullptr;
   int Evaluations = 0;
 
   std::vector<Vec3> Points;

@@ -6,6 +6,7 @@
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
 #include "odtStages.h"
+#include "odtThreads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -66,6 +67,8 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "sliver perturbation angle bound, degrees"),
     MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
       "round budget of the sliver perturbation"),
+    MakeParameter(&P::numberOfThreads, "NumberOfThreads", "--threads", K::Integer, R::Closed(0, 1024),
+      "threads (0: all cores); the mesh does not depend on it"),
     MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
       "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
     MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
@@ -302,8 +305,29 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     ownTriangulator = std::make_unique<IncrementalTriangulator>(boundary.triangles, nb);
     userTriangulator = ownTriangulator.get();
   }
+  // One pool for the run: the energy and the triangulation tests (an
+  // incremental triangulator the caller set up with its own pool keeps it).
+  ThreadPool pool(parameters.numberOfThreads);
+  IncrementalTriangulator* incremental = userTriangulator->GetIncremental();
+  const bool lendPool = incremental && !incremental->GetThreadPool();
+  if (lendPool)
+  {
+    incremental->SetThreadPool(&pool);
+  }
+  struct ReturnPool
+  {
+    IncrementalTriangulator* triangulator;
+    ~ReturnPool()
+    {
+      if (triangulator)
+      {
+        triangulator->SetThreadPool(nullptr);
+      }
+    }
+  } returnPool{ lendPool ? incremental : nullptr };
   TimedTriangulator triangulator(*userTriangulator);
   OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
+  state.Energy.SetThreadPool(&pool);
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;

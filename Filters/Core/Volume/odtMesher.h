@@ -103,6 +103,11 @@ struct MesherParameters
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Threads of the energy, gradient and triangulation tests; 0: all
+  /// hardware threads. The mesh and history do not depend on it. Default 0,
+  /// range [0, 1024].
+  int numberOfThreads = 0;
+
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h). Default
   /// false.
   bool remeshBoundary = false;

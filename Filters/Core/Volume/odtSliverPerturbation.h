@@ -84,14 +84,19 @@ class IncrementalTriangulator;
  * The same post-process on the persistent mesh of an incremental
  * triangulator (odtIncrementalTriangulator.h), which the driver uses by
  * default: slivers worst first, and for each a free vertex (rotating with
- * the round) whose candidate moves (the same rules and steps) are each tried
- * on the true constrained Delaunay triangulation, repaired around that
- * vertex only (IncrementalTriangulator::MoveVertex). The best move that
+ * the round) whose candidate moves (the same rules and steps) are scored
+ * with its connectivity kept, then tried on the true constrained Delaunay
+ * triangulation, repaired around that vertex only
+ * (IncrementalTriangulator::MoveVertex): the best four first, the others
+ * only when none of those helps. The best move that
  * raises the smallest dihedral angle of the vertex's star and of the tets
- * the move made is kept; the others are undone. Stops when no sliver with a
- * free vertex is left, after `maxRounds` rounds, or after two rounds in a
- * row that kept nothing. `mesh` must be the triangulator's last result (it
- * is synchronised first, a no-op then) and is read back from it.
+ * the move made is kept; the others are undone. A sliver for which four
+ * rounds found no improving move is given up. Stops when no sliver with a
+ * free vertex is left, after `maxRounds` rounds, after three rounds in a
+ * row that did not lower the number of slivers, or after 8 trial moves per
+ * free vertex in all. `mesh` must be the
+ * triangulator's last result (it is synchronised first, a no-op then) and
+ * is read back from it.
  */
 SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
   IncrementalTriangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters,

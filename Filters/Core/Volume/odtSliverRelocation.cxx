@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 namespace odt
 {
@@ -24,8 +25,23 @@ namespace
 /// Candidate steps along each direction, as fractions of the vertex's mean
 /// edge length: the range of Tournois, Srinivasan and Alliez (2009).
 constexpr double StepFractions[] = { 0.05, 0.1, 0.2, 0.3 };
-/// Random directions tried per vertex, besides the two gradients.
+/// Random directions tried per vertex, besides the two gradients (new ones
+/// every round).
 constexpr int RandomDirections = 6;
+/// Candidates (of the 32) tried first on the true triangulation: the best
+/// scored with the vertex's connectivity kept (the rest only if none helps).
+constexpr size_t TrueTrials = 4;
+/// Rounds in a row without fewer slivers before the stage gives up: what is
+/// left is out of reach of the rules (e.g. wedges between a coarse boundary
+/// and a fine interior).
+constexpr int RoundsWithoutProgress = 3;
+/// Failed attempts (rounds in which its vertex tried found no improving
+/// move) after which a sliver is given up: one per vertex.
+constexpr int AttemptsPerSliver = 4;
+/// Trial moves per free vertex of the mesh the stage may spend in all: a
+/// bound on its work (reached only where slivers are out of reach, e.g. a
+/// boundary much coarser than the interior; the cube needs 0.03 per vertex).
+constexpr int TrialsPerFreeVertex = 8;
 
 class LocalSlivers
 {
@@ -158,8 +174,26 @@ public:
         directions.push_back(RandomUnitVector(this->Rng));
       }
     }
-    double best = before;
-    Vec3 bestPosition = from;
+    // Every candidate is first scored on v's link with its connectivity
+    // kept (cheap); the best few are then tried on the true triangulation.
+    std::vector<Triangle> link;
+    for (int t : this->Star)
+    {
+      link.push_back(this->Mesh.GetFace(t, this->Mesh.LocalIndex(t, v))); // (face, v) positive
+    }
+    const auto predicted = [&](const Vec3& p) {
+      double worst = 180.0;
+      for (const Triangle& f : link)
+      {
+        if (!(SignedVolume(x[f[0]], x[f[1]], x[f[2]], p) > 0.0))
+        {
+          return -1.0;
+        }
+        worst = std::min(worst, ComputeTetQuality(x[f[0]], x[f[1]], x[f[2]], p).minDihedral);
+      }
+      return worst;
+    };
+    std::vector<std::pair<double, Vec3>> candidates;
     for (const Vec3& d : directions)
     {
       if (!(d.norm() > 0.0) || !d.allFinite())
@@ -173,23 +207,34 @@ public:
         b = from + fraction * meanEdge * d.normalized();
         this->Guard.Project(a, b);
         const Vec3 p = b;
-        if (p == from)
+        if (p != from)
         {
-          continue;
+          candidates.emplace_back(predicted(p), p);
         }
-        ++tried;
-        if (!this->Move(v, p))
-        {
-          continue;
-        }
-        const double after = this->Around(v, true);
-        if (after > best)
-        {
-          best = after;
-          bestPosition = p;
-        }
-        this->Move(v, from);
       }
+    }
+    // Best predicted first; ties keep the rules' order (stable).
+    std::stable_sort(candidates.begin(), candidates.end(),
+      [](const std::pair<double, Vec3>& a, const std::pair<double, Vec3>& b) { return a.first > b.first; });
+    double best = before;
+    Vec3 bestPosition = from;
+    // The best predicted few first; all the others only when none of those
+    // helped (the prediction misses what flips do: hard slivers need them).
+    for (size_t i = 0; i < candidates.size() && (i < TrueTrials || bestPosition == from); ++i)
+    {
+      const Vec3& p = candidates[i].second;
+      ++tried;
+      if (!this->Move(v, p))
+      {
+        continue;
+      }
+      const double after = this->Around(v, true);
+      if (after > best)
+      {
+        best = after;
+        bestPosition = p;
+      }
+      this->Move(v, from);
     }
     if (bestPosition == from)
     {
@@ -243,8 +288,11 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
     return list;
   };
   std::vector<std::pair<double, int>> list = collect();
-  int idle = 0; // rounds in a row that kept no move
-  for (int round = 0; round < parameters.maxRounds && !list.empty(); ++round)
+  size_t fewest = list.size();
+  std::map<Tetrahedron, int> failures; ///< failed attempts per sliver (its sorted vertices)
+  int idle = 0; // rounds in a row that did not lower the number of slivers
+  const long budget = static_cast<long>(TrialsPerFreeVertex) * std::max(1, slivers.NumberOfFree - nb);
+  for (int round = 0; round < parameters.maxRounds && !list.empty() && outcome.movesTried < budget; ++round)
   {
     if (visitor)
     {
@@ -256,31 +304,40 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
       break;
     }
     ++outcome.rounds;
-    bool kept = false;
     for (const auto& [quality, t] : list)
     {
       (void)quality;
-      if (!M.IsAlive(t) || !slivers.IsSliver(t))
+      if (!M.IsAlive(t) || !slivers.IsSliver(t) || outcome.movesTried >= budget)
       {
         continue; // fixed (or replaced) by an earlier move of this round
       }
+      // One free vertex per sliver and round, rotating with the round; a
+      // sliver whose vertices all failed is given up (until a move elsewhere
+      // makes a new one of it).
       const Tetrahedron T = M.GetTet(t);
+      Tetrahedron key = T;
+      std::sort(key.begin(), key.end());
+      int& failed = failures[key];
+      if (failed >= AttemptsPerSliver)
+      {
+        continue;
+      }
       for (int k = 0; k < 4; ++k)
       {
-        const int v = T[(k + round) % 4]; // rotate which vertex is tried first
-        if (slivers.Free(v) && slivers.Improve(v, t, outcome.movesTried))
+        const int v = T[(k + round) % 4];
+        if (slivers.Free(v))
         {
-          ++outcome.movesKept;
-          kept = true;
+          const bool improved = slivers.Improve(v, t, outcome.movesTried);
+          outcome.movesKept += improved;
+          failed += !improved;
           break;
         }
       }
     }
     list = collect();
-    // Nothing kept in two rounds in a row (the random directions and the
-    // vertex tried first change with the round): out of reach of the rules.
-    idle = kept ? 0 : idle + 1;
-    if (idle >= 2)
+    idle = list.size() < fewest ? 0 : idle + 1;
+    fewest = std::min(fewest, list.size());
+    if (idle >= RoundsWithoutProgress)
     {
       break;
     }
