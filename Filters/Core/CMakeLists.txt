@@ -12,6 +12,7 @@ set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
+  Common/odtSpatialOrder.cxx
   Common/odtThreads.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
@@ -24,6 +25,7 @@ add_library(odtcore STATIC
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
+  Mesh/odtVertexInsertion.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceRemesher.cxx

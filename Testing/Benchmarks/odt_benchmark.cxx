@@ -5,7 +5,10 @@
 //   odt_benchmark [--surface FILE.vtp] [--density GRID.vti] [--total-vertices N | --points N]
 //                 [--optimizers lbfgs,global,avv] [--seeds K] [--seed S] [--max-iterations K]
 //                 [--tolerance T] [--rounds M] [--sliver-rounds R] [--history-dir DIR]
-//                 [--triangulator incremental,tetgen]
+//                 [--triangulator incremental,tetgen] [--threads N] [--grid-cube N]
+//
+// --grid-cube N replaces the surface by the cube (-1,1)^3 with N x N squares
+// per face (for scale runs, a boundary as fine as the interior).
 //
 // For each optimiser and seed it reports iterations, energy, wall time, the
 // time spent in TetGen, the quality summary, and the peer ratio the project
@@ -40,6 +43,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,6 +60,41 @@ double Seconds(Clock::time_point since)
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+/// The cube (-1,1)^3 with n x n squares per face, each split in two, outward
+/// oriented (for scale runs: a boundary as fine as the interior).
+odt::SurfaceMesh GridCubeSurface(int n)
+{
+  odt::SurfaceMesh s;
+  std::map<std::array<int, 3>, int> ids;
+  const auto id = [&](int i, int j, int k) {
+    const std::array<int, 3> key = { i, j, k };
+    const auto it = ids.find(key);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    s.points.emplace_back(-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, -1.0 + 2.0 * k / n);
+    return ids[key] = static_cast<int>(s.points.size()) - 1;
+  };
+  const auto quad = [&](int a, int b, int c, int d) {
+    s.triangles.push_back({ a, b, c });
+    s.triangles.push_back({ a, c, d });
+  };
+  for (int a = 0; a < n; ++a)
+  {
+    for (int b = 0; b < n; ++b)
+    {
+      quad(id(0, a, b), id(0, a, b + 1), id(0, a + 1, b + 1), id(0, a + 1, b));
+      quad(id(n, a, b), id(n, a + 1, b), id(n, a + 1, b + 1), id(n, a, b + 1));
+      quad(id(a, 0, b), id(a + 1, 0, b), id(a + 1, 0, b + 1), id(a, 0, b + 1));
+      quad(id(a, n, b), id(a, n, b + 1), id(a + 1, n, b + 1), id(a + 1, n, b));
+      quad(id(a, b, 0), id(a, b + 1, 0), id(a + 1, b + 1, 0), id(a + 1, b, 0));
+      quad(id(a, b, n), id(a + 1, b, n), id(a + 1, b + 1, n), id(a, b + 1, n));
+    }
+  }
+  return s;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -66,6 +105,7 @@ int main(int argc, char* argv[])
   double tolerance = 1e-3;
   std::string optimizers = "lbfgs,global,avv";
   std::string triangulators = "incremental";
+  int threads = 0, gridCube = 0;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -101,6 +141,10 @@ int main(int argc, char* argv[])
       sliverRounds = std::stoi(value());
     else if (a == "--triangulator")
       triangulators = value();
+    else if (a == "--threads")
+      threads = std::stoi(value());
+    else if (a == "--grid-cube")
+      gridCube = std::stoi(value());
     else if (a == "--history-dir")
       historyDir = value();
     else
@@ -109,7 +153,11 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
-  odt::SurfaceMesh user = ReadSurface(surfacePath);
+  odt::SurfaceMesh user = gridCube > 0 ? GridCubeSurface(gridCube) : ReadSurface(surfacePath);
+  if (gridCube > 0)
+  {
+    surfacePath = "cube (-1,1)^3, " + std::to_string(gridCube) + "x" + std::to_string(gridCube) + " squares per face";
+  }
   const odt::Normalisation norm = odt::Normalisation::FromPoints(user.points);
   odt::SurfaceMesh boundary = user;
   for (odt::Vec3& p : boundary.points)
@@ -155,6 +203,7 @@ int main(int argc, char* argv[])
     p.maxIterations = maxIterations;
     p.gradientTolerance = tolerance;
     p.globalRounds = rounds;
+    p.numberOfThreads = threads;
     // "global+sliver20": an optimiser, then sliver perturbation at 20°.
     const std::string base = name.substr(0, name.find('+'));
     p.optimizer = base == "avv" ? odt::Optimizer::AVV

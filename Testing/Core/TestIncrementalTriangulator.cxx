@@ -198,10 +198,11 @@ void Print(const std::string& label, const RelocationStatistics& s, const Tally&
     label.c_str(), t.calls, t.identical, t.ties, t.tetgenNotCDT, t.different, t.statusMismatch);
   std::printf("  moves %ld (certified %ld, tested %ld), flips 2-3 %ld 3-2 %ld 4-4 %ld, inverted %ld (stepwise "
               "%ld), regions %ld (failed %ld), stuck faces %ld (kept %ld), rejected %ld, rebuilds %ld (initial %ld, point "
-              "set %ld, inversions %ld, failed repair %ld)\n",
+              "set %ld, inversions %ld, failed repair %ld; by insertion %ld, by TetGen %ld)\n",
     s.movedVertices, s.certifiedMoves, s.checkedMoves, s.flips23, s.flips32, s.flips44, s.invertedVertices,
     s.stepwiseMoves, s.regionRepairs, s.regionFailures, s.stuckFaces, s.keptNonDelaunayFaces, s.pointsRejected, s.rebuilds,
-    s.rebuildsInitial, s.rebuildsPointSet, s.rebuildsManyInversions, s.rebuildsFailedRepair);
+    s.rebuildsInitial, s.rebuildsPointSet, s.rebuildsManyInversions, s.rebuildsFailedRepair, s.insertionBuilds,
+    s.tetgenBuilds);
 }
 
 bool Same(const Tally& t)
@@ -249,6 +250,7 @@ int main()
     total.flips23 += s.flips23;
     total.flips32 += s.flips32;
     total.stepwiseMoves += s.stepwiseMoves;
+    total.insertionBuilds += s.insertionBuilds;
     if (shape == &torus)
     {
       Check(s.rebuildsPointSet == 0, "torus: absorbing the Steiner points as free points needs no rebuild");
@@ -257,6 +259,7 @@ int main()
   Check(total.certifiedMoves > 0, "small moves are skipped as certified");
   Check(total.flips23 > 0 && total.flips32 > 0, "moves are repaired by 2-3 and 3-2 flips");
   Check(total.stepwiseMoves > 0, "inverting moves are completed stepwise");
+  Check(total.insertionBuilds > 0, "the mesh is built by inserting the points into the boundary's CDT");
 
   // Without certification, the same answers (the skip changes only the work).
   {
@@ -266,6 +269,17 @@ int main()
     const RelocationStatistics s = Walk(cube, 600, o, magnitudes, 2, tally, 5);
     Print("cube, no certified skip", s, tally);
     Check(Same(tally) && s.certifiedMoves == 0, "without the certified skip: the same CDTs, every move tested");
+  }
+  // TetGen's CDT of all the points instead of inserting them into the
+  // boundary's.
+  {
+    IncrementalTriangulatorOptions o;
+    o.ownInsertion = false;
+    Tally tally;
+    const RelocationStatistics s = Walk(graded, 600, o, magnitudes, 2, tally, 12);
+    Print("graded cube, TetGen builds", s, tally);
+    Check(Same(tally) && s.tetgenBuilds > 0 && s.insertionBuilds == 0,
+      "with TetGen building the whole mesh: the same CDTs");
   }
   // Inverted moves by region re-triangulation (no stepwise relocation).
   {

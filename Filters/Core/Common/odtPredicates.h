@@ -27,6 +27,7 @@
 
 #include "odtTypes.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace odt
@@ -61,6 +62,13 @@ inline double Orient3dDeterminant(const Vec3& a, const Vec3& b, const Vec3& c, c
   return adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
 }
 
+/// A bound of Shewchuk's in-sphere error bound from the largest coordinate
+/// difference M (|a − e|, ... componentwise ≤ M): his permanent is at most
+/// 72 M⁵ (4 lifts ≤ 3M², each times 3 terms ≤ 2M²·M), so InSphereBound ×
+/// permanent ≤ 1.28e-13 M⁵ (rounded up for the rounding of M⁵). Cheaper than
+/// the permanent; looser, so the permanent decides what it leaves.
+constexpr double InSphereStaticFactor = 1.3e-13;
+
 /// Floating-point in-sphere determinant and its permanent, as in
 /// Shewchuk's insphere().
 inline double InSphereDeterminant(
@@ -92,6 +100,34 @@ inline double InSphereDeterminant(
     ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp + (cexdeyp + dexceyp) * aezp) * blift +
     ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp + (dexaeyp + aexdeyp) * bezp) * clift +
     ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp + (aexbeyp + bexaeyp) * cezp) * dlift;
+  return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+}
+/// The same determinant (the same operations in the same order) without the
+/// permanent, with the static bound InSphereStaticFactor · M⁵ instead.
+inline double InSphereDeterminantStatic(
+  const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, double& bound)
+{
+  const double aex = a.x() - e.x(), bex = b.x() - e.x(), cex = c.x() - e.x(), dex = d.x() - e.x();
+  const double aey = a.y() - e.y(), bey = b.y() - e.y(), cey = c.y() - e.y(), dey = d.y() - e.y();
+  const double aez = a.z() - e.z(), bez = b.z() - e.z(), cez = c.z() - e.z(), dez = d.z() - e.z();
+  const double ab = aex * bey - bex * aey;
+  const double bc = bex * cey - cex * bey;
+  const double cd = cex * dey - dex * cey;
+  const double da = dex * aey - aex * dey;
+  const double ac = aex * cey - cex * aey;
+  const double bd = bex * dey - dex * bey;
+  const double abc = aez * bc - bez * ac + cez * ab;
+  const double bcd = bez * cd - cez * bd + dez * bc;
+  const double cda = cez * da + dez * ac + aez * cd;
+  const double dab = dez * ab + aez * bd + bez * da;
+  const double alift = aex * aex + aey * aey + aez * aez;
+  const double blift = bex * bex + bey * bey + bez * bez;
+  const double clift = cex * cex + cey * cey + cez * cez;
+  const double dlift = dex * dex + dey * dey + dez * dez;
+  const double m = std::max({ std::abs(aex), std::abs(bex), std::abs(cex), std::abs(dex), std::abs(aey),
+    std::abs(bey), std::abs(cey), std::abs(dey), std::abs(aez), std::abs(bez), std::abs(cez), std::abs(dez) });
+  const double m2 = m * m;
+  bound = InSphereStaticFactor * m2 * m2 * m;
   return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
 }
 } // namespace detail

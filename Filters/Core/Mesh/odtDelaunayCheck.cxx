@@ -58,17 +58,44 @@ CDTAgreement CompareWithTetGen(const std::vector<Vec3>& points, const std::vecto
 {
   TetGenTriangulator tetgen(boundary, numberOfBoundaryPoints);
   const TriangulationResult theirs = tetgen.Triangulate(points);
-  if (theirs.status != TriangulationStatus::Ok || !theirs.steinerPoints.empty())
+  if (theirs.status != TriangulationStatus::Ok)
   {
     if (why)
     {
-      *why = theirs.status != TriangulationStatus::Ok
-        ? "TetGen failed on these points: " + theirs.message
-        : "TetGen adds " + std::to_string(theirs.steinerPoints.size()) + " Steiner points";
+      *why = "TetGen failed on these points: " + theirs.message;
     }
     return CDTAgreement::Different;
   }
-  return CompareTriangulations(points, tets, theirs.tets, boundary, numberOfBoundaryPoints, why);
+  if (theirs.steinerPoints.empty())
+  {
+    return CompareTriangulations(points, tets, theirs.tets, boundary, numberOfBoundaryPoints, why);
+  }
+  // TetGen needs Steiner points for these points (degenerate ones: its
+  // boundary recovery), so it gives no CDT of them to compare with: ours
+  // must then be one on its own (valid, the same volume, no flippable and no
+  // inside non-Delaunay face).
+  std::vector<Vec3> all = points;
+  all.insert(all.end(), theirs.steinerPoints.begin(), theirs.steinerPoints.end());
+  Tetrahedralization ours;
+  std::string problem = ours.Build(points, tets, boundary);
+  if (problem.empty())
+  {
+    problem = ours.Validate(&boundary);
+  }
+  const double volume = Volume(points, tets), expected = Volume(all, theirs.tets);
+  int flippable = 0, inside = 0;
+  const int nonDelaunay =
+    problem.empty() ? CountNonDelaunayFaces(ours, &flippable, &inside, numberOfBoundaryPoints) : -1;
+  const std::string counts = "TetGen adds " + std::to_string(theirs.steinerPoints.size()) +
+    " Steiner points; ours has none, " + std::to_string(nonDelaunay) + " non-Delaunay faces (" +
+    std::to_string(flippable) + " flippable, " + std::to_string(inside) + " away from the boundary)";
+  if (why)
+  {
+    *why = problem.empty() ? counts : "not a valid mesh of the domain: " + problem;
+  }
+  const bool ok = problem.empty() && std::abs(volume - expected) <= 1e-12 * std::abs(expected) && flippable == 0 &&
+    inside == 0;
+  return ok ? CDTAgreement::NoLessDelaunay : CDTAgreement::Different;
 }
 
 CDTAgreement CompareTriangulations(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,

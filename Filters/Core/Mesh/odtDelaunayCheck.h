@@ -7,7 +7,7 @@
  *
  * The criterion of odtIncrementalTriangulator.h. Both must be valid meshes of
  * the same domain (positive tets, the boundary faces exactly the input
- * triangles, the same volume, no Steiner points on either side). Then:
+ * triangles, the same volume). Then:
  *  - Identical: the same tets;
  *  - Ties: TetGen's output is constrained Delaunay (every unconstrained face
  *    locally Delaunay) and so is ours: the two differ only where points are
@@ -17,7 +17,9 @@
  *    positive tets need not exist, and TetGen leaves non-Delaunay faces
  *    behind), and ours has no face a flip could make Delaunay and no more
  *    non-Delaunay faces away from the boundary (at most 2 boundary vertices
- *    among the five points of the face's two tets) than TetGen's;
+ *    among the five points of the face's two tets) than TetGen's; or TetGen
+ *    needs Steiner points for these points (degenerate ones), ours has none
+ *    and is constrained Delaunay but next to the boundary;
  *  - Different: anything else (`why` says what).
  */
 #ifndef odtDelaunayCheck_h

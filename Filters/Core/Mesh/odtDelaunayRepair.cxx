@@ -37,6 +37,17 @@ FaceTester::Result FaceTester::TestFiltered(const Tetrahedralization& mesh, int 
   // InSphere(T1, T0, T2, T3, q).
   const Vec3 &a = x[T[1]], &b = x[T[0]], &c = x[T[2]], &d = x[T[3]], &e = x[q];
   Result result;
+  if (!withRadius)
+  {
+    // The static bound first (no permanent): it decides almost every face.
+    double bound;
+    const double det = detail::InSphereDeterminantStatic(a, b, c, d, e, bound);
+    if (det > bound || -det > bound)
+    {
+      result.sign = det > 0.0 ? 1 : -1;
+      return result;
+    }
+  }
   double permanent;
   const double det = detail::InSphereDeterminant(a, b, c, d, e, permanent);
   const double bound = detail::InSphereBound * permanent;

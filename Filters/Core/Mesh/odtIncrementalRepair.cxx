@@ -7,6 +7,7 @@
 #include "odtIncrementalTriangulatorConstants.h"
 #include "odtPredicates.h"
 #include "odtTetGenCall.h"
+#include "odtVertexInsertion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -145,7 +146,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
   // is inside the region, not on its boundary).
   std::vector<int> region, star;
   this->Mesh.GetStar(v, region);
-  const int found = this->Locate(target, this->Mesh.GetIncidentTet(v));
+  const int found = LocatePoint(this->Mesh, target, this->Mesh.GetIncidentTet(v), &this->WalkPath);
   if (found == Tetrahedralization::NoTet)
   {
     // The walk left the domain: outside, or around a non-convex corner.
@@ -257,35 +258,6 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveStepwise(
     }
   }
   return Outcome::NotReached; // not within the step budget
-}
-
-int IncrementalTriangulator::Locate(const Vec3& target, int start)
-{
-  this->WalkPath.clear();
-  const std::vector<Vec3>& x = this->Mesh.GetPoints();
-  int t = start;
-  for (int step = 0; step < WalkLimit && t != Tetrahedralization::NoTet; ++step)
-  {
-    this->WalkPath.push_back(t);
-    int next = -2;
-    for (int k = 0; k < 4; ++k)
-    {
-      // Rotating the first face tried keeps the walk from cycling.
-      const int f = (k + step) & 3;
-      const Triangle face = this->Mesh.GetFace(t, f);
-      if (TetOrientation(x[face[0]], x[face[1]], x[face[2]], target) < 0)
-      {
-        next = this->Mesh.GetNeighbour(t, f);
-        break;
-      }
-    }
-    if (next == -2)
-    {
-      return t;
-    }
-    t = next;
-  }
-  return Tetrahedralization::NoTet;
 }
 
 bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target)

@@ -5,7 +5,9 @@
 #include "odtPredicates.h"
 #include "odtRelocationTolerance.h"
 #include "odtTetGenCall.h"
+#include "odtSpatialOrder.h"
 #include "odtThreads.h"
+#include "odtVertexInsertion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -238,11 +240,24 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   }
   ++this->Statistics.rebuilds;
   ++(this->Statistics.*reason);
+  std::string rejected;
+  switch (this->BuildByInsertion(points, rejected))
+  {
+    case Insertion::Built:
+      this->FinishBuild(n);
+      return this->Output(TriangulationStatus::Ok);
+    case Insertion::Rejected:
+      ++this->Statistics.pointsRejected;
+      return this->Output(TriangulationStatus::PointRejected, rejected);
+    case Insertion::Unavailable:
+      break;
+  }
   std::vector<int> neighbours;
   const auto start = Clock::now();
   TriangulationResult cdt =
     detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, &neighbours);
   this->Statistics.tetgenSeconds += Since(start);
+  ++this->Statistics.tetgenBuilds;
   if (cdt.status != TriangulationStatus::Ok)
   {
     // The mesh (if any) stays as it was: valid for the next call.
@@ -259,8 +274,85 @@ TriangulationResult IncrementalTriangulator::Rebuild(
     this->Mesh.Clear();
     return cdt;
   }
+  this->FinishBuild(n);
+  return this->Output(TriangulationStatus::Ok);
+}
+
+IncrementalTriangulator::Insertion IncrementalTriangulator::BuildByInsertion(
+  const std::vector<Vec3>& points, std::string& rejected)
+{
+  const int nb = this->NumberOfBoundaryPoints;
+  if (!this->BoundaryKnown)
+  {
+    // TetGen's CDT of the boundary alone, once: usable when it needs no
+    // Steiner points (else the Steiner points it adds would differ from
+    // those of TetGen's CDT of all the points: TetGen builds that one).
+    const std::vector<Vec3> boundary(points.begin(), points.begin() + nb);
+    const auto start = Clock::now();
+    const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(boundary, this->Triangles, nb, nullptr);
+    this->Statistics.tetgenSeconds += Since(start);
+    this->BoundaryKnown = true;
+    if (cdt.status == TriangulationStatus::Ok && cdt.steinerPoints.empty())
+    {
+      this->BoundaryTets = cdt.tets;
+    }
+  }
+  if (this->BoundaryTets.empty() || !this->Options.ownInsertion)
+  {
+    return Insertion::Unavailable;
+  }
+  // Built in place (one mesh in memory at a time); the previous points are
+  // kept to build it again should a point be refused.
+  std::vector<Vec3> previous;
+  if (this->Built)
+  {
+    previous = this->Mesh.GetPoints();
+  }
+  const auto insertAll = [&](const std::vector<Vec3>& p, std::string& why) {
+    const std::string built = this->Mesh.Build(p, this->BoundaryTets, this->Triangles);
+    if (!built.empty())
+    {
+      return Insertion::Unavailable;
+    }
+    int hint = 0;
+    for (int v : SpatialOrder(p, nb, static_cast<int>(p.size())))
+    {
+      switch (InsertVertex(this->Mesh, v, hint))
+      {
+        case InsertionStatus::Inserted:
+          break;
+        case InsertionStatus::Outside:
+          why = "a free point is outside the domain";
+          return Insertion::Rejected;
+        case InsertionStatus::Coincident:
+          why = "two points coincide";
+          return Insertion::Rejected;
+        case InsertionStatus::Failed:
+          return Insertion::Unavailable;
+      }
+    }
+    return Insertion::Built;
+  };
+  const Insertion result = insertAll(points, rejected);
+  if (result != Insertion::Built)
+  {
+    std::string ignored;
+    if (previous.empty() || insertAll(previous, ignored) != Insertion::Built)
+    {
+      this->Built = false; // the next call builds from scratch
+      this->Mesh.Clear();
+    }
+    return result;
+  }
+  ++this->Statistics.insertionBuilds;
+  return Insertion::Built;
+}
+
+void IncrementalTriangulator::FinishBuild(int numberOfInputs)
+{
   this->Built = true;
-  this->NumberOfInputs = n;
+  this->NumberOfInputs = numberOfInputs;
+  const std::vector<Vec3>& all = this->Mesh.GetPoints();
   const size_t nv = all.size();
   this->Reference.assign(all.begin(), all.end());
   this->Tolerance.assign(nv, 0.0);
@@ -269,11 +361,11 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   this->Previous.assign(nv, Vec3::Zero());
   this->Checked.clear();
   this->Created.clear();
-  // TetGen's -pY output is not always constrained Delaunay where it could
-  // be (measured on the torus: 151 of its 404 non-Delaunay faces flip
-  // away): make it so, keeping the faces no flip removes.
-  // The faces no flip removes get the local repair; if that asks for a
-  // rebuild, TetGen's (valid) mesh is kept as it is.
+  // Make the mesh constrained Delaunay where flips can (TetGen's -pY output
+  // is not always: on the torus 151 of its 404 non-Delaunay faces flip
+  // away; an insertion may have shrunk a cavity), keeping the faces no flip
+  // removes. If the local repair of those asks for a rebuild, the (valid)
+  // mesh is kept as it is.
   this->Tester.Clear();
   DelaunayRepair polish(this->Mesh, &this->Tester);
   for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
@@ -284,7 +376,6 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   this->Accumulate(polish);
   this->Created.clear();
   this->RenewAllTolerances();
-  return this->Output(TriangulationStatus::Ok);
 }
 
 std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertices, std::uint32_t vertexStamp)
@@ -566,7 +657,13 @@ void IncrementalTriangulator::RenewTolerances(const std::vector<int>& stale, con
   this->FaceRadius.resize(this->Mesh.GetTetCapacity(), { 0.0f, 0.0f, 0.0f, 0.0f });
   if (!this->ComputeTolerances)
   {
-    // No radii this call: every vertex of a changed test gets tolerance 0.
+    // No radii this call: every vertex of a changed test gets tolerance 0
+    // (for many of them, simply every vertex).
+    if (touched.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfTets()))
+    {
+      std::fill(this->Tolerance.begin(), this->Tolerance.end(), 0.0);
+      return;
+    }
     for (int t : touched)
     {
       for (int v : this->Mesh.GetTet(t))

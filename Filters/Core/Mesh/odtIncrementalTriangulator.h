@@ -95,7 +95,9 @@ struct RelocationStatistics
   /// boundary, which keeps them from being Delaunay (see Repair).
   long keptNonDelaunayFaces = 0;
   long pointsRejected = 0;    ///< calls answered PointRejected
-  long rebuilds = 0;          ///< full TetGen builds, all reasons (the first included)
+  long rebuilds = 0;          ///< full builds, all reasons (the first included)
+  long insertionBuilds = 0;   ///< of those, by inserting the points into the boundary's CDT
+  long tetgenBuilds = 0;      ///< of those, by TetGen's CDT of all the points
   long rebuildsInitial = 0;   ///< the first call, or after a failed one
   long rebuildsPointSet = 0;  ///< the number of points or a boundary point changed
   long rebuildsManyInversions = 0; ///< more inverted vertices than a rebuild is worth
@@ -125,6 +127,11 @@ struct IncrementalTriangulatorOptions
   /// tets / 8) (a guard against cycling, never reached in the tests); 0 sends every non-Delaunay face to the region re-triangulation
   /// (for tests of that path).
   long flipBudget = -1;
+  /// Build (and rebuild) the mesh by inserting the free points into the
+  /// boundary's CDT (odtVertexInsertion.h) instead of TetGen's CDT of all of
+  /// them: the same mesh up to ties, a third of TetGen's peak memory. Used
+  /// when the boundary's CDT needs no Steiner points. Default true.
+  bool ownInsertion = true;
   /// Check the whole mesh (Tetrahedralization::Validate, and no face both
   /// non-Delaunay and flippable) after every call; a failure turns the call
   /// into Failed with the reason. O(T) per call: for tests. Default false.
@@ -181,6 +188,8 @@ private:
   RelocationStatistics Statistics;
   Tetrahedralization Mesh;
   bool Built = false;
+  bool BoundaryKnown = false;             ///< the boundary's CDT was computed
+  std::vector<Tetrahedron> BoundaryTets; ///< it, when it needs no Steiner point
   ThreadPool* Pool = nullptr;
   int NumberOfInputs = 0; ///< points of the last call; vertices beyond are Steiner points
   std::unique_ptr<BoundaryGuard> Safety;
@@ -207,12 +216,22 @@ private:
   std::vector<int> Created;  ///< tets made this call (some dead again)
   std::vector<int> Changed;  ///< Created of the last MoveVertex
   std::vector<int> TetGenCreated; ///< tets of the last region re-triangulation
-  std::vector<int> WalkPath;      ///< tets the last Locate() went through
+  std::vector<int> WalkPath;      ///< tets the last point location went through
   std::vector<std::int8_t> FaceSign; ///< per call: the in-sphere signs of the affected tets' faces
   std::string RejectReason;
   long RelocationStatistics::*RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
 
   TriangulationResult Rebuild(const std::vector<Vec3>& points, long RelocationStatistics::*reason);
+  enum class Insertion
+  {
+    Built,
+    Rejected,   ///< a point is outside or on another (the mesh is as before)
+    Unavailable ///< TetGen builds it instead (the mesh is as before)
+  };
+  /// The full build by inserting the free points into the boundary's CDT.
+  Insertion BuildByInsertion(const std::vector<Vec3>& points, std::string& rejected);
+  /// After a full build: the relocation state, the polish, the tolerances.
+  void FinishBuild(int numberOfInputs);
   TriangulationResult Output(TriangulationStatus status, const std::string& message = {}) const;
   bool ClearOfBoundary(int v, const Vec3& p);
   /// Steps 1 to 5 for the vertices `moved`, to `targets`.
@@ -223,9 +242,6 @@ private:
   Outcome MoveInverted(int v, const Vec3& target, DelaunayRepair& repair);
   Outcome MoveStepwise(int v, const Vec3& target, DelaunayRepair& repair);
   bool RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target);
-  /// Visibility walk from tet `start` to the tet containing `target`
-  /// (WalkPath: the tets crossed); NoTet when it leaves the domain.
-  int Locate(const Vec3& target, int start);
   /// Radii of the tests of `stale` tets recomputed, then the tolerance of
   /// every vertex of a test of `touched` tets renewed (Checked vertices from
   /// scratch). Step 5.

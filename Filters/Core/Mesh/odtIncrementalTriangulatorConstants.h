@@ -57,8 +57,6 @@ constexpr int ToleranceProbeInterval = 8;
 /// depend on the number of threads).
 constexpr int TestGrain = 1024;
 
-/// Visibility walk steps before a point location gives up.
-constexpr int WalkLimit = 1 << 20;
 } // namespace incremental
 } // namespace odt
 

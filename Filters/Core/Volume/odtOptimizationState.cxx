@@ -20,7 +20,16 @@ std::vector<std::uint64_t> OneRingSignatures(int numberOfPoints, const std::vect
   std::vector<std::uint64_t> signature(numberOfPoints, 0);
   for (Tetrahedron t : tets)
   {
-    std::sort(t.begin(), t.end());
+    // A sorting network of 5 exchanges (std::sort on 4 ints was 7% of a run).
+    const auto order = [&](int i, int j) {
+      if (t[i] > t[j])
+        std::swap(t[i], t[j]);
+    };
+    order(0, 1);
+    order(2, 3);
+    order(0, 2);
+    order(1, 3);
+    order(1, 2);
     std::uint64_t h = fnvOffset;
     for (int v : t)
     {

@@ -2,8 +2,10 @@
 #include "odtSampler.h"
 
 #include "odtGeometry.h"
+#include "odtSpatialOrder.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace odt
 {
@@ -67,6 +69,7 @@ std::vector<Vec3> SampleInteriorPoints(const std::vector<Vec3>& points, const st
     }
     samples.push_back(p);
   }
+  SortSpatially(samples);
   return samples;
 }
 

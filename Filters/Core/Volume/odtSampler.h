@@ -32,10 +32,13 @@ namespace odt
  * bound is far above its values: the remaining points are then accepted
  * without rejection). Candidates for which `admissible` (if given) is false
  * are always redrawn (the driver uses it to keep points off the boundary).
+ * The samples come in Morton order (SortSpatially, odtSpatialOrder.h).
  */
 std::vector<Vec3> SampleInteriorPoints(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
   const DensityField& density, int count, Random& random, const std::function<bool()>& keepGoing = {},
   const std::function<bool(const Vec3&)>& admissible = {});
+
+
 
 } // namespace odt
 

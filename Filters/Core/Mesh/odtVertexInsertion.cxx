@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtVertexInsertion.h"
+
+#include "odtPredicates.h"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace odt
+{
+
+namespace
+{
+/// Visibility walk steps before a point location gives up.
+constexpr int WalkLimit = 1 << 20;
+}
+
+int LocatePoint(const Tetrahedralization& mesh, const Vec3& p, int start, std::vector<int>* path)
+{
+  if (path)
+  {
+    path->clear();
+  }
+  const std::vector<Vec3>& x = mesh.GetPoints();
+  int t = start;
+  for (int step = 0; step < WalkLimit && t != Tetrahedralization::NoTet; ++step)
+  {
+    if (path)
+    {
+      path->push_back(t);
+    }
+    int next = -2;
+    for (int k = 0; k < 4; ++k)
+    {
+      // Rotating the first face tried keeps the walk from cycling.
+      const int f = (k + step) & 3;
+      const Triangle face = mesh.GetFace(t, f);
+      if (TetOrientation(x[face[0]], x[face[1]], x[face[2]], p) < 0)
+      {
+        next = mesh.GetNeighbour(t, f);
+        break;
+      }
+    }
+    if (next == -2)
+    {
+      return t;
+    }
+    t = next;
+  }
+  return Tetrahedralization::NoTet;
+}
+
+InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::vector<int>* created)
+{
+  const std::vector<Vec3>& x = mesh.GetPoints();
+  const Vec3 p = x[v];
+  if (hint < 0 || hint >= mesh.GetTetCapacity() || !mesh.IsAlive(hint))
+  {
+    hint = 0;
+    while (hint < mesh.GetTetCapacity() && !mesh.IsAlive(hint))
+    {
+      ++hint;
+    }
+    if (hint >= mesh.GetTetCapacity())
+    {
+      return InsertionStatus::Failed;
+    }
+  }
+  int start = LocatePoint(mesh, p, hint);
+  if (start == Tetrahedralization::NoTet)
+  {
+    // Around a non-convex corner (or outside): look at every tet.
+    for (int t = 0; t < mesh.GetTetCapacity() && start == Tetrahedralization::NoTet; ++t)
+    {
+      if (!mesh.IsAlive(t))
+      {
+        continue;
+      }
+      bool inside = true;
+      for (int f = 0; f < 4 && inside; ++f)
+      {
+        const Triangle face = mesh.GetFace(t, f);
+        inside = TetOrientation(x[face[0]], x[face[1]], x[face[2]], p) >= 0;
+      }
+      if (inside)
+      {
+        start = t;
+      }
+    }
+    if (start == Tetrahedralization::NoTet)
+    {
+      return InsertionStatus::Outside;
+    }
+  }
+  for (int w : mesh.GetTet(start))
+  {
+    if (x[w] == p)
+    {
+      return InsertionStatus::Coincident;
+    }
+  }
+  // The conflicting tets reachable without crossing a constraint.
+  std::vector<int> cavity = { start };
+  std::unordered_set<int> in = { start };
+  for (size_t i = 0; i < cavity.size(); ++i)
+  {
+    const int t = cavity[i];
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = mesh.GetNeighbour(t, f);
+      if (u == Tetrahedralization::NoTet || mesh.IsConstrained(t, f) || in.count(u))
+      {
+        continue;
+      }
+      const Tetrahedron& U = mesh.GetTet(u);
+      if (InTetCircumsphere(x[U[0]], x[U[1]], x[U[2]], x[U[3]], p) > 0)
+      {
+        cavity.push_back(u);
+        in.insert(u);
+      }
+    }
+  }
+  // Every boundary face must see p: drop the tets behind those that do not,
+  // and keep what stays connected to the start.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<int> kept;
+    for (int t : cavity)
+    {
+      bool sees = true;
+      for (int f = 0; f < 4 && sees; ++f)
+      {
+        const int u = mesh.GetNeighbour(t, f);
+        if (u != Tetrahedralization::NoTet && in.count(u))
+        {
+          continue;
+        }
+        const Triangle face = mesh.GetFace(t, f);
+        sees = IsRobustlyPositive(x[face[0]], x[face[1]], x[face[2]], p);
+      }
+      if (sees)
+      {
+        kept.push_back(t);
+      }
+      else if (t == start)
+      {
+        return InsertionStatus::Failed; // p on (or too near) a face of its own tet
+      }
+      else
+      {
+        in.erase(t);
+        changed = true;
+      }
+    }
+    if (changed)
+    {
+      // The part connected to the start tet.
+      std::unordered_set<int> connected = { start };
+      std::vector<int> queue = { start };
+      for (size_t i = 0; i < queue.size(); ++i)
+      {
+        for (int f = 0; f < 4; ++f)
+        {
+          const int u = mesh.GetNeighbour(queue[i], f);
+          if (u != Tetrahedralization::NoTet && in.count(u) && !connected.count(u) &&
+            !mesh.IsConstrained(queue[i], f))
+          {
+            connected.insert(u);
+            queue.push_back(u);
+          }
+        }
+      }
+      in = connected;
+      cavity = queue;
+    }
+    else
+    {
+      cavity = kept;
+    }
+  }
+  std::vector<Tetrahedron> cone;
+  for (int t : cavity)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = mesh.GetNeighbour(t, f);
+      if (u == Tetrahedralization::NoTet || !in.count(u) || mesh.IsConstrained(t, f))
+      {
+        const Triangle face = mesh.GetFace(t, f);
+        cone.push_back({ face[0], face[1], face[2], v });
+      }
+    }
+  }
+  std::vector<int> ids;
+  if (!mesh.ReplaceCavity(cavity, cone, &ids, false))
+  {
+    return InsertionStatus::Failed;
+  }
+  hint = ids.front();
+  if (created)
+  {
+    created->insert(created->end(), ids.begin(), ids.end());
+  }
+  return InsertionStatus::Inserted;
+}
+
+} // namespace odt
