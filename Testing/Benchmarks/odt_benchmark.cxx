@@ -238,6 +238,7 @@ int main(int argc, char* argv[])
       const auto start = Clock::now();
       odt::GenerateMesh(boundary, density, p, r, nullptr, triangulator.get());
       const double total = Seconds(start);
+      const double meshingPeakMB = odt::bench::PeakMemoryMB(); // before the peer CDT below
       const std::string label = name + " (" + kind + ")";
       if (!r.error.empty())
       {
@@ -269,13 +270,15 @@ int main(int argc, char* argv[])
         std::printf("|  | relocation: %.2f evaluations/iteration, %.1f flips/iteration (2-3 %ld, 3-2 %ld, 4-4 %ld), "
                     "%.1f%% of %ld moves certified, %ld inverted (%ld stepwise), %ld region re-triangulations "
                     "(%ld failed), %ld stuck faces (%ld kept), rebuilds %ld (first %ld, point set %ld, many "
-                    "inversions %ld, failed repair %ld), %.2f s inside TetGen, %.0f bytes/tet |\n",
+                    "inversions %ld, failed repair %ld; %ld by insertion, %ld by TetGen), %.2f s inside TetGen, "
+                    "%.0f bytes/tet in the mesh; peak memory of the meshing %.1f MB (%.0f bytes/tet) |\n",
           r.evaluations / iterations, (st.flips23 + st.flips32 + st.flips44) / iterations, st.flips23, st.flips32,
           st.flips44, 100.0 * st.certifiedMoves / std::max(1L, st.movedVertices), st.movedVertices,
           st.invertedVertices, st.stepwiseMoves, st.regionRepairs, st.regionFailures, st.stuckFaces,
           st.keptNonDelaunayFaces, st.rebuilds, st.rebuildsInitial, st.rebuildsPointSet, st.rebuildsManyInversions,
-          st.rebuildsFailedRepair, st.tetgenSeconds,
-          static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()));
+          st.rebuildsFailedRepair, st.insertionBuilds, st.tetgenBuilds, st.tetgenSeconds,
+          static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()),
+          meshingPeakMB, meshingPeakMB * 1048576.0 / std::max(1, q.tets));
       }
       if (p.sliverPerturbation)
       {

@@ -789,14 +789,147 @@ bool Tetrahedralization::Flip23(int t, int f, std::vector<int>* created)
 {
   std::vector<int> cavity;
   std::vector<Tetrahedron> replacement;
-  return this->PlanFlip23(t, f, cavity, replacement) && this->ReplaceCavity(cavity, replacement, created, false);
+  if (!this->PlanFlip23(t, f, cavity, replacement))
+  {
+    return false;
+  }
+  // Direct update (the hot path of the flip repair; the same result as
+  // ReplaceCavity). New tet k is (x, y, q, p) for the edge xy of the face
+  // abc, z the third vertex: its faces opposite x and y are shared with the
+  // neighbouring new tets, opposite q with t's old neighbour across the
+  // face opposite z, opposite p with u's.
+  const int u = cavity[1];
+  const Triangle abc = this->GetFace(t, f);
+  int outerT[3], outerU[3];
+  bool constrainedT[3], constrainedU[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int z = abc[(k + 2) % 3];
+    const int ft = this->LocalIndex(t, z), fu = this->LocalIndex(u, z);
+    outerT[k] = this->Adjacent[t][ft];
+    outerU[k] = this->Adjacent[u][fu];
+    constrainedT[k] = this->IsConstrained(t, ft);
+    constrainedU[k] = this->IsConstrained(u, fu);
+  }
+  this->DeleteTet(t);
+  this->DeleteTet(u);
+  int ids[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    ids[k] = this->NewTet(replacement[k]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const int id = ids[k];
+    this->Link(id, 0, ids[(k + 1) % 3], 1);
+    if (outerT[k] >= 0)
+    {
+      this->Link(id, 2, outerT[k] >> 2, outerT[k] & 3);
+    }
+    if (outerU[k] >= 0)
+    {
+      this->Link(id, 3, outerU[k] >> 2, outerU[k] & 3);
+    }
+    this->Constrained[id] = static_cast<std::uint8_t>((constrainedT[k] ? 4u : 0u) | (constrainedU[k] ? 8u : 0u));
+    for (int v : replacement[k])
+    {
+      this->Incident[v] = id;
+    }
+  }
+  if (created)
+  {
+    created->assign(ids, ids + 3);
+  }
+  return true;
 }
 
 bool Tetrahedralization::Flip32(int t, int a, int b, std::vector<int>* created)
 {
   std::vector<int> cavity;
   std::vector<Tetrahedron> replacement;
-  return this->PlanFlip32(t, a, b, cavity, replacement) && this->ReplaceCavity(cavity, replacement, created, false);
+  if (!this->PlanFlip32(t, a, b, cavity, replacement))
+  {
+    return false;
+  }
+  // Direct update. The new tets are (v0, v1, v2, a) and (w0, w1, w2, b) on
+  // the ring vertices; the face of the first opposite v_i is the face
+  // opposite b of the old tet holding the other two ring vertices, that of
+  // the second opposite w_i the one opposite a; they share their face
+  // opposite a (resp. b).
+  struct Old
+  {
+    int ring[2];
+    int oppositeA, oppositeB;
+    bool constrainedA, constrainedB;
+  } old[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int r = cavity[k];
+    int n = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const int w = this->Tets[r][i];
+      if (w != a && w != b)
+      {
+        if (this->IsConstrained(r, i))
+        {
+          return false; // a face through the edge is a constraint
+        }
+        old[k].ring[n++] = w;
+      }
+    }
+    const int la = this->LocalIndex(r, a), lb = this->LocalIndex(r, b);
+    old[k].oppositeA = this->Adjacent[r][la];
+    old[k].oppositeB = this->Adjacent[r][lb];
+    old[k].constrainedA = this->IsConstrained(r, la);
+    old[k].constrainedB = this->IsConstrained(r, lb);
+  }
+  const auto holding = [&](int x, int y) {
+    for (const Old& o : old)
+    {
+      if ((o.ring[0] == x && o.ring[1] == y) || (o.ring[0] == y && o.ring[1] == x))
+      {
+        return &o;
+      }
+    }
+    return static_cast<const Old*>(nullptr);
+  };
+  for (int r : cavity)
+  {
+    this->DeleteTet(r);
+  }
+  int ids[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    ids[k] = this->NewTet(replacement[k]);
+  }
+  this->Link(ids[0], 3, ids[1], 3);
+  for (int k = 0; k < 2; ++k)
+  {
+    const Tetrahedron& T = replacement[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      const Old* o = holding(T[(i + 1) % 3], T[(i + 2) % 3]);
+      const int code = k == 0 ? o->oppositeB : o->oppositeA;
+      if (code >= 0)
+      {
+        this->Link(ids[k], i, code >> 2, code & 3);
+      }
+      if (k == 0 ? o->constrainedB : o->constrainedA)
+      {
+        this->Constrained[ids[k]] |= static_cast<std::uint8_t>(1u << i);
+      }
+    }
+    for (int v : T)
+    {
+      this->Incident[v] = ids[k];
+    }
+  }
+  if (created)
+  {
+    created->assign(ids, ids + 2);
+  }
+  return true;
 }
 
 bool Tetrahedralization::Flip44(int t, int a, int b, int p, int q, std::vector<int>* created)
@@ -811,14 +944,29 @@ bool Tetrahedralization::CanFlip23(int t, int f) const
 {
   std::vector<int> cavity;
   std::vector<Tetrahedron> replacement;
-  return this->PlanFlip23(t, f, cavity, replacement) && this->CanReplaceCavity(cavity, replacement, false);
+  return this->PlanFlip23(t, f, cavity, replacement); // it checks all Flip23 needs
 }
 
 bool Tetrahedralization::CanFlip32(int t, int a, int b) const
 {
   std::vector<int> cavity;
   std::vector<Tetrahedron> replacement;
-  return this->PlanFlip32(t, a, b, cavity, replacement) && this->CanReplaceCavity(cavity, replacement, false);
+  if (!this->PlanFlip32(t, a, b, cavity, replacement))
+  {
+    return false;
+  }
+  for (int r : cavity)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const int w = this->Tets[r][i];
+      if (w != a && w != b && this->IsConstrained(r, i))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 
 bool Tetrahedralization::CanFlip44(int t, int a, int b, int p, int q) const

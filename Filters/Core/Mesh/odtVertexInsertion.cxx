@@ -4,7 +4,7 @@
 #include "odtPredicates.h"
 
 #include <algorithm>
-#include <unordered_set>
+#include <cstdint>
 
 namespace odt
 {
@@ -13,6 +13,32 @@ namespace
 {
 /// Visibility walk steps before a point location gives up.
 constexpr int WalkLimit = 1 << 20;
+
+/// Membership of tets in a cavity, per thread, by stamps (no clearing).
+class TetMarks
+{
+public:
+  void Begin(int capacity)
+  {
+    if (static_cast<int>(this->Mark.size()) < capacity)
+    {
+      this->Mark.resize(capacity, 0);
+    }
+    if (++this->Stamp == 0)
+    {
+      std::fill(this->Mark.begin(), this->Mark.end(), 0);
+      this->Stamp = 1;
+    }
+  }
+  bool Has(int t) const { return this->Mark[t] == this->Stamp; }
+  void Set(int t) { this->Mark[t] = this->Stamp; }
+  void Unset(int t) { this->Mark[t] = 0; }
+
+private:
+  std::vector<std::uint32_t> Mark;
+  std::uint32_t Stamp = 0;
+};
+thread_local TetMarks Marks;
 }
 
 int LocatePoint(const Tetrahedralization& mesh, const Vec3& p, int start, std::vector<int>* path)
@@ -101,14 +127,16 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
   }
   // The conflicting tets reachable without crossing a constraint.
   std::vector<int> cavity = { start };
-  std::unordered_set<int> in = { start };
+  TetMarks& in = Marks;
+  in.Begin(mesh.GetTetCapacity());
+  in.Set(start);
   for (size_t i = 0; i < cavity.size(); ++i)
   {
     const int t = cavity[i];
     for (int f = 0; f < 4; ++f)
     {
       const int u = mesh.GetNeighbour(t, f);
-      if (u == Tetrahedralization::NoTet || mesh.IsConstrained(t, f) || in.count(u))
+      if (u == Tetrahedralization::NoTet || mesh.IsConstrained(t, f) || in.Has(u))
       {
         continue;
       }
@@ -116,7 +144,7 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       if (InTetCircumsphere(x[U[0]], x[U[1]], x[U[2]], x[U[3]], p) > 0)
       {
         cavity.push_back(u);
-        in.insert(u);
+        in.Set(u);
       }
     }
   }
@@ -132,7 +160,7 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       for (int f = 0; f < 4 && sees; ++f)
       {
         const int u = mesh.GetNeighbour(t, f);
-        if (u != Tetrahedralization::NoTet && in.count(u))
+        if (u != Tetrahedralization::NoTet && in.Has(u))
         {
           continue;
         }
@@ -149,29 +177,34 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       }
       else
       {
-        in.erase(t);
+        in.Unset(t);
         changed = true;
       }
     }
     if (changed)
     {
       // The part connected to the start tet.
-      std::unordered_set<int> connected = { start };
       std::vector<int> queue = { start };
       for (size_t i = 0; i < queue.size(); ++i)
       {
         for (int f = 0; f < 4; ++f)
         {
           const int u = mesh.GetNeighbour(queue[i], f);
-          if (u != Tetrahedralization::NoTet && in.count(u) && !connected.count(u) &&
-            !mesh.IsConstrained(queue[i], f))
+          if (u != Tetrahedralization::NoTet && in.Has(u) && !mesh.IsConstrained(queue[i], f) &&
+            std::find(queue.begin(), queue.end(), u) == queue.end())
           {
-            connected.insert(u);
             queue.push_back(u);
           }
         }
       }
-      in = connected;
+      for (int t : kept)
+      {
+        in.Unset(t);
+      }
+      for (int t : queue)
+      {
+        in.Set(t);
+      }
       cavity = queue;
     }
     else
@@ -185,7 +218,7 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
     for (int f = 0; f < 4; ++f)
     {
       const int u = mesh.GetNeighbour(t, f);
-      if (u == Tetrahedralization::NoTet || !in.count(u) || mesh.IsConstrained(t, f))
+      if (u == Tetrahedralization::NoTet || !in.Has(u) || mesh.IsConstrained(t, f))
       {
         const Triangle face = mesh.GetFace(t, f);
         cone.push_back({ face[0], face[1], face[2], v });
