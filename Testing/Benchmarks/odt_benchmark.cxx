@@ -21,6 +21,7 @@
 #include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
+#include "odtThreads.h"
 #include "odtTriangulator.h"
 
 #include "vtkCellArray.h"
@@ -36,6 +37,8 @@
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +61,14 @@ using odt::bench::ReadSurface;
 double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+/// CPU time of the process (all threads), user + system.
+double CpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 /// The cube (-1,1)^3 with n x n squares per face, each split in two, outward
@@ -236,8 +247,10 @@ int main(int argc, char* argv[])
         triangulator = std::move(own);
       }
       const auto start = Clock::now();
+      const double cpuStart = CpuSeconds();
       odt::GenerateMesh(boundary, density, p, r, nullptr, triangulator.get());
       const double total = Seconds(start);
+      const double cpu = CpuSeconds() - cpuStart;
       const double meshingPeakMB = odt::bench::PeakMemoryMB(); // before the peer CDT below
       const std::string label = name + " (" + kind + ")";
       if (!r.error.empty())
@@ -271,14 +284,16 @@ int main(int argc, char* argv[])
                     "%.1f%% of %ld moves certified, %ld inverted (%ld stepwise), %ld region re-triangulations "
                     "(%ld failed), %ld stuck faces (%ld kept), rebuilds %ld (first %ld, point set %ld, many "
                     "inversions %ld, failed repair %ld; %ld by insertion, %ld by TetGen), %.2f s inside TetGen, "
-                    "%.0f bytes/tet in the mesh; peak memory of the meshing %.1f MB (%.0f bytes/tet) |\n",
+                    "%.0f bytes/tet in the mesh; peak memory of the meshing %.1f MB (%.0f bytes/tet); CPU time "
+                    "%.2f s (%.4f s per iteration) on %d threads |\n",
           r.evaluations / iterations, (st.flips23 + st.flips32 + st.flips44) / iterations, st.flips23, st.flips32,
           st.flips44, 100.0 * st.certifiedMoves / std::max(1L, st.movedVertices), st.movedVertices,
           st.invertedVertices, st.stepwiseMoves, st.regionRepairs, st.regionFailures, st.stuckFaces,
           st.keptNonDelaunayFaces, st.rebuilds, st.rebuildsInitial, st.rebuildsPointSet, st.rebuildsManyInversions,
           st.rebuildsFailedRepair, st.insertionBuilds, st.tetgenBuilds, st.tetgenSeconds,
           static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()),
-          meshingPeakMB, meshingPeakMB * 1048576.0 / std::max(1, q.tets));
+          meshingPeakMB, meshingPeakMB * 1048576.0 / std::max(1, q.tets), cpu, cpu / iterations,
+          odt::ThreadPool::Resolve(threads));
       }
       if (p.sliverPerturbation)
       {
