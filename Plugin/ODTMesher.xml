@@ -18,17 +18,27 @@
         StopReason, SteinerPoints, Optimizer, AcceptedRounds and the quality
         summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
         MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
-        LockedSlivers) and of the boundary (BoundaryRemeshed,
-        BoundaryMinTriangleAngle, BoundaryMeanMinTriangleAngle); a Sliver
-        cell array marks the tets below the sliver angle bound. With Remesh
+        LockedSlivers), of the improvement (Delaunay, ImprovementOperations,
+        InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets) and of the
+        boundary (BoundaryRemeshed, BoundaryMinTriangleAngle,
+        BoundaryMeanMinTriangleAngle), all of the final mesh; a Sliver cell
+        array marks the tets below the sliver angle bound. With Quality
+        Improvement (on by default) flips, smoothing, insertion and
+        contraction bring the dihedral angles into a target range after the
+        ODT optimisation. With Remesh
         Boundary the input surface is first remeshed (as by the ODT Surface
         Remesher) and the remeshed triangles are the boundary. The second
-        output is the convergence history (one row per iteration), shown in a
-        Line Chart View.
+        output is the convergence history (one row per iteration, with the
+        unit-free RelativeEnergy E/E0 and RelativeGradientNorm |grad E|/|grad E0|
+        columns), shown in a Line Chart View. The third output, Boundary, holds the boundary
+        triangles of the mesh with BoundaryId (the boundary tag, see Boundary
+        Id Array), TetId and FaceIndex (the tetrahedron and face each belongs
+        to), and the input's point arrays on the input's vertices.
       </Documentation>
 
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Convergence History" index="1"/>
+      <OutputPort name="Boundary" index="2"/>
 
       <InputProperty name="Input"
                      port_index="0"
@@ -40,6 +50,10 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="boundary_id_array"
+                          attribute_type="cell"
+                          number_of_components="1"
+                          optional="1"/>
         <Documentation>
           The domain boundary: a closed, manifold, non self-intersecting
           triangle surface (polygons are triangulated, coincident points
@@ -96,7 +110,7 @@
                          command="SetNumberOfInteriorPoints"
                          number_of_elements="1"
                          default_values="1000">
-        <IntRangeDomain name="range" min="0" max="100000000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Number of free points sampled inside the surface with probability
           proportional to the density. The output has these plus the surface
@@ -130,7 +144,7 @@
                          command="SetMaxIterations"
                          number_of_elements="1"
                          default_values="200">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Maximum number of iterations of the local phase (L-BFGS, or AVV);
           each one re-triangulates the points. 0 keeps the random initial
@@ -156,7 +170,7 @@
                          command="SetRandomSeed"
                          number_of_elements="1"
                          default_values="0">
-        <IntRangeDomain name="range" min="0"/>
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
         <Documentation>
           Seed of the random sampling of the interior points. The same seed
           gives the same mesh.
@@ -208,7 +222,7 @@
                          command="SetGlobalRounds"
                          number_of_elements="1"
                          default_values="20">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -224,7 +238,7 @@
                          number_of_elements="1"
                          default_values="20"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="10000"/>
+        <IntRangeDomain name="range" min="1"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -239,7 +253,7 @@
                          number_of_elements="1"
                          default_values="30"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -270,7 +284,7 @@
                             number_of_elements="1"
                             default_values="2.5e-07"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
@@ -321,7 +335,7 @@
                             command="SetSliverAngleBound"
                             number_of_elements="1"
                             default_values="15">
-        <DoubleRangeDomain name="range" min="1" max="60"/>
+        <DoubleRangeDomain name="range" min="0.01" max="60"/>
         <Documentation>
           Smallest acceptable dihedral angle, in degrees (the paper uses 15
           and 20). Also the threshold of the Sliver cell array.
@@ -334,13 +348,96 @@
                          number_of_elements="1"
                          default_values="60"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="10000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SliverPerturbation" value="1"/>
         </Hints>
         <Documentation>
           Budget of the sliver perturbation, in rounds (each round moves a
           batch of independent vertices and re-triangulates at most twice).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="QualityImprovement"
+                         label="Quality Improvement"
+                         command="SetQualityImprovement"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the optimisation and the sliver perturbation, improve the
+          tets with a dihedral angle outside [Minimum Dihedral Target,
+          Maximum Dihedral Target] by edge and multi-face removal, smoothing
+          that maximises the worst tet around a vertex, edge contraction and
+          vertex insertion (after Klingner and Shewchuk's Stellar); each
+          operation is kept only if the worst tet of its cavity gets better.
+          The output is then no longer Delaunay (field data Delaunay), and may
+          have a few points more or fewer (InsertedPoints, RemovedPoints).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="MinimumDihedralTarget"
+                            label="Minimum Dihedral Target"
+                            command="SetMinimumDihedralTarget"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0.01" max="70"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          The smallest dihedral angle the improvement aims at, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumDihedralTarget"
+                            label="Maximum Dihedral Target"
+                            command="SetMaximumDihedralTarget"
+                            number_of_elements="1"
+                            default_values="135">
+        <DoubleRangeDomain name="range" min="90.01" max="179.99"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          The largest dihedral angle the improvement aims at, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="ImprovementPasses"
+                         label="Improvement Passes"
+                         command="SetImprovementPasses"
+                         number_of_elements="1"
+                         default_values="8"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          Passes over the tets outside the targets, per objective (the
+          minimum sine of the dihedral angles, then a max-angle-aware one).
+          The improvement stops earlier when none is left or a pass changes
+          nothing.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundaryVertexSliding"
+                         label="Boundary Vertex Sliding"
+                         command="SetBoundaryVertexSliding"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
+        </Hints>
+        <Documentation>
+          With Remesh Boundary, let the improvement move boundary vertices
+          inside their flat face or along their straight feature curve: the
+          boundary keeps its shape, its triangles follow the vertices,
+          corners never move. Without Remesh Boundary the input triangles are
+          kept and this has no effect.
         </Documentation>
       </IntVectorProperty>
 
@@ -365,7 +462,7 @@
                          command="SetNumberOfSurfacePoints"
                          number_of_elements="1"
                          default_values="0">
-        <IntRangeDomain name="range" min="0" max="10000000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RemeshBoundary" value="1"/>
         </Hints>
@@ -392,7 +489,32 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <StringVectorProperty name="BoundaryIdArray"
+                            label="Boundary Id Array"
+                            command="SetBoundaryIdArray"
+                            number_of_elements="1"
+                            default_values="None">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars"
+                         input_domain_name="boundary_id_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          An input cell array of whole numbers from 1 up (patch or surface
+          ids) that tags the boundary: each face of the Boundary output gets
+          the value of the input triangle it is (with Remesh Boundary, of the
+          closest input triangle) as its BoundaryId, which the FEM file
+          formats write as physical surfaces, surface sets or side sets.
+          None: with Remesh Boundary the faces between sharp edges are
+          numbered from 1, else every face is 1.
+        </Documentation>
+      </StringVectorProperty>
+
       <PropertyGroup label="Boundary">
+        <Property name="BoundaryIdArray"/>
         <Property name="RemeshBoundary"/>
         <Property name="NumberOfSurfacePoints"/>
         <Property name="FeatureAngle"/>
@@ -416,6 +538,13 @@
         <Property name="SliverPerturbation"/>
         <Property name="SliverAngleBound"/>
         <Property name="SliverRounds"/>
+      </PropertyGroup>
+      <PropertyGroup label="Quality improvement">
+        <Property name="QualityImprovement"/>
+        <Property name="MinimumDihedralTarget"/>
+        <Property name="MaximumDihedralTarget"/>
+        <Property name="ImprovementPasses"/>
+        <Property name="BoundaryVertexSliding"/>
       </PropertyGroup>
       <PropertyGroup label="Global ODT (simulated annealing)">
         <Property name="GlobalRounds"/>

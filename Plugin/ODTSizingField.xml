@@ -44,7 +44,7 @@
                             command="SetFeatureScale"
                             number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <DoubleRangeDomain name="range" min="0.001"/>
         <Documentation>
           Near the surface the size is the local feature size divided by
           this: about 2 x Feature Scale elements across a thin wall. Must be
@@ -56,7 +56,7 @@
                             command="SetGradation"
                             number_of_elements="1"
                             default_values="0.4">
-        <DoubleRangeDomain name="range" min="0.01" max="10"/>
+        <DoubleRangeDomain name="range" min="0.001"/>
         <Documentation>
           Largest growth rate of the size with distance (the Lipschitz
           constant of mu): 0.4 lets the size grow by 40% of the distance
@@ -173,6 +173,8 @@
 
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
+        <!-- A slice through the field, not the bounding-box outline. -->
+        <RepresentationType view="RenderView" type="Slice"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -1,8 +1,11 @@
 # Tier 1: the core alone, without VTK.
 set(core_tests
   TestGlobalODT
+  TestImproveKernels
+  TestImproveMesh
   TestIncrementalTriangulator
   TestLocalODT
+  TestMeshFormats
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

@@ -1,8 +1,11 @@
 # Tier 2: the VTK filters, on the shapes of Data/.
 set(vtk_tests
   TestODTMesherBadInput
+  TestODTMesherBoundary
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherImprovement
+  TestODTMesherProgress
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTSizingField

@@ -7,7 +7,7 @@
 #include "odtIncrementalTriangulatorConstants.h"
 #include "odtPredicates.h"
 #include "odtTetGenCall.h"
-#include "odtVertexInsertion.h"
+#include "odtPointInsertion.h"
 
 #include <algorithm>
 #include <chrono>

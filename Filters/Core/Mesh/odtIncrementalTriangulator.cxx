@@ -7,7 +7,7 @@
 #include "odtTetGenCall.h"
 #include "odtSpatialOrder.h"
 #include "odtThreads.h"
-#include "odtVertexInsertion.h"
+#include "odtPointInsertion.h"
 
 #include <algorithm>
 #include <chrono>

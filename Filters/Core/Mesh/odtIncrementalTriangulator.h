@@ -128,7 +128,7 @@ struct IncrementalTriangulatorOptions
   /// (for tests of that path).
   long flipBudget = -1;
   /// Build (and rebuild) the mesh by inserting the free points into the
-  /// boundary's CDT (odtVertexInsertion.h) instead of TetGen's CDT of all of
+  /// boundary's CDT (odtPointInsertion.h) instead of TetGen's CDT of all of
   /// them: the same mesh up to ties, a third of TetGen's peak memory. Used
   /// when the boundary's CDT needs no Steiner points. Default true.
   bool ownInsertion = true;

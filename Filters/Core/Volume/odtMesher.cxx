@@ -69,13 +69,20 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "round budget of the sliver perturbation"),
     MakeParameter(&P::numberOfThreads, "NumberOfThreads", "--threads", K::Integer, R::Closed(0, 1024),
       "threads (0: all cores); the mesh does not depend on it"),
+    MakeFlag(&P::qualityImprovement, "QualityImprovement", "--improve", "--no-improve",
+      "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets"),
+    MakeNested(&P::improvement, ImproveParameterTable()[0]),
+    MakeNested(&P::improvement, ImproveParameterTable()[1]),
+    MakeNested(&P::improvement, ImproveParameterTable()[2]),
+    MakeFlag(&P::boundaryVertexSliding, "BoundaryVertexSliding", "", "",
+      "with --remesh-boundary: the improvement may slide boundary vertices in their face or feature line"),
     MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
       "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
     MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
       "with --remesh-boundary: boundary vertices (0: matched to --points)"),
     MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
       "with --remesh-boundary: sharp-edge angle, degrees"),
-    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(1e-12, 1),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
   };
   return table;
@@ -94,7 +101,11 @@ std::string MesherParameters::check() const
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  return sliver.check();
+  if (std::string why = sliver.check(); !why.empty())
+  {
+    return why;
+  }
+  return this->improvement.check();
 }
 
 namespace
@@ -210,6 +221,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
   {
     stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  if (P.qualityImprovement)
+  {
+    stages.push_back(std::make_unique<ImprovementStage>(P.improvement));
+  }
   return stages;
 }
 
@@ -219,12 +234,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
 bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
 {
   MesherResult& result = state.Result;
-  double planned = 0.0;
-  for (const auto& stage : stages)
-  {
-    planned += std::max(1, stage->PlannedIterations());
-  }
-  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  // Each stage gets the part of what is left of the bar that its planned
+  // iterations are of all the remaining stages': a stage that ends early
+  // (converged) hands its unused part on instead of making the bar jump.
+  const double end = 1.0 - FinalisationShare;
   double start = InitialisationShare;
   StageOutcome outcome;
   bool frozen = false;
@@ -236,12 +249,17 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
       state.FreezeMesh();
       frozen = true;
     }
-    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    double remaining = 0.0;
+    for (size_t j = i; j < stages.size(); ++j)
+    {
+      remaining += std::max(1, stages[j]->PlannedIterations());
+    }
+    const double share = (end - start) * std::max(1, stage.PlannedIterations()) / remaining;
     state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
-    start += share;
     const double stageStart = state.Elapsed();
     const StageOutcome previous = outcome;
     outcome = stage.Run(state, previous);
+    start = std::max(start, state.ProgressReached());
     result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
     if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {
@@ -331,6 +349,7 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
+    result.delaunay = IsConstrainedDelaunay(state.Mesh);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.seconds = state.Elapsed();

@@ -14,7 +14,9 @@
  *       2), then a final LocalODTStage from the best state;
  *     - AVV: AVVStage (the baseline, eq. 2.3);
  *  3. the mesh stages on the frozen mesh: SliverPerturbationStage when
- *     sliverPerturbation is on.
+ *     sliverPerturbation is on, then ImprovementStage when
+ *     qualityImprovement is on (odtImproveMesh.h: the output is then no
+ *     longer Delaunay in general; MesherResult::delaunay says).
  * Every stage returns why it stopped (MesherResult::stages); progress,
  * history and abort go through one odt::Visitor. Steiner points TetGen adds
  * (possible with -Y only inside the domain) become free vertices and the
@@ -26,6 +28,7 @@
 #define odtMesher_h
 
 #include "odtDensity.h"
+#include "odtImproveMesh.h"
 #include "odtLBFGS.h"
 #include "odtParameters.h"
 #include "odtTriangulator.h"
@@ -108,6 +111,15 @@ struct MesherParameters
   /// range [0, 1024].
   int numberOfThreads = 0;
 
+  /// Run the mesh-improvement stage (odtImproveMesh.h) after the optimiser
+  /// and the sliver perturbation. Default true.
+  bool qualityImprovement = true;
+  /// Its parameters: dihedral targets (30° and 135°), passes (8 per
+  /// objective), ODT relaxation sweeps (3), boundary sliding (off here; the
+  /// pipeline turns it on with remeshBoundary and
+  /// boundaryVertexSliding). Defaults and ranges in ImproveParameters.
+  ImproveParameters improvement;
+
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h). Default
   /// false.
   bool remeshBoundary = false;
@@ -119,9 +131,15 @@ struct MesherParameters
   /// between the normals of an edge's two triangles). Default 60, range
   /// [0, 180].
   double featureAngle = 60.0;
+  /// Pipeline, with remeshBoundary and qualityImprovement: let the
+  /// improvement slide boundary vertices inside their flat face or along
+  /// their straight feature line (improvement.boundaryVertexSliding). Without
+  /// remeshBoundary the input triangles are kept. Default true.
+  bool boundaryVertexSliding = true;
   /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
-  /// undershoot; ρ must stay positive). Default 1e-6, range [1e-12, 1].
-  double densityFloor = 1e-6;
+  /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
+  /// range [1e-12, 1].
+  double densityFloor = DefaultDensityFloor;
 
   /// Empty when usable, else the reason.
   std::string check() const;
@@ -158,8 +176,8 @@ struct MesherResult
   std::vector<IterationRecord> history;
   int acceptedRounds = 0; ///< GlobalODT rounds whose result was accepted
   double localEnergy = 0.0; ///< GlobalODT: energy of the first local minimum
-  /// Energy at the end of the optimiser, before sliver perturbation (energy
-  /// is that of the output mesh).
+  /// Energy at the end of the optimiser, before sliver perturbation and
+  /// improvement (energy is that of the output mesh).
   double optimizerEnergy = 0.0;
   /// Sliver perturbation: rounds run, moves kept, tets below the bound with
   /// a free vertex left, tets below the bound with 4 boundary vertices, time.
@@ -168,6 +186,12 @@ struct MesherResult
   int slivers = 0;
   int lockedSlivers = 0;
   double sliverSeconds = 0.0;
+  /// Mesh improvement: what it did (no passes when it did not run).
+  ImproveOutcome improvement;
+  /// Whether the output is a constrained Delaunay triangulation: every face
+  /// shared by two tetrahedra is locally Delaunay (IsConstrainedDelaunay,
+  /// exact). True for TetGen's CDT; in general false after improvement.
+  bool delaunay = true;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
   /// The stages that ran, in order, with why each stopped.

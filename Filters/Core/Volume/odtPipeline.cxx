@@ -27,7 +27,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
   SurfaceRemeshParameters remesh;
   remesh.featureAngle = parameters.featureAngle;
   remesh.numberOfPoints = parameters.numberOfSurfacePoints > 0
-    ? std::max(MinimumSurfacePoints, parameters.numberOfSurfacePoints)
+    ? parameters.numberOfSurfacePoints
     : MatchingSurfacePoints(result.boundary, density, std::max(1, parameters.numberOfInteriorPoints));
   if (remesh.numberOfPoints <= 0)
   {
@@ -35,6 +35,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
                    "volume; set NumberOfSurfacePoints explicitly.";
     return false;
   }
+  remesh.numberOfPoints = std::max(MinimumSurfacePoints, remesh.numberOfPoints);
   PartVisitor progress(visitor, 0.0, RemeshShare);
   result.remeshing = RemeshSurface(result.boundary, rhoS, remesh, &progress);
   if (result.remeshing.aborted)
@@ -80,7 +81,20 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   result.boundaryAngles = SummarizeTriangleAngles(result.boundary);
   const double start = parameters.remeshBoundary ? RemeshShare : 0.0;
   PartVisitor meshing(visitor, start, 1.0 - start);
-  GenerateMesh(result.boundary, density, parameters, result.mesher, &meshing);
+  // The input triangles are kept exactly unless the boundary was remeshed:
+  // only then may the improvement slide boundary vertices.
+  MesherParameters stages = parameters;
+  stages.improvement.boundaryVertexSliding = parameters.remeshBoundary && parameters.boundaryVertexSliding;
+  // Remesher corners are input vertices, written back bit for bit: they
+  // stay put (ImproveParameters::fixedVertices).
+  for (std::size_t i = 0; parameters.remeshBoundary && i < result.boundarySource.size(); ++i)
+  {
+    if (result.boundarySource[i] >= 0)
+    {
+      stages.improvement.fixedVertices.push_back(static_cast<int>(i));
+    }
+  }
+  GenerateMesh(result.boundary, density, stages, result.mesher, &meshing);
   if (!result.mesher.error.empty())
   {
     result.error = "Mesh generation failed: " + result.mesher.error;

@@ -89,12 +89,16 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
     return fixable;
   };
   outcome.slivers = countSlivers(mesh, quality, &outcome.lockedSlivers);
+  const int initialSlivers = outcome.slivers;
 
   for (int round = 0; round < parameters.maxRounds && outcome.slivers > 0; ++round)
   {
     if (visitor)
     {
-      visitor->OnProgress(static_cast<double>(round) / parameters.maxRounds, "sliver perturbation");
+      // The round budget is rarely used up: the slivers removed say more
+      // about how far the stage is.
+      const double removed = 1.0 - static_cast<double>(outcome.slivers) / initialSlivers;
+      visitor->OnProgress(std::max(static_cast<double>(round) / parameters.maxRounds, removed), "sliver perturbation");
     }
     if (visitor && visitor->ShouldAbort())
     {
@@ -363,27 +367,6 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
 namespace odt
 {
 
-namespace
-{
-/// The stage's view of the run's visitor: its rounds drive the progress of
-/// the stage's share, aborts come from the run.
-class StageProgress : public Visitor
-{
-public:
-  StageProgress(OptimizationState& state, int rounds)
-    : State(state)
-    , Rounds(rounds)
-  {
-  }
-  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Rounds); }
-  bool ShouldAbort() override { return this->State.Aborted(); }
-
-private:
-  OptimizationState& State;
-  int Rounds;
-};
-} // namespace
-
 StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageOutcome& previous)
 {
   const MesherParameters& P = state.Parameters;
@@ -391,7 +374,7 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.angleBound = P.sliverAngleBound;
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
-  StageProgress progress(state, this->Rounds);
+  StageVisitor progress(state, this->PlannedIterations());
   IncrementalTriangulator* incremental = state.Tri.GetIncremental();
   const SliverOutcome s = incremental
     ? PerturbSliversLocally(

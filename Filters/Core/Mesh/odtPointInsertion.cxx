@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "odtVertexInsertion.h"
+#include "odtPointInsertion.h"
 
 #include "odtPredicates.h"
 

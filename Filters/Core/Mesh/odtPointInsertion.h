@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file odtVertexInsertion.h
+ * @file odtPointInsertion.h
  * @brief Point location and Bowyer–Watson insertion of a vertex into a
  *        constrained Delaunay odt::Tetrahedralization.
  *
@@ -20,8 +20,8 @@
  * the result is the CDT of the vertices; the caller runs the flip repair
  * (odtDelaunayRepair.h) on the new tets' faces for the rest.
  */
-#ifndef odtVertexInsertion_h
-#define odtVertexInsertion_h
+#ifndef odtPointInsertion_h
+#define odtPointInsertion_h
 
 #include "odtTetrahedralization.h"
 
