@@ -7,6 +7,7 @@ target_link_libraries(odt_benchmark PRIVATE
   VTK::IOXML
   VTK::ImagingCore)
 target_compile_definitions(odt_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_include_directories(odt_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core" "${PROJECT_SOURCE_DIR}/Testing")
 
 # The paper's Table 1 (section 5.4) and its graded counterpart, in one run:
 # structured, TetGen (volume bound tuned to the vertex count), our optimisers

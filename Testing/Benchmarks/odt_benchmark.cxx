@@ -21,6 +21,7 @@
 #include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
+#include "odtTestShapes.h" // GridCube, for --grid-cube
 #include "odtThreads.h"
 #include "odtTriangulator.h"
 
@@ -46,7 +47,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,40 +71,6 @@ double CpuSeconds()
   return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-/// The cube (-1,1)^3 with n x n squares per face, each split in two, outward
-/// oriented (for scale runs: a boundary as fine as the interior).
-odt::SurfaceMesh GridCubeSurface(int n)
-{
-  odt::SurfaceMesh s;
-  std::map<std::array<int, 3>, int> ids;
-  const auto id = [&](int i, int j, int k) {
-    const std::array<int, 3> key = { i, j, k };
-    const auto it = ids.find(key);
-    if (it != ids.end())
-    {
-      return it->second;
-    }
-    s.points.emplace_back(-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, -1.0 + 2.0 * k / n);
-    return ids[key] = static_cast<int>(s.points.size()) - 1;
-  };
-  const auto quad = [&](int a, int b, int c, int d) {
-    s.triangles.push_back({ a, b, c });
-    s.triangles.push_back({ a, c, d });
-  };
-  for (int a = 0; a < n; ++a)
-  {
-    for (int b = 0; b < n; ++b)
-    {
-      quad(id(0, a, b), id(0, a, b + 1), id(0, a + 1, b + 1), id(0, a + 1, b));
-      quad(id(n, a, b), id(n, a + 1, b), id(n, a + 1, b + 1), id(n, a, b + 1));
-      quad(id(a, 0, b), id(a + 1, 0, b), id(a + 1, 0, b + 1), id(a, 0, b + 1));
-      quad(id(a, n, b), id(a, n, b + 1), id(a + 1, n, b + 1), id(a + 1, n, b));
-      quad(id(a, b, 0), id(a, b + 1, 0), id(a + 1, b + 1, 0), id(a + 1, b, 0));
-      quad(id(a, b, n), id(a + 1, b, n), id(a + 1, b + 1, n), id(a, b + 1, n));
-    }
-  }
-  return s;
-}
 
 } // namespace
 
@@ -164,7 +130,7 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
-  odt::SurfaceMesh user = gridCube > 0 ? GridCubeSurface(gridCube) : ReadSurface(surfacePath);
+  odt::SurfaceMesh user = gridCube > 0 ? odt::test::GridCube(gridCube, -1.0, 1.0) : ReadSurface(surfacePath);
   if (gridCube > 0)
   {
     surfacePath = "cube (-1,1)^3, " + std::to_string(gridCube) + "x" + std::to_string(gridCube) + " squares per face";

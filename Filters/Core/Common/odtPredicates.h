@@ -69,66 +69,74 @@ inline double Orient3dDeterminant(const Vec3& a, const Vec3& b, const Vec3& c, c
 /// the permanent; looser, so the permanent decides what it leaves.
 constexpr double InSphereStaticFactor = 1.3e-13;
 
+/// The intermediate values of Shewchuk's insphere(): the differences to e,
+/// their 2×2 products, the lifts, and the determinant, evaluated exactly as
+/// he does (so that his error bound applies).
+struct InSphereTerms
+{
+  double aez, bez, cez, dez;
+  double aexbey, bexaey, bexcey, cexbey, cexdey, dexcey, dexaey, aexdey, aexcey, cexaey, bexdey, dexbey;
+  double alift, blift, clift, dlift;
+  double largestDifference; ///< M: the largest |coordinate difference|
+  double det;
+};
+
+inline InSphereTerms EvaluateInSphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e)
+{
+  InSphereTerms t;
+  const double aex = a.x() - e.x(), bex = b.x() - e.x(), cex = c.x() - e.x(), dex = d.x() - e.x();
+  const double aey = a.y() - e.y(), bey = b.y() - e.y(), cey = c.y() - e.y(), dey = d.y() - e.y();
+  t.aez = a.z() - e.z(), t.bez = b.z() - e.z(), t.cez = c.z() - e.z(), t.dez = d.z() - e.z();
+  t.aexbey = aex * bey, t.bexaey = bex * aey;
+  t.bexcey = bex * cey, t.cexbey = cex * bey;
+  t.cexdey = cex * dey, t.dexcey = dex * cey;
+  t.dexaey = dex * aey, t.aexdey = aex * dey;
+  t.aexcey = aex * cey, t.cexaey = cex * aey;
+  t.bexdey = bex * dey, t.dexbey = dex * bey;
+  const double ab = t.aexbey - t.bexaey, bc = t.bexcey - t.cexbey, cd = t.cexdey - t.dexcey;
+  const double da = t.dexaey - t.aexdey, ac = t.aexcey - t.cexaey, bd = t.bexdey - t.dexbey;
+  const double abc = t.aez * bc - t.bez * ac + t.cez * ab;
+  const double bcd = t.bez * cd - t.cez * bd + t.dez * bc;
+  const double cda = t.cez * da + t.dez * ac + t.aez * cd;
+  const double dab = t.dez * ab + t.aez * bd + t.bez * da;
+  t.alift = aex * aex + aey * aey + t.aez * t.aez;
+  t.blift = bex * bex + bey * bey + t.bez * t.bez;
+  t.clift = cex * cex + cey * cey + t.cez * t.cez;
+  t.dlift = dex * dex + dey * dey + t.dez * t.dez;
+  t.largestDifference = std::max({ std::abs(aex), std::abs(bex), std::abs(cex), std::abs(dex), std::abs(aey),
+    std::abs(bey), std::abs(cey), std::abs(dey), std::abs(t.aez), std::abs(t.bez), std::abs(t.cez),
+    std::abs(t.dez) });
+  t.det = (t.dlift * abc - t.clift * dab) + (t.blift * cda - t.alift * bcd);
+  return t;
+}
+
 /// Floating-point in-sphere determinant and its permanent, as in
 /// Shewchuk's insphere().
 inline double InSphereDeterminant(
   const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, double& permanent)
 {
-  const double aex = a.x() - e.x(), bex = b.x() - e.x(), cex = c.x() - e.x(), dex = d.x() - e.x();
-  const double aey = a.y() - e.y(), bey = b.y() - e.y(), cey = c.y() - e.y(), dey = d.y() - e.y();
-  const double aez = a.z() - e.z(), bez = b.z() - e.z(), cez = c.z() - e.z(), dez = d.z() - e.z();
-  const double aexbey = aex * bey, bexaey = bex * aey, ab = aexbey - bexaey;
-  const double bexcey = bex * cey, cexbey = cex * bey, bc = bexcey - cexbey;
-  const double cexdey = cex * dey, dexcey = dex * cey, cd = cexdey - dexcey;
-  const double dexaey = dex * aey, aexdey = aex * dey, da = dexaey - aexdey;
-  const double aexcey = aex * cey, cexaey = cex * aey, ac = aexcey - cexaey;
-  const double bexdey = bex * dey, dexbey = dex * bey, bd = bexdey - dexbey;
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-  const double aezp = std::abs(aez), bezp = std::abs(bez), cezp = std::abs(cez), dezp = std::abs(dez);
-  const double aexbeyp = std::abs(aexbey), bexaeyp = std::abs(bexaey), bexceyp = std::abs(bexcey);
-  const double cexbeyp = std::abs(cexbey), cexdeyp = std::abs(cexdey), dexceyp = std::abs(dexcey);
-  const double dexaeyp = std::abs(dexaey), aexdeyp = std::abs(aexdey), aexceyp = std::abs(aexcey);
-  const double cexaeyp = std::abs(cexaey), bexdeyp = std::abs(bexdey), dexbeyp = std::abs(dexbey);
-  permanent = ((cexdeyp + dexceyp) * bezp + (dexbeyp + bexdeyp) * cezp + (bexceyp + cexbeyp) * dezp) * alift +
-    ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp + (cexdeyp + dexceyp) * aezp) * blift +
-    ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp + (dexaeyp + aexdeyp) * bezp) * clift +
-    ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp + (aexbeyp + bexaeyp) * cezp) * dlift;
-  return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  const InSphereTerms t = EvaluateInSphere(a, b, c, d, e);
+  const double aezp = std::abs(t.aez), bezp = std::abs(t.bez), cezp = std::abs(t.cez), dezp = std::abs(t.dez);
+  const double aexbeyp = std::abs(t.aexbey), bexaeyp = std::abs(t.bexaey), bexceyp = std::abs(t.bexcey);
+  const double cexbeyp = std::abs(t.cexbey), cexdeyp = std::abs(t.cexdey), dexceyp = std::abs(t.dexcey);
+  const double dexaeyp = std::abs(t.dexaey), aexdeyp = std::abs(t.aexdey), aexceyp = std::abs(t.aexcey);
+  const double cexaeyp = std::abs(t.cexaey), bexdeyp = std::abs(t.bexdey), dexbeyp = std::abs(t.dexbey);
+  permanent = ((cexdeyp + dexceyp) * bezp + (dexbeyp + bexdeyp) * cezp + (bexceyp + cexbeyp) * dezp) * t.alift +
+    ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp + (cexdeyp + dexceyp) * aezp) * t.blift +
+    ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp + (dexaeyp + aexdeyp) * bezp) * t.clift +
+    ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp + (aexbeyp + bexaeyp) * cezp) * t.dlift;
+  return t.det;
 }
-/// The same determinant (the same operations in the same order) without the
-/// permanent, with the static bound InSphereStaticFactor · M⁵ instead.
+
+/// The same determinant with the static bound InSphereStaticFactor · M⁵
+/// instead of the permanent.
 inline double InSphereDeterminantStatic(
   const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e, double& bound)
 {
-  const double aex = a.x() - e.x(), bex = b.x() - e.x(), cex = c.x() - e.x(), dex = d.x() - e.x();
-  const double aey = a.y() - e.y(), bey = b.y() - e.y(), cey = c.y() - e.y(), dey = d.y() - e.y();
-  const double aez = a.z() - e.z(), bez = b.z() - e.z(), cez = c.z() - e.z(), dez = d.z() - e.z();
-  const double ab = aex * bey - bex * aey;
-  const double bc = bex * cey - cex * bey;
-  const double cd = cex * dey - dex * cey;
-  const double da = dex * aey - aex * dey;
-  const double ac = aex * cey - cex * aey;
-  const double bd = bex * dey - dex * bey;
-  const double abc = aez * bc - bez * ac + cez * ab;
-  const double bcd = bez * cd - cez * bd + dez * bc;
-  const double cda = cez * da + dez * ac + aez * cd;
-  const double dab = dez * ab + aez * bd + bez * da;
-  const double alift = aex * aex + aey * aey + aez * aez;
-  const double blift = bex * bex + bey * bey + bez * bez;
-  const double clift = cex * cex + cey * cey + cez * cez;
-  const double dlift = dex * dex + dey * dey + dez * dez;
-  const double m = std::max({ std::abs(aex), std::abs(bex), std::abs(cex), std::abs(dex), std::abs(aey),
-    std::abs(bey), std::abs(cey), std::abs(dey), std::abs(aez), std::abs(bez), std::abs(cez), std::abs(dez) });
-  const double m2 = m * m;
-  bound = InSphereStaticFactor * m2 * m2 * m;
-  return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  const InSphereTerms t = EvaluateInSphere(a, b, c, d, e);
+  const double m2 = t.largestDifference * t.largestDifference;
+  bound = InSphereStaticFactor * m2 * m2 * t.largestDifference;
+  return t.det;
 }
 } // namespace detail
 
