@@ -16,6 +16,8 @@ set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
+  Common/odtSpatialOrder.cxx
+  Common/odtThreads.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
   IO/odtMeshFormats.cxx
@@ -39,6 +41,7 @@ add_library(odtcore STATIC
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
+  Mesh/odtPointInsertion.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
@@ -62,5 +65,6 @@ foreach (folder IN LISTS odt_core_folders)
 endforeach ()
 target_include_directories(odtcore PRIVATE "${TETGEN_INCLUDE_DIR}")
 target_include_directories(odtcore SYSTEM PUBLIC "${LBFGSPP_INCLUDE_DIR}")
-target_link_libraries(odtcore PUBLIC Eigen3::Eigen PRIVATE "${TETGEN_LIBRARY}")
+find_package(Threads REQUIRED)
+target_link_libraries(odtcore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE "${TETGEN_LIBRARY}")
 target_compile_options(odtcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -5,7 +5,10 @@
 //   odt_benchmark [--surface FILE.vtp] [--density GRID.vti] [--total-vertices N | --points N]
 //                 [--optimizers lbfgs,global,avv] [--seeds K] [--seed S] [--max-iterations K]
 //                 [--tolerance T] [--rounds M] [--sliver-rounds R] [--history-dir DIR]
-//                 [--triangulator incremental,tetgen]
+//                 [--triangulator incremental,tetgen] [--threads N] [--grid-cube N]
+//
+// --grid-cube N replaces the surface by the cube (-1,1)^3 with N x N squares
+// per face (for scale runs, a boundary as fine as the interior).
 //
 // For each optimiser and seed it reports iterations, energy, wall time, the
 // time spent in TetGen, the quality summary, and the peer ratio the project
@@ -18,6 +21,8 @@
 #include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceCheck.h"
+#include "odtTestShapes.h" // GridCube, for --grid-cube
+#include "odtThreads.h"
 #include "odtTriangulator.h"
 
 #include "vtkCellArray.h"
@@ -33,6 +38,8 @@
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +63,15 @@ double Seconds(Clock::time_point since)
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
+/// CPU time of the process (all threads), user + system.
+double CpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -66,6 +82,7 @@ int main(int argc, char* argv[])
   double tolerance = 1e-3;
   std::string optimizers = "lbfgs,global,avv";
   std::string triangulators = "incremental";
+  int threads = 0, gridCube = 0;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -101,6 +118,10 @@ int main(int argc, char* argv[])
       sliverRounds = std::stoi(value());
     else if (a == "--triangulator")
       triangulators = value();
+    else if (a == "--threads")
+      threads = std::stoi(value());
+    else if (a == "--grid-cube")
+      gridCube = std::stoi(value());
     else if (a == "--history-dir")
       historyDir = value();
     else
@@ -109,7 +130,11 @@ int main(int argc, char* argv[])
       return 2;
     }
   }
-  odt::SurfaceMesh user = ReadSurface(surfacePath);
+  odt::SurfaceMesh user = gridCube > 0 ? odt::test::GridCube(gridCube, -1.0, 1.0) : ReadSurface(surfacePath);
+  if (gridCube > 0)
+  {
+    surfacePath = "cube (-1,1)^3, " + std::to_string(gridCube) + "x" + std::to_string(gridCube) + " squares per face";
+  }
   const odt::Normalisation norm = odt::Normalisation::FromPoints(user.points);
   odt::SurfaceMesh boundary = user;
   for (odt::Vec3& p : boundary.points)
@@ -156,6 +181,7 @@ int main(int argc, char* argv[])
     p.maxIterations = maxIterations;
     p.gradientTolerance = tolerance;
     p.globalRounds = rounds;
+    p.numberOfThreads = threads;
     // "global+sliver20": an optimiser, then sliver perturbation at 20°;
     // "+improve" adds the quality improvement (odtImproveMesh.h).
     const std::string base = name.substr(0, name.find('+'));
@@ -189,8 +215,11 @@ int main(int argc, char* argv[])
         triangulator = std::move(own);
       }
       const auto start = Clock::now();
+      const double cpuStart = CpuSeconds();
       odt::GenerateMesh(boundary, density, p, r, nullptr, triangulator.get());
       const double total = Seconds(start);
+      const double cpu = CpuSeconds() - cpuStart;
+      const double meshingPeakMB = odt::bench::PeakMemoryMB(); // before the peer CDT below
       const std::string label = name + " (" + kind + ")";
       if (!r.error.empty())
       {
@@ -222,13 +251,17 @@ int main(int argc, char* argv[])
         std::printf("|  | relocation: %.2f evaluations/iteration, %.1f flips/iteration (2-3 %ld, 3-2 %ld, 4-4 %ld), "
                     "%.1f%% of %ld moves certified, %ld inverted (%ld stepwise), %ld region re-triangulations "
                     "(%ld failed), %ld stuck faces (%ld kept), rebuilds %ld (first %ld, point set %ld, many "
-                    "inversions %ld, failed repair %ld), %.2f s inside TetGen, %.0f bytes/tet |\n",
+                    "inversions %ld, failed repair %ld; %ld by insertion, %ld by TetGen), %.2f s inside TetGen, "
+                    "%.0f bytes/tet in the mesh; peak memory of the meshing %.1f MB (%.0f bytes/tet); CPU time "
+                    "%.2f s (%.4f s per iteration) on %d threads |\n",
           r.evaluations / iterations, (st.flips23 + st.flips32 + st.flips44) / iterations, st.flips23, st.flips32,
           st.flips44, 100.0 * st.certifiedMoves / std::max(1L, st.movedVertices), st.movedVertices,
           st.invertedVertices, st.stepwiseMoves, st.regionRepairs, st.regionFailures, st.stuckFaces,
           st.keptNonDelaunayFaces, st.rebuilds, st.rebuildsInitial, st.rebuildsPointSet, st.rebuildsManyInversions,
-          st.rebuildsFailedRepair, st.tetgenSeconds,
-          static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()));
+          st.rebuildsFailedRepair, st.insertionBuilds, st.tetgenBuilds, st.tetgenSeconds,
+          static_cast<double>(incremental->MemoryBytes()) / std::max(1, incremental->GetMesh().GetNumberOfTets()),
+          meshingPeakMB, meshingPeakMB * 1048576.0 / std::max(1, q.tets), cpu, cpu / iterations,
+          odt::ThreadPool::Resolve(threads));
       }
       if (p.sliverPerturbation)
       {

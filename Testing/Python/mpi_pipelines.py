@@ -72,6 +72,8 @@ sizing.Dimensions = [20, 20, 20]
 save(sizing, "sizing.vti")
 save(mesher(surface, sizing), "sized_mesher.vtu")
 
-# A surface spread over the ranks (each rank holds part of the triangles).
+# A surface spread over the ranks (each rank holds part of the triangles);
+# the input triangles kept, so that the output's boundary shows whether every
+# rank's piece reached the mesher.
 spread = ExtractSurface(Input=RedistributeDataSet(Input=surface))
-save(mesher(spread), "redistributed_mesher.vtu")
+save(mesher(spread, RemeshBoundary=0), "redistributed_mesher.vtu")

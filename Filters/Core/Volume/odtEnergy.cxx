@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtEnergy.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace odt
@@ -70,7 +71,7 @@ double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
     this->Tets.clear();
     return std::numeric_limits<double>::infinity();
   }
-  this->Tets = this->Last.tets;
+  this->Tets.swap(this->Last.tets); // GetLastTriangulation() keeps status, message and Steiner points
   // Steiner points TetGen added are fixed for this evaluation (not variables
   // yet); the driver turns them into free vertices between L-BFGS runs.
   for (const Vec3& s : this->Last.steinerPoints)
@@ -79,7 +80,7 @@ double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
     this->Density.push_back(this->Rho.Evaluate(s));
   }
 
-  const double energy = MeshEnergy(this->Points, this->Tets, this->Density, &this->Gradient);
+  const double energy = MeshEnergy(this->Points, this->Tets, this->Density, &this->Gradient, this->Pool);
   for (size_t i = 0; i < nf; ++i)
   {
     grad.segment<3>(3 * i) = this->Gradient[nb + i];

@@ -32,6 +32,7 @@
 #include "odtDensity.h"
 #include "odtGeometry.h"
 #include "odtMeshEnergy.h"
+#include "odtThreads.h"
 #include "odtTriangulator.h"
 #include "odtTypes.h"
 
@@ -63,6 +64,9 @@ public:
 
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad);
 
+  /// Threads for the energy and gradient (none: this thread only).
+  void SetThreadPool(ThreadPool* pool) { this->Pool = pool; }
+
   /// Evaluations done so far (each one is a triangulation).
   int GetNumberOfEvaluations() const { return this->Evaluations; }
 
@@ -80,6 +84,7 @@ private:
   std::vector<double> BoundaryDensity;
   Triangulator& Tri;
   const DensityField& Rho;
+  ThreadPool* Pool = nullptr;
   int Evaluations = 0;
 
   std::vector<Vec3> Points;

@@ -8,6 +8,7 @@
 #include "odtSliverPerturbation.h"
 #include "odtStages.h"
 #include "odtSurfaceComponents.h"
+#include "odtThreads.h"
 
 #include <algorithm>
 #include <chrono>
@@ -68,6 +69,8 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "sliver perturbation angle bound, degrees"),
     MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
       "round budget of the sliver perturbation"),
+    MakeParameter(&P::numberOfThreads, "NumberOfThreads", "--threads", K::Integer, R::Closed(0, 1024),
+      "threads (0: all cores); the mesh does not depend on it"),
     MakeFlag(&P::qualityImprovement, "QualityImprovement", "--improve", "--no-improve",
       "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets"),
     MakeNested(&P::improvement, ImproveParameterTable()[0]),
@@ -334,8 +337,29 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
       std::make_unique<IncrementalTriangulator>(boundary.triangles, nb, IncrementalTriangulatorOptions(), nesting.HolePoints());
     userTriangulator = ownTriangulator.get();
   }
+  // One pool for the run: the energy and the triangulation tests (an
+  // incremental triangulator the caller set up with its own pool keeps it).
+  ThreadPool pool(parameters.numberOfThreads);
+  IncrementalTriangulator* incremental = userTriangulator->GetIncremental();
+  const bool lendPool = incremental && !incremental->GetThreadPool();
+  if (lendPool)
+  {
+    incremental->SetThreadPool(&pool);
+  }
+  struct ReturnPool
+  {
+    IncrementalTriangulator* triangulator;
+    ~ReturnPool()
+    {
+      if (triangulator)
+      {
+        triangulator->SetThreadPool(nullptr);
+      }
+    }
+  } returnPool{ lendPool ? incremental : nullptr };
   TimedTriangulator triangulator(*userTriangulator);
   OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
+  state.Energy.SetThreadPool(&pool);
   if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;

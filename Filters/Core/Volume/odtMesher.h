@@ -106,6 +106,11 @@ struct MesherParameters
   /// Its round budget. Default 60, range [0, ∞).
   int sliverRounds = 60;
 
+  /// Threads of the energy, gradient and triangulation tests; 0: all
+  /// hardware threads. The mesh and history do not depend on it. Default 0,
+  /// range [0, 1024].
+  int numberOfThreads = 0;
+
   /// Run the mesh-improvement stage (odtImproveMesh.h) after the optimiser
   /// and the sliver perturbation. Default true.
   bool qualityImprovement = true;
