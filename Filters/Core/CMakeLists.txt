@@ -23,8 +23,13 @@ add_library(odtcore STATIC
   Improve/odtTopologicalMoves.cxx
   Improve/odtVertexInsertion.cxx
   Improve/odtVertexSmoothing.cxx
+  Mesh/odtDelaunayCheck.cxx
+  Mesh/odtDelaunayRepair.cxx
+  Mesh/odtIncrementalRepair.cxx
+  Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtMeshEnergy.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
@@ -39,8 +44,10 @@ add_library(odtcore STATIC
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
+  Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
-  Volume/odtSliverPerturbation.cxx)
+  Volume/odtSliverPerturbation.cxx
+  Volume/odtSliverRelocation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach (folder IN LISTS odt_core_folders)
   target_include_directories(odtcore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${folder}")

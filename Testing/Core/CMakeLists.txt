@@ -3,6 +3,7 @@ set(core_tests
   TestGlobalODT
   TestImproveKernels
   TestImproveMesh
+  TestIncrementalTriangulator
   TestLocalODT
   TestSizingField
   TestODTEnergy

@@ -2,6 +2,7 @@
 #include "odtSliverPerturbation.h"
 
 #include "odtEnergy.h"
+#include "odtIncrementalTriangulator.h"
 #include "odtQuality.h"
 #include "odtRandom.h"
 #include "odtStages.h"
@@ -29,15 +30,15 @@ std::string SliverParameters::check() const
 namespace
 {
 
-struct MeshQuality
+struct DihedralQuality
 {
   std::vector<double> tetMin;  ///< smallest dihedral angle per tet
   std::vector<double> starMin; ///< smallest dihedral angle around each vertex
 };
 
-MeshQuality Measure(const TetMesh& mesh)
+DihedralQuality Measure(const TetMesh& mesh)
 {
-  MeshQuality q;
+  DihedralQuality q;
   q.tetMin.resize(mesh.tets.size());
   q.starMin.assign(mesh.points.size(), 180.0);
   for (size_t t = 0; t < mesh.tets.size(); ++t)
@@ -70,8 +71,8 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
   const int nb = mesh.numberOfBoundaryPoints;
   const double bound = parameters.angleBound;
   Random random(parameters.randomSeed ^ 0x5bd1e995ULL);
-  MeshQuality quality = Measure(mesh);
-  const auto countSlivers = [&](const TetMesh& m, const MeshQuality& q, int* locked) {
+  DihedralQuality quality = Measure(mesh);
+  const auto countSlivers = [&](const TetMesh& m, const DihedralQuality& q, int* locked) {
     int fixable = 0, fixed = 0;
     for (size_t t = 0; t < m.tets.size(); ++t)
     {
@@ -294,7 +295,7 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
       }
       return m;
     }();
-    const MeshQuality beforeQuality = quality;
+    const DihedralQuality beforeQuality = quality;
     const auto triangulate = [&]() {
       TriangulationResult r = triangulator.Triangulate(mesh.points);
       if (r.status != TriangulationStatus::Ok || !r.steinerPoints.empty())
@@ -308,7 +309,7 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
     if (ok)
     {
       // Keep the moves that improved their vertex's star; undo the others.
-      const MeshQuality after = Measure(mesh);
+      const DihedralQuality after = Measure(mesh);
       bool undone = false;
       for (size_t i = 0; i < moved.size(); ++i)
       {
@@ -370,8 +371,11 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
   StageVisitor progress(state, this->Rounds);
-  const SliverOutcome s =
-    PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
+  IncrementalTriangulator* incremental = state.Tri.GetIncremental();
+  const SliverOutcome s = incremental
+    ? PerturbSliversLocally(
+        state.Mesh, state.PointDensity, state.Density, *incremental, state.Guard, sliver, &progress)
+    : PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
   MesherResult& result = state.Result;
   result.sliverRounds = s.rounds;
   result.sliverMovesKept = s.movesKept;
