@@ -294,7 +294,8 @@ public:
   ///@{
   /**
    * The smallest dihedral angle the improvement aims at, degrees. Default 30,
-   * range [1, 70] (the regular tetrahedron has 70.53°).
+   * range [1, 70] (the regular tetrahedron has 70.53°). Not clamped: out of
+   * range, RequestData fails (as for every property).
    */
   vtkSetMacro(MinimumDihedralTarget, double);
   vtkGetMacro(MinimumDihedralTarget, double);
@@ -314,7 +315,7 @@ public:
    * Passes of the improvement per objective (the minimum sine, then the
    * max-angle-aware biased minimum sine); it stops earlier when nothing is
    * left outside the targets or a pass changes nothing. Default 8, range
-   * [0, 1000].
+   * [0, ∞).
    */
   vtkSetMacro(ImprovementPasses, int);
   vtkGetMacro(ImprovementPasses, int);

@@ -386,7 +386,7 @@
                          number_of_elements="1"
                          default_values="8"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="1000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
         </Hints>

@@ -344,6 +344,14 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
       P.sliverAngleBound, FieldValue(fd, "SliversBelowBound"), FieldValue(fd, "LockedSlivers"));
   else
     std::printf("sliver bound       perturbation off\n");
+  if (P.qualityImprovement)
+    std::printf("improvement        targets [%g°, %g°]: %.0f tets outside, %.0f operations (%.0f points inserted, "
+                "%.0f removed); Delaunay: %s\n",
+      P.improvement.minimumDihedralTarget, P.improvement.maximumDihedralTarget,
+      FieldValue(fd, "TetsOutsideDihedralTargets"), FieldValue(fd, "ImprovementOperations"),
+      FieldValue(fd, "InsertedPoints"), FieldValue(fd, "RemovedPoints"), FieldValue(fd, "Delaunay") ? "yes" : "no");
+  else
+    std::printf("improvement        off\n");
   std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));
   std::printf("meshing time       %.2f s\n", seconds);
   std::printf("output file        %s\n", options.output.c_str());

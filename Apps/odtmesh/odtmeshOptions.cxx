@@ -40,6 +40,12 @@ const PlainOption PlainOptions[] = {
     "compute the density from the surface's local feature size (ODT Sizing Field: finer where the part is thin "
     "or detailed); not with --density" },
   { "--history", "FILE.csv", "write the convergence history (one row per iteration)" },
+  { "--improve", nullptr,
+    "run the mesh improvement after ODT (default): flips, smoothing, insertion, contraction until every "
+    "dihedral angle is in the target range" },
+  { "--no-improve", nullptr, "skip the mesh improvement" },
+  { "--dihedral-targets", "MIN MAX",
+    "the improvement's dihedral range in degrees, MIN in [1,70], MAX in [91,179] (default 30 135)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -267,6 +273,29 @@ void ListTable(std::ostream& out, const char* proxy, const odt::ParameterTable<P
   }
 }
 
+/// "--dihedral-targets MIN MAX": both values checked against the
+/// improvement table's ranges.
+void ParseDihedralTargets(int& i, int argc, char* argv[], odt::ImproveParameters& improvement)
+{
+  if (i + 2 >= argc)
+  {
+    Refuse("option '--dihedral-targets' needs two values, MIN and MAX");
+  }
+  const auto& table = odt::ImproveParameterTable();
+  for (const char* property : { "MinimumDihedralTarget", "MaximumDihedralTarget" })
+  {
+    const std::string text = argv[++i];
+    const odt::Parameter<odt::ImproveParameters>* p = odt::FindParameter(table, property);
+    const double v = ParseValue("--dihedral-targets", text, odt::ParameterKind::Real);
+    if (!p->range.Contains(v))
+    {
+      Refuse(std::string("--dihedral-targets: ") + (p == &table[0] ? "MIN" : "MAX") + " must be in " +
+        p->range.ToString() + ", got '" + text + "'");
+    }
+    p->set(improvement, v);
+  }
+}
+
 /// The rules between options that no single table entry knows.
 void CheckCombinations(const Options& o)
 {
@@ -303,6 +332,8 @@ void CheckCombinations(const Options& o)
 Options ParseCommandLine(int argc, char* argv[])
 {
   Options o;
+  // The filter's default, not the core's (see MesherParameterTable).
+  o.mesher.qualityImprovement = true;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -318,6 +349,14 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (arg == "--auto-density")
     {
       o.autoDensity = true;
+    }
+    else if (arg == "--improve" || arg == "--no-improve")
+    {
+      o.mesher.qualityImprovement = arg == "--improve";
+    }
+    else if (arg == "--dihedral-targets")
+    {
+      ParseDihedralTargets(i, argc, argv, o.mesher.improvement);
     }
     else if (const PlainOption* plain = FindPlain(arg); plain && plain->value)
     {

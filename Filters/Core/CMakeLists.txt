@@ -28,6 +28,7 @@ add_library(odtcore STATIC
   Mesh/odtIncrementalRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtMeshEnergy.cxx
+  Mesh/odtMeshFaces.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx
@@ -44,6 +45,7 @@ add_library(odtcore STATIC
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
+  Volume/odtOptimizeMesh.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
   Volume/odtSliverPerturbation.cxx

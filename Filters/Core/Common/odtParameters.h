@@ -168,6 +168,33 @@ Parameter<P> MakeChoice(E P::*member, const char* property, const char* flag, st
   return p;
 }
 
+/**
+ * The entries of `inner` (a table of the struct Inner) as entries of the
+ * struct Outer that holds an Inner in `member`: the table of a stage's
+ * parameters reused, unchanged, by every struct that contains them
+ * (MesherParameters::improvement, MeshOptimizerParameters::stages).
+ */
+template <typename Outer, typename Inner>
+ParameterTable<Outer> NestedTable(const ParameterTable<Inner>& inner, Inner Outer::*member)
+{
+  ParameterTable<Outer> table;
+  for (const Parameter<Inner>& p : inner)
+  {
+    Parameter<Outer> q;
+    q.property = p.property;
+    q.flag = p.flag;
+    q.offFlag = p.offFlag;
+    q.kind = p.kind;
+    q.range = p.range;
+    q.help = p.help;
+    q.choices = p.choices;
+    q.get = [get = p.get, member](const Outer& s) { return get(s.*member); };
+    q.set = [set = p.set, member](Outer& s, double v) { set(s.*member, v); };
+    table.push_back(std::move(q));
+  }
+  return table;
+}
+
 /// The property, then the odtmesh flag in parentheses when there is one.
 template <typename P>
 std::string ParameterName(const Parameter<P>& p)

@@ -6,6 +6,7 @@
 #include "odtGeometry.h"
 #include "odtImproveQuality.h"
 #include "odtMeshEnergy.h"
+#include "odtMeshFaces.h"
 #include "odtTetrahedralization.h"
 #include "odtPredicates.h"
 #include "odtQuality.h"
@@ -20,19 +21,31 @@
 namespace odt
 {
 
+const ParameterTable<ImproveParameters>& ImproveParameterTable()
+{
+  using P = ImproveParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeParameter(&P::minimumDihedralTarget, "MinimumDihedralTarget", "", K::Real, R::Closed(1, 70),
+      "improvement: the smallest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::maximumDihedralTarget, "MaximumDihedralTarget", "", K::Real, R::Closed(91, 179),
+      "improvement: the largest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::passes, "ImprovementPasses", "", K::Integer, R::AtLeast(0),
+      "improvement: passes per objective"),
+  };
+  return table;
+}
+
 std::string ImproveParameters::check() const
 {
-  if (!(this->minimumDihedralTarget > 0.0 && this->minimumDihedralTarget <= 70.0))
+  if (std::string why = CheckRanges(ImproveParameterTable(), *this); !why.empty())
   {
-    return "the minimum dihedral target must be in (0, 70] degrees";
+    return why;
   }
-  if (!(this->maximumDihedralTarget > 90.0 && this->maximumDihedralTarget < 180.0))
+  if (this->relaxationSweeps < 0)
   {
-    return "the maximum dihedral target must be in (90, 180) degrees";
-  }
-  if (this->passes < 0)
-  {
-    return "the number of improvement passes must be non-negative";
+    return "the number of relaxation sweeps must be non-negative";
   }
   return {};
 }
@@ -55,44 +68,12 @@ constexpr double RelaxationSteps[] = { 1.0, 0.5, 0.25 };
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
 
-/// The boundary faces of a mesh (faces of one tetrahedron), oriented as
-/// its tetrahedra list them: the constraints of its Tetrahedralization.
-std::vector<Triangle> BoundaryFaces(const TetMesh& mesh)
-{
-  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (const Tetrahedron& t : mesh.tets)
-  {
-    for (const auto& f : TetFaces)
-    {
-      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::vector<Triangle> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(faces[i].second);
-    }
-    i = j;
-  }
-  return boundary;
-}
-
 class Improver
 {
 public:
   Improver(const TetMesh& mesh, const std::vector<double>& density, const DensityField& field,
-    const ImproveParameters& parameters, Visitor* visitor, ImproveOutcome& outcome)
+    const ImproveParameters& parameters, const std::vector<Triangle>& interfaces, Visitor* visitor,
+    ImproveOutcome& outcome)
     : P(parameters)
     , Visit(visitor)
     , Out(outcome)
@@ -100,7 +81,9 @@ public:
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryFaces(mesh));
+    std::vector<Triangle> constrained = BoundaryFaces(mesh.tets);
+    constrained.insert(constrained.end(), interfaces.begin(), interfaces.end());
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, constrained);
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
@@ -676,7 +659,7 @@ private:
 } // namespace
 
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, Visitor* visitor)
+  const ImproveParameters& parameters, Visitor* visitor, const std::vector<Triangle>& interfaces)
 {
   const auto start = std::chrono::steady_clock::now();
   ImproveOutcome outcome;
@@ -691,7 +674,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   outcome.maxDihedralBefore = before.maxDihedral;
   outcome.outsideBefore =
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
-  Improver improver(mesh, density, rho, parameters, visitor, outcome);
+  Improver improver(mesh, density, rho, parameters, interfaces, visitor, outcome);
   if (!improver.GetError().empty())
   {
     outcome.error = "the mesh to improve is not valid: " + improver.GetError();
@@ -712,8 +695,16 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   return outcome;
 }
 
-bool IsConstrainedDelaunay(const TetMesh& mesh)
+bool IsConstrainedDelaunay(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
 {
+  std::vector<std::array<int, 3>> constrained;
+  for (const Triangle& t : interfaces)
+  {
+    std::array<int, 3> f = { t[0], t[1], t[2] };
+    std::sort(f.begin(), f.end());
+    constrained.push_back(f);
+  }
+  std::sort(constrained.begin(), constrained.end());
   // Pair up the faces by sorting (face key, 4 × tet + slot).
   std::vector<std::pair<std::array<int, 3>, int>> faces;
   faces.reserve(4 * mesh.tets.size());
@@ -733,6 +724,11 @@ bool IsConstrainedDelaunay(const TetMesh& mesh)
   {
     if (faces[i].first != faces[i + 1].first)
     {
+      continue;
+    }
+    if (std::binary_search(constrained.begin(), constrained.end(), faces[i].first))
+    {
+      ++i; // an interface: constrained, not asked to be Delaunay
       continue;
     }
     const Tetrahedron& T = mesh.tets[faces[i].second >> 2];

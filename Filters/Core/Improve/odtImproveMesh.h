@@ -49,6 +49,7 @@
 #define odtImproveMesh_h
 
 #include "odtDensity.h"
+#include "odtParameters.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -61,10 +62,10 @@ namespace odt
 struct ImproveParameters
 {
   /// The smallest dihedral angle aimed at, degrees. Default 30, range
-  /// (0, 70] (the regular tetrahedron has 70.53°).
+  /// [1, 70] (the regular tetrahedron has 70.53°).
   double minimumDihedralTarget = 30.0;
   /// The largest dihedral angle aimed at, degrees. Default 135, range
-  /// (90, 180).
+  /// [91, 179].
   double maximumDihedralTarget = 135.0;
   /// Passes per objective (see the file comment). Default 8, range [0, ∞).
   int passes = 8;
@@ -81,9 +82,14 @@ struct ImproveParameters
   bool contraction = true;
   bool insertion = true;
 
-  /// Empty when usable, else the reason.
+  /// Empty when usable, else the reason (ImproveParameterTable's ranges).
   std::string check() const;
 };
+
+/// The user-visible parameters of ImproveParameters (odtParameters.h): the
+/// dihedral targets and the passes. MesherParameterTable and the mesh
+/// optimiser's table include them.
+const ParameterTable<ImproveParameters>& ImproveParameterTable();
 
 /// One row per pass.
 struct ImprovePassRecord
@@ -133,16 +139,20 @@ struct ImproveOutcome
  * a vertex is new or moved. `visitor` (may be null) gets the progress (the
  * passes over their budget) and is polled every few hundred operations
  * (ShouldAbort: StopReason::Aborted, the mesh valid and as improved as it
- * got).
+ * got). `interfaces`: interior faces constrained as the boundary faces are
+ * (the region interfaces of the mesh optimiser, odtOptimizeMesh.h): no
+ * operation removes them; their vertices must be boundary vertices (index
+ * < numberOfBoundaryPoints), so that none moves.
  */
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, Visitor* visitor = nullptr);
+  const ImproveParameters& parameters, Visitor* visitor = nullptr, const std::vector<Triangle>& interfaces = {});
 
 /// Whether every face shared by two tetrahedra is locally Delaunay (the
 /// opposite vertex of the one tetrahedron is not strictly inside the
 /// other's circumsphere, decided exactly): true for the constrained Delaunay
-/// triangulation TetGen returns.
-bool IsConstrainedDelaunay(const TetMesh& mesh);
+/// triangulation TetGen returns. The faces in `interfaces` (constrained
+/// interior faces) are not asked to be.
+bool IsConstrainedDelaunay(const TetMesh& mesh, const std::vector<Triangle>& interfaces = {});
 
 /// Tetrahedra with a dihedral angle below minDegrees or above maxDegrees.
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees);

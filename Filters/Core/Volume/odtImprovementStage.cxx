@@ -10,7 +10,10 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
 {
   StageVisitor progress(state, this->PlannedIterations());
   ImproveOutcome o =
-    ImproveMesh(state.Mesh, state.PointDensity, state.Density, state.Parameters.improvement, &progress);
+    ImproveMesh(state.Mesh, state.PointDensity, state.Density, state.Parameters.improvement, &progress,
+      // Every constraining triangle of the run: the boundary's are the mesh's
+      // boundary faces anyway; the interior ones are region interfaces.
+      state.Boundary.triangles);
   StageOutcome outcome = previous;
   outcome.reason = o.reason;
   outcome.iterations = o.passes;

@@ -35,46 +35,54 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
   using P = MesherParameters;
   using K = ParameterKind;
   using R = ParameterRange;
-  static const ParameterTable<P> table = {
-    MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
-      { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
-      "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
-    MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
-      "number of interior points"),
-    MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
-      "iterations of the local phase"),
-    MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
-      "relative gradient tolerance of L-BFGS"),
-    MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
-      "random seed (the same seed gives the same mesh)"),
-    MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
-    MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
-      "global: number of annealing rounds"),
-    MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
-      "global: L-BFGS iterations per round"),
-    MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
-      "global: L-BFGS iterations after the last round"),
-    MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
-      "global: largest random move, a fraction of the mean edge length"),
-    MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
-      "global: initial temperature relative to the first local minimum's energy"),
-    MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
-      "global: temperature factor after a rejected round"),
-    MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
-      "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
-    MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
-      "sliver perturbation angle bound, degrees"),
-    MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
-      "round budget of the sliver perturbation"),
-    MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
-      "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
-    MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
-      "with --remesh-boundary: boundary vertices (0: matched to --points)"),
-    MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
-      "with --remesh-boundary: sharp-edge angle, degrees"),
-    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
-      "lower bound of the density, relative to its maximum"),
-  };
+  static const ParameterTable<P> table = [] {
+    ParameterTable<P> t = {
+      MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
+        { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
+        "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
+      MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
+        "number of interior points"),
+      MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
+        "iterations of the local phase"),
+      MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
+        "relative gradient tolerance of L-BFGS"),
+      MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
+        "random seed (the same seed gives the same mesh)"),
+      MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
+      MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
+        "global: number of annealing rounds"),
+      MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
+        "global: L-BFGS iterations per round"),
+      MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
+        "global: L-BFGS iterations after the last round"),
+      MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
+        "global: largest random move, a fraction of the mean edge length"),
+      MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
+        "global: initial temperature relative to the first local minimum's energy"),
+      MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
+        "global: temperature factor after a rejected round"),
+      MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
+        "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
+      MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
+        "sliver perturbation angle bound, degrees"),
+      MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
+        "round budget of the sliver perturbation"),
+      MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
+        "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
+      MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
+        "with --remesh-boundary: boundary vertices (0: matched to --points)"),
+      MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
+        "with --remesh-boundary: sharp-edge angle, degrees"),
+      MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
+        "lower bound of the density, relative to its maximum"),
+    };
+    // The improvement's own table; QualityImprovement itself is not here:
+    // the core leaves it off (its optimiser tests and benchmarks compare
+    // the optimisers alone) while the filter and odtmesh run it by default.
+    const ParameterTable<P> improvement = NestedTable(ImproveParameterTable(), &P::improvement);
+    t.insert(t.end(), improvement.begin(), improvement.end());
+    return t;
+  }();
   return table;
 }
 
@@ -178,6 +186,20 @@ bool Initialise(OptimizationState& state, Visitor* visitor)
   }
   state.X = ODTEnergy::Pack(freePoints);
   state.Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
+  return true;
+}
+
+/// Initialisation from given free points: X is `start.freePoints`.
+bool InitialiseFrom(OptimizationState& state, const GivenStart& start)
+{
+  if (!(start.volume > 0.0))
+  {
+    state.Result.error = "the domain has no volume";
+    return false;
+  }
+  state.X = ODTEnergy::Pack(start.freePoints);
+  const double vertices = static_cast<double>(state.NumberOfBoundaryPoints() + start.freePoints.size());
+  state.Spacing = std::cbrt(start.volume / vertices);
   return true;
 }
 
@@ -289,8 +311,9 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
   return true;
 }
 
-void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
+/// One run of the driver: sampled free points (`start` null) or given ones.
+void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
 {
   const std::string why = parameters.check();
   if (!why.empty())
@@ -312,10 +335,11 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   }
   TimedTriangulator triangulator(*userTriangulator);
   OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
-  if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
+  const bool initialised = start ? InitialiseFrom(state, *start) : Initialise(state, visitor);
+  if (initialised && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
-    result.delaunay = IsConstrainedDelaunay(state.Mesh);
+    result.delaunay = IsConstrainedDelaunay(state.Mesh, boundary.triangles);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.seconds = state.Elapsed();
@@ -327,15 +351,14 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   result.triangulationSeconds = triangulator.Seconds;
 }
 
-} // namespace
-
-void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+/// Run, with every exception turned into result.error.
+void GuardedRun(const SurfaceMesh& boundary, const GivenStart* start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* triangulator)
 {
   result = MesherResult();
   try
   {
-    Run(boundary, density, parameters, result, visitor, triangulator);
+    Run(boundary, start, density, parameters, result, visitor, triangulator);
   }
   catch (const std::bad_alloc&)
   {
@@ -352,6 +375,20 @@ void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, cons
     result.mesh = TetMesh();
     result.density.clear();
   }
+}
+
+} // namespace
+
+void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
+  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+{
+  GuardedRun(boundary, nullptr, density, parameters, result, visitor, triangulator);
+}
+
+void GenerateMeshFrom(const SurfaceMesh& constraints, const GivenStart& start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+{
+  GuardedRun(constraints, &start, density, parameters, result, visitor, triangulator);
 }
 
 } // namespace odt

@@ -7,7 +7,7 @@
  * GenerateMesh runs:
  *  1. initialisation: the constrained Delaunay tetrahedralisation of the
  *     boundary alone, then rejection sampling of the interior points
- *     (odtSampler.h);
+ *     (odtSampler.h); GenerateMeshFrom starts from given points instead;
  *  2. the vertex stages of the chosen optimiser:
  *     - LBFGS: LocalODTStage (paper Algorithm 1);
  *     - GlobalODT: LocalODTStage, AnnealingStage (the rounds of Algorithm
@@ -196,6 +196,31 @@ struct MesherResult
  */
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
   MesherResult& result, Visitor* visitor = nullptr, Triangulator* triangulator = nullptr);
+
+/// The free points a run starts from when they are given instead of
+/// sampled (the mesh optimiser, odtOptimizeMesh.h).
+struct GivenStart
+{
+  /// Inside the domain, clear of every constraining triangle.
+  std::vector<Vec3> freePoints;
+  /// The domain's volume (for the mean spacing the L-BFGS steps scale with).
+  double volume = 0.0;
+};
+
+/**
+ * The same driver and stages as GenerateMesh, started from `start` instead
+ * of sampling (parameters.numberOfInteriorPoints is not used). `constraints`
+ * holds the locked vertices (never moved) and every constraining triangle on
+ * them: the domain boundary, and interior faces to keep (region interfaces),
+ * which every stage keeps as it keeps the boundary. The first
+ * triangulation, of the locked and the free points together, is TetGen's
+ * constrained Delaunay tetrahedralisation; the incremental triangulator
+ * follows the moves from there. Never throws; on failure `result.error`
+ * says why.
+ */
+void GenerateMeshFrom(const SurfaceMesh& constraints, const GivenStart& start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor = nullptr,
+  Triangulator* triangulator = nullptr);
 
 } // namespace odt
 
