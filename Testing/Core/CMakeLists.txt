@@ -5,6 +5,7 @@ set(core_tests
   TestImproveMesh
   TestIncrementalTriangulator
   TestLocalODT
+  TestOptimizeMesh
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

@@ -31,6 +31,18 @@ std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
 /// Sets the (0-based) point list of `in` to `points`.
 void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
 
+/// Sets the facet list of `in` to `triangles` (one triangle per facet).
+void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles);
+
+/**
+ * TetGen run with `switches` on the PLC `plc` (any switches with p, e.g.
+ * "pq1.414Q" for a quality mesh, as peers and tests make input meshes for
+ * the mesh optimiser): `mesh` gets TetGen's points (the PLC's first, then
+ * TetGen's) and its tets, positively oriented. Empty on success, else
+ * TetGen's failure.
+ */
+std::string TetGenMesh(const char* switches, const SurfaceMesh& plc, TetMesh& mesh);
+
 /**
  * TetGen's constrained Delaunay tetrahedralisation (-pYQ) of `points` with
  * the PLC `triangles`, through CallTetGen, with the checks every caller

@@ -131,13 +131,8 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
 
 namespace detail
 {
-TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
-  int numberOfBoundaryPoints, std::vector<int>* neighbours)
+void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles)
 {
-  TriangulationResult result;
-  const int n = static_cast<int>(points.size());
-  tetgenio in, out;
-  detail::SetTetGenPoints(in, points);
   in.numberoffacets = static_cast<int>(triangles.size());
   in.facetlist = new tetgenio::facet[in.numberoffacets];
   for (int f = 0; f < in.numberoffacets; ++f)
@@ -154,6 +149,47 @@ TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, c
       facet.polygonlist[0].vertexlist[k] = triangles[f][k];
     }
   }
+}
+
+std::string TetGenMesh(const char* switches, const SurfaceMesh& plc, TetMesh& mesh)
+{
+  tetgenio in, out;
+  SetTetGenPoints(in, plc.points);
+  SetTetGenFacets(in, plc.triangles);
+  mesh = TetMesh();
+  if (std::string failure = CallTetGen(switches, in, out); !failure.empty())
+  {
+    return failure;
+  }
+  for (int i = 0; i < out.numberofpoints; ++i)
+  {
+    mesh.points.emplace_back(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  }
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    Tetrahedron tet;
+    for (int k = 0; k < 4; ++k)
+    {
+      tet[k] = out.tetrahedronlist[out.numberofcorners * t + k];
+    }
+    const Vec3& p0 = mesh.points[tet[0]];
+    if ((mesh.points[tet[1]] - p0).dot((mesh.points[tet[2]] - p0).cross(mesh.points[tet[3]] - p0)) < 0.0)
+    {
+      std::swap(tet[2], tet[3]);
+    }
+    mesh.tets.push_back(tet);
+  }
+  return {};
+}
+
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours)
+{
+  TriangulationResult result;
+  const int n = static_cast<int>(points.size());
+  tetgenio in, out;
+  detail::SetTetGenPoints(in, points);
+  detail::SetTetGenFacets(in, triangles);
 
   // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles;
   // n: also the neighbour list.

@@ -249,6 +249,21 @@ bool Prepare(const MeshOptimizerInput& input, MeshOptimizerResult& result, Prepa
     result.error = why;
     return false;
   }
+  const int np = static_cast<int>(input.points.size());
+  std::vector<char> used(np, 0), locked(np, 0);
+  for (const Tetrahedron& t : input.tets)
+  {
+    for (int v : t)
+    {
+      used[v] = 1;
+    }
+  }
+  // Before the faces: coincident points make the faces look non-manifold.
+  if (std::string why = CheckCoincident(input.points, used); !why.empty())
+  {
+    result.error = why;
+    return false;
+  }
   std::vector<MeshFace> faces;
   if (std::string why; !CollectFaces(input.tets, faces, why))
   {
@@ -268,20 +283,6 @@ bool Prepare(const MeshOptimizerInput& input, MeshOptimizerResult& result, Prepa
     }
   }
   if (std::string why = CheckBoundaryManifold(boundary); !why.empty())
-  {
-    result.error = why;
-    return false;
-  }
-  const int np = static_cast<int>(input.points.size());
-  std::vector<char> used(np, 0), locked(np, 0);
-  for (const Tetrahedron& t : input.tets)
-  {
-    for (int v : t)
-    {
-      used[v] = 1;
-    }
-  }
-  if (std::string why = CheckCoincident(input.points, used); !why.empty())
   {
     result.error = why;
     return false;
