@@ -1,5 +1,6 @@
 set(classes
   vtkODTMesher
+  vtkODTMeshOptimizer
   vtkODTSizingField
   vtkODTSurfaceRemesher)
 

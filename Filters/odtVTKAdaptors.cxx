@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtVTKAdaptors.h"
 
+#include "odtConstants.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -343,6 +345,67 @@ void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructur
   AddFieldValue(fd, "SliverAngleBound", summary.sliverBound);
   AddFieldValue(fd, "TotalVolume", summary.totalVolume);
   AddFieldValue(fd, "NonPositiveTetrahedra", summary.nonPositive);
+}
+
+void WriteMesherMesh(const TetMesh& mesh, const MeshQuality& quality, const std::vector<double>& density,
+  vtkUnstructuredGrid* output)
+{
+  WriteTetMesh(mesh, quality, output);
+  const vtkIdType np = static_cast<vtkIdType>(mesh.points.size());
+  auto densityArray = NewDoubleArray("Density", np);
+  vtkNew<vtkUnsignedCharArray> boundaryFlag;
+  boundaryFlag->SetName("BoundaryPoint");
+  boundaryFlag->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    densityArray->SetValue(i, density[i]);
+    boundaryFlag->SetValue(i, i < mesh.numberOfBoundaryPoints ? 1 : 0);
+  }
+  output->GetPointData()->AddArray(densityArray);
+  output->GetPointData()->AddArray(boundaryFlag);
+}
+
+void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& parameters,
+  const Normalisation& normalisation, vtkFieldData* fd)
+{
+  const double energyUnit = std::pow(normalisation.scale, EnergyLengthPower);
+  AddFieldValue(fd, "ODTEnergy", mesher.energy * energyUnit);
+  AddFieldInteger(fd, "Iterations", mesher.iterations);
+  AddFieldString(fd, "StopReason", ToString(mesher.stopReason));
+  AddFieldInteger(fd, "SteinerPoints", mesher.steinerPoints);
+  AddFieldString(fd, "Optimizer", ToString(parameters.optimizer));
+  AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
+  AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
+  const ImproveOutcome& improvement = mesher.improvement;
+  AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
+  AddFieldValue(fd, "ImprovementOperations", improvement.Operations());
+  AddFieldValue(fd, "InsertedPoints", improvement.insertions);
+  AddFieldValue(fd, "RemovedPoints", improvement.contractions);
+  AddFieldValue(fd, "TetsOutsideDihedralTargets",
+    CountOutsideDihedralRange(
+      mesher.mesh, parameters.improvement.minimumDihedralTarget, parameters.improvement.maximumDihedralTarget));
+}
+
+void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, vtkTable* history)
+{
+  // The energy scales as length^5 and its gradient as length^4 for a fixed
+  // density: both in the input's units.
+  const double energyUnit = std::pow(normalisation.scale, EnergyLengthPower);
+  const double gradientUnit = std::pow(normalisation.scale, GradientLengthPower);
+  std::vector<HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} }, { "Energy", false, {} },
+    { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} }, { "Accepted", true, {} },
+    { "Seconds", false, {} } };
+  for (const IterationRecord& record : mesher.history)
+  {
+    const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
+      record.energy * energyUnit, record.gradientNorm * gradientUnit,
+      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds };
+    for (std::size_t c = 0; c < columns.size(); ++c)
+    {
+      columns[c].values.push_back(row[c]);
+    }
+  }
+  WriteTable(columns, history);
 }
 
 void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output)

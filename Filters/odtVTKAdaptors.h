@@ -13,6 +13,7 @@
 #define odtVTKAdaptors_h
 
 #include "odtDensity.h"
+#include "odtMesher.h"
 #include "odtQuality.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
@@ -131,6 +132,26 @@ void AddFieldString(vtkFieldData* data, const char* name, const std::string& val
  * SliverAngleBound, TotalVolume, NonPositiveTetrahedra).
  */
 void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructuredGrid* output);
+
+/// WriteTetMesh, then the point arrays `Density` (ρ per point) and
+/// `BoundaryPoint` (1 for the locked points, the first
+/// mesh.numberOfBoundaryPoints).
+void WriteMesherMesh(const TetMesh& mesh, const MeshQuality& quality, const std::vector<double>& density,
+  vtkUnstructuredGrid* output);
+
+/**
+ * The driver's report in the field data, energies in the input's units:
+ * ODTEnergy, Iterations, StopReason, SteinerPoints, Optimizer,
+ * AcceptedRounds, OptimizerEnergy, Delaunay, ImprovementOperations,
+ * InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets.
+ */
+void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& parameters,
+  const Normalisation& normalisation, vtkFieldData* fd);
+
+/// The convergence history (one row per iteration: Iteration, Round,
+/// Energy, GradientNorm, ConnectivityChanges, Accepted, Seconds; energies
+/// in the input's units) as the columns of `history`.
+void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, vtkTable* history);
 
 /// `surface` (points in the output's coordinates) as the triangles of `output`.
 void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output);

@@ -78,76 +78,16 @@ std::string UnrepresentableValue(vtkODTMesher* self)
   return {};
 }
 
-/// `mesh`, its quality, and the point arrays Density and BoundaryPoint.
-void WriteMeshArrays(const odt::TetMesh& mesh, const odt::MeshQuality& quality,
-  const std::vector<double>& density, vtkUnstructuredGrid* output)
-{
-  odt::vtkadaptors::WriteTetMesh(mesh, quality, output);
-  const vtkIdType np = static_cast<vtkIdType>(mesh.points.size());
-  vtkNew<vtkDoubleArray> densityArray;
-  densityArray->SetName("Density");
-  densityArray->SetNumberOfTuples(np);
-  vtkNew<vtkUnsignedCharArray> boundaryFlag;
-  boundaryFlag->SetName("BoundaryPoint");
-  boundaryFlag->SetNumberOfTuples(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    densityArray->SetValue(i, density[i]);
-    boundaryFlag->SetValue(i, i < mesh.numberOfBoundaryPoints ? 1 : 0);
-  }
-  output->GetPointData()->AddArray(densityArray);
-  output->GetPointData()->AddArray(boundaryFlag);
-}
-
 void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParameters& parameters,
   const odt::Normalisation& normalisation, vtkFieldData* fd)
 {
   using namespace odt::vtkadaptors;
-  const odt::MesherResult& mesher = result.mesher;
-  const double energyUnit = std::pow(normalisation.scale, odt::EnergyLengthPower);
-  AddFieldValue(fd, "ODTEnergy", mesher.energy * energyUnit);
-  AddFieldInteger(fd, "Iterations", mesher.iterations);
-  AddFieldString(fd, "StopReason", odt::ToString(mesher.stopReason));
-  AddFieldInteger(fd, "SteinerPoints", mesher.steinerPoints);
-  AddFieldString(fd, "Optimizer", odt::ToString(parameters.optimizer));
-  AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
-  AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
-  const odt::ImproveOutcome& improvement = mesher.improvement;
-  AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
-  AddFieldValue(fd, "ImprovementOperations", improvement.Operations());
-  AddFieldValue(fd, "InsertedPoints", improvement.insertions);
-  AddFieldValue(fd, "RemovedPoints", improvement.contractions);
-  AddFieldValue(fd, "TetsOutsideDihedralTargets",
-    odt::CountOutsideDihedralRange(mesher.mesh, parameters.improvement.minimumDihedralTarget,
-      parameters.improvement.maximumDihedralTarget));
+  WriteMesherFieldData(result.mesher, parameters, normalisation, fd);
   // The boundary the mesh has (remeshed or as given): what limits the tets
   // next to it.
   AddFieldValue(fd, "BoundaryRemeshed", result.boundaryRemeshed ? 1.0 : 0.0);
   AddFieldValue(fd, "BoundaryMinTriangleAngle", result.boundaryAngles.minAngle);
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
-}
-
-void WriteHistory(
-  const odt::MesherResult& mesher, const odt::Normalisation& normalisation, vtkTable* history)
-{
-  // The energy scales as length^5 and its gradient as length^4 for a fixed
-  // density: both in the input's units.
-  const double energyUnit = std::pow(normalisation.scale, odt::EnergyLengthPower);
-  const double gradientUnit = std::pow(normalisation.scale, odt::GradientLengthPower);
-  std::vector<odt::vtkadaptors::HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} },
-    { "Energy", false, {} }, { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} },
-    { "Accepted", true, {} }, { "Seconds", false, {} } };
-  for (const odt::IterationRecord& record : mesher.history)
-  {
-    const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
-      record.energy * energyUnit, record.gradientNorm * gradientUnit,
-      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds };
-    for (std::size_t c = 0; c < columns.size(); ++c)
-    {
-      columns[c].values.push_back(row[c]);
-    }
-  }
-  odt::vtkadaptors::WriteTable(columns, history);
 }
 
 } // namespace
@@ -329,9 +269,9 @@ int vtkODTMesher::RequestData(
     mesh.points[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
   }
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
-  WriteMeshArrays(mesh, quality, mesher.density, output);
+  odt::vtkadaptors::WriteMesherMesh(mesh, quality, mesher.density, output);
   WriteFieldData(result, parameters, normalisation, output->GetFieldData());
-  WriteHistory(mesher, normalisation, history);
+  odt::vtkadaptors::WriteHistory(mesher, normalisation, history);
   return 1;
 }
 

@@ -6,6 +6,7 @@ set(vtk_tests
   TestODTMesherImprovement
   TestODTMesherSlivers
   TestODTMesherValidity
+  TestODTMeshOptimizer
   TestODTSizingField
   TestODTSurfaceRemesher)
 foreach (test IN LISTS vtk_tests)
