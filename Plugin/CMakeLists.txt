@@ -4,5 +4,6 @@ paraview_add_plugin(ODTMesh
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     ODTMesher.xml
+    ODTMeshOptimizer.xml
     ODTSizingField.xml
     ODTSurfaceRemesher.xml)

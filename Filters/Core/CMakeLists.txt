@@ -29,6 +29,7 @@ add_library(odtcore STATIC
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtMeshEnergy.cxx
   Mesh/odtMeshFaces.cxx
+  Mesh/odtMeshFiles.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx

@@ -5,6 +5,7 @@ set(core_tests
   TestImproveMesh
   TestIncrementalTriangulator
   TestLocalODT
+  TestMeshFiles
   TestOptimizeMesh
   TestSizingField
   TestODTEnergy

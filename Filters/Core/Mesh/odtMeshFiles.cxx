@@ -1,0 +1,472 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtMeshFiles.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace odt
+{
+
+namespace
+{
+
+/// Gmsh's element type of the 4-node tetrahedron (both formats).
+constexpr int GmshTetrahedron = 4;
+
+/// Nodes per element of the Gmsh types a mesh of tetrahedra may hold next
+/// to them (points, lines, triangles, quadrangles, the other linear volumes
+/// and their second-order kinds), so that they can be skipped in 4.1 blocks.
+int GmshNodesPerElement(int type)
+{
+  static const std::map<int, int> nodes = { { 1, 2 }, { 2, 3 }, { 3, 4 }, { 4, 4 }, { 5, 8 }, { 6, 6 }, { 7, 5 },
+    { 8, 3 }, { 9, 6 }, { 10, 9 }, { 11, 10 }, { 12, 27 }, { 13, 18 }, { 14, 14 }, { 15, 1 }, { 16, 8 },
+    { 17, 20 }, { 18, 15 }, { 19, 13 } };
+  const auto it = nodes.find(type);
+  return it == nodes.end() ? -1 : it->second;
+}
+
+/// Whitespace-separated tokens of a file, with the error of the first
+/// read that failed.
+class Tokens
+{
+public:
+  explicit Tokens(std::istream& in)
+    : In(in)
+  {
+  }
+  template <typename T>
+  bool Read(T& value, const char* what)
+  {
+    if (!(this->In >> value))
+    {
+      if (this->Error.empty())
+      {
+        this->Error = std::string("unexpected end or bad number while reading ") + what;
+      }
+      return false;
+    }
+    return true;
+  }
+  bool Word(std::string& w) { return static_cast<bool>(this->In >> w); }
+  /// Skips to the token `end` (e.g. "$EndNodes").
+  bool SkipTo(const std::string& end)
+  {
+    std::string w;
+    while (this->In >> w)
+    {
+      if (w == end)
+      {
+        return true;
+      }
+    }
+    this->Error = "no " + end;
+    return false;
+  }
+  std::string Error;
+
+private:
+  std::istream& In;
+};
+
+/// The node tag → index map and the tets' node tags turned into indices.
+std::string ResolveNodes(const std::unordered_map<long, int>& index, const std::vector<std::array<long, 4>>& tags,
+  MeshFile& mesh)
+{
+  mesh.tets.clear();
+  for (const auto& t : tags)
+  {
+    Tetrahedron tet;
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto it = index.find(t[k]);
+      if (it == index.end())
+      {
+        return "a tetrahedron uses node " + std::to_string(t[k]) + ", which the file does not define";
+      }
+      tet[k] = it->second;
+    }
+    mesh.tets.push_back(tet);
+  }
+  return {};
+}
+
+std::string ReadGmsh22(Tokens& in, MeshFile& mesh)
+{
+  std::unordered_map<long, int> index;
+  std::vector<std::array<long, 4>> tags;
+  std::string w;
+  while (in.Word(w))
+  {
+    if (w == "$Nodes")
+    {
+      long n = 0;
+      in.Read(n, "the number of nodes");
+      for (long i = 0; i < n; ++i)
+      {
+        long tag;
+        Vec3 p;
+        if (!(in.Read(tag, "a node") && in.Read(p[0], "a node") && in.Read(p[1], "a node") &&
+              in.Read(p[2], "a node")))
+        {
+          return in.Error;
+        }
+        index[tag] = static_cast<int>(mesh.points.size());
+        mesh.points.push_back(p);
+      }
+    }
+    else if (w == "$Elements")
+    {
+      long n = 0;
+      in.Read(n, "the number of elements");
+      for (long e = 0; e < n; ++e)
+      {
+        long tag;
+        int type, ntags;
+        if (!(in.Read(tag, "an element") && in.Read(type, "an element") && in.Read(ntags, "an element")))
+        {
+          return in.Error;
+        }
+        std::vector<long> t(ntags);
+        for (long& v : t)
+        {
+          in.Read(v, "an element's tags");
+        }
+        const int nodes = GmshNodesPerElement(type);
+        if (nodes < 0)
+        {
+          return "unknown Gmsh element type " + std::to_string(type);
+        }
+        std::array<long, 4> tet{};
+        for (int k = 0; k < nodes; ++k)
+        {
+          long v;
+          if (!in.Read(v, "an element's nodes"))
+          {
+            return in.Error;
+          }
+          if (k < 4)
+          {
+            tet[k] = v;
+          }
+        }
+        if (type != GmshTetrahedron)
+        {
+          ++mesh.skippedElements;
+          continue;
+        }
+        tags.push_back(tet);
+        const long physical = ntags > 0 ? t[0] : 0, elementary = ntags > 1 ? t[1] : 0;
+        mesh.regions.push_back(static_cast<int>(physical != 0 ? physical : elementary));
+      }
+    }
+  }
+  if (!in.Error.empty())
+  {
+    return in.Error;
+  }
+  return ResolveNodes(index, tags, mesh);
+}
+
+/// $Entities of 4.1: the first physical group of each volume entity.
+bool ReadEntities41(Tokens& in, std::map<int, int>& volumePhysical)
+{
+  long counts[4];
+  for (long& c : counts)
+  {
+    if (!in.Read(c, "the entity counts"))
+    {
+      return false;
+    }
+  }
+  for (int dim = 0; dim < 4; ++dim)
+  {
+    for (long e = 0; e < counts[dim]; ++e)
+    {
+      int tag;
+      in.Read(tag, "an entity");
+      const int coordinates = dim == 0 ? 3 : 6;
+      for (int k = 0; k < coordinates; ++k)
+      {
+        double x;
+        in.Read(x, "an entity's box");
+      }
+      long physicals = 0;
+      in.Read(physicals, "an entity's physical groups");
+      for (long k = 0; k < physicals; ++k)
+      {
+        int p;
+        in.Read(p, "a physical group");
+        if (dim == 3 && k == 0)
+        {
+          volumePhysical[tag] = p;
+        }
+      }
+      if (dim > 0)
+      {
+        long bounding = 0;
+        in.Read(bounding, "an entity's boundary");
+        for (long k = 0; k < bounding; ++k)
+        {
+          int b;
+          in.Read(b, "an entity's boundary");
+        }
+      }
+    }
+  }
+  return in.Error.empty();
+}
+
+std::string ReadGmsh41(Tokens& in, MeshFile& mesh)
+{
+  std::unordered_map<long, int> index;
+  std::vector<std::array<long, 4>> tags;
+  std::vector<int> entityOfTet;
+  std::map<int, int> volumePhysical;
+  std::string w;
+  while (in.Word(w))
+  {
+    if (w == "$Entities" && !ReadEntities41(in, volumePhysical))
+    {
+      return in.Error;
+    }
+    if (w == "$Nodes")
+    {
+      long blocks = 0, n = 0, lo = 0, hi = 0;
+      in.Read(blocks, "$Nodes") && in.Read(n, "$Nodes") && in.Read(lo, "$Nodes") && in.Read(hi, "$Nodes");
+      for (long b = 0; b < blocks; ++b)
+      {
+        int dim, tag, parametric;
+        long count;
+        if (!(in.Read(dim, "a node block") && in.Read(tag, "a node block") && in.Read(parametric, "a node block") &&
+              in.Read(count, "a node block")))
+        {
+          return in.Error;
+        }
+        std::vector<long> ids(count);
+        for (long& id : ids)
+        {
+          in.Read(id, "a node tag");
+        }
+        const int values = 3 + (parametric ? dim : 0);
+        for (long id : ids)
+        {
+          Vec3 p;
+          for (int k = 0; k < values; ++k)
+          {
+            double x = 0.0;
+            in.Read(x, "a node's coordinates");
+            if (k < 3)
+            {
+              p[k] = x;
+            }
+          }
+          index[id] = static_cast<int>(mesh.points.size());
+          mesh.points.push_back(p);
+        }
+      }
+    }
+    else if (w == "$Elements")
+    {
+      long blocks = 0, n = 0, lo = 0, hi = 0;
+      in.Read(blocks, "$Elements") && in.Read(n, "$Elements") && in.Read(lo, "$Elements") &&
+        in.Read(hi, "$Elements");
+      for (long b = 0; b < blocks; ++b)
+      {
+        int dim, entity, type;
+        long count;
+        if (!(in.Read(dim, "an element block") && in.Read(entity, "an element block") &&
+              in.Read(type, "an element block") && in.Read(count, "an element block")))
+        {
+          return in.Error;
+        }
+        const int nodes = GmshNodesPerElement(type);
+        if (nodes < 0)
+        {
+          return "unknown Gmsh element type " + std::to_string(type);
+        }
+        for (long e = 0; e < count; ++e)
+        {
+          long tag;
+          std::array<long, 4> tet{};
+          in.Read(tag, "an element");
+          for (int k = 0; k < nodes; ++k)
+          {
+            long v = 0;
+            in.Read(v, "an element's nodes");
+            if (k < 4)
+            {
+              tet[k] = v;
+            }
+          }
+          if (type == GmshTetrahedron)
+          {
+            tags.push_back(tet);
+            entityOfTet.push_back(entity);
+          }
+          else
+          {
+            ++mesh.skippedElements;
+          }
+        }
+        if (!in.Error.empty())
+        {
+          return in.Error;
+        }
+      }
+    }
+  }
+  if (!in.Error.empty())
+  {
+    return in.Error;
+  }
+  for (int entity : entityOfTet)
+  {
+    const auto it = volumePhysical.find(entity);
+    mesh.regions.push_back(it != volumePhysical.end() ? it->second : entity);
+  }
+  return ResolveNodes(index, tags, mesh);
+}
+
+} // namespace
+
+std::string ReadGmsh(const std::string& path, MeshFile& mesh)
+{
+  mesh = MeshFile();
+  std::ifstream file(path);
+  if (!file)
+  {
+    return "cannot open '" + path + "'";
+  }
+  Tokens in(file);
+  std::string w, version;
+  int binary = 0, size = 0;
+  if (!in.Word(w) || w != "$MeshFormat" || !in.Word(version) || !in.Read(binary, "$MeshFormat") ||
+    !in.Read(size, "$MeshFormat"))
+  {
+    return "'" + path + "' is not a Gmsh mesh (no $MeshFormat header)";
+  }
+  if (binary != 0)
+  {
+    return "'" + path + "' is a binary Gmsh file: save it as ASCII (gmsh -save_all -format msh41 -bin 0, or " +
+      "Mesh.Binary = 0)";
+  }
+  if (!in.SkipTo("$EndMeshFormat"))
+  {
+    return in.Error;
+  }
+  std::string error;
+  if (version.rfind("2.", 0) == 0)
+  {
+    error = ReadGmsh22(in, mesh);
+  }
+  else if (version.rfind("4.1", 0) == 0)
+  {
+    error = ReadGmsh41(in, mesh);
+  }
+  else
+  {
+    return "'" + path + "': Gmsh format " + version + " is not read (2.2 and 4.1 are)";
+  }
+  return error.empty() ? error : "'" + path + "': " + error;
+}
+
+std::string ReadMedit(const std::string& path, MeshFile& mesh)
+{
+  mesh = MeshFile();
+  std::ifstream file(path);
+  if (!file)
+  {
+    return "cannot open '" + path + "'";
+  }
+  Tokens in(file);
+  std::string w;
+  bool formatted = false;
+  while (in.Word(w))
+  {
+    if (w == "MeshVersionFormatted")
+    {
+      formatted = true;
+      int version;
+      in.Read(version, "MeshVersionFormatted");
+    }
+    else if (w == "Dimension")
+    {
+      int dimension = 0;
+      in.Read(dimension, "Dimension");
+      if (dimension != 3)
+      {
+        return "'" + path + "' is a " + std::to_string(dimension) + "D mesh (3 expected)";
+      }
+    }
+    else if (w == "Vertices")
+    {
+      long n = 0;
+      in.Read(n, "the number of vertices");
+      for (long i = 0; i < n; ++i)
+      {
+        Vec3 p;
+        int ref;
+        in.Read(p[0], "a vertex") && in.Read(p[1], "a vertex") && in.Read(p[2], "a vertex") &&
+          in.Read(ref, "a vertex");
+        mesh.points.push_back(p);
+      }
+    }
+    else if (w == "Tetrahedra")
+    {
+      long n = 0;
+      in.Read(n, "the number of tetrahedra");
+      for (long i = 0; i < n; ++i)
+      {
+        long v[4];
+        int ref = 0;
+        in.Read(v[0], "a tetrahedron") && in.Read(v[1], "a tetrahedron") && in.Read(v[2], "a tetrahedron") &&
+          in.Read(v[3], "a tetrahedron") && in.Read(ref, "a tetrahedron");
+        Tetrahedron t;
+        for (int k = 0; k < 4; ++k)
+        {
+          if (v[k] < 1 || v[k] > static_cast<long>(mesh.points.size()))
+          {
+            return "'" + path + "': a tetrahedron uses vertex " + std::to_string(v[k]) + " of " +
+              std::to_string(mesh.points.size()) + " (the vertices must come first, numbered from 1)";
+          }
+          t[k] = static_cast<int>(v[k] - 1);
+        }
+        mesh.tets.push_back(t);
+        mesh.regions.push_back(ref);
+      }
+    }
+    else if (w == "Triangles" || w == "Edges" || w == "Quadrilaterals" || w == "Hexahedra" || w == "Corners" ||
+      w == "Ridges" || w == "RequiredVertices" || w == "RequiredEdges" || w == "RequiredTriangles")
+    {
+      // Element lists with a count first: skip their rows.
+      static const std::map<std::string, int> width = { { "Triangles", 4 }, { "Edges", 3 },
+        { "Quadrilaterals", 5 }, { "Hexahedra", 9 }, { "Corners", 1 }, { "Ridges", 1 }, { "RequiredVertices", 1 },
+        { "RequiredEdges", 1 }, { "RequiredTriangles", 1 } };
+      long n = 0;
+      in.Read(n, w.c_str());
+      for (long i = 0; i < n * width.at(w); ++i)
+      {
+        double x;
+        in.Read(x, w.c_str());
+      }
+      mesh.skippedElements += n;
+    }
+    else if (w == "End")
+    {
+      break;
+    }
+    if (!in.Error.empty())
+    {
+      return "'" + path + "': " + in.Error;
+    }
+  }
+  if (!formatted)
+  {
+    return "'" + path + "' is not a Medit mesh (no MeshVersionFormatted; binary .meshb files are not read)";
+  }
+  return {};
+}
+
+} // namespace odt
