@@ -4,10 +4,13 @@
 // field data. The command line comes from the core's parameter tables
 // (odtmeshOptions.h).
 
+#include "vtkODTMeshOptimizer.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
+#include "odtOptimizeMesh.h"
 #include "odtmeshOptions.h"
+#include "odtmeshReaders.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -359,6 +362,94 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
     std::printf("history            %s\n", options.history.c_str());
 }
 
+/// `odtmesh --optimize`: the input's quality, then the output's, from the
+/// output's field data.
+void PrintOptimizeReport(const odtmesh::Options& options, vtkUnstructuredGrid* input, vtkUnstructuredGrid* mesh,
+  double seconds)
+{
+  vtkFieldData* fd = mesh->GetFieldData();
+  const odt::MesherParameters& P = options.mesher;
+  std::printf("input              %s: %lld points, %lld tetrahedra\n", options.optimize.c_str(),
+    static_cast<long long>(input->GetNumberOfPoints()), static_cast<long long>(input->GetNumberOfCells()));
+  std::printf("kept               %.0f boundary faces, %.0f region interface faces, %.0f interior vertices "
+              "locked next to them\n",
+    FieldValue(fd, "BoundaryFaces"), FieldValue(fd, "InterfaceFaces"), FieldValue(fd, "LockedInteriorVertices"));
+  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
+    FieldValue(fd, "SteinerPoints"));
+  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
+  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
+    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
+  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
+    FieldString(fd, "StopReason").c_str());
+  std::printf("radius ratio       average %.4f -> %.4f\n", FieldValue(fd, "InputMeanRadiusRatio"),
+    FieldValue(fd, "MeanRadiusRatio"));
+  std::printf("dihedral angles    %.2f°-%.2f° -> %.2f°-%.2f°\n", FieldValue(fd, "InputMinDihedralAngle"),
+    FieldValue(fd, "InputMaxDihedralAngle"), FieldValue(fd, "MinDihedralAngle"), FieldValue(fd, "MaxDihedralAngle"));
+  std::printf("tets < 10°, < 20°  %.0f, %.0f -> %.0f, %.0f\n", FieldValue(fd, "InputSliversBelow10"),
+    FieldValue(fd, "InputSliversBelow20"), FieldValue(fd, "SliversBelow10"), FieldValue(fd, "SliversBelow20"));
+  std::printf("improvement        %s\n", P.qualityImprovement ? "on" : "off");
+  std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));
+  std::printf("optimisation time  %.2f s\n", seconds);
+  std::printf("output file        %s\n", options.output.c_str());
+  if (!options.history.empty())
+    std::printf("history            %s\n", options.history.c_str());
+}
+
+/// `odtmesh --optimize MESH`: the ODT Mesh Optimizer on a file.
+int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
+{
+  CheckFile(options.optimize, false);
+  CheckFile(options.output, true);
+  if (!options.history.empty())
+    CheckFile(options.history, true);
+  long skipped = 0;
+  std::string error;
+  vtkSmartPointer<vtkUnstructuredGrid> input = odtmesh::ReadTetMesh(options.optimize, skipped, error);
+  messages->Check("cannot read '" + options.optimize + "': ");
+  if (!input)
+    Fail(error);
+  if (skipped > 0)
+    std::cerr << "odtmesh: " << skipped << " elements of '" << options.optimize
+              << "' that are not tetrahedra (boundary triangles, lines, points) were left out" << std::endl;
+  vtkNew<vtkODTMeshOptimizer> optimizer;
+  odt::MeshOptimizerParameters parameters;
+  parameters.stages = options.mesher;
+  optimizer->SetCoreParameters(parameters);
+  optimizer->SetRegionArray(options.regionArray.c_str());
+  optimizer->SetInputData(input);
+  vtkNew<vtkXMLImageDataReader> grid;
+  if (!options.density.empty())
+  {
+    CheckFile(options.density, false);
+    grid->SetFileName(options.density.c_str());
+    grid->Update();
+    messages->Check("cannot read '" + options.density + "': ");
+    const std::string densityArray = ChooseDensityArray(grid->GetOutput(), options);
+    optimizer->SetDensityConnection(grid->GetOutputPort());
+    optimizer->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
+  }
+  if (isatty(fileno(stderr)))
+  {
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetCallback(ShowProgress);
+    optimizer->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  optimizer->Update();
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  ClearProgressLine();
+  messages->Check("");
+  vtkUnstructuredGrid* mesh = optimizer->GetOutput();
+  if (mesh->GetNumberOfCells() == 0)
+    Fail("the optimised mesh has no tetrahedra");
+  WriteMesh(mesh, options.output, messages);
+  if (!options.history.empty())
+    WriteHistory(optimizer, options.history, messages);
+  PrintOptimizeReport(options, input, mesh, wall.count());
+  return 0;
+}
+
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   odtmesh::Options options;
@@ -380,6 +471,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     odtmesh::ListParameters(std::cout);
     return 0;
   }
+  if (!options.optimize.empty())
+    return RunOptimize(options, messages);
 
   // Readers run on their own first, so that their errors name the file.
   CheckFile(options.surface, false);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtmeshOptions.h"
 
+#include "odtOptimizeMesh.h"
+
 #include "odtSurfaceRemesher.h"
 
 #include <algorithm>
@@ -46,6 +48,13 @@ const PlainOption PlainOptions[] = {
   { "--no-improve", nullptr, "skip the mesh improvement" },
   { "--dihedral-targets", "MIN MAX",
     "the improvement's dihedral range in degrees, MIN in [1,70], MAX in [91,179] (default 30 135)" },
+  { "--optimize", "MESH",
+    "optimise the tetrahedral mesh MESH (.vtu .vtk .msh .mesh) instead of meshing a surface (the ODT Mesh "
+    "Optimizer filter): its boundary faces and region interfaces are kept, its interior vertices move by ODT; the "
+    "optimisation, sliver and improvement options below apply, the sampling and boundary ones do not" },
+  { "--region-array", "NAME",
+    "with --optimize: the cell array of regions whose interfaces are kept (default RegionId; .msh: physical "
+    "groups, .mesh: references)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -296,6 +305,26 @@ void ParseDihedralTargets(int& i, int argc, char* argv[], odt::ImproveParameters
   }
 }
 
+/// --optimize takes a mesh, not a surface, and no option of the sampling,
+/// the boundary or the automatic density.
+void CheckOptimizeCombinations(const Options& o)
+{
+  if (!o.surface.empty())
+    Refuse("--optimize takes the mesh to optimise; '" + o.surface + "' is one input too many");
+  if (o.autoDensity)
+    Refuse("--auto-density is a mesher option (a density for a surface), not one of --optimize");
+  const auto& optimizer = odt::MeshOptimizerParameterTable();
+  for (const auto& p : odt::MesherParameterTable())
+  {
+    const bool used = odt::FindParameter(optimizer, p.property) != nullptr;
+    for (const char* flag : { p.flag, p.offFlag })
+    {
+      if (!used && flag[0] != '\0' && o.given.count(flag))
+        Refuse(std::string(flag) + " is a mesher option, not one of --optimize (the mesh's points are kept)");
+    }
+  }
+}
+
 /// The rules between options that no single table entry knows.
 void CheckCombinations(const Options& o)
 {
@@ -304,8 +333,14 @@ void CheckCombinations(const Options& o)
   {
     return;
   }
-  if (o.surface.empty())
+  if (!o.optimize.empty())
+  {
+    CheckOptimizeCombinations(o);
+  }
+  else if (o.surface.empty())
     Refuse("no input surface given (see odtmesh --help)");
+  if (given("--region-array") && o.optimize.empty())
+    Refuse("--region-array needs --optimize");
   if (o.output.empty())
     Refuse("no output file given: use -o OUT.vtu");
   if (!o.densityArray.empty() && o.density.empty())
@@ -366,8 +401,12 @@ Options ParseCommandLine(int argc, char* argv[])
         Refuse("option '" + arg + "' needs a value");
       }
       const std::string value = argv[++i];
-      (arg == "-o" ? o.output : arg == "--density" ? o.density : arg == "--density-array" ? o.densityArray
-                                                                                         : o.history) = value;
+      (arg == "-o"                ? o.output
+          : arg == "--density"       ? o.density
+          : arg == "--density-array" ? o.densityArray
+          : arg == "--optimize"      ? o.optimize
+          : arg == "--region-array"  ? o.regionArray
+                                     : o.history) = value;
     }
     else if (ParseParameter(odt::MesherParameterTable(), arg, i, argc, argv, o.mesher) ||
       ParseParameter(odt::SizingFieldParameterTable(), arg, i, argc, argv, o.sizing))
@@ -394,10 +433,13 @@ std::string Usage()
 {
   std::ostringstream out;
   out << "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
+         "       odtmesh --optimize MESH [options] -o OUT.vtu\n"
          "       odtmesh --help | --list-parameters\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-         "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu.\n"
+         "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu. With\n"
+         "--optimize, improves the tetrahedral mesh MESH (from TetGen, Gmsh, ...)\n"
+         "by the same optimiser instead, its boundary and region interfaces kept.\n"
          "\n"
          "options:\n";
   for (const PlainOption& o : PlainOptions)
@@ -416,6 +458,7 @@ void ListParameters(std::ostream& out)
 {
   out << "proxy\tproperty\tflag\tkind\tdefault\tminimum\tmaximum\tminimumOpen\tmaximumOpen\tchoices\n";
   ListTable(out, "ODTMesher", odt::MesherParameterTable());
+  ListTable(out, "ODTMeshOptimizer", odt::MeshOptimizerParameterTable());
   ListTable(out, "ODTSizingField", odt::SizingFieldParameterTable());
   ListTable(out, "ODTSurfaceRemesher", odt::SurfaceRemeshParameterTable());
 }

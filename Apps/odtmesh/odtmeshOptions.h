@@ -36,9 +36,13 @@ struct Options
   std::string density;      ///< --density GRID.vti
   std::string densityArray; ///< --density-array NAME
   std::string history;      ///< --history FILE.csv
+  std::string optimize;     ///< --optimize MESH: optimise a mesh instead of meshing a surface
+  std::string regionArray = "RegionId"; ///< --region-array NAME (with --optimize)
   bool autoDensity = false; ///< --auto-density
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
+  /// The mesher's parameters; with --optimize, those of them that the mesh
+  /// optimiser has (odt::MeshOptimizerParameterTable) are its parameters.
   odt::MesherParameters mesher;
   odt::SizingFieldParameters sizing;
   /// The flags given, as spelt (for the rules between options).

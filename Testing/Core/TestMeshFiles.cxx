@@ -107,6 +107,7 @@ $EndElements
 const char* const Medit = R"(MeshVersionFormatted 2
 Dimension
 3
+# Set of Vertices (a comment, as TetGen writes them, naming a keyword)
 Vertices
 5
 0 0 0 0

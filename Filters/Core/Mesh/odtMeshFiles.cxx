@@ -2,6 +2,7 @@
 #include "odtMeshFiles.h"
 
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -28,17 +29,20 @@ int GmshNodesPerElement(int type)
 }
 
 /// Whitespace-separated tokens of a file, with the error of the first
-/// read that failed.
+/// read that failed; with `comments`, '#' to the end of the line is skipped
+/// (Medit's comments).
 class Tokens
 {
 public:
-  explicit Tokens(std::istream& in)
+  explicit Tokens(std::istream& in, bool comments = false)
     : In(in)
+    , Comments(comments)
   {
   }
   template <typename T>
   bool Read(T& value, const char* what)
   {
+    this->SkipComments();
     if (!(this->In >> value))
     {
       if (this->Error.empty())
@@ -49,7 +53,11 @@ public:
     }
     return true;
   }
-  bool Word(std::string& w) { return static_cast<bool>(this->In >> w); }
+  bool Word(std::string& w)
+  {
+    this->SkipComments();
+    return static_cast<bool>(this->In >> w);
+  }
   /// Skips to the token `end` (e.g. "$EndNodes").
   bool SkipTo(const std::string& end)
   {
@@ -68,6 +76,15 @@ public:
 
 private:
   std::istream& In;
+  bool Comments;
+
+  void SkipComments()
+  {
+    while (this->Comments && (this->In >> std::ws) && this->In.peek() == '#')
+    {
+      this->In.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+  }
 };
 
 /// The node tag → index map and the tets' node tags turned into indices.
@@ -380,7 +397,7 @@ std::string ReadMedit(const std::string& path, MeshFile& mesh)
   {
     return "cannot open '" + path + "'";
   }
-  Tokens in(file);
+  Tokens in(file, true);
   std::string w;
   bool formatted = false;
   while (in.Word(w))
