@@ -9,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
@@ -157,13 +158,40 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   return true;
 }
 
+vtkDataArray* SelectDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error)
+{
+  vtkInformation* request = algorithm->GetInputArrayInformation(0);
+  const char* name = request && request->Has(vtkDataObject::FIELD_NAME()) ? request->Get(vtkDataObject::FIELD_NAME())
+                                                                          : nullptr;
+  if (name && name[0] != '\0')
+  {
+    vtkDataArray* named = grid->GetPointData()->GetArray(name);
+    if (!named)
+    {
+      error = std::string("The density grid (port 1) has no point array '") + name + "'.";
+    }
+    return named;
+  }
+  return grid->GetPointData()->GetScalars();
+}
+
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
   const Normalisation& normalisation, double floorFraction, std::string& error, std::string& warning)
 {
   std::ostringstream m;
   if (!rho || grid->GetNumberOfPoints() == 0)
   {
-    error = "The density grid (port 1) has no point scalar array to use as the density.";
+    if (error.empty())
+    {
+      error = "The density grid (port 1) has no point scalar array to use as the density.";
+    }
+    return nullptr;
+  }
+  if (rho->GetNumberOfTuples() != grid->GetNumberOfPoints())
+  {
+    m << "The density array '" << (rho->GetName() ? rho->GetName() : "") << "' has " << rho->GetNumberOfTuples()
+      << " values for the grid's " << grid->GetNumberOfPoints() << " points; it must be a point array of the grid.";
+    error = m.str();
     return nullptr;
   }
   if (rho->GetNumberOfComponents() != 1)

@@ -94,6 +94,16 @@ struct InputSurface
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
 
 /**
+ * The density array of `grid` that `algorithm` was asked for: the point
+ * array named by its input array 0 (SetInputArrayToProcess), looked up in
+ * the grid itself whatever port the request names (ParaView's
+ * DensityArray property names port 0, the filter's main input, which may
+ * have an array of the same name), else the grid's active scalars. Null
+ * with `error` set when the named array is not a point array of the grid.
+ */
+vtkDataArray* SelectDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error);
+
+/**
  * Validates the density array `rho` of `grid` (one component, finite,
  * non-negative, positive somewhere, overlapping the domain `domainBounds`)
  * and makes its interpolant with values clamped below to floorFraction ×

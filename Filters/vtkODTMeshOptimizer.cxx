@@ -390,11 +390,7 @@ int vtkODTMeshOptimizer::RequestData(
   std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity;
   if (densityGrid)
   {
-    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
-    if (!rho)
-    {
-      rho = densityGrid->GetPointData()->GetScalars();
-    }
+    vtkDataArray* rho = odt::vtkadaptors::SelectDensityArray(this, densityGrid, problem);
     std::string warning;
     imageDensity = odt::vtkadaptors::MakeImageDensity(
       densityGrid, rho, bounds, normalisation, parameters.stages.densityFloor, problem, warning);

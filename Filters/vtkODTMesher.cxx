@@ -193,11 +193,7 @@ int vtkODTMesher::RequestData(
   std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity, surfaceDensity;
   if (densityGrid)
   {
-    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
-    if (!rho)
-    {
-      rho = densityGrid->GetPointData()->GetScalars();
-    }
+    vtkDataArray* rho = odt::vtkadaptors::SelectDensityArray(this, densityGrid, problem);
     std::string warning;
     imageDensity = odt::vtkadaptors::MakeImageDensity(
       densityGrid, rho, surface.bounds, normalisation, parameters.densityFloor, problem, warning);

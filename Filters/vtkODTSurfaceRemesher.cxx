@@ -126,8 +126,7 @@ int vtkODTSurfaceRemesher::RequestData(
   std::unique_ptr<odt::vtkadaptors::ImageDensity> volumeDensity;
   if (densityGrid && !surfaceDensity && problem.empty())
   {
-    vtkDataArray* rho = this->GetInputArrayToProcess(0, inputVector);
-    rho = rho ? rho : densityGrid->GetPointData()->GetScalars();
+    vtkDataArray* rho = odt::vtkadaptors::SelectDensityArray(this, densityGrid, problem);
     volumeDensity = odt::vtkadaptors::MakeImageDensity(
       densityGrid, rho, surface.bounds, surface.normalisation, parameters.densityFloor, problem, warning);
   }

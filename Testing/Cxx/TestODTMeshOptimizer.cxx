@@ -259,6 +259,55 @@ void ExpectError(const Run& r, const std::string& substring, const std::string& 
   std::printf("      error: %s", r.errors.c_str());
 }
 
+/// The density array is looked up in the density grid even when the
+/// request names port 0 (as ParaView's DensityArray property does) and port
+/// 0 has a point array of the same name (the mesher's output has
+/// `Density`): once the source of a heap overflow.
+void TestDensityArrayPort(const std::string& data)
+{
+  std::printf("--- a density array requested on port 0, with an array of that name on the mesh\n");
+  vtkSmartPointer<vtkPolyData> surface = odttest::ReadSurface(data + "/cube_coarse.vtp");
+  vtkSmartPointer<vtkUnstructuredGrid> input = TetGenGrid(surface, 0.05);
+  vtkNew<vtkImageData> grid;
+  grid->SetDimensions(5, 5, 5);
+  grid->SetOrigin(-1.2, -1.2, -1.2);
+  grid->SetSpacing(0.6, 0.6, 0.6);
+  vtkNew<vtkDoubleArray> rho;
+  rho->SetName("Linear");
+  rho->SetNumberOfTuples(grid->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+  {
+    rho->SetValue(i, 1.0 + grid->GetPoint(i)[0] + 1.2);
+  }
+  grid->GetPointData()->AddArray(rho);
+  vtkNew<vtkODTMeshOptimizer> optimizer;
+  optimizer->SetInputData(input);
+  optimizer->SetInputData(1, grid);
+  optimizer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Linear");
+  optimizer->SetOptimizerToLBFGS();
+  optimizer->SetMaxIterations(10);
+  vtkNew<odttest::MessageCatcher> catcher;
+  optimizer->AddObserver(vtkCommand::ErrorEvent, catcher);
+  optimizer->Update();
+  vtkUnstructuredGrid* out = optimizer->GetOutput();
+  vtkDataArray* density = out->GetPointData()->GetArray("Density");
+  double worst = 0.0;
+  for (vtkIdType i = 0; density && i < out->GetNumberOfPoints(); ++i)
+  {
+    worst = std::max(worst, std::abs(density->GetTuple1(i) - (2.2 + out->GetPoint(i)[0])));
+  }
+  // Cubic B-splines with clamped borders reproduce a linear function only
+  // inside: 0.1 (the mesh's own 'Linear', 1 + 2x - 3y + z/2, differs from
+  // 2.2 + x by up to 5 on the cube).
+  Check(catcher->Errors.empty() && density && worst < 0.1,
+    "the grid's 'Linear' is the density (Density = 2.2 + x within 0.1, got " + std::to_string(worst) + ")");
+  optimizer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
+  optimizer->Update();
+  Check(catcher->Errors.find("no point array 'Missing'") != std::string::npos &&
+      optimizer->GetOutput()->GetNumberOfCells() == 0,
+    "a density array the grid lacks: an error naming it, an empty output");
+}
+
 void TestBadInput()
 {
   std::printf("--- bad input\n");
@@ -293,6 +342,7 @@ int main(int argc, char* argv[])
 {
   const std::string data = argc > 1 ? argv[1] : "Data";
   TestCube(data);
+  TestDensityArrayPort(data);
   TestBadInput();
   std::printf("%d failure(s)\n", odttest::Failures());
   return odttest::Failures() == 0 ? 0 : 1;

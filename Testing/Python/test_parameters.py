@@ -5,8 +5,8 @@
 
 The core's parameter structs are the one home of every default and range
 (Filters/Core/Common/odtParameters.h); `odtmesh --list-parameters` prints
-them. For every parameter of ODTMesher, ODTSizingField and
-ODTSurfaceRemesher this test checks that the proxy's XML property exists,
+them. For every parameter of ODTMesher, ODTMeshOptimizer, ODTSizingField
+and ODTSurfaceRemesher this test checks that the proxy's XML property exists,
 that its default_values are the core's default, and that its domain is the
 core's range: the same closed bounds, an open lower bound given as a value
 just above it, no maximum where the core has none (no scale cap in the
@@ -24,6 +24,10 @@ import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from odt_test_support import check, failures  # noqa: E402
+
+
+# The proxies whose parameters live in a core table.
+PROXIES = ("ODTMesher", "ODTMeshOptimizer", "ODTSizingField", "ODTSurfaceRemesher")
 
 
 def table_rows(odtmesh):
@@ -97,6 +101,8 @@ def main():
     args = parser.parse_args()
     rows = table_rows(args.odtmesh)
     check(len(rows) > 20, "odtmesh --list-parameters lists the tables (%d rows)" % len(rows))
+    for proxy in PROXIES:
+        check(any(row["proxy"] == proxy for row in rows), "odtmesh --list-parameters lists %s's table" % proxy)
     found = proxies(args.plugin_dir)
     for row in rows:
         if check(row["proxy"] in found, "%s: a proxy of that name in the XML" % row["proxy"]):
