@@ -67,3 +67,17 @@ target_link_libraries(odt_improve_benchmark PRIVATE
   VTK::ImagingCore)
 target_compile_definitions(odt_improve_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_compile_options(odt_improve_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# The mesh optimiser (issue 16's figures): TetGen, Gmsh (when installed) and
+# this project's meshes of the Data/ shapes and a scan, before and after
+# odt::OptimizeMesh, with the Poisson errors on the cube. Run by hand.
+add_executable(odt_optimize_benchmark odt_optimize_benchmark.cxx)
+target_link_libraries(odt_optimize_benchmark PRIVATE
+  odtcore
+  odtfem
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML
+  VTK::ImagingCore)
+target_compile_definitions(odt_optimize_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_compile_options(odt_optimize_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -36,6 +36,7 @@
 // program cannot rot. Timings are reported, never checked.
 #include "odtBenchmarkUtilities.h"
 #include "odtMesher.h"
+#include "odtMeshFiles.h"
 #include "odtPoisson.h"
 #include "odtQuality.h"
 #include "odtStructuredCube.h"
@@ -433,99 +434,21 @@ bool GmshInstalled()
   return std::system("command -v gmsh >/dev/null 2>&1") == 0;
 }
 
-/// Reads the nodes and the 4-node tetrahedra (element type 4) of a Gmsh
-/// ASCII msh2 file.
+/// The nodes and the 4-node tetrahedra of a Gmsh ASCII .msh file (the
+/// core's reader, odtMeshFiles.h), positively oriented, boundary first.
 bool ReadMsh2(const std::string& path, odt::TetMesh& mesh, std::string& error)
 {
-  std::ifstream in(path);
-  if (!in)
-  {
-    error = "cannot open " + path;
-    return false;
-  }
-  std::map<long, int> index; // Gmsh node tag -> our index
-  std::string line;
-  mesh = odt::TetMesh();
-  while (std::getline(in, line))
-  {
-    if (line.rfind("$MeshFormat", 0) == 0)
-    {
-      double version = 0.0;
-      int binary = 0, size = 0;
-      in >> version >> binary >> size;
-      if (version < 2.0 || version >= 3.0 || binary != 0)
-      {
-        error = "not an ASCII msh2 file";
-        return false;
-      }
-    }
-    else if (line.rfind("$Nodes", 0) == 0)
-    {
-      long n = 0;
-      in >> n;
-      for (long i = 0; i < n; ++i)
-      {
-        long tag;
-        double x, y, z;
-        in >> tag >> x >> y >> z;
-        index[tag] = static_cast<int>(mesh.points.size());
-        mesh.points.emplace_back(x, y, z);
-      }
-    }
-    else if (line.rfind("$Elements", 0) == 0)
-    {
-      long n = 0;
-      in >> n;
-      for (long i = 0; i < n; ++i)
-      {
-        long tag;
-        int type, tags;
-        in >> tag >> type >> tags;
-        for (int k = 0; k < tags; ++k)
-        {
-          long ignored;
-          in >> ignored;
-        }
-        // Node counts of the element types Gmsh writes for a linear mesh.
-        const int nodes = type == 15 ? 1 : type == 1 ? 2 : type == 2 ? 3 : type == 3 ? 4 : type == 4 ? 4 : -1;
-        if (nodes < 0)
-        {
-          error = "unexpected element type " + std::to_string(type);
-          return false;
-        }
-        long ids[4];
-        for (int k = 0; k < nodes; ++k)
-        {
-          in >> ids[k];
-        }
-        if (type == 4)
-        {
-          odt::Tetrahedron t;
-          for (int k = 0; k < 4; ++k)
-          {
-            const auto it = index.find(ids[k]);
-            if (it == index.end())
-            {
-              error = "element refers to an unknown node";
-              return false;
-            }
-            t[k] = it->second;
-          }
-          mesh.tets.push_back(t);
-        }
-      }
-    }
-    if (!in)
-    {
-      error = "malformed msh2 file";
-      return false;
-    }
-  }
-  if (mesh.tets.empty())
+  odt::MeshFile file;
+  error = odt::ReadGmsh(path, file);
+  if (error.empty() && file.tets.empty())
   {
     error = "no tetrahedra in " + path;
+  }
+  if (!error.empty())
+  {
     return false;
   }
+  mesh = odt::TetMesh{ file.points, file.tets, 0 };
   OrientPositively(mesh);
   BoundaryFirst(mesh); // also drops the nodes of no tetrahedron
   return true;

@@ -53,3 +53,22 @@ add_test(NAME cli.odtmesh
           --pvpython ${PVPYTHON_EXECUTABLE}
           --tmp ${odt_tmp_root}/cli.odtmesh)
 set_tests_properties(cli.odtmesh PROPERTIES TIMEOUT 300)
+
+# pv.optimizer: the ODTMeshOptimizer proxy (on the mesher's own rough mesh,
+# with a density grid, on a Tetrahedralize'd image).
+add_test(NAME pv.optimizer
+  COMMAND ${PVBATCH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_optimizer_plugin.py
+          --plugin $<TARGET_FILE:ODTMesh>
+          --data ${odt_data_dir})
+set_tests_properties(pv.optimizer PROPERTIES TIMEOUT 300)
+
+# cli.optimize: odtmesh --optimize on TetGen's -pq1.414 mesh (the tetgen
+# program) as .mesh, .msh 2.2/4.1 and .vtu.
+find_program(TETGEN_EXECUTABLE tetgen REQUIRED)
+add_test(NAME cli.optimize
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_optimize.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --tetgen ${TETGEN_EXECUTABLE}
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.optimize)
+set_tests_properties(cli.optimize PROPERTIES TIMEOUT 300)
