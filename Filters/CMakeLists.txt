@@ -7,5 +7,5 @@ set(classes
 vtk_module_add_module(ODT::FiltersODT
   CLASSES ${classes}
   SOURCES odtVTKAdaptors.cxx
-  PRIVATE_HEADERS odtVTKAdaptors.h)
+  PRIVATE_HEADERS odtStageProperties.h odtVTKAdaptors.h)
 vtk_module_link(ODT::FiltersODT PRIVATE odtcore)

@@ -21,6 +21,7 @@
 
 #include "odtOptimizeMesh.h"
 #include "odtQuality.h"
+#include "odtStageProperties.h"
 #include "odtVTKAdaptors.h"
 
 #include <algorithm>
@@ -39,41 +40,8 @@ namespace
 odt::MeshOptimizerParameters ToCoreParameters(vtkODTMeshOptimizer* self)
 {
   odt::MeshOptimizerParameters p;
-  odt::MesherParameters& s = p.stages;
-  s.optimizer = static_cast<odt::Optimizer>(self->GetOptimizer());
-  s.maxIterations = self->GetMaxIterations();
-  s.gradientTolerance = self->GetGradientTolerance();
-  s.randomSeed = static_cast<std::uint64_t>(std::max(0, self->GetRandomSeed()));
-  s.lbfgsMemory = self->GetLBFGSMemory();
-  s.globalRounds = self->GetGlobalRounds();
-  s.iterationsPerRound = self->GetIterationsPerRound();
-  s.finalIterations = self->GetFinalIterations();
-  s.perturbationScale = self->GetPerturbationScale();
-  s.temperature = self->GetTemperature();
-  s.coolingFactor = self->GetCoolingFactor();
-  s.sliverPerturbation = self->GetSliverPerturbation();
-  s.sliverAngleBound = self->GetSliverAngleBound();
-  s.sliverRounds = self->GetSliverRounds();
-  s.densityFloor = self->GetDensityFloor();
-  s.qualityImprovement = self->GetQualityImprovement();
-  s.improvement.minimumDihedralTarget = self->GetMinimumDihedralTarget();
-  s.improvement.maximumDihedralTarget = self->GetMaximumDihedralTarget();
-  s.improvement.passes = self->GetImprovementPasses();
+  odt::vtkadaptors::ReadStageProperties(self, p.stages);
   return p;
-}
-
-/// A property value ToCoreParameters cannot carry as it is.
-std::string UnrepresentableValue(vtkODTMeshOptimizer* self)
-{
-  if (self->GetOptimizer() < vtkODTMeshOptimizer::AVV || self->GetOptimizer() > vtkODTMeshOptimizer::GLOBAL_ODT)
-  {
-    return "Optimizer must be 0 (AVV), 1 (LBFGS) or 2 (GlobalODT), got " + std::to_string(self->GetOptimizer());
-  }
-  if (self->GetRandomSeed() < 0)
-  {
-    return "RandomSeed must be non-negative, got " + std::to_string(self->GetRandomSeed());
-  }
-  return {};
 }
 
 /// Empty when every cell is a VTK_TETRA, else what there is and how to get
@@ -297,26 +265,7 @@ void WriteFieldData(const odt::MeshOptimizerResult& result, const odt::MesherPar
 
 void vtkODTMeshOptimizer::SetCoreParameters(const odt::MeshOptimizerParameters& parameters)
 {
-  const odt::MesherParameters& p = parameters.stages;
-  this->SetOptimizer(static_cast<int>(p.optimizer));
-  this->SetMaxIterations(p.maxIterations);
-  this->SetGradientTolerance(p.gradientTolerance);
-  this->SetRandomSeed(static_cast<int>(p.randomSeed));
-  this->SetLBFGSMemory(p.lbfgsMemory);
-  this->SetGlobalRounds(p.globalRounds);
-  this->SetIterationsPerRound(p.iterationsPerRound);
-  this->SetFinalIterations(p.finalIterations);
-  this->SetPerturbationScale(p.perturbationScale);
-  this->SetTemperature(p.temperature);
-  this->SetCoolingFactor(p.coolingFactor);
-  this->SetSliverPerturbation(p.sliverPerturbation);
-  this->SetSliverAngleBound(p.sliverAngleBound);
-  this->SetSliverRounds(p.sliverRounds);
-  this->SetDensityFloor(p.densityFloor);
-  this->SetQualityImprovement(p.qualityImprovement);
-  this->SetMinimumDihedralTarget(p.improvement.minimumDihedralTarget);
-  this->SetMaximumDihedralTarget(p.improvement.maximumDihedralTarget);
-  this->SetImprovementPasses(p.improvement.passes);
+  odt::vtkadaptors::WriteStageProperties(this, parameters.stages);
 }
 
 odt::MeshOptimizerParameters vtkODTMeshOptimizer::GetCoreParameters()
@@ -369,7 +318,7 @@ int vtkODTMeshOptimizer::RequestData(
 
   // --- Read and convert ----------------------------------------------------
   const odt::MeshOptimizerParameters parameters = ToCoreParameters(this);
-  std::string problem = UnrepresentableValue(this);
+  std::string problem = odt::vtkadaptors::UnrepresentableStageValue(this);
   if (problem.empty())
   {
     problem = parameters.check();
@@ -450,25 +399,8 @@ int vtkODTMeshOptimizer::RequestData(
 void vtkODTMeshOptimizer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Optimizer: "
-     << (this->Optimizer == AVV ? "AVV" : this->Optimizer == LBFGS ? "LBFGS" : "GlobalODT") << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
-  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
-  os << indent << "GlobalRounds: " << this->GlobalRounds << "\n";
-  os << indent << "IterationsPerRound: " << this->IterationsPerRound << "\n";
-  os << indent << "FinalIterations: " << this->FinalIterations << "\n";
-  os << indent << "PerturbationScale: " << this->PerturbationScale << "\n";
-  os << indent << "Temperature: " << this->Temperature << "\n";
-  os << indent << "CoolingFactor: " << this->CoolingFactor << "\n";
-  os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "On" : "Off") << "\n";
-  os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
-  os << indent << "SliverRounds: " << this->SliverRounds << "\n";
-  os << indent << "DensityFloor: " << this->DensityFloor << "\n";
-  os << indent << "QualityImprovement: " << (this->QualityImprovement ? "On" : "Off") << "\n";
-  os << indent << "MinimumDihedralTarget: " << this->MinimumDihedralTarget << "\n";
-  os << indent << "MaximumDihedralTarget: " << this->MaximumDihedralTarget << "\n";
-  os << indent << "ImprovementPasses: " << this->ImprovementPasses << "\n";
+  std::ostringstream text;
+  text << indent;
+  odt::vtkadaptors::PrintStageProperties(this, os, text.str().c_str());
   os << indent << "RegionArray: " << this->RegionArray << "\n";
 }

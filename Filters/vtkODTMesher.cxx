@@ -18,6 +18,7 @@
 #include "odtConstants.h"
 #include "odtPipeline.h"
 #include "odtQuality.h"
+#include "odtStageProperties.h"
 #include "odtVTKAdaptors.h"
 
 #include <algorithm>
@@ -34,48 +35,14 @@ namespace
 odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
 {
   odt::MesherParameters p;
+  odt::vtkadaptors::ReadStageProperties(self, p);
   p.numberOfInteriorPoints = self->GetNumberOfInteriorPoints();
-  p.maxIterations = self->GetMaxIterations();
-  p.gradientTolerance = self->GetGradientTolerance();
-  // A negative seed is kept negative (and refused by check()), not wrapped.
-  p.randomSeed = static_cast<std::uint64_t>(std::max(0, self->GetRandomSeed()));
-  p.lbfgsMemory = self->GetLBFGSMemory();
-  p.optimizer = static_cast<odt::Optimizer>(self->GetOptimizer());
-  p.globalRounds = self->GetGlobalRounds();
-  p.iterationsPerRound = self->GetIterationsPerRound();
-  p.finalIterations = self->GetFinalIterations();
-  p.perturbationScale = self->GetPerturbationScale();
-  p.temperature = self->GetTemperature();
-  p.coolingFactor = self->GetCoolingFactor();
-  p.sliverPerturbation = self->GetSliverPerturbation();
-  p.sliverAngleBound = self->GetSliverAngleBound();
-  p.sliverRounds = self->GetSliverRounds();
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
-  p.densityFloor = self->GetDensityFloor();
-  p.qualityImprovement = self->GetQualityImprovement();
-  p.improvement.minimumDihedralTarget = self->GetMinimumDihedralTarget();
-  p.improvement.maximumDihedralTarget = self->GetMaximumDihedralTarget();
-  p.improvement.passes = self->GetImprovementPasses();
   // The input triangles are kept exactly unless the boundary was remeshed.
   p.improvement.boundaryVertexSliding = self->GetRemeshBoundary() && self->GetBoundaryVertexSliding();
   return p;
-}
-
-/// A property value outside the core's range, that ToCoreParameters cannot
-/// carry over as it is (an enumeration out of its values, a negative seed).
-std::string UnrepresentableValue(vtkODTMesher* self)
-{
-  if (self->GetOptimizer() < vtkODTMesher::AVV || self->GetOptimizer() > vtkODTMesher::GLOBAL_ODT)
-  {
-    return "Optimizer must be 0 (AVV), 1 (LBFGS) or 2 (GlobalODT), got " + std::to_string(self->GetOptimizer());
-  }
-  if (self->GetRandomSeed() < 0)
-  {
-    return "RandomSeed must be non-negative, got " + std::to_string(self->GetRandomSeed());
-  }
-  return {};
 }
 
 void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParameters& parameters,
@@ -94,29 +61,11 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
 
 void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
 {
+  odt::vtkadaptors::WriteStageProperties(this, p);
   this->SetNumberOfInteriorPoints(p.numberOfInteriorPoints);
-  this->SetMaxIterations(p.maxIterations);
-  this->SetGradientTolerance(p.gradientTolerance);
-  this->SetRandomSeed(static_cast<int>(p.randomSeed));
-  this->SetLBFGSMemory(p.lbfgsMemory);
-  this->SetOptimizer(static_cast<int>(p.optimizer));
-  this->SetGlobalRounds(p.globalRounds);
-  this->SetIterationsPerRound(p.iterationsPerRound);
-  this->SetFinalIterations(p.finalIterations);
-  this->SetPerturbationScale(p.perturbationScale);
-  this->SetTemperature(p.temperature);
-  this->SetCoolingFactor(p.coolingFactor);
-  this->SetSliverPerturbation(p.sliverPerturbation);
-  this->SetSliverAngleBound(p.sliverAngleBound);
-  this->SetSliverRounds(p.sliverRounds);
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
-  this->SetDensityFloor(p.densityFloor);
-  this->SetQualityImprovement(p.qualityImprovement);
-  this->SetMinimumDihedralTarget(p.improvement.minimumDihedralTarget);
-  this->SetMaximumDihedralTarget(p.improvement.maximumDihedralTarget);
-  this->SetImprovementPasses(p.improvement.passes);
 }
 
 odt::MesherParameters vtkODTMesher::GetCoreParameters()
@@ -173,7 +122,7 @@ int vtkODTMesher::RequestData(
 
   // --- Read and convert ----------------------------------------------------
   const odt::MesherParameters parameters = ToCoreParameters(this);
-  std::string problem = UnrepresentableValue(this);
+  std::string problem = odt::vtkadaptors::UnrepresentableStageValue(this);
   if (problem.empty())
   {
     problem = parameters.check();
@@ -274,27 +223,10 @@ int vtkODTMesher::RequestData(
 void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  std::ostringstream text;
+  text << indent;
+  odt::vtkadaptors::PrintStageProperties(this, os, text.str().c_str());
   os << indent << "NumberOfInteriorPoints: " << this->NumberOfInteriorPoints << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
-  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "DensityFloor: " << this->DensityFloor << "\n";
-  os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
-  os << indent << "Optimizer: "
-     << (this->Optimizer == AVV ? "AVV" : this->Optimizer == LBFGS ? "LBFGS" : "GlobalODT") << "\n";
-  os << indent << "GlobalRounds: " << this->GlobalRounds << "\n";
-  os << indent << "IterationsPerRound: " << this->IterationsPerRound << "\n";
-  os << indent << "FinalIterations: " << this->FinalIterations << "\n";
-  os << indent << "PerturbationScale: " << this->PerturbationScale << "\n";
-  os << indent << "Temperature: " << this->Temperature << "\n";
-  os << indent << "CoolingFactor: " << this->CoolingFactor << "\n";
-  os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
-  os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
-  os << indent << "SliverRounds: " << this->SliverRounds << "\n";
-  os << indent << "QualityImprovement: " << (this->QualityImprovement ? "On" : "Off") << "\n";
-  os << indent << "MinimumDihedralTarget: " << this->MinimumDihedralTarget << "\n";
-  os << indent << "MaximumDihedralTarget: " << this->MaximumDihedralTarget << "\n";
-  os << indent << "ImprovementPasses: " << this->ImprovementPasses << "\n";
   os << indent << "BoundaryVertexSliding: " << (this->BoundaryVertexSliding ? "On" : "Off") << "\n";
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";

@@ -269,6 +269,23 @@ std::string ChooseDensityArray(vtkImageData* grid, const odtmesh::Options& optio
   Fail("the density grid '" + options.density + "' has no point arrays");
 }
 
+/// With --density: reads the grid into `grid` and connects it to `filter`'s
+/// port 1 with the chosen array; returns the array's name ("" without).
+std::string ConnectDensity(
+  vtkAlgorithm* filter, vtkXMLImageDataReader* grid, const odtmesh::Options& options, odtOutputWindow* messages)
+{
+  if (options.density.empty())
+    return {};
+  CheckFile(options.density, false);
+  grid->SetFileName(options.density.c_str());
+  grid->Update();
+  messages->Check("cannot read '" + options.density + "': ");
+  const std::string densityArray = ChooseDensityArray(grid->GetOutput(), options);
+  filter->SetInputConnection(1, grid->GetOutputPort());
+  filter->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
+  return densityArray;
+}
+
 void WriteMesh(vtkUnstructuredGrid* mesh, const std::string& path, odtOutputWindow* messages)
 {
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
@@ -419,16 +436,7 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   optimizer->SetRegionArray(options.regionArray.c_str());
   optimizer->SetInputData(input);
   vtkNew<vtkXMLImageDataReader> grid;
-  if (!options.density.empty())
-  {
-    CheckFile(options.density, false);
-    grid->SetFileName(options.density.c_str());
-    grid->Update();
-    messages->Check("cannot read '" + options.density + "': ");
-    const std::string densityArray = ChooseDensityArray(grid->GetOutput(), options);
-    optimizer->SetDensityConnection(grid->GetOutputPort());
-    optimizer->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
-  }
+  ConnectDensity(optimizer, grid, options, messages);
   if (isatty(fileno(stderr)))
   {
     vtkNew<vtkCallbackCommand> progress;
@@ -487,17 +495,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   mesher->SetInputConnection(surface->GetOutputPort());
 
   vtkNew<vtkXMLImageDataReader> grid;
-  std::string densityArray;
-  if (!options.density.empty())
-  {
-    CheckFile(options.density, false);
-    grid->SetFileName(options.density.c_str());
-    grid->Update();
-    messages->Check("cannot read '" + options.density + "': ");
-    densityArray = ChooseDensityArray(grid->GetOutput(), options);
-    mesher->SetDensityConnection(grid->GetOutputPort());
-    mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
-  }
+  const std::string densityArray = ConnectDensity(mesher, grid, options, messages);
   vtkNew<vtkODTSizingField> sizing;
   sizing->SetCoreParameters(options.sizing);
   if (options.autoDensity)
