@@ -23,6 +23,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 #include <string>
@@ -81,6 +82,11 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
+  /// Per point of `unit`: the input point it is (of coincident input points
+  /// merged into it, the first).
+  std::vector<vtkIdType> sourcePoint;
+  /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
+  std::vector<vtkIdType> sourceCell;
   Normalisation normalisation;
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };
@@ -159,8 +165,9 @@ void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& pa
   const Normalisation& normalisation, vtkFieldData* fd);
 
 /// The convergence history (one row per iteration: Iteration, Round,
-/// Energy, GradientNorm, ConnectivityChanges, Accepted, Seconds; energies
-/// in the input's units) as the columns of `history`.
+/// Energy, GradientNorm, ConnectivityChanges, Accepted, Seconds,
+/// RelativeEnergy, RelativeGradientNorm; energies in the input's units) as
+/// the columns of `history`.
 void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, vtkTable* history);
 
 /// `surface` (points in the output's coordinates) as the triangles of `output`.

@@ -11,11 +11,15 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "odtBoundaryOutput.h"
 #include "odtConstants.h"
+#include "odtImproveMesh.h"
+#include "odtParallel.h"
 #include "odtPipeline.h"
 #include "odtQuality.h"
 #include "odtStageProperties.h"
@@ -37,11 +41,10 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   odt::MesherParameters p;
   odt::vtkadaptors::ReadStageProperties(self, p);
   p.numberOfInteriorPoints = self->GetNumberOfInteriorPoints();
+  p.boundaryVertexSliding = self->GetBoundaryVertexSliding();
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
-  // The input triangles are kept exactly unless the boundary was remeshed.
-  p.improvement.boundaryVertexSliding = self->GetRemeshBoundary() && self->GetBoundaryVertexSliding();
   return p;
 }
 
@@ -57,12 +60,46 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
 }
 
+/// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the
+/// number of boundary faces that match no boundary triangle (0 unless broken).
+vtkIdType WriteBoundary(vtkPolyData* input, const odt::vtkadaptors::InputSurface& surface,
+  const std::vector<int>& inputBoundaryIds, const odt::PipelineResult& result, const odt::TetMesh& mesh,
+  vtkUnstructuredGrid* output, vtkPolyData* boundaryOutput)
+{
+  // Tags of the meshed boundary's triangles (odtBoundaryOutput.h): from the
+  // input array (through the remeshing: closest input triangle), else the
+  // remesher's patches, else 1.
+  std::vector<int> triangleIds;
+  if (!inputBoundaryIds.empty())
+  {
+    triangleIds = result.boundaryRemeshed
+      ? odt::vtkadaptors::TransferBoundaryIds(surface.unit, inputBoundaryIds, result.boundary)
+      : inputBoundaryIds;
+  }
+  else if (result.boundaryRemeshed)
+  {
+    for (int patch : result.remeshing.trianglePatch)
+    {
+      triangleIds.push_back(patch + 1);
+    }
+  }
+  std::vector<vtkIdType> inputPoints(result.boundarySource.size(), -1);
+  for (std::size_t i = 0; i < inputPoints.size(); ++i)
+  {
+    const int source = result.boundarySource[i];
+    inputPoints[i] = source >= 0 ? surface.sourcePoint[source] : -1;
+  }
+  return odt::vtkadaptors::BuildBoundaryOutput(mesh, output->GetPoints(), result.boundary.triangles, triangleIds,
+    inputPoints, input->GetPointData(), boundaryOutput);
+}
+
 } // namespace
 
 void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
 {
   odt::vtkadaptors::WriteStageProperties(this, p);
   this->SetNumberOfInteriorPoints(p.numberOfInteriorPoints);
+  this->SetBoundaryVertexSliding(p.boundaryVertexSliding);
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
@@ -76,17 +113,17 @@ odt::MesherParameters vtkODTMesher::GetCoreParameters()
 vtkODTMesher::vtkODTMesher()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
   // Default density array: the active point scalars of port 1.
   this->SetInputArrayToProcess(
     0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->SetCoreParameters(odt::MesherParameters());
-  // The core leaves the improvement off (its optimiser tests compare the
-  // optimisers alone); the filter runs it by default (issue 13).
-  this->QualityImprovement = true;
 }
 
-vtkODTMesher::~vtkODTMesher() = default;
+vtkODTMesher::~vtkODTMesher()
+{
+  this->SetBoundaryIdArray(nullptr);
+}
 
 int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -106,7 +143,15 @@ int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 
 int vtkODTMesher::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : port == 1 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
+int vtkODTMesher::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  odt::vtkadaptors::RequestSurfaceAndGrid(inputVector);
   return 1;
 }
 
@@ -117,8 +162,18 @@ int vtkODTMesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* history = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* boundaryOutput = vtkPolyData::GetData(outputVector, 2);
   output->Initialize();
   history->Initialize();
+  boundaryOutput->Initialize();
+  // Under MPI the whole surface goes to rank 0, which meshes; the other
+  // ranks' outputs stay empty (odtParallel.h).
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    return 1;
+  }
+  input = whole;
 
   // --- Read and convert ----------------------------------------------------
   const odt::MesherParameters parameters = ToCoreParameters(this);
@@ -139,6 +194,14 @@ int vtkODTMesher::RequestData(
     return 0;
   }
   const odt::Normalisation& normalisation = surface.normalisation;
+  // Boundary tags of the input triangles (output 2); checked now, not after
+  // a long run.
+  std::vector<int> inputBoundaryIds;
+  if (!odt::vtkadaptors::ReadBoundaryIds(input, surface, this->BoundaryIdArray, inputBoundaryIds, problem))
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
   std::unique_ptr<odt::vtkadaptors::ImageDensity> imageDensity, surfaceDensity;
   if (densityGrid)
   {
@@ -188,6 +251,10 @@ int vtkODTMesher::RequestData(
     return 0;
   }
   const odt::MesherResult& mesher = result.mesher;
+  if (!mesher.improvement.error.empty())
+  {
+    vtkWarningMacro("The mesh improvement did not run: " << mesher.improvement.error);
+  }
   if (mesher.stopReason == odt::StopReason::Aborted)
   {
     vtkWarningMacro("Aborted after " << mesher.iterations
@@ -196,28 +263,37 @@ int vtkODTMesher::RequestData(
   // Steiner points are normal for non-convex domains (TetGen needs them to
   // recover the boundary without splitting it): no warning, the count is in
   // the field data.
-  if (!mesher.improvement.error.empty())
-  {
-    vtkWarningMacro("The mesh improvement did not run: " << mesher.improvement.error);
-  }
   vtkDebugMacro("TetGen added " << mesher.steinerPoints << " Steiner point(s), kept as free vertices.");
 
   // --- Write ---------------------------------------------------------------
   // The mesh in the input's coordinates; the boundary points are the
   // input's exactly (corners of a remeshed boundary too), not a round trip
-  // through the normalisation (those the improvement slid excepted).
+  // through the normalisation (the improvement never moves them: the kept
+  // boundary does not slide, the remesher's corners are fixed).
   odt::TetMesh mesh = mesher.mesh;
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
   {
-    const bool unmoved = i < result.boundary.points.size() && mesh.points[i] == result.boundary.points[i];
-    const int source = unmoved && i < result.boundarySource.size() ? result.boundarySource[i] : -1;
-    mesh.points[i] = source >= 0 ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
+    const int source = i < result.boundarySource.size() ? result.boundarySource[i] : -1;
+    const bool unmoved = source >= 0 && mesh.points[i] == result.boundary.points[i];
+    mesh.points[i] = unmoved ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
   }
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
   odt::vtkadaptors::WriteMesherMesh(mesh, quality, mesher.density, output);
   WriteFieldData(result, parameters, normalisation, output->GetFieldData());
   odt::vtkadaptors::WriteHistory(mesher, normalisation, history);
+  const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);
+  if (unmatched > 0)
+  {
+    vtkWarningMacro(<< unmatched << " boundary faces of the mesh are not triangles of its boundary surface; they "
+                                    "have BoundaryId 1.");
+  }
   return 1;
+}
+
+vtkTypeBool vtkODTMesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
@@ -231,4 +307,5 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "BoundaryIdArray: " << (this->BoundaryIdArray ? this->BoundaryIdArray : "(none)") << "\n";
 }

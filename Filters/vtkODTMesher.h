@@ -38,7 +38,18 @@
  *   `ConnectivityChanges` (vertices whose 1-ring changed since the previous
  *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
  *   rounds), `Seconds` (elapsed since the start; the only column that is not
- *   reproducible run to run).
+ *   reproducible run to run), `RelativeEnergy` (Energy / the first row's)
+ *   and `RelativeGradientNorm` (GradientNorm / the first row's): unit-free,
+ *   1 at the start.
+ * - output 2: vtkPolyData, the boundary of the mesh: its boundary triangles
+ *   (faces of exactly one tetrahedron), outward, on the first points of
+ *   output 0 (a boundary vertex has the same id in both), with cell arrays
+ *   `BoundaryId` (the boundary tag, see BoundaryIdArray), `TetId` (the
+ *   tetrahedron of output 0 the face belongs to) and `FaceIndex` (which of
+ *   its faces, in vtkTetra's numbering: TetId and FaceIndex are Exodus side
+ *   sets and Abaqus element surfaces). The input's point arrays pass through
+ *   to the vertices that are input points; new vertices of a remeshed
+ *   boundary get 0.
  *
  * Output arrays:
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
@@ -104,6 +115,11 @@ public:
   static vtkODTMesher* New();
   vtkTypeMacro(vtkODTMesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
 
   ///@{
   /**
@@ -281,10 +297,11 @@ public:
    * the tets with a dihedral angle outside [MinimumDihedralTarget,
    * MaximumDihedralTarget] are improved by edge and multi-face removal,
    * optimisation-based smoothing, contraction and vertex insertion, each
-   * kept only if the worst tet of its cavity gets better. The output is then
-   * no longer Delaunay in general (field data `Delaunay`), and may have a
-   * few points more or fewer (`InsertedPoints`, `RemovedPoints`). Default
-   * on.
+   * kept only if the worst tet of its cavity gets better; an ODT relaxation
+   * then moves free vertices towards their star's energy minimum where the
+   * targets allow. The output is then no longer Delaunay in general (field
+   * data `Delaunay`), and may have a few points more or fewer
+   * (`InsertedPoints`, `RemovedPoints`). Default on.
    */
   vtkSetMacro(QualityImprovement, bool);
   vtkGetMacro(QualityImprovement, bool);
@@ -294,8 +311,7 @@ public:
   ///@{
   /**
    * The smallest dihedral angle the improvement aims at, degrees. Default 30,
-   * range [1, 70] (the regular tetrahedron has 70.53°). Not clamped: out of
-   * range, RequestData fails (as for every property).
+   * range (0, 70] (the regular tetrahedron has 70.53°).
    */
   vtkSetMacro(MinimumDihedralTarget, double);
   vtkGetMacro(MinimumDihedralTarget, double);
@@ -304,7 +320,7 @@ public:
   ///@{
   /**
    * The largest dihedral angle the improvement aims at, degrees. Default
-   * 135, range [91, 179].
+   * 135, range (90, 180).
    */
   vtkSetMacro(MaximumDihedralTarget, double);
   vtkGetMacro(MaximumDihedralTarget, double);
@@ -325,9 +341,9 @@ public:
   /**
    * With RemeshBoundary, let the improvement slide boundary vertices inside
    * their flat face or along their straight feature curve (the boundary's
-   * shape is kept, its triangles follow the vertices; corners never move).
-   * Without RemeshBoundary the input triangles are kept and this has no
-   * effect. Default on.
+   * shape is kept, its triangles follow the vertices; the remesher's
+   * corners never move). Without RemeshBoundary the input triangles are
+   * kept and this has no effect. Default on.
    */
   vtkSetMacro(BoundaryVertexSliding, bool);
   vtkGetMacro(BoundaryVertexSliding, bool);
@@ -370,6 +386,21 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Name of an input cell array of whole numbers (1 component, values from
+   * 1 to VTK_INT_MAX) that tags the boundary: the `BoundaryId` of each face
+   * of output 2 is the value on the input triangle it is (with
+   * RemeshBoundary: on the input triangle closest to its centroid). Without
+   * it, BoundaryId numbers the remesher's patches (faces between sharp
+   * edges) from 1 with RemeshBoundary, else is 1. Default nullptr (none);
+   * an empty name or "None" (ParaView's entry for no array) is none too. A
+   * missing array or an invalid value is an error.
+   */
+  vtkSetStringMacro(BoundaryIdArray);
+  vtkGetStringMacro(BoundaryIdArray);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -396,6 +427,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   // The defaults are odt::MesherParameters' (set by the constructor).
   int NumberOfInteriorPoints{};
@@ -418,12 +450,11 @@ protected:
   double MinimumDihedralTarget{};
   double MaximumDihedralTarget{};
   int ImprovementPasses{};
-  /// Not in the core struct (the core slides only when told to, the filter
-  /// whenever the boundary was remeshed): default on.
-  bool BoundaryVertexSliding = true;
+  bool BoundaryVertexSliding{};
   bool RemeshBoundary{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
+  char* BoundaryIdArray = nullptr; ///< not a core parameter: the boundary output's tags
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -20,6 +20,7 @@
 #include "odtConstants.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
+#include "odtParallel.h"
 #include "odtVTKAdaptors.h"
 
 #include <memory>
@@ -86,6 +87,14 @@ int vtkODTSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* in
   return 0;
 }
 
+int vtkODTSurfaceRemesher::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  odt::vtkadaptors::RequestSurfaceAndGrid(inputVector);
+  return 1;
+}
+
 int vtkODTSurfaceRemesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -93,6 +102,13 @@ int vtkODTSurfaceRemesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  // Under MPI rank 0 remeshes the whole surface; the others stay empty.
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    return 1;
+  }
+  input = whole;
 
   odt::SurfaceRemeshParameters parameters = ToCoreParameters(this);
   std::string problem = parameters.check();
@@ -194,6 +210,12 @@ int vtkODTSurfaceRemesher::RequestData(
   AddFieldValue(fd, "Corners", result.corners);
   AddFieldValue(fd, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
   return 1;
+}
+
+vtkTypeBool vtkODTSurfaceRemesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)

@@ -254,7 +254,7 @@
                             command="SetMinimumDihedralTarget"
                             number_of_elements="1"
                             default_values="30">
-        <DoubleRangeDomain name="range" min="1" max="70"/>
+        <DoubleRangeDomain name="range" min="0.01" max="70"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
         </Hints>
@@ -268,7 +268,7 @@
                             command="SetMaximumDihedralTarget"
                             number_of_elements="1"
                             default_values="135">
-        <DoubleRangeDomain name="range" min="91" max="179"/>
+        <DoubleRangeDomain name="range" min="90.01" max="179.99"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="QualityImprovement" value="1"/>
         </Hints>

@@ -34,7 +34,14 @@ struct PlainOption
 };
 
 const PlainOption PlainOptions[] = {
-  { "-o", "OUT.vtu", "output file (required)" },
+  { "-o", "OUT",
+    "output file (required), in the format of its extension: .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), "
+    ".inp (Abaqus), .mesh (Medit), .e or .exo (Exodus II); .msh, .inp, .mesh and .exo carry the boundary tags and "
+    "the volume groups (RegionId)" },
+  { "--msh22", nullptr, "write .msh files as Gmsh 2.2 instead of 4.1" },
+  { "--boundary-id-array", "NAME",
+    "cell array of SURFACE (whole numbers from 1) that tags the boundary faces (default: the remeshed boundary's "
+    "patches, else 1)" },
   { "--density", "GRID.vti", "density grid; the mesh is finer where it is high" },
   { "--density-array", "NAME",
     "point array of GRID.vti to use (default: the active scalars, else 'Density', else the first point array)" },
@@ -42,12 +49,6 @@ const PlainOption PlainOptions[] = {
     "compute the density from the surface's local feature size (ODT Sizing Field: finer where the part is thin "
     "or detailed); not with --density" },
   { "--history", "FILE.csv", "write the convergence history (one row per iteration)" },
-  { "--improve", nullptr,
-    "run the mesh improvement after ODT (default): flips, smoothing, insertion, contraction until every "
-    "dihedral angle is in the target range" },
-  { "--no-improve", nullptr, "skip the mesh improvement" },
-  { "--dihedral-targets", "MIN MAX",
-    "the improvement's dihedral range in degrees, MIN in [1,70], MAX in [91,179] (default 30 135)" },
   { "--optimize", "MESH",
     "optimise the tetrahedral mesh MESH (.vtu .vtk .msh .mesh) instead of meshing a surface (the ODT Mesh "
     "Optimizer filter): its boundary faces and region interfaces are kept, its interior vertices move by ODT; the "
@@ -55,6 +56,9 @@ const PlainOption PlainOptions[] = {
   { "--region-array", "NAME",
     "with --optimize: the cell array of regions whose interfaces are kept (default RegionId; .msh: physical "
     "groups, .mesh: references)" },
+  { "--dihedral-targets", "MIN MAX",
+    "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
+    "135)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -282,29 +286,7 @@ void ListTable(std::ostream& out, const char* proxy, const odt::ParameterTable<P
   }
 }
 
-/// "--dihedral-targets MIN MAX": both values checked against the
-/// improvement table's ranges.
-void ParseDihedralTargets(int& i, int argc, char* argv[], odt::ImproveParameters& improvement)
-{
-  if (i + 2 >= argc)
-  {
-    Refuse("option '--dihedral-targets' needs two values, MIN and MAX");
-  }
-  const auto& table = odt::ImproveParameterTable();
-  for (const char* property : { "MinimumDihedralTarget", "MaximumDihedralTarget" })
-  {
-    const std::string text = argv[++i];
-    const odt::Parameter<odt::ImproveParameters>* p = odt::FindParameter(table, property);
-    const double v = ParseValue("--dihedral-targets", text, odt::ParameterKind::Real);
-    if (!p->range.Contains(v))
-    {
-      Refuse(std::string("--dihedral-targets: ") + (p == &table[0] ? "MIN" : "MAX") + " must be in " +
-        p->range.ToString() + ", got '" + text + "'");
-    }
-    p->set(improvement, v);
-  }
-}
-
+/// The rules between options that no single table entry knows.
 /// --optimize takes a mesh, not a surface, and no option of the sampling,
 /// the boundary or the automatic density.
 void CheckOptimizeCombinations(const Options& o)
@@ -313,6 +295,8 @@ void CheckOptimizeCombinations(const Options& o)
     Refuse("--optimize takes the mesh to optimise; '" + o.surface + "' is one input too many");
   if (o.autoDensity)
     Refuse("--auto-density is a mesher option (a density for a surface), not one of --optimize");
+  if (o.given.count("--boundary-id-array"))
+    Refuse("--boundary-id-array is a mesher option, not one of --optimize");
   const auto& optimizer = odt::MeshOptimizerParameterTable();
   for (const auto& p : odt::MesherParameterTable())
   {
@@ -325,7 +309,6 @@ void CheckOptimizeCombinations(const Options& o)
   }
 }
 
-/// The rules between options that no single table entry knows.
 void CheckCombinations(const Options& o)
 {
   const auto given = [&](const char* flag) { return o.given.count(flag) > 0; };
@@ -334,15 +317,13 @@ void CheckCombinations(const Options& o)
     return;
   }
   if (!o.optimize.empty())
-  {
     CheckOptimizeCombinations(o);
-  }
   else if (o.surface.empty())
     Refuse("no input surface given (see odtmesh --help)");
   if (given("--region-array") && o.optimize.empty())
     Refuse("--region-array needs --optimize");
   if (o.output.empty())
-    Refuse("no output file given: use -o OUT.vtu");
+    Refuse("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)");
   if (!o.densityArray.empty() && o.density.empty())
     Refuse("--density-array needs --density");
   for (const char* remeshOnly : { "--surface-points", "--feature-angle" })
@@ -367,8 +348,6 @@ void CheckCombinations(const Options& o)
 Options ParseCommandLine(int argc, char* argv[])
 {
   Options o;
-  // The filter's default, not the core's (see MesherParameterTable).
-  o.mesher.qualityImprovement = true;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -385,13 +364,31 @@ Options ParseCommandLine(int argc, char* argv[])
     {
       o.autoDensity = true;
     }
-    else if (arg == "--improve" || arg == "--no-improve")
-    {
-      o.mesher.qualityImprovement = arg == "--improve";
-    }
     else if (arg == "--dihedral-targets")
     {
-      ParseDihedralTargets(i, argc, argv, o.mesher.improvement);
+      // Two table parameters behind one option: each value is read and
+      // range-checked as its own entry.
+      if (i + 2 >= argc)
+      {
+        Refuse("option '--dihedral-targets' needs two values, MIN and MAX");
+      }
+      const odt::ParameterTable<odt::ImproveParameters>& table = odt::ImproveParameterTable();
+      for (const char* property : { "MinimumDihedralTarget", "MaximumDihedralTarget" })
+      {
+        const odt::Parameter<odt::ImproveParameters>* p = odt::FindParameter(table, property);
+        const std::string text = argv[++i];
+        const double v = ParseValue(arg, text, p->kind);
+        if (!p->range.Contains(v))
+        {
+          const char* which = std::string(property) == "MinimumDihedralTarget" ? "MIN" : "MAX";
+          Refuse(arg + ": expected " + which + " in " + p->range.ToString() + ", got '" + text + "'");
+        }
+        p->set(o.mesher.improvement, v);
+      }
+    }
+    else if (arg == "--msh22")
+    {
+      o.msh22 = true;
     }
     else if (const PlainOption* plain = FindPlain(arg); plain && plain->value)
     {
@@ -401,12 +398,13 @@ Options ParseCommandLine(int argc, char* argv[])
         Refuse("option '" + arg + "' needs a value");
       }
       const std::string value = argv[++i];
-      (arg == "-o"                ? o.output
-          : arg == "--density"       ? o.density
-          : arg == "--density-array" ? o.densityArray
-          : arg == "--optimize"      ? o.optimize
-          : arg == "--region-array"  ? o.regionArray
-                                     : o.history) = value;
+      (arg == "-o"                    ? o.output
+          : arg == "--density"          ? o.density
+          : arg == "--density-array"    ? o.densityArray
+          : arg == "--boundary-id-array" ? o.boundaryIdArray
+          : arg == "--optimize"          ? o.optimize
+          : arg == "--region-array"      ? o.regionArray
+                                         : o.history) = value;
     }
     else if (ParseParameter(odt::MesherParameterTable(), arg, i, argc, argv, o.mesher) ||
       ParseParameter(odt::SizingFieldParameterTable(), arg, i, argc, argv, o.sizing))
@@ -432,14 +430,15 @@ Options ParseCommandLine(int argc, char* argv[])
 std::string Usage()
 {
   std::ostringstream out;
-  out << "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
-         "       odtmesh --optimize MESH [options] -o OUT.vtu\n"
+  out << "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
+         "       odtmesh --optimize MESH [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --help | --list-parameters\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-         "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu. With\n"
-         "--optimize, improves the tetrahedral mesh MESH (from TetGen, Gmsh, ...)\n"
-         "by the same optimiser instead, its boundary and region interfaces kept.\n"
+         "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"
+         "of its extension. With --optimize, improves the tetrahedral mesh MESH (from\n"
+         "TetGen, Gmsh, ...) by the same optimiser instead, its boundary and region\n"
+         "interfaces kept.\n"
          "\n"
          "options:\n";
   for (const PlainOption& o : PlainOptions)

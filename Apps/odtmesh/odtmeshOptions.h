@@ -41,6 +41,8 @@ struct Options
   bool autoDensity = false; ///< --auto-density
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
+  bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
+  std::string boundaryIdArray; ///< --boundary-id-array NAME
   /// The mesher's parameters; with --optimize, those of them that the mesh
   /// optimiser has (odt::MeshOptimizerParameterTable) are its parameters.
   odt::MesherParameters mesher;

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 
 namespace odtmesh
 {
@@ -38,7 +39,13 @@ vtkSmartPointer<vtkUnstructuredGrid> FromMeshFile(const odt::MeshFile& file)
     grid->InsertNextCell(VTK_TETRA, 4, ids);
     regions->InsertNextValue(file.regions[t]);
   }
-  grid->GetCellData()->AddArray(regions);
+  // One region is no region (and 0, Medit's and TetGen's "no reference",
+  // is not a valid RegionId for the FEM writers): RegionId only when the
+  // file has several.
+  if (std::adjacent_find(file.regions.begin(), file.regions.end(), std::not_equal_to<int>()) != file.regions.end())
+  {
+    grid->GetCellData()->AddArray(regions);
+  }
   return grid;
 }
 } // namespace

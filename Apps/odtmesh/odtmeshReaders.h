@@ -8,7 +8,8 @@
  *
  * .msh and .mesh go through the core's readers (odtMeshFiles.h): their
  * 4-node tetrahedra become VTK_TETRA cells (Gmsh's and Medit's node order is
- * VTK's) with the cell array `RegionId` (physical groups, or references);
+ * VTK's) with the cell array `RegionId` (physical groups, or references)
+ * when there are several regions;
  * their other elements (boundary triangles, lines, points) are left out.
  */
 #ifndef odtmeshReaders_h

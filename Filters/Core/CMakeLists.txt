@@ -10,12 +10,18 @@
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
-set(odt_core_folders Common Mesh Improve Surface Sizing Volume)
+#   IO/       files: the FEM mesh formats (Gmsh, Abaqus, Medit), reading
+#             Gmsh and Medit tet meshes, and writing a file safely
+#             (temporary file, checks, rename)
+set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtPredicates.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
+  IO/odtMeshFiles.cxx
+  IO/odtMeshFormats.cxx
+  IO/odtSafeFile.cxx
   Improve/odtBoundarySliding.cxx
   Improve/odtCavity.cxx
   Improve/odtImproveMesh.cxx
@@ -23,13 +29,13 @@ add_library(odtcore STATIC
   Improve/odtTopologicalMoves.cxx
   Improve/odtVertexInsertion.cxx
   Improve/odtVertexSmoothing.cxx
+  Mesh/odtBoundaryFaces.cxx
   Mesh/odtDelaunayCheck.cxx
   Mesh/odtDelaunayRepair.cxx
   Mesh/odtIncrementalRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtMeshEnergy.cxx
   Mesh/odtMeshFaces.cxx
-  Mesh/odtMeshFiles.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx

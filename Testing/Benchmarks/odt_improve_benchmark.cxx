@@ -19,6 +19,8 @@
 //   graded  Data/cube.vtp remeshed with the Figure 8 density
 //           (Data/cube_fig8_density.vti) with the size capped at h ≤ 0.5
 //           (a density floor, see GradedFloor), ~3300 vertices, sliding on;
+//   graded_uncapped  the same without the size cap (a remeshed boundary of
+//           ~40 vertices next to a fine interior);
 //   lshape  Data/lshape.vtp, uniform, 3000 interior points, boundary kept;
 //   torus   Data/torus.vtp, uniform, 3000 interior points, boundary kept.
 // --cache DIR keeps the mesh before improvement (DIR/<case>.mesh) and reuses
@@ -60,8 +62,11 @@ double Seconds(Clock::time_point since)
 
 /// The size cap of the graded case (issue 12), in the cube's units.
 constexpr double GradedSizeCap = 0.5;
-/// Vertices of the graded case, about (issue 12's ~3300).
-constexpr int GradedInteriorPoints = 2300;
+/// Interior points of the graded case: with the ~100 boundary vertices the
+/// capped density gives, about issue 12's 3300 vertices.
+constexpr int GradedInteriorPoints = 3200;
+/// Boundary vertices of the graded case, about (for the density floor).
+constexpr int GradedBoundaryPoints = 100;
 
 /// ρ with a floor: the cap on the size where ρ is low.
 class FlooredDensity : public odt::DensityField
@@ -239,6 +244,7 @@ struct Case
   int interiorPoints = 0;
   bool remesh = false;
   bool sliding = false;
+  bool capped = true; ///< with a density: the size cap of the graded case
 };
 
 void PrintRow(const char* label, const Figures& f, const std::string& seconds)
@@ -279,7 +285,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     reader->SetFileName(c.density.c_str());
     reader->Update();
     grid = std::make_unique<odt::bench::GridDensity>(reader->GetOutput(), norm);
-    const double floor = GradedFloor(*grid, c.interiorPoints + 1000, GradedSizeCap / norm.scale);
+    const double floor =
+      c.capped ? GradedFloor(*grid, c.interiorPoints + GradedBoundaryPoints, GradedSizeCap / norm.scale) : 0.0;
     floored = std::make_unique<FlooredDensity>(*grid, floor);
     rho = floored.get();
     std::fprintf(stderr, "%s: density floor %.3e (size cap %.2f)\n", c.name.c_str(), floor, GradedSizeCap);
@@ -309,6 +316,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     p.globalRounds = rounds;
     p.sliverPerturbation = true;
     p.sliverAngleBound = 15.0;
+    p.qualityImprovement = false; // run below, on its own, to be measured
     p.numberOfInteriorPoints =
       c.totalVertices > 0 ? c.totalVertices - static_cast<int>(boundary.points.size()) : c.interiorPoints;
     odt::MesherResult r;
@@ -319,6 +327,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
       return 1;
     }
     odtSeconds = Seconds(start);
+    std::fprintf(stderr, "%s: sliver perturbation: %d rounds, %d moves kept; left below 15°: %d with a free vertex, "
+                         "%d locked\n", c.name.c_str(), r.sliverRounds, r.sliverMovesKept, r.slivers, r.lockedSlivers);
     mesh = std::move(r.mesh);
     density = std::move(r.density);
     if (!cache.empty())
@@ -337,8 +347,8 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
   std::printf("\n### %s (%s%s%s, boundary %s%s)\n\n", c.name.c_str(), c.surface.c_str(),
     c.density.empty() ? ", uniform" : ", density ", c.density.c_str(), c.remesh ? "remeshed" : "kept",
     parameters.boundaryVertexSliding ? ", sliding" : "");
-  std::printf("| mesh | vertices | tets | dihedral | avg RR | outside [%g°, %g°] | <10° | <20° | L2 | H1 | ODT energy | "
-              "Delaunay | time (s) |\n",
+  std::printf("| mesh | vertices | tets | dihedral | avg RR | outside [%g°, %g°] | <10° | <20° | L2 | H1 | "
+              "ODT energy | Delaunay | time (s) |\n",
     improve.minimumDihedralTarget, improve.maximumDihedralTarget);
   std::printf("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   char buffer[64];
@@ -352,8 +362,10 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
               "change %.1e)\n",
     o.edgeRemovals, o.faceRemovals, o.smoothings, o.boundarySmoothings, o.contractions, o.insertions,
     o.relaxationMoves, o.passes,
-    odt::ToString(o.reason), volumeBefore, volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
-  std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n|---:|---|---:|---|---:|---:|\n");
+    o.reason == odt::StopReason::Stalled ? "no progress in the last pass" : odt::ToString(o.reason), volumeBefore,
+    volumeAfter, std::abs(volumeAfter - volumeBefore) / volumeBefore);
+  std::printf("\n| pass | objective | worst quality | dihedral | outside | operations |\n"
+              "|---:|---|---:|---|---:|---:|\n");
   for (const odt::ImprovePassRecord& r : o.history)
   {
     std::printf("| %d | %s | %.4f | %.2f°–%.2f° | %d | %d |\n", r.pass,
@@ -429,6 +441,10 @@ int main(int argc, char* argv[])
   const std::vector<Case> cases = {
     { "cube", data + "/cube.vtp", "", 9009, 0, false, false },
     { "graded", data + "/cube.vtp", data + "/cube_fig8_density.vti", 0, GradedInteriorPoints, true, true },
+    // The same without the size cap: the remeshed boundary gets ~40
+    // vertices (the density is ~1e-6 of its peak there), the hard case.
+    { "graded_uncapped", data + "/cube.vtp", data + "/cube_fig8_density.vti", 0, GradedInteriorPoints, true, true,
+      false },
     { "lshape", data + "/lshape.vtp", "", 0, 3000, false, false },
     { "torus", data + "/torus.vtp", "", 0, 3000, false, false },
   };

@@ -6,6 +6,7 @@ set(core_tests
   TestIncrementalTriangulator
   TestLocalODT
   TestMeshFiles
+  TestMeshFormats
   TestOptimizeMesh
   TestSizingField
   TestODTEnergy

@@ -91,6 +91,7 @@ int main()
   MesherParameters params;
   params.optimizer = Optimizer::LBFGS;
   params.sliverPerturbation = false; // these measure the optimiser alone
+  params.qualityImprovement = false;
   params.numberOfInteriorPoints = 400;
   params.maxIterations = 150;
   params.gradientTolerance = 1e-3;

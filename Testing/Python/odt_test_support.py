@@ -37,11 +37,13 @@ def summary():
     return 0
 
 
-def run(cmd, timeout=120):
-    """Runs `cmd` (a list), echoing it, its exit status and its time."""
+def run(cmd, timeout=120, **kwargs):
+    """Runs `cmd` (a list), echoing it, its exit status and its time; its
+    output as UTF-8 text whatever the locale (odtmesh prints degree signs);
+    `kwargs` (env, cwd, ...) go to subprocess.run."""
     print("$ " + " ".join(cmd), flush=True)
     start = time.monotonic()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
-                       universal_newlines=True)
+                       universal_newlines=True, encoding="utf-8", errors="replace", **kwargs)
     print("  exit %d in %.2f s" % (p.returncode, time.monotonic() - start), flush=True)
     return p

@@ -169,30 +169,25 @@ Parameter<P> MakeChoice(E P::*member, const char* property, const char* flag, st
 }
 
 /**
- * The entries of `inner` (a table of the struct Inner) as entries of the
- * struct Outer that holds an Inner in `member`: the table of a stage's
- * parameters reused, unchanged, by every struct that contains them
- * (MesherParameters::improvement, MeshOptimizerParameters::stages).
+ * The entry `inner` of a nested parameter struct S (a member `group` of P),
+ * as an entry of P's table: the same names, range and help, read and
+ * written through the member. So a stage's own parameter struct stays the
+ * one home of its parameters when a larger struct holds it.
  */
-template <typename Outer, typename Inner>
-ParameterTable<Outer> NestedTable(const ParameterTable<Inner>& inner, Inner Outer::*member)
+template <typename P, typename S>
+Parameter<P> MakeNested(S P::*group, const Parameter<S>& inner)
 {
-  ParameterTable<Outer> table;
-  for (const Parameter<Inner>& p : inner)
-  {
-    Parameter<Outer> q;
-    q.property = p.property;
-    q.flag = p.flag;
-    q.offFlag = p.offFlag;
-    q.kind = p.kind;
-    q.range = p.range;
-    q.help = p.help;
-    q.choices = p.choices;
-    q.get = [get = p.get, member](const Outer& s) { return get(s.*member); };
-    q.set = [set = p.set, member](Outer& s, double v) { set(s.*member, v); };
-    table.push_back(std::move(q));
-  }
-  return table;
+  Parameter<P> p;
+  p.property = inner.property;
+  p.flag = inner.flag;
+  p.offFlag = inner.offFlag;
+  p.kind = inner.kind;
+  p.range = inner.range;
+  p.help = inner.help;
+  p.choices = inner.choices;
+  p.get = [group, get = inner.get](const P& s) { return get(s.*group); };
+  p.set = [group, set = inner.set](P& s, double v) { set(s.*group, v); };
+  return p;
 }
 
 /// The property, then the odtmesh flag in parentheses when there is one.

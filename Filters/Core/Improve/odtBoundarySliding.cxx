@@ -25,7 +25,7 @@ std::vector<MotionConstraint> ClassifyBoundaryVertices(const Tetrahedralization&
     {
       if (mesh.GetNeighbour(t, k) == Tetrahedralization::NoTet)
       {
-        const std::array<int, 3> f = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
+        const std::array<int, 3> f = { T[OppositeFaces[k][0]], T[OppositeFaces[k][1]], T[OppositeFaces[k][2]] };
         for (int v : f)
         {
           if (v < nb)

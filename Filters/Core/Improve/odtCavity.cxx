@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtCavity.h"
 
+#include "odtBoundaryFaces.h"
 #include "odtImproveQuality.h"
 #include "odtTetrahedralization.h"
 
@@ -8,6 +9,16 @@
 
 namespace odt
 {
+
+std::vector<Triangle> BoundaryTriangles(const std::vector<Tetrahedron>& tets)
+{
+  std::vector<Triangle> triangles;
+  for (const BoundaryFace& f : ExtractBoundaryFaces(tets))
+  {
+    triangles.push_back(f.vertices);
+  }
+  return triangles;
+}
 
 bool LosesVertex(const std::vector<Tetrahedron>& oldTets, const std::vector<Tetrahedron>& newTets, int removedVertex)
 {
@@ -38,32 +49,7 @@ bool IsValidReplacement(const std::vector<Vec3>& points, const std::vector<Tetra
     }
     return false;
   };
-  // The boundary faces of the old set: the faces met once.
-  std::vector<std::pair<std::array<int, 3>, Triangle>> faces;
-  for (const Tetrahedron& t : oldTets)
-  {
-    for (const auto& f : TetFaces)
-    {
-      std::array<int, 3> key = { t[f[0]], t[f[1]], t[f[2]] };
-      std::sort(key.begin(), key.end());
-      faces.emplace_back(key, Triangle{ t[f[0]], t[f[1]], t[f[2]] });
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  std::vector<Triangle> boundary;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(faces[i].second);
-    }
-    i = j;
-  }
+  const std::vector<Triangle> boundary = BoundaryTriangles(oldTets);
   Tetrahedralization cavity;
   const std::string built = cavity.Build(points, oldTets, boundary);
   if (!built.empty())

@@ -3,10 +3,10 @@
 
 #include "odtBoundarySliding.h"
 #include "odtCavity.h"
+#include "odtDelaunayRepair.h"
 #include "odtGeometry.h"
 #include "odtImproveQuality.h"
 #include "odtMeshEnergy.h"
-#include "odtMeshFaces.h"
 #include "odtTetrahedralization.h"
 #include "odtPredicates.h"
 #include "odtQuality.h"
@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 
 namespace odt
@@ -27,12 +28,12 @@ const ParameterTable<ImproveParameters>& ImproveParameterTable()
   using K = ParameterKind;
   using R = ParameterRange;
   static const ParameterTable<P> table = {
-    MakeParameter(&P::minimumDihedralTarget, "MinimumDihedralTarget", "", K::Real, R::Closed(1, 70),
-      "improvement: the smallest dihedral angle aimed at, degrees"),
-    MakeParameter(&P::maximumDihedralTarget, "MaximumDihedralTarget", "", K::Real, R::Closed(91, 179),
-      "improvement: the largest dihedral angle aimed at, degrees"),
-    MakeParameter(&P::passes, "ImprovementPasses", "", K::Integer, R::AtLeast(0),
-      "improvement: passes per objective"),
+    MakeParameter(&P::minimumDihedralTarget, "MinimumDihedralTarget", "", K::Real, R::AboveUpTo(0, 70),
+      "improvement: smallest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::maximumDihedralTarget, "MaximumDihedralTarget", "", K::Real, R{ 90, 180, true, true },
+      "improvement: largest dihedral angle aimed at, degrees"),
+    MakeParameter(&P::passes, "ImprovementPasses", "--improvement-passes", K::Integer, R::AtLeast(0),
+      "improvement: passes per objective (minimum sine, then the max-angle-aware one)"),
   };
   return table;
 }
@@ -45,7 +46,7 @@ std::string ImproveParameters::check() const
   }
   if (this->relaxationSweeps < 0)
   {
-    return "the number of relaxation sweeps must be non-negative";
+    return "the ODT relaxation sweeps must be non-negative";
   }
   return {};
 }
@@ -64,9 +65,23 @@ constexpr size_t PollInterval = 256;
 /// the way, then half and a quarter (the minimiser assumes frozen weights
 /// and circumcentres; a shorter step is often the better one).
 constexpr double RelaxationSteps[] = { 1.0, 0.5, 0.25 };
+/// The progress a pass must make for the next one to run: the worst
+/// quality up by more than this (sine units; about 0.06° at 30°) ...
+constexpr double PassWorstGain = 1e-3;
+/// ... or at most this share of the tetrahedra outside the target left.
+constexpr double PassOutsideShare = 0.98;
 /// Attempts per bad tetrahedron and pass (an operation may leave it bad but
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
+
+/// The constraining faces of `mesh`: its boundary faces, and the interior
+/// faces `interfaces` (region interfaces) that are kept like them.
+std::vector<Triangle> Constraints(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
+{
+  std::vector<Triangle> constrained = BoundaryTriangles(mesh.tets);
+  constrained.insert(constrained.end(), interfaces.begin(), interfaces.end());
+  return constrained;
+}
 
 class Improver
 {
@@ -81,12 +96,17 @@ public:
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    std::vector<Triangle> constrained = BoundaryFaces(mesh.tets);
-    constrained.insert(constrained.end(), interfaces.begin(), interfaces.end());
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, constrained);
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, Constraints(mesh, interfaces));
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
+      for (int v : parameters.fixedVertices)
+      {
+        if (v >= 0 && v < this->BoundaryPoints)
+        {
+          this->Sliding[v].kind = MotionConstraint::Fixed;
+        }
+      }
     }
     this->Rho = density;
     if (this->Rho.size() != mesh.points.size())
@@ -119,6 +139,8 @@ public:
           this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
         }
       }
+      double worstBefore = -2.0;
+      double outsideBefore = std::numeric_limits<double>::infinity();
       for (int pass = 0; pass < this->P.passes; ++pass)
       {
         std::vector<std::pair<double, int>> bad;
@@ -158,7 +180,17 @@ public:
         }
         ++this->Out.passes;
         this->RecordPass(objective, kept);
-        if (kept == 0)
+        // A pass that neither raised the worst quality noticeably nor left
+        // noticeably fewer tetrahedra outside the target only shuffled them
+        // (where the boundary forbids the target, passes go on trading
+        // tetrahedra without end): stop.
+        const ImprovePassRecord& last = this->Out.history.back();
+        const bool progress = last.worstQuality > worstBefore + PassWorstGain ||
+          last.outside <= PassOutsideShare * outsideBefore;
+        worstBefore = last.worstQuality;
+        outsideBefore = last.outside;
+        this->Stalled = kept == 0 || !progress;
+        if (this->Stalled)
         {
           break;
         }
@@ -310,11 +342,18 @@ private:
   std::vector<double> Quality; ///< per tetrahedron slot, in the current objective
   std::vector<MotionConstraint> Sliding; ///< per boundary vertex, when sliding
 
+  /// The last objective stopped because a pass made no progress.
+  bool Stalled = false;
   /// A vertex added for an insertion that was not kept (isolated), reused
   /// by the next insertion; −1 when none.
   int SpareVertex = -1;
 
   bool IsBoundaryVertex(int v) const { return v < this->BoundaryPoints; }
+
+public:
+  bool GetStalled() const { return this->Stalled; }
+
+private:
 
   std::vector<int> Star(int v) const
   {
@@ -394,7 +433,8 @@ private:
   bool TryReplace(const std::vector<int>& slots, const std::vector<Tetrahedron>& tets, int removedVertex = -1)
   {
     const QualityProfile after = QualityProfile::Of(this->Mesh.GetPoints(), tets, this->Measure);
-    if (!after.Improves(this->ProfileOf(slots)) || LosesVertex(this->Tuples(slots), tets, removedVertex))
+    const QualityProfile before = this->ProfileOf(slots);
+    if (!after.Improves(before) || LosesVertex(this->Tuples(slots), tets, removedVertex))
     {
       return false;
     }
@@ -487,7 +527,7 @@ private:
       }
       const int a = T[k];
       const int b = this->Mesh.GetTet(n)[this->Mesh.GetNeighbourFace(t, k)];
-      const std::array<int, 3> face = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
+      const std::array<int, 3> face = { T[OppositeFaces[k][0]], T[OppositeFaces[k][1]], T[OppositeFaces[k][2]] };
       const std::vector<int> starA = this->Star(a), starB = this->Star(b);
       const CavityReplacement r = BestMultiFaceRemoval(
         this->Mesh.GetPoints(), a, b, face, this->Tuples(starA), this->Tuples(starB), this->Measure);
@@ -690,6 +730,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
   outcome.reason = !finished ? StopReason::Aborted
     : outcome.outsideAfter == 0 ? StopReason::Converged
+    : improver.GetStalled()     ? StopReason::Stalled
                                 : StopReason::IterationLimit;
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
@@ -697,50 +738,8 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
 
 bool IsConstrainedDelaunay(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
 {
-  std::vector<std::array<int, 3>> constrained;
-  for (const Triangle& t : interfaces)
-  {
-    std::array<int, 3> f = { t[0], t[1], t[2] };
-    std::sort(f.begin(), f.end());
-    constrained.push_back(f);
-  }
-  std::sort(constrained.begin(), constrained.end());
-  // Pair up the faces by sorting (face key, 4 × tet + slot).
-  std::vector<std::pair<std::array<int, 3>, int>> faces;
-  faces.reserve(4 * mesh.tets.size());
-  for (size_t t = 0; t < mesh.tets.size(); ++t)
-  {
-    const Tetrahedron& T = mesh.tets[t];
-    for (int k = 0; k < 4; ++k)
-    {
-      std::array<int, 3> f = { T[TetFaces[k][0]], T[TetFaces[k][1]], T[TetFaces[k][2]] };
-      std::sort(f.begin(), f.end());
-      faces.emplace_back(f, static_cast<int>(4 * t + k));
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  const std::vector<Vec3>& x = mesh.points;
-  for (size_t i = 0; i + 1 < faces.size(); ++i)
-  {
-    if (faces[i].first != faces[i + 1].first)
-    {
-      continue;
-    }
-    if (std::binary_search(constrained.begin(), constrained.end(), faces[i].first))
-    {
-      ++i; // an interface: constrained, not asked to be Delaunay
-      continue;
-    }
-    const Tetrahedron& T = mesh.tets[faces[i].second >> 2];
-    const Tetrahedron& S = mesh.tets[faces[i + 1].second >> 2];
-    const Vec3& opposite = x[S[faces[i + 1].second & 3]];
-    if (InTetCircumsphere(x[T[0]], x[T[1]], x[T[2]], x[T[3]], opposite) > 0)
-    {
-      return false;
-    }
-    ++i;
-  }
-  return true;
+  Tetrahedralization t;
+  return t.Build(mesh.points, mesh.tets, Constraints(mesh, interfaces)).empty() && CountNonDelaunayFaces(t) == 0;
 }
 
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees)

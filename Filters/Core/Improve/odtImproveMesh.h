@@ -30,7 +30,10 @@
  * which pulls the largest angles down without giving back the smallest
  * ones below the worst tetrahedron left. Each objective gets at most
  * `passes` passes, and stops earlier when no tetrahedron is outside the
- * target or a pass changed nothing.
+ * target or a pass made no progress (its worst quality up by less than
+ * 1e-3 and fewer than 2% of the tetrahedra outside the target fixed:
+ * where the boundary forbids the target, passes would otherwise go on
+ * trading tetrahedra).
  *
  * Then the ODT relaxation gives back what the operations cost ODT's
  * average shape: each free vertex moves towards the minimiser of the ODT
@@ -59,13 +62,18 @@
 namespace odt
 {
 
+/**
+ * The stage's parameters, with their defaults (the member initialisers);
+ * the ranges of the user-visible ones are in ImproveParameterTable(), which
+ * check() enforces.
+ */
 struct ImproveParameters
 {
   /// The smallest dihedral angle aimed at, degrees. Default 30, range
-  /// [1, 70] (the regular tetrahedron has 70.53°).
+  /// (0, 70] (the regular tetrahedron has 70.53°).
   double minimumDihedralTarget = 30.0;
   /// The largest dihedral angle aimed at, degrees. Default 135, range
-  /// [91, 179].
+  /// (90, 180).
   double maximumDihedralTarget = 135.0;
   /// Passes per objective (see the file comment). Default 8, range [0, ∞).
   int passes = 8;
@@ -73,6 +81,10 @@ struct ImproveParameters
   /// feature lines. Default false: the boundary triangles are kept exactly
   /// (vtkODTMesher turns it on when it remeshed the boundary).
   bool boundaryVertexSliding = false;
+  /// Boundary vertices that never slide, whatever their classification
+  /// (the pipeline lists the remesher's corners, which it writes back as the
+  /// input's coordinates). Default none.
+  std::vector<int> fixedVertices;
   /// Sweeps of the ODT relaxation over the free vertices after the two
   /// objectives (see the file comment). Default 3, range [0, ∞); 0: none.
   int relaxationSweeps = 3;
@@ -82,13 +94,12 @@ struct ImproveParameters
   bool contraction = true;
   bool insertion = true;
 
-  /// Empty when usable, else the reason (ImproveParameterTable's ranges).
+  /// Empty when usable, else the reason.
   std::string check() const;
 };
 
-/// The user-visible parameters of ImproveParameters (odtParameters.h): the
-/// dihedral targets and the passes. MesherParameterTable and the mesh
-/// optimiser's table include them.
+/// The user-visible parameters of ImproveParameters: properties, ranges,
+/// help (odtParameters.h); MesherParameterTable() includes them.
 const ParameterTable<ImproveParameters>& ImproveParameterTable();
 
 /// One row per pass.
@@ -105,7 +116,9 @@ struct ImprovePassRecord
 
 struct ImproveOutcome
 {
-  StopReason reason = StopReason::Converged; ///< Converged: nothing outside the target
+  /// Converged: nothing outside the target; Stalled: the last objective's
+  /// last pass made no progress; IterationLimit: the passes are spent.
+  StopReason reason = StopReason::Converged;
   /// Set (with StopReason::Failed, the mesh untouched) when the input is not
   /// a valid mesh: a face shared by three tetrahedra, a flat one, ...
   std::string error;

@@ -30,8 +30,8 @@ void QualityMeasure::WeightedSines(
   double area[4];
   for (int k = 0; k < 4; ++k)
   {
-    const Vec3& a = *x[TetFaces[k][0]];
-    normal[k] = (*x[TetFaces[k][1]] - a).cross(*x[TetFaces[k][2]] - a);
+    const Vec3& a = *x[OppositeFaces[k][0]];
+    normal[k] = (*x[OppositeFaces[k][1]] - a).cross(*x[OppositeFaces[k][2]] - a);
     area[k] = normal[k].norm();
   }
   const double volume6 = 6.0 * SignedVolume(x0, x1, x2, x3);

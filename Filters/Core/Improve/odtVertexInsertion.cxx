@@ -245,7 +245,7 @@ std::vector<std::array<int, 4>> FaceNeighbours(const std::vector<Tetrahedron>& t
   {
     for (int k = 0; k < 4; ++k)
     {
-      std::array<int, 3> f = { tets[t][TetFaces[k][0]], tets[t][TetFaces[k][1]], tets[t][TetFaces[k][2]] };
+      std::array<int, 3> f = { tets[t][OppositeFaces[k][0]], tets[t][OppositeFaces[k][1]], tets[t][OppositeFaces[k][2]] };
       std::sort(f.begin(), f.end());
       const auto it = open.find(f);
       if (it == open.end())

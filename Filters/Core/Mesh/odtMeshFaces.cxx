@@ -80,24 +80,4 @@ bool CollectFaces(const std::vector<Tetrahedron>& tets, std::vector<MeshFace>& f
   return true;
 }
 
-std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets)
-{
-  const std::vector<std::pair<Key, int>> all = SortedFaces(tets);
-  std::vector<Triangle> boundary;
-  for (std::size_t i = 0; i < all.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < all.size() && all[j].first == all[i].first)
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary.push_back(MakeFace(tets, all[i].second).vertices);
-    }
-    i = j;
-  }
-  return boundary;
-}
-
 } // namespace odt

@@ -8,7 +8,9 @@
  *
  * Faces are paired by sorting their vertex triples, O(T log T), with no
  * adjacency structure needed (odt::Tetrahedralization needs the constrained
- * faces before it can be built; this is how they are found).
+ * faces before it can be built; this is how they are found). For the
+ * boundary faces alone see ExtractBoundaryFaces (odtBoundaryFaces.h); this
+ * adds the interior pairs and refuses faces of three tets.
  */
 #ifndef odtMeshFaces_h
 #define odtMeshFaces_h
@@ -38,10 +40,6 @@ struct MeshFace
  * shared by more than two tetrahedra.
  */
 bool CollectFaces(const std::vector<Tetrahedron>& tets, std::vector<MeshFace>& faces, std::string& error);
-
-/// The faces used by one tetrahedron, oriented outwards; faces of more than
-/// two tetrahedra count as interior.
-std::vector<Triangle> BoundaryFaces(const std::vector<Tetrahedron>& tets);
 
 } // namespace odt
 

@@ -35,54 +35,53 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
   using P = MesherParameters;
   using K = ParameterKind;
   using R = ParameterRange;
-  static const ParameterTable<P> table = [] {
-    ParameterTable<P> t = {
-      MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
-        { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
-        "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
-      MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
-        "number of interior points"),
-      MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
-        "iterations of the local phase"),
-      MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
-        "relative gradient tolerance of L-BFGS"),
-      MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
-        "random seed (the same seed gives the same mesh)"),
-      MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
-      MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
-        "global: number of annealing rounds"),
-      MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
-        "global: L-BFGS iterations per round"),
-      MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
-        "global: L-BFGS iterations after the last round"),
-      MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
-        "global: largest random move, a fraction of the mean edge length"),
-      MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
-        "global: initial temperature relative to the first local minimum's energy"),
-      MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
-        "global: temperature factor after a rejected round"),
-      MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
-        "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
-      MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
-        "sliver perturbation angle bound, degrees"),
-      MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
-        "round budget of the sliver perturbation"),
-      MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
-        "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
-      MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
-        "with --remesh-boundary: boundary vertices (0: matched to --points)"),
-      MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
-        "with --remesh-boundary: sharp-edge angle, degrees"),
-      MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
-        "lower bound of the density, relative to its maximum"),
-    };
-    // The improvement's own table; QualityImprovement itself is not here:
-    // the core leaves it off (its optimiser tests and benchmarks compare
-    // the optimisers alone) while the filter and odtmesh run it by default.
-    const ParameterTable<P> improvement = NestedTable(ImproveParameterTable(), &P::improvement);
-    t.insert(t.end(), improvement.begin(), improvement.end());
-    return t;
-  }();
+  static const ParameterTable<P> table = {
+    MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
+      { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
+      "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
+    MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
+      "number of interior points"),
+    MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
+      "iterations of the local phase"),
+    MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
+      "relative gradient tolerance of L-BFGS"),
+    MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
+      "random seed (the same seed gives the same mesh)"),
+    MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
+    MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
+      "global: number of annealing rounds"),
+    MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
+      "global: L-BFGS iterations per round"),
+    MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
+      "global: L-BFGS iterations after the last round"),
+    MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
+      "global: largest random move, a fraction of the mean edge length"),
+    MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
+      "global: initial temperature relative to the first local minimum's energy"),
+    MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
+      "global: temperature factor after a rejected round"),
+    MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
+      "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
+    MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
+      "sliver perturbation angle bound, degrees"),
+    MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
+      "round budget of the sliver perturbation"),
+    MakeFlag(&P::qualityImprovement, "QualityImprovement", "--improve", "--no-improve",
+      "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets"),
+    MakeNested(&P::improvement, ImproveParameterTable()[0]),
+    MakeNested(&P::improvement, ImproveParameterTable()[1]),
+    MakeNested(&P::improvement, ImproveParameterTable()[2]),
+    MakeFlag(&P::boundaryVertexSliding, "BoundaryVertexSliding", "", "",
+      "with --remesh-boundary: the improvement may slide boundary vertices in their face or feature line"),
+    MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
+      "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
+    MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
+      "with --remesh-boundary: boundary vertices (0: matched to --points)"),
+    MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
+      "with --remesh-boundary: sharp-edge angle, degrees"),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
+      "lower bound of the density, relative to its maximum"),
+  };
   return table;
 }
 
@@ -99,7 +98,7 @@ std::string MesherParameters::check() const
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  if (const std::string why = sliver.check(); !why.empty())
+  if (std::string why = sliver.check(); !why.empty())
   {
     return why;
   }
@@ -246,12 +245,10 @@ std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
 bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
 {
   MesherResult& result = state.Result;
-  double planned = 0.0;
-  for (const auto& stage : stages)
-  {
-    planned += std::max(1, stage->PlannedIterations());
-  }
-  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  // Each stage gets the part of what is left of the bar that its planned
+  // iterations are of all the remaining stages': a stage that ends early
+  // (converged) hands its unused part on instead of making the bar jump.
+  const double end = 1.0 - FinalisationShare;
   double start = InitialisationShare;
   StageOutcome outcome;
   bool frozen = false;
@@ -263,12 +260,17 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
       state.FreezeMesh();
       frozen = true;
     }
-    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    double remaining = 0.0;
+    for (size_t j = i; j < stages.size(); ++j)
+    {
+      remaining += std::max(1, stages[j]->PlannedIterations());
+    }
+    const double share = (end - start) * std::max(1, stage.PlannedIterations()) / remaining;
     state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
-    start += share;
     const double stageStart = state.Elapsed();
     const StageOutcome previous = outcome;
     outcome = stage.Run(state, previous);
+    start = std::max(start, state.ProgressReached());
     result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
     if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {

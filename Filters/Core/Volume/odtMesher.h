@@ -107,11 +107,12 @@ struct MesherParameters
   int sliverRounds = 60;
 
   /// Run the mesh-improvement stage (odtImproveMesh.h) after the optimiser
-  /// and sliver perturbation. Default false in the core (vtkODTMesher:
-  /// true).
-  bool qualityImprovement = false;
-  /// Its parameters (dihedral targets 30° and 135°, 8 passes per objective,
-  /// no boundary sliding by default; ranges in ImproveParameters).
+  /// and the sliver perturbation. Default true.
+  bool qualityImprovement = true;
+  /// Its parameters: dihedral targets (30° and 135°), passes (8 per
+  /// objective), ODT relaxation sweeps (3), boundary sliding (off here; the
+  /// pipeline turns it on with remeshBoundary and
+  /// boundaryVertexSliding). Defaults and ranges in ImproveParameters.
   ImproveParameters improvement;
 
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h). Default
@@ -125,6 +126,11 @@ struct MesherParameters
   /// between the normals of an edge's two triangles). Default 60, range
   /// [0, 180].
   double featureAngle = 60.0;
+  /// Pipeline, with remeshBoundary and qualityImprovement: let the
+  /// improvement slide boundary vertices inside their flat face or along
+  /// their straight feature line (improvement.boundaryVertexSliding). Without
+  /// remeshBoundary the input triangles are kept. Default true.
+  bool boundaryVertexSliding = true;
   /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
   /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
   /// range [1e-12, 1].

@@ -21,23 +21,15 @@ const ParameterTable<MeshOptimizerParameters>& MeshOptimizerParameterTable()
   using P = MeshOptimizerParameters;
   static const ParameterTable<P> table = [] {
     // The mesher's parameters that mean the same here; the sampling and the
-    // boundary remeshing have no part in optimising a given mesh.
+    // boundary (remeshing, sliding) have no part in optimising a given mesh.
     const std::set<std::string> unused = { "NumberOfInteriorPoints", "RemeshBoundary", "NumberOfSurfacePoints",
-      "FeatureAngle" };
-    const ParameterTable<MesherParameters> improvementFlag = { MakeFlag(&MesherParameters::qualityImprovement,
-      "QualityImprovement", "--improve", "--no-improve",
-      "the mesh improvement after ODT: flips, smoothing, insertion, contraction towards the dihedral targets") };
+      "FeatureAngle", "BoundaryVertexSliding" };
     ParameterTable<P> t;
-    for (const Parameter<P>& p : NestedTable(MesherParameterTable(), &P::stages))
+    for (const Parameter<MesherParameters>& p : MesherParameterTable())
     {
-      if (std::string(p.property) == "MinimumDihedralTarget")
-      {
-        const ParameterTable<P> flag = NestedTable(improvementFlag, &P::stages);
-        t.insert(t.end(), flag.begin(), flag.end());
-      }
       if (!unused.count(p.property))
       {
-        t.push_back(p);
+        t.push_back(MakeNested(&P::stages, p));
       }
     }
     return t;

@@ -52,17 +52,15 @@ namespace odt
 
 /**
  * The optimiser's parameters: the mesher's stage parameters (the same
- * names, defaults and ranges), of which the sampling and boundary
- * remeshing ones are not used, with the improvement on by default.
+ * names, defaults and ranges), of which the sampling and boundary ones are
+ * not used.
  */
 struct MeshOptimizerParameters
 {
-  MeshOptimizerParameters() { this->stages.qualityImprovement = true; }
-
-  /// The driver's parameters. numberOfInteriorPoints, remeshBoundary,
-  /// numberOfSurfacePoints and featureAngle are not used (the points are
-  /// the input's, the boundary is kept); improvement.boundaryVertexSliding
-  /// is always off (the boundary faces are kept exactly).
+  /// The driver's parameters, with their defaults. numberOfInteriorPoints,
+  /// remeshBoundary, numberOfSurfacePoints, featureAngle and
+  /// boundaryVertexSliding are not used (the points are the input's, the
+  /// boundary is kept exactly).
   MesherParameters stages;
 
   /// Empty when usable, else the reason (MeshOptimizerParameterTable's
@@ -71,7 +69,7 @@ struct MeshOptimizerParameters
 };
 
 /// The user-visible parameters of MeshOptimizerParameters: the entries of
-/// MesherParameterTable that the optimiser uses, and QualityImprovement.
+/// MesherParameterTable that the optimiser uses (MakeNested).
 const ParameterTable<MeshOptimizerParameters>& MeshOptimizerParameterTable();
 
 /// The mesh to optimise.
