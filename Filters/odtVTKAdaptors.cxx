@@ -202,14 +202,19 @@ vtkDataArray* SelectDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, st
   vtkInformation* request = algorithm->GetInputArrayInformation(0);
   const char* name = request && request->Has(vtkDataObject::FIELD_NAME()) ? request->Get(vtkDataObject::FIELD_NAME())
                                                                           : nullptr;
-  if (name && name[0] != '\0')
+  vtkDataArray* named = name && name[0] != '\0' ? grid->GetPointData()->GetArray(name) : nullptr;
+  if (named)
   {
-    vtkDataArray* named = grid->GetPointData()->GetArray(name);
-    if (!named)
-    {
-      error = std::string("The density grid (port 1) has no point array '") + name + "'.";
-    }
     return named;
+  }
+  // A request for port 1 (the API's, odtmesh's) names an array the grid
+  // must have; ParaView's property names port 0 and keeps a placeholder
+  // name until an array is chosen: the active scalars then, as before.
+  const bool forGrid = request && request->Has(vtkAlgorithm::INPUT_PORT()) && request->Get(vtkAlgorithm::INPUT_PORT()) == 1;
+  if (name && name[0] != '\0' && forGrid)
+  {
+    error = std::string("The density grid (port 1) has no point array '") + name + "'.";
+    return nullptr;
   }
   return grid->GetPointData()->GetScalars();
 }

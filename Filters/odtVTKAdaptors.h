@@ -105,7 +105,9 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
  * the grid itself whatever port the request names (ParaView's
  * DensityArray property names port 0, the filter's main input, which may
  * have an array of the same name), else the grid's active scalars. Null
- * with `error` set when the named array is not a point array of the grid.
+ * with `error` set when a request for port 1 names an array the grid lacks
+ * (a request for port 0 with a name the grid lacks is ParaView's
+ * placeholder: the active scalars).
  */
 vtkDataArray* SelectDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, std::string& error);
 

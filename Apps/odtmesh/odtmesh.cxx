@@ -46,6 +46,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -394,6 +395,26 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
     std::printf("history            %s\n", options.history.c_str());
 }
 
+/// Updates `algorithm`, with the progress of `observed` on a terminal, and
+/// fails with the first error it raised; returns the wall time.
+double UpdateWithProgress(
+  vtkAlgorithm* algorithm, std::initializer_list<vtkAlgorithm*> observed, odtOutputWindow* messages)
+{
+  if (isatty(fileno(stderr)))
+  {
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetCallback(ShowProgress);
+    for (vtkAlgorithm* a : observed)
+      a->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  algorithm->Update();
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  ClearProgressLine();
+  messages->Check("");
+  return wall.count();
+}
+
 /// `odtmesh --optimize`: the input's quality, then the output's, from the
 /// output's field data.
 void PrintOptimizeReport(const odtmesh::Options& options, vtkUnstructuredGrid* input, vtkUnstructuredGrid* mesh,
@@ -452,24 +473,14 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   optimizer->SetInputData(input);
   vtkNew<vtkXMLImageDataReader> grid;
   ConnectDensity(optimizer, grid, options, messages);
-  if (isatty(fileno(stderr)))
-  {
-    vtkNew<vtkCallbackCommand> progress;
-    progress->SetCallback(ShowProgress);
-    optimizer->AddObserver(vtkCommand::ProgressEvent, progress);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  optimizer->Update();
-  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-  ClearProgressLine();
-  messages->Check("");
+  const double seconds = UpdateWithProgress(optimizer, { optimizer }, messages);
   vtkUnstructuredGrid* mesh = optimizer->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the optimised mesh has no tetrahedra");
   WriteMesh(mesh, nullptr, options, messages);
   if (!options.history.empty())
     WriteHistory(optimizer, options.history);
-  PrintOptimizeReport(options, input, mesh, wall.count());
+  PrintOptimizeReport(options, input, mesh, seconds);
   return 0;
 }
 
@@ -525,19 +536,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     sizing->SetInputConnection(surface->GetOutputPort());
     mesher->SetDensityConnection(sizing->GetOutputPort());
   }
-  if (isatty(fileno(stderr)))
-  {
-    vtkNew<vtkCallbackCommand> progress;
-    progress->SetCallback(ShowProgress);
-    mesher->AddObserver(vtkCommand::ProgressEvent, progress);
-    sizing->AddObserver(vtkCommand::ProgressEvent, progress);
-  }
-
-  const auto start = std::chrono::steady_clock::now();
-  mesher->Update();
-  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-  ClearProgressLine();
-  messages->Check("");
+  const double seconds = UpdateWithProgress(mesher, { mesher, sizing }, messages);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");
@@ -546,7 +545,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     WriteHistory(mesher, options.history);
   if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
     std::cerr << "odtmesh: warning: " << inverted << " tetrahedra have a non-positive volume" << std::endl;
-  PrintReport(options, mesher, sizing, densityArray, wall.count());
+  PrintReport(options, mesher, sizing, densityArray, seconds);
   return 0;
 }
 } // namespace

@@ -293,9 +293,15 @@ int main(int argc, char* argv[])
     }
   }
   const std::string data = ODT_DATA_DIR;
+  // ../shared/data next to the repository (a worktree one level deeper).
+  std::string shared = data + "/../../shared/data";
+  if (!std::filesystem::exists(shared))
+  {
+    shared = data + "/../../../shared/data";
+  }
   const std::vector<Shape> known = { { "cube", data + "/cube.vtp", true }, { "lshape", data + "/lshape.vtp", false },
-    { "torus", data + "/torus.vtp", false }, { "hand", data + "/../../shared/data/hand.vtp", false },
-    { "femur", data + "/../../shared/data/femur.vtp", false } };
+    { "torus", data + "/torus.vtp", false }, { "hand", shared + "/hand.vtp", false },
+    { "femur", shared + "/femur.vtp", false } };
   odt::MeshOptimizerParameters parameters;
   parameters.stages.globalRounds = rounds;
   if (lbfgs)

@@ -301,7 +301,7 @@ void TestDensityArrayPort(const std::string& data)
   // 2.2 + x by up to 5 on the cube).
   Check(catcher->Errors.empty() && density && worst < 0.1,
     "the grid's 'Linear' is the density (Density = 2.2 + x within 0.1, got " + std::to_string(worst) + ")");
-  optimizer->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
+  optimizer->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Missing");
   optimizer->Update();
   Check(catcher->Errors.find("no point array 'Missing'") != std::string::npos &&
       optimizer->GetOutput()->GetNumberOfCells() == 0,
