@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtVTKAdaptors.h"
 
+#include "odtConstants.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
@@ -251,7 +254,17 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
   std::ostringstream m;
   if (!rho || grid->GetNumberOfPoints() == 0)
   {
-    error = "The density grid (port 1) has no point scalar array to use as the density.";
+    if (error.empty())
+    {
+      error = "The density grid (port 1) has no point scalar array to use as the density.";
+    }
+    return nullptr;
+  }
+  if (rho->GetNumberOfTuples() != grid->GetNumberOfPoints())
+  {
+    m << "The density array '" << (rho->GetName() ? rho->GetName() : "") << "' has " << rho->GetNumberOfTuples()
+      << " values for the grid's " << grid->GetNumberOfPoints() << " points; it must be a point array of the grid.";
+    error = m.str();
     return nullptr;
   }
   if (rho->GetNumberOfComponents() != 1)
@@ -433,6 +446,71 @@ void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructur
   AddFieldValue(fd, "SliverAngleBound", summary.sliverBound);
   AddFieldValue(fd, "TotalVolume", summary.totalVolume);
   AddFieldValue(fd, "NonPositiveTetrahedra", summary.nonPositive);
+}
+
+void WriteMesherMesh(const TetMesh& mesh, const MeshQuality& quality, const std::vector<double>& density,
+  vtkUnstructuredGrid* output)
+{
+  WriteTetMesh(mesh, quality, output);
+  const vtkIdType np = static_cast<vtkIdType>(mesh.points.size());
+  auto densityArray = NewDoubleArray("Density", np);
+  vtkNew<vtkUnsignedCharArray> boundaryFlag;
+  boundaryFlag->SetName("BoundaryPoint");
+  boundaryFlag->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    densityArray->SetValue(i, density[i]);
+    boundaryFlag->SetValue(i, i < mesh.numberOfBoundaryPoints ? 1 : 0);
+  }
+  output->GetPointData()->AddArray(densityArray);
+  output->GetPointData()->AddArray(boundaryFlag);
+}
+
+void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& parameters,
+  const Normalisation& normalisation, vtkFieldData* fd)
+{
+  const double energyUnit = std::pow(normalisation.scale, EnergyLengthPower);
+  AddFieldValue(fd, "ODTEnergy", mesher.energy * energyUnit);
+  AddFieldInteger(fd, "Iterations", mesher.iterations);
+  AddFieldString(fd, "StopReason", ToString(mesher.stopReason));
+  AddFieldInteger(fd, "SteinerPoints", mesher.steinerPoints);
+  AddFieldString(fd, "Optimizer", ToString(parameters.optimizer));
+  AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
+  AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
+  AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
+  AddFieldInteger(fd, "ImprovementOperations", mesher.improvement.Operations());
+  AddFieldInteger(fd, "InsertedPoints", mesher.improvement.insertions);
+  AddFieldInteger(fd, "RemovedPoints", mesher.improvement.contractions);
+  AddFieldInteger(fd, "TetsOutsideDihedralTargets",
+    CountOutsideDihedralRange(
+      mesher.mesh, parameters.improvement.minimumDihedralTarget, parameters.improvement.maximumDihedralTarget));
+}
+
+void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, vtkTable* history)
+{
+  // The energy scales as length^5 and its gradient as length^4 for a fixed
+  // density: both in the input's units.
+  const double energyUnit = std::pow(normalisation.scale, EnergyLengthPower);
+  const double gradientUnit = std::pow(normalisation.scale, GradientLengthPower);
+  std::vector<HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} }, { "Energy", false, {} },
+    { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} }, { "Accepted", true, {} },
+    { "Seconds", false, {} }, { "RelativeEnergy", false, {} }, { "RelativeGradientNorm", false, {} } };
+  // E/E0 and |grad E|/|grad E0| against the first row: unit-free, on one
+  // chart axis (a log axis shows the gradient's decades).
+  const double e0 = mesher.history.empty() ? 0.0 : mesher.history.front().energy;
+  const double g0 = mesher.history.empty() ? 0.0 : mesher.history.front().gradientNorm;
+  for (const IterationRecord& record : mesher.history)
+  {
+    const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
+      record.energy * energyUnit, record.gradientNorm * gradientUnit,
+      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds,
+      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0 };
+    for (std::size_t c = 0; c < columns.size(); ++c)
+    {
+      columns[c].values.push_back(row[c]);
+    }
+  }
+  WriteTable(columns, history);
 }
 
 void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output)

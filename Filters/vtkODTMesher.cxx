@@ -24,6 +24,7 @@
 #include "odtParallel.h"
 #include "odtPipeline.h"
 #include "odtQuality.h"
+#include "odtStageProperties.h"
 #include "odtVTKAdaptors.h"
 
 #include <algorithm>
@@ -40,59 +41,24 @@ namespace
 odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
 {
   odt::MesherParameters p;
+  odt::vtkadaptors::ReadStageProperties(self, p);
   p.numberOfInteriorPoints = self->GetNumberOfInteriorPoints();
   // In the input's units; RequestData scales them to the core's.
   p.targetEdgeLength = self->GetTargetEdgeLength();
   p.maximumEdgeLength = self->GetMaximumEdgeLength();
-  p.maxIterations = self->GetMaxIterations();
-  p.gradientTolerance = self->GetGradientTolerance();
-  // A negative seed is kept negative (and refused by check()), not wrapped.
-  p.randomSeed = static_cast<std::uint64_t>(std::max(0, self->GetRandomSeed()));
-  p.lbfgsMemory = self->GetLBFGSMemory();
-  p.numberOfThreads = self->GetNumberOfThreads();
-  p.optimizer = static_cast<odt::Optimizer>(self->GetOptimizer());
-  p.globalRounds = self->GetGlobalRounds();
-  p.iterationsPerRound = self->GetIterationsPerRound();
-  p.finalIterations = self->GetFinalIterations();
-  p.perturbationScale = self->GetPerturbationScale();
-  p.temperature = self->GetTemperature();
-  p.coolingFactor = self->GetCoolingFactor();
-  p.sliverPerturbation = self->GetSliverPerturbation();
-  p.sliverAngleBound = self->GetSliverAngleBound();
-  p.sliverRounds = self->GetSliverRounds();
-  p.qualityImprovement = self->GetQualityImprovement();
-  p.improvement.minimumDihedralTarget = self->GetMinimumDihedralTarget();
-  p.improvement.maximumDihedralTarget = self->GetMaximumDihedralTarget();
-  p.improvement.passes = self->GetImprovementPasses();
   p.boundaryVertexSliding = self->GetBoundaryVertexSliding();
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
-  p.densityFloor = self->GetDensityFloor();
   return p;
 }
 
-/// A property value outside the core's range, that ToCoreParameters cannot
-/// carry over as it is (an enumeration out of its values, a negative seed).
-std::string UnrepresentableValue(vtkODTMesher* self)
-{
-  if (self->GetOptimizer() < vtkODTMesher::AVV || self->GetOptimizer() > vtkODTMesher::GLOBAL_ODT)
-  {
-    return "Optimizer must be 0 (AVV), 1 (LBFGS) or 2 (GlobalODT), got " + std::to_string(self->GetOptimizer());
-  }
-  if (self->GetRandomSeed() < 0)
-  {
-    return "RandomSeed must be non-negative, got " + std::to_string(self->GetRandomSeed());
-  }
-  return {};
-}
-
-/// `mesh`, its quality, the cell array RegionId and the point arrays
-/// Density and BoundaryPoint.
+/// `mesh` with the mesher's arrays (odt::vtkadaptors::WriteMesherMesh) and
+/// the cell array RegionId.
 void WriteMeshArrays(const odt::TetMesh& mesh, const odt::MeshQuality& quality, const std::vector<int>& regions,
   const std::vector<double>& density, vtkUnstructuredGrid* output)
 {
-  odt::vtkadaptors::WriteTetMesh(mesh, quality, output);
+  odt::vtkadaptors::WriteMesherMesh(mesh, quality, density, output);
   vtkNew<vtkIntArray> regionId;
   regionId->SetName("RegionId");
   regionId->SetNumberOfTuples(static_cast<vtkIdType>(regions.size()));
@@ -102,79 +68,21 @@ void WriteMeshArrays(const odt::TetMesh& mesh, const odt::MeshQuality& quality, 
     regionId->SetValue(static_cast<vtkIdType>(c), regions[c] + 1);
   }
   output->GetCellData()->AddArray(regionId);
-  const vtkIdType np = static_cast<vtkIdType>(mesh.points.size());
-  vtkNew<vtkDoubleArray> densityArray;
-  densityArray->SetName("Density");
-  densityArray->SetNumberOfTuples(np);
-  vtkNew<vtkUnsignedCharArray> boundaryFlag;
-  boundaryFlag->SetName("BoundaryPoint");
-  boundaryFlag->SetNumberOfTuples(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    densityArray->SetValue(i, density[i]);
-    boundaryFlag->SetValue(i, i < mesh.numberOfBoundaryPoints ? 1 : 0);
-  }
-  output->GetPointData()->AddArray(densityArray);
-  output->GetPointData()->AddArray(boundaryFlag);
 }
 
 void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParameters& parameters,
   const odt::Normalisation& normalisation, vtkFieldData* fd)
 {
   using namespace odt::vtkadaptors;
-  const odt::MesherResult& mesher = result.mesher;
-  const double energyUnit = std::pow(normalisation.scale, odt::EnergyLengthPower);
-  AddFieldValue(fd, "ODTEnergy", mesher.energy * energyUnit);
-  AddFieldInteger(fd, "Iterations", mesher.iterations);
-  AddFieldString(fd, "StopReason", odt::ToString(mesher.stopReason));
-  AddFieldInteger(fd, "SteinerPoints", mesher.steinerPoints);
-  AddFieldString(fd, "Optimizer", odt::ToString(parameters.optimizer));
-  AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
-  AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
-  AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
-  AddFieldInteger(fd, "ImprovementOperations", mesher.improvement.Operations());
-  AddFieldInteger(fd, "InsertedPoints", mesher.improvement.insertions);
-  AddFieldInteger(fd, "RemovedPoints", mesher.improvement.contractions);
-  AddFieldInteger(fd, "TetsOutsideDihedralTargets",
-    odt::CountOutsideDihedralRange(mesher.mesh, parameters.improvement.minimumDihedralTarget,
-      parameters.improvement.maximumDihedralTarget));
+  WriteMesherFieldData(result.mesher, parameters, normalisation, fd);
   // The boundary the mesh has (remeshed or as given): what limits the tets
   // next to it.
-  AddFieldInteger(fd, "Regions", mesher.numberOfRegions);
+  AddFieldInteger(fd, "Regions", result.mesher.numberOfRegions);
   AddFieldValue(fd, "TargetEdgeLength", result.sizes.edgeLength * normalisation.scale);
   AddFieldInteger(fd, "InteriorPoints", result.sizes.numberOfInteriorPoints);
   AddFieldValue(fd, "BoundaryRemeshed", result.boundaryRemeshed ? 1.0 : 0.0);
   AddFieldValue(fd, "BoundaryMinTriangleAngle", result.boundaryAngles.minAngle);
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
-}
-
-void WriteHistory(
-  const odt::MesherResult& mesher, const odt::Normalisation& normalisation, vtkTable* history)
-{
-  // The energy scales as length^5 and its gradient as length^4 for a fixed
-  // density: both in the input's units.
-  const double energyUnit = std::pow(normalisation.scale, odt::EnergyLengthPower);
-  const double gradientUnit = std::pow(normalisation.scale, odt::GradientLengthPower);
-  std::vector<odt::vtkadaptors::HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} },
-    { "Energy", false, {} }, { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} },
-    { "Accepted", true, {} }, { "Seconds", false, {} }, { "RelativeEnergy", false, {} },
-    { "RelativeGradientNorm", false, {} } };
-  // E/E0 and |grad E|/|grad E0| against the first row: unit-free, on one
-  // chart axis (a log axis shows the gradient's decades).
-  const double e0 = mesher.history.empty() ? 0.0 : mesher.history.front().energy;
-  const double g0 = mesher.history.empty() ? 0.0 : mesher.history.front().gradientNorm;
-  for (const odt::IterationRecord& record : mesher.history)
-  {
-    const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
-      record.energy * energyUnit, record.gradientNorm * gradientUnit,
-      static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds,
-      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0 };
-    for (std::size_t c = 0; c < columns.size(); ++c)
-    {
-      columns[c].values.push_back(row[c]);
-    }
-  }
-  odt::vtkadaptors::WriteTable(columns, history);
 }
 
 /// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the
@@ -214,33 +122,14 @@ vtkIdType WriteBoundary(vtkPolyData* input, const odt::vtkadaptors::InputSurface
 
 void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
 {
+  odt::vtkadaptors::WriteStageProperties(this, p);
   this->SetNumberOfInteriorPoints(p.numberOfInteriorPoints);
   this->SetTargetEdgeLength(p.targetEdgeLength);
   this->SetMaximumEdgeLength(p.maximumEdgeLength);
-  this->SetMaxIterations(p.maxIterations);
-  this->SetGradientTolerance(p.gradientTolerance);
-  this->SetRandomSeed(static_cast<int>(p.randomSeed));
-  this->SetLBFGSMemory(p.lbfgsMemory);
-  this->SetNumberOfThreads(p.numberOfThreads);
-  this->SetOptimizer(static_cast<int>(p.optimizer));
-  this->SetGlobalRounds(p.globalRounds);
-  this->SetIterationsPerRound(p.iterationsPerRound);
-  this->SetFinalIterations(p.finalIterations);
-  this->SetPerturbationScale(p.perturbationScale);
-  this->SetTemperature(p.temperature);
-  this->SetCoolingFactor(p.coolingFactor);
-  this->SetSliverPerturbation(p.sliverPerturbation);
-  this->SetSliverAngleBound(p.sliverAngleBound);
-  this->SetSliverRounds(p.sliverRounds);
-  this->SetQualityImprovement(p.qualityImprovement);
-  this->SetMinimumDihedralTarget(p.improvement.minimumDihedralTarget);
-  this->SetMaximumDihedralTarget(p.improvement.maximumDihedralTarget);
-  this->SetImprovementPasses(p.improvement.passes);
   this->SetBoundaryVertexSliding(p.boundaryVertexSliding);
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
-  this->SetDensityFloor(p.densityFloor);
 }
 
 odt::MesherParameters vtkODTMesher::GetCoreParameters()
@@ -315,7 +204,7 @@ int vtkODTMesher::RequestData(
 
   // --- Read and convert ----------------------------------------------------
   odt::MesherParameters parameters = ToCoreParameters(this);
-  std::string problem = UnrepresentableValue(this);
+  std::string problem = odt::vtkadaptors::UnrepresentableStageValue(this);
   if (problem.empty())
   {
     problem = parameters.check();
@@ -426,7 +315,7 @@ int vtkODTMesher::RequestData(
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
   WriteMeshArrays(mesh, quality, mesher.regions, mesher.density, output);
   WriteFieldData(result, parameters, normalisation, output->GetFieldData());
-  WriteHistory(mesher, normalisation, history);
+  odt::vtkadaptors::WriteHistory(mesher, normalisation, history);
   const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);
   if (unmatched > 0)
   {
@@ -445,30 +334,12 @@ vtkTypeBool vtkODTMesher::ProcessRequest(
 void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  std::ostringstream text;
+  text << indent;
+  odt::vtkadaptors::PrintStageProperties(this, os, text.str().c_str());
   os << indent << "NumberOfInteriorPoints: " << this->NumberOfInteriorPoints << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
-  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
-  os << indent << "DensityFloor: " << this->DensityFloor << "\n";
-  os << indent << "LBFGSMemory: " << this->LBFGSMemory << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "Optimizer: "
-     << (this->Optimizer == AVV ? "AVV" : this->Optimizer == LBFGS ? "LBFGS" : "GlobalODT") << "\n";
-  os << indent << "GlobalRounds: " << this->GlobalRounds << "\n";
-  os << indent << "IterationsPerRound: " << this->IterationsPerRound << "\n";
-  os << indent << "FinalIterations: " << this->FinalIterations << "\n";
-  os << indent << "PerturbationScale: " << this->PerturbationScale << "\n";
-  os << indent << "Temperature: " << this->Temperature << "\n";
-  os << indent << "CoolingFactor: " << this->CoolingFactor << "\n";
-  os << indent << "SliverPerturbation: " << (this->SliverPerturbation ? "on" : "off") << "\n";
-  os << indent << "SliverAngleBound: " << this->SliverAngleBound << "\n";
-  os << indent << "SliverRounds: " << this->SliverRounds << "\n";
-  os << indent << "QualityImprovement: " << (this->QualityImprovement ? "On" : "Off") << "\n";
-  os << indent << "MinimumDihedralTarget: " << this->MinimumDihedralTarget << "\n";
-  os << indent << "MaximumDihedralTarget: " << this->MaximumDihedralTarget << "\n";
-  os << indent << "ImprovementPasses: " << this->ImprovementPasses << "\n";
   os << indent << "BoundaryVertexSliding: " << (this->BoundaryVertexSliding ? "On" : "Off") << "\n";
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";

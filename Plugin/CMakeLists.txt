@@ -5,5 +5,6 @@ paraview_add_plugin(ODTMesh
   MODULES ODT::FiltersODT ODT::IOODT
   SERVER_MANAGER_XML
     ODTMesher.xml
+    ODTMeshOptimizer.xml
     ODTSizingField.xml
     ODTSurfaceRemesher.xml)

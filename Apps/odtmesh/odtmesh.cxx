@@ -5,12 +5,15 @@
 // quality summary of its field data. The command line comes from the core's parameter tables
 // (odtmeshOptions.h).
 
+#include "vtkODTMeshOptimizer.h"
 #include "vtkODTMeshWriter.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
 #include "odtSafeFile.h"
+#include "odtOptimizeMesh.h"
 #include "odtmeshOptions.h"
+#include "odtmeshReaders.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -43,6 +46,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -211,6 +215,8 @@ void CheckNoCollision(const odtmesh::Options& o)
   };
   if (same(o.output, o.surface))
     Fail("-o '" + o.output + "' is the input surface: refusing to overwrite it", 2);
+  if (same(o.output, o.optimize) || same(o.history, o.optimize))
+    Fail("'" + o.optimize + "' is the mesh to optimise and an output: refusing to overwrite it", 2);
   if (same(o.output, o.density))
     Fail("-o '" + o.output + "' is the density grid: refusing to overwrite it", 2);
   if (same(o.history, o.output))
@@ -274,11 +280,30 @@ std::string ChooseDensityArray(vtkImageData* grid, const odtmesh::Options& optio
 /// The mesh and its tagged boundary through vtkODTMeshWriter: the format of
 /// the extension, a temporary file and a rename, so that a full disk or a
 /// failed write leaves no truncated file.
-void WriteMesh(vtkODTMesher* mesher, const odtmesh::Options& options, odtOutputWindow* messages)
+/// With --density: reads the grid into `grid` and connects it to `filter`'s
+/// port 1 with the chosen array; returns the array's name ("" without).
+std::string ConnectDensity(
+  vtkAlgorithm* filter, vtkXMLImageDataReader* grid, const odtmesh::Options& options, odtOutputWindow* messages)
+{
+  if (options.density.empty())
+    return {};
+  CheckFile(options.density, false);
+  grid->SetFileName(options.density.c_str());
+  grid->Update();
+  messages->Check("cannot read '" + options.density + "': ");
+  const std::string densityArray = ChooseDensityArray(grid->GetOutput(), options);
+  filter->SetInputConnection(1, grid->GetOutputPort());
+  filter->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
+  return densityArray;
+}
+
+void WriteMesh(
+  vtkUnstructuredGrid* mesh, vtkPolyData* boundary, const odtmesh::Options& options, odtOutputWindow* messages)
 {
   vtkNew<vtkODTMeshWriter> writer;
-  writer->SetInputData(mesher->GetOutput());
-  writer->SetInputData(1, vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2)));
+  writer->SetInputData(mesh);
+  if (boundary)
+    writer->SetInputData(1, boundary);
   writer->SetFileName(options.output.c_str());
   writer->SetGmshVersion22(options.msh22);
   if (!writer->Write())
@@ -379,6 +404,95 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
     std::printf("history            %s\n", options.history.c_str());
 }
 
+/// Updates `algorithm`, with the progress of `observed` on a terminal, and
+/// fails with the first error it raised; returns the wall time.
+double UpdateWithProgress(
+  vtkAlgorithm* algorithm, std::initializer_list<vtkAlgorithm*> observed, odtOutputWindow* messages)
+{
+  if (isatty(fileno(stderr)))
+  {
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetCallback(ShowProgress);
+    for (vtkAlgorithm* a : observed)
+      a->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  algorithm->Update();
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
+  ClearProgressLine();
+  messages->Check("");
+  return wall.count();
+}
+
+/// `odtmesh --optimize`: the input's quality, then the output's, from the
+/// output's field data.
+void PrintOptimizeReport(const odtmesh::Options& options, vtkUnstructuredGrid* input, vtkUnstructuredGrid* mesh,
+  double seconds)
+{
+  vtkFieldData* fd = mesh->GetFieldData();
+  const odt::MesherParameters& P = options.mesher;
+  std::printf("input              %s: %lld points, %lld tetrahedra\n", options.optimize.c_str(),
+    static_cast<long long>(input->GetNumberOfPoints()), static_cast<long long>(input->GetNumberOfCells()));
+  std::printf("kept               %.0f boundary faces, %.0f region interface faces, %.0f interior vertices "
+              "locked next to them\n",
+    FieldValue(fd, "BoundaryFaces"), FieldValue(fd, "InterfaceFaces"), FieldValue(fd, "LockedInteriorVertices"));
+  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
+    FieldValue(fd, "SteinerPoints"));
+  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
+  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
+    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
+  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
+    FieldString(fd, "StopReason").c_str());
+  std::printf("radius ratio       average %.4f -> %.4f\n", FieldValue(fd, "InputMeanRadiusRatio"),
+    FieldValue(fd, "MeanRadiusRatio"));
+  std::printf("dihedral angles    %.2f°-%.2f° -> %.2f°-%.2f°\n", FieldValue(fd, "InputMinDihedralAngle"),
+    FieldValue(fd, "InputMaxDihedralAngle"), FieldValue(fd, "MinDihedralAngle"), FieldValue(fd, "MaxDihedralAngle"));
+  std::printf("tets < 10°, < 20°  %.0f, %.0f -> %.0f, %.0f\n", FieldValue(fd, "InputSliversBelow10"),
+    FieldValue(fd, "InputSliversBelow20"), FieldValue(fd, "SliversBelow10"), FieldValue(fd, "SliversBelow20"));
+  std::printf("improvement        %s\n", P.qualityImprovement ? "on" : "off");
+  std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));
+  std::printf("optimisation time  %.2f s\n", seconds);
+  std::printf("output file        %s\n", options.output.c_str());
+  if (!options.history.empty())
+    std::printf("history            %s\n", options.history.c_str());
+}
+
+/// `odtmesh --optimize MESH`: the ODT Mesh Optimizer on a file.
+int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
+{
+  CheckFile(options.optimize, false);
+  CheckFile(options.output, true);
+  if (!options.history.empty())
+    CheckFile(options.history, true);
+  long skipped = 0;
+  std::string error;
+  vtkSmartPointer<vtkUnstructuredGrid> input = odtmesh::ReadTetMesh(options.optimize, skipped, error);
+  messages->Check("cannot read '" + options.optimize + "': ");
+  if (!input)
+    Fail(error);
+  if (skipped > 0)
+    std::cerr << "odtmesh: " << skipped << " elements of '" << options.optimize
+              << "' that are not tetrahedra (boundary triangles, lines, points) were left out" << std::endl;
+  vtkNew<vtkODTMeshOptimizer> optimizer;
+  odt::MeshOptimizerParameters parameters;
+  parameters.stages = options.mesher;
+  optimizer->SetCoreParameters(parameters);
+  optimizer->SetRegionArray(options.regionArray.c_str());
+  optimizer->SetInputData(input);
+  vtkNew<vtkXMLImageDataReader> grid;
+  ConnectDensity(optimizer, grid, options, messages);
+  const double seconds = UpdateWithProgress(optimizer, { optimizer }, messages);
+  vtkUnstructuredGrid* mesh = optimizer->GetOutput();
+  if (mesh->GetNumberOfCells() == 0)
+    Fail("the optimised mesh has no tetrahedra");
+  WriteMesh(mesh, nullptr, options, messages);
+  if (!options.history.empty())
+    WriteHistory(optimizer, options.history);
+  PrintOptimizeReport(options, input, mesh, seconds);
+  return 0;
+}
+
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   odtmesh::Options options;
@@ -403,6 +517,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
 
   CheckOutputFormat(options);
   CheckNoCollision(options);
+  if (!options.optimize.empty())
+    return RunOptimize(options, messages);
 
   // Readers run on their own first, so that their errors name the file.
   CheckFile(options.surface, false);
@@ -419,17 +535,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   mesher->SetInputConnection(surface->GetOutputPort());
 
   vtkNew<vtkXMLImageDataReader> grid;
-  std::string densityArray;
-  if (!options.density.empty())
-  {
-    CheckFile(options.density, false);
-    grid->SetFileName(options.density.c_str());
-    grid->Update();
-    messages->Check("cannot read '" + options.density + "': ");
-    densityArray = ChooseDensityArray(grid->GetOutput(), options);
-    mesher->SetDensityConnection(grid->GetOutputPort());
-    mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, densityArray.c_str());
-  }
+  const std::string densityArray = ConnectDensity(mesher, grid, options, messages);
   vtkNew<vtkODTSizingField> sizing;
   sizing->SetCoreParameters(options.sizing);
   if (options.autoDensity)
@@ -439,28 +545,16 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     sizing->SetInputConnection(surface->GetOutputPort());
     mesher->SetDensityConnection(sizing->GetOutputPort());
   }
-  if (isatty(fileno(stderr)))
-  {
-    vtkNew<vtkCallbackCommand> progress;
-    progress->SetCallback(ShowProgress);
-    mesher->AddObserver(vtkCommand::ProgressEvent, progress);
-    sizing->AddObserver(vtkCommand::ProgressEvent, progress);
-  }
-
-  const auto start = std::chrono::steady_clock::now();
-  mesher->Update();
-  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-  ClearProgressLine();
-  messages->Check("");
+  const double seconds = UpdateWithProgress(mesher, { mesher, sizing }, messages);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");
-  WriteMesh(mesher, options, messages);
+  WriteMesh(mesh, vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2)), options, messages);
   if (!options.history.empty())
     WriteHistory(mesher, options.history);
   if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
     std::cerr << "odtmesh: warning: " << inverted << " tetrahedra have a non-positive volume" << std::endl;
-  PrintReport(options, mesher, sizing, densityArray, wall.count());
+  PrintReport(options, mesher, sizing, densityArray, seconds);
   return 0;
 }
 } // namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtmeshOptions.h"
 
+#include "odtOptimizeMesh.h"
+
 #include "odtSurfaceRemesher.h"
 
 #include <algorithm>
@@ -47,6 +49,13 @@ const PlainOption PlainOptions[] = {
     "compute the density from the surface's local feature size (ODT Sizing Field: finer where the part is thin "
     "or detailed); not with --density" },
   { "--history", "FILE.csv", "write the convergence history (one row per iteration)" },
+  { "--optimize", "MESH",
+    "optimise the tetrahedral mesh MESH (.vtu .vtk .msh .mesh) instead of meshing a surface (the ODT Mesh "
+    "Optimizer filter): its boundary faces and region interfaces are kept, its interior vertices move by ODT; the "
+    "optimisation, sliver and improvement options below apply, the sampling and boundary ones do not" },
+  { "--region-array", "NAME",
+    "with --optimize: the cell array of regions whose interfaces are kept (default RegionId; .msh: physical "
+    "groups, .mesh: references)" },
   { "--dihedral-targets", "MIN MAX",
     "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
     "135)" },
@@ -278,6 +287,28 @@ void ListTable(std::ostream& out, const char* proxy, const odt::ParameterTable<P
 }
 
 /// The rules between options that no single table entry knows.
+/// --optimize takes a mesh, not a surface, and no option of the sampling,
+/// the boundary or the automatic density.
+void CheckOptimizeCombinations(const Options& o)
+{
+  if (!o.surface.empty())
+    Refuse("--optimize takes the mesh to optimise; '" + o.surface + "' is one input too many");
+  if (o.autoDensity)
+    Refuse("--auto-density is a mesher option (a density for a surface), not one of --optimize");
+  if (o.given.count("--boundary-id-array"))
+    Refuse("--boundary-id-array is a mesher option, not one of --optimize");
+  const auto& optimizer = odt::MeshOptimizerParameterTable();
+  for (const auto& p : odt::MesherParameterTable())
+  {
+    const bool used = odt::FindParameter(optimizer, p.property) != nullptr;
+    for (const char* flag : { p.flag, p.offFlag })
+    {
+      if (!used && flag[0] != '\0' && o.given.count(flag))
+        Refuse(std::string(flag) + " is a mesher option, not one of --optimize (the mesh's points are kept)");
+    }
+  }
+}
+
 void CheckCombinations(const Options& o)
 {
   const auto given = [&](const char* flag) { return o.given.count(flag) > 0; };
@@ -285,8 +316,12 @@ void CheckCombinations(const Options& o)
   {
     return;
   }
-  if (o.surface.empty())
+  if (!o.optimize.empty())
+    CheckOptimizeCombinations(o);
+  else if (o.surface.empty())
     Refuse("no input surface given (see odtmesh --help)");
+  if (given("--region-array") && o.optimize.empty())
+    Refuse("--region-array needs --optimize");
   if (o.output.empty())
     Refuse("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)");
   if (!o.densityArray.empty() && o.density.empty())
@@ -371,6 +406,8 @@ Options ParseCommandLine(int argc, char* argv[])
           : arg == "--density"          ? o.density
           : arg == "--density-array"    ? o.densityArray
           : arg == "--boundary-id-array" ? o.boundaryIdArray
+          : arg == "--optimize"          ? o.optimize
+          : arg == "--region-array"      ? o.regionArray
                                          : o.history) = value;
     }
     else if (ParseParameter(odt::MesherParameterTable(), arg, i, argc, argv, o.mesher) ||
@@ -398,11 +435,14 @@ std::string Usage()
 {
   std::ostringstream out;
   out << "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
+         "       odtmesh --optimize MESH [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --help | --list-parameters\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
          "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"
-         "of its extension.\n"
+         "of its extension. With --optimize, improves the tetrahedral mesh MESH (from\n"
+         "TetGen, Gmsh, ...) by the same optimiser instead, its boundary and region\n"
+         "interfaces kept.\n"
          "\n"
          "options:\n";
   for (const PlainOption& o : PlainOptions)
@@ -421,6 +461,7 @@ void ListParameters(std::ostream& out)
 {
   out << "proxy\tproperty\tflag\tkind\tdefault\tminimum\tmaximum\tminimumOpen\tmaximumOpen\tchoices\n";
   ListTable(out, "ODTMesher", odt::MesherParameterTable());
+  ListTable(out, "ODTMeshOptimizer", odt::MeshOptimizerParameterTable());
   ListTable(out, "ODTSizingField", odt::SizingFieldParameterTable());
   ListTable(out, "ODTSurfaceRemesher", odt::SurfaceRemeshParameterTable());
 }

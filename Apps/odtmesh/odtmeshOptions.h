@@ -36,11 +36,15 @@ struct Options
   std::string density;      ///< --density GRID.vti
   std::string densityArray; ///< --density-array NAME
   std::string history;      ///< --history FILE.csv
+  std::string optimize;     ///< --optimize MESH: optimise a mesh instead of meshing a surface
+  std::string regionArray = "RegionId"; ///< --region-array NAME (with --optimize)
   bool autoDensity = false; ///< --auto-density
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
   bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
   std::string boundaryIdArray; ///< --boundary-id-array NAME
+  /// The mesher's parameters; with --optimize, those of them that the mesh
+  /// optimiser has (odt::MeshOptimizerParameterTable) are its parameters.
   odt::MesherParameters mesher;
   odt::SizingFieldParameters sizing;
   /// The flags given, as spelt (for the rules between options).

@@ -10,8 +10,9 @@
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
-#   IO/       files: the FEM mesh formats (Gmsh, Abaqus, Medit) and writing a
-#             file safely (temporary file, checks, rename)
+#   IO/       files: the FEM mesh formats (Gmsh, Abaqus, Medit), reading
+#             Gmsh and Medit tet meshes, and writing a file safely
+#             (temporary file, checks, rename)
 set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
@@ -20,6 +21,7 @@ add_library(odtcore STATIC
   Common/odtThreads.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
+  IO/odtMeshFiles.cxx
   IO/odtMeshFormats.cxx
   IO/odtSafeFile.cxx
   Improve/odtBoundarySliding.cxx
@@ -35,6 +37,7 @@ add_library(odtcore STATIC
   Mesh/odtIncrementalRepair.cxx
   Mesh/odtIncrementalTriangulator.cxx
   Mesh/odtMeshEnergy.cxx
+  Mesh/odtMeshFaces.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRegions.cxx
   Mesh/odtRelocationTolerance.cxx
@@ -54,6 +57,7 @@ add_library(odtcore STATIC
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
+  Volume/odtOptimizeMesh.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
   Volume/odtSizeControl.cxx

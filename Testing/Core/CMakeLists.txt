@@ -5,8 +5,10 @@ set(core_tests
   TestImproveMesh
   TestIncrementalTriangulator
   TestLocalODT
+  TestMeshFiles
   TestMeshFormats
   TestNestedDomains
+  TestOptimizeMesh
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

@@ -11,6 +11,7 @@ set(vtk_tests
   TestODTMesherSizes
   TestODTMesherSlivers
   TestODTMesherValidity
+  TestODTMeshOptimizer
   TestODTSizingField
   TestODTSurfaceRemesher)
 foreach (test IN LISTS vtk_tests)

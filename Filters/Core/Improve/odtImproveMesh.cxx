@@ -74,11 +74,21 @@ constexpr double PassOutsideShare = 0.98;
 /// better, and another then helps).
 constexpr int AttemptsPerTet = 3;
 
+/// The constraining faces of `mesh`: its boundary faces, and the interior
+/// faces `interfaces` (region interfaces) that are kept like them.
+std::vector<Triangle> Constraints(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
+{
+  std::vector<Triangle> constrained = BoundaryTriangles(mesh.tets);
+  constrained.insert(constrained.end(), interfaces.begin(), interfaces.end());
+  return constrained;
+}
+
 class Improver
 {
 public:
   Improver(const TetMesh& mesh, const std::vector<double>& density, const DensityField& field,
-    const ImproveParameters& parameters, Visitor* visitor, ImproveOutcome& outcome)
+    const ImproveParameters& parameters, const std::vector<Triangle>& interfaces, Visitor* visitor,
+    ImproveOutcome& outcome)
     : P(parameters)
     , Visit(visitor)
     , Out(outcome)
@@ -86,7 +96,7 @@ public:
     , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
     , BoundaryPoints(mesh.numberOfBoundaryPoints)
   {
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, BoundaryTriangles(mesh.tets));
+    this->Error = this->Mesh.Build(mesh.points, mesh.tets, Constraints(mesh, interfaces));
     if (this->Error.empty() && parameters.boundaryVertexSliding)
     {
       this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
@@ -689,7 +699,7 @@ private:
 } // namespace
 
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, Visitor* visitor)
+  const ImproveParameters& parameters, Visitor* visitor, const std::vector<Triangle>& interfaces)
 {
   const auto start = std::chrono::steady_clock::now();
   ImproveOutcome outcome;
@@ -704,7 +714,7 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   outcome.maxDihedralBefore = before.maxDihedral;
   outcome.outsideBefore =
     CountOutsideDihedralRange(mesh, parameters.minimumDihedralTarget, parameters.maximumDihedralTarget);
-  Improver improver(mesh, density, rho, parameters, visitor, outcome);
+  Improver improver(mesh, density, rho, parameters, interfaces, visitor, outcome);
   if (!improver.GetError().empty())
   {
     outcome.error = "the mesh to improve is not valid: " + improver.GetError();
@@ -726,10 +736,10 @@ ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const De
   return outcome;
 }
 
-bool IsConstrainedDelaunay(const TetMesh& mesh)
+bool IsConstrainedDelaunay(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
 {
   Tetrahedralization t;
-  return t.Build(mesh.points, mesh.tets, BoundaryTriangles(mesh.tets)).empty() && CountNonDelaunayFaces(t) == 0;
+  return t.Build(mesh.points, mesh.tets, Constraints(mesh, interfaces)).empty() && CountNonDelaunayFaces(t) == 0;
 }
 
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees)

@@ -152,16 +152,20 @@ struct ImproveOutcome
  * a vertex is new or moved. `visitor` (may be null) gets the progress (the
  * passes over their budget) and is polled every few hundred operations
  * (ShouldAbort: StopReason::Aborted, the mesh valid and as improved as it
- * got).
+ * got). `interfaces`: interior faces constrained as the boundary faces are
+ * (the region interfaces of the mesh optimiser, odtOptimizeMesh.h): no
+ * operation removes them; their vertices must be boundary vertices (index
+ * < numberOfBoundaryPoints), so that none moves.
  */
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
-  const ImproveParameters& parameters, Visitor* visitor = nullptr);
+  const ImproveParameters& parameters, Visitor* visitor = nullptr, const std::vector<Triangle>& interfaces = {});
 
 /// Whether every face shared by two tetrahedra is locally Delaunay (the
 /// opposite vertex of the one tetrahedron is not strictly inside the
 /// other's circumsphere, decided exactly): true for the constrained Delaunay
-/// triangulation TetGen returns.
-bool IsConstrainedDelaunay(const TetMesh& mesh);
+/// triangulation TetGen returns. The faces in `interfaces` (constrained
+/// interior faces) are not asked to be.
+bool IsConstrainedDelaunay(const TetMesh& mesh, const std::vector<Triangle>& interfaces = {});
 
 /// Tetrahedra with a dihedral angle below minDegrees or above maxDegrees.
 int CountOutsideDihedralRange(const TetMesh& mesh, double minDegrees, double maxDegrees);

@@ -40,6 +40,15 @@ void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
 void SetTetGenFacets(tetgenio& in, const std::vector<Triangle>& triangles, const std::vector<Vec3>& holes);
 
 /**
+ * TetGen run with `switches` on the PLC `plc` (any switches with p, e.g.
+ * "pq1.414Q" for a quality mesh, as peers and tests make input meshes for
+ * the mesh optimiser): `mesh` gets TetGen's points (the PLC's first, then
+ * TetGen's) and its tets, positively oriented. Empty on success, else
+ * TetGen's failure.
+ */
+std::string TetGenMesh(const char* switches, const SurfaceMesh& plc, TetMesh& mesh);
+
+/**
  * TetGen's constrained Delaunay tetrahedralisation (-pYQ) of `points` with
  * the PLC `triangles`, through CallTetGen, with the checks every caller
  * needs: a dropped, renumbered or unused point (index >=

@@ -198,6 +198,20 @@ bool Initialise(OptimizationState& state, Visitor* visitor)
   return true;
 }
 
+/// Initialisation from given free points: X is `start.freePoints`.
+bool InitialiseFrom(OptimizationState& state, const GivenStart& start)
+{
+  if (!(start.volume > 0.0))
+  {
+    state.Result.error = "the domain has no volume";
+    return false;
+  }
+  state.X = ODTEnergy::Pack(start.freePoints);
+  const double vertices = static_cast<double>(state.NumberOfBoundaryPoints() + start.freePoints.size());
+  state.Spacing = std::cbrt(start.volume / vertices);
+  return true;
+}
+
 /// The stage list of a run: the optimiser's vertex stages, then the mesh
 /// stages.
 std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
@@ -309,8 +323,9 @@ bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage
   return true;
 }
 
-void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
+/// One run of the driver: sampled free points (`start` null) or given ones.
+void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
 {
   const std::string why = parameters.check();
   if (!why.empty())
@@ -360,10 +375,11 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   TimedTriangulator triangulator(*userTriangulator);
   OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
   state.Energy.SetThreadPool(&pool);
-  if (Initialise(state, visitor) && RunStages(state, BuildStages(parameters)))
+  const bool initialised = start ? InitialiseFrom(state, *start) : Initialise(state, visitor);
+  if (initialised && RunStages(state, BuildStages(parameters)))
   {
     result.iterations = state.Iteration;
-    result.delaunay = IsConstrainedDelaunay(state.Mesh);
+    result.delaunay = IsConstrainedDelaunay(state.Mesh, boundary.triangles);
     result.mesh = std::move(state.Mesh);
     result.density = std::move(state.PointDensity);
     result.regions = LabelRegions(result.mesh.tets, boundary.triangles, nesting.RegionOfTriangles());
@@ -377,15 +393,14 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   result.triangulationSeconds = triangulator.Seconds;
 }
 
-} // namespace
-
-void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+/// Run, with every exception turned into result.error.
+void GuardedRun(const SurfaceMesh& boundary, const GivenStart* start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* triangulator)
 {
   result = MesherResult();
   try
   {
-    Run(boundary, density, parameters, result, visitor, triangulator);
+    Run(boundary, start, density, parameters, result, visitor, triangulator);
   }
   catch (const std::bad_alloc&)
   {
@@ -402,6 +417,20 @@ void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, cons
     result.mesh = TetMesh();
     result.density.clear();
   }
+}
+
+} // namespace
+
+void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
+  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+{
+  GuardedRun(boundary, nullptr, density, parameters, result, visitor, triangulator);
+}
+
+void GenerateMeshFrom(const SurfaceMesh& constraints, const GivenStart& start, const DensityField& density,
+  const MesherParameters& parameters, MesherResult& result, Visitor* visitor, Triangulator* triangulator)
+{
+  GuardedRun(constraints, &start, density, parameters, result, visitor, triangulator);
 }
 
 } // namespace odt
