@@ -5,15 +5,17 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageBSplineCoefficients.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticCleanPolyData.h"
+#include "vtkPoints.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -23,11 +25,12 @@ namespace vtkadaptors
 {
 
 ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
-  double maximum)
+  double maximum, double unit)
   : Coefficients(coefficients)
   , Frame(normalisation)
   , Floor(floor)
   , Maximum(maximum)
+  , Unit(unit)
 {
   this->Interpolator->SetSplineDegree(3);
   this->Interpolator->SetBorderModeToClamp();
@@ -72,14 +75,97 @@ bool RemeshProgress::ShouldAbort()
   return this->Algorithm->GetAbortExecute() != 0;
 }
 
+namespace
+{
+
+/// Every point id of every cell of `cells` is in [0, numberOfPoints), and the
+/// cell array itself is consistent; otherwise `error` names the first bad cell.
+/// Checked before any VTK filter sees the cells: vtkTriangleFilter and the
+/// cleaners index the points with them unchecked (a segfault).
+bool CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints, const char* kind, std::string& error)
+{
+  if (!cells || cells->GetNumberOfCells() == 0)
+  {
+    return true;
+  }
+  std::ostringstream m;
+  if (!cells->IsValid())
+  {
+    m << "The input's " << kind << " cell array is inconsistent (corrupt offsets or connectivity).";
+    error = m.str();
+    return false;
+  }
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  vtkIdType cell = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= numberOfPoints)
+      {
+        m << "The input's " << kind << " cell " << cell << " uses point id " << ids[k] << ", outside the "
+          << numberOfPoints << " points (0.." << numberOfPoints - 1 << "): the file is corrupt.";
+        error = m.str();
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// Doubles near the largest coordinate must resolve the surface's shortest
+/// edge to PrecisionFraction: far from the origin (a unit cube at 1e15, where
+/// doubles are 0.125 apart) the input has lost its precision, and interior
+/// points rounded to it would invert their tetrahedra.
+constexpr double PrecisionFraction = 1e-4;
+
+bool CheckPrecision(const InputSurface& surface, std::string& error)
+{
+  double largest = 0.0, shortest = VTK_DOUBLE_MAX;
+  for (const Vec3& p : surface.userPoints)
+  {
+    largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  }
+  for (const Triangle& t : surface.unit.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      shortest = std::min(shortest, (surface.userPoints[t[k]] - surface.userPoints[t[(k + 1) % 3]]).norm());
+    }
+  }
+  const double resolution = std::nextafter(largest, VTK_DOUBLE_MAX) - largest;
+  if (resolution > PrecisionFraction * shortest)
+  {
+    std::ostringstream m;
+    m << "The input's coordinates have lost their precision: at " << largest << " from the origin doubles are "
+      << resolution << " apart, more than " << PrecisionFraction << " of the shortest edge (" << shortest
+      << "); interior points could not be placed accurately. Translate the surface closer to the origin.";
+    error = m.str();
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
 {
-  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0 ||
+    input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
     error = "Empty input: a closed triangle surface (polygons) is required.";
     return false;
   }
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (numberOfPoints > VTK_INT_MAX / 4)
+  {
+    error = "The input has too many points (" + std::to_string(numberOfPoints) + ") for the mesher.";
+    return false;
+  }
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
     double p[3];
     input->GetPoint(i, p);
@@ -91,56 +177,115 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
       return false;
     }
   }
+  if (!CheckCellIds(input->GetPolys(), numberOfPoints, "polygon", error) ||
+    !CheckCellIds(input->GetStrips(), numberOfPoints, "triangle strip", error))
+  {
+    return false;
+  }
   vtkNew<vtkPolyData> surfaceOnly;
   surfaceOnly->SetPoints(input->GetPoints());
   surfaceOnly->SetPolys(input->GetPolys());
   surfaceOnly->SetStrips(input->GetStrips());
-  vtkNew<vtkTriangleFilter> triangulate;
+  vtkNew<vtkTriangleFilter> triangulate; // keeps the point list as it is
   triangulate->SetInputData(surfaceOnly);
   triangulate->PassVertsOff();
   triangulate->PassLinesOff();
-  // Exactly coincident points are merged; nearly coincident ones are left to
-  // the surface check, which reports what they cause.
-  vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputConnection(triangulate->GetOutputPort());
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(0.0);
-  clean->ConvertLinesToPointsOff();
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertStripsToPolysOff();
-  clean->Update();
-  vtkPolyData* cleaned = clean->GetOutput();
-  if (cleaned->GetNumberOfPolys() == 0)
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+
+  // Exactly coincident points are merged into the one with the smallest
+  // input id, points no triangle uses are left out, and the rest keep their
+  // input order (InputSurface::inputIds maps back); triangles that the merge
+  // makes degenerate are dropped. Nearly coincident points are left to the
+  // surface check, which reports what they cause.
+  std::vector<vtkIdType> used;
+  std::vector<std::array<vtkIdType, 3>> cells;
+  {
+    auto it = vtk::TakeSmartPointer(triangles->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n == 3)
+      {
+        cells.push_back({ ids[0], ids[1], ids[2] });
+        used.insert(used.end(), ids, ids + 3);
+      }
+    }
+  }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  vtkPoints* inputPoints = triangles->GetPoints();
+  const auto coordinates = [inputPoints](vtkIdType i) {
+    double p[3];
+    inputPoints->GetPoint(i, p);
+    return std::array<double, 3>{ p[0], p[1], p[2] };
+  };
+  std::vector<std::pair<std::array<double, 3>, vtkIdType>> byPosition;
+  byPosition.reserve(used.size());
+  for (vtkIdType i : used)
+  {
+    byPosition.emplace_back(coordinates(i), i);
+  }
+  std::sort(byPosition.begin(), byPosition.end());
+  std::vector<vtkIdType> representative(numberOfPoints, -1);
+  for (std::size_t k = 0; k < byPosition.size(); ++k)
+  {
+    const bool same = k > 0 && byPosition[k].first == byPosition[k - 1].first;
+    representative[byPosition[k].second] = same ? representative[byPosition[k - 1].second] : byPosition[k].second;
+  }
+  std::vector<int> newIndex(numberOfPoints, -1);
+  surface.inputIds.clear();
+  surface.userPoints.clear();
+  for (vtkIdType i : used) // in input order
+  {
+    if (representative[i] == i)
+    {
+      newIndex[i] = static_cast<int>(surface.inputIds.size());
+      surface.inputIds.push_back(i);
+      const std::array<double, 3> p = coordinates(i);
+      surface.userPoints.emplace_back(p[0], p[1], p[2]);
+    }
+  }
+  surface.unit.triangles.clear();
+  for (const auto& c : cells)
+  {
+    const Triangle t = { newIndex[representative[c[0]]], newIndex[representative[c[1]]],
+      newIndex[representative[c[2]]] };
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+    {
+      surface.unit.triangles.push_back(t);
+    }
+  }
+  if (surface.unit.triangles.empty())
   {
     error = "The input has no non-degenerate polygons.";
     return false;
   }
-  cleaned->GetBounds(surface.bounds);
-  surface.userPoints.resize(cleaned->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < cleaned->GetNumberOfPoints(); ++i)
+  for (int k = 0; k < 3; ++k)
   {
-    double p[3];
-    cleaned->GetPoint(i, p);
-    surface.userPoints[i] = Vec3(p[0], p[1], p[2]);
+    surface.bounds[2 * k] = VTK_DOUBLE_MAX;
+    surface.bounds[2 * k + 1] = -VTK_DOUBLE_MAX;
+  }
+  for (const Vec3& p : surface.userPoints)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      surface.bounds[2 * k] = std::min(surface.bounds[2 * k], p[k]);
+      surface.bounds[2 * k + 1] = std::max(surface.bounds[2 * k + 1], p[k]);
+    }
+  }
+  if (!CheckPrecision(surface, error))
+  {
+    return false;
   }
   surface.normalisation = Normalisation::FromPoints(surface.userPoints);
   surface.unit.points.clear();
-  surface.unit.triangles.clear();
   surface.unit.points.reserve(surface.userPoints.size());
   for (const Vec3& p : surface.userPoints)
   {
     surface.unit.points.push_back(surface.normalisation.ToUnit(p));
-  }
-  auto it = vtk::TakeSmartPointer(cleaned->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    if (n == 3)
-    {
-      surface.unit.triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    }
   }
   return true;
 }
@@ -206,17 +351,24 @@ std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray*
       << "% of the domain's bounding box; outside the grid the nearest grid value is used.";
   }
   warning = w.str();
+  // Divided by the maximum before anything else (see ImageDensity).
+  vtkNew<vtkDoubleArray> normalised;
+  normalised->SetName(rho->GetName());
+  normalised->SetNumberOfTuples(rho->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < rho->GetNumberOfTuples(); ++i)
+  {
+    normalised->SetValue(i, rho->GetTuple1(i) / maximum);
+  }
   vtkNew<vtkImageData> copy;
   copy->CopyStructure(grid);
-  copy->GetPointData()->SetScalars(rho);
+  copy->GetPointData()->SetScalars(normalised);
   vtkNew<vtkImageBSplineCoefficients> coefficients;
   coefficients->SetInputData(copy);
   coefficients->SetSplineDegree(3);
   coefficients->SetBorderModeToClamp();
   coefficients->SetOutputScalarTypeToDouble();
   coefficients->Update();
-  return std::make_unique<ImageDensity>(
-    coefficients->GetOutput(), normalisation, floorFraction * maximum, maximum);
+  return std::make_unique<ImageDensity>(coefficients->GetOutput(), normalisation, floorFraction, 1.0, maximum);
 }
 
 std::unique_ptr<ImageDensity> MakeGivenSurfaceDensity(vtkImageData* grid, const double domainBounds[6],

@@ -32,15 +32,22 @@ namespace vtkadaptors
 {
 
 /// ρ read from a vtkImageData by cubic B-spline interpolation, seen by the
-/// core in normalised coordinates.
+/// core in normalised coordinates and divided by the grid's maximum (so the
+/// core sees values in (0, 1]: a density given as 1e-200 or 1e200 would
+/// underflow or overflow the energy's squared gradient norms).
 class ImageDensity : public DensityField
 {
 public:
-  /// `coefficients`: the B-spline coefficients of the grid (vtkImageBSplineCoefficients).
-  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum);
+  /// `coefficients`: the B-spline coefficients of the normalised grid
+  /// (vtkImageBSplineCoefficients); `unit`: the grid's maximum, by which the
+  /// values were divided.
+  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum,
+    double unit = 1.0);
   double Evaluate(const Vec3& unitPoint) const override;
   /// Interpolating cubic B-splines overshoot the samples a little.
   double UpperBound() const override;
+  /// The factor from the values the core sees to the grid's: its maximum.
+  double GetUnit() const { return this->Unit; }
 
 private:
   vtkSmartPointer<vtkImageData> Coefficients; ///< kept alive for the interpolator
@@ -48,6 +55,7 @@ private:
   Normalisation Frame;
   double Floor;
   double Maximum;
+  double Unit;
   double Bounds[6];
 };
 
@@ -70,14 +78,18 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
+  /// The input point id of each surface point (exact duplicates are merged
+  /// into the smallest id, unused points left out; input order is kept).
+  std::vector<long long> inputIds;
   Normalisation normalisation;
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };
 
 /**
- * Triangulates the polygons and strips of `input`, merges exactly coincident
- * points and normalises the result. Returns false with `error` set (one
- * sentence) on empty input, non-finite coordinates or no polygons. The
+ * Checks the point ids of `input`'s polygons and strips, triangulates them,
+ * merges exactly coincident points, leaves out unused points and normalises
+ * the result. Returns false with `error` set (one sentence) on empty input,
+ * non-finite coordinates, a point id out of range, or no polygons. The
  * surface is not validated further: call CheckAndRepairSurface on `unit`.
  */
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
@@ -85,8 +97,8 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
 /**
  * Validates the density array `rho` of `grid` (one component, finite,
  * non-negative, positive somewhere, overlapping the domain `domainBounds`)
- * and makes its interpolant with values clamped below to floorFraction ×
- * max. Returns nullptr with `error` set when invalid;
+ * and makes the interpolant of its values divided by their maximum, clamped
+ * below to floorFraction. Returns nullptr with `error` set when invalid;
  * `warning` is set when the grid covers only part of the domain's bounding box.
  */
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],

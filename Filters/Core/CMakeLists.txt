@@ -1,8 +1,9 @@
 # The mesh-generation core: plain C++17 with Eigen, TetGen and LBFGS++; no
 # VTK types. Static and position independent, linked into the VTK module and
 # into the core tests. One folder per layer, each using only those above it:
-#   Common/   types, geometry, density interface, random numbers, the
-#             boundary guard (distance to / crossing of the boundary surface)
+#   Common/   types, geometry, exact predicates, density interface, random
+#             numbers, the boundary guard (distance to / crossing of the
+#             boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
 #   Surface/  the boundary surface: checks and repair, remeshing
 #   Sizing/   the automatic sizing field (local feature size, gradation)
@@ -11,8 +12,11 @@
 set(odt_core_folders Common Mesh Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
+  Common/odtMemory.cxx
+  Common/odtPredicates.cxx
   Common/odtTypes.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtTetGenCall.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx

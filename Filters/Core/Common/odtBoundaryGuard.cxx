@@ -4,7 +4,9 @@
 #include "odtGeometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace odt
 {
@@ -24,7 +26,8 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
     edge += (boundary.points[t[0]] - boundary.points[t[1]]).norm();
   }
   edge /= std::max<size_t>(1, boundary.triangles.size());
-  this->Margin = relativeMargin * edge;
+  this->MaximumMargin = relativeMargin * edge;
+  this->Margins.assign(boundary.triangles.size(), this->MaximumMargin);
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   // About one cell per mean edge, at most 128 per axis.
   this->CellSize = std::max(edge, extent / 128.0);
@@ -83,7 +86,8 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
   const Vec3 d = to - from;
   double first = 1.0;
   bool crossed = false;
-  this->ForEachTriangleNear(from.cwiseMin(to), from.cwiseMax(to), [&](const Triangle& T) {
+  this->ForEachTriangleNear(from.cwiseMin(to), from.cwiseMax(to), [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
     const Vec3& p0 = this->Boundary.points[T[0]];
     // Moller-Trumbore, with the triangle's edges closed so that a segment
     // through an edge is caught by both neighbours.
@@ -119,7 +123,8 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
 double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
 {
   double best2 = within * within;
-  this->ForEachTriangleNear(p - Vec3::Constant(within), p + Vec3::Constant(within), [&](const Triangle& T) {
+  this->ForEachTriangleNear(p - Vec3::Constant(within), p + Vec3::Constant(within), [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
     const Vec3 q =
       ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
     best2 = std::min(best2, (q - p).squaredNorm());
@@ -127,21 +132,77 @@ double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
   return std::sqrt(best2);
 }
 
+double BoundaryGuard::RelativeClearance(const Vec3& p) const
+{
+  double best = 1.0;
+  const Vec3 reach = Vec3::Constant(this->MaximumMargin);
+  this->ForEachTriangleNear(p - reach, p + reach, [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
+    const Vec3 q =
+      ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
+    best = std::min(best, (q - p).norm() / this->Margins[index]);
+  });
+  return best;
+}
+
 Vec3 BoundaryGuard::ProjectMove(const Vec3& from, const Vec3& to) const
 {
   const double t = this->FirstCrossing(from, to);
   const double start = t < 1.0 ? 0.5 * t : 1.0;
-  const double clearance = std::min(this->Margin, this->DistanceToBoundary(from, this->Margin));
+  const double clearance = this->RelativeClearance(from);
   double s = start;
   for (int attempt = 0; attempt < 8; ++attempt, s *= 0.5)
   {
     const Vec3 candidate = from + s * (to - from);
-    if (this->DistanceToBoundary(candidate, this->Margin) >= clearance)
+    if (this->RelativeClearance(candidate) >= clearance)
     {
       return candidate;
     }
   }
   return from;
+}
+
+void BoundaryGuard::LimitMarginsByThickness(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets)
+{
+  // Boundary triangles by their sorted vertex triple.
+  using Key = std::array<int, 3>;
+  std::vector<std::pair<Key, int>> keys(this->Boundary.triangles.size());
+  for (size_t t = 0; t < keys.size(); ++t)
+  {
+    Key k = this->Boundary.triangles[t];
+    std::sort(k.begin(), k.end());
+    keys[t] = { k, static_cast<int>(t) };
+  }
+  std::sort(keys.begin(), keys.end());
+  const int nb = static_cast<int>(this->Boundary.points.size());
+  for (const Tetrahedron& tet : tets)
+  {
+    for (int opposite = 0; opposite < 4; ++opposite)
+    {
+      Key k = { tet[(opposite + 1) % 4], tet[(opposite + 2) % 4], tet[(opposite + 3) % 4] };
+      if (k[0] >= nb || k[1] >= nb || k[2] >= nb)
+      {
+        continue; // a face with a Steiner point is not a boundary triangle
+      }
+      std::sort(k.begin(), k.end());
+      const auto found = std::lower_bound(
+        keys.begin(), keys.end(), std::make_pair(k, -1), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (found == keys.end() || found->first != k)
+      {
+        continue;
+      }
+      const Vec3 &a = points[k[0]], &b = points[k[1]], &c = points[k[2]];
+      const Vec3 n = (b - a).cross(c - a);
+      const double area2 = n.norm();
+      if (!(area2 > 0.0))
+      {
+        continue;
+      }
+      const double height = std::abs((points[tet[opposite]] - a).dot(n)) / area2;
+      double& margin = this->Margins[found->second];
+      margin = std::min(margin, std::max(ThicknessFraction * height, std::numeric_limits<double>::min()));
+    }
+  }
 }
 
 int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const

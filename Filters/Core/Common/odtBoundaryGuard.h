@@ -14,6 +14,16 @@
  * for small steps the projection is the identity and the Armijo line search
  * still terminates.
  *
+ * Moves that approach the boundary stop at a margin: each boundary triangle
+ * keeps free vertices relativeMargin × the mean boundary edge away, or
+ * ThicknessFraction × the local thickness of the domain behind it if that is
+ * less (LimitMarginsByThickness; the thickness is the height of the boundary
+ * CDT's tetrahedron on that triangle). A vertex already closer than the
+ * margin may not come closer still. Without the thickness cap, a domain
+ * thinner than two margins (a 1 × 1 × 0.02 slab of 12 triangles, a box
+ * stretched 1e6 times) had every vertex within the margin of both sides: no
+ * move was allowed in the thin direction and the optimiser crawled.
+ *
  * Crossings are found with a uniform grid of the boundary triangles (cells of
  * about the mean boundary edge length) and a segment-triangle test.
  */
@@ -38,12 +48,23 @@ public:
 
   /// Free vertices are kept 1% of a boundary edge away from the boundary.
   static constexpr double DefaultRelativeMargin = 1e-2;
+  /// ... but at most 10% of the local thickness of the domain.
+  static constexpr double ThicknessFraction = 0.1;
+
+  /**
+   * Caps the margin of each boundary triangle at ThicknessFraction × the
+   * height over it of the tetrahedron of `tets` that has it as a face
+   * (`tets`: a tetrahedralisation of the domain on `points`, whose first
+   * points are the boundary's, e.g. the constrained Delaunay
+   * tetrahedralisation of the boundary).
+   */
+  void LimitMarginsByThickness(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets);
 
   /// Distance from p to the boundary, or `within` if it is larger.
   double DistanceToBoundary(const Vec3& p, double within) const;
 
-  /// The clearance kept from the boundary (absolute).
-  double GetMargin() const { return this->Margin; }
+  /// The largest clearance kept from the boundary (absolute).
+  double GetMargin() const { return this->MaximumMargin; }
 
   /// Parameter t in [0, 1] of the first crossing of the segment from → to
   /// with a boundary triangle; 1 when the segment crosses nothing (or ends
@@ -56,7 +77,8 @@ public:
 
 private:
   SurfaceMesh Boundary;
-  double Margin;
+  std::vector<double> Margins; ///< per boundary triangle, absolute
+  double MaximumMargin;
   Vec3 Origin;
   double CellSize;
   int Dims[3];
@@ -65,8 +87,8 @@ private:
 
   int CellIndex(int i, int j, int k) const { return (k * this->Dims[1] + j) * this->Dims[0] + i; }
   void CellOf(const Vec3& p, int c[3]) const;
-  /// Calls f(triangle) for every triangle registered in a grid cell that
-  /// overlaps the box [lo, hi] (a triangle may be seen more than once).
+  /// Calls f(triangle index) for every triangle registered in a grid cell
+  /// that overlaps the box [lo, hi] (a triangle may be seen more than once).
   template <typename F>
   void ForEachTriangleNear(const Vec3& lo, const Vec3& hi, F&& f) const
   {
@@ -80,11 +102,13 @@ private:
           const int c = this->CellIndex(i, j, k);
           for (int e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
           {
-            f(this->Boundary.triangles[this->CellTriangles[e]]);
+            f(this->CellTriangles[e]);
           }
         }
   }
   Vec3 ProjectMove(const Vec3& from, const Vec3& to) const;
+  /// min(1, min over the triangles T of distance(p, T) / margin(T)).
+  double RelativeClearance(const Vec3& p) const;
 };
 
 } // namespace odt

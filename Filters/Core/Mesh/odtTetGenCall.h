@@ -3,17 +3,55 @@
  * @file odtTetGenCall.h
  * @brief Private to the core: the one way the core calls TetGen.
  *
- * TetGen reports errors by terminatetetgen() (replaced in
- * odtTetGenTerminate.cxx so that it throws instead of double-freeing) and, in
- * Debian's build, by failed assert()s, which abort() the process. CallTetGen
- * turns both into an error message, so no TetGen failure ever takes the host
- * application down.
+ * TetGen 1.5 can take its host down in four ways, all seen on valid or
+ * nearly valid input: its terminatetetgen() double-frees (replaced in
+ * odtTetGenTerminate.cxx so that it throws instead), Debian's build keeps
+ * its assert()s (abort()), it dereferences freed or null memory on some
+ * configurations (SIGSEGV in removevertexbyflips/lawsonflip3d on a
+ * Schönhardt prism), and it can loop for minutes (suppresssteinerpoints with
+ * 10,000 points in that prism). No signal handler can make the last two
+ * safe in-process: after a SIGSEGV the heap may be corrupt, and a hang can
+ * only be interrupted by a signal that may land inside malloc (whose lock is
+ * then never released).
+ *
+ * So CallTetGen runs tetrahedralize() in a forked child process and reads
+ * the result back through a pipe:
+ *  - a crash, an abort, or an exception only ends the child: the call fails
+ *    with a message naming the signal;
+ *  - the parent waits with a time limit and polls `keepGoing`: on expiry or
+ *    on an abort request the child is killed (SIGKILL), so the call is
+ *    time-bounded and interruptible;
+ *  - whatever TetGen leaks or corrupts dies with the child: the host's
+ *    memory is untouched (the leak of an aborted call is bounded by zero);
+ *  - the child asks the kernel's OOM killer to pick it first
+ *    (oom_score_adj 1000), so a TetGen that eats the machine's memory is
+ *    killed before the host.
+ * Why not signal guards: see above. Why not a persistent worker: a worker
+ * forked once keeps a copy-on-write snapshot of the host's memory for its
+ * whole life, up to doubling a large host's footprint; a child per call
+ * lives only while the host waits for it. The cost is one fork per call:
+ * its page-table copy is proportional to the host's resident memory
+ * (measured in Testing/Benchmarks/odt_tetgen_isolation_benchmark.cxx and in
+ * the README), small against a TetGen run of the same size.
+ *
+ * The child runs only TetGen: no locks of other threads are needed (glibc
+ * and the sanitizers' allocators are fork-safe), it ends with _exit()
+ * (no atexit handler or destructor of the host runs twice), and TetGen is
+ * called quiet (Q), so it writes nothing but an assertion's message.
+ *
+ * When fork() fails (process limit, strict overcommit) or the environment
+ * variable ODT_TETGEN_IN_PROCESS is set to 1 (debugging TetGen in gdb), the
+ * call runs in-process: TetGen's throws and aborts are still caught (a
+ * SIGABRT handler installed for the call), its crashes and hangs are not,
+ * and the memory of each caught abort is leaked; after
+ * MaximumInProcessAborts such aborts further in-process calls are refused.
  */
 #ifndef odtTetGenCall_h
 #define odtTetGenCall_h
 
 #include "odtTypes.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,14 +59,63 @@ class tetgenio;
 
 namespace odt
 {
+
+/// How one guarded TetGen call ended.
+enum class TetGenOutcome
+{
+  Ok,
+  Failed,   ///< TetGen reported an error (thrown from terminatetetgen)
+  Crashed,  ///< the child died of a signal (SIGSEGV, SIGABRT from an assert, ...)
+  TimedOut, ///< killed at the time limit
+  Stopped   ///< killed because keepGoing returned false
+};
+
+/// Limits of one guarded TetGen call.
+struct TetGenCallLimits
+{
+  /// Wall-clock limit in seconds; 0 (default) = DefaultTetGenTimeLimit of
+  /// the input's size. Must be >= 0.
+  double seconds = 0.0;
+  /// Polled about ten times a second while TetGen runs (not in-process);
+  /// false stops the call (TetGenOutcome::Stopped).
+  std::function<bool()> keepGoing;
+};
+
+/**
+ * The automatic time limit for a TetGen run on `items` points plus facets:
+ * BaseTetGenSeconds + TetGenSecondsPerItem × items. One constrained Delaunay
+ * tetrahedralisation of 156,000 points takes 1.5 s here and a plain Delaunay
+ * of 450,000 points 6.6 s (README), i.e. about 1e-5 s per point; the limit
+ * is ten times that, plus a floor for small inputs on a loaded machine.
+ */
+double DefaultTetGenTimeLimit(long long items);
+constexpr double BaseTetGenSeconds = 10.0;
+constexpr double TetGenSecondsPerItem = 1e-4;
+
+/// In-process calls whose abort was caught (and whose memory was leaked)
+/// before further in-process calls are refused: about 3.4 MB each (measured
+/// on the calls that abort), so at most about 70 MB.
+constexpr int MaximumInProcessAborts = 20;
+
 namespace detail
 {
 
-/// tetrahedralize(switches, &in, &out); empty on success, otherwise why not.
-std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out);
+/**
+ * tetrahedralize(switches, &in, &out), isolated as described above. Returns
+ * an empty string on success, otherwise why not; `outcome` (if not null)
+ * says how it ended. On success `out` holds TetGen's point, tetrahedron,
+ * neighbour and face lists (those the switches asked for).
+ */
+std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits = {},
+  TetGenOutcome* outcome = nullptr);
 
 /// Sets the (0-based) point list of `in` to `points`.
 void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
+
+/// Whether CallTetGen forks (the default) or runs in-process; for tests and
+/// the isolation benchmark. Initially false unless ODT_TETGEN_IN_PROCESS=1.
+bool GetTetGenInProcess();
+void SetTetGenInProcess(bool inProcess);
 
 } // namespace detail
 } // namespace odt

@@ -5,95 +5,11 @@
 #define TETLIBRARY
 #include <tetgen.h>
 
-#include <exception>
+#include <algorithm>
+#include <chrono>
 
 namespace odt
 {
-namespace detail
-{
-bool TetGenTerminateReplaced(); // odtTetGenTerminate.cxx
-/// Runs function(data); false if it called abort() (a failed TetGen assertion).
-bool RunCatchingAbort(void (*function)(void*), void* data); // odtTetGenTerminate.cxx
-}
-
-std::string TetGenErrorMessage(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "TetGen ran out of memory";
-    case 2:
-      return "TetGen internal error";
-    case 3:
-      return "TetGen detected a self-intersection of the boundary surface";
-    case 4:
-      return "TetGen detected a very small input feature (nearly degenerate boundary)";
-    case 5:
-      return "TetGen detected two very close boundary facets";
-    case 10:
-      return "TetGen detected an input error in the boundary surface";
-    default:
-      return "TetGen failed with code " + std::to_string(code);
-  }
-}
-
-namespace detail
-{
-std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out)
-{
-  // Links the terminatetetgen() replacement, without which any TetGen error
-  // is a crash (see odtTetGenTerminate.cxx).
-  static const bool replaced = TetGenTerminateReplaced();
-  (void)replaced;
-  struct Call
-  {
-    std::string switches;
-    tetgenio* in;
-    tetgenio* out;
-    std::string message;
-  } call{ switches, &in, &out, {} };
-  auto run = [](void* data) {
-    Call& c = *static_cast<Call*>(data);
-    try
-    {
-      tetrahedralize(&c.switches[0], c.in, c.out);
-    }
-    catch (int code)
-    {
-      c.message = TetGenErrorMessage(code);
-    }
-    catch (const std::exception& e)
-    {
-      c.message = std::string("TetGen failed: ") + e.what();
-    }
-    catch (...)
-    {
-      c.message = "TetGen failed with an unknown exception";
-    }
-  };
-  if (!RunCatchingAbort(run, &call))
-  {
-    return "TetGen aborted on an internal assertion (a nearly degenerate configuration; TetGen's message is on "
-           "the standard error)";
-  }
-  return call.message;
-}
-
-void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points)
-{
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(points.size());
-  in.pointlist = new REAL[3 * points.size()];
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      in.pointlist[3 * i + k] = points[i][k];
-    }
-  }
-}
-} // namespace detail
-
 TetGenTriangulator::TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints)
   : Triangles(boundaryTriangles)
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
@@ -109,17 +25,16 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     result.message = "fewer points than boundary points";
     return result;
   }
-  if (!this->Safety)
+  if (!this->Safety && n > this->NumberOfBoundaryPoints)
   {
     SurfaceMesh boundary;
     boundary.points.assign(points.begin(), points.begin() + this->NumberOfBoundaryPoints);
     boundary.triangles = this->Triangles;
-    this->Safety = std::make_unique<BoundaryGuard>(boundary, SafetyMargin);
+    this->Safety = std::make_unique<BoundaryGuard>(boundary);
   }
   for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
   {
-    const double margin = this->Safety->GetMargin();
-    if (this->Safety->DistanceToBoundary(points[i], margin) < margin)
+    if (this->Safety->DistanceToBoundary(points[i], MinimumClearance) < MinimumClearance)
     {
       result.status = TriangulationStatus::PointRejected;
       result.message = "a free point is on or too close to the boundary";
@@ -146,13 +61,26 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  const std::string failure = detail::CallTetGen("pYQ", in, out);
+  TetGenCallLimits limits;
+  if (this->SecondsPerPoint > 0.0)
+  {
+    limits.seconds = std::max(MinimumTimeLimit, TimeLimitFactor * this->SecondsPerPoint * n);
+  }
+  if (n == this->NumberOfBoundaryPoints)
+  {
+    limits.keepGoing = this->KeepGoing;
+  }
+  TetGenOutcome outcome = TetGenOutcome::Failed;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string failure = detail::CallTetGen("pYQ", in, out, limits, &outcome);
   if (!failure.empty())
   {
-    result.status = TriangulationStatus::Failed;
+    result.status = outcome == TetGenOutcome::Stopped ? TriangulationStatus::Stopped : TriangulationStatus::Failed;
     result.message = failure;
     return result;
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->SecondsPerPoint = std::max(this->SecondsPerPoint, seconds / std::max(1, n));
 
   // TetGen drops points outside the domain and duplicates, renumbering the
   // rest. Our variables map to input indices, so a dropped point (fewer

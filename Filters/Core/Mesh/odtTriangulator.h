@@ -15,6 +15,7 @@
 #include "odtBoundaryGuard.h"
 #include "odtTypes.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,8 +30,11 @@ enum class TriangulationStatus
   /// Some free point lies outside the domain or on top of another point:
   /// TetGen dropped it. The configuration is not a valid mesh of the points.
   PointRejected,
-  /// TetGen itself failed (self-intersecting or degenerate boundary, ...).
-  Failed
+  /// TetGen itself failed (self-intersecting or degenerate boundary, a
+  /// crash or an endless loop on this configuration, ...).
+  Failed,
+  /// The call was stopped on request (abort) before it finished.
+  Stopped
 };
 
 struct TriangulationResult
@@ -62,17 +66,25 @@ public:
 /**
  * From-scratch constrained Delaunay tetrahedralisation by TetGen 1.5
  * (switches -pYQ: PLC, boundary preserved without Steiner points on it,
- * quiet). TetGen's fatal errors (thrown as int from terminatetetgen) are
- * caught and turned into TriangulationStatus::Failed with TetGen's reason;
- * odtTetGenTerminate.cxx replaces TetGen 1.5's terminatetetgen(), whose
- * double free would otherwise crash the process before the catch.
+ * quiet). Every call goes through detail::CallTetGen (odtTetGenCall.h): it
+ * runs in a child process with a time limit, so TetGen's errors, failed
+ * assertions, crashes and endless loops all become TriangulationStatus::Failed
+ * with a reason, never the end of the host.
  *
- * A free point within 1e-3 mean boundary edge lengths of a boundary triangle
- * is refused (PointRejected) before TetGen sees it: recovering a boundary
- * face that a point (nearly) lies on fails in recoverfacebyflips, and that
- * failure path of Debian's TetGen 1.5 double-frees its memory pools (a crash
- * that no catch can stop). The optimiser keeps points 10 times farther away
- * (odtBoundaryGuard.h), so this only guards against misuse.
+ * A free point closer than MinimumClearance to a boundary triangle is
+ * refused (PointRejected) before TetGen sees it: TetGen's coplanarity
+ * tolerance (-T, 1e-8 of the bounding box) would take it for a point on the
+ * face, whose recovery then fails. That is the only geometric refusal: a
+ * configuration TetGen cannot handle otherwise fails in TetGen, harmlessly.
+ * The sampler keeps ten times that distance (odtSampler.h) and the
+ * optimiser never moves a point closer to the boundary than it started
+ * (odtBoundaryGuard.h), so sampled and optimised points are never refused
+ * for their clearance.
+ *
+ * Time limit: the first call gets DefaultTetGenTimeLimit of its size; later
+ * calls TimeLimitFactor × the slowest successful call per point so far times
+ * their size, at least MinimumTimeLimit seconds (a configuration on which
+ * TetGen loops is given up after a bounded time instead of minutes).
  */
 class TetGenTriangulator : public Triangulator
 {
@@ -80,14 +92,31 @@ public:
   explicit TetGenTriangulator(const std::vector<Triangle>& boundaryTriangles, int numberOfBoundaryPoints);
   TriangulationResult Triangulate(const std::vector<Vec3>& points) override;
 
-  /// The clearance below which free points are refused, relative to the
-  /// mean boundary edge length.
-  static constexpr double SafetyMargin = 1e-3;
+  /// Free points closer than this to the boundary are refused (unit-box
+  /// units, i.e. relative to the largest extent of the domain): TetGen's
+  /// default -T tolerance.
+  static constexpr double MinimumClearance = 1e-8;
+  /// Later calls may take this many times the slowest call so far (per point).
+  static constexpr double TimeLimitFactor = 25.0;
+  /// ... and at least this many seconds.
+  static constexpr double MinimumTimeLimit = 5.0;
+
+  /**
+   * Polled (about ten times a second) while TetGen tetrahedralises the
+   * boundary alone (a call with no free points, the one long call before an
+   * optimisation); false stops it with TriangulationStatus::Stopped. The
+   * optimisation's calls are not interrupted: an interrupted evaluation
+   * would leave the optimiser without a mesh; abort is polled between its
+   * iterations instead.
+   */
+  void SetKeepGoing(std::function<bool()> keepGoing) { this->KeepGoing = std::move(keepGoing); }
 
 private:
   std::vector<Triangle> Triangles;
   int NumberOfBoundaryPoints;
   std::unique_ptr<BoundaryGuard> Safety; ///< built from the first call's boundary points
+  std::function<bool()> KeepGoing;
+  double SecondsPerPoint = 0.0; ///< slowest successful call so far, per point
 };
 
 /// Text for TetGen's terminatetetgen() codes.

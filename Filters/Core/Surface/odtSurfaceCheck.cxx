@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSurfaceCheck.h"
 
-#include <Eigen/Geometry>
-#include <tetgen.h> // Shewchuk's exact predicates, compiled into TetGen
+#include "odtPredicates.h"
 
-#include <mutex>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -13,10 +12,6 @@
 #include <numeric>
 #include <utility>
 
-// Exported by libtet (predicates.cxx) but not declared in tetgen.h: the
-// adaptive-precision stage of orient3d, exact, without the static filter
-// that depends on the bounding box last given to exactinit().
-REAL orient3dadapt(REAL* pa, REAL* pb, REAL* pc, REAL* pd, REAL permanent);
 
 namespace odt
 {
@@ -26,52 +21,15 @@ namespace
 using Vec2 = Eigen::Vector2d;
 using Box3 = Eigen::AlignedBox3d;
 
-// Shewchuk's machine epsilon and static error-bound coefficients: a
+// Shewchuk's machine epsilon and static error-bound coefficient: a 2D
 // determinant whose magnitude is below coefficient * permanent may have the
-// wrong sign. In 3D such a sign is then computed exactly (orient3dadapt);
-// in 2D it is reported as 0 (uncertain, treated as touching).
+// wrong sign and is reported as 0 (uncertain, treated as touching); 3D signs
+// are exact (odtPredicates.h).
 constexpr double kEpsilon = 0x1p-53;
 constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
 
 constexpr double kDegenerateAreaFactor = 1e-14;
 constexpr double kPi = 3.14159265358979323846;
-
-/// Sign of det[a - d, b - d, c - d]: positive when d is below the plane of
-/// a, b, c seen counter-clockwise from above; 0 when not certain.
-int Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
-{
-  const Vec3 ad = a - d;
-  const Vec3 bd = b - d;
-  const Vec3 cd = c - d;
-  const double bdxcdy = bd.x() * cd.y();
-  const double cdxbdy = cd.x() * bd.y();
-  const double cdxady = cd.x() * ad.y();
-  const double adxcdy = ad.x() * cd.y();
-  const double adxbdy = ad.x() * bd.y();
-  const double bdxady = bd.x() * ad.y();
-  const double det =
-    ad.z() * (bdxcdy - cdxbdy) + bd.z() * (cdxady - adxcdy) + cd.z() * (adxbdy - bdxady);
-  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * std::abs(ad.z()) +
-    (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bd.z()) +
-    (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cd.z());
-  const double bound = kOrient3dBound * permanent;
-  if (det > bound)
-  {
-    return 1;
-  }
-  if (det < -bound)
-  {
-    return -1;
-  }
-  // Nearly coplanar (every flat face of a rotated CAD part): decide exactly.
-  static std::once_flag initialised;
-  std::call_once(initialised, [] { exactinit(0, 0, 0, 1.0, 1.0, 1.0); });
-  double pa[3] = { a.x(), a.y(), a.z() }, pb[3] = { b.x(), b.y(), b.z() }, pc[3] = { c.x(), c.y(), c.z() },
-         pd[3] = { d.x(), d.y(), d.z() };
-  const double exact = orient3dadapt(pa, pb, pc, pd, permanent);
-  return exact > 0.0 ? 1 : (exact < 0.0 ? -1 : 0);
-}
 
 /// Sign of det[a - c, b - c]: positive when a, b, c turn counter-clockwise; 0 when not certain.
 int Orient2d(const Vec2& a, const Vec2& b, const Vec2& c)

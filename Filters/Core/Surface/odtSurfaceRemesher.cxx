@@ -1451,7 +1451,7 @@ int MatchingSurfacePoints(const SurfaceMesh& boundary, const DensityField& densi
   }
   UniformDensity uniform;
   Random random(20141);
-  const std::vector<Vec3> samples = SampleInteriorPoints(points, cdt.tets, uniform, 20000, random);
+  const std::vector<Vec3> samples = SampleInteriorPoints(points, cdt.tets, uniform, 20000, random).points;
   double mean = 0.0;
   for (const Vec3& p : samples)
   {

@@ -152,6 +152,11 @@ double DomainVolume(const std::vector<Vec3>& points, const std::vector<Tetrahedr
   return v;
 }
 
+/// Samplings tried before an untriangulable start is an error, and the
+/// sampler's relative clearance of each (the first is the sampler's default).
+constexpr int MaximumSamplings = 4;
+constexpr double ResamplingClearance[MaximumSamplings] = { 1e-3, 1e-2, 5e-2, 0.15 };
+
 /// The state the optimisation stages share and the stages themselves.
 class Driver
 {
@@ -179,40 +184,76 @@ public:
   }
   bool Aborted() { return this->Visitor && this->Visitor->ShouldAbort(); }
 
-  /// Stages 1 and 2; false (with Result.error set) on failure.
-  bool Initialise()
+  /// Stage 1: the boundary's CDT (kept for every sampling); false (with
+  /// Result.error set, or stopReason Aborted) on failure.
+  bool TetrahedraliseBoundary()
   {
-    const int nb = static_cast<int>(this->Boundary.points.size());
     this->Progress(0.0, "boundary CDT");
-    TriangulationResult cdt = this->Tri.Triangulate(this->Boundary.points);
+    const TriangulationResult cdt = this->Tri.Triangulate(this->Boundary.points);
+    if (cdt.status == TriangulationStatus::Stopped)
+    {
+      this->Result.stopReason = StopReason::Aborted;
+      return false;
+    }
     if (cdt.status != TriangulationStatus::Ok)
     {
       this->Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
       return false;
     }
-    std::vector<Vec3> all = this->Boundary.points;
-    all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-    this->Result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
-    const double volume = DomainVolume(all, cdt.tets);
-    if (!(volume > 0.0))
+    this->DomainPoints = this->Boundary.points;
+    this->DomainPoints.insert(this->DomainPoints.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+    this->DomainTets = cdt.tets;
+    this->CdtSteinerPoints = cdt.steinerPoints;
+    this->EnclosedVolume = DomainVolume(this->DomainPoints, this->DomainTets);
+    this->Guard.LimitMarginsByThickness(this->DomainPoints, this->DomainTets);
+    if (!(this->EnclosedVolume > 0.0))
     {
       this->Result.error = "the boundary encloses no volume";
       return false;
     }
+    return true;
+  }
+
+  /// Stage 2, sampling number `attempt` (0 first): the free points X; false
+  /// (with Result.error set, or stopReason Aborted) on failure. A new
+  /// sampling keeps farther from the boundary and leaves TetGen's Steiner
+  /// points out (see Run).
+  bool Sample(int attempt)
+  {
+    const int nb = static_cast<int>(this->Boundary.points.size());
     this->Progress(0.02, "sampling");
-    std::vector<Vec3> freePoints(cdt.steinerPoints);
-    const std::vector<Vec3> samples = SampleInteriorPoints(all, cdt.tets, this->Density,
-      this->Parameters.numberOfInteriorPoints, this->Rng, [&]() { return !this->Aborted(); },
-      [&](const Vec3& q) { return this->Guard.DistanceToBoundary(q, this->Guard.GetMargin()) >= this->Guard.GetMargin(); });
-    freePoints.insert(freePoints.end(), samples.begin(), samples.end());
-    if (this->Aborted())
+    SamplerParameters sampler;
+    sampler.relativeClearance = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
+    // TetGen's own Steiner points closer to the boundary than a sample may be
+    // would be refused as free points: left out (TetGen adds what it needs
+    // again, and the optimiser absorbs it).
+    std::vector<Vec3> freePoints;
+    for (const Vec3& s : attempt == 0 ? this->CdtSteinerPoints : std::vector<Vec3>())
+    {
+      if (this->Guard.DistanceToBoundary(s, sampler.minimumClearance) >= sampler.minimumClearance)
+      {
+        freePoints.push_back(s);
+      }
+    }
+    this->Result.steinerPoints = static_cast<int>(freePoints.size());
+    const SampleResult samples = SampleInteriorPoints(this->DomainPoints, this->DomainTets, this->Density,
+      this->Parameters.numberOfInteriorPoints, this->Rng, sampler, [&](double fraction) {
+        this->Progress(0.02 + 0.03 * fraction, "sampling");
+        return !this->Aborted();
+      });
+    if (samples.aborted)
     {
       this->Result.stopReason = StopReason::Aborted;
-      this->Result.error = "aborted while sampling the interior points";
       return false;
     }
+    if (!samples.error.empty())
+    {
+      this->Result.error = samples.error;
+      return false;
+    }
+    freePoints.insert(freePoints.end(), samples.points.begin(), samples.points.end());
     this->X = ODTEnergy::Pack(freePoints);
-    this->Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
+    this->Spacing = std::cbrt(this->EnclosedVolume / static_cast<double>(nb + freePoints.size()));
     return true;
   }
 
@@ -266,6 +307,7 @@ public:
       this->Guard.Project(from, to);
     };
     LBFGSOutcome total;
+    Eigen::VectorXd beforeAbsorbing;
     for (int restart = 0;; ++restart)
     {
       lbfgs.maxIterations = iterations - total.iterations;
@@ -281,6 +323,17 @@ public:
       };
       const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
       LBFGSOutcome outcome = MinimizeLBFGS(objective, this->X, lbfgs, observer, keepInside);
+      if (outcome.reason == StopReason::Failed && restart > 0)
+      {
+        // The Steiner points absorbed for this restart made the
+        // configuration one TetGen cannot triangulate: back to the state
+        // before (where they are fixed points of the triangulation).
+        this->X = beforeAbsorbing;
+        Eigen::VectorXd gradient;
+        this->Energy(this->X, gradient);
+        this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
+        break;
+      }
       this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
       if (this->ReferenceGradient == 0.0)
       {
@@ -293,8 +346,12 @@ public:
       total.reason = outcome.reason;
       total.energy = outcome.energy;
       total.gradientNorm = outcome.gradientNorm;
-      if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted || restart >= 10 ||
-        !this->AbsorbSteinerPoints())
+      if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted || restart >= 10)
+      {
+        break;
+      }
+      beforeAbsorbing = this->X;
+      if (!this->AbsorbSteinerPoints())
       {
         break;
       }
@@ -510,12 +567,9 @@ public:
     return outcome;
   }
 
-  void Run()
+  /// Stage 3, from X.
+  LBFGSOutcome Optimise()
   {
-    if (!this->Initialise())
-    {
-      return;
-    }
     const MesherParameters& P = this->Parameters;
     LBFGSOutcome outcome;
     switch (P.optimizer)
@@ -537,11 +591,39 @@ public:
         outcome = this->RunGlobal();
         break;
     }
-    if (outcome.reason == StopReason::Failed)
+    return outcome;
+  }
+
+  void Run()
+  {
+    if (!this->TetrahedraliseBoundary())
     {
-      this->Result.error =
-        "the initial configuration could not be triangulated: " + this->Energy.GetLastTriangulation().message;
       return;
+    }
+    const MesherParameters& P = this->Parameters;
+    LBFGSOutcome outcome;
+    // A sampled configuration TetGen cannot triangulate (its first
+    // evaluation fails: the optimisers fail only there) is sampled again,
+    // farther from the boundary.
+    for (int attempt = 0;; ++attempt)
+    {
+      if (!this->Sample(attempt))
+      {
+        return;
+      }
+      outcome = this->Optimise();
+      if (outcome.reason != StopReason::Failed)
+      {
+        break;
+      }
+      if (attempt + 1 >= MaximumSamplings)
+      {
+        this->Result.error = "no sampling of the interior points could be tetrahedralised with the boundary (" +
+          std::to_string(MaximumSamplings) + " tried, each farther from the boundary); the last failure: " +
+          this->Energy.GetLastTriangulation().message;
+        return;
+      }
+      this->Result.resamplings = attempt + 1;
     }
     this->Result.stopReason = outcome.reason;
     this->Result.energy = outcome.energy;
@@ -584,8 +666,12 @@ private:
   MesherResult& Result;
   MesherVisitor* Visitor;
   Triangulator& Tri;
-  const BoundaryGuard Guard;
+  BoundaryGuard Guard;
   ODTEnergy Energy;
+  /// The boundary's CDT: its points (boundary, then TetGen's Steiner points), tets, volume.
+  std::vector<Vec3> DomainPoints, CdtSteinerPoints;
+  std::vector<Tetrahedron> DomainTets;
+  double EnclosedVolume = 0.0;
   Random Rng{ Parameters.randomSeed };
   Clock::time_point Start = Clock::now();
   Eigen::VectorXd X;
@@ -615,7 +701,9 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator = std::make_unique<TetGenTriangulator>(boundary.triangles, nb);
+    auto tetgen = std::make_unique<TetGenTriangulator>(boundary.triangles, nb);
+    tetgen->SetKeepGoing([visitor]() { return !(visitor && visitor->ShouldAbort()); });
+    ownTriangulator = std::move(tetgen);
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);

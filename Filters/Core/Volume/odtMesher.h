@@ -138,6 +138,8 @@ public:
 struct MesherResult
 {
   /// Empty on success; otherwise why no mesh was produced (mesh is empty).
+  /// An abort before the optimisation started (while sampling) is not an
+  /// error: stopReason is Aborted and the mesh is empty.
   std::string error;
   TetMesh mesh;
   std::vector<double> density; ///< ρ at every mesh point
@@ -146,6 +148,9 @@ struct MesherResult
   int evaluations = 0; ///< energy evaluations, i.e. triangulations
   int memoryResets = 0;
   int steinerPoints = 0;
+  /// Samplings of the interior points thrown away because TetGen could not
+  /// triangulate them with the boundary (each new one keeps farther from it).
+  int resamplings = 0;
   StopReason stopReason = StopReason::Converged;
   double initialGradientNorm = 0.0;
   double finalGradientNorm = 0.0;

@@ -1,0 +1,545 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// CallTetGen: tetrahedralize() in a forked child, the result through a pipe
+// (why: odtTetGenCall.h).
+#include "odtTetGenCall.h"
+#include "odtTriangulator.h" // TetGenErrorMessage
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <new>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace odt
+{
+namespace detail
+{
+bool TetGenTerminateReplaced(); // odtTetGenTerminate.cxx
+/// Runs function(data); false if it called abort() (a failed TetGen assertion).
+bool RunCatchingAbort(void (*function)(void*), void* data); // odtTetGenTerminate.cxx
+}
+
+double DefaultTetGenTimeLimit(long long items)
+{
+  return BaseTetGenSeconds + TetGenSecondsPerItem * static_cast<double>(items < 0 ? 0 : items);
+}
+
+namespace detail
+{
+namespace
+{
+
+std::atomic<int> InProcessAborts{ 0 };
+
+bool InProcessFromEnvironment()
+{
+  const char* value = std::getenv("ODT_TETGEN_IN_PROCESS");
+  return value && std::strcmp(value, "1") == 0;
+}
+
+std::atomic<bool>& InProcessFlag()
+{
+  static std::atomic<bool> flag{ InProcessFromEnvironment() };
+  return flag;
+}
+
+/// tetrahedralize() with TetGen's throws turned into a message.
+std::string Tetrahedralize(const char* switches, tetgenio& in, tetgenio& out)
+{
+  std::string copy = switches; // tetrahedralize takes a char*
+  try
+  {
+    tetrahedralize(&copy[0], &in, &out);
+  }
+  catch (int code)
+  {
+    return TetGenErrorMessage(code);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return TetGenErrorMessage(1);
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("TetGen failed: ") + e.what();
+  }
+  catch (...)
+  {
+    return "TetGen failed with an unknown exception";
+  }
+  return {};
+}
+
+std::string CallInProcess(const char* switches, tetgenio& in, tetgenio& out, TetGenOutcome& outcome)
+{
+  if (InProcessAborts.load() >= MaximumInProcessAborts)
+  {
+    outcome = TetGenOutcome::Failed;
+    return "TetGen aborted " + std::to_string(MaximumInProcessAborts) +
+      " times in this process (each abort leaks its memory); no further in-process TetGen calls are made";
+  }
+  struct Call
+  {
+    const char* switches;
+    tetgenio* in;
+    tetgenio* out;
+    std::string message;
+  } call{ switches, &in, &out, {} };
+  auto run = [](void* data) {
+    Call& c = *static_cast<Call*>(data);
+    c.message = Tetrahedralize(c.switches, *c.in, *c.out);
+  };
+  if (!RunCatchingAbort(run, &call))
+  {
+    ++InProcessAborts;
+    outcome = TetGenOutcome::Crashed;
+    return "TetGen aborted on an internal assertion (a nearly degenerate configuration; TetGen's message is on "
+           "the standard error)";
+  }
+  outcome = call.message.empty() ? TetGenOutcome::Ok : TetGenOutcome::Failed;
+  return call.message;
+}
+
+// ---- The pipe protocol: a header, the message, then the lists it announces.
+
+constexpr std::uint64_t Magic = 0x6f6474746574676eULL; // "odttetgn"
+
+struct Header
+{
+  std::uint64_t magic = Magic;
+  std::int32_t messageLength = 0;
+  std::int32_t numberOfPoints = 0;
+  std::int32_t numberOfPointMarkers = 0; ///< 0 or numberOfPoints
+  std::int32_t numberOfTetrahedra = 0;
+  std::int32_t numberOfCorners = 0;
+  std::int32_t hasNeighbors = 0;
+  std::int32_t numberOfTrifaces = 0;
+  std::int32_t hasTrifaceMarkers = 0;
+};
+
+bool WriteAll(int fd, const void* data, std::size_t bytes)
+{
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0)
+  {
+    const ssize_t n = write(fd, p, bytes);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      return false;
+    }
+    p += n;
+    bytes -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/// The child: runs TetGen on its copy-on-write view of `in`, writes the
+/// result, and ends without running anything of the host.
+[[noreturn]] void ChildMain(int fd, int errorFd, const char* switches, tetgenio& in)
+{
+  // TetGen's assertion messages go to the parent, which puts them into the
+  // call's message instead of the host's terminal.
+  if (errorFd >= 0)
+  {
+    dup2(errorFd, STDERR_FILENO);
+  }
+  // The host's handlers (crash reporters, the in-process abort guard of
+  // another thread) must not run here: a crash ends the child.
+  for (int s : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGPIPE })
+  {
+    std::signal(s, SIG_DFL);
+  }
+  sigset_t all;
+  sigemptyset(&all);
+  sigprocmask(SIG_SETMASK, &all, nullptr);
+  // Let the OOM killer choose the child before the host (raising one's own
+  // score needs no privilege).
+  const int oom = open("/proc/self/oom_score_adj", O_WRONLY | O_CLOEXEC);
+  if (oom >= 0)
+  {
+    (void)!write(oom, "1000", 4);
+    close(oom);
+  }
+  tetgenio out;
+  const std::string message = Tetrahedralize(switches, in, out);
+  Header h;
+  h.messageLength = static_cast<std::int32_t>(message.size());
+  if (message.empty())
+  {
+    h.numberOfPoints = out.pointlist ? out.numberofpoints : 0;
+    h.numberOfPointMarkers = out.pointmarkerlist ? h.numberOfPoints : 0;
+    h.numberOfTetrahedra = out.tetrahedronlist ? out.numberoftetrahedra : 0;
+    h.numberOfCorners = out.numberofcorners;
+    h.hasNeighbors = out.neighborlist != nullptr && h.numberOfTetrahedra > 0;
+    h.numberOfTrifaces = out.trifacelist ? out.numberoftrifaces : 0;
+    h.hasTrifaceMarkers = out.trifacemarkerlist != nullptr && h.numberOfTrifaces > 0;
+  }
+  const std::size_t tetInts = static_cast<std::size_t>(h.numberOfTetrahedra) * h.numberOfCorners;
+  const bool ok = WriteAll(fd, &h, sizeof h) && WriteAll(fd, message.data(), message.size()) &&
+    WriteAll(fd, out.pointlist, sizeof(REAL) * 3 * static_cast<std::size_t>(h.numberOfPoints)) &&
+    WriteAll(fd, out.pointmarkerlist, sizeof(int) * static_cast<std::size_t>(h.numberOfPointMarkers)) &&
+    WriteAll(fd, out.tetrahedronlist, sizeof(int) * tetInts) &&
+    WriteAll(fd, out.neighborlist, h.hasNeighbors ? sizeof(int) * 4 * h.numberOfTetrahedra : 0) &&
+    WriteAll(fd, out.trifacelist, sizeof(int) * 3 * static_cast<std::size_t>(h.numberOfTrifaces)) &&
+    WriteAll(fd, out.trifacemarkerlist, h.hasTrifaceMarkers ? sizeof(int) * h.numberOfTrifaces : 0);
+  _exit(ok ? 0 : 3);
+}
+
+/// Reads the child's result (and its standard error) until the result pipe
+/// ends, within the deadline, polling keepGoing. Returns Ok when the result
+/// pipe reached its end.
+TetGenOutcome ReadChild(int fd, int errorFd, double seconds, const std::function<bool()>& keepGoing,
+  std::vector<char>& bytes, std::string& errors)
+{
+  using Clock = std::chrono::steady_clock;
+  const auto deadline =
+    Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  constexpr int PollMilliseconds = 100;     // how often keepGoing is asked
+  constexpr std::size_t KeptErrorBytes = 4096; // the tail of TetGen's messages worth keeping
+  char buffer[1 << 16];
+  for (;;)
+  {
+    const auto now = Clock::now();
+    if (now >= deadline)
+    {
+      return TetGenOutcome::TimedOut;
+    }
+    if (keepGoing && !keepGoing())
+    {
+      return TetGenOutcome::Stopped;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count() + 1;
+    pollfd p[2] = { { fd, POLLIN, 0 }, { errorFd, POLLIN, 0 } };
+    const int ready = poll(p, errorFd >= 0 ? 2 : 1, static_cast<int>(std::min<long long>(left, PollMilliseconds)));
+    if (ready < 0 && errno != EINTR)
+    {
+      return TetGenOutcome::Crashed;
+    }
+    if (ready <= 0)
+    {
+      continue;
+    }
+    if (errorFd >= 0 && (p[1].revents & (POLLIN | POLLHUP | POLLERR)))
+    {
+      const ssize_t n = read(errorFd, buffer, sizeof buffer);
+      if (n > 0)
+      {
+        errors.append(buffer, static_cast<std::size_t>(n));
+        if (errors.size() > KeptErrorBytes)
+        {
+          errors.erase(0, errors.size() - KeptErrorBytes);
+        }
+      }
+      else if (n == 0 || (errno != EINTR && errno != EAGAIN))
+      {
+        errorFd = -1; // closed: poll the result pipe alone
+      }
+    }
+    if (!(p[0].revents & (POLLIN | POLLHUP | POLLERR)))
+    {
+      continue;
+    }
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN))
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      return TetGenOutcome::Ok; // end of the pipe (or an error: judged by the child's status)
+    }
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+}
+
+/// The line of TetGen's standard error that says which assertion failed.
+std::string AssertionText(const std::string& errors)
+{
+  const std::size_t at = errors.rfind("Assertion");
+  if (at == std::string::npos)
+  {
+    return {};
+  }
+  std::size_t begin = errors.rfind('\n', at);
+  begin = begin == std::string::npos ? 0 : begin + 1;
+  const std::size_t end = errors.find('\n', at);
+  std::string line = errors.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  // "prog: /build/tetgen-X/tetgen-1.5.0/tetgen.cxx:7854: void f(...): Assertion `c' failed."
+  const std::size_t file = line.find("tetgen.cxx:");
+  return file == std::string::npos ? line : line.substr(file);
+}
+
+std::string SignalMessage(int signal)
+{
+  switch (signal)
+  {
+    case SIGSEGV:
+      return "TetGen crashed (segmentation fault) on this configuration";
+    case SIGBUS:
+      return "TetGen crashed (bus error) on this configuration";
+    case SIGFPE:
+      return "TetGen crashed (arithmetic exception) on this configuration";
+    case SIGABRT:
+      return "TetGen aborted on an internal assertion (a nearly degenerate configuration; TetGen's message is on "
+             "the standard error)";
+    case SIGKILL:
+      return "TetGen's process was killed (out of memory?)";
+    default:
+      return "TetGen's process died of signal " + std::to_string(signal);
+  }
+}
+
+/// Copies `count` items of T from the byte stream into a new[] array.
+template <typename T>
+T* TakeArray(const std::vector<char>& bytes, std::size_t& offset, std::size_t count)
+{
+  if (count == 0)
+  {
+    return nullptr;
+  }
+  T* array = new T[count];
+  std::memcpy(array, bytes.data() + offset, sizeof(T) * count);
+  offset += sizeof(T) * count;
+  return array;
+}
+
+/// Fills `out` from the child's bytes; false if they are not a whole result.
+bool Unpack(const std::vector<char>& bytes, tetgenio& out, std::string& message)
+{
+  Header h;
+  if (bytes.size() < sizeof h)
+  {
+    return false;
+  }
+  std::memcpy(&h, bytes.data(), sizeof h);
+  if (h.magic != Magic || h.messageLength < 0 || h.numberOfPoints < 0 || h.numberOfTetrahedra < 0 ||
+    h.numberOfCorners < 0 || h.numberOfTrifaces < 0 || h.numberOfPointMarkers < 0)
+  {
+    return false;
+  }
+  const std::size_t points = static_cast<std::size_t>(h.numberOfPoints);
+  const std::size_t tetInts = static_cast<std::size_t>(h.numberOfTetrahedra) * h.numberOfCorners;
+  const std::size_t faces = static_cast<std::size_t>(h.numberOfTrifaces);
+  const std::size_t expected = sizeof h + h.messageLength + sizeof(REAL) * 3 * points +
+    sizeof(int) * static_cast<std::size_t>(h.numberOfPointMarkers) + sizeof(int) * tetInts +
+    (h.hasNeighbors ? sizeof(int) * 4 * static_cast<std::size_t>(h.numberOfTetrahedra) : 0) +
+    sizeof(int) * 3 * faces + (h.hasTrifaceMarkers ? sizeof(int) * faces : 0);
+  if (bytes.size() != expected)
+  {
+    return false;
+  }
+  std::size_t offset = sizeof h;
+  message.assign(bytes.data() + offset, h.messageLength);
+  offset += h.messageLength;
+  if (!message.empty())
+  {
+    return true;
+  }
+  out.firstnumber = 0;
+  out.numberofpoints = h.numberOfPoints;
+  out.pointlist = TakeArray<REAL>(bytes, offset, 3 * points);
+  out.pointmarkerlist = TakeArray<int>(bytes, offset, static_cast<std::size_t>(h.numberOfPointMarkers));
+  out.numberoftetrahedra = h.numberOfTetrahedra;
+  out.numberofcorners = h.numberOfCorners;
+  out.tetrahedronlist = TakeArray<int>(bytes, offset, tetInts);
+  out.neighborlist =
+    TakeArray<int>(bytes, offset, h.hasNeighbors ? 4 * static_cast<std::size_t>(h.numberOfTetrahedra) : 0);
+  out.numberoftrifaces = h.numberOfTrifaces;
+  out.trifacelist = TakeArray<int>(bytes, offset, 3 * faces);
+  out.trifacemarkerlist = TakeArray<int>(bytes, offset, h.hasTrifaceMarkers ? faces : 0);
+  return true;
+}
+
+/// The isolated call; `forked` is false when no child could be started.
+std::string CallInChild(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits,
+  TetGenOutcome& outcome, bool& forked)
+{
+  int fds[2], errorFds[2] = { -1, -1 };
+  forked = false;
+  if (pipe2(fds, O_CLOEXEC) != 0)
+  {
+    return {};
+  }
+  if (pipe2(errorFds, O_CLOEXEC) != 0)
+  {
+    errorFds[0] = errorFds[1] = -1; // TetGen's messages then go to the host's stderr
+  }
+  const auto closeAll = [&]() {
+    for (int f : { fds[0], fds[1], errorFds[0], errorFds[1] })
+    {
+      if (f >= 0)
+      {
+        close(f);
+      }
+    }
+  };
+  const pid_t pid = fork();
+  if (pid < 0)
+  {
+    closeAll();
+    return {};
+  }
+  if (pid == 0)
+  {
+    close(fds[0]);
+    if (errorFds[0] >= 0)
+    {
+      close(errorFds[0]);
+    }
+    ChildMain(fds[1], errorFds[1], switches, in);
+  }
+  forked = true;
+  close(fds[1]);
+  fds[1] = -1;
+  if (errorFds[1] >= 0)
+  {
+    close(errorFds[1]);
+    errorFds[1] = -1;
+  }
+  const long long items = static_cast<long long>(in.numberofpoints) + in.numberoffacets;
+  const double seconds = limits.seconds > 0.0 ? limits.seconds : DefaultTetGenTimeLimit(items);
+  std::vector<char> bytes;
+  std::string errors;
+  TetGenOutcome read = TetGenOutcome::Crashed;
+  try
+  {
+    read = ReadChild(fds[0], errorFds[0], seconds, limits.keepGoing, bytes, errors);
+  }
+  catch (const std::bad_alloc&)
+  {
+    bytes.clear(); // the result does not fit in the host: treated as a failure below
+  }
+  if (read != TetGenOutcome::Ok)
+  {
+    kill(pid, SIGKILL);
+  }
+  closeAll();
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  if (read == TetGenOutcome::TimedOut)
+  {
+    outcome = TetGenOutcome::TimedOut;
+    return "TetGen did not finish within " + std::to_string(static_cast<int>(seconds + 0.5)) +
+      " s on this configuration (stopped)";
+  }
+  if (read == TetGenOutcome::Stopped)
+  {
+    outcome = TetGenOutcome::Stopped;
+    return "TetGen was stopped (abort requested)";
+  }
+  if (WIFSIGNALED(status))
+  {
+    outcome = TetGenOutcome::Crashed;
+    const std::string assertion = AssertionText(errors);
+    return WTERMSIG(status) == SIGABRT && !assertion.empty()
+      ? "TetGen aborted on an internal assertion (" + assertion + ")"
+      : SignalMessage(WTERMSIG(status));
+  }
+  std::string message;
+  if (read != TetGenOutcome::Ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !Unpack(bytes, out, message))
+  {
+    outcome = TetGenOutcome::Crashed;
+    return bytes.empty() && read == TetGenOutcome::Ok && WIFEXITED(status) && WEXITSTATUS(status) == 0
+      ? "TetGen's process returned nothing"
+      : "TetGen's process failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+        ", " + std::to_string(bytes.size()) + " bytes of result)";
+  }
+  outcome = message.empty() ? TetGenOutcome::Ok : TetGenOutcome::Failed;
+  return message;
+}
+
+} // namespace
+
+bool GetTetGenInProcess()
+{
+  return InProcessFlag().load();
+}
+
+void SetTetGenInProcess(bool inProcess)
+{
+  InProcessFlag().store(inProcess);
+}
+
+std::string CallTetGen(
+  const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits, TetGenOutcome* outcome)
+{
+  // Links the terminatetetgen() replacement, without which any TetGen error
+  // is a crash (see odtTetGenTerminate.cxx).
+  static const bool replaced = TetGenTerminateReplaced();
+  (void)replaced;
+  TetGenOutcome how = TetGenOutcome::Failed;
+  std::string message;
+  bool forked = false;
+  if (!GetTetGenInProcess())
+  {
+    message = CallInChild(switches, in, out, limits, how, forked);
+  }
+  if (!forked)
+  {
+    message = CallInProcess(switches, in, out, how);
+  }
+  if (outcome)
+  {
+    *outcome = how;
+  }
+  return message;
+}
+
+void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points)
+{
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      in.pointlist[3 * i + k] = points[i][k];
+    }
+  }
+}
+
+} // namespace detail
+
+std::string TetGenErrorMessage(int code)
+{
+  switch (code)
+  {
+    case 1:
+      return "TetGen ran out of memory";
+    case 2:
+      return "TetGen internal error";
+    case 3:
+      return "TetGen detected a self-intersection of the boundary surface";
+    case 4:
+      return "TetGen detected a very small input feature (nearly degenerate boundary)";
+    case 5:
+      return "TetGen detected two very close boundary facets";
+    case 10:
+      return "TetGen detected an input error in the boundary surface";
+    default:
+      return "TetGen failed with code " + std::to_string(code);
+  }
+}
+
+} // namespace odt
