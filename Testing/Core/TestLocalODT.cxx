@@ -22,7 +22,7 @@ using odt::test::Check;
 namespace
 {
 
-class AbortAfter : public MesherVisitor
+class AbortAfter : public Visitor
 {
 public:
   explicit AbortAfter(int n)
@@ -90,6 +90,7 @@ int main()
   UniformDensity uniform;
   MesherParameters params;
   params.optimizer = Optimizer::LBFGS;
+  params.sliverPerturbation = false; // these measure the optimiser alone
   params.numberOfInteriorPoints = 400;
   params.maxIterations = 150;
   params.gradientTolerance = 1e-3;

@@ -149,47 +149,87 @@ double EstimateSampleCount(const SurfaceMesh& s, double h)
 
 } // namespace
 
+const ParameterTable<SizingFieldParameters>& SizingFieldParameterTable()
+{
+  using P = SizingFieldParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeParameter(&P::featureScale, "FeatureScale", "--feature-scale", K::Real, R::Above(0),
+      "--auto-density: size = lfs / F near the surface"),
+    MakeParameter(&P::gradation, "Gradation", "--gradation", K::Real, R::Above(0),
+      "--auto-density: growth rate of the size with distance"),
+    MakeParameter(&P::minimumSize, "MinimumSize", "--min-size", K::Real, R::AtLeast(0),
+      "--auto-density: smallest size (0: 1% of the bounding-box diagonal)"),
+    MakeParameter(&P::maximumSize, "MaximumSize", "--max-size", K::Real, R::AtLeast(0),
+      "--auto-density: largest size (0: 15% of the diagonal)"),
+    MakeParameter(&P::sampleSpacing, "SurfaceSampleSpacing", "", K::Real, R::AtLeast(0),
+      "spacing of the surface sample (0: the smallest grid spacing)"),
+    MakeParameter(&P::minimumPoleAngle, "MinimumPoleAngle", "--min-pole-angle", K::Real, R::Closed(0, 179),
+      "--auto-density: ignore medial-axis branches whose ball spans less than this angle (degrees; 0: off)"),
+    MakeParameter(&P::dimensions, "Dimensions", "--sizing-dimensions", K::Integer, R::Closed(2, 1024),
+      "--auto-density: grid points per axis"),
+    MakeParameter(&P::gridSpacing, "SampleSpacing", "", K::Real, R::AtLeast(0),
+      "grid spacing along every axis (0: use Dimensions)"),
+    MakeParameter(&P::margin, "Margin", "", K::Real, R::Closed(0, 1),
+      "margin around the bounding box, a fraction of its largest extent"),
+  };
+  return table;
+}
+
 std::string SizingFieldParameters::check() const
 {
-  if (!(this->featureScale > 0.0) || !std::isfinite(this->featureScale))
+  if (std::string why = CheckRanges(SizingFieldParameterTable(), *this); !why.empty())
   {
-    return "FeatureScale must be a positive number (got " + std::to_string(this->featureScale) + ")";
-  }
-  if (!(this->gradation > 0.0) || !std::isfinite(this->gradation))
-  {
-    return "Gradation must be a positive number (got " + std::to_string(this->gradation) + ")";
-  }
-  if (!(this->minimumSize >= 0.0) || !std::isfinite(this->minimumSize))
-  {
-    return "MinimumSize must be positive, or 0 for automatic (got " + std::to_string(this->minimumSize) + ")";
-  }
-  if (!(this->maximumSize >= 0.0) || !std::isfinite(this->maximumSize))
-  {
-    return "MaximumSize must be positive, or 0 for automatic (got " + std::to_string(this->maximumSize) + ")";
+    return why;
   }
   if (this->minimumSize > 0.0 && this->maximumSize > 0.0 && this->minimumSize > this->maximumSize)
   {
     return "MinimumSize (" + std::to_string(this->minimumSize) + ") is larger than MaximumSize (" +
       std::to_string(this->maximumSize) + ")";
   }
-  if (!(this->sampleSpacing >= 0.0) || !std::isfinite(this->sampleSpacing))
-  {
-    return "the surface sample spacing must be positive, or 0 for automatic (got " +
-      std::to_string(this->sampleSpacing) + ")";
-  }
   if (!(this->creaseAngle >= 0.0 && this->creaseAngle <= 180.0))
   {
     return "the crease angle must be in [0, 180] degrees (got " + std::to_string(this->creaseAngle) + ")";
-  }
-  if (!(this->minimumPoleAngle >= 0.0 && this->minimumPoleAngle < 180.0))
-  {
-    return "the minimum pole angle must be in [0, 180) degrees (got " + std::to_string(this->minimumPoleAngle) + ")";
   }
   if (this->maximumSamples < 4)
   {
     return "the maximum number of surface samples must be at least 4";
   }
   return {};
+}
+
+UniformGrid SizingGrid(const double bounds[6], const SizingFieldParameters& parameters, const int dimensions[3])
+{
+  double largest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    largest = std::max(largest, bounds[2 * a + 1] - bounds[2 * a]);
+  }
+  const double margin = parameters.margin * largest;
+  const double spacing = parameters.gridSpacing;
+  UniformGrid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a] - margin, hi = bounds[2 * a + 1] + margin;
+    // A flat bounding box still gets a non-degenerate axis.
+    const double length = std::max(hi - lo, 1e-12 * largest);
+    if (spacing > 0.0)
+    {
+      const double n = std::ceil(length / spacing - 1e-9) + 1.0;
+      grid.dimensions[a] = n > MaximumSizingGridPoints ? static_cast<int>(MaximumSizingGridPoints)
+                                                       : std::max(2, static_cast<int>(n));
+      grid.spacing[a] = spacing;
+      grid.origin[a] = 0.5 * (lo + hi) - 0.5 * (grid.dimensions[a] - 1) * spacing;
+    }
+    else
+    {
+      grid.dimensions[a] = std::max(dimensions[a], 2);
+      grid.spacing[a] = length / (grid.dimensions[a] - 1);
+      grid.origin[a] = lo;
+    }
+  }
+  return grid;
 }
 
 SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double creaseAngle)
@@ -552,7 +592,7 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
  */
 bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, double featureScale,
   double gradation, double minimumSize, double maximumSize, std::vector<double>& sizing,
-  std::vector<double>& nodeLfs, const SizingProgress& progress)
+  std::vector<double>& nodeLfs, Visitor* visitor)
 {
   const int nx = grid.dimensions[0], ny = grid.dimensions[1], nz = grid.dimensions[2];
   const size_t N = grid.size();
@@ -613,10 +653,13 @@ bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, d
     {
       continue; // stale (a smaller value was found since)
     }
-    if ((++pops & 0x3ffff) == 0 && progress &&
-      !progress(std::min(0.99, static_cast<double>(pops) / (1.5 * N)), "Propagating the sizing field"))
+    if ((++pops & 0x3ffff) == 0 && visitor)
     {
-      return false;
+      visitor->OnProgress(std::min(0.99, static_cast<double>(pops) / (1.5 * N)), "Propagating the sizing field");
+      if (visitor->ShouldAbort())
+      {
+        return false;
+      }
     }
     const int i = static_cast<int>(id % nx);
     const int j = static_cast<int>((id / nx) % ny);
@@ -654,7 +697,7 @@ bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, d
 }
 
 SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGrid& grid,
-  const SizingFieldParameters& parameters, const SizingProgress& progress)
+  const SizingFieldParameters& parameters, Visitor* visitor)
 {
   SizingFieldResult result;
   result.error = parameters.check();
@@ -703,7 +746,11 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   result.sampleSpacing =
     parameters.sampleSpacing > 0.0 ? parameters.sampleSpacing : grid.spacing.minCoeff();
   const auto report = [&](double fraction, const char* stage) {
-    if (progress && !progress(fraction, stage))
+    if (visitor)
+    {
+      visitor->OnProgress(fraction, stage);
+    }
+    if (visitor && visitor->ShouldAbort())
     {
       result.aborted = true;
       return false;
@@ -739,9 +786,9 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
     return result;
   }
   start = Clock::now();
+  PartVisitor propagation(visitor, 0.5, 0.5);
   const bool done = ComputeSizingGrid(result.samples, grid, parameters.featureScale, parameters.gradation,
-    result.minimumSize, result.maximumSize, result.sizing, result.lfs,
-    [&](double fraction, const char* stage) { return report(0.5 + 0.5 * fraction, stage); });
+    result.minimumSize, result.maximumSize, result.sizing, result.lfs, &propagation);
   result.timings.propagation = Seconds(start);
   if (!done)
   {

@@ -93,7 +93,9 @@
 #ifndef odtSizingField_h
 #define odtSizingField_h
 
+#include "odtParameters.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <array>
 #include <cstddef>
@@ -143,9 +145,21 @@ struct SizingFieldParameters
   /// Default 5,000,000, must be >= 4.
   std::size_t maximumSamples = 5000000;
 
+  /// The grid (see SizingGrid): points per axis when gridSpacing is 0.
+  /// Default 64, range [2, 1024].
+  int dimensions = 64;
+  /// The grid spacing along every axis; 0 (default) uses `dimensions`.
+  /// Range [0, ∞).
+  double gridSpacing = 0.0;
+  /// Margin added to the bounding box on each side, as a fraction of its
+  /// largest extent. Default 0.05, range [0, 1].
+  double margin = 0.05;
+
   /// Empty when the parameters are valid, else a one-line reason.
   std::string check() const;
 };
+
+
 
 /// The dense surface sample and its local feature size.
 struct SurfaceSamples
@@ -176,6 +190,20 @@ struct UniformGrid
   }
 };
 
+/// The user-visible parameters of SizingFieldParameters (odtParameters.h).
+const ParameterTable<SizingFieldParameters>& SizingFieldParameterTable();
+
+/// Grids above this many points are refused (memory: about 50 bytes a point).
+constexpr double MaximumSizingGridPoints = 5e7;
+
+/**
+ * The sizing grid over `bounds` (xmin, xmax, ymin, ...) grown by margin ×
+ * the largest extent: `dimensions[a]` points along axis a, or, when
+ * parameters.gridSpacing > 0, that spacing along every axis, centred.
+ * Callers check its size against MaximumSizingGridPoints.
+ */
+UniformGrid SizingGrid(const double bounds[6], const SizingFieldParameters& parameters, const int dimensions[3]);
+
 /// Wall-clock seconds of each stage.
 struct SizingTimings
 {
@@ -196,10 +224,6 @@ struct SizingFieldResult
   SizingTimings timings;
 };
 
-/// Polled between stages and inside the long loops: fraction of the whole
-/// run in [0, 1] and a stage name; return false to abort.
-using SizingProgress = std::function<bool(double fraction, const char* stage)>;
-
 /// Stage 1: dense sample of a closed, outward-oriented surface at spacing h > 0;
 /// creaseAngle in radians.
 SurfaceSamples SampleSurface(const SurfaceMesh& surface, double spacing, double creaseAngle = 0.7853981633974483);
@@ -216,15 +240,16 @@ std::string EstimateLocalFeatureSize(
 /**
  * Stage 4: μ on `grid` from the samples' lfs, clamped to [minimumSize,
  * maximumSize] (both > 0, already resolved). Fills sizing and lfs (per node).
- * Returns false when aborted through `progress`.
+ * Returns false when aborted through `visitor` (may be null; it also gets
+ * the progress).
  */
 bool ComputeSizingGrid(const SurfaceSamples& samples, const UniformGrid& grid, double featureScale,
   double gradation, double minimumSize, double maximumSize, std::vector<double>& sizing,
-  std::vector<double>& nodeLfs, const SizingProgress& progress = {});
+  std::vector<double>& nodeLfs, Visitor* visitor = nullptr);
 
 /// The whole pipeline: sample, poles, lfs, sizing grid.
 SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGrid& grid,
-  const SizingFieldParameters& parameters, const SizingProgress& progress = {});
+  const SizingFieldParameters& parameters, Visitor* visitor = nullptr);
 
 /// One plain Delaunay tetrahedralisation of `points` by TetGen (-QJ), for
 /// benchmarks: the peer cost of the Delaunay stage. Returns the number of

@@ -60,7 +60,9 @@
 #define odtSurfaceRemesher_h
 
 #include "odtDensity.h"
+#include "odtParameters.h"
 #include "odtTypes.h"
+#include "odtVisitor.h"
 
 #include <string>
 #include <vector>
@@ -81,19 +83,16 @@ struct SurfaceRemeshParameters
   int iterations = 10;
   /// Lloyd relaxation sweeps per iteration (≥ 1; 5).
   int relaxationSteps = 5;
+  /// Pipeline (the VTK layer's density grid): ρ_s is raised to at least
+  /// densityFloor × max ρ_s. Default DefaultDensityFloor, range [1e-12, 1].
+  double densityFloor = DefaultDensityFloor;
 
   /// Empty when valid, otherwise what is wrong.
   std::string check() const;
 };
 
-/// Polled by the remesher for progress and abort.
-class RemeshVisitor
-{
-public:
-  virtual ~RemeshVisitor() = default;
-  virtual void OnProgress(double /*fraction*/) {}
-  virtual bool ShouldAbort() { return false; }
-};
+/// The user-visible parameters of SurfaceRemeshParameters (odtParameters.h).
+const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable();
 
 /// Triangle angle statistics, in degrees.
 struct TriangleAngleSummary
@@ -149,7 +148,7 @@ struct SurfaceRemeshResult
  * check, `error` says why and the surface is empty.
  */
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
-  const SurfaceRemeshParameters& parameters, RemeshVisitor* visitor = nullptr);
+  const SurfaceRemeshParameters& parameters, Visitor* visitor = nullptr);
 
 /**
  * The number of boundary vertices that matches `interiorPoints` free vertices

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
-#include "odtBoundaryGuard.h"
-#include "odtEnergy.h"
-#include "odtRandom.h"
+#include "odtOptimizationState.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
+#include "odtStages.h"
 
 #include <algorithm>
 #include <chrono>
@@ -30,96 +29,74 @@ const char* ToString(Optimizer optimizer)
   return "unknown";
 }
 
+const ParameterTable<MesherParameters>& MesherParameterTable()
+{
+  using P = MesherParameters;
+  using K = ParameterKind;
+  using R = ParameterRange;
+  static const ParameterTable<P> table = {
+    MakeChoice(&P::optimizer, "Optimizer", "--optimizer",
+      { { "AVV", "avv" }, { "LBFGS", "lbfgs" }, { "GlobalODT", "global" } },
+      "global: L-BFGS + simulated annealing; lbfgs: local L-BFGS only; avv: the AVV baseline"),
+    MakeParameter(&P::numberOfInteriorPoints, "NumberOfInteriorPoints", "--points", K::Integer, R::AtLeast(0),
+      "number of interior points"),
+    MakeParameter(&P::maxIterations, "MaxIterations", "--max-iterations", K::Integer, R::AtLeast(0),
+      "iterations of the local phase"),
+    MakeParameter(&P::gradientTolerance, "GradientTolerance", "--tolerance", K::Real, R::Closed(0, 1),
+      "relative gradient tolerance of L-BFGS"),
+    MakeParameter(&P::randomSeed, "RandomSeed", "--seed", K::Integer, R::Closed(0, 2147483647),
+      "random seed (the same seed gives the same mesh)"),
+    MakeParameter(&P::lbfgsMemory, "LBFGSMemory", "", K::Integer, R::Closed(1, 100), "L-BFGS correction pairs"),
+    MakeParameter(&P::globalRounds, "GlobalRounds", "--rounds", K::Integer, R::AtLeast(0),
+      "global: number of annealing rounds"),
+    MakeParameter(&P::iterationsPerRound, "IterationsPerRound", "", K::Integer, R::AtLeast(1),
+      "global: L-BFGS iterations per round"),
+    MakeParameter(&P::finalIterations, "FinalIterations", "", K::Integer, R::AtLeast(0),
+      "global: L-BFGS iterations after the last round"),
+    MakeParameter(&P::perturbationScale, "PerturbationScale", "", K::Real, R::AboveUpTo(0, 1),
+      "global: largest random move, a fraction of the mean edge length"),
+    MakeParameter(&P::temperature, "Temperature", "", K::Real, R::AtLeast(0),
+      "global: initial temperature relative to the first local minimum's energy"),
+    MakeParameter(&P::coolingFactor, "CoolingFactor", "", K::Real, R::AboveUpTo(0, 1),
+      "global: temperature factor after a rejected round"),
+    MakeFlag(&P::sliverPerturbation, "SliverPerturbation", "", "--no-sliver-perturbation",
+      "the sliver perturbation post-process (--no-sliver-perturbation skips it)"),
+    MakeParameter(&P::sliverAngleBound, "SliverAngleBound", "--sliver-bound", K::Real, R::AboveUpTo(0, 60),
+      "sliver perturbation angle bound, degrees"),
+    MakeParameter(&P::sliverRounds, "SliverRounds", "", K::Integer, R::AtLeast(0),
+      "round budget of the sliver perturbation"),
+    MakeFlag(&P::remeshBoundary, "RemeshBoundary", "--remesh-boundary", "",
+      "remesh the surface first (near-equilateral triangles following the density, sharp edges kept)"),
+    MakeParameter(&P::numberOfSurfacePoints, "NumberOfSurfacePoints", "--surface-points", K::Integer, R::AtLeast(0),
+      "with --remesh-boundary: boundary vertices (0: matched to --points)"),
+    MakeParameter(&P::featureAngle, "FeatureAngle", "--feature-angle", K::Real, R::Closed(0, 180),
+      "with --remesh-boundary: sharp-edge angle, degrees"),
+    MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
+      "lower bound of the density, relative to its maximum"),
+  };
+  return table;
+}
+
 std::string MesherParameters::check() const
 {
-  if (this->numberOfInteriorPoints < 0)
+  if (std::string why = CheckRanges(MesherParameterTable(), *this); !why.empty())
   {
-    return "the number of interior points must be non-negative";
-  }
-  if (this->maxIterations < 0)
-  {
-    return "the iteration limit must be non-negative";
-  }
-  if (!(this->gradientTolerance >= 0.0 && this->gradientTolerance <= 1.0))
-  {
-    return "the relative gradient tolerance must be in [0, 1]";
-  }
-  if (this->lbfgsMemory < 1 || this->lbfgsMemory > 100)
-  {
-    return "the L-BFGS memory must be in [1, 100]";
+    return why;
   }
   if (!(this->initialStepFraction > 0.0 && this->initialStepFraction <= 1.0))
   {
     return "the initial step fraction must be in (0, 1]";
   }
-  if (this->globalRounds < 0 || this->iterationsPerRound < 1 || this->finalIterations < 0)
-  {
-    return "global ODT needs rounds >= 0, iterations per round >= 1 and final iterations >= 0";
-  }
-  if (!(this->perturbationScale > 0.0 && this->perturbationScale <= 1.0))
-  {
-    return "the perturbation scale must be in (0, 1]";
-  }
-  if (!(this->temperature >= 0.0) || !std::isfinite(this->temperature))
-  {
-    return "the temperature must be finite and non-negative";
-  }
-  if (!(this->coolingFactor > 0.0 && this->coolingFactor <= 1.0))
-  {
-    return "the cooling factor must be in (0, 1]";
-  }
   SliverParameters sliver;
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
-  if (const std::string why = sliver.check(); !why.empty())
-  {
-    return why;
-  }
-  return {};
+  return sliver.check();
 }
 
 namespace
 {
 
 using Clock = std::chrono::steady_clock;
-
-/// A signature of each vertex's star (its incident tetrahedra): the sum of a
-/// hash of each incident tet's sorted vertex ids. Order independent, so no
-/// sort of the whole mesh is needed; equal signatures mean (up to a 2^-64
-/// collision) an unchanged 1-ring.
-std::vector<std::uint64_t> OneRingSignatures(int numberOfPoints, const std::vector<Tetrahedron>& tets)
-{
-  std::vector<std::uint64_t> signature(numberOfPoints, 0);
-  for (Tetrahedron t : tets)
-  {
-    std::sort(t.begin(), t.end());
-    std::uint64_t h = 1469598103934665603ULL;
-    for (int v : t)
-    {
-      h = (h ^ static_cast<std::uint64_t>(v + 1)) * 1099511628211ULL;
-    }
-    h ^= h >> 29; // mix the last multiplication's high bits down
-    for (int v : t)
-    {
-      if (v < numberOfPoints)
-      {
-        signature[v] += h;
-      }
-    }
-  }
-  return signature;
-}
-
-int CountChangedSignatures(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b)
-{
-  int changed = 0;
-  const size_t n = std::min(a.size(), b.size());
-  for (size_t i = 0; i < n; ++i)
-  {
-    changed += a[i] != b[i];
-  }
-  return changed + static_cast<int>(std::max(a.size(), b.size()) - n);
-}
 
 /// Measures the time spent in the wrapped triangulator.
 class TimedTriangulator : public Triangulator
@@ -152,539 +129,213 @@ double DomainVolume(const std::vector<Vec3>& points, const std::vector<Tetrahedr
   return v;
 }
 
+/// Shares of the progress bar: the boundary CDT and the sampling before
+/// the stages, the output after them.
+constexpr double InitialisationShare = 0.05;
+constexpr double FinalisationShare = 0.0;
+
 /// Samplings tried before an untriangulable start is an error, and the
-/// sampler's relative clearance of each (the first is the sampler's default).
+/// sampler's relative clearance of each (the first is the sampler's default):
+/// a configuration TetGen cannot triangulate is sampled again, farther from
+/// the boundary and without TetGen's Steiner points.
 constexpr int MaximumSamplings = 4;
 constexpr double ResamplingClearance[MaximumSamplings] = { 1e-3, 1e-2, 5e-2, 0.15 };
 
-/// The state the optimisation stages share and the stages themselves.
-class Driver
+/// The boundary's constrained Delaunay tetrahedralisation, the domain the
+/// interior points are sampled in.
+struct Domain
 {
-public:
-  Driver(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-    MesherResult& result, MesherVisitor* visitor, Triangulator& triangulator)
-    : Boundary(boundary)
-    , Density(density)
-    , Parameters(parameters)
-    , Result(result)
-    , Visitor(visitor)
-    , Tri(triangulator)
-    , Guard(boundary)
-    , Energy(boundary.points, triangulator, density)
-  {
-  }
+  std::vector<Vec3> points; ///< the boundary's, then TetGen's Steiner points
+  std::vector<Tetrahedron> tets;
+  std::vector<Vec3> steinerPoints;
+  double volume = 0.0;
+};
 
-  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
-  void Progress(double f, const char* stage)
+/// Initialisation, first part: the boundary's CDT; false (with Result.error
+/// set, or stopReason Aborted) on failure. It also caps the guard's margins
+/// at the local thickness of the domain.
+bool TetrahedraliseBoundary(OptimizationState& state, Visitor* visitor, Domain& domain)
+{
+  const SurfaceMesh& boundary = state.Boundary;
+  PartVisitor progress(visitor, 0.0, InitialisationShare);
+  progress.OnProgress(0.0, "boundary CDT");
+  TriangulationResult cdt = state.Tri.Triangulate(boundary.points);
+  if (cdt.status == TriangulationStatus::Stopped)
   {
-    if (this->Visitor)
-    {
-      this->Visitor->OnProgress(std::clamp(f, 0.0, 1.0), stage);
-    }
+    state.Result.stopReason = StopReason::Aborted;
+    return false;
   }
-  bool Aborted() { return this->Visitor && this->Visitor->ShouldAbort(); }
-
-  /// Stage 1: the boundary's CDT (kept for every sampling); false (with
-  /// Result.error set, or stopReason Aborted) on failure.
-  bool TetrahedraliseBoundary()
+  if (cdt.status != TriangulationStatus::Ok)
   {
-    this->Progress(0.0, "boundary CDT");
-    const TriangulationResult cdt = this->Tri.Triangulate(this->Boundary.points);
-    if (cdt.status == TriangulationStatus::Stopped)
-    {
-      this->Result.stopReason = StopReason::Aborted;
-      return false;
-    }
-    if (cdt.status != TriangulationStatus::Ok)
-    {
-      this->Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
-      return false;
-    }
-    this->DomainPoints = this->Boundary.points;
-    this->DomainPoints.insert(this->DomainPoints.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-    this->DomainTets = cdt.tets;
-    this->CdtSteinerPoints = cdt.steinerPoints;
-    this->EnclosedVolume = DomainVolume(this->DomainPoints, this->DomainTets);
-    this->Guard.LimitMarginsByThickness(this->DomainPoints, this->DomainTets);
-    if (!(this->EnclosedVolume > 0.0))
-    {
-      this->Result.error = "the boundary encloses no volume";
-      return false;
-    }
-    return true;
+    state.Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
+    return false;
   }
-
-  /// Stage 2, sampling number `attempt` (0 first): the free points X; false
-  /// (with Result.error set, or stopReason Aborted) on failure. A new
-  /// sampling keeps farther from the boundary and leaves TetGen's Steiner
-  /// points out (see Run).
-  bool Sample(int attempt)
+  domain.points = boundary.points;
+  domain.points.insert(domain.points.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+  domain.tets = std::move(cdt.tets);
+  domain.steinerPoints = std::move(cdt.steinerPoints);
+  domain.volume = DomainVolume(domain.points, domain.tets);
+  if (!(domain.volume > 0.0))
   {
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    this->Progress(0.02, "sampling");
-    SamplerParameters sampler;
-    sampler.relativeClearance = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
-    // TetGen's own Steiner points closer to the boundary than a sample may be
-    // would be refused as free points: left out (TetGen adds what it needs
-    // again, and the optimiser absorbs it).
-    std::vector<Vec3> freePoints;
-    for (const Vec3& s : attempt == 0 ? this->CdtSteinerPoints : std::vector<Vec3>())
+    state.Result.error = "the boundary encloses no volume";
+    return false;
+  }
+  state.Guard.LimitMarginsByThickness(domain.points, domain.tets);
+  return true;
+}
+
+/// Initialisation, second part: sampling number `attempt` (0 first) of the
+/// interior points into state.X; false (with Result.error set, or
+/// stopReason Aborted) on failure.
+bool Sample(OptimizationState& state, Visitor* visitor, const Domain& domain, int attempt)
+{
+  const int nb = state.NumberOfBoundaryPoints();
+  PartVisitor progress(visitor, 0.0, InitialisationShare);
+  progress.OnProgress(0.4, "sampling");
+  SamplerParameters sampler;
+  sampler.relativeClearance = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
+  // TetGen's own Steiner points closer to the boundary than a sample may be
+  // would be refused as free points: left out (TetGen adds what it needs
+  // again, and the optimiser absorbs it).
+  std::vector<Vec3> freePoints;
+  if (attempt == 0)
+  {
+    for (const Vec3& s : domain.steinerPoints)
     {
-      if (this->Guard.DistanceToBoundary(s, sampler.minimumClearance) >= sampler.minimumClearance)
+      if (state.Guard.DistanceToBoundary(s, sampler.minimumClearance) >= sampler.minimumClearance)
       {
         freePoints.push_back(s);
       }
     }
-    this->Result.steinerPoints = static_cast<int>(freePoints.size());
-    const SampleResult samples = SampleInteriorPoints(this->DomainPoints, this->DomainTets, this->Density,
-      this->Parameters.numberOfInteriorPoints, this->Rng, sampler, [&](double fraction) {
-        this->Progress(0.02 + 0.03 * fraction, "sampling");
-        return !this->Aborted();
-      });
-    if (samples.aborted)
-    {
-      this->Result.stopReason = StopReason::Aborted;
-      return false;
-    }
-    if (!samples.error.empty())
-    {
-      this->Result.error = samples.error;
-      return false;
-    }
-    freePoints.insert(freePoints.end(), samples.points.begin(), samples.points.end());
-    this->X = ODTEnergy::Pack(freePoints);
-    this->Spacing = std::cbrt(this->EnclosedVolume / static_cast<double>(nb + freePoints.size()));
-    return true;
   }
-
-  /// Appends one history row for the objective's current state.
-  void Record(double energy, double gradientNorm, int round)
+  state.Result.steinerPoints = static_cast<int>(freePoints.size());
+  const SampleResult samples = SampleInteriorPoints(domain.points, domain.tets, state.Density,
+    state.Parameters.numberOfInteriorPoints, state.Rng, sampler, [&](double fraction) {
+      progress.OnProgress(0.4 + 0.6 * fraction, "sampling");
+      return !state.Aborted();
+    });
+  if (samples.aborted)
   {
-    IterationRecord record;
-    record.iteration = this->Iteration;
-    record.round = round;
-    record.energy = energy;
-    record.gradientNorm = gradientNorm;
-    const auto rings =
-      OneRingSignatures(static_cast<int>(this->Energy.GetPoints().size()), this->Energy.GetTets());
-    record.connectivityChanges = this->Rings.empty() ? 0 : CountChangedSignatures(this->Rings, rings);
-    this->Rings = rings;
-    record.seconds = this->Elapsed();
-    this->Result.history.push_back(record);
-    if (this->Visitor)
-    {
-      this->Visitor->OnIteration(record);
-    }
-    this->Progress(0.05 + 0.9 * this->Iteration / std::max(1, this->PlannedIterations), this->Stage);
+    state.Result.stopReason = StopReason::Aborted;
+    return false;
   }
-
-  /// Folds Steiner points of the last triangulation into the free points.
-  bool AbsorbSteinerPoints()
+  if (!samples.error.empty())
   {
-    const std::vector<Vec3>& steiner = this->Energy.GetLastTriangulation().steinerPoints;
-    if (steiner.empty())
-    {
-      return false;
-    }
-    this->Result.steinerPoints += static_cast<int>(steiner.size());
-    std::vector<Vec3> grown = ODTEnergy::Unpack(this->X);
-    grown.insert(grown.end(), steiner.begin(), steiner.end());
-    this->X = ODTEnergy::Pack(grown);
-    return true;
+    state.Result.error = samples.error;
+    return false;
   }
+  freePoints.insert(freePoints.end(), samples.points.begin(), samples.points.end());
+  state.X = ODTEnergy::Pack(freePoints);
+  state.Spacing = std::cbrt(domain.volume / static_cast<double>(nb + freePoints.size()));
+  return true;
+}
 
-  /// L-BFGS for at most `iterations` iterations from X. The tolerance is
-  /// relative to the first gradient norm of the whole run. Rows get `round`.
-  LBFGSOutcome RunLBFGS(int iterations, int round, bool recordStart)
+/// The stage list of a run: the optimiser's vertex stages, then the mesh
+/// stages.
+std::vector<std::unique_ptr<Stage>> BuildStages(const MesherParameters& P)
+{
+  std::vector<std::unique_ptr<Stage>> stages;
+  switch (P.optimizer)
   {
-    LBFGSParameters lbfgs;
-    lbfgs.memory = this->Parameters.lbfgsMemory;
-    lbfgs.gradientTolerance = this->Parameters.gradientTolerance;
-    lbfgs.referenceGradientNorm = this->ReferenceGradient;
-    lbfgs.initialStepLength = this->Parameters.initialStepFraction * this->Spacing;
-    const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) { return this->Energy(v, g); };
-    const Projection keepInside = [&](const Eigen::VectorXd& from, Eigen::VectorXd& to) {
-      this->Guard.Project(from, to);
-    };
-    LBFGSOutcome total;
-    Eigen::VectorXd beforeAbsorbing;
-    for (int restart = 0;; ++restart)
-    {
-      lbfgs.maxIterations = iterations - total.iterations;
-      const IterateObserver observer = [&](const LBFGSIterate& it) {
-        if (it.iteration > 0 || (recordStart && restart == 0))
-        {
-          // A recorded start point after other rows (the final phase's
-          // restored best state) is a step of its own.
-          this->Iteration += it.iteration > 0 || !this->Result.history.empty();
-          this->Record(it.energy, it.gradientNorm, round);
-        }
-        return !this->Aborted();
-      };
-      const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
-      LBFGSOutcome outcome = MinimizeLBFGS(objective, this->X, lbfgs, observer, keepInside);
-      if (outcome.reason == StopReason::Failed && restart > 0)
+    case Optimizer::LBFGS:
+      stages.push_back(std::make_unique<LocalODTStage>("local ODT (L-BFGS)", P.maxIterations, 0, P.maxIterations));
+      break;
+    case Optimizer::AVV:
+      stages.push_back(std::make_unique<AVVStage>(P.maxIterations));
+      break;
+    case Optimizer::GlobalODT:
+      // The local phase usually converges well within its budget: its
+      // progress share counts half of it.
+      stages.push_back(
+        std::make_unique<LocalODTStage>("local ODT (L-BFGS)", P.maxIterations, 0, P.maxIterations / 2));
+      stages.push_back(std::make_unique<AnnealingStage>(P));
+      if (P.finalIterations > 0)
       {
-        // The Steiner points absorbed for this restart made the
-        // configuration one TetGen cannot triangulate: back to the state
-        // before (where they are fixed points of the triangulation).
-        this->X = beforeAbsorbing;
-        Eigen::VectorXd gradient;
-        this->Energy(this->X, gradient);
-        this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
-        break;
+        stages.push_back(std::make_unique<LocalODTStage>(
+          "global ODT (final L-BFGS)", P.finalIterations, P.globalRounds + 1, P.finalIterations));
       }
-      this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
-      if (this->ReferenceGradient == 0.0)
-      {
-        this->ReferenceGradient = lbfgs.referenceGradientNorm = outcome.startGradientNorm;
-        this->Result.initialGradientNorm = outcome.startGradientNorm;
-        this->Result.initialEnergy = outcome.startEnergy;
-      }
-      this->Result.memoryResets += outcome.memoryResets;
-      total.iterations += outcome.iterations;
-      total.reason = outcome.reason;
-      total.energy = outcome.energy;
-      total.gradientNorm = outcome.gradientNorm;
-      if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted || restart >= 10)
-      {
-        break;
-      }
-      beforeAbsorbing = this->X;
-      if (!this->AbsorbSteinerPoints())
-      {
-        break;
-      }
-    }
-    return total;
+      break;
   }
-
-  /// AVV: all free vertices to the ρ-weighted mean of incident circumcentres.
-  LBFGSOutcome RunAVV(int iterations)
+  if (P.sliverPerturbation)
   {
-    LBFGSOutcome outcome;
-    Eigen::VectorXd grad;
-    const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
-    double energy = this->Energy(this->X, grad);
-    if (!std::isfinite(energy))
-    {
-      outcome.reason = StopReason::Failed;
-      return outcome;
-    }
-    this->ReferenceGradient = this->Result.initialGradientNorm = grad.norm();
-    this->Result.initialEnergy = energy;
-    this->Record(energy, grad.norm(), 0);
-    const double tolerance = this->Parameters.gradientTolerance * this->ReferenceGradient;
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    outcome.reason = StopReason::IterationLimit;
-    for (int k = 0; k < iterations; ++k)
-    {
-      if (grad.norm() <= tolerance)
-      {
-        outcome.reason = StopReason::Converged;
-        break;
-      }
-      const std::vector<Vec3>& p = this->Energy.GetPoints();
-      const std::vector<double>& rho = this->Energy.GetDensity();
-      std::vector<Vec3> weighted(p.size(), Vec3::Zero());
-      std::vector<double> mass(p.size(), 0.0);
-      for (const Tetrahedron& t : this->Energy.GetTets())
-      {
-        const double vol = SignedVolume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-        const double meanRho = 0.25 * (rho[t[0]] + rho[t[1]] + rho[t[2]] + rho[t[3]]);
-        // ρ̄|τ|·c_τ = ρ̄(|τ|·x0 + |τ|(c_τ − x0)), both from determinants.
-        const Vec3 centre = vol * p[t[0]] + WeightedCircumcentreOffset(p[t[0]], p[t[1]], p[t[2]], p[t[3]]);
-        for (int v : t)
-        {
-          weighted[v] += meanRho * centre;
-          mass[v] += meanRho * vol;
-        }
-      }
-      Eigen::VectorXd next = this->X;
-      const Eigen::Index nf = this->X.size() / 3;
-      for (Eigen::Index i = 0; i < nf; ++i)
-      {
-        const size_t v = nb + i;
-        if (mass[v] > 0.0)
-        {
-          next.segment<3>(3 * i) = weighted[v] / mass[v];
-        }
-      }
-      this->Guard.Project(this->X, next);
-      Eigen::VectorXd nextGrad;
-      const double nextEnergy = this->Energy(next, nextGrad);
-      if (!std::isfinite(nextEnergy))
-      {
-        this->Energy(this->X, grad); // restore the state of X
-        outcome.reason = StopReason::Stalled;
-        break;
-      }
-      this->X.swap(next);
-      grad.swap(nextGrad);
-      energy = nextEnergy;
-      ++outcome.iterations;
-      ++this->Iteration;
-      this->Record(energy, grad.norm(), 0);
-      if (this->AbsorbSteinerPoints())
-      {
-        energy = this->Energy(this->X, grad);
-      }
-      if (this->Aborted())
-      {
-        outcome.reason = StopReason::Aborted;
-        break;
-      }
-    }
-    this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
-    outcome.energy = energy;
-    outcome.gradientNorm = grad.norm();
-    return outcome;
+    stages.push_back(std::make_unique<SliverPerturbationStage>(P.sliverRounds));
   }
+  return stages;
+}
 
-  /// Each free vertex moves along a uniformly random direction by a uniform
-  /// fraction of perturbationScale × the mean length of its edges (measured
-  /// on the current triangulation), kept inside the domain.
-  Eigen::VectorXd Perturbed()
+/// Runs the stages in order: the vertex stages until one aborts or fails,
+/// then the mesh on which the mesh stages run. Returns false (with
+/// Result.error set) when the first vertex stage could not start.
+bool RunStages(OptimizationState& state, const std::vector<std::unique_ptr<Stage>>& stages)
+{
+  MesherResult& result = state.Result;
+  double planned = 0.0;
+  for (const auto& stage : stages)
   {
-    const std::vector<Vec3>& p = this->Energy.GetPoints();
-    const int nb = static_cast<int>(this->Boundary.points.size());
-    std::vector<double> length(p.size(), 0.0);
-    std::vector<int> count(p.size(), 0);
-    for (const Tetrahedron& t : this->Energy.GetTets())
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          // Each interior edge is seen by several tets: the mean is over
-          // (edge, tet) pairs, a mild weighting that needs no edge table.
-          const double l = (p[t[i]] - p[t[j]]).norm();
-          length[t[i]] += l;
-          length[t[j]] += l;
-          ++count[t[i]];
-          ++count[t[j]];
-        }
-      }
-    }
-    Eigen::VectorXd moved = this->X;
-    const Eigen::Index nf = this->X.size() / 3;
-    for (Eigen::Index i = 0; i < nf; ++i)
-    {
-      const size_t v = nb + i;
-      // Uniform direction on the sphere: z = cos θ uniform, φ uniform.
-      const double z = this->Rng.Uniform(-1.0, 1.0), phi = this->Rng.Uniform(0.0, 2.0 * M_PI);
-      const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-      const Vec3 direction(r * std::cos(phi), r * std::sin(phi), z);
-      const double magnitude = this->Rng.Uniform() * this->Parameters.perturbationScale *
-        (count[v] ? length[v] / count[v] : this->Spacing);
-      moved.segment<3>(3 * i) += magnitude * direction;
-    }
-    this->Guard.Project(this->X, moved);
-    return moved;
+    planned += std::max(1, stage->PlannedIterations());
   }
-
-  /// Paper Algorithm 2.
-  LBFGSOutcome RunGlobal()
+  const double stagesShare = 1.0 - InitialisationShare - FinalisationShare;
+  double start = InitialisationShare;
+  StageOutcome outcome;
+  bool frozen = false;
+  for (size_t i = 0; i < stages.size(); ++i)
   {
-    const MesherParameters& P = this->Parameters;
-    this->Stage = "local ODT (L-BFGS)";
-    LBFGSOutcome outcome = this->RunLBFGS(P.maxIterations, 0, true);
-    if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted)
+    Stage& stage = *stages[i];
+    if (stage.IsMeshStage() && !frozen)
     {
-      return outcome;
+      state.FreezeMesh();
+      frozen = true;
     }
-    double energy = outcome.energy;
-    this->Result.localEnergy = energy;
-    Eigen::VectorXd best = this->X;
-    double bestEnergy = energy;
-    Eigen::VectorXd current = this->X;
-    const double referenceEnergy = energy;
-    double temperature = P.temperature;
-    for (int round = 1; round <= P.globalRounds; ++round)
+    const double share = stagesShare * std::max(1, stage.PlannedIterations()) / planned;
+    state.BeginStage(stage.Name(), start, share, stage.PlannedIterations());
+    start += share;
+    const double stageStart = state.Elapsed();
+    const StageOutcome previous = outcome;
+    outcome = stage.Run(state, previous);
+    result.stages.push_back({ stage.Name(), outcome.reason, outcome.iterations, state.Elapsed() - stageStart });
+    if (outcome.reason == StopReason::Failed && !stage.IsMeshStage())
     {
-      this->Stage = "global ODT (annealing)";
-      this->X = this->Perturbed();
-      const size_t firstRow = this->Result.history.size();
-      LBFGSOutcome trial = this->RunLBFGS(P.iterationsPerRound, round, false);
-      if (trial.reason == StopReason::Failed)
+      if (i == 0)
       {
-        this->X = current; // the perturbed state could not be triangulated
-        continue;
+        result.error =
+          "the initial configuration could not be triangulated: " + state.Energy.GetLastTriangulation().message;
+        return false;
       }
-      if (trial.reason == StopReason::Aborted)
-      {
-        break;
-      }
-      // Acceptance is decided on the relative energy gap: scale free.
-      const double gap = (energy - trial.energy) / referenceEnergy;
-      const bool accept = trial.energy < energy ||
-        (temperature > 0.0 && std::exp(gap / temperature) > this->Rng.Uniform());
-      for (size_t r = firstRow; r < this->Result.history.size(); ++r)
-      {
-        this->Result.history[r].accepted = accept;
-      }
-      if (accept)
-      {
-        current = this->X;
-        energy = trial.energy;
-        ++this->Result.acceptedRounds;
-        if (energy < bestEnergy)
-        {
-          best = current;
-          bestEnergy = energy;
-        }
-      }
-      else
-      {
-        temperature *= P.coolingFactor;
-        // The objective keeps the rejected state's triangulation; the next
-        // perturbation only reads edge lengths from it, which are those of
-        // a nearby local minimum: not worth a re-triangulation.
-        this->X = current;
-      }
-    }
-    // Final L-BFGS from the best state; it cannot end above it (monotone).
-    this->Stage = "global ODT (final L-BFGS)";
-    this->X = best;
-    Eigen::VectorXd grad;
-    if (P.finalIterations > 0 && !this->Aborted())
-    {
-      outcome = this->RunLBFGS(P.finalIterations, P.globalRounds + 1, true);
-    }
-    else
-    {
-      outcome.energy = this->Energy(this->X, grad);
-      outcome.gradientNorm = grad.norm();
-      outcome.reason = this->Aborted() ? StopReason::Aborted : StopReason::IterationLimit;
-    }
-    if (outcome.reason == StopReason::Failed)
-    {
-      this->X = best;
-      outcome.energy = this->Energy(this->X, grad);
+      // A later vertex stage could not start from the state it was given
+      // (X is unchanged): keep that state, as its own result.
+      Eigen::VectorXd grad;
+      outcome.energy = state.Energy(state.X, grad);
       outcome.gradientNorm = grad.norm();
       outcome.reason = StopReason::IterationLimit;
     }
-    return outcome;
+    if (!stage.IsMeshStage())
+    {
+      result.stopReason = outcome.reason;
+      result.energy = result.optimizerEnergy = outcome.energy;
+      result.finalGradientNorm = outcome.gradientNorm;
+    }
+    else
+    {
+      result.energy = outcome.energy;
+      if (outcome.reason == StopReason::Aborted)
+      {
+        result.stopReason = StopReason::Aborted;
+      }
+    }
+    if (outcome.reason == StopReason::Aborted)
+    {
+      break;
+    }
   }
-
-  /// Stage 3, from X.
-  LBFGSOutcome Optimise()
+  if (!frozen)
   {
-    const MesherParameters& P = this->Parameters;
-    LBFGSOutcome outcome;
-    switch (P.optimizer)
-    {
-      case Optimizer::LBFGS:
-        this->PlannedIterations = P.maxIterations;
-        this->Stage = "local ODT (L-BFGS)";
-        outcome = this->RunLBFGS(P.maxIterations, 0, true);
-        break;
-      case Optimizer::AVV:
-        this->PlannedIterations = P.maxIterations;
-        this->Stage = "AVV";
-        outcome = this->RunAVV(P.maxIterations);
-        break;
-      case Optimizer::GlobalODT:
-        // Progress counts the local phase as if it used half its budget.
-        this->PlannedIterations =
-          P.maxIterations / 2 + P.globalRounds * P.iterationsPerRound + P.finalIterations;
-        outcome = this->RunGlobal();
-        break;
-    }
-    return outcome;
+    state.FreezeMesh();
   }
-
-  void Run()
-  {
-    if (!this->TetrahedraliseBoundary())
-    {
-      return;
-    }
-    const MesherParameters& P = this->Parameters;
-    LBFGSOutcome outcome;
-    // A sampled configuration TetGen cannot triangulate (its first
-    // evaluation fails: the optimisers fail only there) is sampled again,
-    // farther from the boundary.
-    for (int attempt = 0;; ++attempt)
-    {
-      if (!this->Sample(attempt))
-      {
-        return;
-      }
-      outcome = this->Optimise();
-      if (outcome.reason != StopReason::Failed)
-      {
-        break;
-      }
-      if (attempt + 1 >= MaximumSamplings)
-      {
-        this->Result.error = "no sampling of the interior points could be tetrahedralised with the boundary (" +
-          std::to_string(MaximumSamplings) + " tried, each farther from the boundary); the last failure: " +
-          this->Energy.GetLastTriangulation().message;
-        return;
-      }
-      this->Result.resamplings = attempt + 1;
-    }
-    this->Result.stopReason = outcome.reason;
-    this->Result.energy = outcome.energy;
-    this->Result.finalGradientNorm = outcome.gradientNorm;
-    this->Result.iterations = this->Iteration;
-    // The objective's state is that of the last accepted iterate.
-    this->Result.mesh.points = this->Energy.GetPoints();
-    this->Result.mesh.tets = this->Energy.GetTets();
-    this->Result.mesh.numberOfBoundaryPoints = static_cast<int>(this->Boundary.points.size());
-    this->Result.density = this->Energy.GetDensity();
-    this->Result.optimizerEnergy = outcome.energy;
-    if (P.sliverPerturbation && outcome.reason != StopReason::Aborted)
-    {
-      this->Progress(0.95, "sliver perturbation");
-      SliverParameters sliver;
-      sliver.angleBound = P.sliverAngleBound;
-      sliver.maxRounds = P.sliverRounds;
-      sliver.randomSeed = P.randomSeed;
-      const SliverOutcome s = PerturbSlivers(this->Result.mesh, this->Result.density, this->Density, this->Tri,
-        this->Guard, sliver, [&]() { return !this->Aborted(); });
-      this->Result.sliverRounds = s.rounds;
-      this->Result.sliverMovesKept = s.movesKept;
-      this->Result.slivers = s.slivers;
-      this->Result.lockedSlivers = s.lockedSlivers;
-      this->Result.sliverSeconds = s.seconds;
-      this->Result.energy = MeshEnergy(this->Result.mesh.points, this->Result.mesh.tets, this->Result.density);
-      if (s.reason == StopReason::Aborted)
-      {
-        this->Result.stopReason = StopReason::Aborted;
-      }
-    }
-    this->Result.seconds = this->Elapsed();
-    this->Progress(1.0, "done");
-  }
-
-private:
-  const SurfaceMesh& Boundary;
-  const DensityField& Density;
-  const MesherParameters& Parameters;
-  MesherResult& Result;
-  MesherVisitor* Visitor;
-  Triangulator& Tri;
-  BoundaryGuard Guard;
-  ODTEnergy Energy;
-  /// The boundary's CDT: its points (boundary, then TetGen's Steiner points), tets, volume.
-  std::vector<Vec3> DomainPoints, CdtSteinerPoints;
-  std::vector<Tetrahedron> DomainTets;
-  double EnclosedVolume = 0.0;
-  Random Rng{ Parameters.randomSeed };
-  Clock::time_point Start = Clock::now();
-  Eigen::VectorXd X;
-  double Spacing = 0.0;
-  double ReferenceGradient = 0.0;
-  int Iteration = 0;
-  int PlannedIterations = 1;
-  const char* Stage = "";
-  std::vector<std::uint64_t> Rings;
-};
+  return true;
+}
 
 void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor, Triangulator* userTriangulator)
+  MesherResult& result, Visitor* visitor, Triangulator* userTriangulator)
 {
   const std::string why = parameters.check();
   if (!why.empty())
@@ -707,15 +358,56 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
     userTriangulator = ownTriangulator.get();
   }
   TimedTriangulator triangulator(*userTriangulator);
-  Driver driver(boundary, density, parameters, result, visitor, triangulator);
-  driver.Run();
+  OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
+  Domain domain;
+  if (!TetrahedraliseBoundary(state, visitor, domain))
+  {
+    result.triangulationSeconds = triangulator.Seconds;
+    return;
+  }
+  const std::vector<std::unique_ptr<Stage>> stages = BuildStages(parameters);
+  bool meshed = false;
+  for (int attempt = 0; attempt < MaximumSamplings && !meshed; ++attempt)
+  {
+    if (attempt > 0)
+    {
+      // RunStages failed at the very first evaluation: nothing was
+      // recorded but that stage's entry and the error.
+      result.error.clear();
+      result.stages.clear();
+      result.resamplings = attempt;
+    }
+    if (!Sample(state, visitor, domain, attempt))
+    {
+      result.triangulationSeconds = triangulator.Seconds;
+      return;
+    }
+    meshed = RunStages(state, stages);
+  }
+  if (!meshed)
+  {
+    result.error = "no sampling of the interior points could be tetrahedralised with the boundary (" +
+      std::to_string(MaximumSamplings) + " tried, each farther from the boundary); the last failure: " +
+      state.Energy.GetLastTriangulation().message;
+  }
+  else
+  {
+    result.iterations = state.Iteration;
+    result.mesh = std::move(state.Mesh);
+    result.density = std::move(state.PointDensity);
+    result.seconds = state.Elapsed();
+    if (visitor)
+    {
+      visitor->OnProgress(1.0, "done");
+    }
+  }
   result.triangulationSeconds = triangulator.Seconds;
 }
 
 } // namespace
 
 void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, const MesherParameters& parameters,
-  MesherResult& result, MesherVisitor* visitor, Triangulator* triangulator)
+  MesherResult& result, Visitor* visitor, Triangulator* triangulator)
 {
   result = MesherResult();
   try
@@ -737,12 +429,6 @@ void GenerateMesh(const SurfaceMesh& boundary, const DensityField& density, cons
     result.mesh = TetMesh();
     result.density.clear();
   }
-}
-
-int CountConnectivityChanges(
-  int numberOfPoints, const std::vector<Tetrahedron>& before, const std::vector<Tetrahedron>& after)
-{
-  return CountChangedSignatures(OneRingSignatures(numberOfPoints, before), OneRingSignatures(numberOfPoints, after));
 }
 
 } // namespace odt
