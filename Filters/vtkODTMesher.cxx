@@ -56,6 +56,7 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
   p.densityFloor = self->GetDensityFloor();
+  p.maximumMemory = self->GetMaximumMemory();
   return p;
 }
 
@@ -172,6 +173,7 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
   this->SetDensityFloor(p.densityFloor);
+  this->SetMaximumMemory(p.maximumMemory);
 }
 
 odt::MesherParameters vtkODTMesher::GetCoreParameters()
@@ -371,4 +373,6 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << (this->MaximumMemory > 0 ? " MB" : " (the memory available)")
+     << "\n";
 }

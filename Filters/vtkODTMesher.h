@@ -303,6 +303,17 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /**
+   * Memory limit in MB: a run whose peak memory, estimated from the sizes
+   * asked for (odtMemory.h), is larger is refused with an error before
+   * anything is allocated. 0 (default) = the memory available when the run
+   * starts. Range [0, ∞).
+   */
+  vtkSetMacro(MaximumMemory, double);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -350,6 +361,7 @@ protected:
   bool RemeshBoundary{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
+  double MaximumMemory{};
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -42,6 +42,7 @@ odt::SizingFieldParameters ToCoreParameters(vtkODTSizingField* self)
   p.dimensions = self->GetDimensions()[0];
   p.gridSpacing = self->GetSampleSpacing();
   p.margin = self->GetMargin();
+  p.maximumMemory = self->GetMaximumMemory();
   return p;
 }
 
@@ -85,6 +86,7 @@ void vtkODTSizingField::SetCoreParameters(const odt::SizingFieldParameters& p)
   this->SetDimensions(p.dimensions, p.dimensions, p.dimensions);
   this->SetSampleSpacing(p.gridSpacing);
   this->SetMargin(p.margin);
+  this->SetMaximumMemory(p.maximumMemory);
 }
 
 odt::SizingFieldParameters vtkODTSizingField::GetCoreParameters()
@@ -168,6 +170,9 @@ int vtkODTSizingField::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
+  // An abort of an earlier execution must not stop this one (VTK leaves the
+  // flag set).
+  this->SetAbortExecute(0);
 
   // --- Read and convert ----------------------------------------------------
   const odt::SizingFieldParameters parameters = ToCoreParameters(this);
@@ -218,7 +223,7 @@ int vtkODTSizingField::RequestData(
     odt::ComputeSizingField(surface, unitGrid, Scaled(parameters, scale), &visitor);
   if (result.aborted)
   {
-    vtkWarningMacro("Aborted: the output is empty.");
+    vtkWarningMacro("Aborted while computing the sizing field: no output.");
     return 1;
   }
   if (!result.error.empty())
@@ -308,5 +313,7 @@ void vtkODTSizingField::PrintSelf(ostream& os, vtkIndent indent)
      << (this->SurfaceSampleSpacing == 0.0 ? " (automatic)" : "") << "\n";
   os << indent << "Margin: " << this->Margin << "\n";
   os << indent << "MinimumPoleAngle: " << this->MinimumPoleAngle << (this->MinimumPoleAngle == 0.0 ? " (off)" : "")
+     << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << (this->MaximumMemory > 0 ? " MB" : " (the memory available)")
      << "\n";
 }

@@ -172,6 +172,17 @@ public:
 
   ///@{
   /**
+   * Memory limit in MB: a run whose peak memory, estimated from the sizes
+   * asked for (odtMemory.h), is larger is refused with an error before
+   * anything is allocated. 0 (default) = the memory available when the run
+   * starts. Range [0, ∞).
+   */
+  vtkSetMacro(MaximumMemory, double);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
+  /**
    * Margin added to the bounding box on each side, as a fraction of its
    * largest extent. Default 0.05, range [0, 1] (refused otherwise).
    */
@@ -211,6 +222,7 @@ protected:
   double SurfaceSampleSpacing{};
   double Margin{};
   double MinimumPoleAngle{};
+  double MaximumMemory{};
 
 private:
   vtkODTSizingField(const vtkODTSizingField&) = delete;

@@ -40,6 +40,7 @@ odt::SurfaceRemeshParameters ToCoreParameters(vtkODTSurfaceRemesher* self)
   p.iterations = self->GetNumberOfIterations();
   p.relaxationSteps = self->GetRelaxationSteps();
   p.densityFloor = self->GetDensityFloor();
+  p.maximumMemory = self->GetMaximumMemory();
   return p;
 }
 
@@ -53,6 +54,7 @@ void vtkODTSurfaceRemesher::SetCoreParameters(const odt::SurfaceRemeshParameters
   this->SetNumberOfIterations(p.iterations);
   this->SetRelaxationSteps(p.relaxationSteps);
   this->SetDensityFloor(p.densityFloor);
+  this->SetMaximumMemory(p.maximumMemory);
 }
 
 odt::SurfaceRemeshParameters vtkODTSurfaceRemesher::GetCoreParameters()
@@ -93,6 +95,9 @@ int vtkODTSurfaceRemesher::RequestData(
   vtkImageData* densityGrid = vtkImageData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  // An abort of an earlier execution must not stop this one (VTK leaves the
+  // flag set).
+  this->SetAbortExecute(0);
 
   odt::SurfaceRemeshParameters parameters = ToCoreParameters(this);
   std::string problem = parameters.check();
@@ -150,7 +155,7 @@ int vtkODTSurfaceRemesher::RequestData(
   const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
   if (result.aborted)
   {
-    vtkWarningMacro("Aborted: no output.");
+    vtkWarningMacro("Aborted while remeshing the surface: no output.");
     return 1;
   }
   if (!result.error.empty())
@@ -206,4 +211,6 @@ void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationSteps: " << this->RelaxationSteps << "\n";
   os << indent << "DensityFloor: " << this->DensityFloor << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << (this->MaximumMemory > 0 ? " MB" : " (the memory available)")
+     << "\n";
 }

@@ -113,6 +113,17 @@ public:
   vtkGetMacro(DensityFloor, double);
   ///@}
 
+  ///@{
+  /**
+   * Memory limit in MB: a run whose peak memory, estimated from the sizes
+   * asked for (odtMemory.h), is larger is refused with an error before
+   * anything is allocated. 0 (default) = the memory available when the run
+   * starts. Range [0, ∞).
+   */
+  vtkSetMacro(MaximumMemory, double);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
   /// Set the density grid (input port 1).
   void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
 
@@ -144,6 +155,7 @@ protected:
   int NumberOfIterations{};
   int RelaxationSteps{};
   double DensityFloor{};
+  double MaximumMemory{};
 
 private:
   vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;

@@ -162,6 +162,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="MaximumMemory"
+                            label="Maximum Memory"
+                            command="SetMaximumMemory"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Memory limit in MB: a run whose peak memory, estimated from the
+          sizes asked for, is larger is refused with an error before anything
+          is allocated. 0: the memory available when the run starts.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="DensityFloor"
                             label="Density Floor"
                             command="SetDensityFloor"
@@ -385,6 +399,9 @@
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Resources">
+        <Property name="MaximumMemory"/>
       </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="NumberOfInteriorPoints"/>

@@ -156,6 +156,20 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="MaximumMemory"
+                            label="Maximum Memory"
+                            command="SetMaximumMemory"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Memory limit in MB: a run whose peak memory, estimated from the
+          sizes asked for, is larger is refused with an error before anything
+          is allocated. 0: the memory available when the run starts.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>
@@ -170,6 +184,10 @@
       <PropertyGroup label="Iterations">
         <Property name="NumberOfIterations"/>
         <Property name="RelaxationSteps"/>
+      </PropertyGroup>
+
+      <PropertyGroup label="Resources">
+        <Property name="MaximumMemory"/>
       </PropertyGroup>
 
       <Hints>

@@ -1,4 +1,4 @@
-add_executable(odtmesh odtmesh.cxx odtmeshOptions.cxx)
+add_executable(odtmesh odtmesh.cxx odtmeshOptions.cxx odtPLYCheck.cxx)
 target_link_libraries(odtmesh PRIVATE
   ODT::FiltersODT
   odtcore

@@ -7,6 +7,7 @@
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
+#include "odtPLYCheck.h"
 #include "odtmeshOptions.h"
 
 #include <vtkCallbackCommand.h>
@@ -157,7 +158,14 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
   if (ext == ".obj")
     return NewReader<vtkOBJReader>(path);
   if (ext == ".ply")
+  {
+    // vtkPLYReader crashes on out-of-range face indices: checked first.
+    if (const std::string why = odtmesh::CheckPLYFile(path); !why.empty())
+    {
+      Fail("cannot read '" + path + "': " + why);
+    }
     return NewReader<vtkPLYReader>(path);
+  }
   if (ext == ".vtk")
   {
     vtkNew<vtkPolyDataReader> probe;
@@ -399,6 +407,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   }
   vtkNew<vtkODTSizingField> sizing;
   sizing->SetCoreParameters(options.sizing);
+  sizing->SetMaximumMemory(options.mesher.maximumMemory); // --max-memory bounds every stage
   if (options.autoDensity)
   {
     // The sizing field's Density array is its active scalars, which the
@@ -422,11 +431,13 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");
+  // Never an invalid mesh with exit status 0 (the filter refuses inverted
+  // tets already; this is the last line of defence).
+  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
+    Fail(std::to_string(static_cast<long long>(inverted)) + " tetrahedra have a non-positive volume: no output");
   WriteMesh(mesh, options.output, messages);
   if (!options.history.empty())
     WriteHistory(mesher, options.history, messages);
-  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
-    std::cerr << "odtmesh: warning: " << inverted << " tetrahedra have a non-positive volume" << std::endl;
   PrintReport(options, mesher, sizing, densityArray, wall.count());
   return 0;
 }

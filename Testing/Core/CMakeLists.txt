@@ -6,6 +6,7 @@ set(core_tests
   TestODTEnergy
   TestSurfaceCheck
   TestSurfaceRemesher
+  TestTetGenIsolation
   TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

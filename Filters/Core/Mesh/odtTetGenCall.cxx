@@ -16,7 +16,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <iomanip>
 #include <new>
+#include <sstream>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -439,8 +441,9 @@ std::string CallInChild(const char* switches, tetgenio& in, tetgenio& out, const
   if (read == TetGenOutcome::TimedOut)
   {
     outcome = TetGenOutcome::TimedOut;
-    return "TetGen did not finish within " + std::to_string(static_cast<int>(seconds + 0.5)) +
-      " s on this configuration (stopped)";
+    std::ostringstream m;
+    m << "TetGen did not finish within " << std::setprecision(3) << seconds << " s on this configuration (stopped)";
+    return m.str();
   }
   if (read == TetGenOutcome::Stopped)
   {

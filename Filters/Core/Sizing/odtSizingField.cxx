@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSizingField.h"
+#include "odtMemory.h"
 #include "odtTetGenCall.h"
 
 #define TETLIBRARY
@@ -173,6 +174,7 @@ const ParameterTable<SizingFieldParameters>& SizingFieldParameterTable()
       "grid spacing along every axis (0: use Dimensions)"),
     MakeParameter(&P::margin, "Margin", "", K::Real, R::Closed(0, 1),
       "margin around the bounding box, a fraction of its largest extent"),
+    MakeParameter(&P::maximumMemory, "MaximumMemory", "", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
 }
@@ -394,7 +396,8 @@ long DelaunayTetrahedraCount(const std::vector<Vec3>& points)
   return out.numberoftetrahedra;
 }
 
-std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings, double minimumPoleAngle)
+std::string EstimateLocalFeatureSize(
+  SurfaceSamples& samples, SizingTimings* timings, double minimumPoleAngle, const std::function<bool()>& keepGoing)
 {
   // cos of the smallest accepted angle (> 1: every tet accepted).
   const double cosAngle = minimumPoleAngle > 0.0 ? std::cos(minimumPoleAngle * M_PI / 180.0) : 2.0;
@@ -425,7 +428,9 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
   tetgenio in, out;
   detail::SetTetGenPoints(in, unitPoints);
   // Q: quiet; J: keep every input point (no renumbering).
-  const std::string failure = detail::CallTetGen("QJ", in, out);
+  TetGenCallLimits limits;
+  limits.keepGoing = keepGoing;
+  const std::string failure = detail::CallTetGen("QJ", in, out, limits);
   if (!failure.empty())
   {
     return "Delaunay tetrahedralisation of the surface sample failed: " + failure;
@@ -743,8 +748,22 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   {
     result.minimumSize = std::min(0.01 * diagonal, result.maximumSize);
   }
-  result.sampleSpacing =
-    parameters.sampleSpacing > 0.0 ? parameters.sampleSpacing : grid.spacing.minCoeff();
+  result.sampleSpacing = parameters.sampleSpacing;
+  if (!(result.sampleSpacing > 0.0))
+  {
+    // The smallest grid spacing, widened by steps of WideningFactor until
+    // the sample fits AutomaticSampleLimit (or the steps run out: a surface
+    // with that many vertices already).
+    constexpr double WideningFactor = 1.25;
+    constexpr int MaximumWidenings = 40;
+    result.sampleSpacing = grid.spacing.minCoeff();
+    for (int k = 0; k < MaximumWidenings &&
+         EstimateSampleCount(surface, result.sampleSpacing) > SizingFieldParameters::AutomaticSampleLimit;
+         ++k)
+    {
+      result.sampleSpacing *= WideningFactor;
+    }
+  }
   const auto report = [&](double fraction, const char* stage) {
     if (visitor)
     {
@@ -765,6 +784,14 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
       "): use a larger sample spacing or fewer grid points";
     return result;
   }
+  result.error = CheckMemory(EstimateSizingFieldMemory(estimate, static_cast<double>(grid.size())),
+    parameters.maximumMemory,
+    "the sizing field (" + std::to_string(static_cast<long long>(estimate)) + " surface samples, " +
+      std::to_string(grid.size()) + " grid points)");
+  if (!result.error.empty())
+  {
+    return result;
+  }
   if (!report(0.0, "Sampling the surface"))
   {
     return result;
@@ -776,7 +803,14 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   {
     return result;
   }
-  result.error = EstimateLocalFeatureSize(result.samples, &result.timings, parameters.minimumPoleAngle);
+  const auto keepGoing = [visitor]() { return !(visitor && visitor->ShouldAbort()); };
+  result.error = EstimateLocalFeatureSize(result.samples, &result.timings, parameters.minimumPoleAngle, keepGoing);
+  if (!keepGoing())
+  {
+    result.error.clear(); // TetGen was stopped: an abort, not a failure
+    result.aborted = true;
+    return result;
+  }
   if (!result.error.empty())
   {
     return result;

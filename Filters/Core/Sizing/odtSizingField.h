@@ -125,7 +125,9 @@ struct SizingFieldParameters
   /// Must be >= 0 and >= minimumSize when both are given.
   double maximumSize = 0.0;
   /// Spacing of the surface sample; 0 = automatic: the smallest spacing of
-  /// the grid. Must be >= 0.
+  /// the grid, widened when the sample would exceed AutomaticSampleLimit
+  /// (a thin slab's grid has a tiny spacing across it: its smallest spacing
+  /// asked for 5 million samples, 60 s and 2.8 GB). Must be >= 0.
   double sampleSpacing = 0.0;
   /// Edges whose two triangles' normals differ by more than this (degrees)
   /// are creases: the sample stays on the flat triangles there. Default 45,
@@ -141,6 +143,11 @@ struct SizingFieldParameters
   /// 90° edges are then not refined) and keeps thin walls and sharp wedges.
   /// In [0, 180).
   double minimumPoleAngle = 0.0;
+  /// The automatic surface sample spacing (sampleSpacing 0) is widened until
+  /// the sample has at most this many points: its Delaunay tetrahedralisation
+  /// takes about 15 s and 1 GB here (README), and the grid cannot use a
+  /// sample much finer than its own spacing anyway.
+  static constexpr double AutomaticSampleLimit = 1e6;
   /// Refuse samples beyond this count (memory and TetGen time guard).
   /// Default 5,000,000, must be >= 4.
   std::size_t maximumSamples = 5000000;
@@ -154,6 +161,10 @@ struct SizingFieldParameters
   /// Margin added to the bounding box on each side, as a fraction of its
   /// largest extent. Default 0.05, range [0, 1].
   double margin = 0.05;
+  /// Memory limit in MB: a field whose estimated peak (odtMemory.h: the
+  /// samples and the grid) is larger is refused before anything is
+  /// allocated. 0 (default) = the memory available. Range [0, ∞).
+  double maximumMemory = 0.0;
 
   /// Empty when the parameters are valid, else a one-line reason.
   std::string check() const;
@@ -232,10 +243,12 @@ SurfaceSamples SampleSurface(const SurfaceMesh& surface, double spacing, double 
  * Stages 2 and 3: poles and lfs of every sample (fills samples.lfs, poles,
  * tetrahedra). Returns an error message, empty on success.
  * When not null, `timings` receives the delaunay, poles and lfsSearch times.
- * minimumPoleAngle in degrees (see SizingFieldParameters).
+ * minimumPoleAngle in degrees (see SizingFieldParameters). `keepGoing` is
+ * polled while TetGen runs (about ten times a second): false stops it and
+ * the call returns an error.
  */
-std::string EstimateLocalFeatureSize(
-  SurfaceSamples& samples, SizingTimings* timings = nullptr, double minimumPoleAngle = 0.0);
+std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings = nullptr,
+  double minimumPoleAngle = 0.0, const std::function<bool()>& keepGoing = {});
 
 /**
  * Stage 4: μ on `grid` from the samples' lfs, clamped to [minimumSize,

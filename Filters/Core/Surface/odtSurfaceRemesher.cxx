@@ -2,6 +2,7 @@
 #include "odtSurfaceRemesher.h"
 
 #include "odtGeometry.h"
+#include "odtMemory.h"
 #include "odtRandom.h"
 #include "odtSampler.h"
 #include "odtSurfaceCheck.h"
@@ -1331,6 +1332,25 @@ private:
   }
 };
 
+/// The output vertices asked for: numberOfPoints, or with a target edge
+/// length L the vertices of equilateral triangles of edge L over the whole
+/// area, area / (√3/2 · L²) (an upper bound: L is the edge where the density
+/// is largest).
+double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshParameters& parameters)
+{
+  if (!(parameters.targetEdgeLength > 0.0))
+  {
+    return parameters.numberOfPoints;
+  }
+  double area = 0.0;
+  for (const Triangle& t : surface.triangles)
+  {
+    area += 0.5 * AreaVector(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]).norm();
+  }
+  const double l = parameters.targetEdgeLength;
+  return area / (0.5 * std::sqrt(3.0) * l * l);
+}
+
 } // namespace
 
 const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
@@ -1350,6 +1370,7 @@ const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
       "Lloyd relaxation sweeps per iteration"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
+    MakeParameter(&P::maximumMemory, "MaximumMemory", "", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
 }
@@ -1407,6 +1428,12 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   if (input.triangles.empty())
   {
     result.error = "the surface has no triangles";
+    return result;
+  }
+  result.error = CheckMemory(EstimateRemesherMemory(EstimateRemeshedPoints(input, parameters)),
+    parameters.maximumMemory, "the remeshed surface");
+  if (!result.error.empty())
+  {
     return result;
   }
   Remesher remesher(input, density, parameters);

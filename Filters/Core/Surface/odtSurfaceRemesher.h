@@ -86,6 +86,10 @@ struct SurfaceRemeshParameters
   /// Pipeline (the VTK layer's density grid): ρ_s is raised to at least
   /// densityFloor × max ρ_s. Default DefaultDensityFloor, range [1e-12, 1].
   double densityFloor = DefaultDensityFloor;
+  /// Memory limit in MB: a remeshing whose estimated peak (odtMemory.h) is
+  /// larger is refused before anything is allocated. 0 (default) = the
+  /// memory available. Range [0, ∞).
+  double maximumMemory = 0.0;
 
   /// Empty when valid, otherwise what is wrong.
   std::string check() const;

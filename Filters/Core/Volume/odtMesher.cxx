@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMesher.h"
 
+#include "odtMemory.h"
 #include "odtOptimizationState.h"
 #include "odtSampler.h"
 #include "odtSliverPerturbation.h"
@@ -73,6 +74,7 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "with --remesh-boundary: sharp-edge angle, degrees"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
+    MakeParameter(&P::maximumMemory, "MaximumMemory", "--max-memory", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
 }
@@ -347,6 +349,13 @@ void Run(const SurfaceMesh& boundary, const DensityField& density, const MesherP
   if (nb < 4 || boundary.triangles.size() < 4)
   {
     result.error = "the boundary needs at least 4 points and 4 triangles";
+    return;
+  }
+  result.error = CheckMemory(EstimateMesherMemory(nb, parameters.numberOfInteriorPoints), parameters.maximumMemory,
+    "a mesh of " + std::to_string(nb) + " boundary and " + std::to_string(parameters.numberOfInteriorPoints) +
+      " interior points");
+  if (!result.error.empty())
+  {
     return;
   }
   std::unique_ptr<Triangulator> ownTriangulator;

@@ -118,6 +118,10 @@ struct MesherParameters
   /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
   /// range [1e-12, 1].
   double densityFloor = DefaultDensityFloor;
+  /// Memory limit in MB: a run whose estimated peak (odtMemory.h) is larger
+  /// is refused before anything is allocated. 0 (default) = the memory
+  /// available when the run starts. Range [0, ∞).
+  double maximumMemory = 0.0;
 
   /// Empty when usable, else the reason.
   std::string check() const;

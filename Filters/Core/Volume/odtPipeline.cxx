@@ -26,6 +26,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
   const DensityField& rhoS = surfaceDensity ? *surfaceDensity : fromVolume;
   SurfaceRemeshParameters remesh;
   remesh.featureAngle = parameters.featureAngle;
+  remesh.maximumMemory = parameters.maximumMemory;
   remesh.numberOfPoints = parameters.numberOfSurfacePoints > 0
     ? parameters.numberOfSurfacePoints
     : MatchingSurfacePoints(result.boundary, density, std::max(1, parameters.numberOfInteriorPoints));
