@@ -5,6 +5,7 @@ set(vtk_tests
   TestODTMesherGradation
   TestODTMesherSlivers
   TestODTMesherValidity
+  TestODTRobustness
   TestODTSizingField
   TestODTSurfaceRemesher)
 foreach (test IN LISTS vtk_tests)

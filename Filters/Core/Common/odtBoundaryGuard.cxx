@@ -11,7 +11,7 @@
 namespace odt
 {
 
-BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
+BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin, bool limitByThickness)
   : Boundary(boundary)
 {
   Vec3 lo = boundary.points.front(), hi = boundary.points.front();
@@ -69,6 +69,10 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
   for (size_t e = 0; e < entries.size(); ++e)
   {
     this->CellTriangles[e] = entries[e].second;
+  }
+  if (limitByThickness)
+  {
+    this->LimitMarginsByThickness();
   }
 }
 
@@ -162,45 +166,31 @@ Vec3 BoundaryGuard::ProjectMove(const Vec3& from, const Vec3& to) const
   return from;
 }
 
-void BoundaryGuard::LimitMarginsByThickness(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets)
+void BoundaryGuard::LimitMarginsByThickness()
 {
-  // Boundary triangles by their sorted vertex triple.
-  using Key = std::array<int, 3>;
-  std::vector<std::pair<Key, int>> keys(this->Boundary.triangles.size());
-  for (size_t t = 0; t < keys.size(); ++t)
+  // Only thicknesses below MaximumMargin / ThicknessFraction lower a
+  // margin: the ray from each triangle's centroid along its inward normal
+  // is traced that far, no farther (a few grid cells).
+  const double reach = this->MaximumMargin / ThicknessFraction;
+  for (size_t t = 0; t < this->Boundary.triangles.size(); ++t)
   {
-    Key k = this->Boundary.triangles[t];
-    std::sort(k.begin(), k.end());
-    keys[t] = { k, static_cast<int>(t) };
-  }
-  std::sort(keys.begin(), keys.end());
-  const int nb = static_cast<int>(this->Boundary.points.size());
-  for (const Tetrahedron& tet : tets)
-  {
-    for (int opposite = 0; opposite < 4; ++opposite)
+    const Triangle& T = this->Boundary.triangles[t];
+    const Vec3 &a = this->Boundary.points[T[0]], &b = this->Boundary.points[T[1]], &c = this->Boundary.points[T[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    if (!(n.norm() > 0.0))
     {
-      Key k = { tet[(opposite + 1) % 4], tet[(opposite + 2) % 4], tet[(opposite + 3) % 4] };
-      if (k[0] >= nb || k[1] >= nb || k[2] >= nb)
-      {
-        continue; // a face with a Steiner point is not a boundary triangle
-      }
-      std::sort(k.begin(), k.end());
-      const auto found = std::lower_bound(
-        keys.begin(), keys.end(), std::make_pair(k, -1), [](const auto& a, const auto& b) { return a.first < b.first; });
-      if (found == keys.end() || found->first != k)
-      {
-        continue;
-      }
-      const Vec3 &a = points[k[0]], &b = points[k[1]], &c = points[k[2]];
-      const Vec3 n = (b - a).cross(c - a);
-      const double area2 = n.norm();
-      if (!(area2 > 0.0))
-      {
-        continue;
-      }
-      const double height = std::abs((points[tet[opposite]] - a).dot(n)) / area2;
-      double& margin = this->Margins[found->second];
-      margin = std::min(margin, std::max(ThicknessFraction * height, std::numeric_limits<double>::min()));
+      continue;
+    }
+    const Vec3 inward = -n.normalized();
+    const Vec3 centroid = (a + b + c) / 3.0;
+    // Start just inside, so that the triangle itself is not hit.
+    constexpr double StartOffset = 1e-9;
+    const Vec3 from = centroid + StartOffset * reach * inward, to = centroid + reach * inward;
+    const double hit = this->FirstCrossing(from, to);
+    if (hit < 1.0)
+    {
+      const double thickness = (StartOffset + hit * (1.0 - StartOffset)) * reach;
+      this->Margins[t] = std::min(this->Margins[t], std::max(ThicknessFraction * thickness, MinimumMarginFloor));
     }
   }
 }

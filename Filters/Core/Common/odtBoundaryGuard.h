@@ -15,14 +15,16 @@
  * still terminates.
  *
  * Moves that approach the boundary stop at a margin: each boundary triangle
- * keeps free vertices relativeMargin × the mean boundary edge away, or
- * ThicknessFraction × the local thickness of the domain behind it if that is
- * less (LimitMarginsByThickness; the thickness is the height of the boundary
- * CDT's tetrahedron on that triangle). A vertex already closer than the
- * margin may not come closer still. Without the thickness cap, a domain
- * thinner than two margins (a 1 × 1 × 0.02 slab of 12 triangles, a box
- * stretched 1e6 times) had every vertex within the margin of both sides: no
- * move was allowed in the thin direction and the optimiser crawled.
+ * keeps free vertices relativeMargin × the mean boundary edge away, or (with
+ * limitByThickness) ThicknessFraction × the local thickness of the domain
+ * behind it if that is less: the distance from the triangle's centroid
+ * along its inward normal to the next boundary triangle. A vertex already
+ * closer than the margin may not come closer still. Without the thickness
+ * cap, a domain thinner than two margins (a 1 × 1 × 0.02 slab of 12
+ * triangles, a box stretched 1e6 times) had every vertex within the margin
+ * of both sides: no move was allowed in the thin direction and the
+ * optimiser crawled. Where the domain is thicker than ten margins (every
+ * Data/ shape) the margins are the uniform ones.
  *
  * Crossings are found with a uniform grid of the boundary triangles (cells of
  * about the mean boundary edge length) and a segment-triangle test.
@@ -43,22 +45,20 @@ class BoundaryGuard
 {
 public:
   /// `relativeMargin`: the clearance kept from the boundary, as a fraction
-  /// of the mean boundary edge length.
-  explicit BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin = DefaultRelativeMargin);
+  /// of the mean boundary edge length; `limitByThickness`: cap each
+  /// triangle's margin at ThicknessFraction × the thickness behind it
+  /// (`boundary` must then be oriented outward).
+  explicit BoundaryGuard(
+    const SurfaceMesh& boundary, double relativeMargin = DefaultRelativeMargin, bool limitByThickness = false);
 
   /// Free vertices are kept 1% of a boundary edge away from the boundary.
   static constexpr double DefaultRelativeMargin = 1e-2;
   /// ... but at most 10% of the local thickness of the domain.
   static constexpr double ThicknessFraction = 0.1;
 
-  /**
-   * Caps the margin of each boundary triangle at ThicknessFraction × the
-   * height over it of the tetrahedron of `tets` that has it as a face
-   * (`tets`: a tetrahedralisation of the domain on `points`, whose first
-   * points are the boundary's, e.g. the constrained Delaunay
-   * tetrahedralisation of the boundary).
-   */
-  void LimitMarginsByThickness(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets);
+  /// The smallest margin a thin place gets (unit-box units): the
+  /// triangulator's refusal distance (TetGenTriangulator::MinimumClearance).
+  static constexpr double MinimumMarginFloor = 1e-8;
 
   /// Distance from p to the boundary, or `within` if it is larger.
   double DistanceToBoundary(const Vec3& p, double within) const;
@@ -107,6 +107,7 @@ private:
         }
   }
   Vec3 ProjectMove(const Vec3& from, const Vec3& to) const;
+  void LimitMarginsByThickness();
   /// min(1, min over the triangles T of distance(p, T) / margin(T)).
   double RelativeClearance(const Vec3& p) const;
 };

@@ -752,14 +752,14 @@ SizingFieldResult ComputeSizingField(const SurfaceMesh& surface, const UniformGr
   if (!(result.sampleSpacing > 0.0))
   {
     // The smallest grid spacing, widened by steps of WideningFactor until
-    // the sample fits AutomaticSampleLimit (or the steps run out: a surface
-    // with that many vertices already).
+    // the sample fits (or the steps run out: a surface with that many
+    // vertices already).
     constexpr double WideningFactor = 1.25;
     constexpr int MaximumWidenings = 40;
+    const double limit = std::max(SizingFieldParameters::MinimumAutomaticSamples,
+      SizingFieldParameters::AutomaticSamplesPerNode * static_cast<double>(grid.size()));
     result.sampleSpacing = grid.spacing.minCoeff();
-    for (int k = 0; k < MaximumWidenings &&
-         EstimateSampleCount(surface, result.sampleSpacing) > SizingFieldParameters::AutomaticSampleLimit;
-         ++k)
+    for (int k = 0; k < MaximumWidenings && EstimateSampleCount(surface, result.sampleSpacing) > limit; ++k)
     {
       result.sampleSpacing *= WideningFactor;
     }

@@ -125,9 +125,10 @@ struct SizingFieldParameters
   /// Must be >= 0 and >= minimumSize when both are given.
   double maximumSize = 0.0;
   /// Spacing of the surface sample; 0 = automatic: the smallest spacing of
-  /// the grid, widened when the sample would exceed AutomaticSampleLimit
-  /// (a thin slab's grid has a tiny spacing across it: its smallest spacing
-  /// asked for 5 million samples, 60 s and 2.8 GB). Must be >= 0.
+  /// the grid, widened when the sample would have more points than
+  /// AutomaticSamplesPerNode × the grid's nodes (a thin slab's grid has a
+  /// tiny spacing across it: its smallest spacing asked for 5 million
+  /// samples, 60 s and 2.8 GB on a 64³ grid). Must be >= 0.
   double sampleSpacing = 0.0;
   /// Edges whose two triangles' normals differ by more than this (degrees)
   /// are creases: the sample stays on the flat triangles there. Default 45,
@@ -144,10 +145,13 @@ struct SizingFieldParameters
   /// In [0, 180).
   double minimumPoleAngle = 0.0;
   /// The automatic surface sample spacing (sampleSpacing 0) is widened until
-  /// the sample has at most this many points: its Delaunay tetrahedralisation
-  /// takes about 15 s and 1 GB here (README), and the grid cannot use a
-  /// sample much finer than its own spacing anyway.
-  static constexpr double AutomaticSampleLimit = 1e6;
+  /// the sample has at most this many points per grid node (and at least
+  /// MinimumAutomaticSamples): the field lives on the grid, which cannot use
+  /// a sample much denser than itself, and the sample's Delaunay stage then
+  /// costs about what the grid's propagation does. Every Data/ shape at 64³
+  /// and 128³ (README) has fewer samples than that.
+  static constexpr double AutomaticSamplesPerNode = 2.0;
+  static constexpr double MinimumAutomaticSamples = 10000.0;
   /// Refuse samples beyond this count (memory and TetGen time guard).
   /// Default 5,000,000, must be >= 4.
   std::size_t maximumSamples = 5000000;

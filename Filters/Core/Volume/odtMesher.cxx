@@ -141,7 +141,9 @@ constexpr double FinalisationShare = 0.0;
 /// a configuration TetGen cannot triangulate is sampled again, farther from
 /// the boundary and without TetGen's Steiner points.
 constexpr int MaximumSamplings = 4;
-constexpr double ResamplingClearance[MaximumSamplings] = { 1e-3, 1e-2, 5e-2, 0.15 };
+constexpr double MaximumThicknessFraction = 0.2; // SamplerParameters' range
+/// Factor on the sampler's margin and thickness fraction of each attempt.
+constexpr double ResamplingClearance[MaximumSamplings] = { 1.0, 2.0, 4.0, 8.0 };
 
 /// The boundary's constrained Delaunay tetrahedralisation, the domain the
 /// interior points are sampled in.
@@ -154,8 +156,7 @@ struct Domain
 };
 
 /// Initialisation, first part: the boundary's CDT; false (with Result.error
-/// set, or stopReason Aborted) on failure. It also caps the guard's margins
-/// at the local thickness of the domain.
+/// set, or stopReason Aborted) on failure.
 bool TetrahedraliseBoundary(OptimizationState& state, Visitor* visitor, Domain& domain)
 {
   const SurfaceMesh& boundary = state.Boundary;
@@ -182,7 +183,6 @@ bool TetrahedraliseBoundary(OptimizationState& state, Visitor* visitor, Domain& 
     state.Result.error = "the boundary encloses no volume";
     return false;
   }
-  state.Guard.LimitMarginsByThickness(domain.points, domain.tets);
   return true;
 }
 
@@ -195,7 +195,9 @@ bool Sample(OptimizationState& state, Visitor* visitor, const Domain& domain, in
   PartVisitor progress(visitor, 0.0, InitialisationShare);
   progress.OnProgress(0.4, "sampling");
   SamplerParameters sampler;
-  sampler.relativeClearance = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
+  const double factor = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
+  sampler.margin = factor * state.Guard.GetMargin();
+  sampler.thicknessFraction = std::min(MaximumThicknessFraction, factor * sampler.thicknessFraction);
   // TetGen's own Steiner points closer to the boundary than a sample may be
   // would be refused as free points: left out (TetGen adds what it needs
   // again, and the optimiser absorbs it).
@@ -211,12 +213,16 @@ bool Sample(OptimizationState& state, Visitor* visitor, const Domain& domain, in
     }
   }
   state.Result.steinerPoints = static_cast<int>(freePoints.size());
+  const BoundaryGuard& guard = state.Guard;
   const SampleResult samples = SampleInteriorPoints(domain.points, domain.tets, state.Density,
-    state.Parameters.numberOfInteriorPoints, state.Rng, sampler, [&](double fraction) {
+    state.Parameters.numberOfInteriorPoints, state.Rng, sampler,
+    [&guard](const Vec3& p, double within) { return guard.DistanceToBoundary(p, within); }, [&](double fraction) {
       progress.OnProgress(0.4 + 0.6 * fraction, "sampling");
       return !state.Aborted();
     });
-  if (samples.aborted)
+  // The sampler polls every few thousand candidates: a small sample is
+  // polled once more when it is done.
+  if (samples.aborted || state.Aborted())
   {
     state.Result.stopReason = StopReason::Aborted;
     return false;

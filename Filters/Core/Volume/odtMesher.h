@@ -7,7 +7,13 @@
  * GenerateMesh runs:
  *  1. initialisation: the constrained Delaunay tetrahedralisation of the
  *     boundary alone, then rejection sampling of the interior points
- *     (odtSampler.h);
+ *     (odtSampler.h: their clearance from the boundary is relative to the
+ *     local thickness, so thin domains are sampled, and a domain thinner
+ *     than the sampling can resolve is an error); a sample TetGen cannot
+ *     triangulate with the boundary (the first evaluation fails) is drawn
+ *     again, farther from the boundary and without TetGen's Steiner points,
+ *     up to four samplings (MesherResult::resamplings), before it is an
+ *     error;
  *  2. the vertex stages of the chosen optimiser:
  *     - LBFGS: LocalODTStage (paper Algorithm 1);
  *     - GlobalODT: LocalODTStage, AnnealingStage (the rounds of Algorithm
@@ -19,8 +25,11 @@
  * history and abort go through one odt::Visitor. Steiner points TetGen adds
  * (possible with -Y only inside the domain) become free vertices and the
  * L-BFGS run restarts with them; they are counted in
- * MesherResult::steinerPoints. All coordinates are normalised
- * (odt::Normalisation); the caller maps back.
+ * MesherResult::steinerPoints; if a restart with them cannot be
+ * triangulated, the run goes on from the state before them. All
+ * coordinates are normalised (odt::Normalisation); the caller maps back.
+ * A run whose estimated memory (odtMemory.h) exceeds maximumMemory is
+ * refused before anything is allocated.
  */
 #ifndef odtMesher_h
 #define odtMesher_h

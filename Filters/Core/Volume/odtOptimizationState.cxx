@@ -63,7 +63,7 @@ OptimizationState::OptimizationState(const SurfaceMesh& boundary, const DensityF
   , Parameters(parameters)
   , Result(result)
   , Tri(triangulator)
-  , Guard(boundary)
+  , Guard(boundary, BoundaryGuard::DefaultRelativeMargin, true)
   , Energy(boundary.points, triangulator, density)
   , Rng(parameters.randomSeed)
   , Visit(visitor)

@@ -43,7 +43,7 @@ public:
   const MesherParameters& Parameters;
   MesherResult& Result;
   Triangulator& Tri;
-  BoundaryGuard Guard; ///< its margins are capped at the domain's thickness after the boundary CDT
+  const BoundaryGuard Guard; ///< margins capped at the domain's local thickness
   ODTEnergy Energy;
   Random Rng;
 

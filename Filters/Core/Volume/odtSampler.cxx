@@ -4,7 +4,6 @@
 #include "odtGeometry.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -13,13 +12,14 @@ namespace odt
 
 std::string SamplerParameters::check() const
 {
-  if (!(this->relativeClearance >= 0.0 && this->relativeClearance < 0.25))
+  if (!(this->minimumClearance >= 0.0) || !std::isfinite(this->minimumClearance) || !(this->margin >= 0.0) ||
+    !std::isfinite(this->margin))
   {
-    return "the sampler's relative clearance must be in [0, 0.25)";
+    return "the sampler's clearances must be finite and non-negative";
   }
-  if (!(this->minimumClearance >= 0.0) || !std::isfinite(this->minimumClearance))
+  if (!(this->thicknessFraction >= 0.0 && this->thicknessFraction <= 0.2))
   {
-    return "the sampler's minimum clearance must be finite and non-negative";
+    return "the sampler's thickness fraction must be in [0, 0.2]";
   }
   if (this->maximumRejectionsPerPoint < 0)
   {
@@ -35,45 +35,35 @@ std::string SamplerParameters::check() const
 namespace
 {
 
-/// Per tetrahedron: the smallest barycentric coordinate of a sample for each
-/// vertex (its distance to the opposite face over that face's height), and
-/// the share of the tet's volume they leave, (1 − Σλmin)³ (0: too thin).
-struct Shrunken
-{
-  std::array<double, 4> lambdaMin{};
-  double share = 0.0;
-};
+/// The smallest barycentric coordinate of a candidate (it never starts on a
+/// face of its tetrahedron).
+constexpr double BarycentricFloor = 1e-6;
 
-Shrunken ShrinkTetrahedron(const std::array<Vec3, 4>& x, const SamplerParameters& parameters)
+/// Candidates between progress calls.
+constexpr long long PollInterval = 4096;
+
+/// Smallest height and inradius of a tetrahedron of volume `volume`.
+void Heights(const Vec3 (&x)[4], double volume, double& smallestHeight, double& inradius)
 {
-  Shrunken s;
-  const double volume = SignedVolume(x[0], x[1], x[2], x[3]);
-  if (!(volume > 0.0))
-  {
-    return s;
-  }
-  double sum = 0.0;
+  double largestArea = 0.0, areaSum = 0.0;
   for (int i = 0; i < 4; ++i)
   {
-    // Face opposite vertex i; its height is 3V / area.
     const Vec3& a = x[(i + 1) % 4];
     const Vec3& b = x[(i + 2) % 4];
     const Vec3& c = x[(i + 3) % 4];
     const double area = 0.5 * (b - a).cross(c - a).norm();
-    const double height = area > 0.0 ? 3.0 * volume / area : 0.0;
-    const double absolute = height > 0.0 ? parameters.minimumClearance / height : 1.0;
-    s.lambdaMin[i] = std::max(parameters.relativeClearance, absolute);
-    sum += s.lambdaMin[i];
+    largestArea = std::max(largestArea, area);
+    areaSum += area;
   }
-  s.share = sum < 1.0 ? std::pow(1.0 - sum, 3) : 0.0;
-  return s;
+  smallestHeight = largestArea > 0.0 ? 3.0 * volume / largestArea : 0.0;
+  inradius = areaSum > 0.0 ? 3.0 * volume / areaSum : 0.0;
 }
 
 } // namespace
 
 SampleResult SampleInteriorPoints(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
   const DensityField& density, int count, Random& random, const SamplerParameters& parameters,
-  const SamplerProgress& progress)
+  const BoundaryDistance& distance, const SamplerProgress& progress)
 {
   SampleResult result;
   if (const std::string why = parameters.check(); !why.empty())
@@ -85,27 +75,32 @@ SampleResult SampleInteriorPoints(const std::vector<Vec3>& points, const std::ve
   {
     return result;
   }
-  std::vector<Shrunken> shrunken(tets.size());
-  std::vector<double> cumulative(tets.size());
+  // Tetrahedra by volume; those whose inradius is below the minimum
+  // clearance cannot hold a point and get no weight.
+  std::vector<double> cumulative(tets.size()), clearance(tets.size());
   double total = 0.0, volume = 0.0, thinVolume = 0.0;
   for (size_t t = 0; t < tets.size(); ++t)
   {
     const Tetrahedron& T = tets[t];
-    const std::array<Vec3, 4> x = { points[T[0]], points[T[1]], points[T[2]], points[T[3]] };
+    const Vec3 x[4] = { points[T[0]], points[T[1]], points[T[2]], points[T[3]] };
     const double v = std::max(0.0, SignedVolume(x[0], x[1], x[2], x[3]));
-    shrunken[t] = ShrinkTetrahedron(x, parameters);
+    double smallestHeight = 0.0, inradius = 0.0;
+    Heights(x, v, smallestHeight, inradius);
+    const bool thin = distance && inradius <= parameters.minimumClearance;
     volume += v;
-    thinVolume += shrunken[t].share > 0.0 ? 0.0 : v;
-    total += v * shrunken[t].share;
+    thinVolume += thin ? v : 0.0;
+    total += thin ? 0.0 : v;
     cumulative[t] = total;
+    clearance[t] = std::max(
+      parameters.minimumClearance, std::min(parameters.margin, parameters.thicknessFraction * smallestHeight));
   }
   result.thinFraction = volume > 0.0 ? thinVolume / volume : 1.0;
   if (!(total > 0.0) || result.thinFraction > parameters.maximumThinFraction)
   {
     std::ostringstream m;
     m << "the domain is thinner than the sampling can resolve: " << 100.0 * result.thinFraction
-      << "% of its volume lies within " << parameters.minimumClearance
-      << " (of the bounding box's largest extent) of the boundary, too close for interior points";
+      << "% of its volume is in tetrahedra thinner than " << 2.0 * parameters.minimumClearance
+      << " (of the bounding box's largest extent), too thin for interior points";
     result.error = m.str();
     return result;
   }
@@ -114,7 +109,6 @@ SampleResult SampleInteriorPoints(const std::vector<Vec3>& points, const std::ve
   const long long maxRejections = static_cast<long long>(parameters.maximumRejectionsPerPoint) * count;
   long long rejections = 0;
   long long candidates = 0;
-  constexpr long long PollInterval = 4096; // candidates between progress calls
   while (static_cast<int>(result.points.size()) < count)
   {
     if (progress && (++candidates % PollInterval) == 0 &&
@@ -126,17 +120,24 @@ SampleResult SampleInteriorPoints(const std::vector<Vec3>& points, const std::ve
     const double pick = random.Uniform() * total;
     const size_t t = std::min<size_t>(
       std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin(), tets.size() - 1);
-    // Uniform barycentric coordinates (sorted uniforms' spacings), mapped
-    // affinely onto the shrunken simplex of the tetrahedron.
+    // Uniform barycentric coordinates: sorted uniforms' spacings.
     double u[3] = { random.Uniform(), random.Uniform(), random.Uniform() };
     std::sort(u, u + 3);
-    const double lambda[4] = { u[0], u[1] - u[0], u[2] - u[1], 1.0 - u[2] };
-    const Shrunken& s = shrunken[t];
-    const double scale = std::cbrt(s.share); // 1 − Σλmin
+    double lambda[4] = { u[0], u[1] - u[0], u[2] - u[1], 1.0 - u[2] };
+    double sum = 0.0;
+    for (double& l : lambda)
+    {
+      l = std::max(l, BarycentricFloor);
+      sum += l;
+    }
     Vec3 p = Vec3::Zero();
     for (int k = 0; k < 4; ++k)
     {
-      p += (s.lambdaMin[k] + scale * lambda[k]) * points[tets[t][k]];
+      p += lambda[k] / sum * points[tets[t][k]];
+    }
+    if (distance && distance(p, clearance[t]) < clearance[t])
+    {
+      continue;
     }
     const double accept = random.Uniform();
     if (rejections < maxRejections && accept * bound > density.Evaluate(p))

@@ -7,30 +7,32 @@
  * The domain is given by a tetrahedralisation of it (the constrained Delaunay
  * tetrahedralisation of the boundary alone). A candidate is drawn uniformly in
  * the domain (a tetrahedron with probability ∝ its volume, then a uniform
- * point in it) and kept with probability ρ(p)/ρ_max: rejection sampling,
- * exact for any density bounded by DensityField::UpperBound().
+ * point in it, barycentric coordinates at least 1e-6) and kept with
+ * probability ρ(p)/ρ_max: rejection sampling, exact for any density bounded
+ * by DensityField::UpperBound().
  *
- * **Clearance.** A candidate must keep from every face of its tetrahedron a
- * distance of at least relativeClearance × that face's height and at least
- * minimumClearance (unit-box units). Because the boundary triangles are faces
- * of the tetrahedralisation and never cross a tetrahedron, the distance from
- * a point of tetrahedron T to the boundary is at least its distance to ∂T:
- * the clearance from the boundary is guaranteed without a search, and it is
- * relative to the *local* thickness of the domain (the tetrahedra's heights),
- * not to a global edge length (a global margin made thin slabs and stretched
- * boxes reject every candidate: an endless loop). The candidate is drawn
- * directly in the shrunken simplex {λ_i ≥ λmin_i} of its tetrahedron (an
- * affine image of the uniform one), with the tetrahedron chosen ∝ its volume
- * times the shrunken simplex's share of it: uniform on the admissible set,
- * no geometric rejection, so the loop is bounded by the density rejections
- * alone (at most MaximumRejectionsPerPoint per point).
+ * **Clearance, relative to the local thickness.** A candidate p drawn in
+ * tetrahedron T must be at least
+ *     max(minimumClearance, min(margin, thicknessFraction × h_min(T)))
+ * from the boundary (`distance`, the boundary guard's), where h_min(T) is T's
+ * smallest height. The boundary triangles are faces of the tetrahedralisation
+ * and never cross a tetrahedron, so the distance from p to the boundary is at
+ * least its distance to ∂T; the points of T farther than thicknessFraction ×
+ * h_min(T) from ∂T (a share of at least (1 − 4·thicknessFraction)³ of T,
+ * 22% at the default) are therefore always admissible: the loop ends. A
+ * global margin alone (1% of the mean boundary edge) rejected every
+ * candidate where the domain is thinner than two margins (a 12-triangle
+ * 1 × 1 × 0.02 slab, a box stretched 1e6 times): an endless loop without
+ * progress events. Where the domain is thick the global margin decides, as
+ * before.
  *
  * The triangulator refuses free points closer than
- * TetGenTriangulator::MinimumClearance to the boundary; minimumClearance is
- * ten times that, so a sampled point is never refused for its clearance.
- * Tetrahedra too thin to hold a point with that clearance get no points;
- * when they make up more than half of the domain's volume, the domain is
- * thinner than the sampling can resolve and sampling fails with a message.
+ * TetGenTriangulator::MinimumClearance (1e-8) to the boundary; minimumClearance
+ * is ten times that, so a sampled point is never refused for its clearance.
+ * Tetrahedra whose inradius is below minimumClearance cannot hold a point:
+ * they get none, and when they make up more than maximumThinFraction of the
+ * domain's volume the domain is thinner than the sampling can resolve and
+ * sampling fails with a message.
  */
 #ifndef odtSampler_h
 #define odtSampler_h
@@ -48,16 +50,17 @@ namespace odt
 
 struct SamplerParameters
 {
-  /// Smallest barycentric coordinate of a sample in its tetrahedron, i.e.
-  /// its distance to each face as a fraction of the face's height.
-  /// Default 1e-3 (0.4% of each tet's height next to every face is left
-  /// empty, 1.2% of the volume); range [0, 0.25).
-  double relativeClearance = 1e-3;
-  /// Smallest distance to any face of its tetrahedron, in unit-box units.
-  /// Default 1e-7: ten times the triangulator's own refusal distance
-  /// (TetGenTriangulator::MinimumClearance, 1e-8, TetGen's -T tolerance).
-  /// Range >= 0.
+  /// Every sample is at least this far from the boundary (unit-box units).
+  /// Default 1e-7: ten times TetGenTriangulator::MinimumClearance (TetGen's
+  /// -T tolerance). Range >= 0.
   double minimumClearance = 1e-7;
+  /// The clearance asked for where the domain is thick (absolute; the
+  /// boundary guard's margin). Default 0. Range >= 0.
+  double margin = 0.0;
+  /// ... capped at this fraction of the smallest height of the candidate's
+  /// tetrahedron. Default 0.1, range [0, 0.2] (0.25 would leave nothing of a
+  /// regular tetrahedron).
+  double thicknessFraction = 0.1;
   /// Density rejections allowed per point before the remaining points are
   /// accepted without rejection (a density whose upper bound is far above
   /// its values). Default 1000.
@@ -78,17 +81,21 @@ struct SampleResult
   double thinFraction = 0.0; ///< volume share of tetrahedra too thin to hold a point
 };
 
+/// Distance from p to the boundary, or `within` if that is less (the
+/// boundary guard's DistanceToBoundary).
+using BoundaryDistance = std::function<double(const Vec3& p, double within)>;
 /// Called every few thousand candidates with the fraction of points placed;
 /// returning false stops the sampling.
 using SamplerProgress = std::function<bool(double fraction)>;
 
 /**
  * `count` points inside the tetrahedra `tets` of `points` (positively
- * oriented), with the clearance described above.
+ * oriented), with the clearance described above (none when `distance` is
+ * empty).
  */
 SampleResult SampleInteriorPoints(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets,
   const DensityField& density, int count, Random& random, const SamplerParameters& parameters = {},
-  const SamplerProgress& progress = {});
+  const BoundaryDistance& distance = {}, const SamplerProgress& progress = {});
 
 } // namespace odt
 

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""Runs odtmesh on every case of the fuzz corpus and judges the outcome.
+
+    /usr/bin/python3 Testing/Fuzz/run_corpus.py --odtmesh PATH/odtmesh --corpus DIR
+        [--timeout SECONDS] [--jobs N] [--prefix "CMD ..."]
+
+Every case must end in one of two ways:
+  - a clean error: exit status 1 or 2 and an 'odtmesh: error:' line on
+    stderr (and, if the manifest says so, a given word in it);
+  - exit status 0 with a mesh that passes the validity check: tetrahedra
+    only, every volume positive, the boundary faces of the mesh exactly the
+    input's triangles (compared by their corners' coordinates, which the
+    mesher keeps bit for bit), the input point of every boundary vertex
+    named by InputPointId, and the tets' total volume equal to the volume
+    the input's triangles enclose (1e-9 relative).
+A signal, a timeout (a hang), an unknown exit status, or an invalid mesh
+with status 0 fails the case. Cases whose manifest entry expects "valid" or
+"error" must end that way. Prints one line per case and the counts;
+exit status 1 if any case failed.
+
+--prefix runs odtmesh under another command (the sanitizer script uses it
+for nothing but the environment; kept for valgrind-style runs).
+"""
+import argparse
+import json
+import os
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
+
+VTK_TETRA = 10
+READERS = {".vtp": vtkXMLPolyDataReader, ".stl": vtkSTLReader, ".obj": vtkOBJReader, ".ply": vtkPLYReader,
+           ".vtk": vtkPolyDataReader}
+
+
+def read_input_triangles(path):
+    """The input's points and triangles as odtmesh reads them (the same VTK
+    reader; polygons triangulated)."""
+    reader = READERS[os.path.splitext(path)[1].lower()]()
+    reader.SetFileName(path)
+    t = vtkTriangleFilter()
+    t.SetInputConnection(reader.GetOutputPort())
+    t.PassVertsOff()
+    t.PassLinesOff()
+    t.Update()
+    poly = t.GetOutput()
+    pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
+    tris = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return pts, tris
+
+
+def corner_key(pts, tri):
+    return tuple(sorted(tuple(pts[i]) for i in tri))
+
+
+def check_mesh(mesh_path, input_path):
+    """Empty list when the mesh is valid, else what is wrong."""
+    problems = []
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(mesh_path)
+    r.Update()
+    mesh = r.GetOutput()
+    if mesh.GetNumberOfCells() == 0 or mesh.GetPoints() is None:
+        return ["the .vtu has no cells"]
+    pts = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+    types = vtk_to_numpy(mesh.GetCellTypesArray())
+    if not np.all(types == VTK_TETRA):
+        return ["cells other than tetrahedra"]
+    tets = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
+    p0, p1, p2, p3 = (pts[tets[:, k]] for k in range(4))
+    volumes = np.einsum("ij,ij->i", np.cross(p1 - p0, p2 - p0), p3 - p0) / 6.0
+    if not np.all(volumes > 0):
+        problems.append("%d tetrahedra with a non-positive volume" % int((volumes <= 0).sum()))
+    # Boundary faces: used by one tet.
+    faces = np.concatenate([tets[:, [1, 2, 3]], tets[:, [0, 3, 2]], tets[:, [0, 1, 3]], tets[:, [0, 2, 1]]])
+    keys = np.sort(faces, axis=1)
+    unique, counts = np.unique(keys, axis=0, return_counts=True)
+    if np.any(counts > 2):
+        problems.append("faces shared by more than two tetrahedra")
+    boundary = unique[counts == 1]
+    in_pts, in_tris = read_input_triangles(input_path)
+    expected = set()
+    for t in in_tris:
+        key = corner_key(in_pts, t)
+        if len(set(key)) == 3:  # triangles that merging coincident points makes degenerate are dropped
+            expected.add(key)
+    got = set(corner_key(pts, t) for t in boundary)
+    if got != expected:
+        problems.append("boundary faces differ from the input triangles (%d vs %d, %d in common)" %
+                        (len(got), len(expected), len(got & expected)))
+    ids = mesh.GetPointData().GetArray("InputPointId")
+    if ids is None:
+        problems.append("no InputPointId array")
+    else:
+        ids = vtk_to_numpy(ids).astype(np.int64)
+        mapped = ids >= 0
+        if np.any(ids[mapped] >= len(in_pts)) or not np.array_equal(pts[mapped], in_pts[ids[mapped]]):
+            problems.append("InputPointId does not map boundary vertices to their input points")
+    # Relative to the box's centre: far from the origin the products cancel.
+    centre = 0.5 * (in_pts.min(axis=0) + in_pts.max(axis=0))
+    a, b, c = (in_pts[in_tris[:, k]] - centre for k in range(3))
+    enclosed = abs(float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0))
+    total = float(volumes.sum())
+    if abs(total - enclosed) > 1e-9 * max(abs(enclosed), 1e-300):
+        problems.append("volume %.17g, the input encloses %.17g" % (total, enclosed))
+    return problems
+
+
+def run_case(case, args):
+    corpus = args.corpus
+    surface = os.path.join(corpus, case["file"])
+    out = os.path.join(args.work, case["name"] + ".vtu")
+    extra = [os.path.join(corpus, a) if a.endswith(".vti") else a for a in case["args"]]
+    cmd = shlex.split(args.prefix) + [args.odtmesh, surface] + extra + ["-o", out]
+    start = time.monotonic()
+    try:
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=args.timeout,
+                           universal_newlines=True, errors="replace")
+    except subprocess.TimeoutExpired:
+        return case, "hang", "no exit within %g s" % args.timeout, time.monotonic() - start
+    seconds = time.monotonic() - start
+    errors = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: error:")]
+    if p.returncode == 0:
+        problems = check_mesh(out, surface)
+        if problems:
+            return case, "invalid", "; ".join(problems), seconds
+        # The volume check assumes a consistently oriented input: a repaired
+        # one is checked by its faces and volumes only (done above).
+        return case, "valid", "", seconds
+    if p.returncode in (1, 2) and errors:
+        if case.get("message") and case["message"].lower() not in errors[0].lower():
+            return case, "wrong message", errors[0], seconds
+        return case, "error", errors[0], seconds
+    if p.returncode < 0:
+        return case, "crash", "killed by signal %d; stderr: %s" % (-p.returncode, p.stderr[-300:]), seconds
+    return case, "crash", "exit %d without an error line; stderr: %s" % (p.returncode, p.stderr[-300:]), seconds
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--odtmesh", required=True)
+    ap.add_argument("--corpus", required=True)
+    ap.add_argument("--timeout", type=float, default=120.0, help="seconds per case before it counts as a hang")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--prefix", default="")
+    ap.add_argument("--only", default="", help="run the cases whose name contains this")
+    args = ap.parse_args()
+    cases = json.load(open(os.path.join(args.corpus, "manifest.json")))
+    cases = [c for c in cases if args.only in c["name"]]
+    failed = []
+    counts = {}
+    with tempfile.TemporaryDirectory(prefix="odt-fuzz-") as work:
+        args.work = work
+        with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            for case, outcome, detail, seconds in pool.map(lambda c: run_case(c, args), cases):
+                counts[outcome] = counts.get(outcome, 0) + 1
+                expected = case["expect"]
+                ok = outcome in ("valid", "error") and expected in ("any", outcome)
+                print("[%s] %-40s %-7s %6.2f s  %s" % ("PASS" if ok else "FAIL", case["name"], outcome, seconds,
+                                                      detail if not ok or outcome == "error" else ""), flush=True)
+                if not ok:
+                    failed.append("%s: %s (expected %s) %s" % (case["name"], outcome, expected, detail))
+    print("%d cases: %s" % (len(cases), ", ".join("%d %s" % (n, k) for k, n in sorted(counts.items()))))
+    if failed:
+        print("%d case(s) FAILED:" % len(failed))
+        for f in failed:
+            print("  - " + f)
+        return 1
+    print("all cases passed: no crash, no hang, every exit-0 mesh valid")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
