@@ -53,3 +53,12 @@ target_link_libraries(odt_sizing_benchmark PRIVATE
 target_compile_options(odt_sizing_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 add_test(NAME bench.sizing_reduced
   COMMAND odt_sizing_benchmark "${PROJECT_SOURCE_DIR}/Data/thin_thick.vtp" --dimensions 32)
+
+# The TetGen guard's cost (odtTetGenCall.h): one CDT in-process and in a
+# forked child, with the host holding up to 2 GB. Run by hand; the reduced
+# run only checks it works.
+add_executable(odt_tetgen_isolation_benchmark odt_tetgen_isolation_benchmark.cxx)
+target_link_libraries(odt_tetgen_isolation_benchmark PRIVATE odtcore)
+target_compile_options(odt_tetgen_isolation_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+add_test(NAME bench.tetgen_isolation_reduced
+  COMMAND odt_tetgen_isolation_benchmark --points 0,1000 --ballast 0 --repeat 1)
