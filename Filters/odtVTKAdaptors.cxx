@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageBSplineCoefficients.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -23,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +32,11 @@ namespace odt
 {
 namespace vtkadaptors
 {
+namespace
+{
+// Internal array of ReadSurface's pipeline; never in an output.
+const char* const InputCellIdArray = "odtInputCellId";
+}
 
 ImageDensity::ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor,
   double maximum, double unit)
@@ -194,7 +201,19 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
   surfaceOnly->SetPoints(input->GetPoints());
   surfaceOnly->SetPolys(input->GetPolys());
   surfaceOnly->SetStrips(input->GetStrips());
-  vtkNew<vtkTriangleFilter> triangulate; // keeps the point list as it is
+  // Cell ids through the triangulation and the merge: the boundary output
+  // maps its triangles back to the input's cells. Polygons and strips keep
+  // their relative order, after the input's vertices and lines.
+  const vtkIdType firstSurfaceCell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName(InputCellIdArray);
+  cellIds->SetNumberOfTuples(surfaceOnly->GetNumberOfCells());
+  for (vtkIdType i = 0; i < surfaceOnly->GetNumberOfCells(); ++i)
+  {
+    cellIds->SetValue(i, firstSurfaceCell + i);
+  }
+  surfaceOnly->GetCellData()->AddArray(cellIds);
+  vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(surfaceOnly);
   triangulate->PassVertsOff();
   triangulate->PassLinesOff();
@@ -203,12 +222,14 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
 
   // Exactly coincident points are merged into the one with the smallest
   // input id, points no triangle uses are left out, and the rest keep their
-  // input order (InputSurface::inputIds maps back); triangles that the merge
+  // input order (InputSurface::sourcePoint maps back); triangles that the merge
   // makes degenerate are dropped. Nearly coincident points are left to the
   // surface check, which reports what they cause.
   std::vector<vtkIdType> used;
   std::vector<std::array<vtkIdType, 3>> cells;
+  std::vector<vtkIdType> cellSources;
   {
+    vtkIdTypeArray* sources = vtkIdTypeArray::SafeDownCast(triangles->GetCellData()->GetArray(InputCellIdArray));
     auto it = vtk::TakeSmartPointer(triangles->GetPolys()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -218,6 +239,7 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
       if (n == 3)
       {
         cells.push_back({ ids[0], ids[1], ids[2] });
+        cellSources.push_back(sources ? sources->GetValue(it->GetCurrentCellId()) : -1);
         used.insert(used.end(), ids, ids + 3);
       }
     }
@@ -244,26 +266,28 @@ bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
     representative[byPosition[k].second] = same ? representative[byPosition[k - 1].second] : byPosition[k].second;
   }
   std::vector<int> newIndex(numberOfPoints, -1);
-  surface.inputIds.clear();
+  surface.sourcePoint.clear();
   surface.userPoints.clear();
   for (vtkIdType i : used) // in input order
   {
     if (representative[i] == i)
     {
-      newIndex[i] = static_cast<int>(surface.inputIds.size());
-      surface.inputIds.push_back(i);
+      newIndex[i] = static_cast<int>(surface.sourcePoint.size());
+      surface.sourcePoint.push_back(i);
       const std::array<double, 3> p = coordinates(i);
       surface.userPoints.emplace_back(p[0], p[1], p[2]);
     }
   }
   surface.unit.triangles.clear();
-  for (const auto& c : cells)
+  surface.sourceCell.clear();
+  for (std::size_t c = 0; c < cells.size(); ++c)
   {
-    const Triangle t = { newIndex[representative[c[0]]], newIndex[representative[c[1]]],
-      newIndex[representative[c[2]]] };
+    const Triangle t = { newIndex[representative[cells[c][0]]], newIndex[representative[cells[c][1]]],
+      newIndex[representative[cells[c][2]]] };
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
     {
       surface.unit.triangles.push_back(t);
+      surface.sourceCell.push_back(cellSources[c]);
     }
   }
   if (surface.unit.triangles.empty())

@@ -22,6 +22,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 #include <string>
@@ -88,9 +89,12 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
-  /// The input point id of each surface point (exact duplicates are merged
-  /// into the smallest id, unused points left out; input order is kept).
-  std::vector<long long> inputIds;
+  /// Per point of `unit`: the input point it is (exact duplicates are
+  /// merged into the smallest id, unused points left out; input order is
+  /// kept).
+  std::vector<vtkIdType> sourcePoint;
+  /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
+  std::vector<vtkIdType> sourceCell;
   Normalisation normalisation;
   double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 };

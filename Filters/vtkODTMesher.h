@@ -37,7 +37,18 @@
  *   `ConnectivityChanges` (vertices whose 1-ring changed since the previous
  *   row), `Accepted` (1 if the row's annealing round was accepted; 1 outside
  *   rounds), `Seconds` (elapsed since the start; the only column that is not
- *   reproducible run to run).
+ *   reproducible run to run), `RelativeEnergy` (Energy / the first row's)
+ *   and `RelativeGradientNorm` (GradientNorm / the first row's): unit-free,
+ *   1 at the start.
+ * - output 2: vtkPolyData, the boundary of the mesh: its boundary triangles
+ *   (faces of exactly one tetrahedron), outward, on the first points of
+ *   output 0 (a boundary vertex has the same id in both), with cell arrays
+ *   `BoundaryId` (the boundary tag, see BoundaryIdArray), `TetId` (the
+ *   tetrahedron of output 0 the face belongs to) and `FaceIndex` (which of
+ *   its faces, in vtkTetra's numbering: TetId and FaceIndex are Exodus side
+ *   sets and Abaqus element surfaces). The input's point arrays pass through
+ *   to the vertices that are input points; new vertices of a remeshed
+ *   boundary get 0.
  *
  * Output arrays:
  * - cell `RadiusRatio`: 3·r/R (inradius r, circumradius R); 1 for the regular
@@ -97,6 +108,11 @@ public:
   static vtkODTMesher* New();
   vtkTypeMacro(vtkODTMesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Under MPI: the request's status kept in step over the ranks
+  /// (odtParallel.h); otherwise the superclass's.
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  using Superclass::ProcessRequest;
 
   ///@{
   /**
@@ -314,6 +330,21 @@ public:
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
+  ///@{
+  /**
+   * Name of an input cell array of whole numbers (1 component, values from
+   * 1 to VTK_INT_MAX) that tags the boundary: the `BoundaryId` of each face
+   * of output 2 is the value on the input triangle it is (with
+   * RemeshBoundary: on the input triangle closest to its centroid). Without
+   * it, BoundaryId numbers the remesher's patches (faces between sharp
+   * edges) from 1 with RemeshBoundary, else is 1. Default nullptr (none);
+   * an empty name or "None" (ParaView's entry for no array) is none too. A
+   * missing array or an invalid value is an error.
+   */
+  vtkSetStringMacro(BoundaryIdArray);
+  vtkGetStringMacro(BoundaryIdArray);
+  ///@}
+
   /**
    * Set the density grid (input port 1). Equivalent to
    * SetInputConnection(1, port).
@@ -340,6 +371,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   // The defaults are odt::MesherParameters' (set by the constructor).
   int NumberOfInteriorPoints{};
@@ -362,6 +394,7 @@ protected:
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
   double MaximumMemory{};
+  char* BoundaryIdArray = nullptr; ///< not a core parameter: the boundary output's tags
 
 private:
   vtkODTMesher(const vtkODTMesher&) = delete;

@@ -20,6 +20,7 @@
 #include "odtConstants.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
+#include "odtParallel.h"
 #include "odtVTKAdaptors.h"
 
 #include <memory>
@@ -88,6 +89,14 @@ int vtkODTSurfaceRemesher::FillInputPortInformation(int port, vtkInformation* in
   return 0;
 }
 
+int vtkODTSurfaceRemesher::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  odt::vtkadaptors::RequestSurfaceAndGrid(inputVector);
+  return 1;
+}
+
 int vtkODTSurfaceRemesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -98,6 +107,13 @@ int vtkODTSurfaceRemesher::RequestData(
   // An abort of an earlier execution must not stop this one (VTK leaves the
   // flag set).
   this->SetAbortExecute(0);
+  // Under MPI rank 0 remeshes the whole surface; the others stay empty.
+  const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
+  if (!whole)
+  {
+    return 1;
+  }
+  input = whole;
 
   odt::SurfaceRemeshParameters parameters = ToCoreParameters(this);
   std::string problem = parameters.check();
@@ -200,6 +216,12 @@ int vtkODTSurfaceRemesher::RequestData(
   AddFieldValue(fd, "Corners", result.corners);
   AddFieldValue(fd, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
   return 1;
+}
+
+vtkTypeBool vtkODTSurfaceRemesher::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return odt::vtkadaptors::KeepRanksInStep(this->Superclass::ProcessRequest(request, inputVector, outputVector));
 }
 
 void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // odtmesh: fills a closed surface with an Optimal Delaunay tetrahedral mesh
-// (vtkODTMesher), writes it as .vtu and prints the quality summary of its
-// field data. The command line comes from the core's parameter tables
+// (vtkODTMesher), writes it in the format of the output's extension
+// (vtkODTMeshWriter: .vtu, .vtk, .msh, .inp, .mesh, .e/.exo) and prints the
+// quality summary of its field data. The command line comes from the core's parameter tables
 // (odtmeshOptions.h).
 
+#include "vtkODTMeshWriter.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
 #include "odtPLYCheck.h"
+#include "odtSafeFile.h"
 #include "odtmeshOptions.h"
 
 #include <vtkCallbackCommand.h>
@@ -23,6 +26,7 @@
 #include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
@@ -30,7 +34,6 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -207,33 +210,35 @@ vtkDataArray* RequiredArray(vtkFieldData* data, const char* name)
   return array;
 }
 
-// Faces used by exactly one tetrahedron: the boundary triangles of the mesh.
-// A sorted vector, not a map: a million tets would make four million nodes.
-vtkIdType CountBoundaryFaces(vtkUnstructuredGrid* mesh)
+// Refuses output paths that would overwrite an input, or each other: the
+// overwritten file would be lost and the exit status 0.
+void CheckNoCollision(const odtmesh::Options& o)
 {
-  std::vector<std::array<vtkIdType, 3>> faces;
-  faces.reserve(4 * mesh->GetNumberOfCells());
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* p;
-    mesh->GetCellPoints(c, n, p);
-    for (int k = 0; k < 4; ++k)
-    {
-      faces.push_back({ p[(k + 1) % 4], p[(k + 2) % 4], p[(k + 3) % 4] });
-      std::sort(faces.back().begin(), faces.back().end());
-    }
-  }
-  std::sort(faces.begin(), faces.end());
-  vtkIdType count = 0;
-  for (size_t i = 0, j = 0; i < faces.size(); i = j)
-  {
-    for (j = i + 1; j < faces.size() && faces[j] == faces[i]; ++j)
-    {
-    }
-    count += j == i + 1;
-  }
-  return count;
+  const auto same = [](const std::string& a, const std::string& b) {
+    return !a.empty() && !b.empty() && odt::SameFile(a, b);
+  };
+  if (same(o.output, o.surface))
+    Fail("-o '" + o.output + "' is the input surface: refusing to overwrite it", 2);
+  if (same(o.output, o.density))
+    Fail("-o '" + o.output + "' is the density grid: refusing to overwrite it", 2);
+  if (same(o.history, o.output))
+    Fail("--history '" + o.history + "' is also the -o file: give two different files", 2);
+  if (same(o.history, o.surface))
+    Fail("--history '" + o.history + "' is the input surface: refusing to overwrite it", 2);
+  if (same(o.history, o.density))
+    Fail("--history '" + o.history + "' is the density grid: refusing to overwrite it", 2);
+}
+
+/// The output format from -o's extension; an unknown one is a usage error.
+void CheckOutputFormat(const odtmesh::Options& o)
+{
+  const int format = vtkODTMeshWriter::FormatFromFileName(o.output.c_str());
+  if (format < 0)
+    Fail("-o '" + o.output + "': unknown mesh format '" + std::filesystem::path(o.output).extension().string() +
+        "' (expected " + vtkODTMeshWriter::GetKnownExtensions() + ")",
+      2);
+  if (o.msh22 && format != vtkODTMeshWriter::GMSH)
+    Fail("--msh22 needs a .msh output file", 2);
 }
 
 /// A one-value field array of the mesher's output (the quality summary and
@@ -274,32 +279,36 @@ std::string ChooseDensityArray(vtkImageData* grid, const odtmesh::Options& optio
   Fail("the density grid '" + options.density + "' has no point arrays");
 }
 
-void WriteMesh(vtkUnstructuredGrid* mesh, const std::string& path, odtOutputWindow* messages)
+/// The mesh and its tagged boundary through vtkODTMeshWriter: the format of
+/// the extension, a temporary file and a rename, so that a full disk or a
+/// failed write leaves no truncated file.
+void WriteMesh(vtkODTMesher* mesher, const odtmesh::Options& options, odtOutputWindow* messages)
 {
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileName(path.c_str());
-  // Inline binary, never appended: ParaView 5.11 with Debian 12's expat
-  // cannot read appended raw data.
-  writer->SetDataModeToBinary();
-  writer->SetHeaderTypeToUInt64();
-  writer->SetCompressorTypeToZLib();
-  const int written = writer->Write();
-  messages->Check("cannot write '" + path + "': ");
-  if (!written)
-    Fail("cannot write '" + path + "'");
+  vtkNew<vtkODTMeshWriter> writer;
+  writer->SetInputData(mesher->GetOutput());
+  writer->SetInputData(1, vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2)));
+  writer->SetFileName(options.output.c_str());
+  writer->SetGmshVersion22(options.msh22);
+  if (!writer->Write())
+    Fail(writer->GetLastError()[0] ? writer->GetLastError() : "cannot write '" + options.output + "'");
+  messages->FirstError.clear(); // reported above, with the file's name
 }
 
-void WriteHistory(vtkAlgorithm* mesher, const std::string& path, odtOutputWindow* messages)
+/// The history as CSV, in memory first and then written safely.
+void WriteHistory(vtkAlgorithm* mesher, const std::string& path)
 {
   vtkNew<vtkDelimitedTextWriter> csv;
   csv->SetInputConnection(mesher->GetOutputPort(1));
-  csv->SetFileName(path.c_str());
   csv->SetUseStringDelimiter(false);
-  const int ok = csv->Write();
-  messages->Check("cannot write '" + path + "': ");
-  if (!ok)
-    Fail("cannot write '" + path + "'");
+  csv->WriteToOutputStringOn();
+  if (!csv->Write())
+    Fail("cannot write '" + path + "': the CSV writer failed");
+  char* text = csv->RegisterAndGetOutputString();
+  const std::string content = text ? text : "";
+  delete[] text;
+  const std::string error = odt::WriteStringSafely(path, content);
+  if (!error.empty())
+    Fail(error);
 }
 
 /// What the run made, from the output's field data: the numbers a user then
@@ -330,7 +339,8 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
       FieldValue(sf, "MaximumSize"), FieldValue(sf, "SurfaceSamples"));
   }
   std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
-    static_cast<long long>(CountBoundaryFaces(mesh)), P.remeshBoundary ? " (remeshed)" : "");
+    static_cast<long long>(vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2))->GetNumberOfCells()),
+    P.remeshBoundary ? " (remeshed)" : "");
   std::printf("interior points    %d requested\n", P.numberOfInteriorPoints);
   std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
     static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
@@ -381,6 +391,9 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     return 0;
   }
 
+  CheckOutputFormat(options);
+  CheckNoCollision(options);
+
   // Readers run on their own first, so that their errors name the file.
   CheckFile(options.surface, false);
   CheckFile(options.output, true);
@@ -391,6 +404,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   messages->Check("cannot read '" + options.surface + "': ");
   vtkNew<vtkODTMesher> mesher;
   mesher->SetCoreParameters(options.mesher);
+  if (!options.boundaryIdArray.empty())
+    mesher->SetBoundaryIdArray(options.boundaryIdArray.c_str());
   mesher->SetInputConnection(surface->GetOutputPort());
 
   vtkNew<vtkXMLImageDataReader> grid;
@@ -435,9 +450,9 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   // tets already; this is the last line of defence).
   if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
     Fail(std::to_string(static_cast<long long>(inverted)) + " tetrahedra have a non-positive volume: no output");
-  WriteMesh(mesh, options.output, messages);
+  WriteMesh(mesher, options, messages);
   if (!options.history.empty())
-    WriteHistory(mesher, options.history, messages);
+    WriteHistory(mesher, options.history);
   PrintReport(options, mesher, sizing, densityArray, wall.count());
   return 0;
 }

@@ -32,7 +32,14 @@ struct PlainOption
 };
 
 const PlainOption PlainOptions[] = {
-  { "-o", "OUT.vtu", "output file (required)" },
+  { "-o", "OUT",
+    "output file (required), in the format of its extension: .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1), "
+    ".inp (Abaqus), .mesh (Medit), .e or .exo (Exodus II); .msh, .inp, .mesh and .exo carry the boundary tags and "
+    "the volume groups (RegionId)" },
+  { "--msh22", nullptr, "write .msh files as Gmsh 2.2 instead of 4.1" },
+  { "--boundary-id-array", "NAME",
+    "cell array of SURFACE (whole numbers from 1) that tags the boundary faces (default: the remeshed boundary's "
+    "patches, else 1)" },
   { "--density", "GRID.vti", "density grid; the mesh is finer where it is high" },
   { "--density-array", "NAME",
     "point array of GRID.vti to use (default: the active scalars, else 'Density', else the first point array)" },
@@ -278,7 +285,7 @@ void CheckCombinations(const Options& o)
   if (o.surface.empty())
     Refuse("no input surface given (see odtmesh --help)");
   if (o.output.empty())
-    Refuse("no output file given: use -o OUT.vtu");
+    Refuse("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)");
   if (!o.densityArray.empty() && o.density.empty())
     Refuse("--density-array needs --density");
   for (const char* remeshOnly : { "--surface-points", "--feature-angle" })
@@ -319,6 +326,10 @@ Options ParseCommandLine(int argc, char* argv[])
     {
       o.autoDensity = true;
     }
+    else if (arg == "--msh22")
+    {
+      o.msh22 = true;
+    }
     else if (const PlainOption* plain = FindPlain(arg); plain && plain->value)
     {
       // "-o --points 5" forgot the file name.
@@ -327,8 +338,11 @@ Options ParseCommandLine(int argc, char* argv[])
         Refuse("option '" + arg + "' needs a value");
       }
       const std::string value = argv[++i];
-      (arg == "-o" ? o.output : arg == "--density" ? o.density : arg == "--density-array" ? o.densityArray
-                                                                                         : o.history) = value;
+      (arg == "-o"                    ? o.output
+          : arg == "--density"          ? o.density
+          : arg == "--density-array"    ? o.densityArray
+          : arg == "--boundary-id-array" ? o.boundaryIdArray
+                                         : o.history) = value;
     }
     else if (ParseParameter(odt::MesherParameterTable(), arg, i, argc, argv, o.mesher) ||
       ParseParameter(odt::SizingFieldParameterTable(), arg, i, argc, argv, o.sizing))
@@ -354,11 +368,12 @@ Options ParseCommandLine(int argc, char* argv[])
 std::string Usage()
 {
   std::ostringstream out;
-  out << "usage: odtmesh SURFACE [options] -o OUT.vtu\n"
+  out << "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --help | --list-parameters\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
-         "tetrahedra by Optimal Delaunay Triangulation and writes OUT.vtu.\n"
+         "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"
+         "of its extension.\n"
          "\n"
          "options:\n";
   for (const PlainOption& o : PlainOptions)

@@ -39,6 +39,8 @@ struct Options
   bool autoDensity = false; ///< --auto-density
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
+  bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
+  std::string boundaryIdArray; ///< --boundary-id-array NAME
   odt::MesherParameters mesher;
   odt::SizingFieldParameters sizing;
   /// The flags given, as spelt (for the rules between options).

@@ -28,7 +28,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkImageData.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
@@ -350,7 +350,7 @@ int main(int argc, char* argv[])
     }
     vtkSmartPointer<vtkPolyData> messy = Surface(shifted, renumbered);
     Outcome o = Mesh(NewMesher(messy, 20));
-    auto* inputId = vtkIdTypeArray::SafeDownCast(o.mesh->GetPointData()->GetArray("InputPointId"));
+    auto* inputId = vtkIntArray::SafeDownCast(o.mesh->GetPointData()->GetArray("InputPointId"));
     bool mapped = inputId && o.mesh->GetNumberOfPoints() > n;
     for (vtkIdType i = 0; mapped && i < o.mesh->GetNumberOfPoints(); ++i)
     {

@@ -84,6 +84,9 @@ def field_value(mesh, name):
     a = mesh.GetFieldData().GetAbstractArray(name)
     if a is None or a.GetNumberOfTuples() == 0:
         return None
+    if a.GetDataTypeAsString() == "unsigned char" and a.GetNumberOfTuples() > 1:
+        # Text fields are written as their UTF-8 bytes (meshio cannot read text arrays).
+        return bytes(int(a.GetTuple1(i)) for i in range(a.GetNumberOfTuples())).decode()
     return a.GetTuple1(0) if hasattr(a, "GetTuple1") else a.GetValue(0)
 
 
