@@ -51,13 +51,11 @@ def read_vtp(path):
     r = vtkXMLPolyDataReader()
     r.SetFileName(path)
     r.Update()
-    poly = r.GetOutput()
-    pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
-    tris = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3).astype(np.int64)
-    return pts, tris
+    return from_polydata(r.GetOutput())
 
 
 def from_polydata(poly):
+    """Points and triangles (polygons triangulated) as numpy arrays."""
     t = vtkTriangleFilter()
     t.SetInputData(poly)
     t.Update()

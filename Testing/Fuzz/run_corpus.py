@@ -19,8 +19,7 @@ with status 0 fails the case. Cases whose manifest entry expects "valid" or
 "error" must end that way. Prints one line per case and the counts;
 exit status 1 if any case failed.
 
---prefix runs odtmesh under another command (the sanitizer script uses it
-for nothing but the environment; kept for valgrind-style runs).
+--prefix runs odtmesh under another command (valgrind, time, ...).
 """
 import argparse
 import json
@@ -33,6 +32,9 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from odt_test_support import check, summary  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
@@ -159,7 +161,6 @@ def main():
     args = ap.parse_args()
     cases = json.load(open(os.path.join(args.corpus, "manifest.json")))
     cases = [c for c in cases if args.only in c["name"]]
-    failed = []
     counts = {}
     with tempfile.TemporaryDirectory(prefix="odt-fuzz-") as work:
         args.work = work
@@ -168,18 +169,9 @@ def main():
                 counts[outcome] = counts.get(outcome, 0) + 1
                 expected = case["expect"]
                 ok = outcome in ("valid", "error") and expected in ("any", outcome)
-                print("[%s] %-40s %-7s %6.2f s  %s" % ("PASS" if ok else "FAIL", case["name"], outcome, seconds,
-                                                      detail if not ok or outcome == "error" else ""), flush=True)
-                if not ok:
-                    failed.append("%s: %s (expected %s) %s" % (case["name"], outcome, expected, detail))
+                check(ok, "%s: %s (expected %s) in %.2f s" % (case["name"], outcome, expected, seconds), detail)
     print("%d cases: %s" % (len(cases), ", ".join("%d %s" % (n, k) for k, n in sorted(counts.items()))))
-    if failed:
-        print("%d case(s) FAILED:" % len(failed))
-        for f in failed:
-            print("  - " + f)
-        return 1
-    print("all cases passed: no crash, no hang, every exit-0 mesh valid")
-    return 0
+    return summary()
 
 
 if __name__ == "__main__":
