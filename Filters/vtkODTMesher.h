@@ -61,12 +61,18 @@
  *   of the tets (checked against an independent computation).
  * - cell `Volume`: signed volume in the input's units (Verdict); positive.
  * - cell `Sliver`: 1 where MinDihedralAngle < SliverAngleBound, else 0.
- * - point `Density`: ρ at the vertex (after clamping).
+ * - point `Density`: ρ at the vertex (after clamping), in the grid's units.
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
+ * - point `InputPointId`: the input point each boundary vertex is (input
+ *   points no triangle uses, and exact duplicates, are not in the output:
+ *   the boundary vertices are the others, in input order), -1 for interior
+ *   points and for new vertices of a remeshed boundary.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
  *   the exact quadrature), `Iterations`: iterations of all phases (the history has one row each),
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
- *   number of points TetGen added (kept as free vertices), `Optimizer`
+ *   number of points TetGen added (kept as free vertices), `Resamplings`:
+ *   samplings of the interior points redrawn because TetGen could not
+ *   triangulate them with the boundary, `Optimizer`
  *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
  *   energy before sliver perturbation, which may raise it a little; with
  *   SliverPerturbation off it equals ODTEnergy), and the quality summary:
@@ -85,11 +91,19 @@
  * its range makes RequestData fail with an error naming the property.
  *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
- * non-finite coordinates, a missing or invalid density array, a density grid
- * that does not overlap the domain, TetGen failures) gives a vtkErrorMacro
- * message and an empty output; it never throws into the host application.
- * Long runs report progress and stop at the next iteration when
- * AbortExecute is set, returning the (valid) mesh reached so far.
+ * non-finite coordinates, a point id out of range, coordinates too far from
+ * the origin for their size, a domain thinner than the sampling can
+ * resolve, a run above MaximumMemory, a missing or invalid density array, a
+ * density grid that does not overlap the domain, TetGen failures) gives a
+ * vtkErrorMacro message and an empty output; it never throws into the host
+ * application, and TetGen runs in a child process (odtTetGenCall.h), so its
+ * crashes and endless loops cannot take the host down. A mesh with a flat
+ * or inverted tetrahedron in the output's coordinates (exact test) is never
+ * returned. Long runs report progress and stop at the next iteration when
+ * AbortExecute is set, returning the (valid) mesh reached so far, or no
+ * output with the warning "Aborted while sampling the interior points: no
+ * output." before the first iteration; the flag is cleared when an
+ * execution starts.
  */
 #ifndef vtkODTMesher_h
 #define vtkODTMesher_h

@@ -17,10 +17,13 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build-sanitizers"}
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 start=$(date +%s)
-# -O1 -g1: line tables for the reports, at less compile time than -O2 -g.
+# -O0 -g1: line tables for the reports; compiling the instrumented Eigen
+# code is what costs (measured on odtSurfaceRemesher.cxx: -O1 -g1 133 s,
+# -O0 54 s, the Release build's -O3 33 s, on the loaded 2-core machine);
+# the run time is TetGen's, which is not instrumented.
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O0 -g1" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 # The tests of the two tiers are targets of the same names.

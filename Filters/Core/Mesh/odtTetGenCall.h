@@ -85,12 +85,14 @@ struct TetGenCallLimits
  * The automatic time limit for a TetGen run on `items` points plus facets:
  * BaseTetGenSeconds + TetGenSecondsPerItem × items. One constrained Delaunay
  * tetrahedralisation of 156,000 points takes 1.5 s here and a plain Delaunay
- * of 450,000 points 6.6 s (README), i.e. about 1e-5 s per point; the limit
- * is ten times that, plus a floor for small inputs on a loaded machine.
+ * of 450,000 points 6.6 s (docs/benchmarks.md), about 1e-5 s per point; the
+ * samples of a thin slab's sizing field took 5.6e-5 s per point on this
+ * machine under a load of 5 on its 2 cores. The limit is twenty times the
+ * first, plus a floor for small inputs.
  */
 double DefaultTetGenTimeLimit(long long items);
 constexpr double BaseTetGenSeconds = 10.0;
-constexpr double TetGenSecondsPerItem = 1e-4;
+constexpr double TetGenSecondsPerItem = 2e-4;
 
 /// In-process calls whose abort was caught (and whose memory was leaked)
 /// before further in-process calls are refused: about 3.4 MB each (measured
