@@ -47,6 +47,9 @@ const PlainOption PlainOptions[] = {
     "compute the density from the surface's local feature size (ODT Sizing Field: finer where the part is thin "
     "or detailed); not with --density" },
   { "--history", "FILE.csv", "write the convergence history (one row per iteration)" },
+  { "--dihedral-targets", "MIN MAX",
+    "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
+    "135)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -325,6 +328,28 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (arg == "--auto-density")
     {
       o.autoDensity = true;
+    }
+    else if (arg == "--dihedral-targets")
+    {
+      // Two table parameters behind one option: each value is read and
+      // range-checked as its own entry.
+      if (i + 2 >= argc)
+      {
+        Refuse("option '--dihedral-targets' needs two values, MIN and MAX");
+      }
+      const odt::ParameterTable<odt::ImproveParameters>& table = odt::ImproveParameterTable();
+      for (const char* property : { "MinimumDihedralTarget", "MaximumDihedralTarget" })
+      {
+        const odt::Parameter<odt::ImproveParameters>* p = odt::FindParameter(table, property);
+        const std::string text = argv[++i];
+        const double v = ParseValue(arg, text, p->kind);
+        if (!p->range.Contains(v))
+        {
+          const char* which = std::string(property) == "MinimumDihedralTarget" ? "MIN" : "MAX";
+          Refuse(arg + ": expected " + which + " in " + p->range.ToString() + ", got '" + text + "'");
+        }
+        p->set(o.mesher.improvement, v);
+      }
     }
     else if (arg == "--msh22")
     {

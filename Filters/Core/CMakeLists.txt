@@ -5,13 +5,15 @@
 #             numbers, the boundary guard (distance to / crossing of the
 #             boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
+#   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
+#             smoothing, insertion and contraction, the improvement stage
 #   Surface/  the boundary surface: checks and repair, remeshing
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
 #   IO/       files: the FEM mesh formats (Gmsh, Abaqus, Medit) and writing a
 #             file safely (temporary file, checks, rename)
-set(odt_core_folders Common IO Mesh Surface Sizing Volume)
+set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtMemory.cxx
@@ -20,10 +22,24 @@ add_library(odtcore STATIC
   Common/odtVisitor.cxx
   IO/odtMeshFormats.cxx
   IO/odtSafeFile.cxx
+  Improve/odtBoundarySliding.cxx
+  Improve/odtCavity.cxx
+  Improve/odtImproveMesh.cxx
+  Improve/odtImproveQuality.cxx
+  Improve/odtTopologicalMoves.cxx
+  Improve/odtVertexInsertion.cxx
+  Improve/odtVertexSmoothing.cxx
   Mesh/odtBoundaryFaces.cxx
+  Mesh/odtDelaunayCheck.cxx
+  Mesh/odtDelaunayRepair.cxx
+  Mesh/odtIncrementalRepair.cxx
+  Mesh/odtIncrementalTriangulator.cxx
+  Mesh/odtMeshEnergy.cxx
   Mesh/odtQuality.cxx
   Mesh/odtTetGenCall.cxx
+  Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx
+  Mesh/odtTetrahedralization.cxx
   Mesh/odtTriangulator.cxx
   Sizing/odtSizingField.cxx
   Surface/odtSurfaceCheck.cxx
@@ -31,13 +47,15 @@ add_library(odtcore STATIC
   Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
   Volume/odtGlobalODT.cxx
+  Volume/odtImprovementStage.cxx
   Volume/odtLBFGS.cxx
   Volume/odtLocalODT.cxx
   Volume/odtMesher.cxx
   Volume/odtOptimizationState.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
-  Volume/odtSliverPerturbation.cxx)
+  Volume/odtSliverPerturbation.cxx
+  Volume/odtSliverRelocation.cxx)
 set_target_properties(odtcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach (folder IN LISTS odt_core_folders)
   target_include_directories(odtcore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${folder}")

@@ -1,6 +1,9 @@
 # Tier 1: the core alone, without VTK.
 set(core_tests
   TestGlobalODT
+  TestImproveKernels
+  TestImproveMesh
+  TestIncrementalTriangulator
   TestLocalODT
   TestMeshFormats
   TestSizingField
@@ -8,6 +11,7 @@ set(core_tests
   TestSurfaceCheck
   TestSurfaceRemesher
   TestTetGenIsolation
+  TestTetrahedralization
   TestTriangulator)
 foreach (test IN LISTS core_tests)
   add_executable(${test} ${test}.cxx)

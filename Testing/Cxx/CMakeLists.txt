@@ -4,6 +4,7 @@ set(vtk_tests
   TestODTMesherBoundary
   TestODTMesherGlobal
   TestODTMesherGradation
+  TestODTMesherImprovement
   TestODTMesherProgress
   TestODTMesherSlivers
   TestODTMesherValidity

@@ -49,6 +49,7 @@
 #ifndef odtTetGenCall_h
 #define odtTetGenCall_h
 
+#include "odtTriangulator.h"
 #include "odtTypes.h"
 
 #include <functional>
@@ -118,6 +119,20 @@ void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);
 /// the isolation benchmark. Initially false unless ODT_TETGEN_IN_PROCESS=1.
 bool GetTetGenInProcess();
 void SetTetGenInProcess(bool inProcess);
+
+/**
+ * TetGen's constrained Delaunay tetrahedralisation (-pYQ) of `points` with
+ * the PLC `triangles`, through CallTetGen (with `limits`), with the checks
+ * every caller needs: a dropped, renumbered or unused point (index >=
+ * numberOfBoundaryPoints) gives PointRejected, a TetGen error, crash or time
+ * out Failed, a stop by limits.keepGoing Stopped. Tets are positively
+ * oriented. With `neighbours`, also TetGen's neighbour list (switch n: entry
+ * 4t + f is the tet across the face opposite vertex f of tet t, −1 on the
+ * boundary), permuted with the tets' vertices. The clearance check of
+ * TetGenTriangulator is the caller's.
+ */
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours, const TetGenCallLimits& limits = {});
 
 } // namespace detail
 } // namespace odt

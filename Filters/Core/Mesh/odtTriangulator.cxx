@@ -41,9 +41,35 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
       return result;
     }
   }
+  TetGenCallLimits limits;
+  if (this->SecondsPerPoint > 0.0)
+  {
+    limits.seconds = std::max(MinimumTimeLimit, TimeLimitFactor * this->SecondsPerPoint * n);
+  }
+  if (n == this->NumberOfBoundaryPoints)
+  {
+    limits.keepGoing = this->KeepGoing;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  result = detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, nullptr, limits);
+  if (result.status == TriangulationStatus::Ok)
+  {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    this->SecondsPerPoint = std::max(this->SecondsPerPoint, seconds / std::max(1, n));
+  }
+  return result;
+}
+
+namespace detail
+{
+TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  int numberOfBoundaryPoints, std::vector<int>* neighbours, const TetGenCallLimits& limits)
+{
+  TriangulationResult result;
+  const int n = static_cast<int>(points.size());
   tetgenio in, out;
   detail::SetTetGenPoints(in, points);
-  in.numberoffacets = static_cast<int>(this->Triangles.size());
+  in.numberoffacets = static_cast<int>(triangles.size());
   in.facetlist = new tetgenio::facet[in.numberoffacets];
   for (int f = 0; f < in.numberoffacets; ++f)
   {
@@ -56,31 +82,20 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     facet.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k)
     {
-      facet.polygonlist[0].vertexlist[k] = this->Triangles[f][k];
+      facet.polygonlist[0].vertexlist[k] = triangles[f][k];
     }
   }
 
-  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles.
-  TetGenCallLimits limits;
-  if (this->SecondsPerPoint > 0.0)
-  {
-    limits.seconds = std::max(MinimumTimeLimit, TimeLimitFactor * this->SecondsPerPoint * n);
-  }
-  if (n == this->NumberOfBoundaryPoints)
-  {
-    limits.keepGoing = this->KeepGoing;
-  }
+  // Q: quiet; p: the input is a PLC; Y: do not split boundary triangles;
+  // n: also the neighbour list.
   TetGenOutcome outcome = TetGenOutcome::Failed;
-  const auto start = std::chrono::steady_clock::now();
-  const std::string failure = detail::CallTetGen("pYQ", in, out, limits, &outcome);
+  const std::string failure = detail::CallTetGen(neighbours ? "pYQn" : "pYQ", in, out, limits, &outcome);
   if (!failure.empty())
   {
     result.status = outcome == TetGenOutcome::Stopped ? TriangulationStatus::Stopped : TriangulationStatus::Failed;
     result.message = failure;
     return result;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  this->SecondsPerPoint = std::max(this->SecondsPerPoint, seconds / std::max(1, n));
 
   // TetGen drops points outside the domain and duplicates, renumbering the
   // rest. Our variables map to input indices, so a dropped point (fewer
@@ -110,6 +125,10 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   }
 
   result.tets.resize(out.numberoftetrahedra);
+  if (neighbours)
+  {
+    neighbours->assign(out.neighborlist, out.neighborlist + 4 * out.numberoftetrahedra);
+  }
   std::vector<char> used(out.numberofpoints, 0);
   const auto point = [&](int i) {
     return Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
@@ -127,12 +146,16 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     if (det < 0.0)
     {
       std::swap(tet[2], tet[3]);
+      if (neighbours)
+      {
+        std::swap((*neighbours)[4 * t + 2], (*neighbours)[4 * t + 3]);
+      }
     }
     result.tets[t] = tet;
   }
   // A free point inside a hole of the PLC is kept in the point list but not
   // used by any tetrahedron: also a rejected configuration.
-  for (int i = this->NumberOfBoundaryPoints; i < out.numberofpoints; ++i)
+  for (int i = numberOfBoundaryPoints; i < out.numberofpoints; ++i)
   {
     if (!used[i])
     {
@@ -145,5 +168,6 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
   result.status = TriangulationStatus::Ok;
   return result;
 }
+} // namespace detail
 
 } // namespace odt

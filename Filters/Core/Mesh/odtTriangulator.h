@@ -49,10 +49,17 @@ struct TriangulationResult
   std::string message;
 };
 
+class IncrementalTriangulator;
+
 class Triangulator
 {
 public:
   virtual ~Triangulator() = default;
+
+  /// A triangulator that keeps its mesh between calls
+  /// (odtIncrementalTriangulator.h) returns itself, so stages can move single
+  /// vertices and read the mesh; others return null.
+  virtual IncrementalTriangulator* GetIncremental() { return nullptr; }
 
   /**
    * Constrained Delaunay tetrahedralisation of `points` whose first
@@ -61,6 +68,19 @@ public:
    * free points inside the domain. Never throws.
    */
   virtual TriangulationResult Triangulate(const std::vector<Vec3>& points) = 0;
+
+  /**
+   * Polled (about ten times a second) while TetGen tetrahedralises the
+   * boundary alone (a call with no free points, the one long call before an
+   * optimisation); false stops it with TriangulationStatus::Stopped. The
+   * optimisation's calls are not interrupted: an interrupted evaluation
+   * would leave the optimiser without a mesh; abort is polled between its
+   * iterations instead.
+   */
+  void SetKeepGoing(std::function<bool()> keepGoing) { this->KeepGoing = std::move(keepGoing); }
+
+protected:
+  std::function<bool()> KeepGoing;
 };
 
 /**
@@ -101,21 +121,15 @@ public:
   /// ... and at least this many seconds.
   static constexpr double MinimumTimeLimit = 5.0;
 
-  /**
-   * Polled (about ten times a second) while TetGen tetrahedralises the
-   * boundary alone (a call with no free points, the one long call before an
-   * optimisation); false stops it with TriangulationStatus::Stopped. The
-   * optimisation's calls are not interrupted: an interrupted evaluation
-   * would leave the optimiser without a mesh; abort is polled between its
-   * iterations instead.
-   */
-  void SetKeepGoing(std::function<bool()> keepGoing) { this->KeepGoing = std::move(keepGoing); }
+  /// The scale of the clearance probes of IncrementalTriangulator (whose
+  /// caches skip distance queries for vertices that moved less than the
+  /// clearance found), relative to the mean boundary edge length.
+  static constexpr double ClearanceProbeScale = 1e-3;
 
 private:
   std::vector<Triangle> Triangles;
   int NumberOfBoundaryPoints;
   std::unique_ptr<BoundaryGuard> Safety; ///< built from the first call's boundary points
-  std::function<bool()> KeepGoing;
   double SecondsPerPoint = 0.0; ///< slowest successful call so far, per point
 };
 

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSurfaceCheck.h"
 
-#include "odtPredicates.h"
-
 #include <Eigen/Geometry>
+#include "odtPredicates.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +10,6 @@
 #include <cstdint>
 #include <numeric>
 #include <utility>
-
 
 namespace odt
 {
@@ -21,15 +19,19 @@ namespace
 using Vec2 = Eigen::Vector2d;
 using Box3 = Eigen::AlignedBox3d;
 
-// Shewchuk's machine epsilon and static error-bound coefficient: a 2D
-// determinant whose magnitude is below coefficient * permanent may have the
-// wrong sign and is reported as 0 (uncertain, treated as touching); 3D signs
-// are exact (odtPredicates.h).
-constexpr double kEpsilon = 0x1p-53;
-constexpr double kOrient2dBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+// Shewchuk's static error-bound coefficient of orient2d: a determinant whose
+// magnitude is below it times the permanent may have the wrong sign, and is
+// reported as 0 (uncertain, treated as touching). 3D signs are exact
+// (odtPredicates.h).
+constexpr double kOrient2dBound = (3.0 + 16.0 * detail::PredicateEpsilon) * detail::PredicateEpsilon;
 
 constexpr double kDegenerateAreaFactor = 1e-14;
 constexpr double kPi = 3.14159265358979323846;
+
+// Orient3d (odtPredicates.h): the sign of det[a - d, b - d, c - d], positive
+// when d is below the plane of a, b, c seen counter-clockwise from above;
+// exact, so nearly coplanar points (every flat face of a rotated CAD part)
+// are decided by the adaptive stage.
 
 /// Sign of det[a - c, b - c]: positive when a, b, c turn counter-clockwise; 0 when not certain.
 int Orient2d(const Vec2& a, const Vec2& b, const Vec2& c)

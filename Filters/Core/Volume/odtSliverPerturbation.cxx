@@ -2,6 +2,7 @@
 #include "odtSliverPerturbation.h"
 
 #include "odtEnergy.h"
+#include "odtIncrementalTriangulator.h"
 #include "odtQuality.h"
 #include "odtRandom.h"
 #include "odtStages.h"
@@ -366,27 +367,6 @@ SliverOutcome PerturbSlivers(TetMesh& mesh, std::vector<double>& density, const 
 namespace odt
 {
 
-namespace
-{
-/// The stage's view of the run's visitor: its rounds drive the progress of
-/// the stage's share, aborts come from the run.
-class StageProgress : public Visitor
-{
-public:
-  StageProgress(OptimizationState& state, int rounds)
-    : State(state)
-    , Rounds(rounds)
-  {
-  }
-  void OnProgress(double fraction, const char*) override { this->State.Progress(fraction * this->Rounds); }
-  bool ShouldAbort() override { return this->State.Aborted(); }
-
-private:
-  OptimizationState& State;
-  int Rounds;
-};
-} // namespace
-
 StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageOutcome& previous)
 {
   const MesherParameters& P = state.Parameters;
@@ -394,9 +374,12 @@ StageOutcome SliverPerturbationStage::Run(OptimizationState& state, const StageO
   sliver.angleBound = P.sliverAngleBound;
   sliver.maxRounds = this->Rounds;
   sliver.randomSeed = P.randomSeed;
-  StageProgress progress(state, this->PlannedIterations());
-  const SliverOutcome s =
-    PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
+  StageVisitor progress(state, this->PlannedIterations());
+  IncrementalTriangulator* incremental = state.Tri.GetIncremental();
+  const SliverOutcome s = incremental
+    ? PerturbSliversLocally(
+        state.Mesh, state.PointDensity, state.Density, *incremental, state.Guard, sliver, &progress)
+    : PerturbSlivers(state.Mesh, state.PointDensity, state.Density, state.Tri, state.Guard, sliver, &progress);
   MesherResult& result = state.Result;
   result.sliverRounds = s.rounds;
   result.sliverMovesKept = s.movesKept;
