@@ -44,6 +44,7 @@ void ReadStageProperties(Filter* self, MesherParameters& p)
   p.sliverAngleBound = self->GetSliverAngleBound();
   p.sliverRounds = self->GetSliverRounds();
   p.densityFloor = self->GetDensityFloor();
+  p.maximumMemory = self->GetMaximumMemory();
   p.qualityImprovement = self->GetQualityImprovement();
   p.improvement.minimumDihedralTarget = self->GetMinimumDihedralTarget();
   p.improvement.maximumDihedralTarget = self->GetMaximumDihedralTarget();
@@ -70,6 +71,7 @@ void WriteStageProperties(Filter* self, const MesherParameters& p)
   self->SetSliverAngleBound(p.sliverAngleBound);
   self->SetSliverRounds(p.sliverRounds);
   self->SetDensityFloor(p.densityFloor);
+  self->SetMaximumMemory(p.maximumMemory);
   self->SetQualityImprovement(p.qualityImprovement);
   self->SetMinimumDihedralTarget(p.improvement.minimumDihedralTarget);
   self->SetMaximumDihedralTarget(p.improvement.maximumDihedralTarget);
@@ -113,6 +115,8 @@ void PrintStageProperties(Filter* self, std::ostream& os, const char* indent)
   os << indent << "SliverAngleBound: " << self->GetSliverAngleBound() << "\n";
   os << indent << "SliverRounds: " << self->GetSliverRounds() << "\n";
   os << indent << "DensityFloor: " << self->GetDensityFloor() << "\n";
+  os << indent << "MaximumMemory: " << self->GetMaximumMemory()
+     << (self->GetMaximumMemory() > 0 ? " MB" : " (the memory available)") << "\n";
   os << indent << "QualityImprovement: " << (self->GetQualityImprovement() ? "On" : "Off") << "\n";
   os << indent << "MinimumDihedralTarget: " << self->GetMinimumDihedralTarget() << "\n";
   os << indent << "MaximumDihedralTarget: " << self->GetMaximumDihedralTarget() << "\n";

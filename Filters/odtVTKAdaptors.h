@@ -42,15 +42,22 @@ namespace vtkadaptors
 {
 
 /// ρ read from a vtkImageData by cubic B-spline interpolation, seen by the
-/// core in normalised coordinates.
+/// core in normalised coordinates and divided by the grid's maximum (so the
+/// core sees values in (0, 1]: a density given as 1e-200 or 1e200 would
+/// underflow or overflow the energy's squared gradient norms).
 class ImageDensity : public DensityField
 {
 public:
-  /// `coefficients`: the B-spline coefficients of the grid (vtkImageBSplineCoefficients).
-  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum);
+  /// `coefficients`: the B-spline coefficients of the normalised grid
+  /// (vtkImageBSplineCoefficients); `unit`: the grid's maximum, by which the
+  /// values were divided.
+  ImageDensity(vtkImageData* coefficients, const Normalisation& normalisation, double floor, double maximum,
+    double unit = 1.0);
   double Evaluate(const Vec3& unitPoint) const override;
   /// Interpolating cubic B-splines overshoot the samples a little.
   double UpperBound() const override;
+  /// The factor from the values the core sees to the grid's: its maximum.
+  double GetUnit() const { return this->Unit; }
 
 private:
   vtkSmartPointer<vtkImageData> Coefficients; ///< kept alive for the interpolator
@@ -58,6 +65,7 @@ private:
   Normalisation Frame;
   double Floor;
   double Maximum;
+  double Unit;
   double Bounds[6];
 };
 
@@ -82,8 +90,9 @@ struct InputSurface
 {
   SurfaceMesh unit;             ///< triangles, points normalised to the unit box
   std::vector<Vec3> userPoints; ///< the same points in the input's coordinates
-  /// Per point of `unit`: the input point it is (of coincident input points
-  /// merged into it, the first).
+  /// Per point of `unit`: the input point it is (exact duplicates are
+  /// merged into the smallest id, unused points left out; input order is
+  /// kept).
   std::vector<vtkIdType> sourcePoint;
   /// Per triangle of `unit`: the input cell (polygon or strip) it comes from.
   std::vector<vtkIdType> sourceCell;
@@ -92,9 +101,10 @@ struct InputSurface
 };
 
 /**
- * Triangulates the polygons and strips of `input`, merges exactly coincident
- * points and normalises the result. Returns false with `error` set (one
- * sentence) on empty input, non-finite coordinates or no polygons. The
+ * Checks the point ids of `input`'s polygons and strips, triangulates them,
+ * merges exactly coincident points, leaves out unused points and normalises
+ * the result. Returns false with `error` set (one sentence) on empty input,
+ * non-finite coordinates, a point id out of range, or no polygons. The
  * surface is not validated further: call CheckAndRepairSurface on `unit`.
  */
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
@@ -117,8 +127,8 @@ vtkDataArray* SelectedDensityArray(vtkAlgorithm* algorithm, vtkImageData* grid, 
 /**
  * Validates the density array `rho` of `grid` (one component, finite,
  * non-negative, positive somewhere, overlapping the domain `domainBounds`)
- * and makes its interpolant with values clamped below to floorFraction ×
- * max. Returns nullptr with `error` set when invalid;
+ * and makes the interpolant of its values divided by their maximum, clamped
+ * below to floorFraction. Returns nullptr with `error` set when invalid;
  * `warning` is set when the grid covers only part of the domain's bounding box.
  */
 std::unique_ptr<ImageDensity> MakeImageDensity(vtkImageData* grid, vtkDataArray* rho, const double domainBounds[6],
@@ -154,26 +164,28 @@ void AddFieldString(vtkFieldData* data, const char* name, const std::string& val
  */
 void WriteTetMesh(const TetMesh& mesh, const MeshQuality& quality, vtkUnstructuredGrid* output);
 
-/// WriteTetMesh, then the point arrays `Density` (ρ per point) and
+/// WriteTetMesh, then the point arrays `Density` (ρ per point, × densityUnit:
+/// the density grid's maximum, which the core's density is divided by) and
 /// `BoundaryPoint` (1 for the locked points, the first
 /// mesh.numberOfBoundaryPoints).
 void WriteMesherMesh(const TetMesh& mesh, const MeshQuality& quality, const std::vector<double>& density,
-  vtkUnstructuredGrid* output);
+  double densityUnit, vtkUnstructuredGrid* output);
 
 /**
  * The driver's report in the field data, energies in the input's units:
- * ODTEnergy, Iterations, StopReason, SteinerPoints, Optimizer,
+ * ODTEnergy, Iterations, StopReason, SteinerPoints, Resamplings, Optimizer,
  * AcceptedRounds, OptimizerEnergy, Delaunay, ImprovementOperations,
  * InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets.
  */
 void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& parameters,
-  const Normalisation& normalisation, vtkFieldData* fd);
+  const Normalisation& normalisation, double densityUnit, vtkFieldData* fd);
 
 /// The convergence history (one row per iteration: Iteration, Round,
 /// Energy, GradientNorm, ConnectivityChanges, Accepted, Seconds,
-/// RelativeEnergy, RelativeGradientNorm; energies in the input's units) as
-/// the columns of `history`.
-void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, vtkTable* history);
+/// RelativeEnergy, RelativeGradientNorm; energies in the input's units,
+/// densityUnit as for WriteMesherMesh) as the columns of `history`.
+void WriteHistory(const MesherResult& mesher, const Normalisation& normalisation, double densityUnit,
+  vtkTable* history);
 
 /// `surface` (points in the output's coordinates) as the triangles of `output`.
 void WriteSurface(const SurfaceMesh& surface, vtkPolyData* output);

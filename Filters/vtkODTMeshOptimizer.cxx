@@ -246,10 +246,10 @@ void CarryData(vtkUnstructuredGrid* input, const std::vector<int>& source, vtkUn
 }
 
 void WriteFieldData(const odt::MeshOptimizerResult& result, const odt::MesherParameters& parameters,
-  const odt::Normalisation& normalisation, vtkFieldData* fd)
+  const odt::Normalisation& normalisation, double densityUnit, vtkFieldData* fd)
 {
   using namespace odt::vtkadaptors;
-  WriteMesherFieldData(result.mesher, parameters, normalisation, fd);
+  WriteMesherFieldData(result.mesher, parameters, normalisation, densityUnit, fd);
   AddFieldValue(fd, "InputMinDihedralAngle", result.input.minDihedral);
   AddFieldValue(fd, "InputMaxDihedralAngle", result.input.maxDihedral);
   AddFieldValue(fd, "InputMeanRadiusRatio", result.input.meanRadiusRatio);
@@ -394,9 +394,11 @@ int vtkODTMeshOptimizer::RequestData(
                                            : normalisation.FromUnit(mesh.points[i]);
   }
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.stages.sliverAngleBound);
-  odt::vtkadaptors::WriteMesherMesh(mesh, quality, mesher.density, output);
-  WriteFieldData(result, parameters.stages, normalisation, output->GetFieldData());
-  odt::vtkadaptors::WriteHistory(mesher, normalisation, history);
+  // The core's density is the grid's divided by its maximum.
+  const double densityUnit = imageDensity ? imageDensity->GetUnit() : 1.0;
+  odt::vtkadaptors::WriteMesherMesh(mesh, quality, mesher.density, densityUnit, output);
+  WriteFieldData(result, parameters.stages, normalisation, densityUnit, output->GetFieldData());
+  odt::vtkadaptors::WriteHistory(mesher, normalisation, densityUnit, history);
   CarryData(input, result.source, output);
   return 1;
 }

@@ -151,6 +151,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Memory limit in MB: a run whose peak memory, estimated from the mesh's
+   * size (odtMemory.h), is larger is refused with an error before anything
+   * is allocated. 0 (default) = the memory available when the run starts.
+   * Range [0, ∞).
+   */
+  vtkSetMacro(MaximumMemory, double);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
   /// GLOBAL_ODT: annealing rounds. Default 20, range [0, ∞).
   vtkSetMacro(GlobalRounds, int);
   vtkGetMacro(GlobalRounds, int);
@@ -294,6 +305,7 @@ protected:
   int RandomSeed{};
   int LBFGSMemory{};
   int NumberOfThreads{};
+  double MaximumMemory{};
   int GlobalRounds{};
   int IterationsPerRound{};
   int FinalIterations{};

@@ -4,6 +4,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -23,6 +24,7 @@
 #include "odtImproveMesh.h"
 #include "odtParallel.h"
 #include "odtPipeline.h"
+#include "odtPredicates.h"
 #include "odtQuality.h"
 #include "odtStageProperties.h"
 #include "odtVTKAdaptors.h"
@@ -53,12 +55,14 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   return p;
 }
 
-/// `mesh` with the mesher's arrays (odt::vtkadaptors::WriteMesherMesh) and
-/// the cell array RegionId.
+/// `mesh` with the mesher's arrays (odt::vtkadaptors::WriteMesherMesh), the
+/// cell array RegionId and the point array InputPointId (`inputIds` of the
+/// boundary points, -1 for the others).
 void WriteMeshArrays(const odt::TetMesh& mesh, const odt::MeshQuality& quality, const std::vector<int>& regions,
-  const std::vector<double>& density, vtkUnstructuredGrid* output)
+  const std::vector<double>& density, double densityUnit, const std::vector<vtkIdType>& inputIds,
+  vtkUnstructuredGrid* output)
 {
-  odt::vtkadaptors::WriteMesherMesh(mesh, quality, density, output);
+  odt::vtkadaptors::WriteMesherMesh(mesh, quality, density, densityUnit, output);
   vtkNew<vtkIntArray> regionId;
   regionId->SetName("RegionId");
   regionId->SetNumberOfTuples(static_cast<vtkIdType>(regions.size()));
@@ -68,13 +72,26 @@ void WriteMeshArrays(const odt::TetMesh& mesh, const odt::MeshQuality& quality, 
     regionId->SetValue(static_cast<vtkIdType>(c), regions[c] + 1);
   }
   output->GetCellData()->AddArray(regionId);
+  // int, not vtkIdType: meshio cannot read vtkIdType arrays of legacy .vtk
+  // files, and the input has fewer than VTK_INT_MAX points (ReadSurface).
+  const vtkIdType np = static_cast<vtkIdType>(mesh.points.size());
+  vtkNew<vtkIntArray> inputId;
+  inputId->SetName("InputPointId");
+  inputId->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    inputId->SetValue(i, static_cast<std::size_t>(i) < inputIds.size() ? static_cast<int>(inputIds[i]) : -1);
+  }
+  output->GetPointData()->AddArray(inputId);
 }
 
+/// `densityUnit`: the density grid's maximum (the core sees ρ / max, see
+/// ImageDensity), by which the energies are multiplied back.
 void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParameters& parameters,
-  const odt::Normalisation& normalisation, vtkFieldData* fd)
+  const odt::Normalisation& normalisation, double densityUnit, vtkFieldData* fd)
 {
   using namespace odt::vtkadaptors;
-  WriteMesherFieldData(result.mesher, parameters, normalisation, fd);
+  WriteMesherFieldData(result.mesher, parameters, normalisation, densityUnit, fd);
   // The boundary the mesh has (remeshed or as given): what limits the tets
   // next to it.
   AddFieldInteger(fd, "Regions", result.mesher.numberOfRegions);
@@ -193,6 +210,9 @@ int vtkODTMesher::RequestData(
   output->Initialize();
   history->Initialize();
   boundaryOutput->Initialize();
+  // An abort of an earlier execution must not stop this one (VTK leaves the
+  // flag set).
+  this->SetAbortExecute(0);
   // Under MPI the whole surface goes to rank 0, which meshes; the other
   // ranks' outputs stay empty (odtParallel.h).
   const vtkSmartPointer<vtkPolyData> whole = odt::vtkadaptors::GatherPolyDataToRankZero(input);
@@ -286,6 +306,11 @@ int vtkODTMesher::RequestData(
     return 0;
   }
   const odt::MesherResult& mesher = result.mesher;
+  if (mesher.stopReason == odt::StopReason::Aborted && mesher.mesh.tets.empty())
+  {
+    vtkWarningMacro("Aborted while sampling the interior points: no output.");
+    return 1;
+  }
   if (!mesher.improvement.error.empty())
   {
     vtkWarningMacro("The mesh improvement did not run: " << mesher.improvement.error);
@@ -312,10 +337,28 @@ int vtkODTMesher::RequestData(
     const bool unmoved = source >= 0 && mesh.points[i] == result.boundary.points[i];
     mesh.points[i] = unmoved ? surface.userPoints[source] : normalisation.FromUnit(mesh.points[i]);
   }
+  // Never a mesh with inverted tets as a success: rounding the interior
+  // points to the input's coordinates can flip a flat tet when those
+  // coordinates are far from the origin for their size.
+  if (const long long flipped = odt::CountNonPositiveTets(mesh.points, mesh.tets); flipped > 0)
+  {
+    vtkErrorMacro("Mesh generation failed: " << flipped << " of " << mesh.tets.size()
+                                             << " tetrahedra are flat or inverted in the input's coordinates "
+                                                "(rounding far from the origin); translate the surface closer to "
+                                                "the origin.");
+    return 0;
+  }
+  std::vector<vtkIdType> inputIds(mesh.numberOfBoundaryPoints, -1);
+  for (int i = 0; i < mesh.numberOfBoundaryPoints; ++i)
+  {
+    const int source = static_cast<std::size_t>(i) < result.boundarySource.size() ? result.boundarySource[i] : -1;
+    inputIds[i] = source >= 0 ? surface.sourcePoint[source] : -1;
+  }
+  const double densityUnit = imageDensity ? imageDensity->GetUnit() : 1.0;
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
-  WriteMeshArrays(mesh, quality, mesher.regions, mesher.density, output);
-  WriteFieldData(result, parameters, normalisation, output->GetFieldData());
-  odt::vtkadaptors::WriteHistory(mesher, normalisation, history);
+  WriteMeshArrays(mesh, quality, mesher.regions, mesher.density, densityUnit, inputIds, output);
+  WriteFieldData(result, parameters, normalisation, densityUnit, output->GetFieldData());
+  odt::vtkadaptors::WriteHistory(mesher, normalisation, densityUnit, history);
   const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);
   if (unmatched > 0)
   {

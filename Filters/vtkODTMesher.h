@@ -72,12 +72,18 @@
  * - cell `RegionId`: the solid region of the tet, 1..Regions, one per
  *   odd-depth component of the boundary in their order (a body; its
  *   cavities belong to it); from 1 like the FEM writers' volume groups.
- * - point `Density`: ρ at the vertex (after clamping).
+ * - point `Density`: ρ at the vertex (after clamping), in the grid's units.
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
+ * - point `InputPointId`: the input point each boundary vertex is (input
+ *   points no triangle uses, and exact duplicates, are not in the output:
+ *   the boundary vertices are the others, in input order), -1 for interior
+ *   points and for new vertices of a remeshed boundary.
  * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
  *   the exact quadrature), `Iterations`: iterations of all phases (the history has one row each),
  *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
- *   number of points TetGen added (kept as free vertices), `Optimizer`
+ *   number of points TetGen added (kept as free vertices), `Resamplings`:
+ *   samplings of the interior points redrawn because TetGen could not
+ *   triangulate them with the boundary, `Optimizer`
  *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
  *   energy before sliver perturbation and improvement, which may raise it a
  *   little; with both off it equals ODTEnergy), `Delaunay` (1 when every
@@ -105,11 +111,19 @@
  * its range makes RequestData fail with an error naming the property.
  *
  * Bad input (open, non-manifold or self-intersecting surface, empty input,
- * non-finite coordinates, a missing or invalid density array, a density grid
- * that does not overlap the domain, TetGen failures) gives a vtkErrorMacro
- * message and an empty output; it never throws into the host application.
- * Long runs report progress and stop at the next iteration when
- * AbortExecute is set, returning the (valid) mesh reached so far.
+ * non-finite coordinates, a point id out of range, coordinates too far from
+ * the origin for their size, a domain thinner than the sampling can
+ * resolve, a run above MaximumMemory, a missing or invalid density array, a
+ * density grid that does not overlap the domain, TetGen failures) gives a
+ * vtkErrorMacro message and an empty output; it never throws into the host
+ * application, and TetGen runs in a child process (odtTetGenCall.h), so its
+ * crashes and endless loops cannot take the host down. A mesh with a flat
+ * or inverted tetrahedron in the output's coordinates (exact test) is never
+ * returned. Long runs report progress and stop at the next iteration when
+ * AbortExecute is set, returning the (valid) mesh reached so far, or no
+ * output with the warning "Aborted while sampling the interior points: no
+ * output." before the first iteration; the flag is cleared when an
+ * execution starts.
  */
 #ifndef vtkODTMesher_h
 #define vtkODTMesher_h
@@ -437,6 +451,17 @@ public:
 
   ///@{
   /**
+   * Memory limit in MB: a run whose peak memory, estimated from the sizes
+   * asked for (odtMemory.h), is larger is refused with an error before
+   * anything is allocated. 0 (default) = the memory available when the run
+   * starts. Range [0, ∞).
+   */
+  vtkSetMacro(MaximumMemory, double);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
+  /**
    * Name of an input cell array of whole numbers (1 component, values from
    * 1 to VTK_INT_MAX) that tags the boundary: the `BoundaryId` of each face
    * of output 2 is the value on the input triangle it is (with
@@ -506,6 +531,7 @@ protected:
   bool RemeshBoundary{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
+  double MaximumMemory{};
   char* BoundaryIdArray = nullptr; ///< not a core parameter: the boundary output's tags
 
 private:

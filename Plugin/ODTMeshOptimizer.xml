@@ -161,6 +161,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="MaximumMemory"
+                            label="Maximum Memory"
+                            command="SetMaximumMemory"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Memory limit in MB: a run whose peak memory, estimated from the
+          mesh's size, is larger is refused with an error before anything is
+          allocated. 0: the memory available when the run starts.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="NumberOfThreads"
                          label="Number Of Threads"
                          command="SetNumberOfThreads"
@@ -419,6 +433,7 @@
         <Property name="GradientTolerance"/>
         <Property name="LBFGSMemory"/>
         <Property name="NumberOfThreads"/>
+        <Property name="MaximumMemory"/>
         <Property name="RandomSeed"/>
       </PropertyGroup>
       <PropertyGroup label="Sliver perturbation">

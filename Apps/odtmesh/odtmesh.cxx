@@ -10,6 +10,7 @@
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
 
+#include "odtPLYCheck.h"
 #include "odtSafeFile.h"
 #include "odtOptimizeMesh.h"
 #include "odtmeshOptions.h"
@@ -164,7 +165,14 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
   if (ext == ".obj")
     return NewReader<vtkOBJReader>(path);
   if (ext == ".ply")
+  {
+    // vtkPLYReader crashes on out-of-range face indices: checked first.
+    if (const std::string why = odtmesh::CheckPLYFile(path); !why.empty())
+    {
+      Fail("cannot read '" + path + "': " + why);
+    }
     return NewReader<vtkPLYReader>(path);
+  }
   if (ext == ".vtk")
   {
     vtkNew<vtkPolyDataReader> probe;
@@ -486,6 +494,8 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   vtkUnstructuredGrid* mesh = optimizer->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the optimised mesh has no tetrahedra");
+  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
+    Fail(std::to_string(static_cast<long long>(inverted)) + " tetrahedra have a non-positive volume: no output");
   WriteMesh(mesh, nullptr, options, messages);
   if (!options.history.empty())
     WriteHistory(optimizer, options.history);
@@ -538,6 +548,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   const std::string densityArray = ConnectDensity(mesher, grid, options, messages);
   vtkNew<vtkODTSizingField> sizing;
   sizing->SetCoreParameters(options.sizing);
+  sizing->SetMaximumMemory(options.mesher.maximumMemory); // --max-memory bounds every stage
   if (options.autoDensity)
   {
     // The sizing field's Density array is its active scalars, which the
@@ -549,11 +560,13 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");
+  // Never an invalid mesh with exit status 0 (the filter refuses inverted
+  // tets already; this is the last line of defence).
+  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
+    Fail(std::to_string(static_cast<long long>(inverted)) + " tetrahedra have a non-positive volume: no output");
   WriteMesh(mesh, vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2)), options, messages);
   if (!options.history.empty())
     WriteHistory(mesher, options.history);
-  if (const double inverted = FieldValue(mesh->GetFieldData(), "NonPositiveTetrahedra"); inverted > 0)
-    std::cerr << "odtmesh: warning: " << inverted << " tetrahedra have a non-positive volume" << std::endl;
   PrintReport(options, mesher, sizing, densityArray, seconds);
   return 0;
 }

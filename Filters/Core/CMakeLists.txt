@@ -1,8 +1,9 @@
 # The mesh-generation core: plain C++17 with Eigen, TetGen and LBFGS++; no
 # VTK types. Static and position independent, linked into the VTK module and
 # into the core tests. One folder per layer, each using only those above it:
-#   Common/   types, geometry, density interface, random numbers, the
-#             boundary guard (distance to / crossing of the boundary surface)
+#   Common/   types, geometry, exact predicates, density interface, random
+#             numbers, the boundary guard (distance to / crossing of the
+#             boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
 #   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
 #             smoothing, insertion and contraction, the improvement stage
@@ -16,6 +17,7 @@
 set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
+  Common/odtMemory.cxx
   Common/odtPredicates.cxx
   Common/odtSpatialOrder.cxx
   Common/odtThreads.cxx
@@ -40,6 +42,7 @@ add_library(odtcore STATIC
   Mesh/odtMeshFaces.cxx
   Mesh/odtQuality.cxx
   Mesh/odtRegions.cxx
+  Mesh/odtTetGenCall.cxx
   Mesh/odtRelocationTolerance.cxx
   Mesh/odtTetGenTerminate.cxx
   Mesh/odtTetrahedralization.cxx

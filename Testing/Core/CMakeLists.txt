@@ -13,6 +13,7 @@ set(core_tests
   TestODTEnergy
   TestSurfaceCheck
   TestSurfaceRemesher
+  TestTetGenIsolation
   TestTetrahedralization
   TestThreads
   TestTriangulator)

@@ -12,6 +12,7 @@ set(vtk_tests
   TestODTMesherSlivers
   TestODTMesherValidity
   TestODTMeshOptimizer
+  TestODTRobustness
   TestODTSizingField
   TestODTSurfaceRemesher)
 foreach (test IN LISTS vtk_tests)

@@ -4,12 +4,14 @@
 #include "odtGeometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 namespace odt
 {
 
-BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
+BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin, bool limitByThickness)
   : Boundary(boundary)
 {
   Vec3 lo = boundary.points.front(), hi = boundary.points.front();
@@ -24,7 +26,8 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
     edge += (boundary.points[t[0]] - boundary.points[t[1]]).norm();
   }
   edge /= std::max<size_t>(1, boundary.triangles.size());
-  this->Margin = relativeMargin * edge;
+  this->MaximumMargin = relativeMargin * edge;
+  this->Margins.assign(boundary.triangles.size(), this->MaximumMargin);
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   // About one cell per mean edge, at most 128 per axis.
   this->CellSize = std::max(edge, extent / 128.0);
@@ -67,6 +70,10 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
   {
     this->CellTriangles[e] = entries[e].second;
   }
+  if (limitByThickness)
+  {
+    this->LimitMarginsByThickness();
+  }
 }
 
 void BoundaryGuard::CellOf(const Vec3& p, int c[3]) const
@@ -83,7 +90,8 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
   const Vec3 d = to - from;
   double first = 1.0;
   bool crossed = false;
-  this->ForEachTriangleNear(from.cwiseMin(to), from.cwiseMax(to), [&](const Triangle& T) {
+  this->ForEachTriangleNear(from.cwiseMin(to), from.cwiseMax(to), [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
     const Vec3& p0 = this->Boundary.points[T[0]];
     // Moller-Trumbore, with the triangle's edges closed so that a segment
     // through an edge is caught by both neighbours.
@@ -119,7 +127,8 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
 double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
 {
   double best2 = within * within;
-  this->ForEachTriangleNear(p - Vec3::Constant(within), p + Vec3::Constant(within), [&](const Triangle& T) {
+  this->ForEachTriangleNear(p - Vec3::Constant(within), p + Vec3::Constant(within), [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
     const Vec3 q =
       ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
     best2 = std::min(best2, (q - p).squaredNorm());
@@ -127,21 +136,63 @@ double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
   return std::sqrt(best2);
 }
 
+double BoundaryGuard::RelativeClearance(const Vec3& p) const
+{
+  double best = 1.0;
+  const Vec3 reach = Vec3::Constant(this->MaximumMargin);
+  this->ForEachTriangleNear(p - reach, p + reach, [&](int index) {
+    const Triangle& T = this->Boundary.triangles[index];
+    const Vec3 q =
+      ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);
+    best = std::min(best, (q - p).norm() / this->Margins[index]);
+  });
+  return best;
+}
+
 Vec3 BoundaryGuard::ProjectMove(const Vec3& from, const Vec3& to) const
 {
   const double t = this->FirstCrossing(from, to);
   const double start = t < 1.0 ? 0.5 * t : 1.0;
-  const double clearance = std::min(this->Margin, this->DistanceToBoundary(from, this->Margin));
+  const double clearance = this->RelativeClearance(from);
   double s = start;
   for (int attempt = 0; attempt < 8; ++attempt, s *= 0.5)
   {
     const Vec3 candidate = from + s * (to - from);
-    if (this->DistanceToBoundary(candidate, this->Margin) >= clearance)
+    if (this->RelativeClearance(candidate) >= clearance)
     {
       return candidate;
     }
   }
   return from;
+}
+
+void BoundaryGuard::LimitMarginsByThickness()
+{
+  // Only thicknesses below MaximumMargin / ThicknessFraction lower a
+  // margin: the ray from each triangle's centroid along its inward normal
+  // is traced that far, no farther (a few grid cells).
+  const double reach = this->MaximumMargin / ThicknessFraction;
+  for (size_t t = 0; t < this->Boundary.triangles.size(); ++t)
+  {
+    const Triangle& T = this->Boundary.triangles[t];
+    const Vec3 &a = this->Boundary.points[T[0]], &b = this->Boundary.points[T[1]], &c = this->Boundary.points[T[2]];
+    const Vec3 n = (b - a).cross(c - a);
+    if (!(n.norm() > 0.0))
+    {
+      continue;
+    }
+    const Vec3 inward = -n.normalized();
+    const Vec3 centroid = (a + b + c) / 3.0;
+    // Start just inside, so that the triangle itself is not hit.
+    constexpr double StartOffset = 1e-9;
+    const Vec3 from = centroid + StartOffset * reach * inward, to = centroid + reach * inward;
+    const double hit = this->FirstCrossing(from, to);
+    if (hit < 1.0)
+    {
+      const double thickness = (StartOffset + hit * (1.0 - StartOffset)) * reach;
+      this->Margins[t] = std::min(this->Margins[t], std::max(ThicknessFraction * thickness, MinimumMarginFloor));
+    }
+  }
 }
 
 int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace odt
 {
@@ -206,6 +207,19 @@ inline bool IsRobustlyPositive(const Vec3& a, const Vec3& b, const Vec3& c, cons
   }
   const double lengths = (a - d).squaredNorm() * (b - d).squaredNorm() * (c - d).squaredNorm();
   return det * det > RobustVolumeFactor * RobustVolumeFactor * lengths;
+}
+
+/// Tetrahedra of `tets` that are flat or inverted in the VTK sense, decided
+/// exactly (the output's last check: rounding points to the input's
+/// coordinates can flip a flat tet).
+inline long long CountNonPositiveTets(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets)
+{
+  long long count = 0;
+  for (const Tetrahedron& t : tets)
+  {
+    count += TetOrientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= 0;
+  }
+  return count;
 }
 
 } // namespace odt

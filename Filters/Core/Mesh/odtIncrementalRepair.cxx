@@ -17,6 +17,36 @@ namespace odt
 
 using namespace incremental;
 
+namespace
+{
+/// The union of the stars of the vertices of `region`'s tets, each vertex's
+/// star taken once (a vertex is shared by many of the region's tets; a pole
+/// of a UV sphere has hundreds of tets in its star).
+std::vector<int> GrowRegion(const Tetrahedralization& mesh, const std::vector<int>& region)
+{
+  std::vector<int> vertices;
+  vertices.reserve(4 * region.size());
+  for (int u : region)
+  {
+    for (int w : mesh.GetTet(u))
+    {
+      vertices.push_back(w);
+    }
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  std::vector<int> grown, star;
+  for (int w : vertices)
+  {
+    mesh.GetStar(w, star);
+    grown.insert(grown.end(), star.begin(), star.end());
+  }
+  std::sort(grown.begin(), grown.end());
+  grown.erase(std::unique(grown.begin(), grown.end()), grown.end());
+  return grown;
+}
+} // namespace
+
 void IncrementalTriangulator::Accumulate(const DelaunayRepair& repair)
 {
   const DelaunayRepair::Counts& c = repair.GetCounts();
@@ -98,16 +128,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       bool done = this->RetriangulateRegion(region, -1, Vec3::Zero());
       if (!done)
       {
-        std::vector<int> grown, star;
-        for (int u : region)
-        {
-          for (int w : this->Mesh.GetTet(u))
-          {
-            this->Mesh.GetStar(w, star);
-            grown.insert(grown.end(), star.begin(), star.end());
-          }
-        }
-        done = this->RetriangulateRegion(grown, -1, Vec3::Zero());
+        done = this->RetriangulateRegion(GrowRegion(this->Mesh, region), -1, Vec3::Zero());
       }
       if (!done)
       {
@@ -178,16 +199,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
       }
       return this->Repair(repair);
     }
-    std::vector<int> grown;
-    for (int u : region)
-    {
-      for (int w : this->Mesh.GetTet(u))
-      {
-        this->Mesh.GetStar(w, star);
-        grown.insert(grown.end(), star.begin(), star.end());
-      }
-    }
-    region.swap(grown);
+    region = GrowRegion(this->Mesh, region);
   }
   this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
   return Outcome::Rebuild;
@@ -262,6 +274,11 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveStepwise(
 
 bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target)
 {
+  if (this->Statistics.regionTimeouts >= MaximumRegionTimeouts)
+  {
+    ++this->Statistics.regionFailures;
+    return false;
+  }
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
   std::vector<std::array<int, 2>> boundary;
@@ -361,11 +378,15 @@ bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int m
     points.push_back(w == moved ? target : this->Mesh.GetPoint(w));
   }
   const auto start = Clock::now();
-  const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(points, faces, onBoundary, nullptr);
-  this->Statistics.tetgenSeconds += Since(start);
+  TetGenCallLimits limits;
+  limits.seconds = RegionTetGenSeconds + RegionTetGenSecondsPerPoint * static_cast<double>(points.size());
+  const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(points, faces, onBoundary, nullptr, {}, limits);
+  const double seconds = Since(start);
+  this->Statistics.tetgenSeconds += seconds;
   if (cdt.status != TriangulationStatus::Ok || !cdt.steinerPoints.empty())
   {
     ++this->Statistics.regionFailures;
+    this->Statistics.regionTimeouts += cdt.status == TriangulationStatus::Failed && seconds >= limits.seconds;
     return false;
   }
   std::vector<Tetrahedron> tets = cdt.tets;

@@ -70,12 +70,14 @@ TriangulationResult IncrementalTriangulator::Output(TriangulationStatus status, 
 
 bool IncrementalTriangulator::ClearOfBoundary(int v, const Vec3& p)
 {
-  const double margin = this->Safety->GetMargin();
+  // Refused below TetGenTriangulator::MinimumClearance, as TetGenTriangulator
+  // does; probed up to ClearanceProbeMargins of the probe scale.
+  const double margin = TetGenTriangulator::MinimumClearance;
   if (this->Clearance[v] >= 0.0 && (p - this->ClearanceReference[v]).norm() <= this->Clearance[v] - margin)
   {
     return true;
   }
-  const double d = this->Safety->DistanceToBoundary(p, ClearanceProbeMargins * margin);
+  const double d = this->Safety->DistanceToBoundary(p, ClearanceProbeMargins * this->Safety->GetMargin());
   if (d < margin)
   {
     return false;
@@ -115,7 +117,7 @@ TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>
     SurfaceMesh boundary;
     boundary.points.assign(points.begin(), points.begin() + nb);
     boundary.triangles = this->Triangles;
-    this->Safety = std::make_unique<BoundaryGuard>(boundary, TetGenTriangulator::SafetyMargin);
+    this->Safety = std::make_unique<BoundaryGuard>(boundary, TetGenTriangulator::ClearanceProbeScale);
   }
   if (!this->Built)
   {
@@ -142,6 +144,10 @@ TriangulationResult IncrementalTriangulator::Triangulate(const std::vector<Vec3>
       return this->Rebuild(points, &RelocationStatistics::rebuildsPointSet);
     }
     this->NumberOfInputs = n;
+  }
+  if (this->FromScratch)
+  {
+    return this->Rebuild(points, &RelocationStatistics::rebuildsFromScratch);
   }
   std::vector<int> moved;
   std::vector<Vec3> targets;
@@ -208,6 +214,10 @@ bool IncrementalTriangulator::MoveVertex(int v, const Vec3& p)
   {
     return true;
   }
+  if (this->FromScratch)
+  {
+    return false; // no local moves once relocation was given up
+  }
   if (!this->ClearOfBoundary(v, p))
   {
     return false;
@@ -230,7 +240,7 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   const std::vector<Vec3>& points, long RelocationStatistics::*reason)
 {
   const int n = static_cast<int>(points.size());
-  const double margin = this->Safety->GetMargin();
+  const double margin = TetGenTriangulator::MinimumClearance;
   for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
   {
     if (this->Safety->DistanceToBoundary(points[i], margin) < margin)
@@ -256,7 +266,8 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   std::vector<int> neighbours;
   const auto start = Clock::now();
   TriangulationResult cdt =
-    detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, &neighbours, this->Holes);
+    detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, &neighbours, this->Holes,
+      { 0.0, n == this->NumberOfBoundaryPoints ? this->KeepGoing : std::function<bool()>() });
   this->Statistics.tetgenSeconds += Since(start);
   ++this->Statistics.tetgenBuilds;
   if (cdt.status != TriangulationStatus::Ok)
@@ -290,7 +301,8 @@ IncrementalTriangulator::Insertion IncrementalTriangulator::BuildByInsertion(
     // those of TetGen's CDT of all the points: TetGen builds that one).
     const std::vector<Vec3> boundary(points.begin(), points.begin() + nb);
     const auto start = Clock::now();
-    const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(boundary, this->Triangles, nb, nullptr, this->Holes);
+    const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(
+      boundary, this->Triangles, nb, nullptr, this->Holes, { 0.0, this->KeepGoing });
     this->Statistics.tetgenSeconds += Since(start);
     this->BoundaryKnown = true;
     if (cdt.status == TriangulationStatus::Ok && cdt.steinerPoints.empty())
@@ -367,6 +379,11 @@ void IncrementalTriangulator::FinishBuild(int numberOfInputs)
   // away; an insertion may have shrunk a cavity), keeping the faces no flip
   // removes. If the local repair of those asks for a rebuild, the (valid)
   // mesh is kept as it is.
+  this->FromScratch = this->FromScratch || this->Statistics.rebuildsFailedRepair >= MaximumFailedRepairRebuilds;
+  if (this->FromScratch)
+  {
+    return; // TetGen's mesh as it is
+  }
   this->Tester.Clear();
   DelaunayRepair polish(this->Mesh, &this->Tester);
   for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)

@@ -49,7 +49,7 @@
  *
  * Points. The first numberOfBoundaryPoints are the boundary vertices; they
  * must not move (if they do, the mesh is rebuilt). A free point within
- * TetGenTriangulator::SafetyMargin of the boundary, outside the domain or on
+ * TetGenTriangulator::MinimumClearance of the boundary, outside the domain or on
  * another point gives TriangulationStatus::PointRejected, as with
  * TetGenTriangulator, and leaves the mesh as it was usable for the next
  * call. Steiner points (TetGen may add some inside non-convex domains, e.g.
@@ -90,6 +90,7 @@ struct RelocationStatistics
   long stepwiseMoves = 0;     ///< inverted moves completed stepwise
   long regionRepairs = 0;     ///< local TetGen re-triangulations that succeeded
   long regionFailures = 0;    ///< local TetGen re-triangulations that failed
+  long regionTimeouts = 0;    ///< of those, ended by their time limit (none tried after MaximumRegionTimeouts)
   long stuckFaces = 0;        ///< non-Delaunay faces no flip could remove
   /// Of those (and of the ones a rebuild left), the ones kept: next to the
   /// boundary, which keeps them from being Delaunay (see Repair).
@@ -102,6 +103,7 @@ struct RelocationStatistics
   long rebuildsPointSet = 0;  ///< the number of points or a boundary point changed
   long rebuildsManyInversions = 0; ///< more inverted vertices than a rebuild is worth
   long rebuildsFailedRepair = 0;   ///< a local repair failed
+  long rebuildsFromScratch = 0;    ///< after relocation was given up (MaximumFailedRepairRebuilds)
   double seconds = 0.0;
   double tetgenSeconds = 0.0; ///< inside TetGen (rebuilds and regions)
 };
@@ -192,6 +194,8 @@ private:
   RelocationStatistics Statistics;
   Tetrahedralization Mesh;
   bool Built = false;
+  /// Relocation given up (MaximumFailedRepairRebuilds): TetGen at every call.
+  bool FromScratch = false;
   bool BoundaryKnown = false;             ///< the boundary's CDT was computed
   std::vector<Tetrahedron> BoundaryTets; ///< it, when it needs no Steiner point
   ThreadPool* Pool = nullptr;

@@ -20,9 +20,10 @@ inline double Since(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The clearance to the boundary is measured up to this many safety margins
-/// (TetGenTriangulator::SafetyMargin): a vertex that moves less than the
-/// clearance found, minus one margin, needs no new distance query.
+/// The clearance to the boundary is measured up to this many probe scales
+/// (TetGenTriangulator::ClearanceProbeScale): a vertex that moves less than
+/// the clearance found, minus the refusal distance, needs no new distance
+/// query.
 constexpr double ClearanceProbeMargins = 256.0;
 
 /// Flip budget of one repair, per queued face, before it is declared stuck
@@ -52,6 +53,26 @@ constexpr size_t StarsVersusScan = 16;
 constexpr double CertifiedShareWorthTolerances = 0.5;
 /// ... and once every this many calls regardless, to see whether they pay.
 constexpr int ToleranceProbeInterval = 8;
+
+/// Time limit of a local TetGen re-triangulation (a region of tens of
+/// points takes milliseconds): RegionTetGenSeconds + RegionTetGenSecondsPerPoint
+/// per point. TetGen can loop on a small region (a Schönhardt prism's, in
+/// suppresssteinerpoints) as on a whole mesh.
+constexpr double RegionTetGenSeconds = 1.0;
+constexpr double RegionTetGenSecondsPerPoint = 1e-3;
+/// Local re-triangulations that ran into their time limit after which the
+/// triangulator stops trying them (the faces they were for are kept as
+/// stuck, or the call falls back to a rebuild): each costs the whole limit.
+constexpr int MaximumRegionTimeouts = 2;
+
+/// Rebuilds because a local repair failed after which the triangulator
+/// gives up on relocation for the rest of its life: every later call is a
+/// TetGen CDT of all points, taken as it is (as the TetGen triangulator
+/// does). On inputs where TetGen's CDT is far from Delaunay and no flip or
+/// local re-triangulation fixes it (a Schönhardt prism: 439 such rebuilds
+/// and 23,000 region calls in 92 L-BFGS iterations, 150 s), that is the
+/// cheaper path; the cube and the Data/ shapes have none.
+constexpr long MaximumFailedRepairRebuilds = 16;
 
 /// Tets per chunk of the parallel test loops (fixed: the results do not
 /// depend on the number of threads).

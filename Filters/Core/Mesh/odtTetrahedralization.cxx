@@ -4,6 +4,7 @@
 #include "odtPredicates.h"
 
 #include <algorithm>
+#include <unordered_set>
 #include <utility>
 
 namespace odt
@@ -343,6 +344,11 @@ void Tetrahedralization::GetStar(int v, std::vector<int>& tets) const
     return;
   }
   // Stars are small (tens of tets): a linear membership test beats any set.
+  // A large one (a UV sphere's pole, a vertex on a fan of thin boundary
+  // triangles: hundreds of tets, and asked for many times by the region
+  // repair) switches to a hash set instead of going quadratic.
+  constexpr size_t LinearStar = 64;
+  std::unordered_set<int> seen;
   tets.push_back(start);
   for (size_t i = 0; i < tets.size(); ++i)
   {
@@ -355,7 +361,23 @@ void Tetrahedralization::GetStar(int v, std::vector<int>& tets) const
         continue; // the face opposite v does not contain it
       }
       const int u = this->GetNeighbour(t, f);
-      if (u != NoTet && std::find(tets.begin(), tets.end(), u) == tets.end())
+      if (u == NoTet)
+      {
+        continue;
+      }
+      if (tets.size() <= LinearStar)
+      {
+        if (std::find(tets.begin(), tets.end(), u) == tets.end())
+        {
+          tets.push_back(u);
+        }
+        continue;
+      }
+      if (seen.empty())
+      {
+        seen.insert(tets.begin(), tets.end());
+      }
+      if (seen.insert(u).second)
       {
         tets.push_back(u);
       }

@@ -2,6 +2,7 @@
 #include "odtSurfaceRemesher.h"
 
 #include "odtGeometry.h"
+#include "odtMemory.h"
 #include "odtRandom.h"
 #include "odtSurfaceCheck.h"
 
@@ -19,6 +20,11 @@ namespace odt
 
 namespace
 {
+
+/// The remesher's vertex limit: this many times the vertices asked for (or
+/// the input's, if more), plus RemeshVertexLimitSlack.
+constexpr double RemeshVertexLimitFactor = 8.0;
+constexpr double RemeshVertexLimitSlack = 1000.0;
 
 constexpr double Pi = 3.14159265358979323846;
 constexpr double Degree = Pi / 180.0;
@@ -666,6 +672,12 @@ public:
     result = std::move(refined);
   }
 
+  /// Splitting stops at this many vertices (RemeshSurface sets it from the
+  /// count asked for): a size far below what the surface's shape allows (a
+  /// box 1e6 long and 1 wide, sized by its volume) made each pass double the
+  /// mesh, for minutes.
+  double VertexLimit = std::numeric_limits<double>::infinity();
+
 private:
   SurfaceRemeshParameters Parameters;
   ReferenceSurface Reference;
@@ -675,7 +687,8 @@ private:
   /// One remeshing iteration: split, collapse, flip, relax, flip.
   void Iterate()
   {
-    for (int pass = 0; pass < 10 && this->SplitLongEdges() > 0; ++pass)
+    for (int pass = 0; pass < 10 && this->Mesh.AliveVertices() < this->VertexLimit && this->SplitLongEdges() > 0;
+         ++pass)
     {
     }
     // Collapses are done on an independent set of edges per pass.
@@ -1325,6 +1338,25 @@ private:
   }
 };
 
+/// The output vertices asked for: numberOfPoints, or with a target edge
+/// length L the vertices of equilateral triangles of edge L over the whole
+/// area, area / (√3/2 · L²) (an upper bound: L is the edge where the density
+/// is largest).
+double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshParameters& parameters)
+{
+  if (!(parameters.targetEdgeLength > 0.0))
+  {
+    return parameters.numberOfPoints;
+  }
+  double area = 0.0;
+  for (const Triangle& t : surface.triangles)
+  {
+    area += 0.5 * AreaVector(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]).norm();
+  }
+  const double l = parameters.targetEdgeLength;
+  return area / (0.5 * std::sqrt(3.0) * l * l);
+}
+
 } // namespace
 
 const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
@@ -1344,6 +1376,7 @@ const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
       "Lloyd relaxation sweeps per iteration"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
+    MakeParameter(&P::maximumMemory, "MaximumMemory", "", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
 }
@@ -1403,7 +1436,15 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
     result.error = "the surface has no triangles";
     return result;
   }
+  result.error = CheckMemory(EstimateRemesherMemory(EstimateRemeshedPoints(input, parameters)),
+    parameters.maximumMemory, "the remeshed surface");
+  if (!result.error.empty())
+  {
+    return result;
+  }
   Remesher remesher(input, density, parameters);
+  remesher.VertexLimit = RemeshVertexLimitFactor * std::max(EstimateRemeshedPoints(input, parameters),
+                                                   static_cast<double>(input.points.size())) + RemeshVertexLimitSlack;
   result = remesher.Run(visitor);
   result.before = SummarizeTriangleAngles(input);
   if (!result.error.empty())

@@ -2,6 +2,7 @@
 #include "odtMesher.h"
 
 #include "odtIncrementalTriangulator.h"
+#include "odtMemory.h"
 #include "odtOptimizationState.h"
 #include "odtRegions.h"
 #include "odtSampler.h"
@@ -91,6 +92,7 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "cap of the edge length where the density is low, in the input's units (0: none)"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
+    MakeParameter(&P::maximumMemory, "MaximumMemory", "--max-memory", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
 }
@@ -157,44 +159,105 @@ double DomainVolume(const std::vector<Vec3>& points, const std::vector<Tetrahedr
 constexpr double InitialisationShare = 0.05;
 constexpr double FinalisationShare = 0.0;
 
-/// Initialisation: the boundary's CDT and the interior samples into
-/// state.X; false (with Result.error set) on failure.
-bool Initialise(OptimizationState& state, Visitor* visitor)
+/// Samplings tried before an untriangulable start is an error, and the
+/// sampler's relative clearance of each (the first is the sampler's default):
+/// a configuration TetGen cannot triangulate is sampled again, farther from
+/// the boundary and without TetGen's Steiner points.
+constexpr int MaximumSamplings = 4;
+constexpr double MaximumThicknessFraction = 0.2; // SamplerParameters' range
+/// Factor on the sampler's margin and thickness fraction of each attempt.
+constexpr double ResamplingClearance[MaximumSamplings] = { 1.0, 2.0, 4.0, 8.0 };
+
+/// The boundary's constrained Delaunay tetrahedralisation, the domain the
+/// interior points are sampled in.
+struct Domain
+{
+  std::vector<Vec3> points; ///< the boundary's, then TetGen's Steiner points
+  std::vector<Tetrahedron> tets;
+  std::vector<Vec3> steinerPoints;
+  double volume = 0.0;
+};
+
+/// Initialisation, first part: the boundary's CDT; false (with Result.error
+/// set, or stopReason Aborted) on failure.
+bool TetrahedraliseBoundary(OptimizationState& state, Visitor* visitor, Domain& domain)
 {
   const SurfaceMesh& boundary = state.Boundary;
-  const int nb = state.NumberOfBoundaryPoints();
   PartVisitor progress(visitor, 0.0, InitialisationShare);
   progress.OnProgress(0.0, "boundary CDT");
   TriangulationResult cdt = state.Tri.Triangulate(boundary.points);
+  if (cdt.status == TriangulationStatus::Stopped)
+  {
+    state.Result.stopReason = StopReason::Aborted;
+    return false;
+  }
   if (cdt.status != TriangulationStatus::Ok)
   {
     state.Result.error = "constrained Delaunay tetrahedralisation of the boundary failed: " + cdt.message;
     return false;
   }
-  std::vector<Vec3> all = boundary.points;
-  all.insert(all.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
-  state.Result.steinerPoints = static_cast<int>(cdt.steinerPoints.size());
-  const double volume = DomainVolume(all, cdt.tets);
-  if (!(volume > 0.0))
+  domain.points = boundary.points;
+  domain.points.insert(domain.points.end(), cdt.steinerPoints.begin(), cdt.steinerPoints.end());
+  domain.tets = std::move(cdt.tets);
+  domain.steinerPoints = std::move(cdt.steinerPoints);
+  domain.volume = DomainVolume(domain.points, domain.tets);
+  if (!(domain.volume > 0.0))
   {
     state.Result.error = "the boundary encloses no volume";
     return false;
   }
+  return true;
+}
+
+/// Initialisation, second part: sampling number `attempt` (0 first) of the
+/// interior points into state.X; false (with Result.error set, or
+/// stopReason Aborted) on failure.
+bool Sample(OptimizationState& state, Visitor* visitor, const Domain& domain, int attempt)
+{
+  const int nb = state.NumberOfBoundaryPoints();
+  PartVisitor progress(visitor, 0.0, InitialisationShare);
   progress.OnProgress(0.4, "sampling");
-  std::vector<Vec3> freePoints(cdt.steinerPoints);
+  SamplerParameters sampler;
+  const double factor = ResamplingClearance[std::min(attempt, MaximumSamplings - 1)];
+  sampler.margin = factor * state.Guard.GetMargin();
+  sampler.thicknessFraction = std::min(MaximumThicknessFraction, factor * sampler.thicknessFraction);
+  // TetGen's own Steiner points closer to the boundary than a sample may be
+  // would be refused as free points: left out (TetGen adds what it needs
+  // again, and the optimiser absorbs it).
+  std::vector<Vec3> freePoints;
+  if (attempt == 0)
+  {
+    for (const Vec3& s : domain.steinerPoints)
+    {
+      if (state.Guard.DistanceToBoundary(s, sampler.minimumClearance) >= sampler.minimumClearance)
+      {
+        freePoints.push_back(s);
+      }
+    }
+  }
+  state.Result.steinerPoints = static_cast<int>(freePoints.size());
   const BoundaryGuard& guard = state.Guard;
-  const std::vector<Vec3> samples = SampleInteriorPoints(all, cdt.tets, state.Density,
-    state.Parameters.numberOfInteriorPoints, state.Rng, [&]() { return !state.Aborted(); },
-    [&](const Vec3& q) { return guard.DistanceToBoundary(q, guard.GetMargin()) >= guard.GetMargin(); });
-  freePoints.insert(freePoints.end(), samples.begin(), samples.end());
-  if (state.Aborted())
+  const SampleResult samples = SampleInteriorPoints(domain.points, domain.tets, state.Density,
+    state.Parameters.numberOfInteriorPoints, state.Rng, sampler,
+    [&guard](const Vec3& p, double within) { return guard.DistanceToBoundary(p, within); }, [&](double fraction) {
+      progress.OnProgress(0.4 + 0.6 * fraction, "sampling");
+      return !state.Aborted();
+    });
+  // The sampler polls every few thousand candidates: a small sample is
+  // polled once more when it is done.
+  if (samples.aborted || state.Aborted())
   {
     state.Result.stopReason = StopReason::Aborted;
-    state.Result.error = "aborted while sampling the interior points";
     return false;
   }
+  if (!samples.error.empty())
+  {
+    state.Result.error = samples.error;
+    return false;
+  }
+  freePoints.insert(freePoints.end(), samples.points.begin(), samples.points.end());
   state.X = ODTEnergy::Pack(freePoints);
-  state.Spacing = std::cbrt(volume / static_cast<double>(nb + freePoints.size()));
+  state.Spacing = std::cbrt(domain.volume / static_cast<double>(nb + freePoints.size()));
   return true;
 }
 
@@ -345,11 +408,20 @@ void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityFiel
     result.error = nesting.error;
     return;
   }
+  const int interior = start ? static_cast<int>(start->freePoints.size()) : parameters.numberOfInteriorPoints;
+  result.error = CheckMemory(EstimateMesherMemory(nb, interior), parameters.maximumMemory,
+    "a mesh of " + std::to_string(nb) + " boundary and " + std::to_string(interior) + " interior points");
+  if (!result.error.empty())
+  {
+    return;
+  }
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
     ownTriangulator =
       std::make_unique<IncrementalTriangulator>(boundary.triangles, nb, IncrementalTriangulatorOptions(), nesting.HolePoints());
+    // The boundary's CDT (TetGen, in its child process) stops on abort.
+    ownTriangulator->SetKeepGoing([visitor]() { return !(visitor && visitor->ShouldAbort()); });
     userTriangulator = ownTriangulator.get();
   }
   // One pool for the run: the energy and the triangulation tests (an
@@ -375,8 +447,48 @@ void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityFiel
   TimedTriangulator triangulator(*userTriangulator);
   OptimizationState state(boundary, density, parameters, result, visitor, triangulator);
   state.Energy.SetThreadPool(&pool);
-  const bool initialised = start ? InitialiseFrom(state, *start) : Initialise(state, visitor);
-  if (initialised && RunStages(state, BuildStages(parameters)))
+  const std::vector<std::unique_ptr<Stage>> stages = BuildStages(parameters);
+  bool meshed = false;
+  if (start)
+  {
+    meshed = InitialiseFrom(state, *start) && RunStages(state, stages);
+  }
+  else
+  {
+    Domain domain;
+    if (!TetrahedraliseBoundary(state, visitor, domain))
+    {
+      result.triangulationSeconds = triangulator.Seconds;
+      return;
+    }
+    for (int attempt = 0; attempt < MaximumSamplings && !meshed; ++attempt)
+    {
+      if (attempt > 0)
+      {
+        // RunStages failed at the very first evaluation: nothing was
+        // recorded but that stage's entry and the error.
+        result.error.clear();
+        result.stages.clear();
+        result.resamplings = attempt;
+      }
+      if (!Sample(state, visitor, domain, attempt))
+      {
+        result.triangulationSeconds = triangulator.Seconds;
+        return;
+      }
+      meshed = RunStages(state, stages);
+    }
+  }
+  if (!meshed)
+  {
+    if (!start)
+    {
+      result.error = "no sampling of the interior points could be tetrahedralised with the boundary (" +
+        std::to_string(MaximumSamplings) + " tried, each farther from the boundary); the last failure: " +
+        state.Energy.GetLastTriangulation().message;
+    }
+  }
+  else
   {
     result.iterations = state.Iteration;
     result.delaunay = IsConstrainedDelaunay(state.Mesh, boundary.triangles);

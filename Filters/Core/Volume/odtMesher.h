@@ -7,7 +7,13 @@
  * GenerateMesh runs:
  *  1. initialisation: the constrained Delaunay tetrahedralisation of the
  *     boundary alone, then rejection sampling of the interior points
- *     (odtSampler.h); GenerateMeshFrom starts from given points instead;
+ *     (odtSampler.h: their clearance from the boundary is relative to the
+ *     local thickness, so thin domains are sampled, and a domain thinner
+ *     than the sampling can resolve is an error); a sample TetGen cannot
+ *     triangulate with the boundary (the first evaluation fails) is drawn
+ *     again, farther from the boundary and without TetGen's Steiner points,
+ *     up to four samplings (MesherResult::resamplings), before it is an
+ *     error; GenerateMeshFrom starts from given points instead;
  *  2. the vertex stages of the chosen optimiser:
  *     - LBFGS: LocalODTStage (paper Algorithm 1);
  *     - GlobalODT: LocalODTStage, AnnealingStage (the rounds of Algorithm
@@ -21,8 +27,11 @@
  * history and abort go through one odt::Visitor. Steiner points TetGen adds
  * (possible with -Y only inside the domain) become free vertices and the
  * L-BFGS run restarts with them; they are counted in
- * MesherResult::steinerPoints. All coordinates are normalised
- * (odt::Normalisation); the caller maps back.
+ * MesherResult::steinerPoints; if a restart with them cannot be
+ * triangulated, the run goes on from the state before them. All
+ * coordinates are normalised (odt::Normalisation); the caller maps back.
+ * A run whose estimated memory (odtMemory.h) exceeds maximumMemory is
+ * refused before anything is allocated.
  */
 #ifndef odtMesher_h
 #define odtMesher_h
@@ -149,6 +158,10 @@ struct MesherParameters
   /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
   /// range [1e-12, 1].
   double densityFloor = DefaultDensityFloor;
+  /// Memory limit in MB: a run whose estimated peak (odtMemory.h) is larger
+  /// is refused before anything is allocated. 0 (default) = the memory
+  /// available when the run starts. Range [0, ∞).
+  double maximumMemory = 0.0;
 
   /// Empty when usable, else the reason.
   std::string check() const;
@@ -170,6 +183,8 @@ struct StageReport
 struct MesherResult
 {
   /// Empty on success; otherwise why no mesh was produced (mesh is empty).
+  /// An abort before the optimisation started (while sampling) is not an
+  /// error: stopReason is Aborted and the mesh is empty.
   std::string error;
   TetMesh mesh;
   std::vector<double> density; ///< ρ at every mesh point
@@ -178,6 +193,9 @@ struct MesherResult
   int evaluations = 0; ///< energy evaluations, i.e. triangulations
   int memoryResets = 0;
   int steinerPoints = 0;
+  /// Samplings of the interior points thrown away because TetGen could not
+  /// triangulate them with the boundary (each new one keeps farther from it).
+  int resamplings = 0;
   StopReason stopReason = StopReason::Converged;
   double initialGradientNorm = 0.0;
   double finalGradientNorm = 0.0;

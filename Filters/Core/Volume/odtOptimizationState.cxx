@@ -72,7 +72,7 @@ OptimizationState::OptimizationState(const SurfaceMesh& boundary, const DensityF
   , Parameters(parameters)
   , Result(result)
   , Tri(triangulator)
-  , Guard(boundary)
+  , Guard(boundary, BoundaryGuard::DefaultRelativeMargin, true)
   , Energy(boundary.points, triangulator, density)
   , Rng(parameters.randomSeed)
   , Visit(visitor)
@@ -154,6 +154,7 @@ LBFGSOutcome OptimizationState::RunLBFGS(int iterations, int round, bool recordS
     this->Guard.Project(from, to);
   };
   LBFGSOutcome total;
+  Eigen::VectorXd beforeAbsorbing;
   for (int restart = 0;; ++restart)
   {
     lbfgs.maxIterations = iterations - total.iterations;
@@ -169,6 +170,17 @@ LBFGSOutcome OptimizationState::RunLBFGS(int iterations, int round, bool recordS
     };
     const int evaluationsBefore = this->Energy.GetNumberOfEvaluations();
     LBFGSOutcome outcome = MinimizeLBFGS(objective, this->X, lbfgs, observer, keepInside);
+    if (outcome.reason == StopReason::Failed && restart > 0)
+    {
+      // The Steiner points absorbed for this restart made the configuration
+      // one TetGen cannot triangulate: back to the state before (where they
+      // are fixed points of the triangulation), with its outcome.
+      this->X = beforeAbsorbing;
+      Eigen::VectorXd gradient;
+      this->Energy(this->X, gradient);
+      this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
+      break;
+    }
     this->Result.evaluations += this->Energy.GetNumberOfEvaluations() - evaluationsBefore;
     if (this->ReferenceGradient == 0.0)
     {
@@ -182,7 +194,12 @@ LBFGSOutcome OptimizationState::RunLBFGS(int iterations, int round, bool recordS
     total.energy = outcome.energy;
     total.gradientNorm = outcome.gradientNorm;
     if (outcome.reason == StopReason::Failed || outcome.reason == StopReason::Aborted ||
-      restart >= MaxSteinerRestarts || !this->AbsorbSteinerPoints())
+      restart >= MaxSteinerRestarts)
+    {
+      break;
+    }
+    beforeAbsorbing = this->X;
+    if (!this->AbsorbSteinerPoints())
     {
       break;
     }

@@ -43,7 +43,7 @@ public:
   const MesherParameters& Parameters;
   MesherResult& Result;
   Triangulator& Tri;
-  const BoundaryGuard Guard;
+  const BoundaryGuard Guard; ///< margins capped at the domain's local thickness
   ODTEnergy Energy;
   Random Rng;
 

@@ -32,6 +32,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
   const DensityField& rhoS = surfaceDensity ? static_cast<const DensityField&>(givenCapped) : fromVolume;
   SurfaceRemeshParameters remesh;
   remesh.featureAngle = parameters.featureAngle;
+  remesh.maximumMemory = parameters.maximumMemory;
   remesh.numberOfPoints = std::max(MinimumSurfacePoints, surfacePoints);
   if (surfacePoints == 0)
   {

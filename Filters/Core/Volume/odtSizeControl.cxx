@@ -64,7 +64,7 @@ DomainSample SampleDomain(const SurfaceMesh& boundary, int count)
   }
   UniformDensity uniform;
   Random random(DomainSampleSeed);
-  sample.points = SampleInteriorPoints(points, cdt.tets, uniform, count, random);
+  sample.points = SampleInteriorPoints(points, cdt.tets, uniform, count, random).points;
   return sample;
 }
 

@@ -42,6 +42,13 @@ constexpr int AttemptsPerSliver = 4;
 /// bound on its work (reached only where slivers are out of reach, e.g. a
 /// boundary much coarser than the interior; the cube needs 0.03 per vertex).
 constexpr int TrialsPerFreeVertex = 8;
+/// Local TetGen re-triangulations (the relocation's last local fallback,
+/// each a TetGen call in a child process) the stage may cause, at least
+/// MinimumRegionBudget: a bound on its work where trial moves keep
+/// inverting tets no flip can repair (a kept UV sphere's pole fans made
+/// 70,000 of them, minutes). The cube needs 0 to 2.
+constexpr int FreeVerticesPerRegion = 16;
+constexpr long MinimumRegionBudget = 64;
 
 class LocalSlivers
 {
@@ -292,7 +299,13 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
   std::map<Tetrahedron, int> failures; ///< failed attempts per sliver (its sorted vertices)
   int idle = 0; // rounds in a row that did not lower the number of slivers
   const long budget = static_cast<long>(TrialsPerFreeVertex) * std::max(1, slivers.NumberOfFree - nb);
-  for (int round = 0; round < parameters.maxRounds && !list.empty() && outcome.movesTried < budget; ++round)
+  const RelocationStatistics& statistics = triangulator.GetStatistics();
+  const long regionsBefore = statistics.regionRepairs + statistics.regionFailures;
+  const long regionBudget = std::max(MinimumRegionBudget, static_cast<long>((slivers.NumberOfFree - nb) / FreeVerticesPerRegion));
+  const auto withinBudget = [&]() {
+    return outcome.movesTried < budget && statistics.regionRepairs + statistics.regionFailures - regionsBefore < regionBudget;
+  };
+  for (int round = 0; round < parameters.maxRounds && !list.empty() && withinBudget(); ++round)
   {
     if (visitor)
     {
@@ -307,7 +320,7 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
     for (const auto& [quality, t] : list)
     {
       (void)quality;
-      if (!M.IsAlive(t) || !slivers.IsSliver(t) || outcome.movesTried >= budget)
+      if (!M.IsAlive(t) || !slivers.IsSliver(t) || !withinBudget())
       {
         continue; // fixed (or replaced) by an earlier move of this round
       }
