@@ -2,7 +2,8 @@
 # VTK types. Static and position independent, linked into the VTK module and
 # into the core tests. One folder per layer, each using only those above it:
 #   Common/   types, geometry, density interface, random numbers, the
-#             boundary guard (distance to / crossing of the boundary surface)
+#             triangle grid and the boundary guard (distance to / crossing
+#             of the boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
 #   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
 #             smoothing, insertion and contraction, the improvement stage
@@ -19,6 +20,7 @@ add_library(odtcore STATIC
   Common/odtPredicates.cxx
   Common/odtSpatialOrder.cxx
   Common/odtThreads.cxx
+  Common/odtTriangleGrid.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
   IO/odtMeshFiles.cxx

@@ -27,55 +27,14 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin)
   this->Margin = relativeMargin * edge;
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   // About one cell per mean edge, at most 128 per axis.
-  this->CellSize = std::max(edge, extent / 128.0);
-  this->Origin = lo - Vec3::Constant(0.5 * this->CellSize);
+  const double cellSize = std::max(edge, extent / 128.0);
+  const Vec3 origin = lo - Vec3::Constant(0.5 * cellSize);
+  std::array<int, 3> dims;
   for (int k = 0; k < 3; ++k)
   {
-    this->Dims[k] = static_cast<int>((hi[k] - this->Origin[k]) / this->CellSize) + 2;
+    dims[k] = static_cast<int>((hi[k] - origin[k]) / cellSize) + 2;
   }
-  const size_t cells = static_cast<size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
-  std::vector<std::pair<int, int>> entries; // (cell, triangle)
-  for (size_t t = 0; t < boundary.triangles.size(); ++t)
-  {
-    const Triangle& T = boundary.triangles[t];
-    Vec3 tlo = boundary.points[T[0]], thi = tlo;
-    for (int v : T)
-    {
-      tlo = tlo.cwiseMin(boundary.points[v]);
-      thi = thi.cwiseMax(boundary.points[v]);
-    }
-    int a[3], b[3];
-    this->CellOf(tlo, a);
-    this->CellOf(thi, b);
-    for (int k = a[2]; k <= b[2]; ++k)
-      for (int j = a[1]; j <= b[1]; ++j)
-        for (int i = a[0]; i <= b[0]; ++i)
-          entries.emplace_back(this->CellIndex(i, j, k), static_cast<int>(t));
-  }
-  std::sort(entries.begin(), entries.end());
-  this->CellStart.assign(cells + 1, 0);
-  for (const auto& e : entries)
-  {
-    ++this->CellStart[e.first + 1];
-  }
-  for (size_t c = 0; c < cells; ++c)
-  {
-    this->CellStart[c + 1] += this->CellStart[c];
-  }
-  this->CellTriangles.resize(entries.size());
-  for (size_t e = 0; e < entries.size(); ++e)
-  {
-    this->CellTriangles[e] = entries[e].second;
-  }
-}
-
-void BoundaryGuard::CellOf(const Vec3& p, int c[3]) const
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    const double f = std::floor((p[k] - this->Origin[k]) / this->CellSize);
-    c[k] = static_cast<int>(std::clamp(f, 0.0, static_cast<double>(this->Dims[k] - 1)));
-  }
+  this->Grid = TriangleGrid(boundary.points, boundary.triangles, origin, cellSize, dims);
 }
 
 double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const

@@ -20,11 +20,10 @@
 #ifndef odtBoundaryGuard_h
 #define odtBoundaryGuard_h
 
+#include "odtTriangleGrid.h"
 #include "odtTypes.h"
 
 #include <Eigen/Core>
-
-#include <vector>
 
 namespace odt
 {
@@ -57,32 +56,14 @@ public:
 private:
   SurfaceMesh Boundary;
   double Margin;
-  Vec3 Origin;
-  double CellSize;
-  int Dims[3];
-  std::vector<int> CellStart; ///< CSR offsets into CellTriangles
-  std::vector<int> CellTriangles;
+  TriangleGrid Grid;
 
-  int CellIndex(int i, int j, int k) const { return (k * this->Dims[1] + j) * this->Dims[0] + i; }
-  void CellOf(const Vec3& p, int c[3]) const;
   /// Calls f(triangle) for every triangle registered in a grid cell that
   /// overlaps the box [lo, hi] (a triangle may be seen more than once).
   template <typename F>
   void ForEachTriangleNear(const Vec3& lo, const Vec3& hi, F&& f) const
   {
-    int a[3], b[3];
-    this->CellOf(lo, a);
-    this->CellOf(hi, b);
-    for (int k = a[2]; k <= b[2]; ++k)
-      for (int j = a[1]; j <= b[1]; ++j)
-        for (int i = a[0]; i <= b[0]; ++i)
-        {
-          const int c = this->CellIndex(i, j, k);
-          for (int e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
-          {
-            f(this->Boundary.triangles[this->CellTriangles[e]]);
-          }
-        }
+    this->Grid.ForEachInBox(lo, hi, [&](int t) { f(this->Boundary.triangles[t]); });
   }
   Vec3 ProjectMove(const Vec3& from, const Vec3& to) const;
 };

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtTriangleGrid.h"
+
+#include <utility>
+
+namespace odt
+{
+
+TriangleGrid::TriangleGrid(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+  const Vec3& origin, double cellSize, const std::array<int, 3>& dims)
+  : Origin(origin)
+  , CellSize(cellSize)
+  , Dims(dims)
+{
+  const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  std::vector<std::pair<int, int>> entries; // (cell, triangle)
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const Triangle& T = triangles[t];
+    Vec3 tlo = points[T[0]], thi = tlo;
+    for (int i = 1; i < 3; ++i)
+    {
+      tlo = tlo.cwiseMin(points[T[i]]);
+      thi = thi.cwiseMax(points[T[i]]);
+    }
+    int a[3], b[3];
+    this->CellOf(tlo, a);
+    this->CellOf(thi, b);
+    for (int k = a[2]; k <= b[2]; ++k)
+      for (int j = a[1]; j <= b[1]; ++j)
+        for (int i = a[0]; i <= b[0]; ++i)
+          entries.emplace_back(this->CellIndex(i, j, k), static_cast<int>(t));
+  }
+  std::sort(entries.begin(), entries.end());
+  this->CellStart.assign(cells + 1, 0);
+  this->CellTriangles.resize(entries.size());
+  for (std::size_t e = 0; e < entries.size(); ++e)
+  {
+    ++this->CellStart[entries[e].first + 1];
+    this->CellTriangles[e] = entries[e].second;
+  }
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    this->CellStart[c + 1] += this->CellStart[c];
+  }
+}
+
+void TriangleGrid::CellOf(const Vec3& p, int c[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const double f = std::floor((p[k] - this->Origin[k]) / this->CellSize);
+    c[k] = std::isnan(f) ? 0 : static_cast<int>(std::clamp(f, 0.0, static_cast<double>(this->Dims[k] - 1)));
+  }
+}
+
+} // namespace odt
