@@ -7,7 +7,8 @@
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
 #   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
 #             smoothing, insertion and contraction, the improvement stage
-#   Surface/  the boundary surface: checks and repair, remeshing
+#   Surface/  the boundary surface: checks and repair, its features and
+#             projections (the reference surface), remeshing
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
@@ -17,6 +18,7 @@
 set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
+  Common/odtDensity.cxx
   Common/odtPredicates.cxx
   Common/odtSpatialOrder.cxx
   Common/odtThreads.cxx
@@ -48,6 +50,7 @@ add_library(odtcore STATIC
   Mesh/odtTriangulator.cxx
   Mesh/odtPointInsertion.cxx
   Sizing/odtSizingField.cxx
+  Surface/odtReferenceSurface.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx

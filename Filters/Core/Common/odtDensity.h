@@ -63,6 +63,19 @@ private:
   double Bound;
 };
 
+/// ρ^exponent of another density (ρ_s = ρ^(4/5) from a volume density).
+class PowerDensity : public DensityField
+{
+public:
+  PowerDensity(const DensityField& base, double exponent);
+  double Evaluate(const Vec3& p) const override;
+  double UpperBound() const override;
+
+private:
+  const DensityField& Base;
+  double Exponent;
+};
+
 } // namespace odt
 
 #endif

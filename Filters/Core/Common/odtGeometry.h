@@ -3,7 +3,8 @@
  * @file odtGeometry.h
  * @brief Small geometric helpers shared by the core: area vectors of
  *        triangles, signed volumes and circumcentres of tetrahedra in
- *        determinant form, closest points on segments and triangles.
+ *        determinant form, closest points on segments and triangles, angles
+ *        between vectors and of triangles.
  */
 #ifndef odtGeometry_h
 #define odtGeometry_h
@@ -11,6 +12,7 @@
 #include "odtTypes.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace odt
 {
@@ -77,6 +79,25 @@ inline Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, 
     return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
   const double denom = 1.0 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+/// Angle between two vectors in [0, π], stable for small and large angles.
+inline double Angle(const Vec3& u, const Vec3& v)
+{
+  return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+/// Cosine of the angle between two (unnormalised) vectors; -1 if one is zero.
+inline double CosAngle(const Vec3& u, const Vec3& v)
+{
+  const double n = u.norm() * v.norm();
+  return n > 0.0 ? u.dot(v) / n : -1.0;
+}
+
+/// Smallest angle of triangle abc, in radians.
+inline double MinAngle(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  return std::min({ Angle(b - a, c - a), Angle(a - b, c - b), Angle(a - c, b - c) });
 }
 
 } // namespace odt

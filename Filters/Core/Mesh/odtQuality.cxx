@@ -106,4 +106,45 @@ QualitySummary SummarizeQuality(const TetMesh& mesh, double sliverBound)
   return MeasureQuality(mesh, sliverBound).summary;
 }
 
+namespace
+{
+constexpr double Degree = Pi / 180.0;
+} // namespace
+
+std::vector<double> TriangleMinAngles(const SurfaceMesh& surface)
+{
+  std::vector<double> angles;
+  angles.reserve(surface.triangles.size());
+  for (const Triangle& t : surface.triangles)
+  {
+    angles.push_back(MinAngle(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]) / Degree);
+  }
+  return angles;
+}
+
+TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface)
+{
+  TriangleAngleSummary s;
+  s.triangles = static_cast<int>(surface.triangles.size());
+  if (s.triangles == 0)
+  {
+    return s;
+  }
+  s.minAngle = 180.0;
+  double sum = 0.0;
+  for (const Triangle& t : surface.triangles)
+  {
+    const Vec3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
+    const double angles[3] = { Angle(b - a, c - a) / Degree, Angle(a - b, c - b) / Degree,
+      Angle(a - c, b - c) / Degree };
+    const double lo = std::min({ angles[0], angles[1], angles[2] });
+    s.minAngle = std::min(s.minAngle, lo);
+    s.maxAngle = std::max({ s.maxAngle, angles[0], angles[1], angles[2] });
+    s.below30 += lo < 30.0;
+    sum += lo;
+  }
+  s.meanMinAngle = sum / s.triangles;
+  return s;
+}
+
 } // namespace odt

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file odtQuality.h
- * @brief Shape measures of tetrahedra and a mesh summary.
+ * @brief Shape measures of tetrahedra and a mesh summary; the angles of
+ *        the triangles of a surface.
  *
  * Conventions (the paper's and the output arrays'):
  * - radius ratio 3·r/R (inradius r, circumradius R): 1 for the regular
@@ -64,6 +65,21 @@ MeshQuality MeasureQuality(const TetMesh& mesh, double sliverBound = 15.0);
 
 /// MeasureQuality(mesh, sliverBound).summary.
 QualitySummary SummarizeQuality(const TetMesh& mesh, double sliverBound = 15.0);
+
+/// Triangle angle statistics, in degrees.
+struct TriangleAngleSummary
+{
+  int triangles = 0;
+  double minAngle = 0.0;
+  double meanMinAngle = 0.0; ///< mean over triangles of their smallest angle
+  double maxAngle = 0.0;
+  int below30 = 0;           ///< triangles with an angle below 30°
+};
+
+/// The angles of the triangles of `surface`.
+TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface);
+/// The smallest angle of each triangle, in degrees.
+std::vector<double> TriangleMinAngles(const SurfaceMesh& surface);
 
 } // namespace odt
 

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtSurfaceRemesher.h"
 
+#include "odtConstants.h"
 #include "odtGeometry.h"
+#include "odtQuality.h"
 #include "odtRandom.h"
+#include "odtReferenceSurface.h"
 #include "odtSurfaceCheck.h"
 
 #include <algorithm>
@@ -20,452 +23,7 @@ namespace odt
 namespace
 {
 
-constexpr double Pi = 3.14159265358979323846;
 constexpr double Degree = Pi / 180.0;
-
-using EdgeKey = std::uint64_t;
-EdgeKey Key(int a, int b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
-}
-
-/// Angle between two vectors in [0, π], stable for small and large angles.
-double Angle(const Vec3& u, const Vec3& v)
-{
-  return std::atan2(u.cross(v).norm(), u.dot(v));
-}
-
-/// Cosine of the angle between two (unnormalised) vectors; -1 if one is zero.
-double CosAngle(const Vec3& u, const Vec3& v)
-{
-  const double n = u.norm() * v.norm();
-  return n > 0.0 ? u.dot(v) / n : -1.0;
-}
-
-/// Smallest angle of a triangle, in radians.
-double MinAngle(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  return std::min({ Angle(b - a, c - a), Angle(a - b, c - b), Angle(a - c, b - c) });
-}
-
-/**
- * The input surface, split into patches by its feature curves, with a grid
- * for closest-point queries restricted to one patch or one curve.
- */
-class ReferenceSurface
-{
-public:
-  std::vector<Vec3> Points;
-  std::vector<Triangle> Triangles;
-  std::vector<int> Patch; ///< per triangle
-  std::vector<std::array<int, 2>> Segments;
-  std::vector<std::vector<int>> CurveSegments; ///< per curve: its segments
-  std::unordered_map<EdgeKey, int> FeatureCurve; ///< feature edge → curve
-  std::vector<SurfaceVertexKind> Kind;           ///< per input vertex
-  std::vector<int> Owner; ///< per input vertex: patch (Face), curve (Feature), -1 (Corner)
-  int Patches = 0;
-
-  /// Feature networks shorter than `shortestFeature` in all are dropped.
-  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature)
-    : Points(surface.points)
-    , Triangles(surface.triangles)
-  {
-    this->FindFeatures(featureAngle, shortestFeature);
-    this->BuildGrid();
-  }
-
-  /// Closest point of the patch; `normal` (if given) receives the unit
-  /// normal of the input triangle it lies on.
-  Vec3 ProjectToPatch(const Vec3& p, int patch, Vec3* normal = nullptr) const
-  {
-    int bestTriangle = -1;
-    int c[3];
-    this->CellOf(p, c);
-    double best = std::numeric_limits<double>::infinity();
-    Vec3 bestPoint = p;
-    const int maxRing = std::max({ this->Dims[0], this->Dims[1], this->Dims[2] });
-    for (int r = 0; r <= maxRing; ++r)
-    {
-      for (int k = std::max(0, c[2] - r); k <= std::min(this->Dims[2] - 1, c[2] + r); ++k)
-        for (int j = std::max(0, c[1] - r); j <= std::min(this->Dims[1] - 1, c[1] + r); ++j)
-          for (int i = std::max(0, c[0] - r); i <= std::min(this->Dims[0] - 1, c[0] + r); ++i)
-          {
-            if (std::max({ std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2]) }) != r)
-            {
-              continue; // only the shell of ring r
-            }
-            const int cell = (k * this->Dims[1] + j) * this->Dims[0] + i;
-            for (int e = this->CellStart[cell]; e < this->CellStart[cell + 1]; ++e)
-            {
-              const int t = this->CellTriangles[e];
-              if (this->Patch[t] != patch)
-              {
-                continue;
-              }
-              const Triangle& tri = this->Triangles[t];
-              const Vec3 q =
-                ClosestPointOnTriangle(p, this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
-              const double d = (q - p).squaredNorm();
-              if (d < best)
-              {
-                best = d;
-                bestPoint = q;
-                bestTriangle = t;
-              }
-            }
-          }
-      // Everything not visited yet lies outside the box of cells within ring
-      // r: its distance from p bounds the distance to any such triangle.
-      double reach = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k)
-      {
-        if (c[k] - r > 0)
-        {
-          reach = std::min(reach, p[k] - (this->Origin[k] + (c[k] - r) * this->CellSize));
-        }
-        if (c[k] + r < this->Dims[k] - 1)
-        {
-          reach = std::min(reach, this->Origin[k] + (c[k] + r + 1) * this->CellSize - p[k]);
-        }
-      }
-      if (best <= reach * reach || std::isinf(reach))
-      {
-        break;
-      }
-    }
-    if (normal && bestTriangle >= 0)
-    {
-      const Triangle& tri = this->Triangles[bestTriangle];
-      *normal = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).normalized();
-    }
-    return bestPoint;
-  }
-
-  Vec3 ProjectToCurve(const Vec3& p, int curve) const
-  {
-    double best = std::numeric_limits<double>::infinity();
-    Vec3 bestPoint = p;
-    for (int s : this->CurveSegments[curve])
-    {
-      const Vec3 q = ClosestPointOnSegment(p, this->Points[this->Segments[s][0]], this->Points[this->Segments[s][1]]);
-      const double d = (q - p).squaredNorm();
-      if (d < best)
-      {
-        best = d;
-        bestPoint = q;
-      }
-    }
-    return bestPoint;
-  }
-
-private:
-  Vec3 Origin;
-  double CellSize = 1.0;
-  int Dims[3] = { 1, 1, 1 };
-  std::vector<int> CellStart;
-  std::vector<int> CellTriangles;
-
-  void CellOf(const Vec3& p, int c[3]) const
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const double u = (p[k] - this->Origin[k]) / this->CellSize;
-      c[k] = std::clamp(static_cast<int>(std::floor(std::isfinite(u) ? u : 0.0)), 0, this->Dims[k] - 1);
-    }
-  }
-
-  void FindFeatures(double featureAngle, double shortestFeature)
-  {
-    const int nt = static_cast<int>(this->Triangles.size());
-    const int np = static_cast<int>(this->Points.size());
-    std::unordered_map<EdgeKey, std::array<int, 2>> edgeTriangles;
-    edgeTriangles.reserve(3 * nt);
-    for (int t = 0; t < nt; ++t)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        auto [it, inserted] =
-          edgeTriangles.try_emplace(Key(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
-        if (!inserted)
-        {
-          it->second[1] = t;
-        }
-      }
-    }
-    std::vector<Vec3> normals(nt);
-    for (int t = 0; t < nt; ++t)
-    {
-      const Triangle& tri = this->Triangles[t];
-      normals[t] = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
-    }
-    const double cosFeature = std::cos(featureAngle * Degree);
-    std::vector<std::vector<int>> featureNeighbours(np);
-    std::vector<EdgeKey> featureEdges;
-    for (const auto& [key, tris] : edgeTriangles)
-    {
-      if (tris[1] >= 0 && CosAngle(normals[tris[0]], normals[tris[1]]) < cosFeature)
-      {
-        const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-        featureEdges.push_back(key);
-        featureNeighbours[a].push_back(b);
-        featureNeighbours[b].push_back(a);
-      }
-    }
-    // Noise, not features: chains that end without meeting another feature
-    // (pruned from their free end; a CAD part's sharp edges form closed
-    // networks) and networks shorter in all than `shortestFeature` (a
-    // scan's spikes and pits). Both are what a 60° test finds on scanned or
-    // organic surfaces, whose corners would otherwise pin tiny triangles.
-    {
-      auto removeEdge = [&](int a, int b) {
-        auto& na = featureNeighbours[a];
-        na.erase(std::find(na.begin(), na.end(), b));
-        auto& nb = featureNeighbours[b];
-        nb.erase(std::find(nb.begin(), nb.end(), a));
-      };
-      std::vector<int> ends;
-      for (int v = 0; v < np; ++v)
-      {
-        if (featureNeighbours[v].size() == 1)
-        {
-          ends.push_back(v);
-        }
-      }
-      while (!ends.empty())
-      {
-        const int v = ends.back();
-        ends.pop_back();
-        if (featureNeighbours[v].size() != 1)
-        {
-          continue;
-        }
-        const int u = featureNeighbours[v][0];
-        removeEdge(v, u);
-        if (featureNeighbours[u].size() == 1)
-        {
-          ends.push_back(u);
-        }
-      }
-      std::vector<int> component(np, -1);
-      std::vector<double> length;
-      for (int seed = 0; seed < np; ++seed)
-      {
-        if (featureNeighbours[seed].empty() || component[seed] >= 0)
-        {
-          continue;
-        }
-        const int c = static_cast<int>(length.size());
-        length.push_back(0.0);
-        std::vector<int> stack{ seed };
-        component[seed] = c;
-        while (!stack.empty())
-        {
-          const int v = stack.back();
-          stack.pop_back();
-          for (int u : featureNeighbours[v])
-          {
-            length[c] += 0.5 * (this->Points[u] - this->Points[v]).norm(); // each edge seen twice
-            if (component[u] < 0)
-            {
-              component[u] = c;
-              stack.push_back(u);
-            }
-          }
-        }
-      }
-      for (int v = 0; v < np; ++v)
-      {
-        if (component[v] >= 0 && length[component[v]] < shortestFeature)
-        {
-          featureNeighbours[v].clear();
-        }
-      }
-      featureEdges.erase(std::remove_if(featureEdges.begin(), featureEdges.end(),
-                           [&](EdgeKey k) {
-                             const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
-                             const auto& na = featureNeighbours[a];
-                             return std::find(na.begin(), na.end(), b) == na.end();
-                           }),
-        featureEdges.end());
-    }
-    std::sort(featureEdges.begin(), featureEdges.end()); // deterministic curve numbering
-
-    // Corners: curve ends, branch points, and turns sharper than the feature angle.
-    this->Kind.assign(np, SurfaceVertexKind::Face);
-    this->Owner.assign(np, -1);
-    for (int v = 0; v < np; ++v)
-    {
-      const auto& nb = featureNeighbours[v];
-      if (nb.empty())
-      {
-        continue;
-      }
-      bool corner = nb.size() != 2;
-      if (!corner)
-      {
-        const Vec3 u = this->Points[v] - this->Points[nb[0]];
-        const Vec3 w = this->Points[nb[1]] - this->Points[v];
-        corner = CosAngle(u, w) < cosFeature;
-      }
-      this->Kind[v] = corner ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
-    }
-
-    // Curves: walk from corners, then around the loops that have none.
-    std::unordered_map<EdgeKey, bool> used;
-    auto walk = [&](int start, int next) {
-      const int curve = static_cast<int>(this->CurveSegments.size());
-      this->CurveSegments.emplace_back();
-      int prev = start, cur = next;
-      while (true)
-      {
-        const EdgeKey k = Key(prev, cur);
-        if (used[k])
-        {
-          break;
-        }
-        used[k] = true;
-        this->FeatureCurve[k] = curve;
-        this->CurveSegments[curve].push_back(static_cast<int>(this->Segments.size()));
-        this->Segments.push_back({ prev, cur });
-        if (this->Kind[cur] != SurfaceVertexKind::Feature)
-        {
-          break;
-        }
-        this->Owner[cur] = curve;
-        const auto& nb = featureNeighbours[cur];
-        const int after = nb[0] == prev ? nb[1] : nb[0];
-        prev = cur;
-        cur = after;
-      }
-    };
-    for (EdgeKey k : featureEdges)
-    {
-      if (used[k])
-      {
-        continue;
-      }
-      const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
-      if (this->Kind[a] == SurfaceVertexKind::Corner)
-      {
-        walk(a, b);
-      }
-      else if (this->Kind[b] == SurfaceVertexKind::Corner)
-      {
-        walk(b, a);
-      }
-    }
-    // What is left are closed loops without a corner: the first vertex of
-    // each becomes one, so that every curve has an anchor.
-    for (EdgeKey k : featureEdges)
-    {
-      if (!used[k])
-      {
-        const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
-        this->Kind[a] = SurfaceVertexKind::Corner;
-        this->Owner[a] = -1;
-        walk(a, b);
-      }
-    }
-
-    // Patches: triangles connected through non-feature edges.
-    this->Patch.assign(nt, -1);
-    std::vector<int> stack;
-    for (int seed = 0; seed < nt; ++seed)
-    {
-      if (this->Patch[seed] >= 0)
-      {
-        continue;
-      }
-      const int patch = this->Patches++;
-      this->Patch[seed] = patch;
-      stack.push_back(seed);
-      while (!stack.empty())
-      {
-        const int t = stack.back();
-        stack.pop_back();
-        for (int i = 0; i < 3; ++i)
-        {
-          const EdgeKey k = Key(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]);
-          if (this->FeatureCurve.count(k))
-          {
-            continue;
-          }
-          const auto& tris = edgeTriangles[k];
-          const int other = tris[0] == t ? tris[1] : tris[0];
-          if (other >= 0 && this->Patch[other] < 0)
-          {
-            this->Patch[other] = patch;
-            stack.push_back(other);
-          }
-        }
-      }
-    }
-    for (int t = 0; t < nt; ++t)
-    {
-      for (int v : this->Triangles[t])
-      {
-        if (this->Kind[v] == SurfaceVertexKind::Face)
-        {
-          this->Owner[v] = this->Patch[t];
-        }
-      }
-    }
-  }
-
-  void BuildGrid()
-  {
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    double edgeSum = 0.0;
-    for (const Triangle& t : this->Triangles)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        lo = lo.cwiseMin(this->Points[t[i]]);
-        hi = hi.cwiseMax(this->Points[t[i]]);
-        edgeSum += (this->Points[t[i]] - this->Points[t[(i + 1) % 3]]).norm();
-      }
-    }
-    const double meanEdge = edgeSum / std::max<std::size_t>(1, 3 * this->Triangles.size());
-    const double extent = (hi - lo).maxCoeff();
-    this->CellSize = std::max({ meanEdge, extent / 96.0, 1e-12 });
-    this->Origin = lo;
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / this->CellSize)));
-    }
-    const int cells = this->Dims[0] * this->Dims[1] * this->Dims[2];
-    std::vector<std::pair<int, int>> entries; // (cell, triangle)
-    for (int t = 0; t < static_cast<int>(this->Triangles.size()); ++t)
-    {
-      Vec3 tlo = this->Points[this->Triangles[t][0]], thi = tlo;
-      for (int i = 1; i < 3; ++i)
-      {
-        tlo = tlo.cwiseMin(this->Points[this->Triangles[t][i]]);
-        thi = thi.cwiseMax(this->Points[this->Triangles[t][i]]);
-      }
-      int a[3], b[3];
-      this->CellOf(tlo, a);
-      this->CellOf(thi, b);
-      for (int k = a[2]; k <= b[2]; ++k)
-        for (int j = a[1]; j <= b[1]; ++j)
-          for (int i = a[0]; i <= b[0]; ++i)
-            entries.emplace_back((k * this->Dims[1] + j) * this->Dims[0] + i, t);
-    }
-    std::sort(entries.begin(), entries.end());
-    this->CellStart.assign(cells + 1, 0);
-    this->CellTriangles.resize(entries.size());
-    for (std::size_t e = 0; e < entries.size(); ++e)
-    {
-      ++this->CellStart[entries[e].first + 1];
-      this->CellTriangles[e] = entries[e].second;
-    }
-    std::partial_sum(this->CellStart.begin(), this->CellStart.end(), this->CellStart.begin());
-  }
-};
 
 /// The surface being remeshed (a triangle soup with vertex classes).
 struct WorkMesh
@@ -717,7 +275,7 @@ private:
       for (int i = 0; i < 3; ++i)
       {
         const int a = w.Tris[t][i], b = w.Tris[t][(i + 1) % 3];
-        const EdgeKey k = Key(a, b);
+        const EdgeKey k = EdgeKeyOf(a, b);
         if (midpoint.count(k))
         {
           continue;
@@ -753,7 +311,7 @@ private:
       int count = 0;
       for (int i = 0; i < 3; ++i)
       {
-        m[i] = midpoint[Key(v[i], v[(i + 1) % 3])];
+        m[i] = midpoint[EdgeKeyOf(v[i], v[(i + 1) % 3])];
         count += m[i] >= 0;
       }
       auto emit = [&](int a, int b, int c) {
@@ -807,10 +365,10 @@ private:
       if (f != w.Feature.end())
       {
         const int curve = f->second;
-        const int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
+        const int a = EdgeKeyFirst(k), b = EdgeKeySecond(k);
         w.Feature.erase(f);
-        w.Feature[Key(a, mid)] = curve;
-        w.Feature[Key(mid, b)] = curve;
+        w.Feature[EdgeKeyOf(a, mid)] = curve;
+        w.Feature[EdgeKeyOf(mid, b)] = curve;
       }
     }
     w.Tris.swap(tris);
@@ -824,56 +382,97 @@ private:
   int CollapseEdges(bool improveAngles = false)
   {
     WorkMesh& w = this->Mesh;
-    const auto vt = w.VertexTriangles();
-    struct Candidate
+    CollapseState state{ w.VertexTriangles(), std::vector<char>(w.X.size(), 0), std::vector<char>(w.Tris.size(), 0) };
+    int collapses = 0;
+    for (const CollapseCandidate& cand : this->CollapseCandidates(improveAngles))
     {
-      double length;
-      int a, b;
-    };
-    std::vector<Candidate> candidates;
-    {
-      std::unordered_map<EdgeKey, char> seen;
-      for (const Triangle& t : w.Tris)
+      if (state.touched[cand.a] || state.touched[cand.b])
       {
-        for (int i = 0; i < 3; ++i)
+        continue;
+      }
+      const EdgeKey k = EdgeKeyOf(cand.a, cand.b);
+      const bool featureEdge = w.Feature.count(k) > 0;
+      int u = -1, v = -1;
+      if (!this->ChooseCollapse(cand, k, featureEdge, u, v))
+      {
+        continue;
+      }
+      const std::vector<int> nu = state.Neighbours(w, u), nv = state.Neighbours(w, v);
+      if (!this->CollapseAllowed(state, u, v, nu, nv, improveAngles))
+      {
+        continue;
+      }
+      this->ApplyCollapse(state, u, v, k, featureEdge, nu, nv);
+      ++collapses;
+    }
+    this->RemoveDeadTriangles(state.dead);
+    return collapses;
+  }
+
+  struct CollapseCandidate
+  {
+    double length;
+    int a, b;
+  };
+
+  /// The edges CollapseEdges tries, shortest first.
+  std::vector<CollapseCandidate> CollapseCandidates(bool improveAngles) const
+  {
+    const WorkMesh& w = this->Mesh;
+    std::vector<CollapseCandidate> candidates;
+    std::unordered_map<EdgeKey, char> seen;
+    for (const Triangle& t : w.Tris)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = t[i], b = t[(i + 1) % 3];
+        if (!seen.emplace(EdgeKeyOf(a, b), 1).second)
         {
-          const int a = t[i], b = t[(i + 1) % 3];
-          if (!seen.emplace(Key(a, b), 1).second)
-          {
-            continue;
-          }
-          const double l = (w.X[a] - w.X[b]).norm();
-          if (!improveAngles && l < 0.8 * this->Size(0.5 * (w.X[a] + w.X[b])))
-          {
-            candidates.push_back({ l, std::min(a, b), std::max(a, b) });
-          }
+          continue;
         }
-        if (improveAngles && MinAngle(w.X[t[0]], w.X[t[1]], w.X[t[2]]) < 34.0 * Degree)
+        const double l = (w.X[a] - w.X[b]).norm();
+        if (!improveAngles && l < 0.8 * this->Size(0.5 * (w.X[a] + w.X[b])))
         {
-          int shortest = 0;
-          for (int i = 1; i < 3; ++i)
-          {
-            if ((w.X[t[i]] - w.X[t[(i + 1) % 3]]).squaredNorm() <
-              (w.X[t[shortest]] - w.X[t[(shortest + 1) % 3]]).squaredNorm())
-            {
-              shortest = i;
-            }
-          }
-          const int a = t[shortest], b = t[(shortest + 1) % 3];
-          candidates.push_back({ (w.X[a] - w.X[b]).norm(), std::min(a, b), std::max(a, b) });
+          candidates.push_back({ l, std::min(a, b), std::max(a, b) });
         }
       }
+      if (improveAngles && MinAngle(w.X[t[0]], w.X[t[1]], w.X[t[2]]) < 34.0 * Degree)
+      {
+        int shortest = 0;
+        for (int i = 1; i < 3; ++i)
+        {
+          if ((w.X[t[i]] - w.X[t[(i + 1) % 3]]).squaredNorm() <
+            (w.X[t[shortest]] - w.X[t[(shortest + 1) % 3]]).squaredNorm())
+          {
+            shortest = i;
+          }
+        }
+        const int a = t[shortest], b = t[(shortest + 1) % 3];
+        candidates.push_back({ (w.X[a] - w.X[b]).norm(), std::min(a, b), std::max(a, b) });
+      }
     }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    std::sort(candidates.begin(), candidates.end(), [](const CollapseCandidate& x, const CollapseCandidate& y) {
       return x.length < y.length || (x.length == y.length && (x.a < y.a || (x.a == y.a && x.b < y.b)));
     });
-    std::vector<char> touched(w.X.size(), 0);
-    std::vector<char> dead(w.Tris.size(), 0);
-    auto neighbours = [&](int v) {
+    return candidates;
+  }
+
+  /// What one CollapseEdges pass knows: the triangles around each vertex
+  /// (as at the start of the pass), the vertices next to a collapse (not
+  /// collapsed again in the pass) and the triangles collapsed away.
+  struct CollapseState
+  {
+    std::vector<std::vector<int>> vt;
+    std::vector<char> touched;
+    std::vector<char> dead;
+
+    /// The vertices sharing a live triangle with v, sorted.
+    std::vector<int> Neighbours(const WorkMesh& w, int v) const
+    {
       std::vector<int> n;
-      for (int t : vt[v])
+      for (int t : this->vt[v])
       {
-        if (!dead[t])
+        if (!this->dead[t])
         {
           for (int u : w.Tris[t])
           {
@@ -887,150 +486,164 @@ private:
       std::sort(n.begin(), n.end());
       n.erase(std::unique(n.begin(), n.end()), n.end());
       return n;
-    };
-    int collapses = 0;
-    for (const Candidate& cand : candidates)
-    {
-      if (touched[cand.a] || touched[cand.b])
-      {
-        continue;
-      }
-      const EdgeKey k = Key(cand.a, cand.b);
-      const bool featureEdge = w.Feature.count(k) > 0;
-      auto removable = [&](int u) {
-        return w.Kind[u] == SurfaceVertexKind::Face || (w.Kind[u] == SurfaceVertexKind::Feature && featureEdge);
-      };
-      // Prefer removing a face vertex; corners are never removed.
-      int u = -1, v = -1;
-      const bool ra = removable(cand.a), rb = removable(cand.b);
-      if (ra && (!rb || w.Kind[cand.a] == SurfaceVertexKind::Face || w.Kind[cand.b] != SurfaceVertexKind::Face))
-      {
-        u = cand.a;
-        v = cand.b;
-      }
-      else if (rb)
-      {
-        u = cand.b;
-        v = cand.a;
-      }
-      if (u < 0)
-      {
-        continue;
-      }
-      // A face vertex never merges into one of a feature edge other than the
-      // collapsed one's ends; a feature vertex only slides along its curve.
-      if (w.Kind[u] == SurfaceVertexKind::Feature && w.Feature.at(k) != w.Owner[u])
-      {
-        continue;
-      }
-      const std::vector<int> nu = neighbours(u), nv = neighbours(v);
-      std::vector<int> common;
-      std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
-      if (common.size() != 2)
-      {
-        continue; // link condition: the collapse would pinch the surface
-      }
-      bool ok = true;
-      for (int c : common)
-      {
-        int valence = 0;
-        for (int t : vt[c])
-        {
-          valence += !dead[t];
-        }
-        ok = ok && valence > 3;
-      }
-      const double longest = improveAngles ? 1.6 : 4.0 / 3.0;
-      for (int x : nu)
-      {
-        if (x != v && (w.X[x] - w.X[v]).norm() > longest * this->Size(0.5 * (w.X[x] + w.X[v])))
-        {
-          ok = false;
-        }
-      }
-      double oldAngle = Pi, newAngle = Pi;
-      for (int t : vt[u])
-      {
-        if (!ok || dead[t])
-        {
-          continue;
-        }
-        const Triangle& tri = w.Tris[t];
-        if (std::find(tri.begin(), tri.end(), v) != tri.end())
-        {
-          continue;
-        }
-        Vec3 p[3];
-        for (int i = 0; i < 3; ++i)
-        {
-          p[i] = tri[i] == u ? w.X[v] : w.X[tri[i]];
-        }
-        const Vec3 before = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
-        const Vec3 after = AreaVector(p[0], p[1], p[2]);
-        ok = CosAngle(before, after) > std::cos(30.0 * Degree);
-        newAngle = std::min(newAngle, MinAngle(p[0], p[1], p[2]));
-      }
-      if (ok && improveAngles)
-      {
-        for (int x : { u, v })
-        {
-          for (int t : vt[x])
-          {
-            if (!dead[t])
-            {
-              oldAngle = std::min(oldAngle, MinAngle(w.X[w.Tris[t][0]], w.X[w.Tris[t][1]], w.X[w.Tris[t][2]]));
-            }
-          }
-        }
-        ok = newAngle > oldAngle;
-      }
-      if (!ok)
-      {
-        continue;
-      }
-      for (int t : vt[u])
-      {
-        if (dead[t])
-        {
-          continue;
-        }
-        Triangle& tri = w.Tris[t];
-        if (std::find(tri.begin(), tri.end(), v) != tri.end())
-        {
-          dead[t] = 1;
-          continue;
-        }
-        for (int& x : tri)
-        {
-          x = x == u ? v : x;
-        }
-      }
-      if (featureEdge)
-      {
-        const int curve = w.Feature.at(k);
-        w.Feature.erase(k);
-        for (int x : nu)
-        {
-          auto f = w.Feature.find(Key(u, x));
-          if (f != w.Feature.end())
-          {
-            w.Feature.erase(f);
-            w.Feature[Key(v, x)] = curve;
-          }
-        }
-      }
-      w.Alive[u] = 0;
-      touched[u] = touched[v] = 1;
-      for (int x : nu)
-      {
-        touched[x] = 1;
-      }
-      for (int x : nv)
-      {
-        touched[x] = 1;
-      }
-      ++collapses;
     }
+  };
+
+  /// The end u of the candidate edge k to remove (merged into v): a face
+  /// vertex rather than a feature one, a feature vertex only along its own
+  /// curve, never a corner. False when neither end may go.
+  bool ChooseCollapse(const CollapseCandidate& cand, EdgeKey k, bool featureEdge, int& u, int& v) const
+  {
+    const WorkMesh& w = this->Mesh;
+    auto removable = [&](int x) {
+      return w.Kind[x] == SurfaceVertexKind::Face || (w.Kind[x] == SurfaceVertexKind::Feature && featureEdge);
+    };
+    const bool ra = removable(cand.a), rb = removable(cand.b);
+    if (ra && (!rb || w.Kind[cand.a] == SurfaceVertexKind::Face || w.Kind[cand.b] != SurfaceVertexKind::Face))
+    {
+      u = cand.a;
+      v = cand.b;
+    }
+    else if (rb)
+    {
+      u = cand.b;
+      v = cand.a;
+    }
+    if (u < 0)
+    {
+      return false;
+    }
+    // A face vertex never merges into one of a feature edge other than the
+    // collapsed one's ends; a feature vertex only slides along its curve.
+    return !(w.Kind[u] == SurfaceVertexKind::Feature && w.Feature.at(k) != w.Owner[u]);
+  }
+
+  /// Whether merging u into v keeps the surface valid (link condition, the
+  /// two common neighbours left with three triangles or more, no edge longer
+  /// than 4/3·L, or 1.6·L with `improveAngles`, no triangle turned by more
+  /// than 30°) and, with
+  /// `improveAngles`, raises the smallest angle around it.
+  bool CollapseAllowed(const CollapseState& state, int u, int v, const std::vector<int>& nu,
+    const std::vector<int>& nv, bool improveAngles) const
+  {
+    const WorkMesh& w = this->Mesh;
+    std::vector<int> common;
+    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+    if (common.size() != 2)
+    {
+      return false; // link condition: the collapse would pinch the surface
+    }
+    bool ok = true;
+    for (int c : common)
+    {
+      int valence = 0;
+      for (int t : state.vt[c])
+      {
+        valence += !state.dead[t];
+      }
+      ok = ok && valence > 3;
+    }
+    const double longest = improveAngles ? 1.6 : 4.0 / 3.0;
+    for (int x : nu)
+    {
+      if (x != v && (w.X[x] - w.X[v]).norm() > longest * this->Size(0.5 * (w.X[x] + w.X[v])))
+      {
+        ok = false;
+      }
+    }
+    double oldAngle = Pi, newAngle = Pi;
+    for (int t : state.vt[u])
+    {
+      if (!ok || state.dead[t])
+      {
+        continue;
+      }
+      const Triangle& tri = w.Tris[t];
+      if (std::find(tri.begin(), tri.end(), v) != tri.end())
+      {
+        continue;
+      }
+      Vec3 p[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        p[i] = tri[i] == u ? w.X[v] : w.X[tri[i]];
+      }
+      const Vec3 before = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
+      const Vec3 after = AreaVector(p[0], p[1], p[2]);
+      ok = CosAngle(before, after) > std::cos(30.0 * Degree);
+      newAngle = std::min(newAngle, MinAngle(p[0], p[1], p[2]));
+    }
+    if (ok && improveAngles)
+    {
+      for (int x : { u, v })
+      {
+        for (int t : state.vt[x])
+        {
+          if (!state.dead[t])
+          {
+            oldAngle = std::min(oldAngle, MinAngle(w.X[w.Tris[t][0]], w.X[w.Tris[t][1]], w.X[w.Tris[t][2]]));
+          }
+        }
+      }
+      ok = newAngle > oldAngle;
+    }
+    return ok;
+  }
+
+  /// Merges u into v: the two triangles of the edge k die, u's others take
+  /// v, a feature edge's curve moves to v's edges, the neighbourhood is
+  /// touched.
+  void ApplyCollapse(CollapseState& state, int u, int v, EdgeKey k, bool featureEdge, const std::vector<int>& nu,
+    const std::vector<int>& nv)
+  {
+    WorkMesh& w = this->Mesh;
+    for (int t : state.vt[u])
+    {
+      if (state.dead[t])
+      {
+        continue;
+      }
+      Triangle& tri = w.Tris[t];
+      if (std::find(tri.begin(), tri.end(), v) != tri.end())
+      {
+        state.dead[t] = 1;
+        continue;
+      }
+      for (int& x : tri)
+      {
+        x = x == u ? v : x;
+      }
+    }
+    if (featureEdge)
+    {
+      const int curve = w.Feature.at(k);
+      w.Feature.erase(k);
+      for (int x : nu)
+      {
+        auto f = w.Feature.find(EdgeKeyOf(u, x));
+        if (f != w.Feature.end())
+        {
+          w.Feature.erase(f);
+          w.Feature[EdgeKeyOf(v, x)] = curve;
+        }
+      }
+    }
+    w.Alive[u] = 0;
+    state.touched[u] = state.touched[v] = 1;
+    for (int x : nu)
+    {
+      state.touched[x] = 1;
+    }
+    for (int x : nv)
+    {
+      state.touched[x] = 1;
+    }
+  }
+
+  /// Drops the triangles marked in `dead`.
+  void RemoveDeadTriangles(const std::vector<char>& dead)
+  {
+    WorkMesh& w = this->Mesh;
     std::vector<Triangle> tris;
     std::vector<int> patches;
     for (std::size_t t = 0; t < w.Tris.size(); ++t)
@@ -1043,7 +656,6 @@ private:
     }
     w.Tris.swap(tris);
     w.TriPatch.swap(patches);
-    return collapses;
   }
 
   int FlipToDelaunay()
@@ -1056,7 +668,7 @@ private:
       for (int i = 0; i < 3; ++i)
       {
         ++valence[w.Tris[t][i]];
-        auto [it, inserted] = edges.try_emplace(Key(w.Tris[t][i], w.Tris[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
+        auto [it, inserted] = edges.try_emplace(EdgeKeyOf(w.Tris[t][i], w.Tris[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
         if (!inserted)
         {
           it->second[1] = t;
@@ -1090,7 +702,7 @@ private:
         for (int i = 0; i < 3; ++i)
         {
           const int x = w.Tris[t0][i], y = w.Tris[t0][(i + 1) % 3];
-          if (Key(x, y) == k)
+          if (EdgeKeyOf(x, y) == k)
           {
             a = x;
             b = y;
@@ -1113,7 +725,7 @@ private:
         {
           continue; // already locally Delaunay
         }
-        if (valence[a] <= 3 || valence[b] <= 3 || edges.count(Key(c, d)))
+        if (valence[a] <= 3 || valence[b] <= 3 || edges.count(EdgeKeyOf(c, d)))
         {
           continue;
         }
@@ -1135,13 +747,13 @@ private:
         w.Tris[t0] = { c, a, d };
         w.Tris[t1] = { d, b, c };
         edges.erase(it);
-        edges[Key(c, d)] = { t0, t1 };
-        keys.push_back(Key(c, d));
-        for (int& t : edges[Key(a, d)])
+        edges[EdgeKeyOf(c, d)] = { t0, t1 };
+        keys.push_back(EdgeKeyOf(c, d));
+        for (int& t : edges[EdgeKeyOf(a, d)])
         {
           t = t == t1 ? t0 : t;
         }
-        for (int& t : edges[Key(b, c)])
+        for (int& t : edges[EdgeKeyOf(b, c)])
         {
           t = t == t0 ? t1 : t;
         }
@@ -1218,7 +830,7 @@ private:
         {
           for (int x : w.Tris[t])
           {
-            if (x != v && x != ends[0] && found < 2 && w.Feature.count(Key(v, x)))
+            if (x != v && x != ends[0] && found < 2 && w.Feature.count(EdgeKeyOf(v, x)))
             {
               ends[found++] = x;
             }
@@ -1353,42 +965,6 @@ std::string SurfaceRemeshParameters::check() const
   return CheckRanges(SurfaceRemeshParameterTable(), *this);
 }
 
-std::vector<double> TriangleMinAngles(const SurfaceMesh& surface)
-{
-  std::vector<double> angles;
-  angles.reserve(surface.triangles.size());
-  for (const Triangle& t : surface.triangles)
-  {
-    angles.push_back(MinAngle(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]) / Degree);
-  }
-  return angles;
-}
-
-TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface)
-{
-  TriangleAngleSummary s;
-  s.triangles = static_cast<int>(surface.triangles.size());
-  if (s.triangles == 0)
-  {
-    return s;
-  }
-  s.minAngle = 180.0;
-  double sum = 0.0;
-  for (const Triangle& t : surface.triangles)
-  {
-    const Vec3 &a = surface.points[t[0]], &b = surface.points[t[1]], &c = surface.points[t[2]];
-    const double angles[3] = { Angle(b - a, c - a) / Degree, Angle(a - b, c - b) / Degree,
-      Angle(a - c, b - c) / Degree };
-    const double lo = std::min({ angles[0], angles[1], angles[2] });
-    s.minAngle = std::min(s.minAngle, lo);
-    s.maxAngle = std::max({ s.maxAngle, angles[0], angles[1], angles[2] });
-    s.below30 += lo < 30.0;
-    sum += lo;
-  }
-  s.meanMinAngle = sum / s.triangles;
-  return s;
-}
-
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
   const SurfaceRemeshParameters& parameters, Visitor* visitor)
 {
@@ -1436,22 +1012,6 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   }
   result.after = SummarizeTriangleAngles(result.surface);
   return result;
-}
-
-PowerDensity::PowerDensity(const DensityField& base, double exponent)
-  : Base(base)
-  , Exponent(exponent)
-{
-}
-
-double PowerDensity::Evaluate(const Vec3& p) const
-{
-  return std::pow(this->Base.Evaluate(p), this->Exponent);
-}
-
-double PowerDensity::UpperBound() const
-{
-  return std::pow(this->Base.UpperBound(), this->Exponent);
 }
 
 } // namespace odt

@@ -48,6 +48,10 @@
  * test finds many on scanned surfaces; a CAD part's sharp edges form closed
  * networks).
  *
+ * The input's features and the projections onto it are odtReferenceSurface.h;
+ * the triangle angle statistics are odtQuality.h's, the ρ^(4/5) surface
+ * density odtDensity.h's (PowerDensity).
+ *
  * Known limits: vertices lie on the *input* polyhedron, so a coarse input of
  * a curved shape stays as faceted as it was (only finer); features with a
  * normal angle below `featureAngle` are smoothed over; feature curves
@@ -61,6 +65,8 @@
 
 #include "odtDensity.h"
 #include "odtParameters.h"
+#include "odtQuality.h"
+#include "odtReferenceSurface.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -93,28 +99,6 @@ struct SurfaceRemeshParameters
 
 /// The user-visible parameters of SurfaceRemeshParameters (odtParameters.h).
 const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable();
-
-/// Triangle angle statistics, in degrees.
-struct TriangleAngleSummary
-{
-  int triangles = 0;
-  double minAngle = 0.0;
-  double meanMinAngle = 0.0; ///< mean over triangles of their smallest angle
-  double maxAngle = 0.0;
-  int below30 = 0;           ///< triangles with an angle below 30°
-};
-
-TriangleAngleSummary SummarizeTriangleAngles(const SurfaceMesh& surface);
-/// The smallest angle of each triangle, in degrees.
-std::vector<double> TriangleMinAngles(const SurfaceMesh& surface);
-
-/// Vertex classification of the output.
-enum class SurfaceVertexKind : unsigned char
-{
-  Face = 0,    ///< on a patch between feature curves
-  Feature = 1, ///< on a feature curve
-  Corner = 2   ///< an input vertex kept exactly
-};
 
 struct SurfaceRemeshResult
 {
@@ -152,19 +136,6 @@ struct SurfaceRemeshResult
  */
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,
   const SurfaceRemeshParameters& parameters, Visitor* visitor = nullptr);
-
-/// ρ^exponent of another density (ρ_s = ρ^(4/5) from a volume density).
-class PowerDensity : public DensityField
-{
-public:
-  PowerDensity(const DensityField& base, double exponent);
-  double Evaluate(const Vec3& p) const override;
-  double UpperBound() const override;
-
-private:
-  const DensityField& Base;
-  double Exponent;
-};
 
 } // namespace odt
 

@@ -1,0 +1,371 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "odtReferenceSurface.h"
+
+#include "odtConstants.h"
+#include "odtGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace odt
+{
+
+namespace
+{
+constexpr double Degree = Pi / 180.0;
+} // namespace
+
+ReferenceSurface::ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature)
+  : Points(surface.points)
+  , Triangles(surface.triangles)
+{
+  this->FindFeatures(featureAngle, shortestFeature);
+  this->BuildGrid();
+}
+
+Vec3 ReferenceSurface::ProjectToPatch(const Vec3& p, int patch, Vec3* normal) const
+{
+  int bestTriangle = -1;
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 bestPoint = p;
+  this->Grid.ForEachOutwards(p, best, [&](int t) {
+    if (this->Patch[t] != patch)
+    {
+      return;
+    }
+    const Triangle& tri = this->Triangles[t];
+    const Vec3 q = ClosestPointOnTriangle(p, this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
+    const double d = (q - p).squaredNorm();
+    if (d < best)
+    {
+      best = d;
+      bestPoint = q;
+      bestTriangle = t;
+    }
+  });
+  if (normal && bestTriangle >= 0)
+  {
+    const Triangle& tri = this->Triangles[bestTriangle];
+    *normal = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).normalized();
+  }
+  return bestPoint;
+}
+
+Vec3 ReferenceSurface::ProjectToCurve(const Vec3& p, int curve) const
+{
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 bestPoint = p;
+  for (int s : this->CurveSegments[curve])
+  {
+    const Vec3 q = ClosestPointOnSegment(p, this->Points[this->Segments[s][0]], this->Points[this->Segments[s][1]]);
+    const double d = (q - p).squaredNorm();
+    if (d < best)
+    {
+      best = d;
+      bestPoint = q;
+    }
+  }
+  return bestPoint;
+}
+
+void ReferenceSurface::FindFeatures(double featureAngle, double shortestFeature)
+{
+  EdgeTriangleMap edgeTriangles = this->EdgeTriangles();
+  const double cosFeature = std::cos(featureAngle * Degree);
+  FeatureGraph graph(this->Points.size());
+  std::vector<EdgeKey> featureEdges;
+  this->FindFeatureEdges(edgeTriangles, cosFeature, graph, featureEdges);
+  this->DropFeatureNoise(shortestFeature, graph, featureEdges);
+  std::sort(featureEdges.begin(), featureEdges.end()); // deterministic curve numbering
+  this->ClassifyVertices(graph, cosFeature);
+  this->TraceCurves(graph, featureEdges);
+  this->FloodPatches(edgeTriangles);
+}
+
+ReferenceSurface::EdgeTriangleMap ReferenceSurface::EdgeTriangles() const
+{
+  const int nt = static_cast<int>(this->Triangles.size());
+  EdgeTriangleMap edgeTriangles;
+  edgeTriangles.reserve(3 * nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      auto [it, inserted] = edgeTriangles.try_emplace(
+        EdgeKeyOf(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]), std::array<int, 2>{ t, -1 });
+      if (!inserted)
+      {
+        it->second[1] = t;
+      }
+    }
+  }
+  return edgeTriangles;
+}
+
+void ReferenceSurface::FindFeatureEdges(
+  const EdgeTriangleMap& edgeTriangles, double cosFeature, FeatureGraph& graph, std::vector<EdgeKey>& edges) const
+{
+  const int nt = static_cast<int>(this->Triangles.size());
+  std::vector<Vec3> normals(nt);
+  for (int t = 0; t < nt; ++t)
+  {
+    const Triangle& tri = this->Triangles[t];
+    normals[t] = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]);
+  }
+  for (const auto& [key, tris] : edgeTriangles)
+  {
+    if (tris[1] >= 0 && CosAngle(normals[tris[0]], normals[tris[1]]) < cosFeature)
+    {
+      const int a = EdgeKeyFirst(key), b = EdgeKeySecond(key);
+      edges.push_back(key);
+      graph[a].push_back(b);
+      graph[b].push_back(a);
+    }
+  }
+}
+
+// Noise, not features: chains that end without meeting another feature
+// (pruned from their free end; a CAD part's sharp edges form closed
+// networks) and networks shorter in all than `shortestFeature` (a scan's
+// spikes and pits). Both are what a 60° test finds on scanned or organic
+// surfaces, whose corners would otherwise pin tiny triangles.
+void ReferenceSurface::DropFeatureNoise(double shortestFeature, FeatureGraph& graph, std::vector<EdgeKey>& edges) const
+{
+  PruneOpenChains(graph);
+  this->DropShortNetworks(shortestFeature, graph);
+  edges.erase(std::remove_if(edges.begin(), edges.end(),
+                [&](EdgeKey k) {
+                  const auto& na = graph[EdgeKeyFirst(k)];
+                  return std::find(na.begin(), na.end(), EdgeKeySecond(k)) == na.end();
+                }),
+    edges.end());
+}
+
+void ReferenceSurface::PruneOpenChains(FeatureGraph& graph)
+{
+  const int np = static_cast<int>(graph.size());
+  auto removeEdge = [&](int a, int b) {
+    auto& na = graph[a];
+    na.erase(std::find(na.begin(), na.end(), b));
+    auto& nb = graph[b];
+    nb.erase(std::find(nb.begin(), nb.end(), a));
+  };
+  std::vector<int> ends;
+  for (int v = 0; v < np; ++v)
+  {
+    if (graph[v].size() == 1)
+    {
+      ends.push_back(v);
+    }
+  }
+  while (!ends.empty())
+  {
+    const int v = ends.back();
+    ends.pop_back();
+    if (graph[v].size() != 1)
+    {
+      continue;
+    }
+    const int u = graph[v][0];
+    removeEdge(v, u);
+    if (graph[u].size() == 1)
+    {
+      ends.push_back(u);
+    }
+  }
+}
+
+void ReferenceSurface::DropShortNetworks(double shortestFeature, FeatureGraph& graph) const
+{
+  const int np = static_cast<int>(graph.size());
+  std::vector<int> component(np, -1);
+  std::vector<double> length;
+  for (int seed = 0; seed < np; ++seed)
+  {
+    if (graph[seed].empty() || component[seed] >= 0)
+    {
+      continue;
+    }
+    const int c = static_cast<int>(length.size());
+    length.push_back(0.0);
+    std::vector<int> stack{ seed };
+    component[seed] = c;
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int u : graph[v])
+      {
+        length[c] += 0.5 * (this->Points[u] - this->Points[v]).norm(); // each edge seen twice
+        if (component[u] < 0)
+        {
+          component[u] = c;
+          stack.push_back(u);
+        }
+      }
+    }
+  }
+  for (int v = 0; v < np; ++v)
+  {
+    if (component[v] >= 0 && length[component[v]] < shortestFeature)
+    {
+      graph[v].clear();
+    }
+  }
+}
+
+void ReferenceSurface::ClassifyVertices(const FeatureGraph& graph, double cosFeature)
+{
+  const int np = static_cast<int>(this->Points.size());
+  this->Kind.assign(np, SurfaceVertexKind::Face);
+  this->Owner.assign(np, -1);
+  for (int v = 0; v < np; ++v)
+  {
+    const auto& nb = graph[v];
+    if (nb.empty())
+    {
+      continue;
+    }
+    bool corner = nb.size() != 2;
+    if (!corner)
+    {
+      const Vec3 u = this->Points[v] - this->Points[nb[0]];
+      const Vec3 w = this->Points[nb[1]] - this->Points[v];
+      corner = CosAngle(u, w) < cosFeature;
+    }
+    this->Kind[v] = corner ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
+  }
+}
+
+void ReferenceSurface::TraceCurves(const FeatureGraph& graph, const std::vector<EdgeKey>& edges)
+{
+  std::unordered_map<EdgeKey, bool> used;
+  auto walk = [&](int start, int next) {
+    const int curve = static_cast<int>(this->CurveSegments.size());
+    this->CurveSegments.emplace_back();
+    int prev = start, cur = next;
+    while (true)
+    {
+      const EdgeKey k = EdgeKeyOf(prev, cur);
+      if (used[k])
+      {
+        break;
+      }
+      used[k] = true;
+      this->FeatureCurve[k] = curve;
+      this->CurveSegments[curve].push_back(static_cast<int>(this->Segments.size()));
+      this->Segments.push_back({ prev, cur });
+      if (this->Kind[cur] != SurfaceVertexKind::Feature)
+      {
+        break;
+      }
+      this->Owner[cur] = curve;
+      const auto& nb = graph[cur];
+      const int after = nb[0] == prev ? nb[1] : nb[0];
+      prev = cur;
+      cur = after;
+    }
+  };
+  for (EdgeKey k : edges)
+  {
+    if (used[k])
+    {
+      continue;
+    }
+    const int a = EdgeKeyFirst(k), b = EdgeKeySecond(k);
+    if (this->Kind[a] == SurfaceVertexKind::Corner)
+    {
+      walk(a, b);
+    }
+    else if (this->Kind[b] == SurfaceVertexKind::Corner)
+    {
+      walk(b, a);
+    }
+  }
+  // What is left are closed loops without a corner: the first vertex of
+  // each becomes one, so that every curve has an anchor.
+  for (EdgeKey k : edges)
+  {
+    if (!used[k])
+    {
+      const int a = EdgeKeyFirst(k), b = EdgeKeySecond(k);
+      this->Kind[a] = SurfaceVertexKind::Corner;
+      this->Owner[a] = -1;
+      walk(a, b);
+    }
+  }
+}
+
+void ReferenceSurface::FloodPatches(EdgeTriangleMap& edgeTriangles)
+{
+  const int nt = static_cast<int>(this->Triangles.size());
+  this->Patch.assign(nt, -1);
+  std::vector<int> stack;
+  for (int seed = 0; seed < nt; ++seed)
+  {
+    if (this->Patch[seed] >= 0)
+    {
+      continue;
+    }
+    const int patch = this->Patches++;
+    this->Patch[seed] = patch;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i)
+      {
+        const EdgeKey k = EdgeKeyOf(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]);
+        if (this->FeatureCurve.count(k))
+        {
+          continue;
+        }
+        const auto& tris = edgeTriangles[k];
+        const int other = tris[0] == t ? tris[1] : tris[0];
+        if (other >= 0 && this->Patch[other] < 0)
+        {
+          this->Patch[other] = patch;
+          stack.push_back(other);
+        }
+      }
+    }
+  }
+  for (int t = 0; t < nt; ++t)
+  {
+    for (int v : this->Triangles[t])
+    {
+      if (this->Kind[v] == SurfaceVertexKind::Face)
+      {
+        this->Owner[v] = this->Patch[t];
+      }
+    }
+  }
+}
+
+void ReferenceSurface::BuildGrid()
+{
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double edgeSum = 0.0;
+  for (const Triangle& t : this->Triangles)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      lo = lo.cwiseMin(this->Points[t[i]]);
+      hi = hi.cwiseMax(this->Points[t[i]]);
+      edgeSum += (this->Points[t[i]] - this->Points[t[(i + 1) % 3]]).norm();
+    }
+  }
+  const double meanEdge = edgeSum / std::max<std::size_t>(1, 3 * this->Triangles.size());
+  const double extent = (hi - lo).maxCoeff();
+  const double cellSize = std::max({ meanEdge, extent / 96.0, 1e-12 });
+  std::array<int, 3> dims;
+  for (int k = 0; k < 3; ++k)
+  {
+    dims[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo[k]) / cellSize)));
+  }
+  this->Grid = TriangleGrid(this->Points, this->Triangles, lo, cellSize, dims);
+}
+
+} // namespace odt

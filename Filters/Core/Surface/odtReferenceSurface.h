@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtReferenceSurface.h
+ * @brief The input surface of the boundary remesher (odtSurfaceRemesher.h):
+ *        its sharp features and the projections onto it.
+ *
+ * An input edge is a feature when the angle between the normals of its two
+ * triangles exceeds `featureAngle` (VTK's convention, as in
+ * vtkFeatureEdges). Feature edges form curves; their endpoints, branch points
+ * and points where a curve turns by more than `featureAngle` are corners.
+ * Feature chains that end without meeting another feature, and feature
+ * networks shorter in all than `shortestFeature`, are dropped as noise. The
+ * triangles between feature curves form patches. Closest points are found
+ * restricted to one patch (through a triangle grid) or to one curve.
+ */
+#ifndef odtReferenceSurface_h
+#define odtReferenceSurface_h
+
+#include "odtTriangleGrid.h"
+#include "odtTypes.h"
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace odt
+{
+
+/// Vertex classification of the remesher's input and output.
+enum class SurfaceVertexKind : unsigned char
+{
+  Face = 0,    ///< on a patch between feature curves
+  Feature = 1, ///< on a feature curve
+  Corner = 2   ///< an input vertex kept exactly
+};
+
+/// An undirected edge (a, b) as one number, the smaller index first.
+using EdgeKey = std::uint64_t;
+inline EdgeKey EdgeKeyOf(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
+}
+/// The smaller and the larger vertex of an EdgeKeyOf.
+inline int EdgeKeyFirst(EdgeKey k)
+{
+  return static_cast<int>(k >> 32);
+}
+inline int EdgeKeySecond(EdgeKey k)
+{
+  return static_cast<int>(k & 0xffffffffu);
+}
+
+/**
+ * The input surface, split into patches by its feature curves, with a grid
+ * for closest-point queries restricted to one patch or one curve.
+ */
+class ReferenceSurface
+{
+public:
+  std::vector<Vec3> Points;
+  std::vector<Triangle> Triangles;
+  std::vector<int> Patch; ///< per triangle
+  std::vector<std::array<int, 2>> Segments;
+  std::vector<std::vector<int>> CurveSegments;   ///< per curve: its segments
+  std::unordered_map<EdgeKey, int> FeatureCurve; ///< feature edge → curve
+  std::vector<SurfaceVertexKind> Kind;           ///< per input vertex
+  std::vector<int> Owner; ///< per input vertex: patch (Face), curve (Feature), -1 (Corner)
+  int Patches = 0;
+
+  /// Feature networks shorter than `shortestFeature` in all are dropped.
+  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature);
+
+  /// Closest point of the patch; `normal` (if given) receives the unit
+  /// normal of the input triangle it lies on.
+  Vec3 ProjectToPatch(const Vec3& p, int patch, Vec3* normal = nullptr) const;
+  /// Closest point of the curve.
+  Vec3 ProjectToCurve(const Vec3& p, int curve) const;
+
+private:
+  TriangleGrid Grid;
+
+  /// Per input edge: its triangles (the second -1 on an open edge).
+  using EdgeTriangleMap = std::unordered_map<EdgeKey, std::array<int, 2>>;
+  /// Per vertex: its neighbours along feature edges.
+  using FeatureGraph = std::vector<std::vector<int>>;
+
+  void FindFeatures(double featureAngle, double shortestFeature);
+  EdgeTriangleMap EdgeTriangles() const;
+  /// The edges whose normal angle exceeds the feature angle.
+  void FindFeatureEdges(
+    const EdgeTriangleMap& edgeTriangles, double cosFeature, FeatureGraph& graph, std::vector<EdgeKey>& edges) const;
+  /// Drops the noise: open chains and networks shorter than `shortestFeature`.
+  void DropFeatureNoise(double shortestFeature, FeatureGraph& graph, std::vector<EdgeKey>& edges) const;
+  /// Removes the chains that end without meeting another feature.
+  static void PruneOpenChains(FeatureGraph& graph);
+  /// Removes the networks shorter in all than `shortestFeature`.
+  void DropShortNetworks(double shortestFeature, FeatureGraph& graph) const;
+  /// Kind of each vertex: corners are curve ends, branch points and turns
+  /// sharper than the feature angle.
+  void ClassifyVertices(const FeatureGraph& graph, double cosFeature);
+  /// Curves: walks from the corners, then around the loops that have none.
+  void TraceCurves(const FeatureGraph& graph, const std::vector<EdgeKey>& edges);
+  /// Patches: triangles connected through non-feature edges.
+  void FloodPatches(EdgeTriangleMap& edgeTriangles);
+  void BuildGrid();
+};
+
+} // namespace odt
+
+#endif
