@@ -394,26 +394,25 @@ long DelaunayTetrahedraCount(const std::vector<Vec3>& points)
   return out.numberoftetrahedra;
 }
 
-std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings, double minimumPoleAngle)
+namespace
 {
-  // cos of the smallest accepted angle (> 1: every tet accepted).
-  const double cosAngle = minimumPoleAngle > 0.0 ? std::cos(minimumPoleAngle * M_PI / 180.0) : 2.0;
+
+/**
+ * The Delaunay tetrahedralisation `out` of the samples in the unit box of
+ * `norm` (`unitPoints`), then 8 far-away dummy points (the corners of
+ * [-2, 2]^3) that bound the Voronoi cells of the samples on the convex hull:
+ * their outer poles are then far (about a unit) instead of at infinity, and
+ * samples that rounding puts just inside a flat hull face get a far outer
+ * pole too instead of the circumcentre of a flat tet next to them. Empty on
+ * success, else why it failed.
+ */
+std::string SampleDelaunay(
+  const SurfaceSamples& samples, const Normalisation& norm, std::vector<Vec3>& unitPoints, tetgenio& out)
+{
   const int n = static_cast<int>(samples.points.size());
-  if (n < 4)
-  {
-    return "fewer than 4 surface samples";
-  }
-  // --- Delaunay tetrahedralisation, in the unit box ------------------------
-  auto start = Clock::now();
-  const Normalisation norm = Normalisation::FromPoints(samples.points);
-  // The samples in the unit box, then 8 far-away dummy points (the corners of
-  // [-2, 2]^3) that bound the Voronoi cells of the samples on the convex hull:
-  // their outer poles are then far (about a unit) instead of at infinity,
-  // and samples that rounding puts just inside a flat hull face get a far
-  // outer pole too instead of the circumcentre of a flat tet next to them.
   const int dummies = 8;
   const int total = n + dummies;
-  std::vector<Vec3> unitPoints(total);
+  unitPoints.resize(total);
   for (int i = 0; i < n; ++i)
   {
     unitPoints[i] = norm.ToUnit(samples.points[i]);
@@ -422,7 +421,7 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
   {
     unitPoints[n + d] = Vec3(d & 1 ? 2.0 : -2.0, d & 2 ? 2.0 : -2.0, d & 4 ? 2.0 : -2.0);
   }
-  tetgenio in, out;
+  tetgenio in;
   detail::SetTetGenPoints(in, unitPoints);
   // Q: quiet; J: keep every input point (no renumbering).
   const std::string failure = detail::CallTetGen("QJ", in, out);
@@ -435,74 +434,92 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
     return "Delaunay tetrahedralisation of the surface sample failed (the samples are coplanar, or "
            "TetGen dropped points)";
   }
-  samples.tetrahedra = out.numberoftetrahedra;
-  if (timings)
-  {
-    timings->delaunay = Seconds(start);
-  }
+  return {};
+}
 
-  // --- Poles ---------------------------------------------------------------
-  start = Clock::now();
-  std::vector<double> innerRadius2(n, -1.0), outerRadius2(n, -1.0);
-  std::vector<Vec3> innerPole(n), outerPole(n);
-  const int corners = out.numberofcorners;
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
+/**
+ * The circumcentre c of the Delaunay tet v (indices into unitPoints) when it
+ * is a usable pole: not flat, not at infinity, not a sliver whose
+ * circumcentre is unreliable, and (cosAngle <= 1) with touching samples
+ * whose normals span at least the pole angle. The first n points are the
+ * samples.
+ */
+bool UsablePole(const std::vector<Vec3>& unitPoints, const int* v, const SurfaceSamples& samples, int n,
+  double cosAngle, Vec3& c)
+{
+  const Vec3& a = unitPoints[v[0]];
+  const Vec3 u = unitPoints[v[1]] - a, w1 = unitPoints[v[2]] - a, w2 = unitPoints[v[3]] - a;
+  const Vec3 uxv = u.cross(w1), vxw = w1.cross(w2), wxu = w2.cross(u);
+  const double det = u.dot(vxw);
+  // Flat tets (four samples coplanar up to rounding, e.g. on a planar face
+  // with the dummies outside it) have a meaningless circumcentre: skip
+  // them. Genuine slivers of a curved surface's sample are far above this
+  // relative volume.
+  if (!(std::abs(det) > 1e-9 * u.norm() * w1.norm() * w2.norm()))
   {
-    const int* v = out.tetrahedronlist + static_cast<size_t>(corners) * t;
-    const Vec3& a = unitPoints[v[0]];
-    const Vec3 u = unitPoints[v[1]] - a, w1 = unitPoints[v[2]] - a, w2 = unitPoints[v[3]] - a;
-    const Vec3 uxv = u.cross(w1), vxw = w1.cross(w2), wxu = w2.cross(u);
-    const double det = u.dot(vxw);
-    // Flat tets (four samples coplanar up to rounding, e.g. on a planar face
-    // with the dummies outside it) have a meaningless circumcentre: skip
-    // them. Genuine slivers of a curved surface's sample are far above this
-    // relative volume.
-    if (!(std::abs(det) > 1e-9 * u.norm() * w1.norm() * w2.norm()))
+    return false;
+  }
+  c = a + (u.squaredNorm() * vxw + w1.squaredNorm() * wxu + w2.squaredNorm() * uxv) / (2.0 * det);
+  if (!c.allFinite() || c.norm() > 1e3)
+  {
+    return false; // (numerically) at infinity: not a usable pole
+  }
+  // Reliable circumcentres only: a tet whose circumradius is large against
+  // its edges (a sliver of nearby samples, as on a curved surface) moves
+  // its circumcentre by about δ·(R/ℓ)² when a sample moves by δ, so the
+  // tiny offsets of the samples from the ideal surface scatter such poles
+  // far from the medial axis (on a sphere, by 9% of R). The medial axis is
+  // still reached through the tets that span the domain.
+  const double e2 = std::max({ u.squaredNorm(), w1.squaredNorm(), w2.squaredNorm(), (w1 - u).squaredNorm(),
+    (w2 - u).squaredNorm(), (w2 - w1).squaredNorm() });
+  if ((c - a).squaredNorm() > MaximumRadiusEdgeRatio * MaximumRadiusEdgeRatio * e2)
+  {
+    return false;
+  }
+  if (cosAngle <= 1.0)
+  {
+    // The angle the ball's touching samples subtend at its centre, measured
+    // by their normals: for a medial ball the normal at a touching point is
+    // along the radius, so both agree, but the normals stay right for small
+    // balls (radius ~ sample spacing, next to a sharp edge) whose four
+    // discrete touching samples are spread all around them.
+    double smallestCos = 1.0;
+    for (int i = 0; i < 4; ++i)
     {
-      continue;
-    }
-    const Vec3 c = a + (u.squaredNorm() * vxw + w1.squaredNorm() * wxu + w2.squaredNorm() * uxv) / (2.0 * det);
-    if (!c.allFinite() || c.norm() > 1e3)
-    {
-      continue; // (numerically) at infinity: not a usable pole
-    }
-    // Reliable circumcentres only: a tet whose circumradius is large against
-    // its edges (a sliver of nearby samples, as on a curved surface) moves
-    // its circumcentre by about δ·(R/ℓ)² when a sample moves by δ, so the
-    // tiny offsets of the samples from the ideal surface scatter such poles
-    // far from the medial axis (on a sphere, by 9% of R). The medial axis is
-    // still reached through the tets that span the domain.
-    {
-      const double e2 = std::max({ u.squaredNorm(), w1.squaredNorm(), w2.squaredNorm(), (w1 - u).squaredNorm(),
-        (w2 - u).squaredNorm(), (w2 - w1).squaredNorm() });
-      if ((c - a).squaredNorm() > MaximumRadiusEdgeRatio * MaximumRadiusEdgeRatio * e2)
+      for (int j = i + 1; j < 4; ++j)
       {
-        continue;
-      }
-    }
-    if (cosAngle <= 1.0)
-    {
-      // The angle the ball's touching samples subtend at its centre, measured
-      // by their normals: for a medial ball the normal at a touching point is
-      // along the radius, so both agree, but the normals stay right for small
-      // balls (radius ~ sample spacing, next to a sharp edge) whose four
-      // discrete touching samples are spread all around them.
-      double smallestCos = 1.0;
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
+        if (v[i] < n && v[j] < n)
         {
-          if (v[i] < n && v[j] < n)
-          {
-            smallestCos = std::min(smallestCos, samples.normals[v[i]].dot(samples.normals[v[j]]));
-          }
+          smallestCos = std::min(smallestCos, samples.normals[v[i]].dot(samples.normals[v[j]]));
         }
       }
-      if (smallestCos > cosAngle)
-      {
-        continue; // the ball's touching samples subtend less than the angle
-      }
     }
+    if (smallestCos > cosAngle)
+    {
+      return false; // the ball's touching samples subtend less than the angle
+    }
+  }
+  return true;
+}
+
+/// Per sample: the farthest usable pole inside (against its normal) and
+/// outside, in unit coordinates, with their squared distances (-1: none).
+struct SamplePoles
+{
+  std::vector<double> innerRadius2, outerRadius2;
+  std::vector<Vec3> innerPole, outerPole;
+
+  explicit SamplePoles(int n)
+    : innerRadius2(n, -1.0)
+    , outerRadius2(n, -1.0)
+    , innerPole(n)
+    , outerPole(n)
+  {
+  }
+
+  /// Offers c as a pole of the (sample) corners of the tet v.
+  void Offer(const std::vector<Vec3>& unitPoints, const int* v, const SurfaceSamples& samples, int n, const Vec3& c)
+  {
     for (int k = 0; k < 4; ++k)
     {
       const int s = v[k];
@@ -514,29 +531,96 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
       const double r2 = d.squaredNorm();
       if (d.dot(samples.normals[s]) < 0.0)
       {
-        if (r2 > innerRadius2[s])
+        if (r2 > this->innerRadius2[s])
         {
-          innerRadius2[s] = r2;
-          innerPole[s] = c;
+          this->innerRadius2[s] = r2;
+          this->innerPole[s] = c;
         }
       }
-      else if (r2 > outerRadius2[s])
+      else if (r2 > this->outerRadius2[s])
       {
-        outerRadius2[s] = r2;
-        outerPole[s] = c;
+        this->outerRadius2[s] = r2;
+        this->outerPole[s] = c;
       }
+    }
+  }
+};
+
+/// samples.lfs: the distance of each sample to the nearest of samples.poles,
+/// the sample's own poles (`poles`, unit coordinates of `norm`) bounding
+/// the search.
+void NearestPoleDistances(SurfaceSamples& samples, const SamplePoles& poles, const Normalisation& norm)
+{
+  const int n = static_cast<int>(samples.points.size());
+  KdTree tree(samples.poles);
+  samples.lfs.resize(n);
+  const double scale2 = norm.scale * norm.scale;
+  for (int s = 0; s < n; ++s)
+  {
+    // The sample's own poles are candidates: their distance bounds the search.
+    double own = std::numeric_limits<double>::infinity();
+    if (poles.innerRadius2[s] >= 0.0)
+    {
+      own = std::min(own, poles.innerRadius2[s] * scale2 * (1.0 + 1e-12));
+    }
+    if (poles.outerRadius2[s] >= 0.0)
+    {
+      own = std::min(own, poles.outerRadius2[s] * scale2 * (1.0 + 1e-12));
+    }
+    samples.lfs[s] = tree.NearestDistance(samples.points[s], own);
+  }
+}
+
+} // namespace
+
+std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* timings, double minimumPoleAngle)
+{
+  // cos of the smallest accepted angle (> 1: every tet accepted).
+  const double cosAngle = minimumPoleAngle > 0.0 ? std::cos(minimumPoleAngle * M_PI / 180.0) : 2.0;
+  const int n = static_cast<int>(samples.points.size());
+  if (n < 4)
+  {
+    return "fewer than 4 surface samples";
+  }
+  // --- Delaunay tetrahedralisation, in the unit box ------------------------
+  auto start = Clock::now();
+  const Normalisation norm = Normalisation::FromPoints(samples.points);
+  std::vector<Vec3> unitPoints;
+  tetgenio out;
+  const std::string failure = SampleDelaunay(samples, norm, unitPoints, out);
+  if (!failure.empty())
+  {
+    return failure;
+  }
+  samples.tetrahedra = out.numberoftetrahedra;
+  if (timings)
+  {
+    timings->delaunay = Seconds(start);
+  }
+
+  // --- Poles ---------------------------------------------------------------
+  start = Clock::now();
+  SamplePoles poles(n);
+  const int corners = out.numberofcorners;
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    const int* v = out.tetrahedronlist + static_cast<size_t>(corners) * t;
+    Vec3 c;
+    if (UsablePole(unitPoints, v, samples, n, cosAngle, c))
+    {
+      poles.Offer(unitPoints, v, samples, n, c);
     }
   }
   samples.poles.clear();
   for (int s = 0; s < n; ++s)
   {
-    if (innerRadius2[s] >= 0.0)
+    if (poles.innerRadius2[s] >= 0.0)
     {
-      samples.poles.push_back(norm.FromUnit(innerPole[s]));
+      samples.poles.push_back(norm.FromUnit(poles.innerPole[s]));
     }
-    if (outerRadius2[s] >= 0.0)
+    if (poles.outerRadius2[s] >= 0.0)
     {
-      samples.poles.push_back(norm.FromUnit(outerPole[s]));
+      samples.poles.push_back(norm.FromUnit(poles.outerPole[s]));
     }
   }
   if (timings)
@@ -550,23 +634,7 @@ std::string EstimateLocalFeatureSize(SurfaceSamples& samples, SizingTimings* tim
 
   // --- lfs: distance to the nearest pole -----------------------------------
   start = Clock::now();
-  KdTree tree(samples.poles);
-  samples.lfs.resize(n);
-  const double scale2 = norm.scale * norm.scale;
-  for (int s = 0; s < n; ++s)
-  {
-    // The sample's own poles are candidates: their distance bounds the search.
-    double own = std::numeric_limits<double>::infinity();
-    if (innerRadius2[s] >= 0.0)
-    {
-      own = std::min(own, innerRadius2[s] * scale2 * (1.0 + 1e-12));
-    }
-    if (outerRadius2[s] >= 0.0)
-    {
-      own = std::min(own, outerRadius2[s] * scale2 * (1.0 + 1e-12));
-    }
-    samples.lfs[s] = tree.NearestDistance(samples.points[s], own);
-  }
+  NearestPoleDistances(samples, poles, norm);
   if (timings)
   {
     timings->lfsSearch = Seconds(start);
