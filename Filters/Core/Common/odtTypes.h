@@ -17,7 +17,9 @@
 #include <Eigen/Geometry> // cross products
 
 #include <array>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace odt
@@ -26,6 +28,26 @@ namespace odt
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<int, 3>;
 using Tetrahedron = std::array<int, 4>;
+
+/// An undirected edge (a, b) as one number, the smaller index first.
+using EdgeKey = std::uint64_t;
+inline EdgeKey EdgeKeyOf(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
+}
+/// The smaller and the larger vertex of an EdgeKeyOf.
+inline int EdgeKeyFirst(EdgeKey k)
+{
+  return static_cast<int>(k >> 32);
+}
+inline int EdgeKeySecond(EdgeKey k)
+{
+  return static_cast<int>(k & 0xffffffffu);
+}
 
 /// A closed triangle surface: the boundary of the domain.
 struct SurfaceMesh

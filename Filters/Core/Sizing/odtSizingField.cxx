@@ -122,15 +122,6 @@ int Subdivisions(double length, double spacing)
   return std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
 }
 
-std::uint64_t EdgeKey(int a, int b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-}
-
 /// Upper bound of the number of samples SampleSurface() makes.
 double EstimateSampleCount(const SurfaceMesh& s, double h)
 {
@@ -262,7 +253,7 @@ SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double crease
     {
       vertexNormal[t[k]] += cr;
       ++fanStart[t[k] + 1];
-      auto [it, inserted] = edgeNormal.try_emplace(EdgeKey(t[k], t[(k + 1) % 3]), EdgeInfo{ cr, { f, f } });
+      auto [it, inserted] = edgeNormal.try_emplace(EdgeKeyOf(t[k], t[(k + 1) % 3]), EdgeInfo{ cr, { f, f } });
       if (!inserted)
       {
         it->second.sum += cr;
@@ -343,11 +334,11 @@ SurfaceSamples SampleSurface(const SurfaceMesh& surface, double h, double crease
       const int a = t[k], b = t[(k + 1) % 3];
       const int m = Subdivisions((P[b] - P[a]).norm(), h);
       n = std::max(n, m);
-      if (!edgeDone.emplace(EdgeKey(a, b), 1).second)
+      if (!edgeDone.emplace(EdgeKeyOf(a, b), 1).second)
       {
         continue;
       }
-      const EdgeInfo& edge = edgeNormal[EdgeKey(a, b)];
+      const EdgeInfo& edge = edgeNormal[EdgeKeyOf(a, b)];
       const Vec3 normal = unit(edge.sum);
       const bool crease = unit(faceNormal[edge.faces[0]]).dot(unit(faceNormal[edge.faces[1]])) < cosCrease;
       for (int q = 1; q < m; ++q)

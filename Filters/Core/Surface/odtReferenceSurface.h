@@ -20,9 +20,7 @@
 #include "odtTypes.h"
 
 #include <array>
-#include <cstdint>
 #include <unordered_map>
-#include <utility>
 #include <vector>
 
 namespace odt
@@ -35,26 +33,6 @@ enum class SurfaceVertexKind : unsigned char
   Feature = 1, ///< on a feature curve
   Corner = 2   ///< an input vertex kept exactly
 };
-
-/// An undirected edge (a, b) as one number, the smaller index first.
-using EdgeKey = std::uint64_t;
-inline EdgeKey EdgeKeyOf(int a, int b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (static_cast<EdgeKey>(a) << 32) | static_cast<EdgeKey>(static_cast<std::uint32_t>(b));
-}
-/// The smaller and the larger vertex of an EdgeKeyOf.
-inline int EdgeKeyFirst(EdgeKey k)
-{
-  return static_cast<int>(k >> 32);
-}
-inline int EdgeKeySecond(EdgeKey k)
-{
-  return static_cast<int>(k & 0xffffffffu);
-}
 
 /**
  * The input surface, split into patches by its feature curves, with a grid
