@@ -2,6 +2,7 @@
 #include "odtSliverPerturbation.h"
 
 #include "odtEnergy.h"
+#include "odtGeometry.h"
 #include "odtIncrementalTriangulator.h"
 #include "odtQuality.h"
 #include "odtRandom.h"
@@ -13,6 +14,27 @@
 
 namespace odt
 {
+
+Vec3 CircumradiusGrowth(const Vec3 corners[4], int slot, double meanEdge)
+{
+  const auto squaredCircumradius = [](const Vec3* c) {
+    const double volume = SignedVolume(c[0], c[1], c[2], c[3]);
+    const Vec3 w = WeightedCircumcentreOffset(c[0], c[1], c[2], c[3]);
+    return volume != 0.0 ? w.squaredNorm() / (volume * volume) : 0.0;
+  };
+  // By central differences (R² is smooth away from flat tets).
+  const double h = 1e-7 * std::max(1e-300, meanEdge);
+  Vec3 g = Vec3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    Vec3 plus[4] = { corners[0], corners[1], corners[2], corners[3] };
+    Vec3 minus[4] = { corners[0], corners[1], corners[2], corners[3] };
+    plus[slot][k] += h;
+    minus[slot][k] -= h;
+    g[k] = squaredCircumradius(plus) - squaredCircumradius(minus);
+  }
+  return g;
+}
 
 std::string SliverParameters::check() const
 {
@@ -52,13 +74,6 @@ DihedralQuality Measure(const TetMesh& mesh)
     }
   }
   return q;
-}
-
-double SquaredCircumradius(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
-{
-  const double volume = SignedVolume(a, b, c, d);
-  const Vec3 w = WeightedCircumcentreOffset(a, b, c, d);
-  return volume != 0.0 ? w.squaredNorm() / (volume * volume) : 0.0;
 }
 
 /// The slivers (smallest dihedral angle below `bound`) of `mesh` with a free
@@ -120,19 +135,7 @@ struct VertexStars
 std::vector<Vec3> PerturbationDirections(const Vec3 corners[4], int slot, double meanEdge, Random& random)
 {
   std::vector<Vec3> directions;
-  // ∇ R² by central differences (R² is smooth away from flat tets).
-  const double h = 1e-7 * std::max(1e-300, meanEdge);
-  Vec3 g = Vec3::Zero();
-  for (int k = 0; k < 3; ++k)
-  {
-    Vec3 plus[4] = { corners[0], corners[1], corners[2], corners[3] };
-    Vec3 minus[4] = { corners[0], corners[1], corners[2], corners[3] };
-    plus[slot][k] += h;
-    minus[slot][k] -= h;
-    g[k] =
-      SquaredCircumradius(plus[0], plus[1], plus[2], plus[3]) - SquaredCircumradius(minus[0], minus[1], minus[2], minus[3]);
-  }
-  directions.push_back(g);
+  directions.push_back(CircumradiusGrowth(corners, slot, meanEdge)); // ∇ R²
   // ∇ volume: the normal of the opposite face, towards the vertex.
   const Vec3& a = corners[(slot + 1) % 4];
   const Vec3& b = corners[(slot + 2) % 4];

@@ -102,6 +102,13 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
   IncrementalTriangulator& triangulator, const BoundaryGuard& guard, const SliverParameters& parameters,
   Visitor* visitor = nullptr);
 
+/// The perturbation rules' first direction for the vertex in `slot` of the
+/// tet with `corners`: the gradient of the squared circumradius R² at it
+/// (grow the circumsphere: flip the sliver away), by central differences of
+/// step 1e-7·meanEdge, unnormalised (2h·∇R²). Shared with the local
+/// relocation (odtSliverRelocation.cxx).
+Vec3 CircumradiusGrowth(const Vec3 corners[4], int slot, double meanEdge);
+
 } // namespace odt
 
 #endif

@@ -150,23 +150,8 @@ public:
     const int slot = this->Mesh.LocalIndex(sliver, v);
     std::vector<Vec3> directions;
     {
-      Vec3 corners[4] = { x[S[0]], x[S[1]], x[S[2]], x[S[3]] };
-      const double h = 1e-7 * std::max(1e-300, meanEdge);
-      Vec3 g = Vec3::Zero();
-      for (int k = 0; k < 3; ++k)
-      {
-        Vec3 plus[4] = { corners[0], corners[1], corners[2], corners[3] };
-        Vec3 minus[4] = { corners[0], corners[1], corners[2], corners[3] };
-        plus[slot][k] += h;
-        minus[slot][k] -= h;
-        const auto r2 = [](const Vec3* c) {
-          const double volume = SignedVolume(c[0], c[1], c[2], c[3]);
-          const Vec3 w = WeightedCircumcentreOffset(c[0], c[1], c[2], c[3]);
-          return volume != 0.0 ? w.squaredNorm() / (volume * volume) : 0.0;
-        };
-        g[k] = r2(plus) - r2(minus);
-      }
-      directions.push_back(g);
+      const Vec3 corners[4] = { x[S[0]], x[S[1]], x[S[2]], x[S[3]] };
+      directions.push_back(CircumradiusGrowth(corners, slot, meanEdge));
       const Triangle f = this->Mesh.GetFace(sliver, slot); // (f, v) positive: its normal points to v
       directions.push_back((x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]));
       for (int k = 0; k < RandomDirections; ++k)
