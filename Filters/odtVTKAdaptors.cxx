@@ -95,6 +95,22 @@ bool AlgorithmVisitor::ShouldAbort()
   return this->Algorithm->GetAbortExecute() != 0;
 }
 
+int FillInputAndGridPortInformation(int port, vtkInformation* info, const char* inputType)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), inputType);
+    return 1;
+  }
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return 0;
+}
+
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error)
 {
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)

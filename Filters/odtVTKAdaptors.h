@@ -32,6 +32,7 @@
 class vtkAlgorithm;
 class vtkDataArray;
 class vtkFieldData;
+class vtkInformation;
 class vtkPolyData;
 class vtkTable;
 class vtkUnstructuredGrid;
@@ -98,6 +99,13 @@ struct InputSurface
  * surface is not validated further: call CheckAndRepairSurface on `unit`.
  */
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
+
+/**
+ * FillInputPortInformation of the filters that take `inputType` (a data
+ * object class name) on port 0 and an optional density vtkImageData on port
+ * 1: 1 for those ports, 0 for any other.
+ */
+int FillInputAndGridPortInformation(int port, vtkInformation* info, const char* inputType);
 
 /**
  * The point array of `grid` that `algorithm`'s input-array selection 0

@@ -286,18 +286,7 @@ vtkODTMeshOptimizer::~vtkODTMeshOptimizer() = default;
 
 int vtkODTMeshOptimizer::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
-    return 1;
-  }
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return 0;
+  return odt::vtkadaptors::FillInputAndGridPortInformation(port, info, "vtkUnstructuredGrid");
 }
 
 int vtkODTMeshOptimizer::FillOutputPortInformation(int port, vtkInformation* info)

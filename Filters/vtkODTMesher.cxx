@@ -154,18 +154,7 @@ vtkODTMesher::~vtkODTMesher()
 
 int vtkODTMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-    return 1;
-  }
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return 0;
+  return odt::vtkadaptors::FillInputAndGridPortInformation(port, info, "vtkPolyData");
 }
 
 int vtkODTMesher::FillOutputPortInformation(int port, vtkInformation* info)
