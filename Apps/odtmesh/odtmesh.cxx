@@ -328,6 +328,21 @@ void WriteHistory(vtkAlgorithm* mesher, const std::string& path)
     Fail(error);
 }
 
+/// The report's output, optimizer and iterations lines (both modes'), from
+/// the output's field data.
+void PrintOutputAndOptimizer(vtkUnstructuredGrid* mesh, const odt::MesherParameters& P)
+{
+  vtkFieldData* fd = mesh->GetFieldData();
+  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
+    FieldValue(fd, "SteinerPoints"));
+  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
+  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
+    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
+  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
+    FieldString(fd, "StopReason").c_str());
+}
+
 /// What the run made, from the output's field data: the numbers a user then
 /// sees in ParaView.
 void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSizingField* sizing,
@@ -368,14 +383,7 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
     std::printf("interior points    %d requested\n", P.numberOfInteriorPoints);
   std::printf("edge length        %.4g expected where the density is largest\n", FieldValue(fd, "TargetEdgeLength"));
   std::printf("regions            %.0f solid\n", FieldValue(fd, "Regions"));
-  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
-    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
-    FieldValue(fd, "SteinerPoints"));
-  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
-  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
-    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
-  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
-    FieldString(fd, "StopReason").c_str());
+  PrintOutputAndOptimizer(mesh, P);
   std::printf("ODT energy         %.6g\n", FieldValue(fd, "ODTEnergy"));
   std::printf("radius ratio       average %.4f, minimum %.4f\n", FieldValue(fd, "MeanRadiusRatio"),
     FieldValue(fd, "MinRadiusRatio"));
@@ -436,14 +444,7 @@ void PrintOptimizeReport(const odtmesh::Options& options, vtkUnstructuredGrid* i
   std::printf("kept               %.0f boundary faces, %.0f region interface faces, %.0f interior vertices "
               "locked next to them\n",
     FieldValue(fd, "BoundaryFaces"), FieldValue(fd, "InterfaceFaces"), FieldValue(fd, "LockedInteriorVertices"));
-  std::printf("output             %lld vertices, %lld tetrahedra (%.0f Steiner points)\n",
-    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()),
-    FieldValue(fd, "SteinerPoints"));
-  std::printf("optimizer          %s", FieldString(fd, "Optimizer").c_str());
-  std::printf(P.optimizer == odt::Optimizer::GlobalODT ? ", %.0f of %d rounds accepted\n" : "\n",
-    FieldValue(fd, "AcceptedRounds"), P.globalRounds);
-  std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
-    FieldString(fd, "StopReason").c_str());
+  PrintOutputAndOptimizer(mesh, P);
   std::printf("radius ratio       average %.4f -> %.4f\n", FieldValue(fd, "InputMeanRadiusRatio"),
     FieldValue(fd, "MeanRadiusRatio"));
   std::printf("dihedral angles    %.2f°-%.2f° -> %.2f°-%.2f°\n", FieldValue(fd, "InputMinDihedralAngle"),
