@@ -1,6 +1,9 @@
 # Benchmarks: built with the project, run by hand (never timed in ctest).
+# They link the VTK module for the filters' density adaptor
+# (odtBenchmarkUtilities.h: MakeGridDensity, odtVTKAdaptors.h).
 add_executable(odt_benchmark odt_benchmark.cxx)
 target_link_libraries(odt_benchmark PRIVATE
+  ODT::FiltersODT
   odtcore
   VTK::CommonCore
   VTK::CommonDataModel
@@ -16,6 +19,7 @@ target_include_directories(odt_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/
 add_executable(odt_table1 table1.cxx)
 target_include_directories(odt_table1 PRIVATE "${TETGEN_INCLUDE_DIR}")
 target_link_libraries(odt_table1 PRIVATE
+  ODT::FiltersODT
   odtcore
   odtfem
   "${TETGEN_LIBRARY}"
@@ -34,6 +38,7 @@ set_tests_properties(bench.table1_reduced PROPERTIES TIMEOUT 300)
 # slivers of the tet meshes of the raw and the remeshed surface.
 add_executable(odt_remesh_benchmark odt_remesh_benchmark.cxx)
 target_link_libraries(odt_remesh_benchmark PRIVATE
+  ODT::FiltersODT
   odtcore
   VTK::CommonCore
   VTK::CommonDataModel
@@ -44,6 +49,7 @@ target_link_libraries(odt_remesh_benchmark PRIVATE
 # as the peer cost. Run by hand; the reduced run below only checks it works.
 add_executable(odt_sizing_benchmark odt_sizing_benchmark.cxx)
 target_link_libraries(odt_sizing_benchmark PRIVATE
+  ODT::FiltersODT
   odtcore
   VTK::CommonCore
   VTK::CommonDataModel
@@ -60,6 +66,7 @@ add_test(NAME bench.sizing_reduced
 # Poisson errors, the stage's time and share). Run by hand.
 add_executable(odt_improve_benchmark odt_improve_benchmark.cxx)
 target_link_libraries(odt_improve_benchmark PRIVATE
+  ODT::FiltersODT
   odtcore
   odtfem
   VTK::CommonCore
@@ -74,6 +81,7 @@ target_compile_options(odt_improve_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Cla
 # odt::OptimizeMesh, with the Poisson errors on the cube. Run by hand.
 add_executable(odt_optimize_benchmark odt_optimize_benchmark.cxx)
 target_link_libraries(odt_optimize_benchmark PRIVATE
+  ODT::FiltersODT
   odtcore
   odtfem
   VTK::CommonCore

@@ -2,8 +2,8 @@
 /**
  * @file odtBenchmarkUtilities.h
  * @brief Helpers shared by the benchmark programs (odt_benchmark, odt_table1):
- *        reading a boundary surface from a .vtp and adapting a density grid
- *        (.vti) to odt::DensityField.
+ *        reading a boundary surface from a .vtp and reading a density grid
+ *        (.vti) through the filters' odt::DensityField adaptor.
  *
  * Header-only on purpose: each benchmark is a single translation unit, and a
  * library for two small functions would only add a target to keep in sync.
@@ -13,12 +13,11 @@
 
 #include "odtDensity.h"
 #include "odtTypes.h"
+#include "odtVTKAdaptors.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
-#include "vtkImageBSplineCoefficients.h"
-#include "vtkImageBSplineInterpolator.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -29,6 +28,9 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <string>
 
 namespace odt
@@ -36,50 +38,28 @@ namespace odt
 namespace bench
 {
 
-/// The density grid through the same cubic B-spline interpolation as
-/// vtkODTMesher (floor 1e-6 of the maximum). Uses the image's active point
-/// scalars; Evaluate() takes normalised coordinates and maps them back to the
-/// image's (user) coordinates with `n`.
-class GridDensity : public odt::DensityField
+/**
+ * The density grid as vtkODTMesher reads it: its active point scalars
+ * through the filters' density adaptor (odt::vtkadaptors::MakeImageDensity:
+ * cubic B-spline interpolation, floored at DefaultDensityFloor of the
+ * maximum, clamped to the grid outside it). Evaluate() takes normalised
+ * coordinates and maps them back to the image's (user) coordinates with
+ * `n`. Exits with the reason when the grid is not a valid density.
+ */
+inline std::unique_ptr<odt::DensityField> MakeGridDensity(vtkImageData* image, const odt::Normalisation& n)
 {
-public:
-  GridDensity(vtkImageData* image, const odt::Normalisation& n)
-    : Norm(n)
+  double bounds[6];
+  image->GetBounds(bounds);
+  std::string error, warning;
+  std::unique_ptr<odt::DensityField> density = odt::vtkadaptors::MakeImageDensity(
+    image, image->GetPointData()->GetScalars(), bounds, n, odt::DefaultDensityFloor, error, warning);
+  if (!density)
   {
-    vtkNew<vtkImageBSplineCoefficients> coefficients;
-    coefficients->SetInputData(image);
-    coefficients->SetOutputScalarTypeToDouble();
-    coefficients->Update();
-    this->Coefficients = coefficients->GetOutput();
-    this->Interpolator->SetSplineDegree(3);
-    this->Interpolator->Initialize(this->Coefficients);
-    this->Interpolator->Update();
-    double range[2];
-    image->GetPointData()->GetScalars()->GetRange(range);
-    this->Max = range[1];
-    this->Coefficients->GetBounds(this->Bounds);
+    std::fprintf(stderr, "density grid: %s\n", error.c_str());
+    std::exit(1);
   }
-  double Evaluate(const odt::Vec3& u) const override
-  {
-    odt::Vec3 p = this->Norm.FromUnit(u);
-    double q[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      q[k] = std::clamp(p[k], this->Bounds[2 * k], this->Bounds[2 * k + 1]);
-    }
-    double v = 0.0;
-    this->Interpolator->Interpolate(q, &v);
-    return std::max(v, 1e-6 * this->Max);
-  }
-  double UpperBound() const override { return 1.25 * this->Max; }
-
-private:
-  odt::Normalisation Norm;
-  vtkSmartPointer<vtkImageData> Coefficients;
-  vtkNew<vtkImageBSplineInterpolator> Interpolator;
-  double Max = 1.0;
-  double Bounds[6];
-};
+  return density;
+}
 
 /// Peak resident memory of this process so far, in MB (getrusage).
 inline double PeakMemoryMB()

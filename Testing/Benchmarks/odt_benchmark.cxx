@@ -55,7 +55,7 @@ namespace
 {
 
 using Clock = std::chrono::steady_clock;
-using odt::bench::GridDensity; // shared with odt_table1 (odtBenchmarkUtilities.h)
+using odt::bench::MakeGridDensity; // shared with odt_table1 (odtBenchmarkUtilities.h)
 using odt::bench::ReadSurface;
 
 double Seconds(Clock::time_point since)
@@ -152,13 +152,13 @@ int main(int argc, char* argv[])
     points = std::max(0, totalVertices - static_cast<int>(boundary.points.size()));
   }
   odt::UniformDensity uniform;
-  std::unique_ptr<GridDensity> grid;
+  std::unique_ptr<odt::DensityField> grid;
   vtkNew<vtkXMLImageDataReader> densityReader;
   if (!densityPath.empty())
   {
     densityReader->SetFileName(densityPath.c_str());
     densityReader->Update();
-    grid = std::make_unique<GridDensity>(densityReader->GetOutput(), norm);
+    grid = MakeGridDensity(densityReader->GetOutput(), norm);
   }
   const odt::DensityField& density = grid ? static_cast<const odt::DensityField&>(*grid) : uniform;
   const double energyUnit = std::pow(norm.scale, 5);

@@ -222,7 +222,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
     return 1;
   }
   odt::UniformDensity uniform;
-  std::unique_ptr<odt::bench::GridDensity> grid;
+  std::unique_ptr<odt::DensityField> grid;
   std::unique_ptr<odt::FlooredDensity> floored;
   const odt::DomainSample domain = odt::SampleDomain(boundary);
   vtkNew<vtkXMLImageDataReader> reader;
@@ -231,7 +231,7 @@ int RunCase(const Case& c, int rounds, const odt::ImproveParameters& improve, co
   {
     reader->SetFileName(c.density.c_str());
     reader->Update();
-    grid = std::make_unique<odt::bench::GridDensity>(reader->GetOutput(), norm);
+    grid = odt::bench::MakeGridDensity(reader->GetOutput(), norm);
     // The cap as odtSizeControl.h makes it (MaximumEdgeLength).
     odt::MesherParameters sizes;
     sizes.numberOfInteriorPoints = c.interiorPoints;

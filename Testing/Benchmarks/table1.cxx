@@ -615,7 +615,7 @@ Row RunOdtRow(const OdtRowSpec& spec, const Domain& kept, const Domain& remeshed
 
 /**
  * How well a mesh follows ρ, for the graded table (ρ evaluated at the tet
- * centroids by the mesher's own GridDensity):
+ * centroids through the mesher's own density adaptor, MakeGridDensity):
  * - cv: std/mean over the tets of |τ|·ρ(c_τ)^(3/5). The ODT optimum has edge
  *   lengths ∝ ρ^(−1/5), i.e. |τ| ∝ ρ^(−3/5): the product is equidistributed,
  *   so lower is better (0 for a perfect fit);
@@ -1050,7 +1050,8 @@ int main(int argc, char* argv[])
       std::fprintf(stderr, "odt_table1: no Density array in %s\n", densityPath.c_str());
       return 1;
     }
-    const odt::bench::GridDensity density(image, domain.norm);
+    const std::unique_ptr<odt::DensityField> grid = odt::bench::MakeGridDensity(image, domain.norm);
+    const odt::DensityField& density = *grid;
     const int requested =
       static_cast<int>(std::lround(static_cast<double>(PaperGradedVertices) * vertices / PaperVertices));
     const int target = std::max(requested, MinimumTotal(domain));
@@ -1144,7 +1145,7 @@ int main(int argc, char* argv[])
         Fixed(r.slope, 3).c_str(), status(r).c_str());
     }
     std::printf("\n- Density: %s (array Density: exp(−20|x|²) + 0.05 sin²(πx) sin²(πy) sin²(πz)), cubic B-spline "
-                "interpolation floored at 1e-6 of the maximum, the mesher's own GridDensity, also used for ρ at "
+                "interpolation floored at 1e-6 of the maximum, the mesher's own density adaptor, also used for ρ at "
                 "the centroids below.\n",
       densityPath.c_str());
     std::printf("- ODT rows: %s (%d boundary vertices) with %d interior points, seed 0, %d global rounds.\n",
