@@ -421,6 +421,47 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
 IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   const std::vector<int>& moved, const std::vector<Vec3>& targets)
 {
+  this->MoveVertices(moved, targets);
+  if (this->Checked.empty())
+  {
+    return Outcome::Done;
+  }
+  this->ChooseToleranceComputation(moved.size());
+
+  // Orientation of the tets of the tested vertices (with their radii); put
+  // back the vertices of inverted tets until none is left (all put back is
+  // the previous mesh, valid: every other vertex moved within its certified
+  // tolerance).
+  const std::uint32_t checkedStamp = this->NextStamp();
+  const std::uint32_t backStamp = this->NextStamp();
+  for (int v : this->Checked)
+  {
+    this->VertexMark[v] = checkedStamp;
+  }
+  const std::vector<int> affected = this->TetsOf(this->Checked, checkedStamp);
+  std::vector<int> back;
+  if (this->PutBackInverted(affected, checkedStamp, backStamp, back) == Outcome::Rebuild)
+  {
+    return Outcome::Rebuild;
+  }
+
+  // In-sphere test of every face of those tets, once, with its radius; the
+  // non-Delaunay ones seed the flips.
+  DelaunayRepair repair(this->Mesh, &this->Tester);
+  this->SeedFlips(affected, repair);
+  Outcome outcome = this->Repair(repair);
+  std::sort(back.begin(), back.end());
+  for (size_t i = 0; i < back.size() && outcome == Outcome::Done; ++i)
+  {
+    outcome = this->MoveInverted(back[i], this->Target[back[i]], repair);
+  }
+  this->Accumulate(repair);
+  this->RenewAfterRelocation(affected, back, backStamp);
+  return outcome;
+}
+
+void IncrementalTriangulator::MoveVertices(const std::vector<int>& moved, const std::vector<Vec3>& targets)
+{
   this->Checked.clear();
   this->Created.clear();
   this->Target.resize(this->Mesh.GetNumberOfVertices(), Vec3::Zero());
@@ -440,17 +481,16 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     this->Mesh.SetPoint(v, targets[i]);
     this->Checked.push_back(v);
   }
-  if (this->Checked.empty())
-  {
-    return Outcome::Done;
-  }
+}
+
+void IncrementalTriangulator::ChooseToleranceComputation(size_t moved)
+{
   // Tolerances pay only when most vertices of a region stay within theirs (a
   // test is skipped only when all its 4 or 5 points are): compute them in
   // this call when they paid in the last one, and on a probe every few
   // calls. Otherwise the tolerances of the touched vertices become 0 (every
   // move of theirs is tested), which is always safe.
-  const double certifiedShare =
-    static_cast<double>(moved.size() - this->Checked.size()) / static_cast<double>(moved.size());
+  const double certifiedShare = static_cast<double>(moved - this->Checked.size()) / static_cast<double>(moved);
   this->ComputeTolerances = !this->Options.certifiedSkip ? false
     : this->ToleranceProbe ? true
                            : certifiedShare >= CertifiedShareWorthTolerances;
@@ -459,20 +499,13 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   {
     this->CallsSinceProbe = 0;
   }
+}
 
-  // Orientation of the tets of the tested vertices (with their radii); put
-  // back the vertices of inverted tets until none is left (all put back is
-  // the previous mesh, valid: every other vertex moved within its certified
-  // tolerance).
+IncrementalTriangulator::Outcome IncrementalTriangulator::PutBackInverted(const std::vector<int>& affected,
+  std::uint32_t checkedStamp, std::uint32_t backStamp, std::vector<int>& back)
+{
   const std::vector<Vec3>& x = this->Mesh.GetPoints();
-  const std::uint32_t checkedStamp = this->NextStamp();
-  const std::uint32_t backStamp = this->NextStamp();
-  for (int v : this->Checked)
-  {
-    this->VertexMark[v] = checkedStamp;
-  }
-  std::vector<int> star, bad, back;
-  const std::vector<int> affected = this->TetsOf(this->Checked, checkedStamp);
+  std::vector<int> star, bad;
   const bool radii = this->ComputeTolerances;
   ParallelFor(this->Pool, static_cast<int>(affected.size()), TestGrain, [&](int begin, int end) {
     for (int i = begin; i < end; ++i)
@@ -546,10 +579,12 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
     this->RebuildReason = &RelocationStatistics::rebuildsManyInversions;
     return Outcome::Rebuild;
   }
+  return Outcome::Done;
+}
 
-  // In-sphere test of every face of those tets, once, with its radius; the
-  // non-Delaunay ones seed the flips.
-  DelaunayRepair repair(this->Mesh, &this->Tester);
+void IncrementalTriangulator::SeedFlips(const std::vector<int>& affected, DelaunayRepair& repair)
+{
+  const bool radii = this->ComputeTolerances;
   const std::uint32_t affectedStamp = this->NextStamp();
   for (int t : affected)
   {
@@ -598,14 +633,11 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
       }
     }
   }
-  Outcome outcome = this->Repair(repair);
-  std::sort(back.begin(), back.end());
-  for (size_t i = 0; i < back.size() && outcome == Outcome::Done; ++i)
-  {
-    outcome = this->MoveInverted(back[i], this->Target[back[i]], repair);
-  }
-  this->Accumulate(repair);
+}
 
+void IncrementalTriangulator::RenewAfterRelocation(
+  const std::vector<int>& affected, const std::vector<int>& back, std::uint32_t backStamp)
+{
   // Radii of what changed after the tests above: the new tets, and the tets
   // of the vertices put back (tested where they were not left).
   std::vector<int> stale = this->TetsOf(back, backStamp);
@@ -627,7 +659,6 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   }
   touched.insert(touched.end(), stale.begin(), stale.end());
   this->RenewTolerances(stale, touched);
-  return outcome;
 }
 
 void IncrementalTriangulator::ComputeRadii(int t)

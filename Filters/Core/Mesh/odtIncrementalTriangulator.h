@@ -240,6 +240,23 @@ private:
   bool ClearOfBoundary(int v, const Vec3& p);
   /// Steps 1 to 5 for the vertices `moved`, to `targets`.
   Outcome Relocate(const std::vector<int>& moved, const std::vector<Vec3>& targets);
+  /// Step 1: the moves within their tolerance made (certified), the others
+  /// made and listed in Checked (their old position in Previous).
+  void MoveVertices(const std::vector<int>& moved, const std::vector<Vec3>& targets);
+  /// Whether this call computes the radii (ComputeTolerances), and the probe.
+  void ChooseToleranceComputation(size_t moved);
+  /// Step 2: the orientation of the `affected` tets (with their radii);
+  /// the Checked vertices (VertexMark checkedStamp) of inverted tets put
+  /// back, appended to `back` and marked backStamp, until none is left.
+  /// Rebuild (the mesh as before the call) when too many were.
+  Outcome PutBackInverted(const std::vector<int>& affected, std::uint32_t checkedStamp, std::uint32_t backStamp,
+    std::vector<int>& back);
+  /// Step 3's seeds: the in-sphere test of every face of the `affected` tets,
+  /// once, with its radius; the non-Delaunay ones pushed on `repair`.
+  void SeedFlips(const std::vector<int>& affected, DelaunayRepair& repair);
+  /// Step 5 after a relocation: RenewTolerances of the tets created and of
+  /// those of the vertices put back (`back`, VertexMark backStamp).
+  void RenewAfterRelocation(const std::vector<int>& affected, const std::vector<int>& back, std::uint32_t backStamp);
   /// Flips, then local re-triangulation of the faces left; `budgeted`: with
   /// Options.flipBudget (not for the polish after a rebuild).
   Outcome Repair(DelaunayRepair& repair, bool budgeted = true);

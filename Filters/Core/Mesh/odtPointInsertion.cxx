@@ -76,58 +76,46 @@ int LocatePoint(const Tetrahedralization& mesh, const Vec3& p, int start, std::v
   return Tetrahedralization::NoTet;
 }
 
-InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::vector<int>* created)
+namespace
+{
+
+/// The tet containing p: the walk from `hint`, else (around a non-convex
+/// corner, or outside) a look at every tet; NoTet when none does.
+int ContainingTet(const Tetrahedralization& mesh, const Vec3& p, int hint)
 {
   const std::vector<Vec3>& x = mesh.GetPoints();
-  const Vec3 p = x[v];
-  if (hint < 0 || hint >= mesh.GetTetCapacity() || !mesh.IsAlive(hint))
-  {
-    hint = 0;
-    while (hint < mesh.GetTetCapacity() && !mesh.IsAlive(hint))
-    {
-      ++hint;
-    }
-    if (hint >= mesh.GetTetCapacity())
-    {
-      return InsertionStatus::Failed;
-    }
-  }
   int start = LocatePoint(mesh, p, hint);
-  if (start == Tetrahedralization::NoTet)
+  if (start != Tetrahedralization::NoTet)
   {
-    // Around a non-convex corner (or outside): look at every tet.
-    for (int t = 0; t < mesh.GetTetCapacity() && start == Tetrahedralization::NoTet; ++t)
+    return start;
+  }
+  // Around a non-convex corner (or outside): look at every tet.
+  for (int t = 0; t < mesh.GetTetCapacity() && start == Tetrahedralization::NoTet; ++t)
+  {
+    if (!mesh.IsAlive(t))
     {
-      if (!mesh.IsAlive(t))
-      {
-        continue;
-      }
-      bool inside = true;
-      for (int f = 0; f < 4 && inside; ++f)
-      {
-        const Triangle face = mesh.GetFace(t, f);
-        inside = TetOrientation(x[face[0]], x[face[1]], x[face[2]], p) >= 0;
-      }
-      if (inside)
-      {
-        start = t;
-      }
+      continue;
     }
-    if (start == Tetrahedralization::NoTet)
+    bool inside = true;
+    for (int f = 0; f < 4 && inside; ++f)
     {
-      return InsertionStatus::Outside;
+      const Triangle face = mesh.GetFace(t, f);
+      inside = TetOrientation(x[face[0]], x[face[1]], x[face[2]], p) >= 0;
+    }
+    if (inside)
+    {
+      start = t;
     }
   }
-  for (int w : mesh.GetTet(start))
-  {
-    if (x[w] == p)
-    {
-      return InsertionStatus::Coincident;
-    }
-  }
-  // The conflicting tets reachable without crossing a constraint.
+  return start;
+}
+
+/// The conflicting tets (p inside their circumsphere) reachable from
+/// `start` without crossing a constraint, marked in `in`.
+std::vector<int> ConflictRegion(const Tetrahedralization& mesh, const Vec3& p, int start, TetMarks& in)
+{
+  const std::vector<Vec3>& x = mesh.GetPoints();
   std::vector<int> cavity = { start };
-  TetMarks& in = Marks;
   in.Begin(mesh.GetTetCapacity());
   in.Set(start);
   for (size_t i = 0; i < cavity.size(); ++i)
@@ -148,8 +136,44 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       }
     }
   }
-  // Every boundary face must see p: drop the tets behind those that do not,
-  // and keep what stays connected to the start.
+  return cavity;
+}
+
+/// The tets of `cavity` (marked in `in`) connected to `start` through
+/// unconstrained faces, marked in `in` instead of `kept`.
+std::vector<int> ConnectedToStart(const Tetrahedralization& mesh, int start, const std::vector<int>& kept, TetMarks& in)
+{
+  std::vector<int> queue = { start };
+  for (size_t i = 0; i < queue.size(); ++i)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const int u = mesh.GetNeighbour(queue[i], f);
+      if (u != Tetrahedralization::NoTet && in.Has(u) && !mesh.IsConstrained(queue[i], f) &&
+        std::find(queue.begin(), queue.end(), u) == queue.end())
+      {
+        queue.push_back(u);
+      }
+    }
+  }
+  for (int t : kept)
+  {
+    in.Unset(t);
+  }
+  for (int t : queue)
+  {
+    in.Set(t);
+  }
+  return queue;
+}
+
+/// Every boundary face of the cavity must see p: drops the tets behind
+/// those that do not and keeps what stays connected to the start. False
+/// when the start tet itself does not see p (p on, or too near, one of its
+/// faces).
+bool MakeStarShaped(const Tetrahedralization& mesh, const Vec3& p, int start, std::vector<int>& cavity, TetMarks& in)
+{
+  const std::vector<Vec3>& x = mesh.GetPoints();
   for (bool changed = true; changed;)
   {
     changed = false;
@@ -173,7 +197,7 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       }
       else if (t == start)
       {
-        return InsertionStatus::Failed; // p on (or too near) a face of its own tet
+        return false; // p on (or too near) a face of its own tet
       }
       else
       {
@@ -181,37 +205,14 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
         changed = true;
       }
     }
-    if (changed)
-    {
-      // The part connected to the start tet.
-      std::vector<int> queue = { start };
-      for (size_t i = 0; i < queue.size(); ++i)
-      {
-        for (int f = 0; f < 4; ++f)
-        {
-          const int u = mesh.GetNeighbour(queue[i], f);
-          if (u != Tetrahedralization::NoTet && in.Has(u) && !mesh.IsConstrained(queue[i], f) &&
-            std::find(queue.begin(), queue.end(), u) == queue.end())
-          {
-            queue.push_back(u);
-          }
-        }
-      }
-      for (int t : kept)
-      {
-        in.Unset(t);
-      }
-      for (int t : queue)
-      {
-        in.Set(t);
-      }
-      cavity = queue;
-    }
-    else
-    {
-      cavity = kept;
-    }
+    cavity = changed ? ConnectedToStart(mesh, start, kept, in) : kept;
   }
+  return true;
+}
+
+/// The tets joining v to the boundary faces of `cavity` (marked in `in`).
+std::vector<Tetrahedron> CavityCone(const Tetrahedralization& mesh, const std::vector<int>& cavity, const TetMarks& in, int v)
+{
   std::vector<Tetrahedron> cone;
   for (int t : cavity)
   {
@@ -225,6 +226,46 @@ InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::ve
       }
     }
   }
+  return cone;
+}
+
+} // namespace
+
+InsertionStatus InsertVertex(Tetrahedralization& mesh, int v, int& hint, std::vector<int>* created)
+{
+  const std::vector<Vec3>& x = mesh.GetPoints();
+  const Vec3 p = x[v];
+  if (hint < 0 || hint >= mesh.GetTetCapacity() || !mesh.IsAlive(hint))
+  {
+    hint = 0;
+    while (hint < mesh.GetTetCapacity() && !mesh.IsAlive(hint))
+    {
+      ++hint;
+    }
+    if (hint >= mesh.GetTetCapacity())
+    {
+      return InsertionStatus::Failed;
+    }
+  }
+  const int start = ContainingTet(mesh, p, hint);
+  if (start == Tetrahedralization::NoTet)
+  {
+    return InsertionStatus::Outside;
+  }
+  for (int w : mesh.GetTet(start))
+  {
+    if (x[w] == p)
+    {
+      return InsertionStatus::Coincident;
+    }
+  }
+  TetMarks& in = Marks;
+  std::vector<int> cavity = ConflictRegion(mesh, p, start, in);
+  if (!MakeStarShaped(mesh, p, start, cavity, in))
+  {
+    return InsertionStatus::Failed;
+  }
+  const std::vector<Tetrahedron> cone = CavityCone(mesh, cavity, in, v);
   std::vector<int> ids;
   if (!mesh.ReplaceCavity(cavity, cone, &ids, false))
   {
