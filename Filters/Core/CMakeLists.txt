@@ -2,12 +2,13 @@
 # VTK types. Static and position independent, linked into the VTK module and
 # into the core tests. One folder per layer, each using only those above it:
 #   Common/   types, geometry, exact predicates, density interface, random
-#             numbers, the boundary guard (distance to / crossing of the
-#             boundary surface)
+#             numbers, memory estimates, the triangle grid and the boundary
+#             guard (distance to / crossing of the boundary surface)
 #   Mesh/     tetrahedral meshes: TetGen, the triangulators, quality measures
 #   Improve/  mesh improvement of a tetrahedral mesh: quality measures, flips,
 #             smoothing, insertion and contraction, the improvement stage
-#   Surface/  the boundary surface: checks and repair, remeshing
+#   Surface/  the boundary surface: checks and repair, its features and
+#             projections (the reference surface), remeshing
 #   Sizing/   the automatic sizing field (local feature size, gradation)
 #   Volume/   the volume optimisation: energy, L-BFGS, sampling, the stages
 #             and the driver
@@ -18,9 +19,11 @@ set(odt_core_folders Common IO Mesh Improve Surface Sizing Volume)
 add_library(odtcore STATIC
   Common/odtBoundaryGuard.cxx
   Common/odtMemory.cxx
+  Common/odtDensity.cxx
   Common/odtPredicates.cxx
   Common/odtSpatialOrder.cxx
   Common/odtThreads.cxx
+  Common/odtTriangleGrid.cxx
   Common/odtTypes.cxx
   Common/odtVisitor.cxx
   IO/odtMeshFiles.cxx
@@ -49,6 +52,7 @@ add_library(odtcore STATIC
   Mesh/odtTriangulator.cxx
   Mesh/odtPointInsertion.cxx
   Sizing/odtSizingField.cxx
+  Surface/odtReferenceSurface.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
