@@ -300,6 +300,13 @@ int vtkODTMesher::RequestData(
     vtkWarningMacro("Aborted while sampling the interior points: no output.");
     return 1;
   }
+  if (mesher.improvement.reverted)
+  {
+    vtkWarningMacro("The mesh improvement lowered the mean radius ratio from "
+      << mesher.improvement.meanRadiusRatioBefore << " to " << mesher.improvement.meanRadiusRatioAfter
+      << " (it raised the smallest dihedral angles with needle tetrahedra, typically next to thin boundary triangles): the mesh before it is "
+         "returned. Remeshing the boundary (RemeshBoundary) usually fixes the cause.");
+  }
   if (!mesher.improvement.error.empty())
   {
     vtkWarningMacro("The mesh improvement did not run: " << mesher.improvement.error);

@@ -50,6 +50,10 @@ def mesher(surface, density=None, **kw):
     m.Optimizer = "LBFGS"
     m.MaxIterations = 5
     m.RandomSeed = 2
+    # 5 iterations on 150 points leave a rough mesh, on which the improvement
+    # would lower the mean radius ratio and be put back with a warning; this
+    # test is about the ranks, not the improvement.
+    m.QualityImprovement = 0
     for k, v in kw.items():
         setattr(m, k, v)
     return m

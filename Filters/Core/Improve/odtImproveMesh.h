@@ -136,6 +136,11 @@ struct ImproveOutcome
   double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;
   std::vector<ImprovePassRecord> history;
   double seconds = 0.0;
+  /// Set by the driver's improvement stage when it put the mesh back as it
+  /// was before the improvement, because the mean radius ratio fell by more
+  /// than MaximumMeanRadiusRatioLoss (odtImprovementStage.h).
+  bool reverted = false;
+  double meanRadiusRatioBefore = 0.0, meanRadiusRatioAfter = 0.0;
 
   int Operations() const
   {
