@@ -83,6 +83,18 @@ double BoundaryGuard::FirstCrossing(const Vec3& from, const Vec3& to) const
   return crossed ? first : 1.0;
 }
 
+bool BoundaryGuard::AllClear(const std::vector<Vec3>& points, int first, double clearance) const
+{
+  for (std::size_t i = static_cast<std::size_t>(std::max(0, first)); i < points.size(); ++i)
+  {
+    if (this->DistanceToBoundary(points[i], clearance) < clearance)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 double BoundaryGuard::DistanceToBoundary(const Vec3& p, double within) const
 {
   double best2 = within * within;

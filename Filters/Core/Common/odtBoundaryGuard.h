@@ -64,6 +64,10 @@ public:
   /// Distance from p to the boundary, or `within` if it is larger.
   double DistanceToBoundary(const Vec3& p, double within) const;
 
+  /// True when every point of `points` from index `first` on is at least
+  /// `clearance` from the boundary (the triangulators' refusal test).
+  bool AllClear(const std::vector<Vec3>& points, int first, double clearance) const;
+
   /// The largest clearance kept from the boundary (absolute).
   double GetMargin() const { return this->MaximumMargin; }
 

@@ -240,14 +240,10 @@ TriangulationResult IncrementalTriangulator::Rebuild(
   const std::vector<Vec3>& points, long RelocationStatistics::*reason)
 {
   const int n = static_cast<int>(points.size());
-  const double margin = TetGenTriangulator::MinimumClearance;
-  for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
+  if (!this->Safety->AllClear(points, this->NumberOfBoundaryPoints, TetGenTriangulator::MinimumClearance))
   {
-    if (this->Safety->DistanceToBoundary(points[i], margin) < margin)
-    {
-      ++this->Statistics.pointsRejected;
-      return this->Output(TriangulationStatus::PointRejected, "a free point is on or too close to the boundary");
-    }
+    ++this->Statistics.pointsRejected;
+    return this->Output(TriangulationStatus::PointRejected, "a free point is on or too close to the boundary");
   }
   ++this->Statistics.rebuilds;
   ++(this->Statistics.*reason);

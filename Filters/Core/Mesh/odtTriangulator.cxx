@@ -66,14 +66,12 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     boundary.triangles = this->Triangles;
     this->Safety = std::make_unique<BoundaryGuard>(boundary);
   }
-  for (int i = this->NumberOfBoundaryPoints; i < n; ++i)
+  if (n > this->NumberOfBoundaryPoints &&
+    !this->Safety->AllClear(points, this->NumberOfBoundaryPoints, MinimumClearance))
   {
-    if (this->Safety->DistanceToBoundary(points[i], MinimumClearance) < MinimumClearance)
-    {
-      result.status = TriangulationStatus::PointRejected;
-      result.message = "a free point is on or too close to the boundary";
-      return result;
-    }
+    result.status = TriangulationStatus::PointRejected;
+    result.message = "a free point is on or too close to the boundary";
+    return result;
   }
   TetGenCallLimits limits;
   if (this->SecondsPerPoint > 0.0)
