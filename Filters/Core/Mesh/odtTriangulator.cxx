@@ -83,7 +83,8 @@ TriangulationResult TetGenTriangulator::Triangulate(const std::vector<Vec3>& poi
     limits.keepGoing = this->KeepGoing;
   }
   const auto start = std::chrono::steady_clock::now();
-  result = detail::TetGenConstrainedDelaunay(points, this->Triangles, this->NumberOfBoundaryPoints, nullptr, this->Holes, limits);
+  result = detail::TetGenConstrainedDelaunay(
+    points, this->Triangles, this->NumberOfBoundaryPoints, nullptr, this->Holes, limits);
   if (result.status == TriangulationStatus::Ok)
   {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

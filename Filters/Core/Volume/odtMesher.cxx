@@ -418,8 +418,8 @@ void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityFiel
   std::unique_ptr<Triangulator> ownTriangulator;
   if (!userTriangulator)
   {
-    ownTriangulator =
-      std::make_unique<IncrementalTriangulator>(boundary.triangles, nb, IncrementalTriangulatorOptions(), nesting.HolePoints());
+    ownTriangulator = std::make_unique<IncrementalTriangulator>(
+      boundary.triangles, nb, IncrementalTriangulatorOptions(), nesting.HolePoints());
     // The boundary's CDT (TetGen, in its child process) stops on abort.
     ownTriangulator->SetKeepGoing([visitor]() { return !(visitor && visitor->ShouldAbort()); });
     userTriangulator = ownTriangulator.get();

@@ -285,10 +285,12 @@ SliverOutcome PerturbSliversLocally(TetMesh& mesh, std::vector<double>& density,
   int idle = 0; // rounds in a row that did not lower the number of slivers
   const long budget = static_cast<long>(TrialsPerFreeVertex) * std::max(1, slivers.NumberOfFree - nb);
   const RelocationStatistics& statistics = triangulator.GetStatistics();
-  const long regionsBefore = statistics.regionRepairs + statistics.regionFailures;
-  const long regionBudget = std::max(MinimumRegionBudget, static_cast<long>((slivers.NumberOfFree - nb) / FreeVerticesPerRegion));
+  const auto regionCalls = [&statistics]() { return statistics.regionRepairs + statistics.regionFailures; };
+  const long regionsBefore = regionCalls();
+  const long regionBudget =
+    std::max(MinimumRegionBudget, static_cast<long>((slivers.NumberOfFree - nb) / FreeVerticesPerRegion));
   const auto withinBudget = [&]() {
-    return outcome.movesTried < budget && statistics.regionRepairs + statistics.regionFailures - regionsBefore < regionBudget;
+    return outcome.movesTried < budget && regionCalls() - regionsBefore < regionBudget;
   };
   for (int round = 0; round < parameters.maxRounds && !list.empty() && withinBudget(); ++round)
   {
