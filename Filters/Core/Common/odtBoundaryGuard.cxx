@@ -2,6 +2,7 @@
 #include "odtBoundaryGuard.h"
 
 #include "odtGeometry.h"
+#include "odtThreads.h"
 
 #include <algorithm>
 #include <array>
@@ -122,6 +123,14 @@ double BoundaryGuard::RelativeClearance(const Vec3& p) const
 
 Vec3 BoundaryGuard::ProjectMove(const Vec3& from, const Vec3& to) const
 {
+  // Most moves are far from the boundary: no triangle near the segment or
+  // within a margin of it means no crossing and full clearance at both ends,
+  // so the move stands (the same answer as the queries below, in one look).
+  const Vec3 reach = Vec3::Constant(this->MaximumMargin);
+  if (!this->Grid.AnyInBox(from.cwiseMin(to) - reach, from.cwiseMax(to) + reach))
+  {
+    return to;
+  }
   const double t = this->FirstCrossing(from, to);
   const double start = t < 1.0 ? 0.5 * t : 1.0;
   const double clearance = this->RelativeClearance(from);
@@ -166,25 +175,36 @@ void BoundaryGuard::LimitMarginsByThickness()
   }
 }
 
-int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const
+int BoundaryGuard::Project(const Eigen::VectorXd& from, Eigen::VectorXd& to, ThreadPool* pool) const
 {
-  int shortened = 0;
-  const Eigen::Index n = to.size() / 3;
-  for (Eigen::Index i = 0; i < n; ++i)
+  // Each move is projected on its own: the result does not depend on the
+  // threads; the count is a sum of per-chunk counts.
+  const int n = static_cast<int>(to.size() / 3);
+  const int chunks = (n + ProjectGrain - 1) / ProjectGrain;
+  std::vector<int> shortened(static_cast<size_t>(std::max(chunks, 0)), 0);
+  ParallelFor(pool, n, ProjectGrain, [&](int begin, int end) {
+    int& count = shortened[static_cast<size_t>(begin / ProjectGrain)];
+    for (int i = begin; i < end; ++i)
+    {
+      const Vec3 a = from.segment<3>(3 * i), b = to.segment<3>(3 * i);
+      if (a == b)
+      {
+        continue;
+      }
+      const Vec3 c = this->ProjectMove(a, b);
+      if (c != b)
+      {
+        to.segment<3>(3 * i) = c;
+        ++count;
+      }
+    }
+  });
+  int total = 0;
+  for (int count : shortened)
   {
-    const Vec3 a = from.segment<3>(3 * i), b = to.segment<3>(3 * i);
-    if (a == b)
-    {
-      continue;
-    }
-    const Vec3 c = this->ProjectMove(a, b);
-    if (c != b)
-    {
-      to.segment<3>(3 * i) = c;
-      ++shortened;
-    }
+    total += count;
   }
-  return shortened;
+  return total;
 }
 
 } // namespace odt

@@ -42,6 +42,8 @@
 namespace odt
 {
 
+class ThreadPool;
+
 class BoundaryGuard
 {
 public:
@@ -78,7 +80,12 @@ public:
 
   /// Shortens in place the moves from `from` to `to` (packed xyz of the free
   /// points) that would cross the boundary. Returns how many were shortened.
-  int Project(const Eigen::VectorXd& from, Eigen::VectorXd& to) const;
+  /// `pool`: threads for the moves (none: this thread); the result does not
+  /// depend on their number.
+  int Project(const Eigen::VectorXd& from, Eigen::VectorXd& to, ThreadPool* pool = nullptr) const;
+
+  /// Moves per chunk of Project's parallel loop.
+  static constexpr int ProjectGrain = 512;
 
 private:
   SurfaceMesh Boundary;

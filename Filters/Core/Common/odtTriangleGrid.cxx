@@ -47,11 +47,33 @@ TriangleGrid::TriangleGrid(const std::vector<Vec3>& points, const std::vector<Tr
 
 void TriangleGrid::CellOf(const Vec3& p, int c[3]) const
 {
+  // floor(f) clamped to [0, dims − 1], NaN to 0, without the libm call that
+  // std::floor is on the x86-64 baseline (this was 4% of an ODT run): for
+  // f > 0 truncation is floor, everything else (negative, NaN) is cell 0.
   for (int k = 0; k < 3; ++k)
   {
-    const double f = std::floor((p[k] - this->Origin[k]) / this->CellSize);
-    c[k] = std::isnan(f) ? 0 : static_cast<int>(std::clamp(f, 0.0, static_cast<double>(this->Dims[k] - 1)));
+    const double f = (p[k] - this->Origin[k]) / this->CellSize;
+    const double last = static_cast<double>(this->Dims[k] - 1);
+    c[k] = !(f > 0.0) ? 0 : (f >= last ? this->Dims[k] - 1 : static_cast<int>(f));
   }
+}
+
+bool TriangleGrid::AnyInBox(const Vec3& lo, const Vec3& hi) const
+{
+  int a[3], b[3];
+  this->CellOf(lo, a);
+  this->CellOf(hi, b);
+  for (int k = a[2]; k <= b[2]; ++k)
+    for (int j = a[1]; j <= b[1]; ++j)
+      for (int i = a[0]; i <= b[0]; ++i)
+      {
+        const int cell = this->CellIndex(i, j, k);
+        if (this->CellStart[cell + 1] > this->CellStart[cell])
+        {
+          return true;
+        }
+      }
+  return false;
 }
 
 } // namespace odt

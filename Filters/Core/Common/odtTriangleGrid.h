@@ -41,6 +41,10 @@ public:
   /// The cell containing p, clamped to the grid (NaN coordinates: cell 0).
   void CellOf(const Vec3& p, int c[3]) const;
 
+  /// True when some cell overlapping the box [lo, hi] lists a triangle (a
+  /// false answer proves that no triangle's bounding box meets the box).
+  bool AnyInBox(const Vec3& lo, const Vec3& hi) const;
+
   /// Calls f(triangle index) for every triangle listed in cell `cell`.
   template <typename F>
   void ForEachInCell(int cell, F&& f) const

@@ -71,7 +71,7 @@ StageOutcome AVVStage::Run(OptimizationState& state, const StageOutcome&)
       break;
     }
     Eigen::VectorXd next = AveragedVoronoiVertices(state);
-    state.Guard.Project(state.X, next);
+    state.Guard.Project(state.X, next, state.Energy.GetThreadPool());
     Eigen::VectorXd nextGrad;
     const double nextEnergy = state.Energy(next, nextGrad);
     if (!std::isfinite(nextEnergy))

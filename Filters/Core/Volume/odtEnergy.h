@@ -66,6 +66,7 @@ public:
 
   /// Threads for the energy and gradient (none: this thread only).
   void SetThreadPool(ThreadPool* pool) { this->Pool = pool; }
+  ThreadPool* GetThreadPool() const { return this->Pool; }
 
   /// Evaluations done so far (each one is a triangulation).
   int GetNumberOfEvaluations() const { return this->Evaluations; }

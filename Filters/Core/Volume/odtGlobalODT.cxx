@@ -46,7 +46,7 @@ Eigen::VectorXd Perturbed(OptimizationState& state)
       (count[v] ? length[v] / count[v] : state.Spacing);
     moved.segment<3>(3 * i) += magnitude * direction;
   }
-  state.Guard.Project(state.X, moved);
+  state.Guard.Project(state.X, moved, state.Energy.GetThreadPool());
   return moved;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtOptimizationState.h"
 
+#include "odtThreads.h"
+
 #include <algorithm>
 
 namespace odt
@@ -13,34 +15,45 @@ namespace
 /// hash of each incident tet's sorted vertex ids. Order independent, so no
 /// sort of the whole mesh is needed; equal signatures mean (up to a 2^-64
 /// collision) an unchanged 1-ring.
-std::vector<std::uint64_t> OneRingSignatures(int numberOfPoints, const std::vector<Tetrahedron>& tets)
+std::vector<std::uint64_t> OneRingSignatures(
+  int numberOfPoints, const std::vector<Tetrahedron>& tets, ThreadPool* pool)
 {
   // FNV-1a, 64 bit: offset basis and prime.
   constexpr std::uint64_t fnvOffset = 1469598103934665603ULL, fnvPrime = 1099511628211ULL;
-  std::vector<std::uint64_t> signature(numberOfPoints, 0);
-  for (Tetrahedron t : tets)
-  {
-    // A sorting network of 5 exchanges (std::sort on 4 ints was 7% of a run).
-    const auto order = [&](int i, int j) {
-      if (t[i] > t[j])
-        std::swap(t[i], t[j]);
-    };
-    order(0, 1);
-    order(2, 3);
-    order(0, 2);
-    order(1, 3);
-    order(1, 2);
-    std::uint64_t h = fnvOffset;
-    for (int v : t)
+  // The hashes on the threads (one slot per tet); the sums, which do not
+  // depend on their order, on this one.
+  constexpr int HashGrain = 4096;
+  std::vector<std::uint64_t> hashes(tets.size());
+  ParallelFor(pool, static_cast<int>(tets.size()), HashGrain, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
     {
-      h = (h ^ static_cast<std::uint64_t>(v + 1)) * fnvPrime;
+      Tetrahedron t = tets[i];
+      // A sorting network of 5 exchanges (std::sort on 4 ints was 7% of a run).
+      const auto order = [&](int a, int b) {
+        if (t[a] > t[b])
+          std::swap(t[a], t[b]);
+      };
+      order(0, 1);
+      order(2, 3);
+      order(0, 2);
+      order(1, 3);
+      order(1, 2);
+      std::uint64_t h = fnvOffset;
+      for (int v : t)
+      {
+        h = (h ^ static_cast<std::uint64_t>(v + 1)) * fnvPrime;
+      }
+      hashes[i] = h ^ (h >> 29); // mix the last multiplication's high bits down
     }
-    h ^= h >> 29; // mix the last multiplication's high bits down
-    for (int v : t)
+  });
+  std::vector<std::uint64_t> signature(numberOfPoints, 0);
+  for (size_t i = 0; i < tets.size(); ++i)
+  {
+    for (int v : tets[i])
     {
       if (v < numberOfPoints)
       {
-        signature[v] += h;
+        signature[v] += hashes[i];
       }
     }
   }
@@ -116,7 +129,8 @@ void OptimizationState::Record(double energy, double gradientNorm, int round)
   record.round = round;
   record.energy = energy;
   record.gradientNorm = gradientNorm;
-  const auto rings = OneRingSignatures(static_cast<int>(this->Energy.GetPoints().size()), this->Energy.GetTets());
+  const auto rings = OneRingSignatures(
+    static_cast<int>(this->Energy.GetPoints().size()), this->Energy.GetTets(), this->Energy.GetThreadPool());
   record.connectivityChanges = this->Rings.empty() ? 0 : CountChangedSignatures(this->Rings, rings);
   this->Rings = rings;
   record.seconds = this->Elapsed();
@@ -151,7 +165,7 @@ LBFGSOutcome OptimizationState::RunLBFGS(int iterations, int round, bool recordS
   lbfgs.initialStepLength = this->Parameters.initialStepFraction * this->Spacing;
   const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& g) { return this->Energy(v, g); };
   const Projection keepInside = [&](const Eigen::VectorXd& from, Eigen::VectorXd& to) {
-    this->Guard.Project(from, to);
+    this->Guard.Project(from, to, this->Energy.GetThreadPool());
   };
   LBFGSOutcome total;
   Eigen::VectorXd beforeAbsorbing;
