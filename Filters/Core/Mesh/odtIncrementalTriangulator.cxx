@@ -27,6 +27,7 @@ IncrementalTriangulator::IncrementalTriangulator(const std::vector<Triangle>& bo
   , NumberOfBoundaryPoints(numberOfBoundaryPoints)
   , Options(options)
   , Tester(numberOfBoundaryPoints)
+  , ProbeInterval(ToleranceProbeInterval)
 {
 }
 
@@ -502,12 +503,18 @@ void IncrementalTriangulator::ChooseToleranceComputation(size_t moved)
   // test is skipped only when all its 4 or 5 points are): compute them in
   // this call when they paid in the last one, and on a probe every few
   // calls. Otherwise the tolerances of the touched vertices become 0 (every
-  // move of theirs is tested), which is always safe.
+  // move of theirs is tested), which is always safe. Each probe that does
+  // not pay doubles the interval to the next one (up to
+  // MaximumToleranceProbeInterval): on the cube, where 1% of the moves are
+  // certified, the probes' radii were 6% of a run.
   const double certifiedShare = static_cast<double>(moved - this->Checked.size()) / static_cast<double>(moved);
-  this->ComputeTolerances = !this->Options.certifiedSkip ? false
-    : this->ToleranceProbe ? true
-                           : certifiedShare >= CertifiedShareWorthTolerances;
-  this->ToleranceProbe = ++this->CallsSinceProbe >= ToleranceProbeInterval;
+  const bool paid = certifiedShare >= CertifiedShareWorthTolerances;
+  if (this->ComputeTolerances)
+  {
+    this->ProbeInterval = paid ? ToleranceProbeInterval : std::min(2 * this->ProbeInterval, MaximumToleranceProbeInterval);
+  }
+  this->ComputeTolerances = !this->Options.certifiedSkip ? false : this->ToleranceProbe ? true : paid;
+  this->ToleranceProbe = ++this->CallsSinceProbe >= this->ProbeInterval;
   if (this->ToleranceProbe)
   {
     this->CallsSinceProbe = 0;
@@ -603,11 +610,18 @@ void IncrementalTriangulator::SeedFlips(const std::vector<int>& affected, Delaun
   {
     this->TetMark[t] = affectedStamp;
   }
-  // The filter on the threads (each face written by its one owner); the
-  // few it leaves undecided, and the queue, in order on this thread.
-  constexpr std::int8_t NoTest = 3;
-  this->FaceSign.resize(4 * affected.size());
+  // The filter on the threads (each face written by its one owner); each
+  // chunk lists its faces that are not Delaunay or undecided, which are
+  // then decided and queued on this thread in chunk order (the same queue
+  // for any number of threads).
+  const int chunks = (static_cast<int>(affected.size()) + TestGrain - 1) / TestGrain;
+  if (static_cast<int>(this->FacesToQueue.size()) < chunks)
+  {
+    this->FacesToQueue.resize(chunks);
+  }
   ParallelFor(this->Pool, static_cast<int>(affected.size()), TestGrain, [&](int begin, int end) {
+    std::vector<FaceToQueue>& found = this->FacesToQueue[begin / TestGrain];
+    found.clear();
     for (int i = begin; i < end; ++i)
     {
       const int t = affected[i];
@@ -617,32 +631,26 @@ void IncrementalTriangulator::SeedFlips(const std::vector<int>& affected, Delaun
         if (u == Tetrahedralization::NoTet || this->Mesh.IsConstrained(t, f) ||
           (this->TetMark[u] == affectedStamp && u < t))
         {
-          this->FaceSign[4 * i + f] = NoTest; // no test, or done from u
-          continue;
+          continue; // no test, or done from u
         }
         const FaceTester::Result r = FaceTester::TestFiltered(this->Mesh, t, f, radii);
-        this->FaceSign[4 * i + f] = static_cast<std::int8_t>(r.sign);
         this->FaceRadius[t][f] = this->FaceRadius[u][this->Mesh.GetNeighbourFace(t, f)] =
           static_cast<float>(r.radius);
+        if (r.sign > 0) // +1 or Uncertain
+        {
+          found.push_back({ t, f, r.sign == FaceTester::Uncertain });
+        }
       }
     }
   });
-  for (size_t i = 0; i < affected.size(); ++i)
+  for (int c = 0; c < chunks; ++c)
   {
-    for (int f = 0; f < 4; ++f)
+    for (const FaceToQueue& face : this->FacesToQueue[c])
     {
-      int sign = this->FaceSign[4 * i + f];
-      if (sign == NoTest)
+      // Undecided by the filter: the exact test (radius 0: not certified).
+      if (!face.undecided || this->Tester.Test(this->Mesh, face.tet, face.face, false).sign > 0)
       {
-        continue;
-      }
-      if (sign == FaceTester::Uncertain)
-      {
-        sign = this->Tester.Test(this->Mesh, affected[i], f, false).sign; // radius 0: not certified
-      }
-      if (sign > 0)
-      {
-        repair.Push(affected[i], f);
+        repair.Push(face.tet, face.face);
       }
     }
   }

@@ -216,6 +216,7 @@ private:
   bool ComputeTolerances = true; ///< this call computes radii (see Relocate)
   bool ToleranceProbe = false;   ///< the next call computes them whatever
   int CallsSinceProbe = 0;
+  int ProbeInterval; ///< calls between probes (doubles while they do not pay)
   std::vector<std::uint32_t> VertexMark, TetMark;
   std::uint32_t Stamp = 0;
 
@@ -225,7 +226,14 @@ private:
   std::vector<int> Changed;  ///< Created of the last MoveVertex
   std::vector<int> TetGenCreated; ///< tets of the last region re-triangulation
   std::vector<int> WalkPath;      ///< tets the last point location went through
-  std::vector<std::int8_t> FaceSign; ///< per call: the in-sphere signs of the affected tets' faces
+  struct FaceToQueue
+  {
+    int tet;
+    int face;
+    bool undecided; ///< the filter could not tell; else not Delaunay
+  };
+  /// Per call, per chunk of the affected tets: their faces to queue.
+  std::vector<std::vector<FaceToQueue>> FacesToQueue;
   std::string RejectReason;
   long RelocationStatistics::*RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
 

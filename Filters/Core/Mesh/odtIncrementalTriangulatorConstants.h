@@ -53,6 +53,8 @@ constexpr size_t StarsVersusScan = 16;
 constexpr double CertifiedShareWorthTolerances = 0.5;
 /// ... and once every this many calls regardless, to see whether they pay.
 constexpr int ToleranceProbeInterval = 8;
+/// ... an interval that doubles after each probe that did not pay, up to this.
+constexpr int MaximumToleranceProbeInterval = 64;
 
 /// Time limit of a local TetGen re-triangulation (a region of tens of
 /// points takes milliseconds): RegionTetGenSeconds + RegionTetGenSecondsPerPoint
