@@ -34,6 +34,19 @@ target_compile_options(odt_table1 PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -
 add_test(NAME bench.table1_reduced COMMAND odt_table1 --vertices 400 --rounds 2)
 set_tests_properties(bench.table1_reduced PROPERTIES TIMEOUT 300)
 
+# The paper's Table 2 (running times: initialisation, global ODT, sliver
+# perturbation) on Data/'s cube, L-shape and torus, or on given surfaces.
+add_executable(odt_table2 table2.cxx)
+target_link_libraries(odt_table2 PRIVATE
+  ODT::FiltersODT
+  odtcore
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::IOXML)
+target_compile_definitions(odt_table2 PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+target_include_directories(odt_table2 PRIVATE "${PROJECT_SOURCE_DIR}/Testing")
+target_compile_options(odt_table2 PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
 # The boundary remesher: time, memory, triangle angles before/after, and the
 # slivers of the tet meshes of the raw and the remeshed surface.
 add_executable(odt_remesh_benchmark odt_remesh_benchmark.cxx)

@@ -400,18 +400,35 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
   // tets beats the stars; few: the stars.
   if (vertices.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfVertices()))
   {
-    for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+    // On the threads, a list per chunk, joined in chunk order: tet order.
+    const int capacity = this->Mesh.GetTetCapacity();
+    const int chunks = (capacity + ScanGrain - 1) / ScanGrain;
+    std::vector<std::vector<int>> found(static_cast<size_t>(chunks));
+    ParallelFor(this->Pool, capacity, ScanGrain, [&](int begin, int end) {
+      std::vector<int>& mine = found[static_cast<size_t>(begin / ScanGrain)];
+      for (int t = begin; t < end; ++t)
+      {
+        if (!this->Mesh.IsAlive(t))
+        {
+          continue;
+        }
+        const Tetrahedron& T = this->Mesh.GetTet(t);
+        if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
+          this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
+        {
+          mine.push_back(t);
+        }
+      }
+    });
+    size_t total = 0;
+    for (const std::vector<int>& mine : found)
     {
-      if (!this->Mesh.IsAlive(t))
-      {
-        continue;
-      }
-      const Tetrahedron& T = this->Mesh.GetTet(t);
-      if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
-        this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
-      {
-        tets.push_back(t);
-      }
+      total += mine.size();
+    }
+    tets.reserve(total);
+    for (const std::vector<int>& mine : found)
+    {
+      tets.insert(tets.end(), mine.begin(), mine.end());
     }
     return tets;
   }

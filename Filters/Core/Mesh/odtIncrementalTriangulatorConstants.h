@@ -79,6 +79,8 @@ constexpr long MaximumFailedRepairRebuilds = 16;
 /// Tets per chunk of the parallel test loops (fixed: the results do not
 /// depend on the number of threads).
 constexpr int TestGrain = 1024;
+/// Tets per chunk of the parallel scans over all tets (TetsOf).
+constexpr int ScanGrain = 8192;
 
 } // namespace incremental
 } // namespace odt
