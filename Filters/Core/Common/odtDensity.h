@@ -24,7 +24,9 @@ class DensityField
 {
 public:
   virtual ~DensityField() = default;
-  /// ρ at a point given in normalised coordinates; finite and > 0.
+  /// ρ at a point given in normalised coordinates; finite and > 0. Called
+  /// from several threads at once (the optimiser evaluates the free points
+  /// in parallel): an implementation must not change shared state.
   virtual double Evaluate(const Vec3& unitPoint) const = 0;
   /// An upper bound of ρ over the domain (need not be tight).
   virtual double UpperBound() const = 0;

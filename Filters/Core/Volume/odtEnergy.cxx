@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtEnergy.h"
 
+#include "odtThreads.h"
+
 #include <algorithm>
 #include <limits>
 
 namespace odt
 {
+
+namespace
+{
+/// Free points per chunk of the density evaluation.
+constexpr int DensityGrain = 512;
+} // namespace
 
 ODTEnergy::ODTEnergy(const std::vector<Vec3>& boundaryPoints, Triangulator& triangulator, const DensityField& density)
   : BoundaryPoints(boundaryPoints)
@@ -62,8 +70,16 @@ double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
       return std::numeric_limits<double>::infinity();
     }
     this->Points.push_back(p);
-    this->Density.push_back(this->Rho.Evaluate(p));
   }
+  // ρ at the free points on the threads (a graded density's cubic spline was
+  // a quarter of a run on one); each value is independent of the others.
+  this->Density.resize(nb + nf);
+  ParallelFor(this->Pool, static_cast<int>(nf), DensityGrain, [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
+    {
+      this->Density[nb + i] = this->Rho.Evaluate(this->Points[nb + i]);
+    }
+  });
 
   this->Last = this->Tri.Triangulate(this->Points);
   if (this->Last.status != TriangulationStatus::Ok)
