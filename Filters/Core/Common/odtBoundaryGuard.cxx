@@ -29,6 +29,16 @@ BoundaryGuard::BoundaryGuard(const SurfaceMesh& boundary, double relativeMargin,
   edge /= std::max<size_t>(1, boundary.triangles.size());
   this->MaximumMargin = relativeMargin * edge;
   this->Margins.assign(boundary.triangles.size(), this->MaximumMargin);
+  this->Planes.reserve(boundary.triangles.size());
+  for (const Triangle& t : boundary.triangles)
+  {
+    const Vec3& a = boundary.points[t[0]];
+    const Vec3 n = (boundary.points[t[1]] - a).cross(boundary.points[t[2]] - a);
+    const double length = n.norm();
+    // A degenerate triangle gets no plane (the zero normal never rejects).
+    const Vec3 unit = length > 0.0 ? Vec3(n / length) : Vec3::Zero();
+    this->Planes.push_back({ unit, unit.dot(a) });
+  }
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
   // About one cell per mean edge, at most 128 per axis.
   const double cellSize = std::max(edge, extent / 128.0);
@@ -113,6 +123,14 @@ double BoundaryGuard::RelativeClearance(const Vec3& p) const
   double best = 1.0;
   const Vec3 reach = Vec3::Constant(this->MaximumMargin);
   this->ForEachTriangleNear(p - reach, p + reach, [&](int index) {
+    // At least its plane's distance from the triangle: from MaximumMargin
+    // on (≥ every margin), the ratio is ≥ 1 and changes nothing. The
+    // plane's rounding is covered by PlaneSlack.
+    const Plane& plane = this->Planes[index];
+    if (std::abs(plane.normal.dot(p) - plane.offset) >= PlaneSlack * this->MaximumMargin)
+    {
+      return;
+    }
     const Triangle& T = this->Boundary.triangles[index];
     const Vec3 q =
       ClosestPointOnTriangle(p, this->Boundary.points[T[0]], this->Boundary.points[T[1]], this->Boundary.points[T[2]]);

@@ -88,8 +88,19 @@ public:
   static constexpr int ProjectGrain = 512;
 
 private:
+  struct Plane
+  {
+    Vec3 normal;   ///< unit, or zero for a degenerate triangle
+    double offset; ///< normal · (a point of the triangle)
+  };
+  /// A point this many MaximumMargins or more from a triangle's plane is
+  /// treated as at least MaximumMargin from the triangle (the factor covers
+  /// the rounding of the plane and of the dot product).
+  static constexpr double PlaneSlack = 1.5;
+
   SurfaceMesh Boundary;
   std::vector<double> Margins; ///< per boundary triangle, absolute
+  std::vector<Plane> Planes;   ///< per boundary triangle
   double MaximumMargin;
   TriangleGrid Grid;
 
