@@ -56,6 +56,7 @@ add_library(odtcore STATIC
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
+  Surface/odtSurfaceRepair.cxx
   Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
   Volume/odtGlobalODT.cxx

@@ -2,14 +2,20 @@
 // The boundary remesher (Algorithm 1 step 1) on its own: sharp features kept
 // exactly, shape kept, triangle quality, density following, and a valid
 // (closed, manifold, oriented) output on a CAD-style bad input.
+#include "odtGeometry.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
+#include "odtSurfaceRepair.h"
 #include "odtTestShapes.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
 #include <string>
+#include <vector>
 
 using odt::test::Check;
 
@@ -62,6 +68,179 @@ bool ValidSurface(const odt::SurfaceMesh& s)
     std::printf("  surface check: %s\n", report.message.c_str());
   }
   return report.ok && report.reorientedTriangles == 0 && !report.flipped;
+}
+
+/**
+ * The block [-1, 1]^3 with a slit of width `width` cut into it: the slab
+ * |x| < width/2, y > -0.6 is removed, so two walls face each other `width`
+ * apart over most of the block (a scan's crevice, much narrower than the
+ * remesher's edge length). The boundary faces of a lattice of boxes, each
+ * split in two triangles, outward oriented.
+ */
+odt::SurfaceMesh SlitBlock(double width)
+{
+  auto steps = [](std::vector<double> breaks, int per) {
+    std::vector<double> c;
+    for (std::size_t i = 0; i + 1 < breaks.size(); ++i)
+    {
+      const int n = breaks[i + 1] - breaks[i] < 0.1 ? 1 : per;
+      for (int k = 0; k < n; ++k)
+      {
+        c.push_back(breaks[i] + (breaks[i + 1] - breaks[i]) * k / n);
+      }
+    }
+    c.push_back(breaks.back());
+    return c;
+  };
+  const std::array<std::vector<double>, 3> c = { steps({ -1.0, -0.5 * width, 0.5 * width, 1.0 }, 6),
+    steps({ -1.0, -0.6, 1.0 }, 6), steps({ -1.0, 1.0 }, 10) };
+  auto solid = [&](int i, int j, int k) {
+    const int n[3] = { i, j, k };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (n[a] < 0 || n[a] + 1 >= static_cast<int>(c[a].size()))
+      {
+        return false;
+      }
+    }
+    const double x = 0.5 * (c[0][i] + c[0][i + 1]), y = 0.5 * (c[1][j] + c[1][j + 1]);
+    return !(std::abs(x) < 0.5 * width && y > -0.6);
+  };
+  odt::SurfaceMesh s;
+  std::map<std::array<int, 3>, int> ids;
+  auto id = [&](std::array<int, 3> n) {
+    auto it = ids.find(n);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    s.points.emplace_back(c[0][n[0]], c[1][n[1]], c[2][n[2]]);
+    return ids[n] = static_cast<int>(s.points.size()) - 1;
+  };
+  for (int i = 0; i + 1 < static_cast<int>(c[0].size()); ++i)
+    for (int j = 0; j + 1 < static_cast<int>(c[1].size()); ++j)
+      for (int k = 0; k + 1 < static_cast<int>(c[2].size()); ++k)
+      {
+        if (!solid(i, j, k))
+        {
+          continue;
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          for (int side = 0; side < 2; ++side)
+          {
+            std::array<int, 3> n = { i, j, k };
+            n[a] += side ? 1 : -1;
+            if (solid(n[0], n[1], n[2]))
+            {
+              continue;
+            }
+            // The face's corners in the order that faces +e_a, then reversed for -e_a.
+            const int b = (a + 1) % 3, d = (a + 2) % 3;
+            std::array<int, 3> p0 = { i, j, k };
+            p0[a] += side;
+            std::array<int, 3> p1 = p0, p2 = p0, p3 = p0;
+            p1[b] += 1;
+            p2[b] += 1;
+            p2[d] += 1;
+            p3[d] += 1;
+            std::array<int, 4> q = { id(p0), id(p1), id(p2), id(p3) };
+            if (!side)
+            {
+              std::swap(q[1], q[3]);
+            }
+            s.triangles.push_back({ q[0], q[1], q[2] });
+            s.triangles.push_back({ q[0], q[2], q[3] });
+          }
+        }
+      }
+  return s;
+}
+
+/// Distance from p to the closest triangle of s.
+double DistanceToSurface(const odt::Vec3& p, const odt::SurfaceMesh& s)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const odt::Triangle& t : s.triangles)
+  {
+    best = std::min(best, (odt::ClosestPointOnTriangle(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]) - p).norm());
+  }
+  return best;
+}
+
+/**
+ * The failure of the femur scan in a shape built here: a slit 25 times
+ * narrower than the edge length, remeshed without features (as a scan is).
+ * Triangles that follow the slit's walls down cut through each other; the
+ * output must still be valid, on the input, and of the input's volume up
+ * to the slit's.
+ */
+void TestNarrowSlit()
+{
+  const double width = 0.008;
+  odt::SurfaceMesh input = SlitBlock(width);
+  const odt::SurfaceReport inputReport = odt::CheckAndRepairSurface(input);
+  Check(inputReport.ok, "slit block: the input is a valid surface");
+  odt::UniformDensity uniform;
+  odt::SurfaceRemeshParameters p;
+  p.targetEdgeLength = 0.2;
+  p.featureAngle = 180.0;
+  const odt::SurfaceRemeshResult r = Remesh("slit block", input, uniform, p);
+  Check(r.error.empty(), "slit block: remeshed without error");
+  Check(ValidSurface(r.surface), "slit block: output closed, manifold, oriented, free of self-intersections");
+  double worst = 0.0;
+  for (const odt::Vec3& x : r.surface.points)
+  {
+    worst = std::max(worst, DistanceToSurface(x, input));
+  }
+  std::printf("  farthest vertex from the input %.3g, volume %.5f (input %.5f), %d repair collapses\n", worst,
+    odt::SignedVolume(r.surface), inputReport.enclosedVolume, r.repairCollapses);
+  Check(worst < 1e-9, "slit block: every output vertex on the input (within 1e-9)");
+  // Without features the block's edges are cut about L/2 into each face
+  // (L²/8 of section per unit length: 0.12 along its 24 edges, 1.5%), and
+  // bridging the slit adds at most its volume (width x 1.6 x 2, 0.3%).
+  Check(std::abs(odt::SignedVolume(r.surface) - inputReport.enclosedVolume) < 0.03 * inputReport.enclosedVolume,
+    "slit block: enclosed volume within 3% of the input's");
+}
+
+/**
+ * The repair on its own: a vertex of one slit wall pushed through the other
+ * wall (what a remeshing step across a fold does) makes its triangles cross
+ * that wall; the repair must leave a valid surface whose vertices are input
+ * vertices.
+ */
+void TestRepairCrossing()
+{
+  const double width = 0.008;
+  odt::SurfaceMesh s = SlitBlock(width);
+  odt::CheckAndRepairSurface(s);
+  int pushed = -1;
+  for (int v = 0; v < static_cast<int>(s.points.size()) && pushed < 0; ++v)
+  {
+    const odt::Vec3& x = s.points[v];
+    if (std::abs(x[0] + 0.5 * width) < 1e-12 && x[1] > -0.4 && x[1] < 0.8 && std::abs(x[2]) < 0.7)
+    {
+      pushed = v;
+    }
+  }
+  Check(pushed >= 0, "repair: a vertex inside the slit wall x = -width/2");
+  const odt::SurfaceMesh original = s;
+  s.points[pushed][0] = 0.5 * width + 0.05;
+  const odt::SurfaceDefects defects = odt::FindSurfaceDefects(s);
+  std::printf("repair: %d crossing pairs before\n", defects.selfIntersections);
+  Check(defects.selfIntersections > 0, "repair: the pushed vertex's triangles cross the other wall");
+  std::vector<int> patch(s.triangles.size(), 0);
+  const std::vector<char> removable(s.points.size(), 1);
+  const odt::SurfaceRepairResult r = odt::RepairSurfaceDefects(s, patch, removable);
+  std::printf("repair: %d operations in %d rounds, clean %d\n", r.collapses, r.rounds, int(r.clean));
+  Check(r.clean && ValidSurface(s), "repair: the result is closed, manifold, oriented, free of self-intersections");
+  Check(patch.size() == s.triangles.size(), "repair: the patch list follows the triangles");
+  bool kept = r.keptVertices.size() == s.points.size();
+  for (std::size_t v = 0; kept && v < s.points.size(); ++v)
+  {
+    kept = s.points[v] == (r.keptVertices[v] == pushed ? s.points[v] : original.points[r.keptVertices[v]]);
+  }
+  Check(kept, "repair: every vertex is an input vertex, unmoved");
 }
 
 void TestCube()
@@ -236,5 +415,7 @@ int main()
   TestSphere();
   TestCadCylinder();
   TestDensity();
+  TestNarrowSlit();
+  TestRepairCrossing();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

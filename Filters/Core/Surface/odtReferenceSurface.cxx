@@ -21,16 +21,45 @@ ReferenceSurface::ReferenceSurface(const SurfaceMesh& surface, double featureAng
   , Triangles(surface.triangles)
 {
   this->FindFeatures(featureAngle, shortestFeature);
+  this->Normals.reserve(this->Triangles.size());
+  for (const Triangle& t : this->Triangles)
+  {
+    const Vec3 n = AreaVector(this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
+    // A degenerate triangle faces nowhere: it never passes a facing test.
+    this->Normals.push_back(n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero());
+  }
   this->BuildGrid();
 }
 
 Vec3 ReferenceSurface::ProjectToPatch(const Vec3& p, int patch, Vec3* normal) const
 {
+  return this->ClosestOnPatch(p, patch, nullptr, 0.0, normal);
+}
+
+Vec3 ReferenceSurface::ProjectToPatchFacing(
+  const Vec3& p, int patch, const Vec3& facing, double minCos, Vec3* normal) const
+{
+  const double length = facing.norm();
+  if (!(length > 0.0))
+  {
+    return this->ClosestOnPatch(p, patch, nullptr, 0.0, normal);
+  }
+  const Vec3 unit = facing / length;
+  int found = -1;
+  const Vec3 q = this->ClosestOnPatch(p, patch, &unit, minCos, normal, &found);
+  // No triangle of the patch faces that way (a tiny closed patch): the
+  // plain closest point is all there is.
+  return found >= 0 ? q : this->ClosestOnPatch(p, patch, nullptr, 0.0, normal);
+}
+
+Vec3 ReferenceSurface::ClosestOnPatch(
+  const Vec3& p, int patch, const Vec3* facing, double minCos, Vec3* normal, int* triangle) const
+{
   int bestTriangle = -1;
   double best = std::numeric_limits<double>::infinity();
   Vec3 bestPoint = p;
   this->Grid.ForEachOutwards(p, best, [&](int t) {
-    if (this->Patch[t] != patch)
+    if (this->Patch[t] != patch || (facing && !(this->Normals[t].dot(*facing) >= minCos)))
     {
       return;
     }
@@ -46,8 +75,11 @@ Vec3 ReferenceSurface::ProjectToPatch(const Vec3& p, int patch, Vec3* normal) co
   });
   if (normal && bestTriangle >= 0)
   {
-    const Triangle& tri = this->Triangles[bestTriangle];
-    *normal = AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).normalized();
+    *normal = this->Normals[bestTriangle];
+  }
+  if (triangle)
+  {
+    *triangle = bestTriangle;
   }
   return bestPoint;
 }

@@ -57,11 +57,28 @@ public:
   /// Closest point of the patch; `normal` (if given) receives the unit
   /// normal of the input triangle it lies on.
   Vec3 ProjectToPatch(const Vec3& p, int patch, Vec3* normal = nullptr) const;
+  /**
+   * Closest point of the patch among its triangles whose unit normal makes
+   * a cosine of at least `minCos` with `facing` (any length); the plain
+   * closest point when none does. Where the input folds back closer than
+   * the remesher's edge length (a crevice, a thin slit, the two sheets of a
+   * thin plate), the plain closest point of a vertex may lie on a wall or
+   * on the other sheet, facing away from the surface the vertex's own
+   * triangles describe; this keeps it on the sheet they face.
+   */
+  Vec3 ProjectToPatchFacing(const Vec3& p, int patch, const Vec3& facing, double minCos, Vec3* normal = nullptr) const;
   /// Closest point of the curve.
   Vec3 ProjectToCurve(const Vec3& p, int curve) const;
 
 private:
   TriangleGrid Grid;
+  std::vector<Vec3> Normals; ///< per triangle, unit (zero when degenerate)
+
+  /// Closest point of the patch, among the triangles facing `facing` (a unit
+  /// vector, or all when null) by at least `minCos`; `triangle` gets the
+  /// one it lies on, -1 when none qualified.
+  Vec3 ClosestOnPatch(const Vec3& p, int patch, const Vec3* facing, double minCos, Vec3* normal,
+    int* triangle = nullptr) const;
 
   /// Per input edge: its triangles (the second -1 on an open edge).
   using EdgeTriangleMap = std::unordered_map<EdgeKey, std::array<int, 2>>;

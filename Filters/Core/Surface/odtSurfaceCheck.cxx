@@ -186,9 +186,8 @@ bool SharedEdgeTrianglesOverlap(const Vec3& a, const Vec3& b, const Vec3& c, con
 
 /// Whether two distinct triangles of the surface intersect other than in
 /// the vertices or edge they share.
-bool TrianglePairIntersects(const SurfaceMesh& surface, const Triangle& s, const Triangle& t)
+bool TrianglePairIntersects(const std::vector<Vec3>& x, const Triangle& s, const Triangle& t)
 {
-  const std::vector<Vec3>& x = surface.points;
   int shared = 0;
   int sharedInS = -1;
   int sharedInT = -1;
@@ -307,10 +306,11 @@ Box3 UsedBounds(const SurfaceMesh& surface)
   return bounds;
 }
 
-bool CheckNondegenerate(const SurfaceMesh& surface, const Box3& bounds, SurfaceReport& report)
+/// The triangles of area at most kDegenerateAreaFactor × the squared diagonal of `bounds`.
+std::vector<int> DegenerateTriangles(const SurfaceMesh& surface, const Box3& bounds)
 {
   const double minArea = kDegenerateAreaFactor * bounds.sizes().squaredNorm();
-  int first = -1;
+  std::vector<int> degenerate;
   for (std::size_t t = 0; t < surface.triangles.size(); ++t)
   {
     const Triangle& triangle = surface.triangles[t];
@@ -319,9 +319,17 @@ bool CheckNondegenerate(const SurfaceMesh& surface, const Box3& bounds, SurfaceR
       0.5 * (surface.points[triangle[1]] - a).cross(surface.points[triangle[2]] - a).norm();
     if (area <= minArea)
     {
-      first = report.degenerateTriangles++ == 0 ? static_cast<int>(t) : first;
+      degenerate.push_back(static_cast<int>(t));
     }
   }
+  return degenerate;
+}
+
+bool CheckNondegenerate(const SurfaceMesh& surface, const Box3& bounds, SurfaceReport& report)
+{
+  const std::vector<int> degenerate = DegenerateTriangles(surface, bounds);
+  report.degenerateTriangles = static_cast<int>(degenerate.size());
+  const int first = degenerate.empty() ? -1 : degenerate.front();
   if (report.degenerateTriangles > 0)
   {
     report.message = "degenerate triangles (near-zero area): " +
@@ -632,7 +640,7 @@ bool CheckSelfIntersections(
         const std::int64_t lowestShared = cellId(std::max(cellRanges[s][0], cellRanges[t][0]),
           std::max(cellRanges[s][1], cellRanges[t][1]),
           std::max(cellRanges[s][2], cellRanges[t][2]));
-        if (lowestShared != cell || !TrianglePairIntersects(surface, triangles[s], triangles[t]))
+        if (lowestShared != cell || !TrianglePairIntersects(surface.points, triangles[s], triangles[t]))
         {
           continue;
         }
@@ -765,6 +773,29 @@ SurfaceReport CheckAndRepairSurface(SurfaceMesh& surface)
   OrientOutward(surface, componentOf, report);
   report.ok = true;
   return report;
+}
+
+SurfaceDefects FindSurfaceDefects(const SurfaceMesh& surface)
+{
+  SurfaceDefects defects;
+  SurfaceReport report;
+  if (!CheckNotEmpty(surface, report) || !CheckFinite(surface, report) || !CheckIndices(surface, report))
+  {
+    return defects;
+  }
+  const Box3 bounds = UsedBounds(surface);
+  defects.degenerateTriangles = DegenerateTriangles(surface, bounds);
+  // One component: only the message would differ.
+  const std::vector<int> componentOf(surface.triangles.size(), 0);
+  CheckSelfIntersections(surface, componentOf, bounds, report);
+  defects.intersectingPairs = std::move(report.intersectingPairs);
+  defects.selfIntersections = report.selfIntersections;
+  return defects;
+}
+
+bool TrianglesIntersectImproperly(const std::vector<Vec3>& points, const Triangle& s, const Triangle& t)
+{
+  return TrianglePairIntersects(points, s, t);
 }
 
 double SignedVolume(const SurfaceMesh& surface)

@@ -95,6 +95,28 @@ struct SurfaceReport
  */
 SurfaceReport CheckAndRepairSurface(SurfaceMesh& surface);
 
+/// The defects local remeshing operations can create, all of them (the
+/// check stops at the first kind it finds).
+struct SurfaceDefects
+{
+  /// Triangles of near-zero area (the check's threshold, step 4).
+  std::vector<int> degenerateTriangles;
+  /// Pairs of triangles that intersect improperly (step 8), the first 1000.
+  std::vector<std::array<int, 2>> intersectingPairs;
+  int selfIntersections = 0; ///< all such pairs
+};
+
+/// Degenerate triangles and self-intersections of `surface`, found as
+/// CheckAndRepairSurface finds them, whatever else is wrong with it (open
+/// or non-manifold parts are not reported). Empty for an empty surface or
+/// invalid indices.
+SurfaceDefects FindSurfaceDefects(const SurfaceMesh& surface);
+
+/// Whether the distinct triangles s and t (indices into `points`) meet other
+/// than in the vertices or the edge they share: the self-intersection
+/// check's test, for one pair.
+bool TrianglesIntersectImproperly(const std::vector<Vec3>& points, const Triangle& s, const Triangle& t);
+
 /**
  * Signed volume enclosed by a closed triangle surface (divergence theorem),
  * positive when the normals, (p1 - p0) x (p2 - p0), face outward. The

@@ -8,6 +8,7 @@
 #include "odtRandom.h"
 #include "odtReferenceSurface.h"
 #include "odtSurfaceCheck.h"
+#include "odtSurfaceRepair.h"
 
 #include <algorithm>
 #include <array>
@@ -29,6 +30,12 @@ namespace
 constexpr double RemeshVertexLimitFactor = 8.0;
 constexpr double RemeshVertexLimitSlack = 1000.0;
 constexpr double Degree = Pi / 180.0;
+/// A vertex is projected onto the input triangles that face within 60° of
+/// the normal of its own triangles (cos 60°): where the input folds back
+/// closer than the edge length (scan crevices, slits, thin plates), the
+/// plain closest point lies on a wall or on the opposite sheet, and
+/// triangles across such a fold intersect each other.
+constexpr double SheetCosine = 0.5;
 
 /// The surface being remeshed (a triangle soup with vertex classes).
 struct WorkMesh
@@ -225,6 +232,7 @@ public:
     refined.featureCurves = result.featureCurves;
     refined.iterations = result.iterations + 4;
     refined.targetEdgeLength = result.targetEdgeLength;
+    refined.repairCollapses = result.repairCollapses;
     this->Compact(refined);
     result = std::move(refined);
   }
@@ -281,6 +289,21 @@ private:
   int SplitLongEdges()
   {
     WorkMesh& w = this->Mesh;
+    // The normal of an edge: the sum of its two triangles' area vectors.
+    std::unordered_map<EdgeKey, Vec3> normals;
+    for (const Triangle& t : w.Tris)
+    {
+      const Vec3 n = AreaVector(w.X[t[0]], w.X[t[1]], w.X[t[2]]);
+      for (int i = 0; i < 3; ++i)
+      {
+        auto [it, inserted] = normals.try_emplace(EdgeKeyOf(t[i], t[(i + 1) % 3]), n);
+        if (!inserted)
+        {
+          it->second += n;
+        }
+      }
+    }
+    auto edgeNormal = [&](EdgeKey k) { return normals[k]; };
     std::unordered_map<EdgeKey, int> midpoint;
     for (int t = 0; t < static_cast<int>(w.Tris.size()); ++t)
     {
@@ -301,7 +324,8 @@ private:
         auto f = w.Feature.find(k);
         const bool feature = f != w.Feature.end();
         const int owner = feature ? f->second : w.TriPatch[t];
-        const Vec3 q = feature ? this->Reference.ProjectToCurve(m, owner) : this->Reference.ProjectToPatch(m, owner);
+        const Vec3 q = feature ? this->Reference.ProjectToCurve(m, owner)
+                               : this->Reference.ProjectToPatchFacing(m, owner, edgeNormal(k), SheetCosine);
         // A midpoint whose closest input point is far from it (the input
         // folds back there) would make longer edges, not shorter: keep the edge.
         if ((q - m).norm() > 0.25 * (w.X[a] - w.X[b]).norm())
@@ -564,6 +588,20 @@ private:
       }
     }
     double oldAngle = Pi, newAngle = Pi;
+    // The normal of the two stars together: the surface at the scale of the
+    // edge length, smoother than single triangles where the input is
+    // crumpled below that scale.
+    Vec3 star = Vec3::Zero();
+    for (int x : { u, v })
+    {
+      for (int t : state.vt[x])
+      {
+        if (!state.dead[t])
+        {
+          star += AreaVector(w.X[w.Tris[t][0]], w.X[w.Tris[t][1]], w.X[w.Tris[t][2]]);
+        }
+      }
+    }
     for (int t : state.vt[u])
     {
       if (!ok || state.dead[t])
@@ -582,7 +620,13 @@ private:
       }
       const Vec3 before = AreaVector(w.X[tri[0]], w.X[tri[1]], w.X[tri[2]]);
       const Vec3 after = AreaVector(p[0], p[1], p[2]);
-      ok = CosAngle(before, after) > std::cos(30.0 * Degree);
+      // A triangle may turn by up to 30°, or by more when it ends up facing
+      // the stars' normal more closely than before (and within 60° of
+      // it): that straightens a crease or crevice finer than the edge
+      // length instead of keeping its walls, and still never folds.
+      const double towards = CosAngle(after, star);
+      ok = CosAngle(before, after) > std::cos(30.0 * Degree) ||
+        (towards >= SheetCosine && towards > CosAngle(before, star));
       newAngle = std::min(newAngle, MinAngle(p[0], p[1], p[2]));
     }
     if (ok && improveAngles)
@@ -827,10 +871,10 @@ private:
         Vec3 d = g / mass - w.X[v];
         d -= n.dot(d) * n;
         Vec3 landed = n;
-        const Vec3 q = this->Reference.ProjectToPatch(w.X[v] + d, w.Owner[v], &landed);
-        // Where the input folds back closer than the step (a thin sheet, a
-        // tunnel), the closest point can be on the other side: not a move.
-        if (landed.dot(n) > 0.5)
+        const Vec3 q = this->Reference.ProjectToPatchFacing(w.X[v] + d, w.Owner[v], n, SheetCosine, &landed);
+        // The patch may face nowhere near n (a fold smaller than the edge
+        // length): no move rather than a jump onto a wall.
+        if (landed.dot(n) >= SheetCosine)
         {
           next[v] = q;
         }
@@ -911,15 +955,33 @@ private:
     WorkMesh& w = this->Mesh;
     Random random(20090101);
     std::vector<Vec3> next = w.X;
+    const std::vector<Vec3> normals = this->VertexNormals();
     for (std::size_t v = 0; v < w.X.size(); ++v)
     {
       const Vec3 offset(random.Uniform(-1.0, 1.0), random.Uniform(-1.0, 1.0), random.Uniform(-1.0, 1.0));
       if (w.Alive[v] && w.Kind[v] == SurfaceVertexKind::Face)
       {
-        next[v] = this->Reference.ProjectToPatch(w.X[v] + 0.2 * this->Size(w.X[v]) * offset, w.Owner[v]);
+        next[v] = this->Reference.ProjectToPatchFacing(
+          w.X[v] + 0.2 * this->Size(w.X[v]) * offset, w.Owner[v], normals[v], SheetCosine);
       }
     }
     this->ApplyMoves(next);
+  }
+
+  /// Per vertex: the sum of its triangles' area vectors (zero if none).
+  std::vector<Vec3> VertexNormals() const
+  {
+    const WorkMesh& w = this->Mesh;
+    std::vector<Vec3> normals(w.X.size(), Vec3::Zero());
+    for (const Triangle& t : w.Tris)
+    {
+      const Vec3 n = AreaVector(w.X[t[0]], w.X[t[1]], w.X[t[2]]);
+      for (int v : t)
+      {
+        normals[v] += n;
+      }
+    }
+    return normals;
   }
 
   void Compact(SurfaceRemeshResult& result)
@@ -966,6 +1028,28 @@ double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshPar
   }
   const double l = parameters.targetEdgeLength;
   return area / (0.5 * std::sqrt(3.0) * l * l);
+}
+
+/// Merges away the face vertices of the triangles that intersect others or
+/// are degenerate (odtSurfaceRepair.h); the corners and features stay.
+void RepairDefects(SurfaceRemeshResult& result)
+{
+  std::vector<char> removable(result.kinds.size());
+  for (std::size_t v = 0; v < removable.size(); ++v)
+  {
+    removable[v] = result.kinds[v] == SurfaceVertexKind::Face;
+  }
+  const SurfaceRepairResult repair = RepairSurfaceDefects(result.surface, result.trianglePatch, removable);
+  std::vector<SurfaceVertexKind> kinds;
+  std::vector<int> sources;
+  for (int v : repair.keptVertices)
+  {
+    kinds.push_back(result.kinds[v]);
+    sources.push_back(result.sourceVertex[v]);
+  }
+  result.kinds.swap(kinds);
+  result.sourceVertex.swap(sources);
+  result.repairCollapses += repair.collapses;
 }
 
 } // namespace
@@ -1032,6 +1116,7 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   // away locally, up to three times.
   for (int attempt = 0;; ++attempt)
   {
+    RepairDefects(result);
     SurfaceMesh checked = result.surface;
     const SurfaceReport report = CheckAndRepairSurface(checked);
     if (report.ok && report.reorientedTriangles == 0 && !report.flipped)

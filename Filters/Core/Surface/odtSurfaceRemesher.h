@@ -56,9 +56,15 @@
  * a curved shape stays as faceted as it was (only finer); features with a
  * normal angle below `featureAngle` are smoothed over; feature curves
  * closer together than the target edge length cannot be separated and the
- * triangles between them stay thin; input details below the edge length
- * (thin tunnels, crumpled scan regions) are refined locally only up to three
- * halvings of the size, after which the output check fails with a message.
+ * triangles between them stay thin; where the input folds back closer than
+ * the edge length (scan crevices, slits) the output bridges the fold with
+ * longer triangles after the repair (odtSurfaceRepair.h), so the boundary
+ * there is rough at the scale of the edge length (sharp dihedral angles
+ * between neighbouring triangles, which limit the volume mesh next to them:
+ * the femur scan's default mesh keeps tets below 15°); defects the repair
+ * cannot remove (a degenerate triangle between feature vertices) are
+ * refined locally up to three halvings of the size, after which the output
+ * check fails with a message.
  */
 #ifndef odtSurfaceRemesher_h
 #define odtSurfaceRemesher_h
@@ -123,6 +129,9 @@ struct SurfaceRemeshResult
   /// Times the output intersected itself and was refined around the
   /// intersections (at most 3; see RemeshSurface).
   int refinements = 0;
+  /// Vertices merged away to remove self-intersections and degenerate
+  /// triangles (odtSurfaceRepair.h), over all attempts.
+  int repairCollapses = 0;
   double targetEdgeLength = 0.0; ///< c, the edge length where ρ_s is largest
   TriangleAngleSummary before, after;
 };
@@ -132,7 +141,9 @@ struct SurfaceRemeshResult
  * left by CheckAndRepairSurface), with density `density` (ρ_s, evaluated at
  * the surface's coordinates, which should be normalised as the rest of the
  * core's). The output is checked to be closed, manifold, oriented and free of
- * self-intersections. Self-intersections happen where the input has details
+ * self-intersections. Its self-intersections and degenerate triangles are
+ * first repaired by checked collapses and flips (odtSurfaceRepair.h). What
+ * is left happens where the input has details
  * (a thin tunnel, two sheets closer than the edge length) that the target
  * size cannot resolve: the edge length is then halved around them and a few
  * more iterations run, up to three times. If the output still fails the

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file odtSurfaceRepair.h
+ * @brief Removes the self-intersections and degenerate triangles of a
+ *        remeshed surface by edge collapses, each checked to leave its
+ *        neighbourhood free of them.
+ *
+ * The boundary remesher (odtSurfaceRemesher.h) keeps every vertex on the
+ * input and every operation local, but it cannot see whether two triangles
+ * far apart along the surface come close in space. Where the input folds
+ * back closer than the edge length (the crevices, slits and pockets of a
+ * scanned bone, a thin tunnel), a triangle spanning a fold can cut through
+ * one on the other side. Refining there does not help when the fold is far
+ * finer than the size: smaller triangles follow it deeper and intersect
+ * more (the femur scan: crevices 0.001 wide under an edge length of 0.028,
+ * 12 intersecting pairs before the first refinement, 81 after the third).
+ *
+ * So the offending triangles are removed instead: a vertex of one is merged
+ * into a neighbour when the triangles it leaves behind (1) keep the surface
+ * a closed manifold (link condition, no vertex left with fewer than three
+ * triangles), (2) have no angle below 1°, (3) face the same side as the
+ * two stars they replace (within 90° of their summed normal) and (4) cross
+ * fewer triangles than the ones they replace (the self-intersection check's
+ * exact test against every triangle whose box overlaps theirs), none when
+ * those crossed none. Where no collapse qualifies, an edge of the triangle
+ * is flipped under (2) and (4). The total number of crossings falls with
+ * every operation, so the repair ends; the surface bridges the fold with a
+ * few longer triangles whose vertices are still input points, as a coarser
+ * remeshing of the same shape would. Operations are done shortest edge
+ * first, on an independent set per round, until no defect is left or a
+ * round changes nothing.
+ *
+ * Only vertices marked removable are merged away (the remesher's face
+ * vertices: feature and corner vertices keep the sharp edges). What cannot
+ * be repaired so is left for the caller's check to report.
+ */
+#ifndef odtSurfaceRepair_h
+#define odtSurfaceRepair_h
+
+#include "odtTypes.h"
+
+#include <vector>
+
+namespace odt
+{
+
+struct SurfaceRepairResult
+{
+  int collapses = 0; ///< vertices merged away
+  int rounds = 0;    ///< defect searches done
+  /// No degenerate triangle and no self-intersection left.
+  bool clean = false;
+  /// Per output vertex, the input vertex it is (the removed ones are gone).
+  std::vector<int> keptVertices;
+};
+
+/**
+ * Repairs `surface` (closed, manifold, consistently oriented) in place;
+ * `trianglePatch` (one value per triangle, or empty) follows the triangles.
+ * `removable[v]` says whether vertex v may be merged into a neighbour.
+ * At most `maximumRounds` (≥ 1; 20) rounds of collapses.
+ */
+SurfaceRepairResult RepairSurfaceDefects(SurfaceMesh& surface, std::vector<int>& trianglePatch,
+  const std::vector<char>& removable, int maximumRounds = 20);
+
+} // namespace odt
+
+#endif
