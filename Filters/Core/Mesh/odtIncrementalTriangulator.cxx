@@ -51,7 +51,7 @@ std::size_t IncrementalTriangulator::MemoryBytes() const
   return this->Mesh.MemoryBytes() +
     (this->Reference.capacity() + this->ClearanceReference.capacity() + this->Previous.capacity()) * sizeof(Vec3) +
     (this->Tolerance.capacity() + this->Clearance.capacity()) * sizeof(double) +
-    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) +
+    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) + this->TetFlag.capacity() +
     this->TetRadius.capacity() * sizeof(float) + this->FaceRadius.capacity() * sizeof(std::array<float, 4>);
 }
 
@@ -400,12 +400,11 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
   // tets beats the stars; few: the stars.
   if (vertices.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfVertices()))
   {
-    // On the threads, a list per chunk, joined in chunk order: tet order.
+    // A flag per tet on the threads, then the list in tet order on this one
+    // (flags rather than per-chunk lists: a byte per tet of transient memory).
     const int capacity = this->Mesh.GetTetCapacity();
-    const int chunks = (capacity + ScanGrain - 1) / ScanGrain;
-    std::vector<std::vector<int>> found(static_cast<size_t>(chunks));
+    this->TetFlag.assign(static_cast<size_t>(capacity), 0);
     ParallelFor(this->Pool, capacity, ScanGrain, [&](int begin, int end) {
-      std::vector<int>& mine = found[static_cast<size_t>(begin / ScanGrain)];
       for (int t = begin; t < end; ++t)
       {
         if (!this->Mesh.IsAlive(t))
@@ -413,22 +412,17 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
           continue;
         }
         const Tetrahedron& T = this->Mesh.GetTet(t);
-        if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
-          this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
-        {
-          mine.push_back(t);
-        }
+        this->TetFlag[t] = this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
+          this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp;
       }
     });
-    size_t total = 0;
-    for (const std::vector<int>& mine : found)
+    tets.reserve(static_cast<size_t>(std::count(this->TetFlag.begin(), this->TetFlag.end(), 1)));
+    for (int t = 0; t < capacity; ++t)
     {
-      total += mine.size();
-    }
-    tets.reserve(total);
-    for (const std::vector<int>& mine : found)
-    {
-      tets.insert(tets.end(), mine.begin(), mine.end());
+      if (this->TetFlag[t])
+      {
+        tets.push_back(t);
+      }
     }
     return tets;
   }

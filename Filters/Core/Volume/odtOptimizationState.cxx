@@ -20,40 +20,48 @@ std::vector<std::uint64_t> OneRingSignatures(
 {
   // FNV-1a, 64 bit: offset basis and prime.
   constexpr std::uint64_t fnvOffset = 1469598103934665603ULL, fnvPrime = 1099511628211ULL;
-  // The hashes on the threads (one slot per tet); the sums, which do not
-  // depend on their order, on this one.
+  // The hashes on the threads, a wave of chunks at a time (a bounded
+  // buffer: one slot per tet of the wave); the sums, which do not depend on
+  // their order, on this thread.
   constexpr int HashGrain = 4096;
-  std::vector<std::uint64_t> hashes(tets.size());
-  ParallelFor(pool, static_cast<int>(tets.size()), HashGrain, [&](int begin, int end) {
-    for (int i = begin; i < end; ++i)
-    {
-      Tetrahedron t = tets[i];
-      // A sorting network of 5 exchanges (std::sort on 4 ints was 7% of a run).
-      const auto order = [&](int a, int b) {
-        if (t[a] > t[b])
-          std::swap(t[a], t[b]);
-      };
-      order(0, 1);
-      order(2, 3);
-      order(0, 2);
-      order(1, 3);
-      order(1, 2);
-      std::uint64_t h = fnvOffset;
-      for (int v : t)
-      {
-        h = (h ^ static_cast<std::uint64_t>(v + 1)) * fnvPrime;
-      }
-      hashes[i] = h ^ (h >> 29); // mix the last multiplication's high bits down
-    }
-  });
+  constexpr int HashChunksPerWave = 16;
+  const int n = static_cast<int>(tets.size());
+  const int wave = HashGrain * HashChunksPerWave * (pool ? pool->GetNumberOfThreads() : 1);
+  std::vector<std::uint64_t> hashes(static_cast<size_t>(std::min(n, wave)));
   std::vector<std::uint64_t> signature(numberOfPoints, 0);
-  for (size_t i = 0; i < tets.size(); ++i)
+  for (int first = 0; first < n; first += wave)
   {
-    for (int v : tets[i])
-    {
-      if (v < numberOfPoints)
+    const int count = std::min(wave, n - first);
+    ParallelFor(pool, count, HashGrain, [&](int begin, int end) {
+      for (int i = begin; i < end; ++i)
       {
-        signature[v] += hashes[i];
+        Tetrahedron t = tets[first + i];
+        // A sorting network of 5 exchanges (std::sort on 4 ints was 7% of a run).
+        const auto order = [&](int a, int b) {
+          if (t[a] > t[b])
+            std::swap(t[a], t[b]);
+        };
+        order(0, 1);
+        order(2, 3);
+        order(0, 2);
+        order(1, 3);
+        order(1, 2);
+        std::uint64_t h = fnvOffset;
+        for (int v : t)
+        {
+          h = (h ^ static_cast<std::uint64_t>(v + 1)) * fnvPrime;
+        }
+        hashes[i] = h ^ (h >> 29); // mix the last multiplication's high bits down
+      }
+    });
+    for (int i = 0; i < count; ++i)
+    {
+      for (int v : tets[first + i])
+      {
+        if (v < numberOfPoints)
+        {
+          signature[v] += hashes[i];
+        }
       }
     }
   }
