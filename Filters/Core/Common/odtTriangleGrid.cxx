@@ -23,13 +23,10 @@ TriangleGrid::TriangleGrid(const std::vector<Vec3>& points, const std::vector<Tr
       tlo = tlo.cwiseMin(points[T[i]]);
       thi = thi.cwiseMax(points[T[i]]);
     }
-    int a[3], b[3];
-    this->CellOf(tlo, a);
-    this->CellOf(thi, b);
-    for (int k = a[2]; k <= b[2]; ++k)
-      for (int j = a[1]; j <= b[1]; ++j)
-        for (int i = a[0]; i <= b[0]; ++i)
-          entries.emplace_back(this->CellIndex(i, j, k), static_cast<int>(t));
+    this->ForEachCellInBox(tlo, thi, [&](int cell) {
+      entries.emplace_back(cell, static_cast<int>(t));
+      return true;
+    });
   }
   std::sort(entries.begin(), entries.end());
   this->CellStart.assign(cells + 1, 0);
@@ -60,20 +57,8 @@ void TriangleGrid::CellOf(const Vec3& p, int c[3]) const
 
 bool TriangleGrid::AnyInBox(const Vec3& lo, const Vec3& hi) const
 {
-  int a[3], b[3];
-  this->CellOf(lo, a);
-  this->CellOf(hi, b);
-  for (int k = a[2]; k <= b[2]; ++k)
-    for (int j = a[1]; j <= b[1]; ++j)
-      for (int i = a[0]; i <= b[0]; ++i)
-      {
-        const int cell = this->CellIndex(i, j, k);
-        if (this->CellStart[cell + 1] > this->CellStart[cell])
-        {
-          return true;
-        }
-      }
-  return false;
+  return !this->ForEachCellInBox(
+    lo, hi, [&](int cell) { return this->CellStart[cell + 1] == this->CellStart[cell]; });
 }
 
 } // namespace odt

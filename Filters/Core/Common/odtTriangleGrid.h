@@ -55,10 +55,10 @@ public:
     }
   }
 
-  /// Calls f(triangle index) for every triangle listed in a cell that
-  /// overlaps the box [lo, hi] (a triangle may be seen more than once).
+  /// Calls visit(cell index) for every cell that overlaps the box [lo, hi],
+  /// until a call returns false; returns false when one did.
   template <typename F>
-  void ForEachInBox(const Vec3& lo, const Vec3& hi, F&& f) const
+  bool ForEachCellInBox(const Vec3& lo, const Vec3& hi, F&& visit) const
   {
     int a[3], b[3];
     this->CellOf(lo, a);
@@ -67,8 +67,23 @@ public:
       for (int j = a[1]; j <= b[1]; ++j)
         for (int i = a[0]; i <= b[0]; ++i)
         {
-          this->ForEachInCell(this->CellIndex(i, j, k), f);
+          if (!visit(this->CellIndex(i, j, k)))
+          {
+            return false;
+          }
         }
+    return true;
+  }
+
+  /// Calls f(triangle index) for every triangle listed in a cell that
+  /// overlaps the box [lo, hi] (a triangle may be seen more than once).
+  template <typename F>
+  void ForEachInBox(const Vec3& lo, const Vec3& hi, F&& f) const
+  {
+    this->ForEachCellInBox(lo, hi, [&](int cell) {
+      this->ForEachInCell(cell, f);
+      return true;
+    });
   }
 
   /**
