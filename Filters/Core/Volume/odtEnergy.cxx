@@ -88,6 +88,11 @@ double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
     return std::numeric_limits<double>::infinity();
   }
   this->Tets.swap(this->Last.tets); // GetLastTriangulation() keeps status, message and Steiner points
+  // The previous evaluation's tets, now in Last, are released here rather
+  // than at the next call's assignment: otherwise three copies of the tets
+  // (these, the mesh's own, the next result's) are alive at once during
+  // the next triangulation (50 MB at 3 million tets).
+  std::vector<Tetrahedron>().swap(this->Last.tets);
   // Steiner points TetGen added are fixed for this evaluation (not variables
   // yet); the driver turns them into free vertices between L-BFGS runs.
   for (const Vec3& s : this->Last.steinerPoints)
