@@ -12,7 +12,8 @@
 //    tet, or one that removes a constrained interior face, and changes
 //    nothing then;
 //  - a vertex removed (its star replaced by tets without it) becomes
-//    isolated, and Validate() notices a corrupted mesh.
+//    isolated; SortTets then renumbers the tets (same tets, valid, no dead
+//    slot); Validate() notices a corrupted mesh.
 #include "odtPredicates.h"
 #include "odtRandom.h"
 #include "odtTestShapes.h"
@@ -263,6 +264,29 @@ int main()
     link.size(), fill.size());
   Check(removed && mesh.GetIncidentTet(v) == Tetrahedralization::NoTet, "a removed vertex is isolated");
   CheckValid(mesh, cube.triangles, "the mesh is valid after the removal");
+
+  // SortTets renumbers (the removal left dead slots): the same tets, valid
+  // (adjacency and incident tets renamed with them), no dead slot, ordered
+  // by their largest vertex id.
+  const std::set<std::array<int, 4>> beforeSort = SortedTets(mesh);
+  const int deadBefore = mesh.GetTetCapacity() - mesh.GetNumberOfTets();
+  mesh.SortTets();
+  Check(SortedTets(mesh) == beforeSort, "SortTets keeps the same tets");
+  CheckValid(mesh, cube.triangles, "the mesh is valid after SortTets");
+  Check(deadBefore > 0 && mesh.GetTetCapacity() == mesh.GetNumberOfTets(), "SortTets drops the dead slots");
+  bool ordered = true, incident = true;
+  for (int t = 0; t + 1 < mesh.GetTetCapacity(); ++t)
+  {
+    const Tetrahedron &a = mesh.GetTet(t), &b = mesh.GetTet(t + 1);
+    ordered = ordered && *std::max_element(a.begin(), a.end()) <= *std::max_element(b.begin(), b.end());
+  }
+  for (int w = 0; w < mesh.GetNumberOfVertices(); ++w)
+  {
+    const int t = mesh.GetIncidentTet(w);
+    incident = incident && (t == Tetrahedralization::NoTet || mesh.LocalIndex(t, w) >= 0);
+  }
+  Check(ordered, "SortTets orders the tets by their largest vertex id");
+  Check(incident, "every vertex's incident tet holds it after SortTets");
 
   // Validate() sees corruption.
   Tetrahedralization broken;

@@ -381,6 +381,9 @@ void IncrementalTriangulator::FinishBuild(int numberOfInputs)
   {
     return; // TetGen's mesh as it is
   }
+  // Tets near in space near in memory: the insertion's cavities scattered
+  // them over the arrays (at 900,000 tets the run then took 23% more CPU).
+  this->Mesh.SortTets();
   this->Tester.Clear();
   DelaunayRepair polish(this->Mesh, &this->Tester);
   for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)

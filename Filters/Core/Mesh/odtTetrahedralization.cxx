@@ -4,6 +4,7 @@
 #include "odtPredicates.h"
 
 #include <algorithm>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 
@@ -1113,6 +1114,61 @@ std::string Tetrahedralization::Validate(const std::vector<Triangle>* constraine
     }
   }
   return {};
+}
+
+void Tetrahedralization::SortTets()
+{
+  // The key: the tet's largest vertex id. Free vertices come after the
+  // boundary ones and are in spatial order (the sampler sorts them), so
+  // this puts tets that are near in space near in memory; ties keep the
+  // old order (deterministic).
+  std::vector<std::pair<int, int>> order; // (key, old id)
+  order.reserve(this->Tets.size() - this->FreeTets.size());
+  for (int t = 0; t < static_cast<int>(this->Tets.size()); ++t)
+  {
+    if (this->IsAlive(t))
+    {
+      const Tetrahedron& T = this->Tets[t];
+      order.emplace_back(std::max({ T[0], T[1], T[2], T[3] }), t);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<int> renamed(this->Tets.size(), NoTet);
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    renamed[order[i].second] = static_cast<int>(i);
+  }
+  // One array at a time, so that at most one extra copy is alive.
+  const auto permute = [&](auto& values) {
+    std::remove_reference_t<decltype(values)> sorted(order.size());
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      sorted[i] = values[order[i].second];
+    }
+    values.swap(sorted);
+  };
+  permute(this->Tets);
+  permute(this->Constrained);
+  permute(this->Generation);
+  permute(this->Adjacent);
+  for (std::array<int, 4>& adjacent : this->Adjacent)
+  {
+    for (int& a : adjacent)
+    {
+      if (a >= 0)
+      {
+        a = 4 * renamed[a >> 2] + (a & 3);
+      }
+    }
+  }
+  for (int& t : this->Incident)
+  {
+    if (t >= 0)
+    {
+      t = renamed[t];
+    }
+  }
+  this->FreeTets.clear();
 }
 
 std::size_t Tetrahedralization::MemoryBytes() const

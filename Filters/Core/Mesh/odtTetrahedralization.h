@@ -222,6 +222,12 @@ public:
   /// Bytes held by the mesh's arrays (capacity, not size), for benchmarks.
   std::size_t MemoryBytes() const;
 
+  /// Renumbers the tets (dead slots dropped) so that tets near in space are
+  /// near in memory: after a build by point insertion, whose cavities
+  /// reuse freed slots, neighbours are scattered over the arrays. Every tet
+  /// id held elsewhere is invalid afterwards.
+  void SortTets();
+
 private:
   static const int FaceTable[4][3];
 
