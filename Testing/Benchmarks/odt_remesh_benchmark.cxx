@@ -11,7 +11,8 @@
 // evaluation then costs). With --tets N it also meshes the raw and the
 // remeshed surface with N interior points (L-BFGS, sliver perturbation at
 // 15°) and compares their slivers. --histogram writes the smallest-angle
-// histogram (5° bins) of both surfaces.
+// histogram (5° bins) of both surfaces; --write the remeshed surface, with
+// its vertex kinds (point array Kind: 0 face, 1 feature, 2 corner).
 #include "odtBenchmarkUtilities.h"
 #include "odtMesher.h"
 #include "odtQuality.h"
@@ -22,6 +23,7 @@
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -147,7 +149,9 @@ int main(int argc, char* argv[])
   }
   PrintAngles("input", input);
   PrintAngles("remeshed", r.surface);
-  std::printf("features  %d edges, %d curves, %d corners; %d local refinement(s) against self-intersections\n", r.featureEdges, r.featureCurves, r.corners, r.refinements);
+  std::printf("features  %d edges, %d curves, %d corners; %d local refinement(s) against self-intersections; "
+              "repair: %d collapses, %d tidy-up operations\n",
+    r.featureEdges, r.featureCurves, r.corners, r.refinements, r.repairCollapses, r.tidyOperations);
 
   odt::TetGenTriangulator tetgen(r.surface.triangles, static_cast<int>(r.surface.points.size()));
   const auto peerStart = std::chrono::steady_clock::now();
@@ -186,6 +190,13 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(pts);
     pd->SetPolys(polys);
+    vtkNew<vtkDoubleArray> kind; // 0 face, 1 feature, 2 corner (SurfaceVertexKind)
+    kind->SetName("Kind");
+    for (odt::SurfaceVertexKind k : r.kinds)
+    {
+      kind->InsertNextValue(static_cast<double>(k));
+    }
+    pd->GetPointData()->AddArray(kind);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(pd);
     writer->SetFileName(writePath.c_str());

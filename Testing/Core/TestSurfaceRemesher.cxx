@@ -196,6 +196,9 @@ void TestNarrowSlit()
   std::printf("  farthest vertex from the input %.3g, volume %.5f (input %.5f), %d repair collapses\n", worst,
     odt::SignedVolume(r.surface), inputReport.enclosedVolume, r.repairCollapses);
   Check(worst < 1e-9, "slit block: every output vertex on the input (within 1e-9)");
+  // The repair's collapses leave thin triangles (down to its 1° floor); the
+  // tidy-up raises them (measured: 6.9°).
+  Check(r.after.minAngle >= 5.0, "slit block: smallest triangle angle at least 5 degrees after the tidy-up");
   // Without features the block's edges are cut about L/2 into each face
   // (L²/8 of section per unit length: 0.12 along its 24 edges, 1.5%), and
   // bridging the slit adds at most its volume (width x 1.6 x 2, 0.3%).
@@ -241,6 +244,63 @@ void TestRepairCrossing()
     kept = s.points[v] == (r.keptVertices[v] == pushed ? s.points[v] : original.points[r.keptVertices[v]]);
   }
   Check(kept, "repair: every vertex is an input vertex, unmoved");
+}
+
+/**
+ * The tidy-up on its own: a face vertex of a cube grid (right isosceles
+ * triangles, 45°) pushed 90% of the way to a neighbour, as a repair
+ * collapse leaves the triangles around a merged vertex, makes needles of
+ * about 3°. Tidied around that vertex, with the projection onto the cube's
+ * faces, the surface must stay valid and on the cube, and every angle must
+ * be back above 25° (measured: 29.4° after the ten rounds).
+ */
+void TestTidyThinTriangles()
+{
+  const int n = 8;
+  odt::SurfaceMesh s = odt::test::GridCube(n);
+  auto faceOf = [](const odt::Vec3& x) {
+    int axis = 0;
+    x.cwiseAbs().maxCoeff(&axis);
+    return 2 * axis + (x[axis] > 0.0);
+  };
+  std::vector<int> patch;
+  for (const odt::Triangle& t : s.triangles)
+  {
+    patch.push_back(faceOf((s.points[t[0]] + s.points[t[1]] + s.points[t[2]]) / 3.0));
+  }
+  std::vector<char> removable(s.points.size()), region(s.points.size(), 0);
+  int pushed = -1, towards = -1;
+  for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
+  {
+    const odt::Vec3& x = s.points[v];
+    removable[v] = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
+    pushed = (x - odt::Vec3(1, 0, 0)).norm() < 1e-12 ? v : pushed;
+    towards = (x - odt::Vec3(1, 0.25, 0)).norm() < 1e-12 ? v : towards;
+  }
+  Check(pushed >= 0 && towards >= 0, "tidy: the grid has the vertices (1, 0, 0) and (1, 0.25, 0)");
+  s.points[pushed] += 0.9 * (s.points[towards] - s.points[pushed]);
+  region[pushed] = 1;
+  const double before = odt::SummarizeTriangleAngles(s).minAngle;
+  auto project = [](int face, const odt::Vec3& p, const odt::Vec3&) {
+    odt::Vec3 q = p.cwiseMax(-1.0).cwiseMin(1.0);
+    q[face / 2] = face % 2 ? 1.0 : -1.0;
+    return q;
+  };
+  const odt::SurfaceTidyResult r =
+    odt::TidyRepairedSurface(s, patch, removable, region, project, [](const odt::Vec3&) { return 2.0 / n; });
+  const double after = odt::SummarizeTriangleAngles(s).minAngle;
+  std::printf("tidy: min angle %.2f -> %.2f; %d flips, %d collapses, %d moves in %d rounds\n", before, after,
+    r.flips, r.collapses, r.moves, r.rounds);
+  Check(before < 10.0, "tidy: the pushed vertex makes triangles with an angle below 10 degrees");
+  Check(ValidSurface(s), "tidy: the result is closed, manifold, oriented, free of self-intersections");
+  Check(patch.size() == s.triangles.size(), "tidy: the patch list follows the triangles");
+  double worst = 0.0;
+  for (const odt::Vec3& x : s.points)
+  {
+    worst = std::max(worst, std::abs(DistanceToCube(x)));
+  }
+  Check(worst < 1e-12, "tidy: every vertex on the cube (within 1e-12)");
+  Check(after >= 25.0, "tidy: every triangle angle at least 25 degrees (the grid's are 45)");
 }
 
 void TestCube()
@@ -417,5 +477,6 @@ int main()
   TestDensity();
   TestNarrowSlit();
   TestRepairCrossing();
+  TestTidyThinTriangles();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

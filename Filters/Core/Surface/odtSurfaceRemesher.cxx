@@ -233,9 +233,20 @@ public:
     refined.iterations = result.iterations + 4;
     refined.targetEdgeLength = result.targetEdgeLength;
     refined.repairCollapses = result.repairCollapses;
+    refined.tidyOperations = result.tidyOperations;
     this->Compact(refined);
     result = std::move(refined);
   }
+
+  /// The sheet-consistent projection of a face point onto its patch, as the
+  /// relaxation does it (the repair's tidy-up moves vertices with it).
+  Vec3 ProjectFace(int patch, const Vec3& p, const Vec3& normal) const
+  {
+    return this->Reference.ProjectToPatchFacing(p, patch, normal, SheetCosine);
+  }
+
+  /// The target edge length L(x).
+  double TargetLength(const Vec3& x) const { return this->Size(x); }
 
   /// Splitting stops at this many vertices (RemeshSurface sets it from the
   /// count asked for): a size far below what the surface's shape allows (a
@@ -1031,8 +1042,11 @@ double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshPar
 }
 
 /// Merges away the face vertices of the triangles that intersect others or
-/// are degenerate (odtSurfaceRepair.h); the corners and features stay.
-void RepairDefects(SurfaceRemeshResult& result)
+/// are degenerate (odtSurfaceRepair.h); the corners and features stay. Then,
+/// if the repair changed anything, raises the smallest angles of the
+/// surface by checked operations (TidyRepairedSurface), with the
+/// remesher's projection and size.
+void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
 {
   std::vector<char> removable(result.kinds.size());
   for (std::size_t v = 0; v < removable.size(); ++v)
@@ -1042,14 +1056,38 @@ void RepairDefects(SurfaceRemeshResult& result)
   const SurfaceRepairResult repair = RepairSurfaceDefects(result.surface, result.trianglePatch, removable);
   std::vector<SurfaceVertexKind> kinds;
   std::vector<int> sources;
+  std::vector<char> kept;
   for (int v : repair.keptVertices)
+  {
+    kinds.push_back(result.kinds[v]);
+    sources.push_back(result.sourceVertex[v]);
+    kept.push_back(removable[v]);
+  }
+  result.kinds.swap(kinds);
+  result.sourceVertex.swap(sources);
+  result.repairCollapses += repair.collapses;
+  if (!repair.clean || repair.collapses == 0)
+  {
+    return;
+  }
+  // The whole surface: the remesher's own last pass (CleanUp) is not
+  // checked against crossings, so it cannot run after the repair; the tidy
+  // is its checked replacement (on the femur scan most thin triangles are
+  // pinned by corners, not where the repair worked).
+  const std::vector<char> everywhere(kept.size(), 1);
+  const SurfaceTidyResult tidy = TidyRepairedSurface(result.surface, result.trianglePatch, kept, everywhere,
+    [&](int patch, const Vec3& p, const Vec3& normal) { return remesher.ProjectFace(patch, p, normal); },
+    [&](const Vec3& x) { return remesher.TargetLength(x); });
+  kinds.clear();
+  sources.clear();
+  for (int v : tidy.keptVertices)
   {
     kinds.push_back(result.kinds[v]);
     sources.push_back(result.sourceVertex[v]);
   }
   result.kinds.swap(kinds);
   result.sourceVertex.swap(sources);
-  result.repairCollapses += repair.collapses;
+  result.tidyOperations += tidy.flips + tidy.collapses + tidy.moves;
 }
 
 } // namespace
@@ -1116,7 +1154,7 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   // away locally, up to three times.
   for (int attempt = 0;; ++attempt)
   {
-    RepairDefects(result);
+    RepairDefects(result, remesher);
     SurfaceMesh checked = result.surface;
     const SurfaceReport report = CheckAndRepairSurface(checked);
     if (report.ok && report.reorientedTriangles == 0 && !report.flipped)

@@ -52,19 +52,22 @@
  * the triangle angle statistics are odtQuality.h's, the ρ^(4/5) surface
  * density odtDensity.h's (PowerDensity).
  *
- * Known limits: vertices lie on the *input* polyhedron, so a coarse input of
- * a curved shape stays as faceted as it was (only finer); features with a
- * normal angle below `featureAngle` are smoothed over; feature curves
- * closer together than the target edge length cannot be separated and the
- * triangles between them stay thin; where the input folds back closer than
- * the edge length (scan crevices, slits) the output bridges the fold with
- * longer triangles after the repair (odtSurfaceRepair.h), so the boundary
- * there is rough at the scale of the edge length (sharp dihedral angles
- * between neighbouring triangles, which limit the volume mesh next to them:
- * the femur scan's default mesh keeps tets below 15°); defects the repair
- * cannot remove (a degenerate triangle between feature vertices) are
- * refined locally up to three halvings of the size, after which the output
- * check fails with a message.
+ * Known limits: vertices lie on the *input* polyhedron, so a coarse input of a
+ * curved shape stays as faceted as it was (only finer); features with a normal
+ * angle below `featureAngle` are smoothed over; feature curves closer together
+ * than the target edge length cannot be separated and the triangles between
+ * them stay thin; where the input folds back closer than the edge length (scan
+ * crevices, slits) the output bridges the fold with longer triangles after the
+ * repair (odtSurfaceRepair.h), whose thin triangles a checked tidy-up raises
+ * where it can; on a scan whose 60° feature test finds crumpled ridges the
+ * corners, closer together than the edge length, pin triangles far smaller
+ * than it (the femur at 1000 points: 131 corners on 243 feature edges; 172 of
+ * the 228 edges shorter than a quarter of the size join two corners), against
+ * which the volume mesh keeps flat tets (the femur's default mesh keeps tets
+ * below 15°; FeatureAngle 180 drops the corners, but then the repair does not
+ * always finish); defects the repair cannot remove (a degenerate triangle
+ * between feature vertices) are refined locally up to three halvings of the
+ * size, after which the output check fails with a message.
  */
 #ifndef odtSurfaceRemesher_h
 #define odtSurfaceRemesher_h
@@ -132,6 +135,9 @@ struct SurfaceRemeshResult
   /// Vertices merged away to remove self-intersections and degenerate
   /// triangles (odtSurfaceRepair.h), over all attempts.
   int repairCollapses = 0;
+  /// Flips, collapses and moves that raised the smallest angles the repair
+  /// left (TidyRepairedSurface), over all attempts.
+  int tidyOperations = 0;
   double targetEdgeLength = 0.0; ///< c, the edge length where ρ_s is largest
   TriangleAngleSummary before, after;
 };

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <utility>
 
 namespace odt
 {
@@ -23,6 +25,28 @@ namespace
 constexpr double MinimumRepairAngle = Pi / 180.0;
 /// Cells per axis of the round's triangle grid, at most.
 constexpr int MaximumGridCells = 256;
+/// The tidy-up works on triangles with an angle below this: the bound of
+/// the remesher's own last pass (odtSurfaceRemesher.cxx, CleanUp), so that
+/// the repaired spots end as the rest of the surface does.
+constexpr double TidyAngle = 34.0 * Pi / 180.0;
+/// ... within this many rings of edges of a vertex the repair moved.
+constexpr int TidyRings = 2;
+/// A tidy-up operation must raise the smallest angle around it by this
+/// much (radians, 0.1°): rounding is not progress, and the rounds end.
+constexpr double TidyGain = 0.1 * Pi / 180.0;
+/// A collapse may turn a triangle by up to 30° (cos 30°), or more when it
+/// then faces the stars' normal more closely, within 60° (cos 60°): the
+/// remesher's collapse rule (CollapseAllowed).
+constexpr double TurnCosine = 0.8660254037844387;
+constexpr double SheetCosine = 0.5;
+/// A flip's two new triangles face within 45° of the old pair's normal
+/// (the remesher's flip rule) and bend against each other by no more than
+/// the old pair did, or 30°.
+constexpr double FlipFacingCosine = 0.7071067811865476;
+constexpr double FlipBendCosine = 0.8660254037844387;
+/// The longest edge a collapse may make, relative to the target length
+/// (the remesher's last pass allows 1.6·L).
+constexpr double TidyLongestEdge = 1.6;
 
 class Repairer
 {
@@ -31,8 +55,12 @@ public:
     : S(surface)
     , Patch(patch)
     , Removable(removable)
+    , Repaired(surface.points.size(), 0)
   {
   }
+
+  /// Per vertex: a vertex of a triangle the repair changed.
+  const std::vector<char>& RepairedVertices() const { return this->Repaired; }
 
   /// One round of collapses around the triangles of `defects`; how many.
   int Round(const SurfaceDefects& defects)
@@ -95,10 +123,85 @@ public:
     return collapses;
   }
 
+  /**
+   * One round of the tidy-up (TidyRepairedSurface) on the triangles with an
+   * angle below TidyAngle that have a vertex in `region`, worst first: a
+   * move of its vertices, else a flip, else a collapse; how many were done.
+   */
+  int TidyRound(const std::vector<char>& region, const SurfaceProjection& project, const SurfaceSizing& size)
+  {
+    this->Prepare();
+    std::vector<std::pair<double, int>> bad;
+    for (int t = 0; t < static_cast<int>(this->S.triangles.size()); ++t)
+    {
+      const Triangle& tri = this->S.triangles[t];
+      const double angle = this->TriangleMinAngle(tri);
+      if (angle < TidyAngle && (region[tri[0]] || region[tri[1]] || region[tri[2]]))
+      {
+        bad.push_back({ angle, t });
+      }
+    }
+    std::sort(bad.begin(), bad.end());
+    int operations = 0;
+    for (const auto& [angle, t] : bad)
+    {
+      if (this->Dead[t])
+      {
+        continue;
+      }
+      const Triangle tri = this->S.triangles[t];
+      // A move keeps the connectivity: it goes first.
+      bool moved = false;
+      for (int v : tri)
+      {
+        if (!this->Touched[v] && this->IsRemovable(v) && this->TryTidyMove(v, project))
+        {
+          moved = true;
+          ++operations;
+        }
+      }
+      if (moved || this->TriangleMinAngle(tri) >= TidyAngle)
+      {
+        continue;
+      }
+      // The edge opposite the largest angle (a cap's), then the shortest (a needle's).
+      int widest = 0, shortest = 0;
+      for (int i = 1; i < 3; ++i)
+      {
+        if (this->CornerAngle(tri, i) > this->CornerAngle(tri, widest))
+        {
+          widest = i;
+        }
+        if (this->EdgeLength(tri[i], tri[(i + 1) % 3]) < this->EdgeLength(tri[shortest], tri[(shortest + 1) % 3]))
+        {
+          shortest = i;
+        }
+      }
+      const int a = tri[(widest + 1) % 3], b = tri[(widest + 2) % 3];
+      if (!this->Touched[a] && !this->Touched[b] && (this->IsRemovable(a) || this->IsRemovable(b)) &&
+        this->TryTidyFlip(a, b))
+      {
+        ++operations;
+        continue;
+      }
+      const int p = tri[shortest], q = tri[(shortest + 1) % 3];
+      if (!this->Touched[p] && !this->Touched[q] &&
+        (this->TryTidyCollapse(p, q, size) || this->TryTidyCollapse(q, p, size)))
+      {
+        ++operations;
+      }
+    }
+    this->RemoveDead();
+    return operations;
+  }
+
+  int TidyFlips = 0, TidyCollapses = 0, TidyMoves = 0;
+
 private:
   SurfaceMesh& S;
   std::vector<int>& Patch;
   const std::vector<char>& Removable;
+  std::vector<char> Repaired;
   std::vector<std::vector<int>> VT; ///< per vertex: its triangles (dead ones included)
   std::vector<char> Dead;           ///< per triangle
   std::vector<char> Touched;        ///< per vertex: next to a collapse of this round
@@ -286,6 +389,10 @@ private:
       this->S.triangles[t] = created[next++];
       this->VT[v].push_back(t);
       this->Changed.push_back(t);
+      for (int x : this->S.triangles[t])
+      {
+        this->Repaired[x] = 1;
+      }
     }
     this->Touched[u] = this->Touched[v] = 1;
     for (int x : nu)
@@ -384,8 +491,315 @@ private:
     for (int x : { a, b, c, d })
     {
       this->Touched[x] = 1;
+      this->Repaired[x] = 1;
     }
     return true;
+  }
+
+  double TriangleMinAngle(const Triangle& t) const
+  {
+    return MinAngle(this->S.points[t[0]], this->S.points[t[1]], this->S.points[t[2]]);
+  }
+
+  /// The angle of triangle t at its corner i.
+  double CornerAngle(const Triangle& t, int i) const
+  {
+    const Vec3& x = this->S.points[t[i]];
+    return Angle(this->S.points[t[(i + 1) % 3]] - x, this->S.points[t[(i + 2) % 3]] - x);
+  }
+
+  bool IsRemovable(int v) const { return v < static_cast<int>(this->Removable.size()) && this->Removable[v]; }
+
+  double EdgeLength(int a, int b) const { return (this->S.points[a] - this->S.points[b]).norm(); }
+
+  /// The smallest angle of the live triangles around the vertices `xs`.
+  double StarMinAngle(std::initializer_list<int> xs) const
+  {
+    double angle = Pi;
+    for (int x : xs)
+    {
+      for (int t : this->VT[x])
+      {
+        if (!this->Dead[t])
+        {
+          angle = std::min(angle, this->TriangleMinAngle(this->S.triangles[t]));
+        }
+      }
+    }
+    return angle;
+  }
+
+  /// Whether the triangles `tris`, meant to replace those of `excluded`,
+  /// cross none of the others nor each other.
+  bool CrossNothing(const std::vector<Triangle>& tris, const std::vector<int>& excluded) const
+  {
+    for (const Triangle& tri : tris)
+    {
+      if (this->Crossings(tri, excluded) > 0)
+      {
+        return false;
+      }
+    }
+    return this->CrossingsAmong(tris) == 0;
+  }
+
+  /// Flips edge ab (as TryFlip) if that raises the pair's smallest angle by
+  /// TidyGain, the new triangles face the old pair's side (within 45°) and
+  /// bend no more than the old pair (or 30°), and they cross nothing.
+  bool TryTidyFlip(int a, int b)
+  {
+    std::vector<int> pair;
+    for (int t : this->VT[a])
+    {
+      const Triangle& tri = this->S.triangles[t];
+      if (!this->Dead[t] && std::find(tri.begin(), tri.end(), b) != tri.end())
+      {
+        pair.push_back(t);
+      }
+    }
+    if (pair.size() != 2 || this->Valence(a) <= 3 || this->Valence(b) <= 3)
+    {
+      return false;
+    }
+    int t0 = pair[0], t1 = pair[1];
+    auto follows = [&](int t, int x, int y) {
+      const Triangle& tri = this->S.triangles[t];
+      for (int i = 0; i < 3; ++i)
+      {
+        if (tri[i] == x && tri[(i + 1) % 3] == y)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    if (!follows(t0, a, b))
+    {
+      std::swap(t0, t1);
+    }
+    // Patches meet at feature edges, which stay.
+    if (!follows(t0, a, b) || !follows(t1, b, a) || (!this->Patch.empty() && this->Patch[t0] != this->Patch[t1]))
+    {
+      return false;
+    }
+    auto third = [&](int t) {
+      for (int x : this->S.triangles[t])
+      {
+        if (x != a && x != b)
+        {
+          return x;
+        }
+      }
+      return -1;
+    };
+    const int c = third(t0), d = third(t1);
+    const std::vector<int> nc = this->Neighbours(c);
+    if (c == d || std::binary_search(nc.begin(), nc.end(), d))
+    {
+      return false;
+    }
+    const std::vector<Triangle> after = { Triangle{ c, a, d }, Triangle{ d, b, c } };
+    const double oldAngle = std::min(this->TriangleMinAngle(this->S.triangles[t0]), this->TriangleMinAngle(this->S.triangles[t1]));
+    const double newAngle = std::min(this->TriangleMinAngle(after[0]), this->TriangleMinAngle(after[1]));
+    const Vec3& xa = this->S.points[a];
+    const Vec3& xb = this->S.points[b];
+    const Vec3& xc = this->S.points[c];
+    const Vec3& xd = this->S.points[d];
+    const Vec3 n0 = AreaVector(xa, xb, xc), n1 = AreaVector(xb, xa, xd);
+    const Vec3 m0 = AreaVector(xc, xa, xd), m1 = AreaVector(xd, xb, xc);
+    if (!(newAngle > oldAngle + TidyGain) || CosAngle(m0, n0 + n1) < FlipFacingCosine ||
+      CosAngle(m1, n0 + n1) < FlipFacingCosine || CosAngle(m0, m1) < std::min(CosAngle(n0, n1), FlipBendCosine) ||
+      !this->CrossNothing(after, { t0, t1 }))
+    {
+      return false;
+    }
+    this->S.triangles[t0] = after[0];
+    this->S.triangles[t1] = after[1];
+    this->VT[c].push_back(t1);
+    this->VT[d].push_back(t0);
+    this->VT[a].erase(std::remove(this->VT[a].begin(), this->VT[a].end(), t1), this->VT[a].end());
+    this->VT[b].erase(std::remove(this->VT[b].begin(), this->VT[b].end(), t0), this->VT[b].end());
+    this->Changed.push_back(t0);
+    this->Changed.push_back(t1);
+    for (int x : { a, b, c, d })
+    {
+      this->Touched[x] = 1;
+    }
+    ++this->TidyFlips;
+    return true;
+  }
+
+  /// Merges u into v if u is removable, the link condition holds, the
+  /// smallest angle of the two stars rises by TidyGain, no triangle turns
+  /// away (the remesher's rule), no edge longer than TidyLongestEdge·L is
+  /// made and the new triangles cross nothing.
+  bool TryTidyCollapse(int u, int v, const SurfaceSizing& size)
+  {
+    if (!this->IsRemovable(u))
+    {
+      return false;
+    }
+    const std::vector<int> nu = this->Neighbours(u), nv = this->Neighbours(v);
+    std::vector<int> common;
+    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+    if (common.size() != 2 || this->Valence(common[0]) <= 3 || this->Valence(common[1]) <= 3 ||
+      this->Valence(u) + this->Valence(v) - 4 < 3)
+    {
+      return false;
+    }
+    for (int x : nu)
+    {
+      if (x != v && this->EdgeLength(x, v) > TidyLongestEdge * size(0.5 * (this->S.points[x] + this->S.points[v])))
+      {
+        return false;
+      }
+    }
+    Vec3 star = Vec3::Zero();
+    for (int x : { u, v })
+    {
+      for (int t : this->VT[x])
+      {
+        if (!this->Dead[t])
+        {
+          const Triangle& tri = this->S.triangles[t];
+          star += AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+        }
+      }
+    }
+    const double oldAngle = this->StarMinAngle({ u, v });
+    std::vector<int> replaced, dying;
+    std::vector<Triangle> created;
+    for (int t : this->VT[u])
+    {
+      if (this->Dead[t])
+      {
+        continue;
+      }
+      replaced.push_back(t);
+      Triangle tri = this->S.triangles[t];
+      if (std::find(tri.begin(), tri.end(), v) != tri.end())
+      {
+        dying.push_back(t);
+        continue;
+      }
+      const Vec3 before = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+      std::replace(tri.begin(), tri.end(), u, v);
+      const Vec3 after = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+      const double towards = CosAngle(after, star);
+      if (!(this->TriangleMinAngle(tri) > oldAngle + TidyGain) ||
+        !(CosAngle(before, after) > TurnCosine || (towards >= SheetCosine && towards > CosAngle(before, star))))
+      {
+        return false;
+      }
+      created.push_back(tri);
+    }
+    // v's own triangles stay; they must not be what holds the angle down.
+    for (int t : this->VT[v])
+    {
+      if (!this->Dead[t] && std::find(replaced.begin(), replaced.end(), t) == replaced.end() &&
+        !(this->TriangleMinAngle(this->S.triangles[t]) > oldAngle + TidyGain))
+      {
+        return false;
+      }
+    }
+    if (!this->CrossNothing(created, this->VT[u]))
+    {
+      return false;
+    }
+    std::size_t next = 0;
+    for (int t : replaced)
+    {
+      if (std::find(dying.begin(), dying.end(), t) != dying.end())
+      {
+        this->Dead[t] = 1;
+        continue;
+      }
+      this->S.triangles[t] = created[next++];
+      this->VT[v].push_back(t);
+      this->Changed.push_back(t);
+    }
+    this->Touched[u] = this->Touched[v] = 1;
+    for (int x : nu)
+    {
+      this->Touched[x] = 1;
+    }
+    for (int x : nv)
+    {
+      this->Touched[x] = 1;
+    }
+    ++this->TidyCollapses;
+    return true;
+  }
+
+  /// Moves v towards the centroid of its barycentric dual cell, in its
+  /// tangent plane, then onto the input by `project` (the whole step, else
+  /// half of it), if its star's smallest angle rises by TidyGain, no
+  /// triangle turns by more than 30° and the star crosses nothing.
+  bool TryTidyMove(int v, const SurfaceProjection& project)
+  {
+    std::vector<int> star;
+    Vec3 g = Vec3::Zero(), n = Vec3::Zero();
+    double mass = 0.0;
+    for (int t : this->VT[v])
+    {
+      if (this->Dead[t])
+      {
+        continue;
+      }
+      star.push_back(t);
+      const Triangle& tri = this->S.triangles[t];
+      const Vec3 area = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+      const Vec3 centroid = (this->S.points[tri[0]] + this->S.points[tri[1]] + this->S.points[tri[2]]) / 3.0;
+      // The part of t in v's dual cell: area |t|/3, centroid (22v + 7a + 7b)/36.
+      g += area.norm() * (15.0 * this->S.points[v] + 21.0 * centroid) / 36.0;
+      mass += area.norm();
+      n += area;
+    }
+    if (star.empty() || !(mass > 0.0) || !(n.norm() > 0.0))
+    {
+      return false;
+    }
+    n.normalize();
+    const int patch = this->Patch.empty() ? -1 : this->Patch[star[0]];
+    const Vec3 x = this->S.points[v];
+    Vec3 d = g / mass - x;
+    d -= n.dot(d) * n;
+    const double oldAngle = this->StarMinAngle({ v });
+    std::vector<Vec3> before;
+    std::vector<Triangle> tris;
+    for (int t : star)
+    {
+      const Triangle& tri = this->S.triangles[t];
+      before.push_back(AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]));
+      tris.push_back(tri);
+    }
+    for (double step : { 1.0, 0.5 })
+    {
+      this->S.points[v] = project(patch, x + step * d, n);
+      bool ok = true;
+      for (std::size_t i = 0; ok && i < star.size(); ++i)
+      {
+        const Triangle& tri = tris[i];
+        const Vec3 after = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+        ok = CosAngle(before[i], after) > TurnCosine && this->TriangleMinAngle(tri) > oldAngle + TidyGain;
+      }
+      if (ok && this->CrossNothing(tris, star))
+      {
+        for (int t : star)
+        {
+          this->Changed.push_back(t);
+        }
+        this->Touched[v] = 1;
+        for (int y : this->Neighbours(v))
+        {
+          this->Touched[y] = 1;
+        }
+        ++this->TidyMoves;
+        return true;
+      }
+    }
+    this->S.points[v] = x;
+    return false;
   }
 
   void RemoveDead()
@@ -410,6 +824,39 @@ private:
     }
   }
 };
+
+/// Drops the vertices no triangle uses, keeping the order of the others;
+/// per vertex left, the one it was.
+std::vector<int> DropUnusedVertices(SurfaceMesh& surface)
+{
+  std::vector<int> index(surface.points.size(), -1), kept;
+  for (const Triangle& t : surface.triangles)
+  {
+    for (int v : t)
+    {
+      index[v] = 0;
+    }
+  }
+  std::vector<Vec3> points;
+  for (std::size_t v = 0; v < surface.points.size(); ++v)
+  {
+    if (index[v] == 0)
+    {
+      index[v] = static_cast<int>(points.size());
+      points.push_back(surface.points[v]);
+      kept.push_back(static_cast<int>(v));
+    }
+  }
+  for (Triangle& t : surface.triangles)
+  {
+    for (int& v : t)
+    {
+      v = index[v];
+    }
+  }
+  surface.points.swap(points);
+  return kept;
+}
 
 } // namespace
 
@@ -438,33 +885,47 @@ SurfaceRepairResult RepairSurfaceDefects(SurfaceMesh& surface, std::vector<int>&
       break;
     }
   }
-  // Drop the vertices merged away, keeping the order of the others.
-  std::vector<int> index(surface.points.size(), -1);
-  for (const Triangle& t : surface.triangles)
+  result.keptVertices = DropUnusedVertices(surface);
+  for (int v : result.keptVertices)
   {
-    for (int v : t)
+    result.repaired.push_back(repairer.RepairedVertices()[v]);
+  }
+  return result;
+}
+
+SurfaceTidyResult TidyRepairedSurface(SurfaceMesh& surface, std::vector<int>& trianglePatch,
+  const std::vector<char>& removable, const std::vector<char>& region, const SurfaceProjection& project,
+  const SurfaceSizing& size, int maximumRounds)
+{
+  SurfaceTidyResult result;
+  // The region: the vertices marked, and those within TidyRings edges of them.
+  std::vector<char> grown = region;
+  grown.resize(surface.points.size(), 0);
+  for (int ring = 0; ring < TidyRings; ++ring)
+  {
+    std::vector<char> next = grown;
+    for (const Triangle& t : surface.triangles)
     {
-      index[v] = 0;
+      if (grown[t[0]] || grown[t[1]] || grown[t[2]])
+      {
+        next[t[0]] = next[t[1]] = next[t[2]] = 1;
+      }
+    }
+    grown.swap(next);
+  }
+  Repairer repairer(surface, trianglePatch, removable);
+  while (result.rounds < maximumRounds)
+  {
+    ++result.rounds;
+    if (repairer.TidyRound(grown, project, size) == 0)
+    {
+      break;
     }
   }
-  std::vector<Vec3> points;
-  for (std::size_t v = 0; v < surface.points.size(); ++v)
-  {
-    if (index[v] == 0)
-    {
-      index[v] = static_cast<int>(points.size());
-      points.push_back(surface.points[v]);
-      result.keptVertices.push_back(static_cast<int>(v));
-    }
-  }
-  for (Triangle& t : surface.triangles)
-  {
-    for (int& v : t)
-    {
-      v = index[v];
-    }
-  }
-  surface.points.swap(points);
+  result.flips = repairer.TidyFlips;
+  result.collapses = repairer.TidyCollapses;
+  result.moves = repairer.TidyMoves;
+  result.keptVertices = DropUnusedVertices(surface);
   return result;
 }
 

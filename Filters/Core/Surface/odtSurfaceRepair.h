@@ -33,12 +33,33 @@
  * Only vertices marked removable are merged away (the remesher's face
  * vertices: feature and corner vertices keep the sharp edges). What cannot
  * be repaired so is left for the caller's check to report.
+ *
+ * The repair cares only about crossings, so the triangles it leaves may be
+ * thin (down to its 1° floor where a vertex was merged into a far
+ * neighbour), and the volume mesher, which keeps the boundary, can put no
+ * good tetrahedron against a thin boundary triangle (the femur scan's
+ * default mesh: 49 of its 83 tetrahedra below 15° with a free vertex touch a
+ * boundary vertex of a triangle below 15°). The remesher's own last pass
+ * cannot run after the repair: its moves are not checked against crossings.
+ * TidyRepairedSurface is its checked replacement: it takes the triangles with
+ * an angle below 34° (that pass's bound) within two rings of the vertices
+ * marked (the remesher marks all) and, worst first, moves their removable
+ * vertices towards the centroid of their dual cells (the remesher's Lloyd
+ * step, back onto the input through the caller's projection), else flips the
+ * edge opposite their largest angle, else collapses their shortest edge.
+ * Each operation is kept only when the smallest angle around it rises (by
+ * 0.1°, so the rounds end), the triangles keep facing their side (the
+ * remesher's collapse and flip rules), no edge longer than 1.6 target lengths
+ * is made and the changed triangles cross nothing (the same exact test): the
+ * surface stays a closed manifold free of self-intersections, its vertices on
+ * the input.
  */
 #ifndef odtSurfaceRepair_h
 #define odtSurfaceRepair_h
 
 #include "odtTypes.h"
 
+#include <functional>
 #include <vector>
 
 namespace odt
@@ -52,6 +73,26 @@ struct SurfaceRepairResult
   bool clean = false;
   /// Per output vertex, the input vertex it is (the removed ones are gone).
   std::vector<int> keptVertices;
+  /// Per output vertex: whether it is a vertex of a triangle the repair
+  /// changed (TidyRepairedSurface's region).
+  std::vector<char> repaired;
+};
+
+/// Where a removable vertex may go: the input point for the trial position
+/// `p` of a vertex on patch `patch` whose triangles face `normal` (the
+/// remesher's sheet-consistent projection).
+using SurfaceProjection = std::function<Vec3(int patch, const Vec3& p, const Vec3& normal)>;
+/// The target edge length at a point.
+using SurfaceSizing = std::function<double(const Vec3& x)>;
+
+struct SurfaceTidyResult
+{
+  int flips = 0;
+  int collapses = 0;
+  int moves = 0;
+  int rounds = 0;
+  /// Per output vertex, the input vertex it is (the removed ones are gone).
+  std::vector<int> keptVertices;
 };
 
 /**
@@ -62,6 +103,18 @@ struct SurfaceRepairResult
  */
 SurfaceRepairResult RepairSurfaceDefects(SurfaceMesh& surface, std::vector<int>& trianglePatch,
   const std::vector<char>& removable, int maximumRounds = 20);
+
+/**
+ * Raises the smallest angles of `surface` (closed, manifold, oriented, free
+ * of self-intersections, e.g. as RepairSurfaceDefects leaves it) around the
+ * vertices marked in `region` (see the file comment); `trianglePatch`
+ * follows the triangles, `removable` as for RepairSurfaceDefects (only
+ * those vertices move or are merged away). At most `maximumRounds` (≥ 1;
+ * 10) rounds.
+ */
+SurfaceTidyResult TidyRepairedSurface(SurfaceMesh& surface, std::vector<int>& trianglePatch,
+  const std::vector<char>& removable, const std::vector<char>& region, const SurfaceProjection& project,
+  const SurfaceSizing& size, int maximumRounds = 10);
 
 } // namespace odt
 
