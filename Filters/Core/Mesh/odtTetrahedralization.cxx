@@ -1138,9 +1138,14 @@ void Tetrahedralization::SortTets()
   {
     renamed[order[i].second] = static_cast<int>(i);
   }
-  // One array at a time, so that at most one extra copy is alive.
+  // One array at a time, so that at most one extra copy is alive; with
+  // room for the tets flips add (a full array's growth by doubling, copy
+  // and all, would be the run's peak of memory at 3 million tets).
+  const size_t room = order.size() + order.size() / 16 + 64;
   const auto permute = [&](auto& values) {
-    std::remove_reference_t<decltype(values)> sorted(order.size());
+    std::remove_reference_t<decltype(values)> sorted;
+    sorted.reserve(room);
+    sorted.resize(order.size());
     for (size_t i = 0; i < order.size(); ++i)
     {
       sorted[i] = values[order[i].second];
