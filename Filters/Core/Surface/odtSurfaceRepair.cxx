@@ -408,7 +408,14 @@ private:
 
   /// Flips edge ab (its triangles (a, b, c) and (b, a, d) become (c, a, d)
   /// and (d, b, c)) if that leaves fewer crossings and no new edge twice.
-  bool TryFlip(int a, int b)
+  /// The two triangles of edge ab oriented as t0 = (a, b, c), t1 = (b, a,
+  /// d), when ab can be flipped to cd: a manifold edge, a and b of valence
+  /// above 3, c and d not already joined.
+  struct EdgePair
+  {
+    int t0, t1, c, d;
+  };
+  bool FlippablePair(int a, int b, EdgePair& e)
   {
     std::vector<int> pair;
     for (int t : this->VT[a])
@@ -423,9 +430,7 @@ private:
     {
       return false;
     }
-    // Orient: t0 = (a, b, c), t1 = (b, a, d).
-    int t0 = pair[0], t1 = pair[1];
-    auto follows = [&](int t, int x, int y) {
+    const auto follows = [&](int t, int x, int y) {
       const Triangle& tri = this->S.triangles[t];
       for (int i = 0; i < 3; ++i)
       {
@@ -436,15 +441,17 @@ private:
       }
       return false;
     };
-    if (!follows(t0, a, b))
+    e.t0 = pair[0];
+    e.t1 = pair[1];
+    if (!follows(e.t0, a, b))
     {
-      std::swap(t0, t1);
+      std::swap(e.t0, e.t1);
     }
-    if (!follows(t0, a, b) || !follows(t1, b, a))
+    if (!follows(e.t0, a, b) || !follows(e.t1, b, a))
     {
       return false;
     }
-    auto third = [&](int t) {
+    const auto third = [&](int t) {
       for (int x : this->S.triangles[t])
       {
         if (x != a && x != b)
@@ -454,12 +461,20 @@ private:
       }
       return -1;
     };
-    const int c = third(t0), d = third(t1);
-    const std::vector<int> nc = this->Neighbours(c);
-    if (c == d || std::binary_search(nc.begin(), nc.end(), d))
+    e.c = third(e.t0);
+    e.d = third(e.t1);
+    const std::vector<int> nc = this->Neighbours(e.c);
+    return e.c != e.d && !std::binary_search(nc.begin(), nc.end(), e.d);
+  }
+
+  bool TryFlip(int a, int b)
+  {
+    EdgePair e;
+    if (!this->FlippablePair(a, b, e))
     {
       return false;
     }
+    const int t0 = e.t0, t1 = e.t1, c = e.c, d = e.d;
     const std::vector<Triangle> before = { this->S.triangles[t0], this->S.triangles[t1] };
     const std::vector<Triangle> after = { Triangle{ c, a, d }, Triangle{ d, b, c } };
     for (const Triangle& tri : after)
@@ -548,56 +563,13 @@ private:
   /// bend no more than the old pair (or 30°), and they cross nothing.
   bool TryTidyFlip(int a, int b)
   {
-    std::vector<int> pair;
-    for (int t : this->VT[a])
-    {
-      const Triangle& tri = this->S.triangles[t];
-      if (!this->Dead[t] && std::find(tri.begin(), tri.end(), b) != tri.end())
-      {
-        pair.push_back(t);
-      }
-    }
-    if (pair.size() != 2 || this->Valence(a) <= 3 || this->Valence(b) <= 3)
-    {
-      return false;
-    }
-    int t0 = pair[0], t1 = pair[1];
-    auto follows = [&](int t, int x, int y) {
-      const Triangle& tri = this->S.triangles[t];
-      for (int i = 0; i < 3; ++i)
-      {
-        if (tri[i] == x && tri[(i + 1) % 3] == y)
-        {
-          return true;
-        }
-      }
-      return false;
-    };
-    if (!follows(t0, a, b))
-    {
-      std::swap(t0, t1);
-    }
+    EdgePair e;
     // Patches meet at feature edges, which stay.
-    if (!follows(t0, a, b) || !follows(t1, b, a) || (!this->Patch.empty() && this->Patch[t0] != this->Patch[t1]))
+    if (!this->FlippablePair(a, b, e) || (!this->Patch.empty() && this->Patch[e.t0] != this->Patch[e.t1]))
     {
       return false;
     }
-    auto third = [&](int t) {
-      for (int x : this->S.triangles[t])
-      {
-        if (x != a && x != b)
-        {
-          return x;
-        }
-      }
-      return -1;
-    };
-    const int c = third(t0), d = third(t1);
-    const std::vector<int> nc = this->Neighbours(c);
-    if (c == d || std::binary_search(nc.begin(), nc.end(), d))
-    {
-      return false;
-    }
+    const int t0 = e.t0, t1 = e.t1, c = e.c, d = e.d;
     const std::vector<Triangle> after = { Triangle{ c, a, d }, Triangle{ d, b, c } };
     const double oldAngle = std::min(this->TriangleMinAngle(this->S.triangles[t0]), this->TriangleMinAngle(this->S.triangles[t1]));
     const double newAngle = std::min(this->TriangleMinAngle(after[0]), this->TriangleMinAngle(after[1]));
