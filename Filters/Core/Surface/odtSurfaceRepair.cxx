@@ -320,26 +320,11 @@ private:
   bool TryCollapse(int u, int v)
   {
     const std::vector<int> nu = this->Neighbours(u), nv = this->Neighbours(v);
-    std::vector<int> common;
-    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
-    // Link condition; the two common neighbours and v keep three triangles.
-    if (common.size() != 2 || this->Valence(common[0]) <= 3 || this->Valence(common[1]) <= 3 ||
-      this->Valence(u) + this->Valence(v) - 4 < 3)
+    if (!this->CollapseKeepsManifold(u, v, nu, nv))
     {
       return false;
     }
-    Vec3 star = Vec3::Zero();
-    for (int x : { u, v })
-    {
-      for (int t : this->VT[x])
-      {
-        if (!this->Dead[t])
-        {
-          const Triangle& tri = this->S.triangles[t];
-          star += AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
-        }
-      }
-    }
+    const Vec3 star = this->StarAreaVector(u, v);
     std::vector<int> replaced, dying;
     std::vector<Triangle> before, created;
     int crossingsBefore = 0, crossingsAfter = 0;
@@ -378,6 +363,53 @@ private:
     {
       return false;
     }
+    this->CommitCollapse(u, v, nu, nv, replaced, dying, created);
+    for (const Triangle& tri : created)
+    {
+      for (int x : tri)
+      {
+        this->Repaired[x] = 1;
+      }
+    }
+    return true;
+  }
+
+  /// The link condition of collapsing edge uv (nu, nv: the sorted
+  /// neighbours): exactly two common neighbours, each keeping three
+  /// triangles, and v keeping three.
+  bool CollapseKeepsManifold(int u, int v, const std::vector<int>& nu, const std::vector<int>& nv) const
+  {
+    std::vector<int> common;
+    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
+    return common.size() == 2 && this->Valence(common[0]) > 3 && this->Valence(common[1]) > 3 &&
+      this->Valence(u) + this->Valence(v) - 4 >= 3;
+  }
+
+  /// The sum of the area vectors of the live triangles of u and of v (a
+  /// triangle of both counts twice): the stars' normal direction.
+  Vec3 StarAreaVector(int u, int v) const
+  {
+    Vec3 star = Vec3::Zero();
+    for (int x : { u, v })
+    {
+      for (int t : this->VT[x])
+      {
+        if (!this->Dead[t])
+        {
+          const Triangle& tri = this->S.triangles[t];
+          star += AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+        }
+      }
+    }
+    return star;
+  }
+
+  /// Merges u into v: the `dying` triangles of `replaced` (u's, those with
+  /// v) die, the others become `created` in order; u, v and their
+  /// neighbours are marked touched.
+  void CommitCollapse(int u, int v, const std::vector<int>& nu, const std::vector<int>& nv,
+    const std::vector<int>& replaced, const std::vector<int>& dying, const std::vector<Triangle>& created)
+  {
     std::size_t next = 0;
     for (int t : replaced)
     {
@@ -389,10 +421,6 @@ private:
       this->S.triangles[t] = created[next++];
       this->VT[v].push_back(t);
       this->Changed.push_back(t);
-      for (int x : this->S.triangles[t])
-      {
-        this->Repaired[x] = 1;
-      }
     }
     this->Touched[u] = this->Touched[v] = 1;
     for (int x : nu)
@@ -403,7 +431,6 @@ private:
     {
       this->Touched[x] = 1;
     }
-    return true;
   }
 
   /// Flips edge ab (its triangles (a, b, c) and (b, a, d) become (c, a, d)
@@ -495,20 +522,30 @@ private:
     {
       return false;
     }
-    this->S.triangles[t0] = after[0];
-    this->S.triangles[t1] = after[1];
-    this->VT[c].push_back(t1);
-    this->VT[d].push_back(t0);
-    this->VT[a].erase(std::remove(this->VT[a].begin(), this->VT[a].end(), t1), this->VT[a].end());
-    this->VT[b].erase(std::remove(this->VT[b].begin(), this->VT[b].end(), t0), this->VT[b].end());
-    this->Changed.push_back(t0);
-    this->Changed.push_back(t1);
+    this->CommitFlip(a, b, e, after);
     for (int x : { a, b, c, d })
     {
-      this->Touched[x] = 1;
       this->Repaired[x] = 1;
     }
     return true;
+  }
+
+  /// Flips edge ab of `e` to cd: t0 and t1 become `after`; a, b, c and d
+  /// are marked touched.
+  void CommitFlip(int a, int b, const EdgePair& e, const std::vector<Triangle>& after)
+  {
+    this->S.triangles[e.t0] = after[0];
+    this->S.triangles[e.t1] = after[1];
+    this->VT[e.c].push_back(e.t1);
+    this->VT[e.d].push_back(e.t0);
+    this->VT[a].erase(std::remove(this->VT[a].begin(), this->VT[a].end(), e.t1), this->VT[a].end());
+    this->VT[b].erase(std::remove(this->VT[b].begin(), this->VT[b].end(), e.t0), this->VT[b].end());
+    this->Changed.push_back(e.t0);
+    this->Changed.push_back(e.t1);
+    for (int x : { a, b, e.c, e.d })
+    {
+      this->Touched[x] = 1;
+    }
   }
 
   double TriangleMinAngle(const Triangle& t) const
@@ -585,18 +622,7 @@ private:
     {
       return false;
     }
-    this->S.triangles[t0] = after[0];
-    this->S.triangles[t1] = after[1];
-    this->VT[c].push_back(t1);
-    this->VT[d].push_back(t0);
-    this->VT[a].erase(std::remove(this->VT[a].begin(), this->VT[a].end(), t1), this->VT[a].end());
-    this->VT[b].erase(std::remove(this->VT[b].begin(), this->VT[b].end(), t0), this->VT[b].end());
-    this->Changed.push_back(t0);
-    this->Changed.push_back(t1);
-    for (int x : { a, b, c, d })
-    {
-      this->Touched[x] = 1;
-    }
+    this->CommitFlip(a, b, e, after);
     ++this->TidyFlips;
     return true;
   }
@@ -612,10 +638,7 @@ private:
       return false;
     }
     const std::vector<int> nu = this->Neighbours(u), nv = this->Neighbours(v);
-    std::vector<int> common;
-    std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
-    if (common.size() != 2 || this->Valence(common[0]) <= 3 || this->Valence(common[1]) <= 3 ||
-      this->Valence(u) + this->Valence(v) - 4 < 3)
+    if (!this->CollapseKeepsManifold(u, v, nu, nv))
     {
       return false;
     }
@@ -626,18 +649,7 @@ private:
         return false;
       }
     }
-    Vec3 star = Vec3::Zero();
-    for (int x : { u, v })
-    {
-      for (int t : this->VT[x])
-      {
-        if (!this->Dead[t])
-        {
-          const Triangle& tri = this->S.triangles[t];
-          star += AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
-        }
-      }
-    }
+    const Vec3 star = this->StarAreaVector(u, v);
     const double oldAngle = this->StarMinAngle({ u, v });
     std::vector<int> replaced, dying;
     std::vector<Triangle> created;
@@ -678,27 +690,7 @@ private:
     {
       return false;
     }
-    std::size_t next = 0;
-    for (int t : replaced)
-    {
-      if (std::find(dying.begin(), dying.end(), t) != dying.end())
-      {
-        this->Dead[t] = 1;
-        continue;
-      }
-      this->S.triangles[t] = created[next++];
-      this->VT[v].push_back(t);
-      this->Changed.push_back(t);
-    }
-    this->Touched[u] = this->Touched[v] = 1;
-    for (int x : nu)
-    {
-      this->Touched[x] = 1;
-    }
-    for (int x : nv)
-    {
-      this->Touched[x] = 1;
-    }
+    this->CommitCollapse(u, v, nu, nv, replaced, dying, created);
     ++this->TidyCollapses;
     return true;
   }
