@@ -51,7 +51,7 @@ std::size_t IncrementalTriangulator::MemoryBytes() const
   return this->Mesh.MemoryBytes() +
     (this->Reference.capacity() + this->ClearanceReference.capacity() + this->Previous.capacity()) * sizeof(Vec3) +
     (this->Tolerance.capacity() + this->Clearance.capacity()) * sizeof(double) +
-    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) + this->TetFlag.capacity() +
+    (this->VertexMark.capacity() + this->TetMark.capacity()) * sizeof(std::uint32_t) +
     this->TetRadius.capacity() * sizeof(float) + this->FaceRadius.capacity() * sizeof(std::array<float, 4>);
 }
 
@@ -403,10 +403,10 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
   // tets beats the stars; few: the stars.
   if (vertices.size() * StarsVersusScan > static_cast<size_t>(this->Mesh.GetNumberOfVertices()))
   {
-    // A flag per tet on the threads, then the list in tet order on this one
-    // (flags rather than per-chunk lists: a byte per tet of transient memory).
+    // The tets marked on the threads (each writes its own), then listed in
+    // tet order on this one.
+    const std::uint32_t found = this->NextStamp();
     const int capacity = this->Mesh.GetTetCapacity();
-    this->TetFlag.assign(static_cast<size_t>(capacity), 0);
     ParallelFor(this->Pool, capacity, ScanGrain, [&](int begin, int end) {
       for (int t = begin; t < end; ++t)
       {
@@ -415,14 +415,17 @@ std::vector<int> IncrementalTriangulator::TetsOf(const std::vector<int>& vertice
           continue;
         }
         const Tetrahedron& T = this->Mesh.GetTet(t);
-        this->TetFlag[t] = this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
-          this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp;
+        if (this->VertexMark[T[0]] == vertexStamp || this->VertexMark[T[1]] == vertexStamp ||
+          this->VertexMark[T[2]] == vertexStamp || this->VertexMark[T[3]] == vertexStamp)
+        {
+          this->TetMark[t] = found;
+        }
       }
     });
-    tets.reserve(static_cast<size_t>(std::count(this->TetFlag.begin(), this->TetFlag.end(), 1)));
+    tets.reserve(static_cast<size_t>(std::count(this->TetMark.begin(), this->TetMark.end(), found)));
     for (int t = 0; t < capacity; ++t)
     {
-      if (this->TetFlag[t])
+      if (this->TetMark[t] == found)
       {
         tets.push_back(t);
       }

@@ -232,7 +232,6 @@ private:
     int face;
     bool undecided; ///< the filter could not tell; else not Delaunay
   };
-  std::vector<std::uint8_t> TetFlag; ///< per call: the tets TetsOf's scan found
   /// Per call, per chunk of the affected tets: their faces to queue.
   std::vector<std::vector<FaceToQueue>> FacesToQueue;
   std::string RejectReason;

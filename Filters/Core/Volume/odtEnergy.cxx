@@ -57,7 +57,6 @@ double ODTEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
   this->Points = this->BoundaryPoints;
   this->Points.reserve(nb + nf);
   this->Density = this->BoundaryDensity;
-  this->Density.reserve(nb + nf);
   for (size_t i = 0; i < nf; ++i)
   {
     const Vec3 p = x.segment<3>(3 * i);
