@@ -303,6 +303,75 @@ void TestTidyThinTriangles()
   Check(after >= 25.0, "tidy: every triangle angle at least 25 degrees (the grid's are 45)");
 }
 
+/**
+ * Pins far closer together than the size: on a cube grid, the feature
+ * vertex (1, 1, 0.75) of an edge is pushed 90% of the way to the corner
+ * (1, 1, 1), as a scan's crumpled crevice rim puts corners a tenth of the
+ * size apart. Marked MergeablePin, the tidy-up must merge it into the corner
+ * (which stays, exactly), leaving a valid surface on the cube whose smallest
+ * angle rose above 20°; marked fixed, it must stay (the rule, not the rest
+ * of the tidy-up, does it).
+ */
+void TestMergePins()
+{
+  const int n = 8;
+  const odt::Vec3 corner(1, 1, 1), pin(1, 1, 0.975);
+  for (bool mergeable : { true, false })
+  {
+    odt::SurfaceMesh s = odt::test::GridCube(n);
+    std::vector<int> patch(s.triangles.size(), 0);
+    std::vector<char> freedom(s.points.size());
+    int pushed = -1;
+    for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
+    {
+      const odt::Vec3& x = s.points[v];
+      const bool face = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
+      freedom[v] = face ? odt::RemovableVertex : odt::FixedVertex;
+      pushed = (x - odt::Vec3(1, 1, 0.75)).norm() < 1e-12 ? v : pushed;
+    }
+    Check(pushed >= 0, "pins: the grid has the vertex (1, 1, 0.75)");
+    s.points[pushed] = pin;
+    freedom[pushed] = mergeable ? odt::MergeablePin : odt::FixedVertex;
+    const double before = odt::SummarizeTriangleAngles(s).minAngle;
+    // Face vertices stay on their face (the patch list is not used here).
+    auto project = [](int, const odt::Vec3& p, const odt::Vec3& normal) {
+      odt::Vec3 q = p.cwiseMax(-1.0).cwiseMin(1.0);
+      int axis = 0;
+      normal.cwiseAbs().maxCoeff(&axis);
+      q[axis] = normal[axis] > 0.0 ? 1.0 : -1.0;
+      return q;
+    };
+    // A size a little above the grid's spacing, so that merging the pin
+    // (which lengthens the corner's edge to two spacings) is allowed.
+    std::vector<char> everywhere(s.points.size(), 1);
+    odt::TidyRepairedSurface(s, patch, freedom, everywhere, project, [](const odt::Vec3&) { return 1.3 * 2.0 / n; });
+    const double after = odt::SummarizeTriangleAngles(s).minAngle;
+    int pins = 0, corners = 0;
+    double worst = 0.0;
+    for (const odt::Vec3& x : s.points)
+    {
+      pins += x == pin;
+      corners += x == corner;
+      worst = std::max(worst, std::abs(DistanceToCube(x)));
+    }
+    std::printf("pins (%s): min angle %.2f -> %.2f, pin %s\n", mergeable ? "mergeable" : "fixed", before, after,
+      pins ? "kept" : "merged");
+    Check(before < 5.0, "pins: the pushed vertex makes triangles with an angle below 5 degrees");
+    Check(ValidSurface(s), "pins: the result is closed, manifold, oriented, free of self-intersections");
+    Check(worst < 1e-12, "pins: every vertex on the cube (within 1e-12)");
+    Check(corners == 1, "pins: the corner (1, 1, 1) is kept, exactly");
+    if (mergeable)
+    {
+      Check(pins == 0, "pins: the mergeable pin is merged into the corner");
+      Check(after > 20.0, "pins: every triangle angle above 20 degrees once the pin is merged");
+    }
+    else
+    {
+      Check(pins == 1, "pins: a fixed vertex is never merged away");
+    }
+  }
+}
+
 void TestCube()
 {
   // 12 triangles: the coarsest cube, nothing like the output's sizes.
@@ -478,5 +547,6 @@ int main()
   TestNarrowSlit();
   TestRepairCrossing();
   TestTidyThinTriangles();
+  TestMergePins();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

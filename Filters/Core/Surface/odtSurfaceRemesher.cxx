@@ -36,6 +36,10 @@ constexpr double Degree = Pi / 180.0;
 /// plain closest point lies on a wall or on the opposite sheet, and
 /// triangles across such a fold intersect each other.
 constexpr double SheetCosine = 0.5;
+/// Two corner or feature vertices joined by an edge shorter than this
+/// fraction of the target length may be merged (MarkMergeablePins): the
+/// triangles they pin cannot be good, and the shape moves by less than it.
+constexpr double PinLinkFraction = 0.25;
 
 /// The surface being remeshed (a triangle soup with vertex classes).
 struct WorkMesh
@@ -1041,17 +1045,51 @@ double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshPar
   return area / (0.5 * std::sqrt(3.0) * l * l);
 }
 
+/// Marks MergeablePin (odtSurfaceRepair.h) the fixed vertices of `freedom`
+/// joined to another fixed vertex by an edge shorter than PinLinkFraction
+/// of the target length there; how many.
+int MarkMergeablePins(const SurfaceMesh& surface, const Remesher& remesher, std::vector<char>& freedom)
+{
+  int pins = 0;
+  for (const Triangle& t : surface.triangles)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const int a = t[i], b = t[(i + 1) % 3];
+      if (freedom[a] == RemovableVertex || freedom[b] == RemovableVertex)
+      {
+        continue;
+      }
+      const Vec3& p = surface.points[a];
+      const Vec3& q = surface.points[b];
+      if ((p - q).norm() < PinLinkFraction * remesher.TargetLength(0.5 * (p + q)))
+      {
+        for (int x : { a, b })
+        {
+          if (freedom[x] == FixedVertex)
+          {
+            freedom[x] = MergeablePin;
+            ++pins;
+          }
+        }
+      }
+    }
+  }
+  return pins;
+}
+
 /// Merges away the face vertices of the triangles that intersect others or
 /// are degenerate (odtSurfaceRepair.h); the corners and features stay. Then,
-/// if the repair changed anything, raises the smallest angles of the
-/// surface by checked operations (TidyRepairedSurface), with the
+/// if the repair changed anything or corners and features lie far closer
+/// together than the size, raises the smallest angles of the surface by
+/// checked operations (TidyRepairedSurface, which may merge such pins), with the
 /// remesher's projection and size.
 void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
 {
   std::vector<char> removable(result.kinds.size());
   for (std::size_t v = 0; v < removable.size(); ++v)
   {
-    removable[v] = result.kinds[v] == SurfaceVertexKind::Face;
+    removable[v] = result.kinds[v] == SurfaceVertexKind::Face ? RemovableVertex : FixedVertex;
   }
   const SurfaceRepairResult repair = RepairSurfaceDefects(result.surface, result.trianglePatch, removable);
   std::vector<SurfaceVertexKind> kinds;
@@ -1066,7 +1104,8 @@ void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
   result.kinds.swap(kinds);
   result.sourceVertex.swap(sources);
   result.repairCollapses += repair.collapses;
-  if (!repair.clean || repair.collapses == 0)
+  const int pins = MarkMergeablePins(result.surface, remesher, kept);
+  if (!repair.clean || (repair.collapses == 0 && pins == 0))
   {
     return;
   }

@@ -86,7 +86,7 @@ public:
     {
       for (int u : this->S.triangles[t])
       {
-        if (u < static_cast<int>(this->Removable.size()) && this->Removable[u])
+        if (this->IsRemovable(u))
         {
           for (int v : this->Neighbours(u))
           {
@@ -560,7 +560,17 @@ private:
     return Angle(this->S.points[t[(i + 1) % 3]] - x, this->S.points[t[(i + 2) % 3]] - x);
   }
 
-  bool IsRemovable(int v) const { return v < static_cast<int>(this->Removable.size()) && this->Removable[v]; }
+  SurfaceVertexFreedom Freedom(int v) const
+  {
+    return v < static_cast<int>(this->Removable.size()) ? static_cast<SurfaceVertexFreedom>(this->Removable[v])
+                                                        : FixedVertex;
+  }
+  bool IsRemovable(int v) const { return this->Freedom(v) == RemovableVertex; }
+  /// u may be merged into v: u is removable, or a pin and v not removable.
+  bool MayMerge(int u, int v) const
+  {
+    return this->IsRemovable(u) || (this->Freedom(u) == MergeablePin && !this->IsRemovable(v));
+  }
 
   double EdgeLength(int a, int b) const { return (this->S.points[a] - this->S.points[b]).norm(); }
 
@@ -627,13 +637,13 @@ private:
     return true;
   }
 
-  /// Merges u into v if u is removable, the link condition holds, the
+  /// Merges u into v if MayMerge(u, v), the link condition holds, the
   /// smallest angle of the two stars rises by TidyGain, no triangle turns
   /// away (the remesher's rule), no edge longer than TidyLongestEdge·L is
   /// made and the new triangles cross nothing.
   bool TryTidyCollapse(int u, int v, const SurfaceSizing& size)
   {
-    if (!this->IsRemovable(u))
+    if (!this->MayMerge(u, v))
     {
       return false;
     }

@@ -46,7 +46,10 @@
  * marked (the remesher marks all) and, worst first, moves their removable
  * vertices towards the centroid of their dual cells (the remesher's Lloyd
  * step, back onto the input through the caller's projection), else flips the
- * edge opposite their largest angle, else collapses their shortest edge.
+ * edge opposite their largest angle, else collapses their shortest edge
+ * (also between two fixed vertices when one is a MergeablePin: the
+ * femur scan's crevice rims put corners a tenth of the size apart, and no
+ * triangle between them can be good).
  * Each operation is kept only when the smallest angle around it rises (by
  * 0.1°, so the rounds end), the triangles keep facing their side (the
  * remesher's collapse and flip rules), no edge longer than 1.6 target lengths
@@ -64,6 +67,17 @@
 
 namespace odt
 {
+
+/// Values of the `removable` lists below.
+enum SurfaceVertexFreedom : char
+{
+  FixedVertex = 0,     ///< never moved or merged away (a corner, a feature vertex)
+  RemovableVertex = 1, ///< may move on its patch and be merged into any neighbour
+  /// Fixed, but may be merged into a fixed neighbour (TidyRepairedSurface
+  /// only): a corner or feature vertex that an edge far shorter than the
+  /// size joins to another, pinning thin triangles between them.
+  MergeablePin = 2
+};
 
 struct SurfaceRepairResult
 {
@@ -98,7 +112,8 @@ struct SurfaceTidyResult
 /**
  * Repairs `surface` (closed, manifold, consistently oriented) in place;
  * `trianglePatch` (one value per triangle, or empty) follows the triangles.
- * `removable[v]` says whether vertex v may be merged into a neighbour.
+ * `removable[v]` (SurfaceVertexFreedom) says whether vertex v may be merged
+ * into a neighbour: only RemovableVertex ones are.
  * At most `maximumRounds` (≥ 1; 20) rounds of collapses.
  */
 SurfaceRepairResult RepairSurfaceDefects(SurfaceMesh& surface, std::vector<int>& trianglePatch,
@@ -109,8 +124,9 @@ SurfaceRepairResult RepairSurfaceDefects(SurfaceMesh& surface, std::vector<int>&
  * of self-intersections, e.g. as RepairSurfaceDefects leaves it) around the
  * vertices marked in `region` (see the file comment); `trianglePatch`
  * follows the triangles, `removable` as for RepairSurfaceDefects (only
- * those vertices move or are merged away). At most `maximumRounds` (≥ 1;
- * 10) rounds.
+ * those vertices move or are merged away), and a MergeablePin vertex may be
+ * merged into a fixed or pinned neighbour by the same checked collapse. At
+ * most `maximumRounds` (≥ 1; 10) rounds.
  */
 SurfaceTidyResult TidyRepairedSurface(SurfaceMesh& surface, std::vector<int>& trianglePatch,
   const std::vector<char>& removable, const std::vector<char>& region, const SurfaceProjection& project,
