@@ -8,6 +8,7 @@
 #include "odtSurfaceRepair.h"
 #include "odtTestShapes.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -303,6 +304,17 @@ void TestTidyThinTriangles()
   Check(after >= 25.0, "tidy: every triangle angle at least 25 degrees (the grid's are 45)");
 }
 
+/// The tidy-up's projection onto the cube [-1, 1]^3: onto the face the
+/// triangles' normal points to (the patch numbers are not used).
+odt::Vec3 ProjectToCubeFace(int, const odt::Vec3& p, const odt::Vec3& normal)
+{
+  odt::Vec3 q = p.cwiseMax(-1.0).cwiseMin(1.0);
+  int axis = 0;
+  normal.cwiseAbs().maxCoeff(&axis);
+  q[axis] = normal[axis] > 0.0 ? 1.0 : -1.0;
+  return q;
+}
+
 /**
  * Pins far closer together than the size: on a cube grid, the feature
  * vertex (1, 1, 0.75) of an edge is pushed 90% of the way to the corner
@@ -333,18 +345,10 @@ void TestMergePins()
     s.points[pushed] = pin;
     freedom[pushed] = mergeable ? odt::MergeablePin : odt::FixedVertex;
     const double before = odt::SummarizeTriangleAngles(s).minAngle;
-    // Face vertices stay on their face (the patch list is not used here).
-    auto project = [](int, const odt::Vec3& p, const odt::Vec3& normal) {
-      odt::Vec3 q = p.cwiseMax(-1.0).cwiseMin(1.0);
-      int axis = 0;
-      normal.cwiseAbs().maxCoeff(&axis);
-      q[axis] = normal[axis] > 0.0 ? 1.0 : -1.0;
-      return q;
-    };
     // A size a little above the grid's spacing, so that merging the pin
     // (which lengthens the corner's edge to two spacings) is allowed.
     std::vector<char> everywhere(s.points.size(), 1);
-    odt::TidyRepairedSurface(s, patch, freedom, everywhere, project, [](const odt::Vec3&) { return 1.3 * 2.0 / n; });
+    odt::TidyRepairedSurface(s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 1.3 * 2.0 / n; });
     const double after = odt::SummarizeTriangleAngles(s).minAngle;
     int pins = 0, corners = 0;
     double worst = 0.0;
@@ -370,6 +374,70 @@ void TestMergePins()
       Check(pins == 1, "pins: a fixed vertex is never merged away");
     }
   }
+}
+
+/**
+ * A cluster of pins: the corner (1, 1, 1) of a cube grid and the feature
+ * vertices next to it on its three edges, pushed 90% of the way to it (three
+ * pins 0.025 from the corner, a tenth of the spacing, as on the femur's
+ * crumpled crevice rims), all marked MergeablePin. No single collapse
+ * between them leaves good triangles; the tidy-up must contract the cluster
+ * into one vertex (within 0.025 of the corner) and leave a valid surface on
+ * the cube whose smallest angle rose above 20°.
+ */
+void TestContractPinCluster()
+{
+  const int n = 8;
+  const odt::Vec3 corner(1, 1, 1);
+  odt::SurfaceMesh s = odt::test::GridCube(n);
+  std::vector<int> patch(s.triangles.size(), 0);
+  std::vector<char> freedom(s.points.size());
+  int pins = 0;
+  for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
+  {
+    odt::Vec3& x = s.points[v];
+    const bool face = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
+    freedom[v] = face ? odt::RemovableVertex : odt::FixedVertex;
+    for (int k = 0; k < 3; ++k)
+    {
+      odt::Vec3 next = corner;
+      next[k] = 0.75;
+      if ((x - next).norm() < 1e-12)
+      {
+        x[k] = 0.975;
+        freedom[v] = odt::MergeablePin;
+        ++pins;
+      }
+    }
+    if (x == corner)
+    {
+      freedom[v] = odt::MergeablePin;
+      ++pins;
+    }
+  }
+  Check(pins == 4, "cluster: the corner and its three edge neighbours are pins");
+  // A size twice the spacing: the contraction makes edges of 2.2 spacings.
+  const double before = odt::SummarizeTriangleAngles(s).minAngle;
+  std::vector<char> everywhere(s.points.size(), 1);
+  const std::size_t verticesBefore = s.points.size();
+  const odt::SurfaceTidyResult r =
+    odt::TidyRepairedSurface(s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 2.0 * 2.0 / n; });
+  const double after = odt::SummarizeTriangleAngles(s).minAngle;
+  int near = 0;
+  double worst = 0.0;
+  for (const odt::Vec3& x : s.points)
+  {
+    near += (x - corner).norm() < 0.03;
+    worst = std::max(worst, std::abs(DistanceToCube(x)));
+  }
+  std::printf("cluster: min angle %.2f -> %.2f, %zu -> %zu vertices, %d collapses, %d flips, %d moves\n", before,
+    after, verticesBefore, s.points.size(), r.collapses, r.flips, r.moves);
+  Check(before < 5.0, "cluster: the pins make triangles with an angle below 5 degrees");
+  Check(near == 1, "cluster: one vertex is left within 0.03 of the corner");
+  Check(std::find(s.points.begin(), s.points.end(), corner) != s.points.end(), "cluster: it is the corner, exactly (the hub)");
+  Check(ValidSurface(s), "cluster: the result is closed, manifold, oriented, free of self-intersections");
+  Check(worst < 1e-12, "cluster: every vertex on the cube (within 1e-12)");
+  Check(after > 20.0, "cluster: every triangle angle above 20 degrees");
 }
 
 void TestCube()
@@ -548,5 +616,6 @@ int main()
   TestRepairCrossing();
   TestTidyThinTriangles();
   TestMergePins();
+  TestContractPinCluster();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

@@ -36,10 +36,6 @@ constexpr double Degree = Pi / 180.0;
 /// plain closest point lies on a wall or on the opposite sheet, and
 /// triangles across such a fold intersect each other.
 constexpr double SheetCosine = 0.5;
-/// Two corner or feature vertices joined by an edge shorter than this
-/// fraction of the target length may be merged (MarkMergeablePins): the
-/// triangles they pin cannot be good, and the shape moves by less than it.
-constexpr double PinLinkFraction = 0.25;
 
 /// The surface being remeshed (a triangle soup with vertex classes).
 struct WorkMesh
@@ -1047,8 +1043,11 @@ double EstimateRemeshedPoints(const SurfaceMesh& surface, const SurfaceRemeshPar
 
 /// Marks MergeablePin (odtSurfaceRepair.h) the fixed vertices of `freedom`
 /// joined to another fixed vertex by an edge shorter than PinLinkFraction
-/// of the target length there; how many.
-int MarkMergeablePins(const SurfaceMesh& surface, const Remesher& remesher, std::vector<char>& freedom)
+/// of the target length there: a feature vertex next to any, a corner only
+/// next to another corner (so that a CAD part's corner is never merged
+/// into the feature vertex next to it); how many.
+int MarkMergeablePins(const SurfaceMesh& surface, const std::vector<SurfaceVertexKind>& kinds,
+  const Remesher& remesher, std::vector<char>& freedom)
 {
   int pins = 0;
   for (const Triangle& t : surface.triangles)
@@ -1064,9 +1063,10 @@ int MarkMergeablePins(const SurfaceMesh& surface, const Remesher& remesher, std:
       const Vec3& q = surface.points[b];
       if ((p - q).norm() < PinLinkFraction * remesher.TargetLength(0.5 * (p + q)))
       {
+        const bool corners = kinds[a] == SurfaceVertexKind::Corner && kinds[b] == SurfaceVertexKind::Corner;
         for (int x : { a, b })
         {
-          if (freedom[x] == FixedVertex)
+          if (freedom[x] == FixedVertex && (corners || kinds[x] != SurfaceVertexKind::Corner))
           {
             freedom[x] = MergeablePin;
             ++pins;
@@ -1104,7 +1104,7 @@ void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
   result.kinds.swap(kinds);
   result.sourceVertex.swap(sources);
   result.repairCollapses += repair.collapses;
-  const int pins = MarkMergeablePins(result.surface, remesher, kept);
+  const int pins = MarkMergeablePins(result.surface, result.kinds, remesher, kept);
   if (!repair.clean || (repair.collapses == 0 && pins == 0))
   {
     return;

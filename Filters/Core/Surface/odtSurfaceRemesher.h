@@ -63,9 +63,9 @@
  * corners, closer together than the edge length, pin triangles far smaller
  * than it (the femur at 1000 points: 131 corners on 243 feature edges; 172 of
  * the 228 edges shorter than a quarter of the size join two corners); the
- * tidy-up merges such corners where its checked collapse allows (edges below
- * a quarter of the size, MergeablePin in odtSurfaceRepair.h), but clusters
- * of three corners stay, against which the volume mesh keeps flat tets (the
+ * tidy-up merges such corners where its checked operations allow (edges
+ * below half the size, MergeablePin in odtSurfaceRepair.h), but pins farther
+ * apart stay, against which the volume mesh keeps flat tets (the
  * femur's default mesh keeps tets below 15°; FeatureAngle 180 drops the
  * corners, but then the repair does not always finish); defects the repair cannot remove (a degenerate triangle
  * between feature vertices) are refined locally up to three halvings of the

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 namespace odt
@@ -124,6 +125,52 @@ public:
   }
 
   /**
+   * Contracts every cluster of MergeablePin vertices (connected through
+   * edges shorter than PinLinkFraction·L) into its vertex nearest the
+   * cluster's centroid (TryContract), in one checked operation per cluster: where three
+   * or more pins lie together, every single collapse between them fails the
+   * link condition or leaves a needle against a third pin. How many.
+   */
+  int ContractPinClusters(const SurfaceSizing& size)
+  {
+    this->Prepare();
+    const int nv = static_cast<int>(this->S.points.size());
+    std::vector<int> cluster(nv, -1);
+    std::vector<std::vector<int>> clusters;
+    for (int seed = 0; seed < nv; ++seed)
+    {
+      if (this->Freedom(seed) != MergeablePin || cluster[seed] >= 0)
+      {
+        continue;
+      }
+      std::vector<int> members{ seed };
+      cluster[seed] = static_cast<int>(clusters.size());
+      for (std::size_t i = 0; i < members.size(); ++i)
+      {
+        for (int y : this->Neighbours(members[i]))
+        {
+          const Vec3 mid = 0.5 * (this->S.points[members[i]] + this->S.points[y]);
+          if (cluster[y] < 0 && this->Freedom(y) == MergeablePin &&
+            this->EdgeLength(members[i], y) < PinLinkFraction * size(mid))
+          {
+            cluster[y] = cluster[seed];
+            members.push_back(y);
+          }
+        }
+      }
+      std::sort(members.begin(), members.end());
+      clusters.push_back(std::move(members));
+    }
+    int contracted = 0;
+    for (const std::vector<int>& members : clusters)
+    {
+      contracted += members.size() > 2 && this->TryContract(members, size);
+    }
+    this->RemoveDead();
+    return contracted;
+  }
+
+  /**
    * One round of the tidy-up (TidyRepairedSurface) on the triangles with an
    * angle below TidyAngle that have a vertex in `region`, worst first: a
    * move of its vertices, else a flip, else a collapse; how many were done.
@@ -178,7 +225,7 @@ public:
         }
       }
       const int a = tri[(widest + 1) % 3], b = tri[(widest + 2) % 3];
-      if (!this->Touched[a] && !this->Touched[b] && (this->IsRemovable(a) || this->IsRemovable(b)) &&
+      if (!this->Touched[a] && !this->Touched[b] && (this->IsRemovable(a) || this->IsRemovable(b) || this->IsPinEdge(a, b)) &&
         this->TryTidyFlip(a, b))
       {
         ++operations;
@@ -316,6 +363,169 @@ private:
     return n;
   }
 
+  /**
+   * Merges the vertices of `members` into their hub (see below) if
+   * their stars form a disk (2·(n − 1) triangles die, the rest keeps one
+   * member each and closes one simple fan around the kept vertex), the new
+   * triangles' smallest angle is above the old stars' by TidyGain, none
+   * turns away (the tidy collapse's rule), no edge longer than
+   * TidyLongestEdge·L is made and nothing crosses.
+   */
+  bool TryContract(const std::vector<int>& members, const SurfaceSizing& size)
+  {
+    for (int m : members)
+    {
+      if (this->Touched[m])
+      {
+        return false;
+      }
+    }
+    auto member = [&](int x) { return std::binary_search(members.begin(), members.end(), x); };
+    Vec3 centroid = Vec3::Zero();
+    for (int m : members)
+    {
+      centroid += this->S.points[m];
+    }
+    centroid /= static_cast<double>(members.size());
+    // The hub (most neighbours in the cluster: a corner where the feature
+    // edges meet), then the nearest to the centroid.
+    auto links = [&](int m) {
+      const std::vector<int> ring = this->Neighbours(m);
+      return std::count_if(ring.begin(), ring.end(), member);
+    };
+    int kept = members[0];
+    for (int m : members)
+    {
+      const auto lm = links(m), lk = links(kept);
+      if (lm > lk || (lm == lk && (this->S.points[m] - centroid).norm() < (this->S.points[kept] - centroid).norm()))
+      {
+        kept = m;
+      }
+    }
+    std::vector<int> around;
+    for (int m : members)
+    {
+      for (int t : this->VT[m])
+      {
+        if (!this->Dead[t])
+        {
+          around.push_back(t);
+        }
+      }
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    Vec3 star = Vec3::Zero();
+    double oldAngle = Pi;
+    std::vector<int> replaced, dying;
+    std::vector<Triangle> created;
+    std::vector<std::pair<int, int>> fan; // the edge of each new triangle opposite the kept vertex
+    for (int t : around)
+    {
+      const Triangle& tri = this->S.triangles[t];
+      star += AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+      oldAngle = std::min(oldAngle, this->TriangleMinAngle(tri));
+      int inside = 0, at = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        if (member(tri[i]))
+        {
+          ++inside;
+          at = i;
+        }
+      }
+      replaced.push_back(t);
+      if (inside > 1)
+      {
+        dying.push_back(t);
+        continue;
+      }
+      Triangle next = tri;
+      next[at] = kept;
+      created.push_back(next);
+      fan.push_back({ tri[(at + 1) % 3], tri[(at + 2) % 3] });
+    }
+    // A disk: 2·(n − 1) triangles die, and the fan's edges form one cycle.
+    if (dying.size() != 2 * (members.size() - 1) || fan.size() < 3)
+    {
+      return false;
+    }
+    std::unordered_map<int, int> successor;
+    for (const auto& [a, b] : fan)
+    {
+      if (member(a) || member(b) || !successor.emplace(a, b).second)
+      {
+        return false;
+      }
+    }
+    int steps = 0;
+    for (int x = fan[0].first;; ++steps)
+    {
+      const auto next = successor.find(x);
+      if (next == successor.end() || steps > static_cast<int>(fan.size()))
+      {
+        return false;
+      }
+      x = next->second;
+      if (x == fan[0].first)
+      {
+        break;
+      }
+    }
+    if (steps + 1 != static_cast<int>(fan.size()))
+    {
+      return false;
+    }
+    // Edges from the kept vertex to the fan that already exist elsewhere
+    // would be doubled.
+    for (const auto& [a, b] : fan)
+    {
+      for (int t : this->VT[a])
+      {
+        if (!this->Dead[t] && !std::binary_search(around.begin(), around.end(), t))
+        {
+          const Triangle& tri = this->S.triangles[t];
+          if (std::find(tri.begin(), tri.end(), kept) != tri.end())
+          {
+            return false;
+          }
+        }
+      }
+    }
+    for (std::size_t i = 0; i < created.size(); ++i)
+    {
+      const Triangle& tri = created[i];
+      const Vec3 after = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
+      const double towards = CosAngle(after, star);
+      if (!(this->TriangleMinAngle(tri) > oldAngle + TidyGain) || towards < SheetCosine)
+      {
+        return false;
+      }
+      for (int x : { fan[i].first, fan[i].second })
+      {
+        if (this->EdgeLength(x, kept) > TidyLongestEdge * size(0.5 * (this->S.points[x] + this->S.points[kept])))
+        {
+          return false;
+        }
+      }
+    }
+    if (!this->CrossNothing(created, around))
+    {
+      return false;
+    }
+    this->ReplaceTriangles(kept, replaced, dying, created);
+    for (int m : members)
+    {
+      this->Touched[m] = 1;
+    }
+    for (const auto& [a, b] : fan)
+    {
+      this->Touched[a] = this->Touched[b] = 1;
+    }
+    ++this->TidyCollapses;
+    return true;
+  }
+
   /// Merges u into v if the result is valid (see the file comment).
   bool TryCollapse(int u, int v)
   {
@@ -404,11 +614,10 @@ private:
     return star;
   }
 
-  /// Merges u into v: the `dying` triangles of `replaced` (u's, those with
-  /// v) die, the others become `created` in order; u, v and their
-  /// neighbours are marked touched.
-  void CommitCollapse(int u, int v, const std::vector<int>& nu, const std::vector<int>& nv,
-    const std::vector<int>& replaced, const std::vector<int>& dying, const std::vector<Triangle>& created)
+  /// The `dying` triangles of `replaced` die, the others become `created`
+  /// in order and are listed as triangles of `kept`.
+  void ReplaceTriangles(int kept, const std::vector<int>& replaced, const std::vector<int>& dying,
+    const std::vector<Triangle>& created)
   {
     std::size_t next = 0;
     for (int t : replaced)
@@ -419,9 +628,18 @@ private:
         continue;
       }
       this->S.triangles[t] = created[next++];
-      this->VT[v].push_back(t);
+      this->VT[kept].push_back(t);
       this->Changed.push_back(t);
     }
+  }
+
+  /// Merges u into v: the `dying` triangles of `replaced` (u's, those with
+  /// v) die, the others become `created` in order; u, v and their
+  /// neighbours are marked touched.
+  void CommitCollapse(int u, int v, const std::vector<int>& nu, const std::vector<int>& nv,
+    const std::vector<int>& replaced, const std::vector<int>& dying, const std::vector<Triangle>& created)
+  {
+    this->ReplaceTriangles(v, replaced, dying, created);
     this->Touched[u] = this->Touched[v] = 1;
     for (int x : nu)
     {
@@ -566,6 +784,12 @@ private:
                                                         : FixedVertex;
   }
   bool IsRemovable(int v) const { return this->Freedom(v) == RemovableVertex; }
+  /// An edge between two fixed vertices of which one at least is a pin.
+  bool IsPinEdge(int a, int b) const
+  {
+    return !this->IsRemovable(a) && !this->IsRemovable(b) &&
+      (this->Freedom(a) == MergeablePin || this->Freedom(b) == MergeablePin);
+  }
   /// u may be merged into v: u is removable, or a pin and v not removable.
   bool MayMerge(int u, int v) const
   {
@@ -612,7 +836,7 @@ private:
   {
     EdgePair e;
     // Patches meet at feature edges, which stay.
-    if (!this->FlippablePair(a, b, e) || (!this->Patch.empty() && this->Patch[e.t0] != this->Patch[e.t1]))
+    if (!this->FlippablePair(a, b, e) || (!this->Patch.empty() && this->Patch[e.t0] != this->Patch[e.t1] && !this->IsPinEdge(a, b)))
     {
       return false;
     }
@@ -888,6 +1112,7 @@ SurfaceTidyResult TidyRepairedSurface(SurfaceMesh& surface, std::vector<int>& tr
     grown.swap(next);
   }
   Repairer repairer(surface, trianglePatch, removable);
+  repairer.ContractPinClusters(size);
   while (result.rounds < maximumRounds)
   {
     ++result.rounds;

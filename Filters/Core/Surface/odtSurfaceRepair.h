@@ -46,10 +46,15 @@
  * marked (the remesher marks all) and, worst first, moves their removable
  * vertices towards the centroid of their dual cells (the remesher's Lloyd
  * step, back onto the input through the caller's projection), else flips the
- * edge opposite their largest angle, else collapses their shortest edge
- * (also between two fixed vertices when one is a MergeablePin: the
- * femur scan's crevice rims put corners a tenth of the size apart, and no
- * triangle between them can be good).
+ * edge opposite their largest angle, else collapses their shortest edge.
+ * MergeablePin vertices (the femur scan's crevice rims put corners a tenth
+ * of the size apart, and no triangle between them can be good): first every
+ * cluster of three or more pins joined by edges shorter than
+ * PinLinkFraction·L is contracted into its hub, the member with most
+ * neighbours in the cluster, when their stars form a disk and the same
+ * checks pass; then a pin may be merged into a fixed neighbour by the
+ * collapse, and an edge between two fixed vertices one of which is a pin
+ * may be flipped even across patches.
  * Each operation is kept only when the smallest angle around it rises (by
  * 0.1°, so the rounds end), the triangles keep facing their side (the
  * remesher's collapse and flip rules), no edge longer than 1.6 target lengths
@@ -78,6 +83,13 @@ enum SurfaceVertexFreedom : char
   /// size joins to another, pinning thin triangles between them.
   MergeablePin = 2
 };
+
+/// Two corner or feature vertices joined by an edge shorter than this
+/// fraction of the target length may be merged (MergeablePin): the
+/// triangles they pin cannot be good, and the shape moves by less than it
+/// (the femur at the default size: L/4 left 65 free slivers, 0.4·L 31,
+/// L/2 19).
+constexpr double PinLinkFraction = 0.5;
 
 struct SurfaceRepairResult
 {
