@@ -57,6 +57,7 @@ add_library(odtcore STATIC
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
   Surface/odtSurfaceRepair.cxx
+  Surface/odtSurfaceTidy.cxx
   Volume/odtAVV.cxx
   Volume/odtEnergy.cxx
   Volume/odtGlobalODT.cxx
