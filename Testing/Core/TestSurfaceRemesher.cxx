@@ -247,6 +247,19 @@ void TestRepairCrossing()
   Check(kept, "repair: every vertex is an input vertex, unmoved");
 }
 
+/// Per vertex of odt::test::GridCube: RemovableVertex on a face, else (on
+/// an edge or a corner of the cube) FixedVertex, as the remesher marks them.
+std::vector<char> GridCubeFreedom(const odt::SurfaceMesh& s)
+{
+  std::vector<char> freedom;
+  for (const odt::Vec3& x : s.points)
+  {
+    const bool face = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
+    freedom.push_back(face ? odt::RemovableVertex : odt::FixedVertex);
+  }
+  return freedom;
+}
+
 /**
  * The tidy-up on its own: a face vertex of a cube grid (right isosceles
  * triangles, 45°) pushed 90% of the way to a neighbour, as a repair
@@ -269,12 +282,12 @@ void TestTidyThinTriangles()
   {
     patch.push_back(faceOf((s.points[t[0]] + s.points[t[1]] + s.points[t[2]]) / 3.0));
   }
-  std::vector<char> removable(s.points.size()), region(s.points.size(), 0);
+  const std::vector<char> removable = GridCubeFreedom(s);
+  std::vector<char> region(s.points.size(), 0);
   int pushed = -1, towards = -1;
   for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
   {
     const odt::Vec3& x = s.points[v];
-    removable[v] = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
     pushed = (x - odt::Vec3(1, 0, 0)).norm() < 1e-12 ? v : pushed;
     towards = (x - odt::Vec3(1, 0.25, 0)).norm() < 1e-12 ? v : towards;
   }
@@ -332,14 +345,11 @@ void TestMergePins()
   {
     odt::SurfaceMesh s = odt::test::GridCube(n);
     std::vector<int> patch(s.triangles.size(), 0);
-    std::vector<char> freedom(s.points.size());
+    std::vector<char> freedom = GridCubeFreedom(s);
     int pushed = -1;
     for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
     {
-      const odt::Vec3& x = s.points[v];
-      const bool face = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
-      freedom[v] = face ? odt::RemovableVertex : odt::FixedVertex;
-      pushed = (x - odt::Vec3(1, 1, 0.75)).norm() < 1e-12 ? v : pushed;
+      pushed = (s.points[v] - odt::Vec3(1, 1, 0.75)).norm() < 1e-12 ? v : pushed;
     }
     Check(pushed >= 0, "pins: the grid has the vertex (1, 1, 0.75)");
     s.points[pushed] = pin;
@@ -348,7 +358,8 @@ void TestMergePins()
     // A size a little above the grid's spacing, so that merging the pin
     // (which lengthens the corner's edge to two spacings) is allowed.
     std::vector<char> everywhere(s.points.size(), 1);
-    odt::TidyRepairedSurface(s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 1.3 * 2.0 / n; });
+    odt::TidyRepairedSurface(
+      s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 1.3 * 2.0 / n; });
     const double after = odt::SummarizeTriangleAngles(s).minAngle;
     int pins = 0, corners = 0;
     double worst = 0.0;
@@ -382,8 +393,8 @@ void TestMergePins()
  * pins 0.025 from the corner, a tenth of the spacing, as on the femur's
  * crumpled crevice rims), all marked MergeablePin. No single collapse
  * between them leaves good triangles; the tidy-up must contract the cluster
- * into one vertex (within 0.025 of the corner) and leave a valid surface on
- * the cube whose smallest angle rose above 20°.
+ * into one vertex, the corner itself (the cluster's hub), and leave a valid
+ * surface on the cube whose smallest angle rose above 20°.
  */
 void TestContractPinCluster()
 {
@@ -391,13 +402,11 @@ void TestContractPinCluster()
   const odt::Vec3 corner(1, 1, 1);
   odt::SurfaceMesh s = odt::test::GridCube(n);
   std::vector<int> patch(s.triangles.size(), 0);
-  std::vector<char> freedom(s.points.size());
+  std::vector<char> freedom = GridCubeFreedom(s);
   int pins = 0;
   for (int v = 0; v < static_cast<int>(s.points.size()); ++v)
   {
     odt::Vec3& x = s.points[v];
-    const bool face = (x.cwiseAbs().array() > 1.0 - 1e-12).count() == 1;
-    freedom[v] = face ? odt::RemovableVertex : odt::FixedVertex;
     for (int k = 0; k < 3; ++k)
     {
       odt::Vec3 next = corner;
@@ -416,12 +425,12 @@ void TestContractPinCluster()
     }
   }
   Check(pins == 4, "cluster: the corner and its three edge neighbours are pins");
-  // A size twice the spacing: the contraction makes edges of 2.2 spacings.
   const double before = odt::SummarizeTriangleAngles(s).minAngle;
   std::vector<char> everywhere(s.points.size(), 1);
   const std::size_t verticesBefore = s.points.size();
-  const odt::SurfaceTidyResult r =
-    odt::TidyRepairedSurface(s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 2.0 * 2.0 / n; });
+  // A size twice the spacing: the contraction makes edges of 2.2 spacings.
+  const odt::SurfaceTidyResult r = odt::TidyRepairedSurface(
+    s, patch, freedom, everywhere, ProjectToCubeFace, [](const odt::Vec3&) { return 2.0 * 2.0 / n; });
   const double after = odt::SummarizeTriangleAngles(s).minAngle;
   int near = 0;
   double worst = 0.0;
@@ -434,7 +443,8 @@ void TestContractPinCluster()
     after, verticesBefore, s.points.size(), r.collapses, r.flips, r.moves);
   Check(before < 5.0, "cluster: the pins make triangles with an angle below 5 degrees");
   Check(near == 1, "cluster: one vertex is left within 0.03 of the corner");
-  Check(std::find(s.points.begin(), s.points.end(), corner) != s.points.end(), "cluster: it is the corner, exactly (the hub)");
+  Check(std::find(s.points.begin(), s.points.end(), corner) != s.points.end(),
+    "cluster: it is the corner, exactly (the hub)");
   Check(ValidSurface(s), "cluster: the result is closed, manifold, oriented, free of self-intersections");
   Check(worst < 1e-12, "cluster: every vertex on the cube (within 1e-12)");
   Check(after > 20.0, "cluster: every triangle angle above 20 degrees");

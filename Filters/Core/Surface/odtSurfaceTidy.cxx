@@ -7,6 +7,7 @@
 #include "odtSurfaceEditor.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -39,11 +40,11 @@ public:
   using SurfaceEditor::SurfaceEditor;
 
   /**
-   * Contracts every cluster of MergeablePin vertices (connected through
-   * edges shorter than PinLinkFraction·L) into its vertex nearest the
-   * cluster's centroid (TryContract), in one checked operation per cluster: where three
-   * or more pins lie together, every single collapse between them fails the
-   * link condition or leaves a needle against a third pin. How many.
+   * Contracts every cluster of three or more MergeablePin vertices
+   * (connected through edges shorter than PinLinkFraction·L) into its hub
+   * (TryContract), in one checked operation per cluster: where three or more
+   * pins lie together, every single collapse between them fails the link
+   * condition or leaves a needle against a third pin. How many.
    */
   int ContractPinClusters(const SurfaceSizing& size)
   {
@@ -160,12 +161,11 @@ public:
 
 private:
   /**
-   * Merges the vertices of `members` into their hub (see below) if
-   * their stars form a disk (2·(n − 1) triangles die, the rest keeps one
-   * member each and closes one simple fan around the kept vertex), the new
-   * triangles' smallest angle is above the old stars' by TidyGain, none
-   * turns away (the tidy collapse's rule), no edge longer than
-   * TidyLongestEdge·L is made and nothing crosses.
+   * Merges the vertices of `members` (sorted) into their hub (ClusterHub)
+   * if their stars form a disk (FanClosesDisk), the new triangles' smallest
+   * angle is above the old stars' by TidyGain, each faces within 60° of the
+   * stars' summed normal, no edge longer than TidyLongestEdge·L is made and
+   * nothing crosses.
    */
   bool TryContract(const std::vector<int>& members, const SurfaceSizing& size)
   {
@@ -177,27 +177,7 @@ private:
       }
     }
     auto member = [&](int x) { return std::binary_search(members.begin(), members.end(), x); };
-    Vec3 centroid = Vec3::Zero();
-    for (int m : members)
-    {
-      centroid += this->S.points[m];
-    }
-    centroid /= static_cast<double>(members.size());
-    // The hub (most neighbours in the cluster: a corner where the feature
-    // edges meet), then the nearest to the centroid.
-    auto links = [&](int m) {
-      const std::vector<int> ring = this->Neighbours(m);
-      return std::count_if(ring.begin(), ring.end(), member);
-    };
-    int kept = members[0];
-    for (int m : members)
-    {
-      const auto lm = links(m), lk = links(kept);
-      if (lm > lk || (lm == lk && (this->S.points[m] - centroid).norm() < (this->S.points[kept] - centroid).norm()))
-      {
-        kept = m;
-      }
-    }
+    const int kept = this->ClusterHub(members);
     std::vector<int> around;
     for (int m : members)
     {
@@ -241,59 +221,15 @@ private:
       created.push_back(next);
       fan.push_back({ tri[(at + 1) % 3], tri[(at + 2) % 3] });
     }
-    // A disk: 2·(n − 1) triangles die, and the fan's edges form one cycle.
-    if (dying.size() != 2 * (members.size() - 1) || fan.size() < 3)
+    if (dying.size() != 2 * (members.size() - 1) || !FanClosesDisk(fan, member))
     {
       return false;
-    }
-    std::unordered_map<int, int> successor;
-    for (const auto& [a, b] : fan)
-    {
-      if (member(a) || member(b) || !successor.emplace(a, b).second)
-      {
-        return false;
-      }
-    }
-    int steps = 0;
-    for (int x = fan[0].first;; ++steps)
-    {
-      const auto next = successor.find(x);
-      if (next == successor.end() || steps > static_cast<int>(fan.size()))
-      {
-        return false;
-      }
-      x = next->second;
-      if (x == fan[0].first)
-      {
-        break;
-      }
-    }
-    if (steps + 1 != static_cast<int>(fan.size()))
-    {
-      return false;
-    }
-    // Edges from the kept vertex to the fan that already exist elsewhere
-    // would be doubled.
-    for (const auto& [a, b] : fan)
-    {
-      for (int t : this->VT[a])
-      {
-        if (!this->Dead[t] && !std::binary_search(around.begin(), around.end(), t))
-        {
-          const Triangle& tri = this->S.triangles[t];
-          if (std::find(tri.begin(), tri.end(), kept) != tri.end())
-          {
-            return false;
-          }
-        }
-      }
     }
     for (std::size_t i = 0; i < created.size(); ++i)
     {
       const Triangle& tri = created[i];
       const Vec3 after = AreaVector(this->S.points[tri[0]], this->S.points[tri[1]], this->S.points[tri[2]]);
-      const double towards = CosAngle(after, star);
-      if (!(this->TriangleMinAngle(tri) > oldAngle + TidyGain) || towards < SheetCosine)
+      if (!(this->TriangleMinAngle(tri) > oldAngle + TidyGain) || CosAngle(after, star) < SheetCosine)
       {
         return false;
       }
@@ -322,6 +258,69 @@ private:
     return true;
   }
 
+  /// The member of `members` (sorted) with most neighbours among them (a
+  /// corner where feature edges meet), of those the nearest to their
+  /// centroid, of those the first.
+  int ClusterHub(const std::vector<int>& members) const
+  {
+    Vec3 centroid = Vec3::Zero();
+    for (int m : members)
+    {
+      centroid += this->S.points[m];
+    }
+    centroid /= static_cast<double>(members.size());
+    int hub = -1;
+    std::ptrdiff_t hubLinks = -1;
+    double hubDistance = 0.0;
+    for (int m : members)
+    {
+      const std::vector<int> ring = this->Neighbours(m);
+      const std::ptrdiff_t links = std::count_if(ring.begin(), ring.end(),
+        [&](int x) { return std::binary_search(members.begin(), members.end(), x); });
+      const double distance = (this->S.points[m] - centroid).norm();
+      if (links > hubLinks || (links == hubLinks && distance < hubDistance))
+      {
+        hub = m;
+        hubLinks = links;
+        hubDistance = distance;
+      }
+    }
+    return hub;
+  }
+
+  /// Whether the edges `fan` (each opposite the kept vertex in its new
+  /// triangle) form one simple cycle through vertices outside the cluster:
+  /// then the new triangles close a disk around the kept vertex. (Every
+  /// triangle with a member is replaced, so no edge from the kept vertex to
+  /// the cycle exists elsewhere.)
+  template <typename Member>
+  static bool FanClosesDisk(const std::vector<std::pair<int, int>>& fan, const Member& member)
+  {
+    if (fan.size() < 3)
+    {
+      return false;
+    }
+    std::unordered_map<int, int> successor;
+    for (const auto& [a, b] : fan)
+    {
+      if (member(a) || member(b) || !successor.emplace(a, b).second)
+      {
+        return false;
+      }
+    }
+    std::size_t steps = 1;
+    for (int x = successor[fan[0].first]; x != fan[0].first; ++steps)
+    {
+      const auto next = successor.find(x);
+      if (next == successor.end() || steps > fan.size())
+      {
+        return false;
+      }
+      x = next->second;
+    }
+    return steps == fan.size();
+  }
+
   /// Flips edge ab (as TryFlip) if that raises the pair's smallest angle by
   /// TidyGain, the new triangles face the old pair's side (within 45°) and
   /// bend no more than the old pair (or 30°), and they cross nothing.
@@ -329,7 +328,8 @@ private:
   {
     EdgePair e;
     // Patches meet at feature edges, which stay.
-    if (!this->FlippablePair(a, b, e) || (!this->Patch.empty() && this->Patch[e.t0] != this->Patch[e.t1] && !this->IsPinEdge(a, b)))
+    if (!this->FlippablePair(a, b, e) ||
+      (!this->Patch.empty() && this->Patch[e.t0] != this->Patch[e.t1] && !this->IsPinEdge(a, b)))
     {
       return false;
     }
