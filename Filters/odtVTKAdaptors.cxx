@@ -632,6 +632,7 @@ void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& pa
   AddFieldValue(fd, "Delaunay", mesher.delaunay ? 1.0 : 0.0);
   AddFieldInteger(fd, "ImprovementOperations", mesher.improvement.Operations());
   AddFieldValue(fd, "ImprovementReverted", mesher.improvement.reverted ? 1.0 : 0.0);
+  AddFieldValue(fd, "ImprovementNarrowed", mesher.improvement.narrowed ? 1.0 : 0.0);
   AddFieldInteger(fd, "InsertedPoints", mesher.improvement.insertions);
   AddFieldInteger(fd, "RemovedPoints", mesher.improvement.contractions);
   AddFieldInteger(fd, "TetsOutsideDihedralTargets",

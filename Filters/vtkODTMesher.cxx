@@ -304,6 +304,7 @@ int vtkODTMesher::RequestData(
   {
     vtkWarningMacro("The mesh improvement lowered the mean radius ratio from "
       << mesher.improvement.meanRadiusRatioBefore << " to " << mesher.improvement.meanRadiusRatioAfter
+      << (mesher.improvement.narrowed ? " even with its targets at the sliver bound" : "")
       << " (it raised the smallest dihedral angles with needle tetrahedra, typically next to thin boundary triangles): the mesh before it is "
          "returned. Remeshing the boundary (RemeshBoundary) usually fixes the cause.");
   }

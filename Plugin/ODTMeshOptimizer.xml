@@ -275,6 +275,10 @@
           operation is kept only if the worst tet of its cavity gets better.
           The output is then no longer Delaunay (field data Delaunay), and may
           have a few points more or fewer (InsertedPoints, RemovedPoints).
+          When it lowers the mean radius ratio by more than 0.01, it is run
+          again with the targets widened to the sliver bound, which removes
+          the slivers only (field data ImprovementNarrowed); when that does
+          too, the mesh before it is returned (ImprovementReverted).
         </Documentation>
       </IntVectorProperty>
 

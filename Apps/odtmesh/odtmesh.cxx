@@ -405,12 +405,20 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   else
     std::printf("sliver bound       perturbation off\n");
   if (P.qualityImprovement)
+  {
     std::printf("improvement        targets [%g°, %g°]: %.0f tets outside, %.0f operations (%.0f points inserted, "
                 "%.0f removed); Delaunay: %s\n",
       P.improvement.minimumDihedralTarget, P.improvement.maximumDihedralTarget,
       FieldValue(fd, "TetsOutsideDihedralTargets"), FieldValue(fd, "ImprovementOperations"),
       FieldValue(fd, "InsertedPoints"), FieldValue(fd, "RemovedPoints"),
       FieldValue(fd, "Delaunay") != 0.0 ? "yes" : "no");
+    // The improvement stage's fallback (odtImprovementStage.cxx).
+    if (FieldValue(fd, "ImprovementNarrowed") != 0.0 && FieldValue(fd, "ImprovementReverted") == 0.0)
+      std::printf("                   run with the targets at the sliver bound [%g°, %g°]: at the targets it "
+                  "lowered the mean radius ratio by more than 0.01\n",
+        std::min(P.improvement.minimumDihedralTarget, P.sliverAngleBound),
+        std::max(P.improvement.maximumDihedralTarget, 180.0 - P.sliverAngleBound));
+  }
   else
     std::printf("improvement        off\n");
   std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));

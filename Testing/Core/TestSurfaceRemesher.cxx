@@ -450,6 +450,60 @@ void TestContractPinCluster()
   Check(after > 20.0, "cluster: every triangle angle above 20 degrees");
 }
 
+/**
+ * A scan's sharp chip, in a shape built here: on a cube of 12 triangles, the
+ * top-face triangle (a, b, c) along the face's diagonal ab is split at a
+ * point p sunk below the face, so the sliver (a, b, p) is tilted 72° and
+ * ringed by feature edges, joined at the corners a and b to the cube's edge
+ * network (so it is no short network). Its area, 0.045, is below
+ * SmallestPatchFraction·L² at L = 2.5: with the merge its ring is dropped
+ * and the cube's 12 edges, 8 corners and 6 faces are all that is left;
+ * without it, the chip stays a patch of its own, with the curves ab and apb
+ * (ab cutting the top face in two: 8 patches).
+ */
+void TestMergeSmallPatches()
+{
+  odt::SurfaceMesh chipped = odt::test::GridCube(1);
+  bool split = false;
+  for (std::size_t t = 0; t < chipped.triangles.size() && !split; ++t)
+  {
+    const odt::Triangle tri = chipped.triangles[t];
+    for (int i = 0; i < 3 && !split; ++i)
+    {
+      const odt::Vec3 &a = chipped.points[tri[i]], &b = chipped.points[tri[(i + 1) % 3]],
+                      &c = chipped.points[tri[(i + 2) % 3]];
+      if (a.z() == 1.0 && b.z() == 1.0 && c.z() == 1.0 && a.x() != b.x() && a.y() != b.y())
+      {
+        const odt::Vec3 mid = 0.5 * (a + b);
+        chipped.points.push_back(mid + 0.01 * (c - mid).normalized() + odt::Vec3(0.0, 0.0, -0.03));
+        const int p = static_cast<int>(chipped.points.size()) - 1;
+        chipped.triangles[t] = { tri[i], tri[(i + 1) % 3], p };
+        chipped.triangles.push_back({ tri[(i + 1) % 3], tri[(i + 2) % 3], p });
+        chipped.triangles.push_back({ tri[(i + 2) % 3], tri[i], p });
+        split = true;
+      }
+    }
+  }
+  Check(split, "small patches: the chip is cut into the top face");
+  const int chip = static_cast<int>(chipped.points.size()) - 1;
+  const double edgeLength = 2.5;
+  const odt::ReferenceSurface kept(chipped, 60.0, edgeLength, false);
+  const odt::ReferenceSurface merged(chipped, 60.0, edgeLength, true);
+  auto corners = [](const odt::ReferenceSurface& r) {
+    return static_cast<int>(std::count(r.Kind.begin(), r.Kind.end(), odt::SurfaceVertexKind::Corner));
+  };
+  std::printf("small patches: without the merge %d patches, %zu curves, %d corners; with it %d patches, %zu "
+              "curves, %d corners, %d feature edges dropped\n",
+    kept.Patches, kept.CurveSegments.size(), corners(kept), merged.Patches, merged.CurveSegments.size(),
+    corners(merged), merged.MergedPatchEdges);
+  Check(kept.Patches == 8 && kept.CurveSegments.size() == 14,
+    "small patches: without the merge, the chip stays and its edge ab cuts the top face in two");
+  Check(merged.Patches == 6 && merged.MergedPatchEdges == 3, "small patches: merged, the cube's 6 faces are the patches");
+  Check(merged.CurveSegments.size() == 12 && corners(merged) == 8,
+    "small patches: merged, the cube's 12 edges and 8 corners are kept");
+  Check(merged.Kind[chip] == odt::SurfaceVertexKind::Face, "small patches: the chip's tip lies on a face patch");
+}
+
 void TestCube()
 {
   // 12 triangles: the coarsest cube, nothing like the output's sizes.
@@ -627,5 +681,6 @@ int main()
   TestTidyThinTriangles();
   TestMergePins();
   TestContractPinCluster();
+  TestMergeSmallPatches();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

@@ -136,9 +136,18 @@ struct ImproveOutcome
   double minDihedralAfter = 0.0, maxDihedralAfter = 0.0;
   std::vector<ImprovePassRecord> history;
   double seconds = 0.0;
+  /// Set by the driver's improvement stage (odtImprovementStage.cxx) when
+  /// the mean radius ratio fell by more than MaximumMeanRadiusRatioLoss at
+  /// the user's targets and the improvement was run again with the targets
+  /// widened to the sliver bound [b, 180° − b]; this outcome is that run's.
+  bool narrowed = false;
+  /// With `narrowed`: the mean radius ratio the run at the user's targets
+  /// left (the one given up).
+  double meanRadiusRatioAtTargets = 0.0;
   /// Set by the driver's improvement stage when it put the mesh back as it
   /// was before the improvement, because the mean radius ratio fell by more
-  /// than MaximumMeanRadiusRatioLoss (odtImprovementStage.h).
+  /// than MaximumMeanRadiusRatioLoss (at the sliver bound too, when
+  /// `narrowed`).
   bool reverted = false;
   double meanRadiusRatioBefore = 0.0, meanRadiusRatioAfter = 0.0;
 

@@ -16,11 +16,12 @@ namespace
 constexpr double Degree = Pi / 180.0;
 } // namespace
 
-ReferenceSurface::ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature)
+ReferenceSurface::ReferenceSurface(
+  const SurfaceMesh& surface, double featureAngle, double edgeLength, bool mergeSmallPatches)
   : Points(surface.points)
   , Triangles(surface.triangles)
 {
-  this->FindFeatures(featureAngle, shortestFeature);
+  this->FindFeatures(featureAngle, edgeLength, mergeSmallPatches);
   this->Normals.reserve(this->Triangles.size());
   for (const Triangle& t : this->Triangles)
   {
@@ -101,14 +102,29 @@ Vec3 ReferenceSurface::ProjectToCurve(const Vec3& p, int curve) const
   return bestPoint;
 }
 
-void ReferenceSurface::FindFeatures(double featureAngle, double shortestFeature)
+void ReferenceSurface::FindFeatures(double featureAngle, double edgeLength, bool mergeSmallPatches)
 {
   EdgeTriangleMap edgeTriangles = this->EdgeTriangles();
   const double cosFeature = std::cos(featureAngle * Degree);
   FeatureGraph graph(this->Points.size());
   std::vector<EdgeKey> featureEdges;
   this->FindFeatureEdges(edgeTriangles, cosFeature, graph, featureEdges);
+  const double shortestFeature = ShortestFeatureNetwork * edgeLength;
   this->DropFeatureNoise(shortestFeature, graph, featureEdges);
+  // Merging a patch can leave a chain open or a network short, and its
+  // merged neighbour still small: hence the loop (each pass removes edges,
+  // so it ends).
+  const double smallestPatch = SmallestPatchFraction * edgeLength * edgeLength;
+  while (mergeSmallPatches)
+  {
+    const int dropped = this->DropSmallPatches(smallestPatch, edgeTriangles, graph);
+    if (dropped == 0)
+    {
+      break;
+    }
+    this->MergedPatchEdges += dropped;
+    this->DropFeatureNoise(shortestFeature, graph, featureEdges);
+  }
   std::sort(featureEdges.begin(), featureEdges.end()); // deterministic curve numbering
   this->ClassifyVertices(graph, cosFeature);
   this->TraceCurves(graph, featureEdges);
@@ -245,6 +261,78 @@ void ReferenceSurface::DropShortNetworks(double shortestFeature, FeatureGraph& g
       graph[v].clear();
     }
   }
+}
+
+int ReferenceSurface::DropSmallPatches(
+  double smallestPatch, EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const
+{
+  auto isFeature = [&](int a, int b) {
+    const auto& na = graph[a];
+    return std::find(na.begin(), na.end(), b) != na.end();
+  };
+  const int nt = static_cast<int>(this->Triangles.size());
+  std::vector<int> patch(nt, -1);
+  std::vector<double> area;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nt; ++seed)
+  {
+    if (patch[seed] >= 0)
+    {
+      continue;
+    }
+    const int p = static_cast<int>(area.size());
+    area.push_back(0.0);
+    patch[seed] = p;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      const Triangle& tri = this->Triangles[t];
+      area[p] += 0.5 * AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).norm();
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = tri[i], b = tri[(i + 1) % 3];
+        if (isFeature(a, b))
+        {
+          continue;
+        }
+        const auto& tris = edgeTriangles[EdgeKeyOf(a, b)];
+        const int other = tris[0] == t ? tris[1] : tris[0];
+        if (other >= 0 && patch[other] < 0)
+        {
+          patch[other] = p;
+          stack.push_back(other);
+        }
+      }
+    }
+  }
+  // Every edge of a small patch's ring is dropped, so the patch joins all its
+  // neighbours; the chains this leaves open are pruned by the caller. (Merging
+  // it into one neighbour only, across the longest shared border, keeps a
+  // curve that runs along it whole, but it leaves the scan's crumpled ridges
+  // in place: on the femur at 1000 points, 10 tets below 15° instead of 2.)
+  std::vector<std::array<int, 2>> drop;
+  const int np = static_cast<int>(graph.size());
+  for (int a = 0; a < np; ++a)
+  {
+    for (int b : graph[a])
+    {
+      const auto& tris = edgeTriangles[EdgeKeyOf(a, b)];
+      if (a < b && (area[patch[tris[0]]] < smallestPatch || area[patch[tris[1]]] < smallestPatch))
+      {
+        drop.push_back({ a, b });
+      }
+    }
+  }
+  for (const auto& [a, b] : drop)
+  {
+    auto& na = graph[a];
+    na.erase(std::find(na.begin(), na.end(), b));
+    auto& nb = graph[b];
+    nb.erase(std::find(nb.begin(), nb.end(), a));
+  }
+  return static_cast<int>(drop.size());
 }
 
 void ReferenceSurface::ClassifyVertices(const FeatureGraph& graph, double cosFeature)

@@ -8,9 +8,12 @@
  * triangles exceeds `featureAngle` (VTK's convention, as in
  * vtkFeatureEdges). Feature edges form curves; their endpoints, branch points
  * and points where a curve turns by more than `featureAngle` are corners.
- * Feature chains that end without meeting another feature, and feature
- * networks shorter in all than `shortestFeature`, are dropped as noise. The
- * triangles between feature curves form patches. Closest points are found
+ * Noise is dropped at the scale of the remesher's edge length L: feature
+ * chains that end without meeting another feature, feature networks shorter
+ * in all than ShortestFeatureNetwork·L, and (optionally) the feature edges
+ * around patches smaller than SmallestPatchFraction·L², which merges those
+ * patches into their neighbours. The triangles between feature curves form
+ * patches. Closest points are found
  * restricted to one patch (through a triangle grid) or to one curve.
  */
 #ifndef odtReferenceSurface_h
@@ -25,6 +28,21 @@
 
 namespace odt
 {
+
+/// Feature networks shorter in all than this many edge lengths are noise: a
+/// scan's spikes and pits (a CAD part's sharp edges form long closed
+/// networks).
+constexpr double ShortestFeatureNetwork = 2.0;
+
+/// Patches smaller than this times L² are noise: a scan's sharp bumps, one to
+/// four input triangles ringed by feature edges (the femur's 60° test rings
+/// 37 patches, every one below 0.13·L², 16 of them below 0.01·L²), whose
+/// corners would pin boundary triangles far smaller than L. The fraction is
+/// small on purpose: merging the femur's larger ones too (up to 0.02·L²)
+/// lets vertices project into the crumpled spots of the scan and the remesh
+/// intersects itself, which is why RemeshSurface tries again without the
+/// merge when the merged remesh fails its check.
+constexpr double SmallestPatchFraction = 0.01;
 
 /// Vertex classification of the remesher's input and output.
 enum class SurfaceVertexKind : unsigned char
@@ -50,9 +68,14 @@ public:
   std::vector<SurfaceVertexKind> Kind;           ///< per input vertex
   std::vector<int> Owner; ///< per input vertex: patch (Face), curve (Feature), -1 (Corner)
   int Patches = 0;
+  /// Feature edges dropped because they ringed small patches.
+  int MergedPatchEdges = 0;
 
-  /// Feature networks shorter than `shortestFeature` in all are dropped.
-  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double shortestFeature);
+  /// `edgeLength`: the remesher's target edge length L, the scale below
+  /// which features are noise (0 keeps every closed feature network);
+  /// `mergeSmallPatches`: drop the feature edges around the patches smaller
+  /// than SmallestPatchFraction·L².
+  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double edgeLength, bool mergeSmallPatches);
 
   /// Closest point of the patch; `normal` (if given) receives the unit
   /// normal of the input triangle it lies on.
@@ -85,7 +108,7 @@ private:
   /// Per vertex: its neighbours along feature edges.
   using FeatureGraph = std::vector<std::vector<int>>;
 
-  void FindFeatures(double featureAngle, double shortestFeature);
+  void FindFeatures(double featureAngle, double edgeLength, bool mergeSmallPatches);
   EdgeTriangleMap EdgeTriangles() const;
   /// The edges whose normal angle exceeds the feature angle.
   void FindFeatureEdges(
@@ -96,6 +119,10 @@ private:
   static void PruneOpenChains(FeatureGraph& graph);
   /// Removes the networks shorter in all than `shortestFeature`.
   void DropShortNetworks(double shortestFeature, FeatureGraph& graph) const;
+  /// Removes the feature edges around the patches smaller than
+  /// `smallestPatch` in area, so they merge into their neighbours; returns
+  /// how many it removed.
+  int DropSmallPatches(double smallestPatch, EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
   /// Kind of each vertex: corners are curve ends, branch points and turns
   /// sharper than the feature angle.
   void ClassifyVertices(const FeatureGraph& graph, double cosFeature);

@@ -115,9 +115,10 @@ struct Sizing
 class Remesher
 {
 public:
-  Remesher(const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters)
+  Remesher(const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters,
+    bool mergeSmallPatches)
     : Parameters(parameters)
-    , Reference(input, parameters.featureAngle, 2.0 * InitialEdgeLength(input, density, parameters))
+    , Reference(input, parameters.featureAngle, InitialEdgeLength(input, density, parameters), mergeSmallPatches)
     , Size{ density, std::max(density.UpperBound(), 1e-300), 1.0, {} }
   {
     WorkMesh& w = this->Mesh;
@@ -247,6 +248,9 @@ public:
 
   /// The target edge length L(x).
   double TargetLength(const Vec3& x) const { return this->Size(x); }
+
+  /// Feature edges of the input dropped as the rings of small patches.
+  int MergedPatchEdges() const { return this->Reference.MergedPatchEdges; }
 
   /// Splitting stops at this many vertices (RemeshSurface sets it from the
   /// count asked for): a size far below what the surface's shape allows (a
@@ -1129,6 +1133,51 @@ void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
   result.tidyOperations += tidy.flips + tidy.collapses + tidy.moves;
 }
 
+/// One remeshing of `input` (RemeshSurface's work after its checks), with
+/// the small patches of the input merged or not (ReferenceSurface);
+/// `mergedPatchEdges` gets the feature edges the merge dropped.
+SurfaceRemeshResult RemeshOnce(const SurfaceMesh& input, const DensityField& density,
+  const SurfaceRemeshParameters& parameters, bool mergeSmallPatches, int& mergedPatchEdges, Visitor* visitor)
+{
+  Remesher remesher(input, density, parameters, mergeSmallPatches);
+  remesher.VertexLimit = RemeshVertexLimitFactor * std::max(EstimateRemeshedPoints(input, parameters),
+                                                   static_cast<double>(input.points.size())) + RemeshVertexLimitSlack;
+  SurfaceRemeshResult result = remesher.Run(visitor);
+  mergedPatchEdges = remesher.MergedPatchEdges();
+  result.before = SummarizeTriangleAngles(input);
+  if (!result.error.empty())
+  {
+    result.surface = {};
+    return result;
+  }
+  // Never pass a broken surface on: the same checks as the mesher's input.
+  // Self-intersections (input details below the target size) are refined
+  // away locally, up to three times.
+  for (int attempt = 0;; ++attempt)
+  {
+    RepairDefects(result, remesher);
+    SurfaceMesh checked = result.surface;
+    const SurfaceReport report = CheckAndRepairSurface(checked);
+    if (report.ok && report.reorientedTriangles == 0 && !report.flipped)
+    {
+      break;
+    }
+    if (report.ok || report.selfIntersections == 0 || attempt == 3)
+    {
+      result.error = "the remeshed surface failed its check (" +
+        (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
+      result.surface = {};
+      return result;
+    }
+    const TriangleAngleSummary before = result.before;
+    remesher.RefineAround(report.intersectingPairs, result);
+    result.before = before;
+    ++result.refinements;
+  }
+  result.after = SummarizeTriangleAngles(result.surface);
+  return result;
+}
+
 } // namespace
 
 const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
@@ -1178,41 +1227,15 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   {
     return result;
   }
-  Remesher remesher(input, density, parameters);
-  remesher.VertexLimit = RemeshVertexLimitFactor * std::max(EstimateRemeshedPoints(input, parameters),
-                                                   static_cast<double>(input.points.size())) + RemeshVertexLimitSlack;
-  result = remesher.Run(visitor);
-  result.before = SummarizeTriangleAngles(input);
-  if (!result.error.empty())
+  int mergedPatchEdges = 0;
+  result = RemeshOnce(input, density, parameters, true, mergedPatchEdges, visitor);
+  // The merge of small patches is a bet on a scan's noise (odtReferenceSurface.h,
+  // SmallestPatchFraction): when its remesh fails the check, the input's
+  // features are taken as they are.
+  if (!result.error.empty() && !result.aborted && mergedPatchEdges > 0)
   {
-    result.surface = {};
-    return result;
+    result = RemeshOnce(input, density, parameters, false, mergedPatchEdges, visitor);
   }
-  // Never pass a broken surface on: the same checks as the mesher's input.
-  // Self-intersections (input details below the target size) are refined
-  // away locally, up to three times.
-  for (int attempt = 0;; ++attempt)
-  {
-    RepairDefects(result, remesher);
-    SurfaceMesh checked = result.surface;
-    const SurfaceReport report = CheckAndRepairSurface(checked);
-    if (report.ok && report.reorientedTriangles == 0 && !report.flipped)
-    {
-      break;
-    }
-    if (report.ok || report.selfIntersections == 0 || attempt == 3)
-    {
-      result.error = "the remeshed surface failed its check (" +
-        (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
-      result.surface = {};
-      return result;
-    }
-    const TriangleAngleSummary before = result.before;
-    remesher.RefineAround(report.intersectingPairs, result);
-    result.before = before;
-    ++result.refinements;
-  }
-  result.after = SummarizeTriangleAngles(result.surface);
   return result;
 }
 

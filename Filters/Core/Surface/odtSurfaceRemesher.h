@@ -43,10 +43,13 @@
  * vertices stay on the faces ("patches") between feature curves and are
  * projected onto their own patch only, so no triangle is ever folded over a
  * sharp edge. A cube's 12 edges and 8 corners come out exactly. Feature
- * chains that end without meeting another feature, and feature networks
- * shorter in all than two target edge lengths, are dropped as noise (a 60°
- * test finds many on scanned surfaces; a CAD part's sharp edges form closed
- * networks).
+ * chains that end without meeting another feature, feature networks
+ * shorter in all than two target edge lengths, and the rings of patches
+ * smaller than 0.01·L² (merged into the neighbour they share the longest
+ * border with) are dropped as noise (a 60° test finds many on scanned
+ * surfaces; a CAD part's sharp edges form closed networks). When the remesh
+ * with those small patches merged fails its check, it is run again with
+ * the input's features as they are (odtReferenceSurface.h).
  *
  * The input's features and the projections onto it are odtReferenceSurface.h;
  * the triangle angle statistics are odtQuality.h's, the ρ^(4/5) surface
@@ -65,9 +68,11 @@
  * the 228 edges shorter than a quarter of the size join two corners); the
  * tidy-up merges such corners where its checked operations allow (edges
  * below half the size, MergeablePin in odtSurfaceRepair.h), but pins farther
- * apart stay, against which the volume mesh keeps flat tets (the
- * femur's default mesh keeps tets below 15°; FeatureAngle 180 drops the
- * corners, but then the repair does not always finish); defects the repair cannot remove (a degenerate triangle
+ * apart stay, against which the volume mesh keeps flat tets (the femur's
+ * default mesh keeps two locked tets below 15°, and more free ones at
+ * sizes where the merge of small patches fails and is undone, such as 700
+ * points; FeatureAngle 180 drops the corners, but then the repair does not
+ * always finish); defects the repair cannot remove (a degenerate triangle
  * between feature vertices) are refined locally up to three halvings of the
  * size, after which the output check fails with a message.
  */

@@ -4,17 +4,22 @@
 #include "odtQuality.h"
 #include "odtStages.h"
 
+#include <algorithm>
+
 namespace odt
 {
 
 namespace
 {
-/// The improvement maximises the smallest dihedral angle; on a kept boundary
-/// of thin triangles (a raw CAD export) the tets it makes next to them are
-/// needles, whose dihedral angles are fine but whose radius ratio is near
-/// 0: the mean radius ratio of Data/cad_cylinder.vtp fell from 0.59 to 0.31.
-/// A fall of more than this puts the mesh back as it was before the stage.
-constexpr double MaximumMeanRadiusRatioLoss = 0.02;
+/// The improvement maximises the smallest dihedral angle; where the boundary
+/// forbids the targets (thin boundary triangles of a raw CAD export, the
+/// femur's pinned corners) its moves trade the mean shape for the worst
+/// angle: on a kept boundary, the mean radius ratio of Data/cad_cylinder.vtp
+/// fell from 0.59 to 0.31 with needle tetrahedra; on the femur's remeshed
+/// boundary it fell by 0.016-0.019 at the [30°, 135°] targets but by at
+/// most 0.003 at the sliver bound. A fall of more than this, in mean radius
+/// ratio, is a loss the improvement may not take.
+constexpr double MaximumMeanRadiusRatioLoss = 0.01;
 } // namespace
 
 StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome& previous)
@@ -23,17 +28,50 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
   const TetMesh before = state.Mesh;
   const std::vector<double> densityBefore = state.PointDensity;
   const double meanBefore = SummarizeQuality(before).meanRadiusRatio;
-  ImproveOutcome o =
-    ImproveMesh(state.Mesh, state.PointDensity, state.Density, state.Parameters.improvement, &progress,
-      // Every constraining triangle of the run: the boundary's are the mesh's
-      // boundary faces anyway; the interior ones are region interfaces.
-      state.Boundary.triangles);
-  o.meanRadiusRatioBefore = meanBefore;
-  o.meanRadiusRatioAfter = SummarizeQuality(state.Mesh).meanRadiusRatio;
-  if (o.error.empty() && o.meanRadiusRatioAfter < meanBefore - MaximumMeanRadiusRatioLoss)
-  {
+  // Every constraining triangle of the run: the boundary's are the mesh's
+  // boundary faces anyway; the interior ones are region interfaces.
+  const std::vector<Triangle>& constraints = state.Boundary.triangles;
+  auto improve = [&](const ImproveParameters& parameters) {
+    ImproveOutcome o =
+      ImproveMesh(state.Mesh, state.PointDensity, state.Density, parameters, &progress, constraints);
+    o.meanRadiusRatioBefore = meanBefore;
+    o.meanRadiusRatioAfter = SummarizeQuality(state.Mesh).meanRadiusRatio;
+    return o;
+  };
+  auto restore = [&]() {
     state.Mesh = before;
     state.PointDensity = densityBefore;
+  };
+  auto tooCostly = [&](const ImproveOutcome& o) {
+    return o.error.empty() && o.reason != StopReason::Aborted &&
+      o.meanRadiusRatioAfter < meanBefore - MaximumMeanRadiusRatioLoss;
+  };
+  const ImproveParameters& full = state.Parameters.improvement;
+  ImproveOutcome o = improve(full);
+  // Too costly at the user's targets: the slivers alone are still worth
+  // removing, so the improvement runs again from the same mesh with the
+  // targets at the sliver bound, where it touches only the tets the bound
+  // calls slivers (when the user's targets are not already that wide).
+  const double bound = state.Parameters.sliverAngleBound;
+  const ImproveParameters narrow = [&] {
+    ImproveParameters p = full;
+    p.minimumDihedralTarget = std::min(full.minimumDihedralTarget, bound);
+    p.maximumDihedralTarget = std::max(full.maximumDihedralTarget, 180.0 - bound);
+    return p;
+  }();
+  const bool canNarrow = narrow.minimumDihedralTarget != full.minimumDihedralTarget ||
+    narrow.maximumDihedralTarget != full.maximumDihedralTarget;
+  if (tooCostly(o) && canNarrow)
+  {
+    const double fullAfter = o.meanRadiusRatioAfter;
+    restore();
+    o = improve(narrow);
+    o.narrowed = true;
+    o.meanRadiusRatioAtTargets = fullAfter;
+  }
+  if (tooCostly(o))
+  {
+    restore();
     o.reverted = true;
   }
   StageOutcome outcome = previous;
