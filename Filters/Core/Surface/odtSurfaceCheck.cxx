@@ -221,6 +221,22 @@ bool TrianglePairIntersects(const std::vector<Vec3>& x, const Triangle& s, const
   switch (shared)
   {
     case 0:
+      // Disjoint bounding boxes cannot meet (compared exactly, so touching
+      // boxes go on to the exact test): callers such as the repair's
+      // crossing checks test many far-apart pairs, and the exact predicates
+      // on nearly degenerate triangles are slow (the femur at 500 points
+      // spent 80% of 11 s in them).
+      for (int k = 0; k < 3; ++k)
+      {
+        const double sLo = std::min({ x[s[0]][k], x[s[1]][k], x[s[2]][k] });
+        const double sHi = std::max({ x[s[0]][k], x[s[1]][k], x[s[2]][k] });
+        const double tLo = std::min({ x[t[0]][k], x[t[1]][k], x[t[2]][k] });
+        const double tHi = std::max({ x[t[0]][k], x[t[1]][k], x[t[2]][k] });
+        if (sHi < tLo || tHi < sLo)
+        {
+          return false;
+        }
+      }
       return TrianglesIntersect(
         { &x[s[0]], &x[s[1]], &x[s[2]] }, { &x[t[0]], &x[t[1]], &x[t[2]] });
     case 1:

@@ -99,7 +99,9 @@ private:
     const Vec3 star = this->StarAreaVector(u, v);
     std::vector<int> replaced, dying;
     std::vector<Triangle> before, created;
-    int crossingsBefore = 0, crossingsAfter = 0;
+    // The cheap tests (angles, facing) first, for every new triangle; the
+    // crossing counts, exact and so slow near degenerate triangles, only for
+    // a collapse that passes them.
     for (int t : this->VT[u])
     {
       if (this->Dead[t])
@@ -108,7 +110,6 @@ private:
       }
       replaced.push_back(t);
       before.push_back(this->S.triangles[t]);
-      crossingsBefore += this->Crossings(this->S.triangles[t], this->VT[u]);
       Triangle tri = this->S.triangles[t];
       if (std::find(tri.begin(), tri.end(), v) != tri.end())
       {
@@ -123,17 +124,25 @@ private:
       }
       created.push_back(tri);
     }
+    int crossingsAfter = this->CrossingsAmong(created);
     for (const Triangle& tri : created)
     {
       crossingsAfter += this->Crossings(tri, this->VT[u]);
     }
-    crossingsBefore += this->CrossingsAmong(before);
-    crossingsAfter += this->CrossingsAmong(created);
     // Fewer crossings than before, none if there were none (a degenerate
-    // triangle's repair): the total falls with every collapse.
-    if (!(crossingsAfter < crossingsBefore || crossingsAfter == 0))
+    // triangle's repair): the total falls with every collapse. With none
+    // after, the count before does not matter.
+    if (crossingsAfter > 0)
     {
-      return false;
+      int crossingsBefore = this->CrossingsAmong(before);
+      for (const Triangle& tri : before)
+      {
+        crossingsBefore += this->Crossings(tri, this->VT[u]);
+      }
+      if (!(crossingsAfter < crossingsBefore))
+      {
+        return false;
+      }
     }
     this->CommitCollapse(u, v, nu, nv, replaced, dying, created);
     for (const Triangle& tri : created)
