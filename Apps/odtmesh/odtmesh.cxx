@@ -414,10 +414,12 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
       FieldValue(fd, "Delaunay") != 0.0 ? "yes" : "no");
     // The improvement stage's fallback (odtImprovementStage.cxx).
     if (FieldValue(fd, "ImprovementNarrowed") != 0.0 && FieldValue(fd, "ImprovementReverted") == 0.0)
+    {
+      const odt::ImproveParameters widened = odt::WithTargetsAtSliverBound(P.improvement, P.sliverAngleBound);
       std::printf("                   run with the targets at the sliver bound [%g°, %g°]: at the targets it "
-                  "lowered the mean radius ratio by more than 0.01\n",
-        std::min(P.improvement.minimumDihedralTarget, P.sliverAngleBound),
-        std::max(P.improvement.maximumDihedralTarget, 180.0 - P.sliverAngleBound));
+                  "lowered the mean radius ratio by more than %g\n",
+        widened.minimumDihedralTarget, widened.maximumDihedralTarget, odt::MaximumMeanRadiusRatioLoss);
+    }
   }
   else
     std::printf("improvement        off\n");

@@ -38,6 +38,14 @@ const ParameterTable<ImproveParameters>& ImproveParameterTable()
   return table;
 }
 
+ImproveParameters WithTargetsAtSliverBound(const ImproveParameters& parameters, double bound)
+{
+  ImproveParameters widened = parameters;
+  widened.minimumDihedralTarget = std::min(parameters.minimumDihedralTarget, bound);
+  widened.maximumDihedralTarget = std::max(parameters.maximumDihedralTarget, 180.0 - bound);
+  return widened;
+}
+
 std::string ImproveParameters::check() const
 {
   if (std::string why = CheckRanges(ImproveParameterTable(), *this); !why.empty())

@@ -102,6 +102,22 @@ struct ImproveParameters
 /// help (odtParameters.h); MesherParameterTable() includes them.
 const ParameterTable<ImproveParameters>& ImproveParameterTable();
 
+/// The largest fall of the mean radius ratio the driver's improvement stage
+/// lets the improvement take (odtImprovementStage.cxx). The improvement
+/// maximises the smallest dihedral angle; where the boundary forbids the
+/// targets (thin boundary triangles of a raw CAD export, the femur's pinned
+/// corners) its moves trade the mean shape for the worst angle: on a kept
+/// boundary, the mean radius ratio of Data/cad_cylinder.vtp fell from 0.59
+/// to 0.31 with needle tetrahedra; on the femur's remeshed boundary it fell
+/// by 0.016-0.019 at the [30°, 135°] targets but by at most 0.003 at the
+/// sliver bound.
+constexpr double MaximumMeanRadiusRatioLoss = 0.01;
+
+/// `parameters` with the dihedral targets widened to the sliver bound
+/// [bound, 180° − bound] (never narrowed): the stage's second run, which
+/// touches only the tets the bound calls slivers.
+ImproveParameters WithTargetsAtSliverBound(const ImproveParameters& parameters, double bound);
+
 /// One row per pass.
 struct ImprovePassRecord
 {
@@ -141,9 +157,6 @@ struct ImproveOutcome
   /// the user's targets and the improvement was run again with the targets
   /// widened to the sliver bound [b, 180° − b]; this outcome is that run's.
   bool narrowed = false;
-  /// With `narrowed`: the mean radius ratio the run at the user's targets
-  /// left (the one given up).
-  double meanRadiusRatioAtTargets = 0.0;
   /// Set by the driver's improvement stage when it put the mesh back as it
   /// was before the improvement, because the mean radius ratio fell by more
   /// than MaximumMeanRadiusRatioLoss (at the sliver bound too, when

@@ -5,8 +5,10 @@
 #include "odtGeometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace odt
 {
@@ -14,6 +16,63 @@ namespace odt
 namespace
 {
 constexpr double Degree = Pi / 180.0;
+
+/// Removes the feature edge ab from the per-vertex neighbour lists.
+void RemoveFeatureEdge(std::vector<std::vector<int>>& graph, int a, int b)
+{
+  auto& na = graph[a];
+  na.erase(std::find(na.begin(), na.end(), b));
+  auto& nb = graph[b];
+  nb.erase(std::find(nb.begin(), nb.end(), a));
+}
+
+/**
+ * Connected components of `triangles` across the edges `isBarrier(a, b)`
+ * does not stop: `component` gets each triangle's, numbered from 0 in the
+ * order of their first triangle; returns how many. `edgeTriangles` holds
+ * every edge's triangles (the second −1 on an open edge).
+ */
+template <class Barrier>
+int FloodTriangles(const std::vector<Triangle>& triangles,
+  const std::unordered_map<EdgeKey, std::array<int, 2>>& edgeTriangles, Barrier isBarrier,
+  std::vector<int>& component)
+{
+  const int nt = static_cast<int>(triangles.size());
+  component.assign(nt, -1);
+  int components = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nt; ++seed)
+  {
+    if (component[seed] >= 0)
+    {
+      continue;
+    }
+    const int c = components++;
+    component[seed] = c;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i)
+      {
+        const int a = triangles[t][i], b = triangles[t][(i + 1) % 3];
+        if (isBarrier(a, b))
+        {
+          continue;
+        }
+        const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
+        const int other = tris[0] == t ? tris[1] : tris[0];
+        if (other >= 0 && component[other] < 0)
+        {
+          component[other] = c;
+          stack.push_back(other);
+        }
+      }
+    }
+  }
+  return components;
+}
 } // namespace
 
 ReferenceSurface::ReferenceSurface(
@@ -193,12 +252,6 @@ void ReferenceSurface::DropFeatureNoise(double shortestFeature, FeatureGraph& gr
 void ReferenceSurface::PruneOpenChains(FeatureGraph& graph)
 {
   const int np = static_cast<int>(graph.size());
-  auto removeEdge = [&](int a, int b) {
-    auto& na = graph[a];
-    na.erase(std::find(na.begin(), na.end(), b));
-    auto& nb = graph[b];
-    nb.erase(std::find(nb.begin(), nb.end(), a));
-  };
   std::vector<int> ends;
   for (int v = 0; v < np; ++v)
   {
@@ -216,7 +269,7 @@ void ReferenceSurface::PruneOpenChains(FeatureGraph& graph)
       continue;
     }
     const int u = graph[v][0];
-    removeEdge(v, u);
+    RemoveFeatureEdge(graph, v, u);
     if (graph[u].size() == 1)
     {
       ends.push_back(u);
@@ -264,48 +317,16 @@ void ReferenceSurface::DropShortNetworks(double shortestFeature, FeatureGraph& g
 }
 
 int ReferenceSurface::DropSmallPatches(
-  double smallestPatch, EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const
+  double smallestPatch, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const
 {
-  auto isFeature = [&](int a, int b) {
-    const auto& na = graph[a];
-    return std::find(na.begin(), na.end(), b) != na.end();
-  };
-  const int nt = static_cast<int>(this->Triangles.size());
-  std::vector<int> patch(nt, -1);
-  std::vector<double> area;
-  std::vector<int> stack;
-  for (int seed = 0; seed < nt; ++seed)
+  std::vector<int> patch;
+  const int patches = FloodTriangles(this->Triangles, edgeTriangles,
+    [&](int a, int b) { return std::find(graph[a].begin(), graph[a].end(), b) != graph[a].end(); }, patch);
+  std::vector<double> area(patches, 0.0);
+  for (std::size_t t = 0; t < this->Triangles.size(); ++t)
   {
-    if (patch[seed] >= 0)
-    {
-      continue;
-    }
-    const int p = static_cast<int>(area.size());
-    area.push_back(0.0);
-    patch[seed] = p;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int t = stack.back();
-      stack.pop_back();
-      const Triangle& tri = this->Triangles[t];
-      area[p] += 0.5 * AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).norm();
-      for (int i = 0; i < 3; ++i)
-      {
-        const int a = tri[i], b = tri[(i + 1) % 3];
-        if (isFeature(a, b))
-        {
-          continue;
-        }
-        const auto& tris = edgeTriangles[EdgeKeyOf(a, b)];
-        const int other = tris[0] == t ? tris[1] : tris[0];
-        if (other >= 0 && patch[other] < 0)
-        {
-          patch[other] = p;
-          stack.push_back(other);
-        }
-      }
-    }
+    const Triangle& tri = this->Triangles[t];
+    area[patch[t]] += 0.5 * AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).norm();
   }
   // Every edge of a small patch's ring is dropped, so the patch joins all its
   // neighbours; the chains this leaves open are pruned by the caller. (Merging
@@ -318,7 +339,7 @@ int ReferenceSurface::DropSmallPatches(
   {
     for (int b : graph[a])
     {
-      const auto& tris = edgeTriangles[EdgeKeyOf(a, b)];
+      const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
       if (a < b && (area[patch[tris[0]]] < smallestPatch || area[patch[tris[1]]] < smallestPatch))
       {
         drop.push_back({ a, b });
@@ -327,10 +348,7 @@ int ReferenceSurface::DropSmallPatches(
   }
   for (const auto& [a, b] : drop)
   {
-    auto& na = graph[a];
-    na.erase(std::find(na.begin(), na.end(), b));
-    auto& nb = graph[b];
-    nb.erase(std::find(nb.begin(), nb.end(), a));
+    RemoveFeatureEdge(graph, a, b);
   }
   return static_cast<int>(drop.size());
 }
@@ -417,41 +435,11 @@ void ReferenceSurface::TraceCurves(const FeatureGraph& graph, const std::vector<
   }
 }
 
-void ReferenceSurface::FloodPatches(EdgeTriangleMap& edgeTriangles)
+void ReferenceSurface::FloodPatches(const EdgeTriangleMap& edgeTriangles)
 {
   const int nt = static_cast<int>(this->Triangles.size());
-  this->Patch.assign(nt, -1);
-  std::vector<int> stack;
-  for (int seed = 0; seed < nt; ++seed)
-  {
-    if (this->Patch[seed] >= 0)
-    {
-      continue;
-    }
-    const int patch = this->Patches++;
-    this->Patch[seed] = patch;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int t = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i)
-      {
-        const EdgeKey k = EdgeKeyOf(this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]);
-        if (this->FeatureCurve.count(k))
-        {
-          continue;
-        }
-        const auto& tris = edgeTriangles[k];
-        const int other = tris[0] == t ? tris[1] : tris[0];
-        if (other >= 0 && this->Patch[other] < 0)
-        {
-          this->Patch[other] = patch;
-          stack.push_back(other);
-        }
-      }
-    }
-  }
+  this->Patches = FloodTriangles(this->Triangles, edgeTriangles,
+    [&](int a, int b) { return this->FeatureCurve.count(EdgeKeyOf(a, b)) > 0; }, this->Patch);
   for (int t = 0; t < nt; ++t)
   {
     for (int v : this->Triangles[t])

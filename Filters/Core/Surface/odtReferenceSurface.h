@@ -122,14 +122,14 @@ private:
   /// Removes the feature edges around the patches smaller than
   /// `smallestPatch` in area, so they merge into their neighbours; returns
   /// how many it removed.
-  int DropSmallPatches(double smallestPatch, EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
+  int DropSmallPatches(double smallestPatch, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
   /// Kind of each vertex: corners are curve ends, branch points and turns
   /// sharper than the feature angle.
   void ClassifyVertices(const FeatureGraph& graph, double cosFeature);
   /// Curves: walks from the corners, then around the loops that have none.
   void TraceCurves(const FeatureGraph& graph, const std::vector<EdgeKey>& edges);
   /// Patches: triangles connected through non-feature edges.
-  void FloodPatches(EdgeTriangleMap& edgeTriangles);
+  void FloodPatches(const EdgeTriangleMap& edgeTriangles);
   void BuildGrid();
 };
 

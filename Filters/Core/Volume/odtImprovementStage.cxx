@@ -4,23 +4,8 @@
 #include "odtQuality.h"
 #include "odtStages.h"
 
-#include <algorithm>
-
 namespace odt
 {
-
-namespace
-{
-/// The improvement maximises the smallest dihedral angle; where the boundary
-/// forbids the targets (thin boundary triangles of a raw CAD export, the
-/// femur's pinned corners) its moves trade the mean shape for the worst
-/// angle: on a kept boundary, the mean radius ratio of Data/cad_cylinder.vtp
-/// fell from 0.59 to 0.31 with needle tetrahedra; on the femur's remeshed
-/// boundary it fell by 0.016-0.019 at the [30°, 135°] targets but by at
-/// most 0.003 at the sliver bound. A fall of more than this, in mean radius
-/// ratio, is a loss the improvement may not take.
-constexpr double MaximumMeanRadiusRatioLoss = 0.01;
-} // namespace
 
 StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome& previous)
 {
@@ -52,22 +37,14 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
   // removing, so the improvement runs again from the same mesh with the
   // targets at the sliver bound, where it touches only the tets the bound
   // calls slivers (when the user's targets are not already that wide).
-  const double bound = state.Parameters.sliverAngleBound;
-  const ImproveParameters narrow = [&] {
-    ImproveParameters p = full;
-    p.minimumDihedralTarget = std::min(full.minimumDihedralTarget, bound);
-    p.maximumDihedralTarget = std::max(full.maximumDihedralTarget, 180.0 - bound);
-    return p;
-  }();
+  const ImproveParameters narrow = WithTargetsAtSliverBound(full, state.Parameters.sliverAngleBound);
   const bool canNarrow = narrow.minimumDihedralTarget != full.minimumDihedralTarget ||
     narrow.maximumDihedralTarget != full.maximumDihedralTarget;
   if (tooCostly(o) && canNarrow)
   {
-    const double fullAfter = o.meanRadiusRatioAfter;
     restore();
     o = improve(narrow);
     o.narrowed = true;
-    o.meanRadiusRatioAtTargets = fullAfter;
   }
   if (tooCostly(o))
   {
