@@ -635,6 +635,8 @@ void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& pa
   AddFieldValue(fd, "ImprovementNarrowed", mesher.improvement.narrowed ? 1.0 : 0.0);
   AddFieldInteger(fd, "InsertedPoints", mesher.improvement.insertions);
   AddFieldInteger(fd, "RemovedPoints", mesher.improvement.contractions);
+  AddFieldInteger(fd, "LockedSliverInsertions", mesher.improvement.lockedInsertions);
+  AddFieldValue(fd, "LockedSliverInsertionDropped", mesher.improvement.withoutLockedInsertion ? 1.0 : 0.0);
   AddFieldInteger(fd, "TetsOutsideDihedralTargets",
     CountOutsideDihedralRange(
       mesher.mesh, parameters.improvement.minimumDihedralTarget, parameters.improvement.maximumDihedralTarget));

@@ -183,7 +183,8 @@ void WriteMesherMesh(const TetMesh& mesh, const MeshQuality& quality, const std:
  * The driver's report in the field data, energies in the input's units:
  * ODTEnergy, Iterations, StopReason, SteinerPoints, Resamplings, Optimizer,
  * AcceptedRounds, OptimizerEnergy, Delaunay, ImprovementOperations,
- * InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets.
+ * InsertedPoints, RemovedPoints, LockedSliverInsertions, LockedSliverInsertionDropped,
+ * TetsOutsideDihedralTargets.
  */
 void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& parameters,
   const Normalisation& normalisation, double densityUnit, vtkFieldData* fd);

@@ -47,7 +47,8 @@
  * MaxDihedralAngle, Volume, Sliver; point Density, BoundaryPoint (1 on the
  * locked vertices); field ODTEnergy, Iterations, StopReason, SteinerPoints,
  * Optimizer, AcceptedRounds, OptimizerEnergy, Delaunay,
- * ImprovementOperations, InsertedPoints, RemovedPoints,
+ * ImprovementOperations, InsertedPoints, RemovedPoints, LockedSliverInsertions,
+ * LockedSliverInsertionDropped,
  * TetsOutsideDihedralTargets and the quality summary), plus field
  * `InputMinDihedralAngle`, `InputMaxDihedralAngle`, `InputMeanRadiusRatio`,
  * `InputSliversBelow10`, `InputSliversBelow20` (the input's quality, to

@@ -90,6 +90,10 @@
  *   interior face of the output is locally Delaunay, exactly checked; 0 in
  *   general after QualityImprovement), `ImprovementOperations`,
  *   `InsertedPoints`, `RemovedPoints` (of the improvement),
+ *   `LockedSliverInsertions` (the locked slivers, four boundary vertices
+ *   below the sliver bound, whose neighbourhood got an interior vertex),
+ *   `LockedSliverInsertionDropped` (1 when that cost more than 0.01 of
+ *   mean radius ratio and was dropped),
  *   `TetsOutsideDihedralTargets` (tets with an angle outside
  *   [MinimumDihedralTarget, MaximumDihedralTarget]), and the quality
  *   summary (all of the final mesh):

@@ -23,7 +23,8 @@
         summary (MinDihedralAngle, MaxDihedralAngle, MeanRadiusRatio,
         MinRadiusRatio, SliversBelow10, SliversBelow20, SliversBelowBound,
         LockedSlivers), Regions, TargetEdgeLength, InteriorPoints, of the improvement (Delaunay, ImprovementOperations,
-        InsertedPoints, RemovedPoints, TetsOutsideDihedralTargets) and of the
+        InsertedPoints, RemovedPoints, LockedSliverInsertions,
+        TetsOutsideDihedralTargets) and of the
         boundary (BoundaryRemeshed, BoundaryMinTriangleAngle,
         BoundaryMeanMinTriangleAngle), all of the final mesh; a Sliver cell
         array marks the tets below the sliver angle bound. With Quality
@@ -424,6 +425,15 @@
           operation is kept only if the worst tet of its cavity gets better.
           The output is then no longer Delaunay (field data Delaunay), and may
           have a few points more or fewer (InsertedPoints, RemovedPoints).
+          With the boundary remeshed (the mesher's default; always in the
+          optimizer), a locked sliver (a tet below the sliver bound whose four vertices
+          are on the boundary, which no smoothing can move) that no single
+          operation improves gets an interior vertex near it, whatever that
+          costs at first; the operations then repair what it changed, and it
+          is kept only if the worst tet there ends better than before
+          (LockedSliverInsertions). It runs after the improvement, and
+          when it lowers the mean radius ratio by more than 0.01 its
+          changes are dropped (LockedSliverInsertionDropped).
           When it lowers the mean radius ratio by more than 0.01, it is run
           again with the targets widened to the sliver bound, which removes
           the slivers only (field data ImprovementNarrowed); when that does

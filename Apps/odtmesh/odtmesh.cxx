@@ -412,6 +412,17 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
       FieldValue(fd, "TetsOutsideDihedralTargets"), FieldValue(fd, "ImprovementOperations"),
       FieldValue(fd, "InsertedPoints"), FieldValue(fd, "RemovedPoints"),
       FieldValue(fd, "Delaunay") != 0.0 ? "yes" : "no");
+    if (FieldValue(fd, "LockedSliverInsertions") > 0.0)
+    {
+      std::printf("                   %.0f locked slivers (4 boundary vertices) got an interior vertex\n",
+        FieldValue(fd, "LockedSliverInsertions"));
+    }
+    if (FieldValue(fd, "LockedSliverInsertionDropped") != 0.0 && FieldValue(fd, "ImprovementReverted") == 0.0)
+    {
+      std::printf("                   locked-sliver insertion dropped: with it the mean radius ratio fell by "
+                  "more than %g\n",
+        odt::MaximumMeanRadiusRatioLoss);
+    }
     // The improvement stage's fallback (odtImprovementStage.cxx).
     if (FieldValue(fd, "ImprovementNarrowed") != 0.0 && FieldValue(fd, "ImprovementReverted") == 0.0)
     {

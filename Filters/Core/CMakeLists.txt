@@ -32,6 +32,7 @@ add_library(odtcore STATIC
   Improve/odtBoundarySliding.cxx
   Improve/odtCavity.cxx
   Improve/odtImproveMesh.cxx
+  Improve/odtLockedSliverInsertion.cxx
   Improve/odtImproveQuality.cxx
   Improve/odtTopologicalMoves.cxx
   Improve/odtVertexInsertion.cxx

@@ -12,6 +12,8 @@
 //  - boundary sliding on a cube: every boundary vertex stays on its face
 //    plane (and feature-edge vertices on their edge), corners do not move,
 //    the boundary still covers the cube's surface exactly;
+//  - the locked-sliver insertion on a sphere meshed from its boundary alone:
+//    far fewer locked slivers, a valid mesh, the same output twice;
 //  - bad parameters and a broken mesh are refused with a reason.
 #include "odtEnergy.h"
 #include "odtImproveMesh.h"
@@ -167,6 +169,59 @@ void TestRandomDelaunay()
   Check(!invalid.error.empty(), ("a mesh with a repeated tet is refused (" + invalid.error + ")").c_str());
 }
 
+/// Tetrahedra with four boundary vertices and a dihedral angle below `degrees`.
+int LockedBelow(const TetMesh& mesh, double degrees)
+{
+  int locked = 0;
+  for (const Tetrahedron& t : mesh.tets)
+  {
+    const TetQuality q = ComputeTetQuality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]);
+    locked += q.minDihedral < degrees &&
+      std::all_of(t.begin(), t.end(), [&](int v) { return v < mesh.numberOfBoundaryPoints; });
+  }
+  return locked;
+}
+
+/**
+ * The locked-sliver insertion: the boundary of a coarse sphere meshed with no
+ * interior point (every tet is locked: its four vertices are on the
+ * boundary, so no smoothing can move them, and hundreds are slivers). The
+ * improvement at the sliver bound with the insertion must leave far fewer
+ * locked slivers than without it, a valid mesh, and a worst quality no lower.
+ */
+void TestLockedSlivers()
+{
+  std::printf("--- locked slivers (a sphere's boundary, no interior point)\n");
+  const SurfaceMesh sphere = test::Icosphere(2, 0.5);
+  const TetMesh input = RandomDelaunay(sphere, 0, 1, 0.0);
+  Check(!input.tets.empty(), "TetGen meshes the sphere's boundary alone");
+  UniformDensity uniform;
+  ImproveParameters p = WithTargetsAtSliverBound(ImproveParameters(), 15.0);
+  ImproveParameters off = p;
+  off.lockedSliverAngle = 0.0;
+  TetMesh without = input, with = input, again = input;
+  std::vector<double> d0(input.points.size(), 1.0), d1 = d0, d2 = d0;
+  ImproveMesh(without, d0, uniform, off);
+  const ImproveOutcome o = ImproveMesh(with, d1, uniform, p);
+  ImproveMesh(again, d2, uniform, p);
+  const double volume = test::CheckMesh(input, sphere).totalVolume;
+  const int lockedBefore = LockedBelow(input, 15.0), lockedWithout = LockedBelow(without, 15.0),
+            lockedWith = LockedBelow(with, 15.0);
+  std::printf("  %zu tets; locked tets below 15°: %d before, %d improved without the insertion, %d with it (%d "
+              "slivers changed, %d insertions in all); minimum dihedral %.2f° -> %.2f°\n",
+    input.tets.size(), lockedBefore, lockedWithout, lockedWith, o.lockedInsertions, o.insertions,
+    SummarizeQuality(input).minDihedral, SummarizeQuality(with).minDihedral);
+  CheckValid("with the locked-sliver insertion", with, sphere, volume);
+  Check(o.lockedInsertions > 0 && lockedWith < lockedWithout / 4,
+    "the insertion leaves fewer than a quarter of the locked slivers the other operations leave");
+  Check(SummarizeQuality(with).minDihedral >= SummarizeQuality(input).minDihedral,
+    "the smallest dihedral angle does not fall");
+  Check(again.points == with.points && again.tets == with.tets, "the insertion is deterministic");
+  ImproveParameters bad;
+  bad.lockedSliverAngle = 80.0;
+  Check(!bad.check().empty(), ("a locked-sliver angle above 70° is refused (" + bad.check() + ")").c_str());
+}
+
 void TestDriver()
 {
   std::printf("--- through the driver: L-BFGS + sliver perturbation + improvement\n");
@@ -288,6 +343,7 @@ void TestSliding()
 
 int main()
 {
+  TestLockedSlivers();
   TestRandomDelaunay();
   TestDriver();
   TestSliding();

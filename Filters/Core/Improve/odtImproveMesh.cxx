@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtImproveMesh.h"
+#include "odtImprover.h"
 
 #include "odtBoundarySliding.h"
 #include "odtCavity.h"
@@ -56,34 +57,16 @@ std::string ImproveParameters::check() const
   {
     return "the ODT relaxation sweeps must be non-negative";
   }
+  if (!(this->lockedSliverAngle >= 0.0 && this->lockedSliverAngle <= 70.0))
+  {
+    return "the locked-sliver angle must be in [0, 70] degrees";
+  }
   return {};
 }
 
-namespace
+namespace improver
 {
 
-/// Breadth-first depth of the neighbourhood offered to vertex insertion:
-/// two face-rings around the bad tetrahedron (some 20-40 tetrahedra), enough
-/// for the cavities Stellar reports as useful.
-constexpr int InsertionDepth = 2;
-/// Bad tetrahedra between two progress reports and abort polls (each costs
-/// some tens of microseconds).
-constexpr size_t PollInterval = 256;
-/// The steps of the ODT relaxation towards a vertex's energy minimiser: all
-/// the way, then half and a quarter (the minimiser assumes frozen weights
-/// and circumcentres; a shorter step is often the better one).
-constexpr double RelaxationSteps[] = { 1.0, 0.5, 0.25 };
-/// The progress a pass must make for the next one to run: the worst
-/// quality up by more than this (sine units; about 0.06° at 30°) ...
-constexpr double PassWorstGain = 1e-3;
-/// ... or at most this share of the tetrahedra outside the target left.
-constexpr double PassOutsideShare = 0.98;
-/// Attempts per bad tetrahedron and pass (an operation may leave it bad but
-/// better, and another then helps).
-constexpr int AttemptsPerTet = 3;
-
-/// The constraining faces of `mesh`: its boundary faces, and the interior
-/// faces `interfaces` (region interfaces) that are kept like them.
 std::vector<Triangle> Constraints(const TetMesh& mesh, const std::vector<Triangle>& interfaces)
 {
   std::vector<Triangle> constrained = BoundaryTriangles(mesh.tets);
@@ -91,620 +74,439 @@ std::vector<Triangle> Constraints(const TetMesh& mesh, const std::vector<Triangl
   return constrained;
 }
 
-class Improver
+bool Improver::Run()
 {
-public:
-  Improver(const TetMesh& mesh, const std::vector<double>& density, const DensityField& field,
-    const ImproveParameters& parameters, const std::vector<Triangle>& interfaces, Visitor* visitor,
-    ImproveOutcome& outcome)
-    : P(parameters)
-    , Visit(visitor)
-    , Out(outcome)
-    , Field(field)
-    , Threshold(QualityThreshold(parameters.minimumDihedralTarget))
-    , BoundaryPoints(mesh.numberOfBoundaryPoints)
+  const QualityMeasure objectives[2] = { QualityMeasure::MinimumSine(),
+    QualityMeasure::ForTargets(this->P.minimumDihedralTarget, this->P.maximumDihedralTarget) };
+  const int totalPasses = 2 * std::max(1, this->P.passes);
+  for (int objective = 0; objective < 2; ++objective)
   {
-    this->Error = this->Mesh.Build(mesh.points, mesh.tets, Constraints(mesh, interfaces));
-    if (this->Error.empty() && parameters.boundaryVertexSliding)
-    {
-      this->Sliding = ClassifyBoundaryVertices(this->Mesh, this->BoundaryPoints);
-      for (int v : parameters.fixedVertices)
-      {
-        if (v >= 0 && v < this->BoundaryPoints)
-        {
-          this->Sliding[v].kind = MotionConstraint::Fixed;
-        }
-      }
-    }
-    this->Rho = density;
-    if (this->Rho.size() != mesh.points.size())
-    {
-      this->Rho.resize(mesh.points.size());
-      for (size_t v = 0; v < mesh.points.size(); ++v)
-      {
-        this->Rho[v] = field.Evaluate(mesh.points[v]);
-      }
-    }
-  }
-
-  /// Empty when the input could be taken as a mesh, else why not.
-  const std::string& GetError() const { return this->Error; }
-
-  /// False when aborted.
-  bool Run()
-  {
-    const QualityMeasure objectives[2] = { QualityMeasure::MinimumSine(),
-      QualityMeasure::ForTargets(this->P.minimumDihedralTarget, this->P.maximumDihedralTarget) };
-    const int totalPasses = 2 * std::max(1, this->P.passes);
-    for (int objective = 0; objective < 2; ++objective)
-    {
-      this->Measure = objectives[objective];
-      this->Quality.assign(this->Mesh.GetTetCapacity(), 1.0);
-      for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
-      {
-        if (this->Mesh.IsAlive(t))
-        {
-          this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
-        }
-      }
-      double worstBefore = -2.0;
-      double outsideBefore = std::numeric_limits<double>::infinity();
-      for (int pass = 0; pass < this->P.passes; ++pass)
-      {
-        std::vector<std::pair<double, int>> bad;
-        for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
-        {
-          if (this->Mesh.IsAlive(t) && this->Quality[t] < this->Threshold)
-          {
-            bad.emplace_back(this->Quality[t], t);
-          }
-        }
-        if (bad.empty())
-        {
-          break;
-        }
-        std::sort(bad.begin(), bad.end());
-        int kept = 0;
-        for (size_t i = 0; i < bad.size(); ++i)
-        {
-          if (i % PollInterval == 0 && this->Visit)
-          {
-            this->Visit->OnProgress(
-              (objective * this->P.passes + pass + double(i) / bad.size()) / totalPasses, "mesh improvement");
-            if (this->Visit->ShouldAbort())
-            {
-              return false;
-            }
-          }
-          const int t = bad[i].second;
-          for (int attempt = 0; attempt < AttemptsPerTet; ++attempt)
-          {
-            if (!this->Mesh.IsAlive(t) || !(this->Quality[t] < this->Threshold) || !this->ImproveTet(t))
-            {
-              break;
-            }
-            ++kept;
-          }
-        }
-        ++this->Out.passes;
-        this->RecordPass(objective, kept);
-        // A pass that neither raised the worst quality noticeably nor left
-        // noticeably fewer tetrahedra outside the target only shuffled them
-        // (where the boundary forbids the target, passes go on trading
-        // tetrahedra without end): stop.
-        const ImprovePassRecord& last = this->Out.history.back();
-        const bool progress = last.worstQuality > worstBefore + PassWorstGain ||
-          last.outside <= PassOutsideShare * outsideBefore;
-        worstBefore = last.worstQuality;
-        outsideBefore = last.outside;
-        this->Stalled = kept == 0 || !progress;
-        if (this->Stalled)
-        {
-          break;
-        }
-      }
-    }
-    if (this->P.relaxationSweeps > 0)
-    {
-      if (this->Visit)
-      {
-        this->Visit->OnProgress(1.0, "mesh improvement (ODT relaxation)");
-        if (this->Visit->ShouldAbort())
-        {
-          return false;
-        }
-      }
-      this->Out.relaxationMoves = this->Relax();
-      ++this->Out.passes;
-      this->RecordPass(2, this->Out.relaxationMoves);
-    }
-    return true;
-  }
-
-  /**
-   * The ODT relaxation after the objectives (see the header): each free
-   * vertex is offered the minimiser of the energy of its star for the star's
-   * connectivity, x* = Σ w_τ |τ| c_τ / Σ w_τ |τ| with w_τ = S_τ + ρ_v (the
-   * zero of the gradient (4.6) with the weights frozen), and the points ½ and
-   * ¼ of the way there; the first that lowers the star's energy, keeps every
-   * tetrahedron positive, keeps those at or above the threshold there and
-   * does not lower the star's worst quality is taken. Returns the moves.
-   */
-  int Relax()
-  {
-    const QualityMeasure measure =
-      QualityMeasure::ForTargets(this->P.minimumDihedralTarget, this->P.maximumDihedralTarget);
-    int moves = 0;
-    std::vector<int> star;
-    std::vector<Tetrahedron> tets;
-    std::vector<double> before;
-    for (int sweep = 0; sweep < this->P.relaxationSweeps; ++sweep)
-    {
-      for (int v = this->BoundaryPoints; v < this->Mesh.GetNumberOfVertices(); ++v)
-      {
-        if (this->Mesh.GetIncidentTet(v) == Tetrahedralization::NoTet)
-        {
-          continue;
-        }
-        this->Mesh.GetStar(v, star);
-        tets = this->Tuples(star);
-        const std::vector<Vec3>& x = this->Mesh.GetPoints();
-        Vec3 weightedCentres = Vec3::Zero();
-        double weights = 0.0, worst = 2.0;
-        before.clear();
-        for (const Tetrahedron& T : tets)
-        {
-          const double w = this->Rho[T[0]] + this->Rho[T[1]] + this->Rho[T[2]] + this->Rho[T[3]] + this->Rho[v];
-          const double volume = SignedVolume(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
-          // |τ|·c_τ from determinants: no division by a small volume.
-          weightedCentres +=
-            w * (volume * x[T[0]] + WeightedCircumcentreOffset(x[T[0]], x[T[1]], x[T[2]], x[T[3]]));
-          weights += w * volume;
-          before.push_back(measure(x, T));
-          worst = std::min(worst, before.back());
-        }
-        if (!(weights > 0.0))
-        {
-          continue;
-        }
-        const Vec3 target = weightedCentres / weights, old = x[v];
-        const double oldDensity = this->Rho[v];
-        const double energy = MeshEnergy(x, tets, this->Rho);
-        bool moved = false;
-        for (const double fraction : RelaxationSteps)
-        {
-          const Vec3 p = old + fraction * (target - old);
-          this->Mesh.SetPoint(v, p);
-          this->Rho[v] = this->Field.Evaluate(p);
-          bool keeps = true;
-          double newWorst = 2.0;
-          for (size_t i = 0; i < tets.size() && keeps; ++i)
-          {
-            const Tetrahedron& T = tets[i];
-            const double q = measure(x, T);
-            newWorst = std::min(newWorst, q);
-            keeps = TetOrientation(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) > 0 &&
-              !(before[i] >= this->Threshold && q < this->Threshold);
-          }
-          if (keeps && newWorst >= worst && MeshEnergy(x, tets, this->Rho) < energy)
-          {
-            moved = true;
-            break;
-          }
-        }
-        if (!moved)
-        {
-          this->Mesh.SetPoint(v, old);
-          this->Rho[v] = oldDensity;
-          continue;
-        }
-        for (int s : star)
-        {
-          this->Quality[s] = measure(x, this->Mesh.GetTet(s));
-        }
-        ++moves;
-      }
-    }
-    return moves;
-  }
-
-  /// The improved mesh and ρ at its points: the boundary vertices keep
-  /// their indices, the free vertices that still have tetrahedra are
-  /// renumbered in order.
-  TetMesh Result(std::vector<double>& density) const
-  {
-    TetMesh out;
-    out.numberOfBoundaryPoints = this->BoundaryPoints;
-    std::vector<int> newIndex(this->Mesh.GetNumberOfVertices(), -1);
-    density.clear();
-    for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
-    {
-      if (v < this->BoundaryPoints || this->Mesh.GetIncidentTet(v) != Tetrahedralization::NoTet)
-      {
-        newIndex[v] = static_cast<int>(out.points.size());
-        out.points.push_back(this->Mesh.GetPoint(v));
-        density.push_back(this->Rho[v]);
-      }
-    }
-    std::vector<Tetrahedron> tets;
-    this->Mesh.GetTets(tets);
-    out.tets.reserve(tets.size());
-    for (const Tetrahedron& T : tets)
-    {
-      out.tets.push_back({ newIndex[T[0]], newIndex[T[1]], newIndex[T[2]], newIndex[T[3]] });
-    }
-    return out;
-  }
-
-private:
-  Tetrahedralization Mesh;
-  const ImproveParameters& P;
-  Visitor* Visit;
-  ImproveOutcome& Out;
-  const DensityField& Field;
-  std::vector<double> Rho; ///< ρ at every vertex, kept up to date as vertices move
-  const double Threshold;
-  const int BoundaryPoints;
-  std::string Error;
-  QualityMeasure Measure;
-  std::vector<double> Quality; ///< per tetrahedron slot, in the current objective
-  std::vector<MotionConstraint> Sliding; ///< per boundary vertex, when sliding
-
-  /// The last objective stopped because a pass made no progress.
-  bool Stalled = false;
-  /// A vertex added for an insertion that was not kept (isolated), reused
-  /// by the next insertion; −1 when none.
-  int SpareVertex = -1;
-
-  bool IsBoundaryVertex(int v) const { return v < this->BoundaryPoints; }
-
-public:
-  bool GetStalled() const { return this->Stalled; }
-
-private:
-
-  std::vector<int> Star(int v) const
-  {
-    std::vector<int> star;
-    this->Mesh.GetStar(v, star);
-    return star;
-  }
-
-  std::vector<Tetrahedron> Tuples(const std::vector<int>& slots) const
-  {
-    std::vector<Tetrahedron> out;
-    out.reserve(slots.size());
-    for (int t : slots)
-    {
-      out.push_back(this->Mesh.GetTet(t));
-    }
-    return out;
-  }
-
-  void RecordPass(int objective, int kept)
-  {
-    ImprovePassRecord r;
-    r.pass = this->Out.passes;
-    r.objective = objective;
-    r.operations = kept;
-    r.worstQuality = 1.0;
-    r.minDihedral = 180.0;
-    r.maxDihedral = 0.0;
-    const std::vector<Vec3>& x = this->Mesh.GetPoints();
+    this->Measure = objectives[objective];
+    this->Quality.assign(this->Mesh.GetTetCapacity(), 1.0);
     for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
     {
       if (this->Mesh.IsAlive(t))
       {
-        const Tetrahedron& T = this->Mesh.GetTet(t);
-        r.worstQuality = std::min(r.worstQuality, this->Quality[t]);
-        const TetQuality q = ComputeTetQuality(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
-        r.minDihedral = std::min(r.minDihedral, q.minDihedral);
-        r.maxDihedral = std::max(r.maxDihedral, q.maxDihedral);
-        r.outside +=
-          q.minDihedral < this->P.minimumDihedralTarget || q.maxDihedral > this->P.maximumDihedralTarget;
+        this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
       }
     }
-    this->Out.history.push_back(r);
-  }
-
-  MotionConstraint MotionOf(int v) const
-  {
-    if (!this->IsBoundaryVertex(v))
+    double worstBefore = -2.0;
+    double outsideBefore = std::numeric_limits<double>::infinity();
+    for (int pass = 0; pass < this->P.passes; ++pass)
     {
-      return MotionConstraint{};
-    }
-    if (!this->Sliding.empty())
-    {
-      return this->Sliding[v];
-    }
-    MotionConstraint fixed;
-    fixed.kind = MotionConstraint::Fixed;
-    fixed.origin = this->Mesh.GetPoint(v);
-    return fixed;
-  }
-
-  QualityProfile ProfileOf(const std::vector<int>& slots) const
-  {
-    std::vector<double> q;
-    q.reserve(slots.size());
-    for (int t : slots)
-    {
-      q.push_back(this->Quality[t]);
-    }
-    return QualityProfile(std::move(q));
-  }
-
-
-  /// Replaces the tetrahedra `slots` by `tets` if better and valid
-  /// (odtCavity.h: ReplaceCavity checks orientations and boundary, and no
-  /// vertex but `removedVertex` may be lost).
-  bool TryReplace(const std::vector<int>& slots, const std::vector<Tetrahedron>& tets, int removedVertex = -1)
-  {
-    const QualityProfile after = QualityProfile::Of(this->Mesh.GetPoints(), tets, this->Measure);
-    const QualityProfile before = this->ProfileOf(slots);
-    if (!after.Improves(before) || LosesVertex(this->Tuples(slots), tets, removedVertex))
-    {
-      return false;
-    }
-    std::vector<int> created;
-    if (!this->Mesh.ReplaceCavity(slots, tets, &created))
-    {
-      return false;
-    }
-    if (this->Quality.size() < static_cast<size_t>(this->Mesh.GetTetCapacity()))
-    {
-      this->Quality.resize(this->Mesh.GetTetCapacity(), 1.0);
-    }
-    for (size_t i = 0; i < created.size(); ++i)
-    {
-      this->Quality[created[i]] = this->Measure(this->Mesh.GetPoints(), tets[i]);
-    }
-    return true;
-  }
-
-  /// The slots among `candidates` holding the tuples `tets`.
-  std::vector<int> SlotsOf(const std::vector<Tetrahedron>& tets, const std::vector<int>& candidates) const
-  {
-    std::vector<int> slots;
-    for (const Tetrahedron& T : tets)
-    {
-      for (int s : candidates)
+      std::vector<std::pair<double, int>> bad;
+      for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
       {
-        if (this->Mesh.GetTet(s) == T)
+        if (this->Mesh.IsAlive(t) && this->Quality[t] < this->Threshold)
         {
-          slots.push_back(s);
+          bad.emplace_back(this->Quality[t], t);
+        }
+      }
+      if (bad.empty())
+      {
+        break;
+      }
+      std::sort(bad.begin(), bad.end());
+      int kept = 0;
+      for (size_t i = 0; i < bad.size(); ++i)
+      {
+        if (i % PollInterval == 0 && this->Visit)
+        {
+          this->Visit->OnProgress(
+            (objective * this->P.passes + pass + double(i) / bad.size()) / totalPasses, "mesh improvement");
+          if (this->Visit->ShouldAbort())
+          {
+            return false;
+          }
+        }
+        const int t = bad[i].second;
+        for (int attempt = 0; attempt < AttemptsPerTet; ++attempt)
+        {
+          if (!this->Mesh.IsAlive(t) || !(this->Quality[t] < this->Threshold) || !this->ImproveTet(t))
+          {
+            break;
+          }
+          ++kept;
+        }
+      }
+      ++this->Out.passes;
+      this->RecordPass(objective, kept);
+      // A pass that neither raised the worst quality noticeably nor left
+      // noticeably fewer tetrahedra outside the target only shuffled them
+      // (where the boundary forbids the target, passes go on trading
+      // tetrahedra without end): stop.
+      const ImprovePassRecord& last = this->Out.history.back();
+      const bool progress = last.worstQuality > worstBefore + PassWorstGain ||
+        last.outside <= PassOutsideShare * outsideBefore;
+      worstBefore = last.worstQuality;
+      outsideBefore = last.outside;
+      this->Stalled = kept == 0 || !progress;
+      if (this->Stalled)
+      {
+        break;
+      }
+    }
+    if (this->P.lockedSliverAngle > 0.0 && !this->InsertAtLockedSlivers())
+    {
+      return false;
+    }
+  }
+  if (this->P.relaxationSweeps > 0)
+  {
+    if (this->Visit)
+    {
+      this->Visit->OnProgress(1.0, "mesh improvement (ODT relaxation)");
+      if (this->Visit->ShouldAbort())
+      {
+        return false;
+      }
+    }
+    this->Out.relaxationMoves = this->Relax();
+    ++this->Out.passes;
+    this->RecordPass(2, this->Out.relaxationMoves);
+  }
+  return true;
+}
+
+int Improver::Relax()
+{
+  const QualityMeasure measure =
+    QualityMeasure::ForTargets(this->P.minimumDihedralTarget, this->P.maximumDihedralTarget);
+  int moves = 0;
+  std::vector<int> star;
+  std::vector<Tetrahedron> tets;
+  std::vector<double> before;
+  for (int sweep = 0; sweep < this->P.relaxationSweeps; ++sweep)
+  {
+    for (int v = this->BoundaryPoints; v < this->Mesh.GetNumberOfVertices(); ++v)
+    {
+      if (this->Mesh.GetIncidentTet(v) == Tetrahedralization::NoTet)
+      {
+        continue;
+      }
+      this->Mesh.GetStar(v, star);
+      tets = this->Tuples(star);
+      const std::vector<Vec3>& x = this->Mesh.GetPoints();
+      Vec3 weightedCentres = Vec3::Zero();
+      double weights = 0.0, worst = 2.0;
+      before.clear();
+      for (const Tetrahedron& T : tets)
+      {
+        const double w = this->Rho[T[0]] + this->Rho[T[1]] + this->Rho[T[2]] + this->Rho[T[3]] + this->Rho[v];
+        const double volume = SignedVolume(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+        // |τ|·c_τ from determinants: no division by a small volume.
+        weightedCentres +=
+          w * (volume * x[T[0]] + WeightedCircumcentreOffset(x[T[0]], x[T[1]], x[T[2]], x[T[3]]));
+        weights += w * volume;
+        before.push_back(measure(x, T));
+        worst = std::min(worst, before.back());
+      }
+      if (!(weights > 0.0))
+      {
+        continue;
+      }
+      const Vec3 target = weightedCentres / weights, old = x[v];
+      const double oldDensity = this->Rho[v];
+      const double energy = MeshEnergy(x, tets, this->Rho);
+      bool moved = false;
+      for (const double fraction : RelaxationSteps)
+      {
+        const Vec3 p = old + fraction * (target - old);
+        this->Mesh.SetPoint(v, p);
+        this->Rho[v] = this->Field.Evaluate(p);
+        bool keeps = true;
+        double newWorst = 2.0;
+        for (size_t i = 0; i < tets.size() && keeps; ++i)
+        {
+          const Tetrahedron& T = tets[i];
+          const double q = measure(x, T);
+          newWorst = std::min(newWorst, q);
+          keeps = TetOrientation(x[T[0]], x[T[1]], x[T[2]], x[T[3]]) > 0 &&
+            !(before[i] >= this->Threshold && q < this->Threshold);
+        }
+        if (keeps && newWorst >= worst && MeshEnergy(x, tets, this->Rho) < energy)
+        {
+          moved = true;
           break;
         }
       }
-    }
-    return slots;
-  }
-
-  bool ImproveTet(int t)
-  {
-    if (this->P.topological && this->TryTopological(t))
-    {
-      return true;
-    }
-    if (this->P.smoothing && this->TrySmoothing(t, false))
-    {
-      return true;
-    }
-    if (this->P.contraction && this->TryContraction(t))
-    {
-      ++this->Out.contractions;
-      return true;
-    }
-    if (this->P.insertion && this->TryInsertion(t))
-    {
-      ++this->Out.insertions;
-      return true;
-    }
-    // Sliding changes the boundary triangles (and, measured on the graded
-    // cube, raises the FEM error more than moving free vertices does): the
-    // last resort.
-    return this->P.smoothing && !this->Sliding.empty() && this->TrySmoothing(t, true);
-  }
-
-  bool TryTopological(int t)
-  {
-    const Tetrahedron T = this->Mesh.GetTet(t);
-    const double current = this->Quality[t];
-    std::vector<int> around, ring, order;
-    for (const auto& e : TetEdges)
-    {
-      const int a = T[e[0]], b = T[e[1]];
-      if (!this->Mesh.GetEdgeRing(t, a, b, around) || static_cast<int>(around.size()) > MaxEdgeRemovalRing ||
-        !OrderRing(this->Tuples(around), a, b, ring, order))
+      if (!moved)
       {
+        this->Mesh.SetPoint(v, old);
+        this->Rho[v] = oldDensity;
         continue;
       }
-      const CavityReplacement r = BestEdgeRemoval(this->Mesh.GetPoints(), a, b, ring, this->Measure);
-      if (r.found && r.worst > current && this->TryReplace(around, r.added))
+      for (int s : star)
       {
-        ++this->Out.edgeRemovals;
-        return true;
+        this->Quality[s] = measure(x, this->Mesh.GetTet(s));
       }
+      ++moves;
     }
-    for (int k = 0; k < 4; ++k)
-    {
-      const int n = this->Mesh.GetNeighbour(t, k);
-      if (n == Tetrahedralization::NoTet)
-      {
-        continue;
-      }
-      const int a = T[k];
-      const int b = this->Mesh.GetTet(n)[this->Mesh.GetNeighbourFace(t, k)];
-      const std::array<int, 3> face = { T[OppositeFaces[k][0]], T[OppositeFaces[k][1]], T[OppositeFaces[k][2]] };
-      const std::vector<int> starA = this->Star(a), starB = this->Star(b);
-      const CavityReplacement r = BestMultiFaceRemoval(
-        this->Mesh.GetPoints(), a, b, face, this->Tuples(starA), this->Tuples(starB), this->Measure);
-      if (!r.found || !(r.worst > current))
-      {
-        continue;
-      }
-      std::vector<int> candidates = starA;
-      candidates.insert(candidates.end(), starB.begin(), starB.end());
-      const std::vector<int> slots = this->SlotsOf(r.removed, candidates);
-      if (slots.size() == r.removed.size() && this->TryReplace(slots, r.added))
-      {
-        ++this->Out.faceRemovals;
-        return true;
-      }
-    }
-    return false;
   }
+  return moves;
+}
 
-  /// Moves v to p if its star gets better (and stays positive).
-  bool TryMove(int v, const Vec3& p)
+TetMesh Improver::Result(std::vector<double>& density) const
+{
+  TetMesh out;
+  out.numberOfBoundaryPoints = this->BoundaryPoints;
+  std::vector<int> newIndex(this->Mesh.GetNumberOfVertices(), -1);
+  density.clear();
+  for (int v = 0; v < this->Mesh.GetNumberOfVertices(); ++v)
   {
-    const std::vector<int> star = this->Star(v);
-    const QualityProfile before = this->ProfileOf(star);
-    const Vec3 old = this->Mesh.GetPoint(v);
-    this->Mesh.SetPoint(v, p);
-    std::vector<double> q;
-    bool positive = true;
-    const std::vector<Vec3>& x = this->Mesh.GetPoints();
-    for (int s : star)
+    if (v < this->BoundaryPoints || this->Mesh.GetIncidentTet(v) != Tetrahedralization::NoTet)
     {
-      const Tetrahedron& S = this->Mesh.GetTet(s);
-      q.push_back(this->Measure(x, S));
-      positive = positive && TetOrientation(x[S[0]], x[S[1]], x[S[2]], x[S[3]]) > 0;
+      newIndex[v] = static_cast<int>(out.points.size());
+      out.points.push_back(this->Mesh.GetPoint(v));
+      density.push_back(this->Rho[v]);
     }
-    if (!positive || !QualityProfile(q).Improves(before))
+  }
+  std::vector<Tetrahedron> tets;
+  this->Mesh.GetTets(tets);
+  out.tets.reserve(tets.size());
+  for (const Tetrahedron& T : tets)
+  {
+    out.tets.push_back({ newIndex[T[0]], newIndex[T[1]], newIndex[T[2]], newIndex[T[3]] });
+  }
+  return out;
+}
+
+void Improver::RecordPass(int objective, int kept)
+{
+  ImprovePassRecord r;
+  r.pass = this->Out.passes;
+  r.objective = objective;
+  r.operations = kept;
+  r.worstQuality = 1.0;
+  r.minDihedral = 180.0;
+  r.maxDihedral = 0.0;
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
+  {
+    if (this->Mesh.IsAlive(t))
     {
-      this->Mesh.SetPoint(v, old);
-      return false;
+      const Tetrahedron& T = this->Mesh.GetTet(t);
+      r.worstQuality = std::min(r.worstQuality, this->Quality[t]);
+      const TetQuality q = ComputeTetQuality(x[T[0]], x[T[1]], x[T[2]], x[T[3]]);
+      r.minDihedral = std::min(r.minDihedral, q.minDihedral);
+      r.maxDihedral = std::max(r.maxDihedral, q.maxDihedral);
+      r.outside +=
+        q.minDihedral < this->P.minimumDihedralTarget || q.maxDihedral > this->P.maximumDihedralTarget;
     }
-    for (size_t i = 0; i < star.size(); ++i)
-    {
-      this->Quality[star[i]] = q[i];
-    }
-    this->Rho[v] = this->Field.Evaluate(p);
+  }
+  this->Out.history.push_back(r);
+}
+
+bool Improver::ImproveTet(int t)
+{
+  if (this->P.topological && this->TryTopological(t))
+  {
     return true;
   }
-
-  /// Smooths the free vertices of t, or its sliding boundary vertices.
-  bool TrySmoothing(int t, bool boundary)
+  if (this->P.smoothing && this->TrySmoothing(t, false))
   {
-    const Tetrahedron T = this->Mesh.GetTet(t);
-    for (int v : T)
-    {
-      const MotionConstraint motion = this->MotionOf(v);
-      if (this->IsBoundaryVertex(v) != boundary || motion.kind == MotionConstraint::Fixed)
-      {
-        continue;
-      }
-      const SmoothingResult r =
-        SmoothVertex(this->Mesh.GetPoints(), v, this->Tuples(this->Star(v)), this->Measure, motion);
-      if (r.improved && this->TryMove(v, r.position))
-      {
-        ++(this->IsBoundaryVertex(v) ? this->Out.boundarySmoothings : this->Out.smoothings);
-        return true;
-      }
-    }
-    return false;
+    return true;
   }
-
-  bool TryContraction(int t)
+  if (this->P.contraction && this->TryContraction(t))
   {
-    const Tetrahedron T = this->Mesh.GetTet(t);
-    const std::vector<Vec3>& x = this->Mesh.GetPoints();
-    std::vector<std::pair<double, int>> edges;
-    for (int e = 0; e < 6; ++e)
-    {
-      edges.emplace_back((x[T[TetEdges[e][0]]] - x[T[TetEdges[e][1]]]).squaredNorm(), e);
-    }
-    std::sort(edges.begin(), edges.end());
-    for (const auto& edge : edges)
-    {
-      int u = T[TetEdges[edge.second][0]], v = T[TetEdges[edge.second][1]];
-      if (this->IsBoundaryVertex(v))
-      {
-        std::swap(u, v);
-      }
-      if (this->IsBoundaryVertex(v))
-      {
-        continue; // both on the boundary: contracting would change it
-      }
-      std::vector<int> cavity = this->Star(u);
-      for (int s : this->Star(v))
-      {
-        if (std::find(cavity.begin(), cavity.end(), s) == cavity.end())
-        {
-          cavity.push_back(s);
-        }
-      }
-      const VertexChange r = BestContraction(x, u, v, this->Tuples(cavity), this->MotionOf(u), this->Measure);
-      if (!r.found || !(r.worst > this->Quality[t]))
-      {
-        continue;
-      }
-      const Vec3 old = this->Mesh.GetPoint(u);
-      this->Mesh.SetPoint(u, r.position);
-      if (this->TryReplace(cavity, r.added, v))
-      {
-        this->Rho[u] = this->Field.Evaluate(r.position);
-        return true;
-      }
-      this->Mesh.SetPoint(u, old);
-    }
-    return false;
+    ++this->Out.contractions;
+    return true;
   }
-
-  bool TryInsertion(int t)
+  if (this->P.insertion && this->TryInsertion(t))
   {
-    // The neighbourhood, breadth first from t.
-    std::vector<int> slots = { t };
-    std::vector<int> depth = { 0 };
-    for (size_t i = 0; i < slots.size(); ++i)
+    ++this->Out.insertions;
+    return true;
+  }
+  // Sliding changes the boundary triangles (and, measured on the graded
+  // cube, raises the FEM error more than moving free vertices does): the
+  // last resort.
+  return this->P.smoothing && !this->Sliding.empty() && this->TrySmoothing(t, true);
+}
+
+bool Improver::TryTopological(int t)
+{
+  const Tetrahedron T = this->Mesh.GetTet(t);
+  const double current = this->Quality[t];
+  std::vector<int> around, ring, order;
+  for (const auto& e : TetEdges)
+  {
+    const int a = T[e[0]], b = T[e[1]];
+    if (!this->Mesh.GetEdgeRing(t, a, b, around) || static_cast<int>(around.size()) > MaxEdgeRemovalRing ||
+      !OrderRing(this->Tuples(around), a, b, ring, order))
     {
-      if (depth[i] >= InsertionDepth)
-      {
-        continue;
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        const int n = this->Mesh.GetNeighbour(slots[i], k);
-        if (n != Tetrahedralization::NoTet && std::find(slots.begin(), slots.end(), n) == slots.end())
-        {
-          slots.push_back(n);
-          depth.push_back(depth[i] + 1);
-        }
-      }
+      continue;
     }
-    const int newVertex = this->SpareVertex >= 0 ? this->SpareVertex : this->Mesh.GetNumberOfVertices();
-    const VertexChange r = BestInsertion(this->Mesh.GetPoints(), this->Tuples(slots), 0, newVertex, this->Measure);
-    if (!r.found || !(r.worst > this->Quality[t]))
+    const CavityReplacement r = BestEdgeRemoval(this->Mesh.GetPoints(), a, b, ring, this->Measure);
+    if (r.found && r.worst > current && this->TryReplace(around, r.added))
     {
-      return false;
-    }
-    const std::vector<int> removed = this->SlotsOf(r.removed, slots);
-    if (removed.size() != r.removed.size())
-    {
-      return false;
-    }
-    if (this->SpareVertex >= 0)
-    {
-      this->Mesh.SetPoint(newVertex, r.position);
-    }
-    else
-    {
-      this->Mesh.AddVertex(r.position);
-      this->Rho.push_back(0.0);
-    }
-    this->Rho[newVertex] = this->Field.Evaluate(r.position);
-    this->SpareVertex = -1;
-    if (this->TryReplace(removed, r.added))
-    {
+      ++this->Out.edgeRemovals;
       return true;
     }
-    this->SpareVertex = newVertex; // isolated: kept for the next insertion
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    const int n = this->Mesh.GetNeighbour(t, k);
+    if (n == Tetrahedralization::NoTet)
+    {
+      continue;
+    }
+    const int a = T[k];
+    const int b = this->Mesh.GetTet(n)[this->Mesh.GetNeighbourFace(t, k)];
+    const std::array<int, 3> face = { T[OppositeFaces[k][0]], T[OppositeFaces[k][1]], T[OppositeFaces[k][2]] };
+    const std::vector<int> starA = this->Star(a), starB = this->Star(b);
+    const CavityReplacement r = BestMultiFaceRemoval(
+      this->Mesh.GetPoints(), a, b, face, this->Tuples(starA), this->Tuples(starB), this->Measure);
+    if (!r.found || !(r.worst > current))
+    {
+      continue;
+    }
+    std::vector<int> candidates = starA;
+    candidates.insert(candidates.end(), starB.begin(), starB.end());
+    const std::vector<int> slots = this->SlotsOf(r.removed, candidates);
+    if (slots.size() == r.removed.size() && this->TryReplace(slots, r.added))
+    {
+      ++this->Out.faceRemovals;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Improver::TryMove(int v, const Vec3& p)
+{
+  const std::vector<int> star = this->Star(v);
+  const QualityProfile before = this->ProfileOf(star);
+  const Vec3 old = this->Mesh.GetPoint(v);
+  this->Mesh.SetPoint(v, p);
+  std::vector<double> q;
+  bool positive = true;
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  for (int s : star)
+  {
+    const Tetrahedron& S = this->Mesh.GetTet(s);
+    q.push_back(this->Measure(x, S));
+    positive = positive && TetOrientation(x[S[0]], x[S[1]], x[S[2]], x[S[3]]) > 0;
+  }
+  if (!positive || !QualityProfile(q).Improves(before))
+  {
+    this->Mesh.SetPoint(v, old);
     return false;
   }
-};
+  if (this->Journaling)
+  {
+    this->JournalMove(v, old, this->Rho[v], star);
+  }
+  for (size_t i = 0; i < star.size(); ++i)
+  {
+    this->Quality[star[i]] = q[i];
+  }
+  this->Rho[v] = this->Field.Evaluate(p);
+  return true;
+}
 
-} // namespace
+bool Improver::TrySmoothing(int t, bool boundary)
+{
+  const Tetrahedron T = this->Mesh.GetTet(t);
+  for (int v : T)
+  {
+    const MotionConstraint motion = this->MotionOf(v);
+    if (this->IsBoundaryVertex(v) != boundary || motion.kind == MotionConstraint::Fixed)
+    {
+      continue;
+    }
+    const SmoothingResult r =
+      SmoothVertex(this->Mesh.GetPoints(), v, this->Tuples(this->Star(v)), this->Measure, motion);
+    if (r.improved && this->TryMove(v, r.position))
+    {
+      ++(this->IsBoundaryVertex(v) ? this->Out.boundarySmoothings : this->Out.smoothings);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Improver::TryContraction(int t)
+{
+  const Tetrahedron T = this->Mesh.GetTet(t);
+  const std::vector<Vec3>& x = this->Mesh.GetPoints();
+  std::vector<std::pair<double, int>> edges;
+  for (int e = 0; e < 6; ++e)
+  {
+    edges.emplace_back((x[T[TetEdges[e][0]]] - x[T[TetEdges[e][1]]]).squaredNorm(), e);
+  }
+  std::sort(edges.begin(), edges.end());
+  for (const auto& edge : edges)
+  {
+    int u = T[TetEdges[edge.second][0]], v = T[TetEdges[edge.second][1]];
+    if (this->IsBoundaryVertex(v))
+    {
+      std::swap(u, v);
+    }
+    if (this->IsBoundaryVertex(v))
+    {
+      continue; // both on the boundary: contracting would change it
+    }
+    std::vector<int> cavity = this->Star(u);
+    for (int s : this->Star(v))
+    {
+      if (std::find(cavity.begin(), cavity.end(), s) == cavity.end())
+      {
+        cavity.push_back(s);
+      }
+    }
+    const VertexChange r = BestContraction(x, u, v, this->Tuples(cavity), this->MotionOf(u), this->Measure);
+    if (!r.found || !(r.worst > this->Quality[t]))
+    {
+      continue;
+    }
+    const Vec3 old = this->Mesh.GetPoint(u);
+    this->Mesh.SetPoint(u, r.position);
+    if (this->TryReplace(cavity, r.added, v))
+    {
+      if (this->Journaling)
+      {
+        // The move comes first: undone last, after the tetrahedra it shaped.
+        JournalEntry replacement = std::move(this->Journal.back());
+        this->Journal.pop_back();
+        this->JournalMove(u, old, this->Rho[u], {});
+        this->Journal.push_back(std::move(replacement));
+      }
+      this->Rho[u] = this->Field.Evaluate(r.position);
+      return true;
+    }
+    this->Mesh.SetPoint(u, old);
+  }
+  return false;
+}
+
+bool Improver::TryInsertion(int t)
+{
+  const std::vector<int> slots = this->Neighbourhood(t, InsertionDepth);
+  const int newVertex = this->SpareVertex >= 0 ? this->SpareVertex : this->Mesh.GetNumberOfVertices();
+  const VertexChange r = BestInsertion(this->Mesh.GetPoints(), this->Tuples(slots), 0, newVertex, this->Measure);
+  if (!r.found || !(r.worst > this->Quality[t]))
+  {
+    return false;
+  }
+  const std::vector<int> removed = this->SlotsOf(r.removed, slots);
+  if (removed.size() != r.removed.size())
+  {
+    return false;
+  }
+  this->PlaceVertex(newVertex, r.position);
+  if (this->TryReplace(removed, r.added))
+  {
+    return true;
+  }
+  this->SpareVertex = newVertex; // isolated: kept for the next insertion
+  return false;
+}
+
+} // namespace improver
+
+using improver::Constraints;
+using improver::Improver;
+
 
 ImproveOutcome ImproveMesh(TetMesh& mesh, std::vector<double>& density, const DensityField& rho,
   const ImproveParameters& parameters, Visitor* visitor, const std::vector<Triangle>& interfaces)

@@ -35,6 +35,21 @@
  * where the boundary forbids the target, passes would otherwise go on
  * trading tetrahedra).
  *
+ * After each objective's passes, the locked-sliver insertion (when
+ * `lockedSliverAngle` > 0; the driver's stage runs it on its own after the
+ * improvement, with no passes: odtImprovementStage.cxx): a tetrahedron
+ * whose four vertices are on the boundary and which has a dihedral angle
+ * below `lockedSliverAngle` can only be changed by flips and insertions, and
+ * where its boundary edge's fan is split unevenly by boundary vertices (the
+ * femur scan's 77.8° edge, split 14°, 12° and 51°), no single operation
+ * improves it at once: an interior vertex that evens the fan first makes its
+ * cavity worse. So a vertex is inserted whatever its cavity's quality,
+ * started at the sliver's centroid and on the bisector of each of its
+ * boundary edges, the region's tetrahedra below the threshold are then
+ * improved worst first, and the start whose region ends best is kept if its
+ * worst quality beats the region's before; otherwise nothing changes. The
+ * worst quality of the mesh still never decreases.
+ *
  * Then the ODT relaxation gives back what the operations cost ODT's
  * average shape: each free vertex moves towards the minimiser of the ODT
  * energy of its star (the zero of the gradient (4.6) for the current
@@ -85,6 +100,12 @@ struct ImproveParameters
   /// (the pipeline lists the remesher's corners, which it writes back as the
   /// input's coordinates). Default none.
   std::vector<int> fixedVertices;
+  /// Tetrahedra whose four vertices are on the boundary ("locked": no
+  /// vertex of theirs may move) with a dihedral angle below this get the
+  /// locked-sliver insertion (see the file comment), degrees. Default 15
+  /// (the driver's stage sets the mesher's sliver bound); 0: none (the
+  /// pipeline's choice when the input triangles are kept).
+  double lockedSliverAngle = 15.0;
   /// Sweeps of the ODT relaxation over the free vertices after the two
   /// objectives (see the file comment). Default 3, range [0, ∞); 0: none.
   int relaxationSweeps = 3;
@@ -146,6 +167,9 @@ struct ImproveOutcome
   int contractions = 0;
   int insertions = 0;
   int relaxationMoves = 0;    ///< vertices moved by the ODT relaxation
+  /// Locked slivers whose neighbourhood the locked-sliver insertion changed
+  /// (its vertices are counted in `insertions` too).
+  int lockedInsertions = 0;
   int outsideBefore = 0; ///< tetrahedra outside the target range at the start
   int outsideAfter = 0;
   double minDihedralBefore = 0.0, maxDihedralBefore = 0.0;
@@ -157,6 +181,11 @@ struct ImproveOutcome
   /// the user's targets and the improvement was run again with the targets
   /// widened to the sliver bound [b, 180° − b]; this outcome is that run's.
   bool narrowed = false;
+  /// Set by the driver's improvement stage, which runs the locked-sliver
+  /// insertion on its own after the improvement, when the insertion
+  /// lowered the mean radius ratio below the one before the improvement by
+  /// more than MaximumMeanRadiusRatioLoss and its changes were dropped.
+  bool withoutLockedInsertion = false;
   /// Set by the driver's improvement stage when it put the mesh back as it
   /// was before the improvement, because the mean radius ratio fell by more
   /// than MaximumMeanRadiusRatioLoss (at the sliver bound too, when

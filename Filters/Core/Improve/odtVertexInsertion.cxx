@@ -266,7 +266,7 @@ std::vector<std::array<int, 4>> FaceNeighbours(const std::vector<Tetrahedron>& t
 } // namespace
 
 VertexChange BestInsertion(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& neighbourhood,
-  int start, int newVertex, const QualityMeasure& measure)
+  int start, int newVertex, const QualityMeasure& measure, const Vec3* startPosition)
 {
   VertexChange best;
   if (start < 0 || start >= static_cast<int>(neighbourhood.size()))
@@ -276,7 +276,7 @@ VertexChange BestInsertion(const std::vector<Vec3>& points, const std::vector<Te
   LocalCavity cavity(points, neighbourhood);
   const std::vector<std::array<int, 4>> neighbour = FaceNeighbours(cavity.tets);
   const Tetrahedron& s = cavity.tets[start];
-  Vec3 position =
+  Vec3 position = startPosition ? *startPosition :
     0.25 * (cavity.points[s[0]] + cavity.points[s[1]] + cavity.points[s[2]] + cavity.points[s[3]]);
   const int p = cavity.AddPoint(position);
   std::vector<int> chosen;

@@ -40,10 +40,11 @@ struct VertexChange : CavityReplacement
 /**
  * The best insertion of a vertex near `neighbourhood[start]`. The result's
  * `removed` are tetrahedra of `neighbourhood`, `added` refer to the new vertex
- * by the index `newVertex`.
+ * by the index `newVertex`. The vertex starts at `startPosition` when given
+ * (inside `neighbourhood[start]`), else at that tetrahedron's centroid.
  */
 VertexChange BestInsertion(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& neighbourhood,
-  int start, int newVertex, const QualityMeasure& measure);
+  int start, int newVertex, const QualityMeasure& measure, const Vec3* startPosition = nullptr);
 
 /**
  * The best contraction of the edge (u, v) into u. `cavity` holds every

@@ -69,7 +69,8 @@
  * tidy-up merges such corners where its checked operations allow (edges
  * below half the size, MergeablePin in odtSurfaceRepair.h), but pins farther
  * apart stay, against which the volume mesh keeps flat tets (the femur's
- * default mesh keeps two locked tets below 15°, and more free ones at
+ * default mesh had two locked tets below 15°, which only the improvement's
+ * locked-sliver insertion removes, odtImproveMesh.h; more free ones remain at
  * sizes where the merge of small patches fails and is undone, such as 700
  * points; FeatureAngle 180 drops the corners, but then the repair does not
  * always finish); defects the repair cannot remove (a degenerate triangle

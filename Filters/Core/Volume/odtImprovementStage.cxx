@@ -7,6 +7,49 @@
 namespace odt
 {
 
+void ImprovementStage::InsertAtLockedSlivers(OptimizationState& state, const ImproveParameters& targets,
+  double lockedAngle, double meanBefore, ImproveOutcome& o)
+{
+  if (SummarizeQuality(state.Mesh, lockedAngle).lockedSlivers == 0)
+  {
+    return;
+  }
+  StageVisitor progress(state, this->PlannedIterations());
+  const TetMesh improved = state.Mesh;
+  const std::vector<double> density = state.PointDensity;
+  // No passes and no relaxation: the improvement has done its work, and
+  // passes over a hostile mesh's thousands of slivers cost another run; only
+  // the insertion and the repair of what it changes, at the sliver bound.
+  ImproveParameters only = WithTargetsAtSliverBound(targets, lockedAngle);
+  only.lockedSliverAngle = lockedAngle;
+  only.passes = 0;
+  only.relaxationSweeps = 0;
+  const ImproveOutcome l =
+    ImproveMesh(state.Mesh, state.PointDensity, state.Density, only, &progress, state.Boundary.triangles);
+  const double mean = SummarizeQuality(state.Mesh).meanRadiusRatio;
+  if (!l.error.empty() || l.reason == StopReason::Aborted || mean < meanBefore - MaximumMeanRadiusRatioLoss)
+  {
+    // Its vertices next to the boundary make small tets, which can cost
+    // the mean (the femur at 700 points): then the slivers stay.
+    state.Mesh = improved;
+    state.PointDensity = density;
+    o.withoutLockedInsertion = l.error.empty() && l.reason != StopReason::Aborted;
+    o.reason = l.reason == StopReason::Aborted ? StopReason::Aborted : o.reason;
+    return;
+  }
+  o.lockedInsertions = l.lockedInsertions;
+  o.insertions += l.insertions;
+  o.edgeRemovals += l.edgeRemovals;
+  o.faceRemovals += l.faceRemovals;
+  o.smoothings += l.smoothings;
+  o.boundarySmoothings += l.boundarySmoothings;
+  o.contractions += l.contractions;
+  o.outsideAfter = l.outsideAfter;
+  o.minDihedralAfter = l.minDihedralAfter;
+  o.maxDihedralAfter = l.maxDihedralAfter;
+  o.meanRadiusRatioAfter = mean;
+}
+
 StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome& previous)
 {
   StageVisitor progress(state, this->PlannedIterations());
@@ -31,7 +74,11 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
     return o.error.empty() && o.reason != StopReason::Aborted &&
       o.meanRadiusRatioAfter < meanBefore - MaximumMeanRadiusRatioLoss;
   };
-  const ImproveParameters& full = state.Parameters.improvement;
+  // The locked-sliver insertion runs last, on its own (below); the runs
+  // before it are the improvement without it.
+  ImproveParameters full = state.Parameters.improvement;
+  const double lockedAngle = full.lockedSliverAngle > 0.0 ? state.Parameters.sliverAngleBound : 0.0;
+  full.lockedSliverAngle = 0.0;
   ImproveOutcome o = improve(full);
   // Too costly at the user's targets: the slivers alone are still worth
   // removing, so the improvement runs again from the same mesh with the
@@ -50,6 +97,10 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
   {
     restore();
     o.reverted = true;
+  }
+  if (lockedAngle > 0.0 && !o.reverted && o.error.empty() && o.reason != StopReason::Aborted)
+  {
+    this->InsertAtLockedSlivers(state, o.narrowed ? narrow : full, lockedAngle, meanBefore, o);
   }
   StageOutcome outcome = previous;
   outcome.reason = o.reason;

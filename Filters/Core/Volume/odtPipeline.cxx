@@ -161,6 +161,13 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   MesherParameters stages = parameters;
   stages.numberOfInteriorPoints = result.sizes.numberOfInteriorPoints;
   stages.improvement.boundaryVertexSliding = result.boundaryRemeshed && parameters.boundaryVertexSliding;
+  // Kept input triangles make locked slivers by the hundred that no interior
+  // vertex mends (the femur's: 1893), at a cost of seconds each: the
+  // locked-sliver insertion is for the remeshed boundary, whose few it does.
+  if (!result.boundaryRemeshed)
+  {
+    stages.improvement.lockedSliverAngle = 0.0;
+  }
   // Remesher corners are input vertices, written back bit for bit: they
   // stay put (ImproveParameters::fixedVertices).
   for (std::size_t i = 0; result.boundaryRemeshed && i < result.boundarySource.size(); ++i)

@@ -179,6 +179,13 @@ public:
   StageOutcome Run(OptimizationState& state, const StageOutcome& previous) override;
 
 private:
+  /// The locked-sliver insertion (odtImproveMesh.h) after the improvement
+  /// at `targets`, on its own: kept, its counts added to `o`, unless it
+  /// lowers the mean radius ratio below `meanBefore` −
+  /// MaximumMeanRadiusRatioLoss (then o.withoutLockedInsertion).
+  void InsertAtLockedSlivers(OptimizationState& state, const ImproveParameters& targets, double lockedAngle,
+    double meanBefore, ImproveOutcome& o);
+
   int Passes;
 };
 
