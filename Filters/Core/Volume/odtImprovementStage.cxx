@@ -26,8 +26,9 @@ void ImprovementStage::InsertAtLockedSlivers(OptimizationState& state, const Imp
   only.relaxationSweeps = 0;
   const ImproveOutcome l =
     ImproveMesh(state.Mesh, state.PointDensity, state.Density, only, &progress, state.Boundary.triangles);
-  const double mean = SummarizeQuality(state.Mesh).meanRadiusRatio;
-  if (!l.error.empty() || l.reason == StopReason::Aborted || mean < meanBefore - MaximumMeanRadiusRatioLoss)
+  const QualitySummary after = SummarizeQuality(state.Mesh);
+  if (!l.error.empty() || l.reason == StopReason::Aborted ||
+    after.meanRadiusRatio < meanBefore - MaximumMeanRadiusRatioLoss)
   {
     // Its vertices next to the boundary make small tets, which can cost
     // the mean (the femur at 700 points): then the slivers stay.
@@ -44,10 +45,13 @@ void ImprovementStage::InsertAtLockedSlivers(OptimizationState& state, const Imp
   o.smoothings += l.smoothings;
   o.boundarySmoothings += l.boundarySmoothings;
   o.contractions += l.contractions;
-  o.outsideAfter = l.outsideAfter;
-  o.minDihedralAfter = l.minDihedralAfter;
-  o.maxDihedralAfter = l.maxDihedralAfter;
-  o.meanRadiusRatioAfter = mean;
+  // Against the targets the improvement ran with (the step's own are the
+  // sliver bound's).
+  o.outsideAfter =
+    CountOutsideDihedralRange(state.Mesh, targets.minimumDihedralTarget, targets.maximumDihedralTarget);
+  o.minDihedralAfter = after.minDihedral;
+  o.maxDihedralAfter = after.maxDihedral;
+  o.meanRadiusRatioAfter = after.meanRadiusRatio;
 }
 
 StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome& previous)
