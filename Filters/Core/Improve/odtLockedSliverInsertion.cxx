@@ -58,16 +58,21 @@ std::vector<Vec3> Improver::BisectorStarts(int t) const
       const Tetrahedron& S = this->Mesh.GetTet(s);
       for (int k = 0; k < 4; ++k)
       {
-        if (S[k] != a && S[k] != b && this->Mesh.GetNeighbour(s, k) == Tetrahedralization::NoTet)
+        // The face opposite S[k] holds a and b when S[k] is neither; on
+        // the boundary, its third vertex is the one left.
+        if (S[k] == a || S[k] == b || this->Mesh.GetNeighbour(s, k) != Tetrahedralization::NoTet)
         {
-          for (int j = 0; j < 4; ++j)
+          continue;
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          if (j != k && S[j] != a && S[j] != b)
           {
-            thirds.push_back(j != k && S[j] != a && S[j] != b ? S[j] : -1);
+            thirds.push_back(S[j]);
           }
         }
       }
     }
-    thirds.erase(std::remove(thirds.begin(), thirds.end(), -1), thirds.end());
     std::sort(thirds.begin(), thirds.end());
     thirds.erase(std::unique(thirds.begin(), thirds.end()), thirds.end());
     if (thirds.size() != 2)
