@@ -3,7 +3,7 @@
 
     pvbatch Testing/Benchmarks/default_quality.py --plugin build/lib/paraview-plugins/ODTMesh/ODTMesh.so \\
         [--data Data] [--shared ../shared/data] [--only NAME[,NAME...]] [--modes default,kept] \\
-        [--csv OUT.csv] [--save-part DIR]
+        [--seeds 0[,1,...]] [--csv OUT.csv] [--save-part DIR]
 
 Meshes, in the default mode (boundary remeshed) and in kept-boundary mode
 (RemeshBoundary off), every other property at its default (global ODT,
@@ -25,8 +25,11 @@ the same points in the same process (the peer: timings on a shared machine
 are noisy, the ratio less so). The targets of issue 12: no tet with a free
 vertex below 15°, average radius ratio >= 0.87. A run that fails is reported
 with its error message; a default run whose remeshing failed (the mesher
-then keeps the input triangles, with a warning) is marked. Runs one mesher
-at a time.
+then keeps the input triangles, with a warning) is marked. With --seeds,
+each surface is meshed once per RandomSeed (a seed column is added, and a
+line per mode says on how many runs the targets were met): the filter's
+default seed is 0, and a user who changes it should get the same quality.
+Runs one mesher at a time.
 """
 import argparse
 import csv
@@ -55,6 +58,9 @@ def parse_args():
                    help="directory with femur.vtp and hand.vtp (default ../shared/data)")
     p.add_argument("--only", default="", help="comma-separated surface names to run (default: all)")
     p.add_argument("--modes", default="default,kept", help="default, kept or both (default: both)")
+    p.add_argument("--seeds", default="0",
+                   help="comma-separated random seeds; each surface is meshed once per seed (default 0, the "
+                        "filter's default)")
     p.add_argument("--csv", default="", help="also write the table as CSV")
     p.add_argument("--save-part", default="", help="write cad_hub.vtp into this directory")
     return p.parse_args()
@@ -133,9 +139,10 @@ def delaunay_seconds(mesh):
     return time.perf_counter() - start
 
 
-def run(name, proxy, mode):
+def run(name, proxy, mode, seed):
     m = ODTMesher(Input=proxy)
     m.RemeshBoundary = 1 if mode == "default" else 0
+    m.RandomSeed = seed
     errors = []
     algorithm = m.GetClientSideObject()
 
@@ -147,7 +154,7 @@ def run(name, proxy, mode):
     m.UpdatePipeline()
     seconds = time.perf_counter() - start
     mesh = servermanager.Fetch(m)
-    row = {"surface": name, "mode": mode, "seconds": seconds}
+    row = {"surface": name, "mode": mode, "seed": seed, "seconds": seconds}
     if mesh.GetNumberOfCells() == 0:
         row["error"] = errors[0][-200:] if errors else "empty output"
         Delete(m)
@@ -168,23 +175,32 @@ def run(name, proxy, mode):
     return row
 
 
-def print_table(rows):
-    print("| surface | boundary | vertices | tets | min∠ | max∠ | avg radius ratio | < 10° | free < 15° | locked "
-          "< 15° | time (s) | time / one Delaunay3D | targets met |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+def print_table(rows, seeds):
+    # The seed column only when several seeds ran.
+    seed = (lambda r: " %d |" % r["seed"]) if seeds > 1 else (lambda r: "")
+    print("| surface |%s boundary | vertices | tets | min∠ | max∠ | avg radius ratio | < 10° | free < 15° | locked "
+          "< 15° | time (s) | time / one Delaunay3D | targets met |" % (" seed |" if seeds > 1 else ""))
+    print("|---|%s---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|" % ("---:|" if seeds > 1 else ""))
     for r in rows:
         mode = "remeshed (default)" if r["mode"] == "default" else "kept"
         if r["mode"] == "default" and r.get("remeshed") == 0:
             mode = "default: remeshing failed, input kept"
         if "error" in r:
-            print("| %s | %s | – | – | – | – | – | – | – | – | %.1f | – | failed: %s |" % (
-                r["surface"], mode, r["seconds"], r["error"].replace("|", "/")))
+            print("| %s |%s %s | – | – | – | – | – | – | – | – | %.1f | – | failed: %s |" % (
+                r["surface"], seed(r), mode, r["seconds"], r["error"].replace("|", "/")))
             continue
         met = r["free_below15"] == 0 and r["mean_radius_ratio"] >= 0.87
-        print("| %s | %s | %d | %d | %.2f° | %.2f° | %.3f | %d | %d | %d | %.1f | %.0f | %s |" % (
-            r["surface"], mode, r["vertices"], r["tets"], r["min_dihedral"], r["max_dihedral"],
+        print("| %s |%s %s | %d | %d | %.2f° | %.2f° | %.3f | %d | %d | %d | %.1f | %.0f | %s |" % (
+            r["surface"], seed(r), mode, r["vertices"], r["tets"], r["min_dihedral"], r["max_dihedral"],
             r["mean_radius_ratio"], r["below10"], r["free_below15"], r["locked"], r["seconds"],
             r["seconds"] / max(r["peer_seconds"], 1e-9), "yes" if met else "no"))
+    for mode in sorted({r["mode"] for r in rows}):
+        ran = [r for r in rows if r["mode"] == mode]
+        met = [r for r in ran if "error" not in r and r["free_below15"] == 0 and r["mean_radius_ratio"] >= 0.87]
+        print("\n%s: targets met on %d of %d runs%s." % (
+            "remeshed (default)" if mode == "default" else "kept", len(met), len(ran),
+            "" if len(met) == len(ran) else " (not: %s)" % ", ".join(
+                "%s seed %d" % (r["surface"], r["seed"]) for r in ran if r not in met)))
     sys.stdout.flush()
 
 
@@ -192,19 +208,20 @@ def main():
     args = parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
     modes = [m.strip() for m in args.modes.split(",") if m.strip()]
+    seeds = [int(s) for s in args.seeds.split(",") if s.strip()]
     rows = []
     total = time.perf_counter()
     for name, proxy in surfaces(args):
-        for mode in modes:
-            print("meshing %s (%s)" % (name, mode), file=sys.stderr, flush=True)
-            row = run(name, proxy, mode)
+        for mode, seed in [(m, s) for m in modes for s in seeds]:
+            print("meshing %s (%s, seed %d)" % (name, mode, seed), file=sys.stderr, flush=True)
+            row = run(name, proxy, mode, seed)
             print("  %s" % (row.get("error") or "%.1f s, min %.2f°, radius ratio %.3f" % (
                 row["seconds"], row["min_dihedral"], row["mean_radius_ratio"])), file=sys.stderr, flush=True)
             rows.append(row)
-    print_table(rows)
+    print_table(rows, len(seeds))
     print("\nTotal %.0f s (pvbatch, one mesher at a time)." % (time.perf_counter() - total))
     if args.csv:
-        keys = ["surface", "mode", "vertices", "tets", "min_dihedral", "max_dihedral", "mean_radius_ratio",
+        keys = ["surface", "mode", "seed", "vertices", "tets", "min_dihedral", "max_dihedral", "mean_radius_ratio",
                 "below10", "free_below15", "locked", "remeshed", "seconds", "peer_seconds", "error"]
         with open(args.csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=keys)
