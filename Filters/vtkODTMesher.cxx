@@ -100,6 +100,7 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "BoundaryRemeshed", result.boundaryRemeshed ? 1.0 : 0.0);
   AddFieldValue(fd, "BoundaryMinTriangleAngle", result.boundaryAngles.minAngle);
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
+  AddFieldInteger(fd, "BoundaryFilledNoiseSpots", result.remeshing.filledNoiseSpots);
 }
 
 /// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the

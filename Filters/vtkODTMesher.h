@@ -107,7 +107,9 @@
  *   the one NumberOfInteriorPoints gives), `InteriorPoints` (sampled),
  *   `BoundaryRemeshed` (1 with RemeshBoundary), `BoundaryMinTriangleAngle`
  *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
- *   triangles of their smallest angle).
+ *   triangles of their smallest angle), `BoundaryFilledNoiseSpots` (with
+ *   RemeshBoundary: the spots where a scan crumples below the size, cut
+ *   out of the input and filled by a fan before remeshing; 0 otherwise).
  *
  * Parameters: the defaults and ranges are odt::MesherParameters' (its member
  * initialisers and MesherParameterTable(), the one home of both, which the

@@ -205,6 +205,7 @@ int vtkODTSurfaceRemesher::RequestData(
   AddFieldValue(fd, "FeatureEdges", result.featureEdges);
   AddFieldValue(fd, "FeatureCurves", result.featureCurves);
   AddFieldValue(fd, "Corners", result.corners);
+  AddFieldValue(fd, "FilledNoiseSpots", result.filledNoiseSpots);
   AddFieldValue(fd, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
   return 1;
 }

@@ -36,8 +36,11 @@
  *   1 on a feature curve, 2 corner), cell array `MinAngle` (degrees), field
  *   data `MinTriangleAngle`, `MeanMinTriangleAngle` (the mean over triangles
  *   of their smallest angle), the same for the input (`InputMinTriangleAngle`,
- *   `InputMeanMinTriangleAngle`), `FeatureEdges`, `FeatureCurves`, `Corners`
- *   and `TargetEdgeLength` (the edge length where ρ_s is largest).
+ *   `InputMeanMinTriangleAngle`), `FeatureEdges`, `FeatureCurves`, `Corners`,
+ *   `FilledNoiseSpots` (spots where a scan crumples below the size, its
+ *   feature edges and corners crowding within one edge length, cut out and
+ *   filled by a fan over their rim: odtReferenceSurface.h) and
+ *   `TargetEdgeLength` (the edge length where ρ_s is largest).
  *
  * Bad input (empty, non-finite, open, non-manifold, self-intersecting, an
  * invalid density array) gives a vtkErrorMacro message and an empty output.

@@ -26,7 +26,9 @@
         InsertedPoints, RemovedPoints, LockedSliverInsertions,
         TetsOutsideDihedralTargets) and of the
         boundary (BoundaryRemeshed, BoundaryMinTriangleAngle,
-        BoundaryMeanMinTriangleAngle), all of the final mesh; a Sliver cell
+        BoundaryMeanMinTriangleAngle, BoundaryFilledNoiseSpots: the spots
+        where a scan crumples below the edge length, replaced by a fan before
+        remeshing), all of the final mesh; a Sliver cell
         array marks the tets below the sliver angle bound. With Quality
         Improvement (on by default) flips, smoothing, insertion and
         contraction bring the dihedral angles into a target range after the

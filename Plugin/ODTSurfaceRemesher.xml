@@ -17,7 +17,9 @@
         outward oriented and free of self-intersections. Points carry
         FeatureType (0 face, 1 feature curve, 2 corner), cells MinAngle
         (degrees); field data MinTriangleAngle, MeanMinTriangleAngle, the
-        same for the input, FeatureEdges, FeatureCurves, Corners and
+        same for the input, FeatureEdges, FeatureCurves, Corners,
+        FilledNoiseSpots (spots where a scan crumples below the edge length,
+        cut out and filled by a fan over their rim before remeshing) and
         TargetEdgeLength. This is the boundary step the ODT Mesher runs with
         Remesh Boundary on.
       </Documentation>

@@ -381,6 +381,12 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
     static_cast<long long>(vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2))->GetNumberOfCells()),
     FieldValue(fd, "BoundaryRemeshed") != 0.0 ? " (remeshed)" : (P.remeshBoundary ? " (kept: see the warning)" : ""));
+  if (FieldValue(fd, "BoundaryFilledNoiseSpots") > 0.0)
+  {
+    std::printf("                   %.0f spot(s) of scan noise below the edge length filled by a fan "
+                "(BoundaryFilledNoiseSpots)\n",
+      FieldValue(fd, "BoundaryFilledNoiseSpots"));
+  }
   const double interior = FieldValue(fd, "InteriorPoints");
   if (P.targetEdgeLength > 0.0)
     std::printf("interior points    %.0f (for edge length %g)\n", interior, P.targetEdgeLength);

@@ -53,6 +53,7 @@ add_library(odtcore STATIC
   Mesh/odtTriangulator.cxx
   Mesh/odtPointInsertion.cxx
   Sizing/odtSizingField.cxx
+  Surface/odtCrowdedSpots.cxx
   Surface/odtReferenceSurface.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx

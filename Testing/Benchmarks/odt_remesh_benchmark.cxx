@@ -150,8 +150,9 @@ int main(int argc, char* argv[])
   PrintAngles("input", input);
   PrintAngles("remeshed", r.surface);
   std::printf("features  %d edges, %d curves, %d corners; %d local refinement(s) against self-intersections; "
-              "repair: %d collapses, %d tidy-up operations\n",
-    r.featureEdges, r.featureCurves, r.corners, r.refinements, r.repairCollapses, r.tidyOperations);
+              "repair: %d collapses, %d tidy-up operations; %d crowded spot(s) of noise filled\n",
+    r.featureEdges, r.featureCurves, r.corners, r.refinements, r.repairCollapses, r.tidyOperations,
+    r.filledNoiseSpots);
 
   odt::TetGenTriangulator tetgen(r.surface.triangles, static_cast<int>(r.surface.points.size()));
   const auto peerStart = std::chrono::steady_clock::now();

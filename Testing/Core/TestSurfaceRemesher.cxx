@@ -3,6 +3,7 @@
 // exactly, shape kept, triangle quality, density following, and a valid
 // (closed, manifold, oriented) output on a CAD-style bad input.
 #include "odtGeometry.h"
+#include "odtReferenceSurface.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
 #include "odtSurfaceRepair.h"
@@ -487,8 +488,8 @@ void TestMergeSmallPatches()
   Check(split, "small patches: the chip is cut into the top face");
   const int chip = static_cast<int>(chipped.points.size()) - 1;
   const double edgeLength = 2.5;
-  const odt::ReferenceSurface kept(chipped, 60.0, edgeLength, false);
-  const odt::ReferenceSurface merged(chipped, 60.0, edgeLength, true);
+  const odt::ReferenceSurface kept(chipped, 60.0, edgeLength, odt::NoiseTreatment::None);
+  const odt::ReferenceSurface merged(chipped, 60.0, edgeLength, odt::NoiseTreatment::MergeSmallPatches);
   auto corners = [](const odt::ReferenceSurface& r) {
     return static_cast<int>(std::count(r.Kind.begin(), r.Kind.end(), odt::SurfaceVertexKind::Corner));
   };
@@ -502,6 +503,70 @@ void TestMergeSmallPatches()
   Check(merged.CurveSegments.size() == 12 && corners(merged) == 8,
     "small patches: merged, the cube's 12 edges and 8 corners are kept");
   Check(merged.Kind[chip] == odt::SurfaceVertexKind::Face, "small patches: the chip's tip lies on a face patch");
+}
+
+/// The unit sphere with a scan's crumpled spot: the vertices within 0.3 of
+/// the north pole pushed in or out by 0.03 (about the input's edge length,
+/// a quarter of the remesher's), by a fixed pseudo-random sign, which folds
+/// the triangles there by up to 120°.
+odt::SurfaceMesh CrumpledSphere()
+{
+  odt::SurfaceMesh s = odt::test::Icosphere(5);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+  {
+    odt::Vec3& x = s.points[v];
+    if ((x - odt::Vec3(0.0, 0.0, 1.0)).norm() < 0.3)
+    {
+      const unsigned hash = static_cast<unsigned>(v) * 2654435761u;
+      x *= 1.0 + ((hash >> 16) & 1 ? 0.03 : -0.03);
+    }
+  }
+  return s;
+}
+
+void TestFillCrowdedSpots()
+{
+  const odt::SurfaceMesh crumpled = CrumpledSphere();
+  const double edgeLength = 0.12; // about what 1000 surface points give
+  auto corners = [](const odt::ReferenceSurface& r) {
+    return static_cast<int>(std::count(r.Kind.begin(), r.Kind.end(), odt::SurfaceVertexKind::Corner));
+  };
+  const odt::ReferenceSurface merged(crumpled, 60.0, edgeLength, odt::NoiseTreatment::MergeSmallPatches);
+  const odt::ReferenceSurface filled(crumpled, 60.0, edgeLength, odt::NoiseTreatment::FillCrowdedSpots);
+  std::printf("crowded spot: merged only %d corners, %zu curves; filled %d spot(s), %d corners, %zu curves, "
+              "%zu -> %zu triangles\n",
+    corners(merged), merged.CurveSegments.size(), filled.FilledSpots, corners(filled), filled.CurveSegments.size(),
+    crumpled.triangles.size(), filled.Triangles.size());
+  Check(corners(merged) >= odt::CrowdedCorners, "crowded spot: the crumple pins corners when only merged");
+  Check(filled.FilledSpots == 1 && corners(filled) == 0 && filled.CurveSegments.empty(),
+    "crowded spot: filled by one fan, which leaves no corner and no feature curve");
+  odt::SurfaceMesh reference{ filled.Points, filled.Triangles };
+  Check(ValidSurface(reference), "crowded spot: the filled reference is closed, manifold, oriented, uncrossed");
+
+  odt::SurfaceRemeshParameters p;
+  p.targetEdgeLength = edgeLength;
+  odt::UniformDensity uniform;
+  const odt::SurfaceRemeshResult r = Remesh("crowded spot", crumpled, uniform, p);
+  double farthest = 0.0;
+  for (const odt::Vec3& q : r.surface.points)
+  {
+    farthest = std::max(farthest, std::abs(q.norm() - 1.0));
+  }
+  std::printf("  filled spots %d; largest |‖x‖ - 1| %.3f\n", r.filledNoiseSpots, farthest);
+  Check(r.error.empty() && r.filledNoiseSpots == 1, "crowded spot: remeshed with the spot filled");
+  Check(ValidSurface(r.surface), "crowded spot: output closed, manifold, oriented, free of self-intersections");
+  Check(r.corners == 0 && r.after.minAngle >= 25.0,
+    "crowded spot: no corner is pinned and every triangle angle is at least 25 degrees");
+  // The fan spans the spot's rim (radius about 0.3 + 1.5 L): it sinks below
+  // the sphere by its sagitta, which stays below the edge length.
+  Check(farthest < edgeLength, "crowded spot: every vertex within one edge length of the sphere");
+
+  // A CAD part's sharp edges never crowd: a finely tessellated cube keeps
+  // its 8 corners and 12 edges at the same size.
+  const odt::SurfaceMesh cube = odt::test::GridCube(40);
+  const odt::ReferenceSurface cad(cube, 60.0, edgeLength, odt::NoiseTreatment::FillCrowdedSpots);
+  Check(cad.FilledSpots == 0 && corners(cad) == 8 && cad.CurveSegments.size() == 12,
+    "crowded spot: a fine cube's corners and edges are not taken for noise");
 }
 
 void TestCube()
@@ -682,5 +747,6 @@ int main()
   TestMergePins();
   TestContractPinCluster();
   TestMergeSmallPatches();
+  TestFillCrowdedSpots();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

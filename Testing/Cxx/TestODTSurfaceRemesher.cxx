@@ -97,6 +97,7 @@ void TestCube(const std::string& data)
   Check(corners == 8, "cube: the 8 corners are output vertices, exactly");
   Check(worst <= 1e-12, "cube: every output vertex within 1e-12 of the cube");
   Check(Field(out, "Corners") == 8 && Field(out, "FeatureCurves") == 12, "cube: 8 corners, 12 feature curves");
+  Check(Field(out, "FilledNoiseSpots") == 0, "cube: no spot taken for scan noise (FilledNoiseSpots 0)");
   Check(OpenOrNonManifoldEdges(out) == 0, "cube: output closed and manifold");
   const double volume = odttest::EnclosedVolume(out);
   std::printf("  enclosed volume %.12f\n", volume);

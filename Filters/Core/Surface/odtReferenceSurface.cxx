@@ -76,11 +76,15 @@ int FloodTriangles(const std::vector<Triangle>& triangles,
 } // namespace
 
 ReferenceSurface::ReferenceSurface(
-  const SurfaceMesh& surface, double featureAngle, double edgeLength, bool mergeSmallPatches)
+  const SurfaceMesh& surface, double featureAngle, double edgeLength, NoiseTreatment noise)
   : Points(surface.points)
   , Triangles(surface.triangles)
 {
-  this->FindFeatures(featureAngle, edgeLength, mergeSmallPatches);
+  if (noise >= NoiseTreatment::FillCrowdedSpots && edgeLength > 0.0)
+  {
+    this->FilledSpots = this->FillCrowdedSpots(featureAngle, edgeLength); // odtCrowdedSpots.cxx
+  }
+  this->FindFeatures(featureAngle, edgeLength, noise >= NoiseTreatment::MergeSmallPatches);
   this->Normals.reserve(this->Triangles.size());
   for (const Triangle& t : this->Triangles)
   {
@@ -222,7 +226,9 @@ void ReferenceSurface::FindFeatureEdges(
   }
   for (const auto& [key, tris] : edgeTriangles)
   {
-    if (tris[1] >= 0 && CosAngle(normals[tris[0]], normals[tris[1]]) < cosFeature)
+    // A fill's edges are never features: the fan is a stand-in for noise.
+    const bool filled = !this->Filled.empty() && (this->Filled[tris[0]] || (tris[1] >= 0 && this->Filled[tris[1]]));
+    if (tris[1] >= 0 && !filled && CosAngle(normals[tris[0]], normals[tris[1]]) < cosFeature)
     {
       const int a = EdgeKeyFirst(key), b = EdgeKeySecond(key);
       edges.push_back(key);

@@ -10,11 +10,13 @@
  * and points where a curve turns by more than `featureAngle` are corners.
  * Noise is dropped at the scale of the remesher's edge length L: feature
  * chains that end without meeting another feature, feature networks shorter
- * in all than ShortestFeatureNetwork·L, and (optionally) the feature edges
- * around patches smaller than SmallestPatchFraction·L², which merges those
- * patches into their neighbours. The triangles between feature curves form
- * patches. Closest points are found
- * restricted to one patch (through a triangle grid) or to one curve.
+ * in all than ShortestFeatureNetwork·L, and (optionally, NoiseTreatment)
+ * the feature edges around patches smaller than SmallestPatchFraction·L²,
+ * which merges those patches into their neighbours, and the spots where
+ * features crowd (CrowdedFeatureLength), which are cut out and filled by a
+ * fan over their rim. The triangles between feature curves form patches.
+ * Closest points are found restricted to one patch (through a triangle
+ * grid) or to one curve.
  */
 #ifndef odtReferenceSurface_h
 #define odtReferenceSurface_h
@@ -44,6 +46,33 @@ constexpr double ShortestFeatureNetwork = 2.0;
 /// merge when the merged remesh fails its check.
 constexpr double SmallestPatchFraction = 0.01;
 
+/// Scan noise below the mesh size: a feature vertex is crowded when more
+/// than CrowdedFeatureLength·L of feature edges and at least CrowdedCorners
+/// feature corners (branch points, turns sharper than 60°) lie within L of
+/// it. The femur's crumpled spots (spikes, pits and tunnels a third to a
+/// tenth of L across) reach 7–14 L and 18–42 corners; the CAD shapes of the
+/// default benchmark reach 5 L and 2 corners, the hand scan 5.5 L and 2, at
+/// 250 to 16000 points. No remesh at L can follow such a spot: its pinned
+/// corners leave boundary triangles far smaller than L, and projecting onto
+/// it without them folds the remesh.
+constexpr double CrowdedFeatureLength = 5.0;
+constexpr int CrowdedCorners = 6;
+/// The spot that is filled: the input triangles with a vertex within this
+/// many L of a crowded vertex. 1.5 was the best of 1, 1.5 and 2 on the
+/// femur at seeds 0, 1 and 5 (before the fans' edges were kept out of the
+/// features): a nearer rim cuts through the crumple, a farther one spans
+/// enough of the bone's curvature to fold the fan.
+constexpr double CrowdedSpotReach = 1.5;
+
+/// How much of a scan's noise the reference surface treats; each level
+/// includes the ones before it.
+enum class NoiseTreatment
+{
+  None = 0,              ///< the input and its features as they are
+  MergeSmallPatches = 1, ///< drop the feature edges around the patches below SmallestPatchFraction·L²
+  FillCrowdedSpots = 2   ///< and replace the spots where features crowd by a fan over each rim loop
+};
+
 /// Vertex classification of the remesher's input and output.
 enum class SurfaceVertexKind : unsigned char
 {
@@ -70,12 +99,16 @@ public:
   int Patches = 0;
   /// Feature edges dropped because they ringed small patches.
   int MergedPatchEdges = 0;
+  /// Rim loops of crowded spots filled by a fan (NoiseTreatment::FillCrowdedSpots).
+  int FilledSpots = 0;
+  /// Per triangle: one of those fans' (empty when none was made); their
+  /// edges and rims are never features.
+  std::vector<char> Filled;
 
   /// `edgeLength`: the remesher's target edge length L, the scale below
   /// which features are noise (0 keeps every closed feature network);
-  /// `mergeSmallPatches`: drop the feature edges around the patches smaller
-  /// than SmallestPatchFraction·L².
-  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double edgeLength, bool mergeSmallPatches);
+  /// `noise`: how much of a scan's noise to treat (NoiseTreatment).
+  ReferenceSurface(const SurfaceMesh& surface, double featureAngle, double edgeLength, NoiseTreatment noise);
 
   /// Closest point of the patch; `normal` (if given) receives the unit
   /// normal of the input triangle it lies on.
@@ -109,8 +142,18 @@ private:
   using FeatureGraph = std::vector<std::vector<int>>;
 
   void FindFeatures(double featureAngle, double edgeLength, bool mergeSmallPatches);
+  /// Replaces the crowded spots (CrowdedSpot) by a fan from the centroid of
+  /// each rim loop of the hole they leave (odtCrowdedSpots.cxx); how many
+  /// loops. Nothing when the rim is not a set of simple loops.
+  int FillCrowdedSpots(double featureAngle, double edgeLength);
+  /// Per input triangle: in a crowded spot (CrowdedFeatureLength,
+  /// CrowdedCorners, CrowdedSpotReach), grown by the triangles with two or
+  /// three neighbours in it until none is left (an island would close a
+  /// bubble, an ear fold the fan).
+  std::vector<char> CrowdedSpot(const FeatureGraph& graph, const EdgeTriangleMap& edgeTriangles,
+    double edgeLength) const;
   EdgeTriangleMap EdgeTriangles() const;
-  /// The edges whose normal angle exceeds the feature angle.
+  /// The edges whose normal angle exceeds the feature angle (none of a fill).
   void FindFeatureEdges(
     const EdgeTriangleMap& edgeTriangles, double cosFeature, FeatureGraph& graph, std::vector<EdgeKey>& edges) const;
   /// Drops the noise: open chains and networks shorter than `shortestFeature`.

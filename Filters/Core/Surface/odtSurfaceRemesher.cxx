@@ -116,19 +116,22 @@ class Remesher
 {
 public:
   Remesher(const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters,
-    bool mergeSmallPatches)
+    NoiseTreatment noise)
     : Parameters(parameters)
-    , Reference(input, parameters.featureAngle, InitialEdgeLength(input, density, parameters), mergeSmallPatches)
+    , Reference(input, parameters.featureAngle, InitialEdgeLength(input, density, parameters), noise)
     , Size{ density, std::max(density.UpperBound(), 1e-300), 1.0, {} }
   {
     WorkMesh& w = this->Mesh;
-    w.X = input.points;
+    // The reference's points and triangles: the input's, with the crowded
+    // spots filled (the fans' centres are no input vertex).
+    w.X = this->Reference.Points;
     w.Kind = this->Reference.Kind;
     w.Owner = this->Reference.Owner;
-    w.Source.resize(input.points.size());
+    w.Source.resize(w.X.size());
     std::iota(w.Source.begin(), w.Source.end(), 0);
-    w.Alive.assign(input.points.size(), 0);
-    w.Tris = input.triangles;
+    std::fill(w.Source.begin() + static_cast<std::ptrdiff_t>(input.points.size()), w.Source.end(), -1);
+    w.Alive.assign(w.X.size(), 0);
+    w.Tris = this->Reference.Triangles;
     w.TriPatch = this->Reference.Patch;
     for (const Triangle& t : w.Tris)
     {
@@ -251,6 +254,7 @@ public:
 
   /// Feature edges of the input dropped as the rings of small patches.
   int MergedPatchEdges() const { return this->Reference.MergedPatchEdges; }
+  int FilledSpots() const { return this->Reference.FilledSpots; }
 
   /// Splitting stops at this many vertices (RemeshSurface sets it from the
   /// count asked for): a size far below what the surface's shape allows (a
@@ -1133,17 +1137,25 @@ void RepairDefects(SurfaceRemeshResult& result, const Remesher& remesher)
   result.tidyOperations += tidy.flips + tidy.collapses + tidy.moves;
 }
 
-/// One remeshing of `input` (RemeshSurface's work after its checks), with
-/// the small patches of the input merged or not (ReferenceSurface);
-/// `mergedPatchEdges` gets the feature edges the merge dropped.
-SurfaceRemeshResult RemeshOnce(const SurfaceMesh& input, const DensityField& density,
-  const SurfaceRemeshParameters& parameters, bool mergeSmallPatches, int& mergedPatchEdges, Visitor* visitor)
+/// What the reference surface's noise treatment changed.
+struct NoiseEdits
 {
-  Remesher remesher(input, density, parameters, mergeSmallPatches);
+  int mergedPatchEdges = 0; ///< feature edges dropped around small patches
+  int filledSpots = 0;      ///< crowded spots replaced by fans
+};
+
+/// One remeshing of `input` (RemeshSurface's work after its checks), with
+/// the input's noise treated up to `noise` (ReferenceSurface); `edits` gets
+/// what the treatment changed.
+SurfaceRemeshResult RemeshOnce(const SurfaceMesh& input, const DensityField& density,
+  const SurfaceRemeshParameters& parameters, NoiseTreatment noise, NoiseEdits& edits, Visitor* visitor)
+{
+  Remesher remesher(input, density, parameters, noise);
   remesher.VertexLimit = RemeshVertexLimitFactor * std::max(EstimateRemeshedPoints(input, parameters),
                                                    static_cast<double>(input.points.size())) + RemeshVertexLimitSlack;
   SurfaceRemeshResult result = remesher.Run(visitor);
-  mergedPatchEdges = remesher.MergedPatchEdges();
+  edits = { remesher.MergedPatchEdges(), remesher.FilledSpots() };
+  result.filledNoiseSpots = edits.filledSpots;
   result.before = SummarizeTriangleAngles(input);
   if (!result.error.empty())
   {
@@ -1227,14 +1239,33 @@ SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& 
   {
     return result;
   }
-  int mergedPatchEdges = 0;
-  result = RemeshOnce(input, density, parameters, true, mergedPatchEdges, visitor);
-  // The merge of small patches is a bet on a scan's noise (odtReferenceSurface.h,
-  // SmallestPatchFraction): when its remesh fails the check, the input's
-  // features are taken as they are.
-  if (!result.error.empty() && !result.aborted && mergedPatchEdges > 0)
+  // The merge of small patches and the fill of crowded spots are bets on a
+  // scan's noise (odtReferenceSurface.h, SmallestPatchFraction,
+  // CrowdedFeatureLength): when their remesh fails the check, the next
+  // weaker treatment is tried, down to the input and its features as they
+  // are.
+  NoiseTreatment noise = NoiseTreatment::FillCrowdedSpots;
+  for (;;)
   {
-    result = RemeshOnce(input, density, parameters, false, mergedPatchEdges, visitor);
+    NoiseEdits edits;
+    result = RemeshOnce(input, density, parameters, noise, edits, visitor);
+    if (result.error.empty() || result.aborted)
+    {
+      break;
+    }
+    // Down to the next weaker level that changes the remesh.
+    if (noise == NoiseTreatment::FillCrowdedSpots && edits.filledSpots > 0)
+    {
+      noise = NoiseTreatment::MergeSmallPatches;
+    }
+    else if (noise != NoiseTreatment::None && edits.mergedPatchEdges > 0)
+    {
+      noise = NoiseTreatment::None;
+    }
+    else
+    {
+      break;
+    }
   }
   return result;
 }

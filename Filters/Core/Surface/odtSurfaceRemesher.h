@@ -47,9 +47,12 @@
  * shorter in all than two target edge lengths, and the rings of patches
  * smaller than 0.01·L² (merged into the neighbour they share the longest
  * border with) are dropped as noise (a 60° test finds many on scanned
- * surfaces; a CAD part's sharp edges form closed networks). When the remesh
- * with those small patches merged fails its check, it is run again with
- * the input's features as they are (odtReferenceSurface.h).
+ * surfaces; a CAD part's sharp edges form closed networks). Where a scan
+ * crumples below the size (feature edges and corners crowd within L), the
+ * spot is cut out and filled by a fan over its rim before remeshing
+ * (filledNoiseSpots). When the remesh with the spots filled fails its
+ * check, it is run again with the small patches merged only, then with the
+ * input's features as they are (odtReferenceSurface.h, NoiseTreatment).
  *
  * The input's features and the projections onto it are odtReferenceSurface.h;
  * the triangle angle statistics are odtQuality.h's, the ρ^(4/5) surface
@@ -68,12 +71,12 @@
  * the 228 edges shorter than a quarter of the size join two corners); the
  * tidy-up merges such corners where its checked operations allow (edges
  * below half the size, MergeablePin in odtSurfaceRepair.h), but pins farther
- * apart stay, against which the volume mesh keeps flat tets (the femur's
- * default mesh had two locked tets below 15°, which only the improvement's
- * locked-sliver insertion removes, odtImproveMesh.h; more free ones remain at
- * sizes where the merge of small patches fails and is undone, such as 700
- * points; FeatureAngle 180 drops the corners, but then the repair does not
- * always finish); defects the repair cannot remove (a degenerate triangle
+ * apart stay, against which the volume mesh keeps flat tets where the
+ * crowded-spot fill does not apply or is undone (the femur at 700 points,
+ * where every noise treatment's remesh fails its check and 20 tets below
+ * 15° remain; FeatureAngle 180 drops the corners, but then the repair does
+ * not always finish); the fill moves the surface by up to about 1.5 L
+ * where it replaces a spot (a fan, not a smooth patch); defects the repair cannot remove (a degenerate triangle
  * between feature vertices) are refined locally up to three halvings of the
  * size, after which the output check fails with a message.
  */
@@ -146,6 +149,11 @@ struct SurfaceRemeshResult
   /// Flips, collapses and moves that raised the smallest angles the repair
   /// left (TidyRepairedSurface), over all attempts.
   int tidyOperations = 0;
+  /// Spots of the input where features crowd (a scan's noise below the
+  /// edge length, odtReferenceSurface.h) that were cut out and filled by a
+  /// fan over their rim before remeshing: how many rim loops (0 when none,
+  /// or when that remesh failed its check and a weaker treatment was used).
+  int filledNoiseSpots = 0;
   double targetEdgeLength = 0.0; ///< c, the edge length where ρ_s is largest
   TriangleAngleSummary before, after;
 };
