@@ -505,17 +505,19 @@ void TestMergeSmallPatches()
   Check(merged.Kind[chip] == odt::SurfaceVertexKind::Face, "small patches: the chip's tip lies on a face patch");
 }
 
-/// The unit sphere with a scan's crumpled spot: the vertices within 0.3 of
-/// the north pole pushed in or out by 0.03 (about the input's edge length,
-/// a quarter of the remesher's), by a fixed pseudo-random sign, which folds
-/// the triangles there by up to 120°.
-odt::SurfaceMesh CrumpledSphere()
+/// The unit sphere with a scan's crumpled spot: the vertices within
+/// `outerRadius` of the north pole (and not within `innerRadius`: a ring) pushed in or
+/// out by 0.03 (about the input's edge length, a quarter of the
+/// remesher's), by a fixed pseudo-random sign, which folds the triangles
+/// there by up to 120°.
+odt::SurfaceMesh CrumpledSphere(double innerRadius = 0.0, double outerRadius = 0.3)
 {
   odt::SurfaceMesh s = odt::test::Icosphere(5);
   for (std::size_t v = 0; v < s.points.size(); ++v)
   {
     odt::Vec3& x = s.points[v];
-    if ((x - odt::Vec3(0.0, 0.0, 1.0)).norm() < 0.3)
+    const double d = (x - odt::Vec3(0.0, 0.0, 1.0)).norm();
+    if (d < outerRadius && d >= innerRadius)
     {
       const unsigned hash = static_cast<unsigned>(v) * 2654435761u;
       x *= 1.0 + ((hash >> 16) & 1 ? 0.03 : -0.03);
@@ -560,6 +562,15 @@ void TestFillCrowdedSpots()
   // The fan spans the spot's rim (radius about 0.3 + 1.5 L): it sinks below
   // the sphere by its sagitta, which stays below the edge length.
   Check(farthest < edgeLength, "crowded spot: every vertex within one edge length of the sphere");
+
+  // A crumpled ring around a calm cap wider than the spot's reach: the spot
+  // cuts the cap off, which would close into a bubble with its own fan (two
+  // fans); it joins the spot instead.
+  const odt::ReferenceSurface ring(
+    CrumpledSphere(0.45, 0.65), 60.0, edgeLength, odt::NoiseTreatment::FillCrowdedSpots);
+  odt::SurfaceMesh ringReference{ ring.Points, ring.Triangles };
+  Check(ring.FilledSpots == 1 && ValidSurface(ringReference),
+    "crowded spot: a ring's cut-off cap joins the spot (one fan, one closed outward component)");
 
   // A CAD part's sharp edges never crowd: a finely tessellated cube keeps
   // its 8 corners and 12 edges at the same size.

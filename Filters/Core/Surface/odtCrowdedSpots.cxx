@@ -73,6 +73,45 @@ private:
   }
 };
 
+/// Connected pieces of the triangles for which `inside(t)` holds, through
+/// the edges they share: piece[t] (−1 for the others), numbered from 0 in
+/// the order of their first triangle; how many.
+template <class EdgeTriangleMap, class Inside>
+int Pieces(const std::vector<Triangle>& triangles, const EdgeTriangleMap& edgeTriangles, Inside inside,
+  std::vector<int>& piece)
+{
+  const int nt = static_cast<int>(triangles.size());
+  piece.assign(nt, -1);
+  int pieces = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nt; ++seed)
+  {
+    if (piece[seed] >= 0 || !inside(seed))
+    {
+      continue;
+    }
+    piece[seed] = pieces;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i)
+      {
+        const auto& tris = edgeTriangles.at(EdgeKeyOf(triangles[t][i], triangles[t][(i + 1) % 3]));
+        const int other = tris[0] == t ? tris[1] : tris[0];
+        if (other >= 0 && piece[other] < 0 && inside(other))
+        {
+          piece[other] = pieces;
+          stack.push_back(other);
+        }
+      }
+    }
+    ++pieces;
+  }
+  return pieces;
+}
+
 /// The other triangle of the edge ab of triangle t (−1 on an open edge).
 template <class EdgeTriangleMap>
 int Across(const EdgeTriangleMap& edgeTriangles, int t, int a, int b)
@@ -163,40 +202,45 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
       }
     }
   }
-  // A spot that is a whole component (a small noisy body) has no rim to
-  // fill: it stays as it is.
-  std::vector<int> stack, members;
-  std::vector<char> seen(nt, 0);
-  for (int seed = 0; seed < nt; ++seed)
+  // Each body keeps its largest piece outside the spot. A smaller piece the
+  // spot cuts off would close into a bubble of its own with its fan (the
+  // femur at 700 points): it joins the spot when it is small, and the fill
+  // is not made when it is not (a spot around a band of a part). A body
+  // wholly in the spot (a small noisy body) has no rim: it stays as it is.
+  std::vector<int> body, piece;
+  const int bodies = Pieces(this->Triangles, edgeTriangles, [](int) { return true; }, body);
+  const int pieces = Pieces(this->Triangles, edgeTriangles, [&](int t) { return !spot[t]; }, piece);
+  std::vector<double> area(pieces, 0.0);
+  for (int t = 0; t < nt; ++t)
   {
-    if (!spot[seed] || seen[seed])
+    if (piece[t] >= 0)
     {
-      continue;
+      const Triangle& tri = this->Triangles[t];
+      area[piece[t]] += 0.5 * AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).norm();
     }
-    bool rim = false;
-    members.clear();
-    stack.assign(1, seed);
-    seen[seed] = 1;
-    while (!stack.empty())
+  }
+  std::vector<int> largest(bodies, -1);
+  for (int t = 0; t < nt; ++t)
+  {
+    const int p = piece[t], b = body[t];
+    if (p >= 0 && (largest[b] < 0 || area[p] > area[largest[b]]))
     {
-      const int t = stack.back();
-      stack.pop_back();
-      members.push_back(t);
-      for (int i = 0; i < 3; ++i)
+      largest[b] = p;
+    }
+  }
+  const double smallPiece = Pi * std::pow(2.0 * CrowdedSpotReach * edgeLength, 2);
+  for (int t = 0; t < nt; ++t)
+  {
+    const int p = piece[t], b = body[t];
+    if (p >= 0 && p != largest[b])
+    {
+      if (area[p] > smallPiece)
       {
-        const int other = Across(edgeTriangles, t, this->Triangles[t][i], this->Triangles[t][(i + 1) % 3]);
-        if (other >= 0 && spot[other] && !seen[other])
-        {
-          seen[other] = 1;
-          stack.push_back(other);
-        }
-        rim = rim || (other >= 0 && !spot[other]);
+        return std::vector<char>(nt, 0);
       }
+      spot[t] = 1;
     }
-    for (int t : members)
-    {
-      spot[t] = rim;
-    }
+    spot[t] = spot[t] && largest[b] >= 0;
   }
   return spot;
 }

@@ -72,10 +72,10 @@
  * tidy-up merges such corners where its checked operations allow (edges
  * below half the size, MergeablePin in odtSurfaceRepair.h), but pins farther
  * apart stay, against which the volume mesh keeps flat tets where the
- * crowded-spot fill does not apply or is undone (the femur at 700 points,
- * where every noise treatment's remesh fails its check and 20 tets below
- * 15° remain; FeatureAngle 180 drops the corners, but then the repair does
- * not always finish); the fill moves the surface by up to about 1.5 L
+ * crowded-spot fill does not apply or is undone (the femur at 500 points,
+ * where a spot below the crowding thresholds leaves a folded knife edge and
+ * 4 tets below 15°; FeatureAngle 180 drops the corners, but then the repair
+ * does not always finish); the fill moves the surface by up to about 1.5 L
  * where it replaces a spot (a fan, not a smooth patch); defects the repair cannot remove (a degenerate triangle
  * between feature vertices) are refined locally up to three halvings of the
  * size, after which the output check fails with a message.
