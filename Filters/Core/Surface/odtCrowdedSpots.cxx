@@ -73,45 +73,6 @@ private:
   }
 };
 
-/// Connected pieces of the triangles for which `inside(t)` holds, through
-/// the edges they share: piece[t] (−1 for the others), numbered from 0 in
-/// the order of their first triangle; how many.
-template <class EdgeTriangleMap, class Inside>
-int Pieces(const std::vector<Triangle>& triangles, const EdgeTriangleMap& edgeTriangles, Inside inside,
-  std::vector<int>& piece)
-{
-  const int nt = static_cast<int>(triangles.size());
-  piece.assign(nt, -1);
-  int pieces = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < nt; ++seed)
-  {
-    if (piece[seed] >= 0 || !inside(seed))
-    {
-      continue;
-    }
-    piece[seed] = pieces;
-    stack.assign(1, seed);
-    while (!stack.empty())
-    {
-      const int t = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i)
-      {
-        const auto& tris = edgeTriangles.at(EdgeKeyOf(triangles[t][i], triangles[t][(i + 1) % 3]));
-        const int other = tris[0] == t ? tris[1] : tris[0];
-        if (other >= 0 && piece[other] < 0 && inside(other))
-        {
-          piece[other] = pieces;
-          stack.push_back(other);
-        }
-      }
-    }
-    ++pieces;
-  }
-  return pieces;
-}
-
 /// The other triangle of the edge ab of triangle t (−1 on an open edge).
 template <class EdgeTriangleMap>
 int Across(const EdgeTriangleMap& edgeTriangles, int t, int a, int b)
@@ -207,13 +168,18 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
   // femur at 700 points): it joins the spot when it is small, and the fill
   // is not made when it is not (a spot around a band of a part). A body
   // wholly in the spot (a small noisy body) has no rim: it stays as it is.
-  std::vector<int> body, piece;
-  const int bodies = Pieces(this->Triangles, edgeTriangles, [](int) { return true; }, body);
-  const int pieces = Pieces(this->Triangles, edgeTriangles, [&](int t) { return !spot[t]; }, piece);
+  std::vector<int> body, piece; // piece: the components split at the spot's rim
+  const int bodies = FloodTriangles(this->Triangles, edgeTriangles, [](int, int) { return false; }, body);
+  const int pieces = FloodTriangles(this->Triangles, edgeTriangles,
+    [&](int a, int b) {
+      const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
+      return tris[1] >= 0 && spot[tris[0]] != spot[tris[1]];
+    },
+    piece);
   std::vector<double> area(pieces, 0.0);
   for (int t = 0; t < nt; ++t)
   {
-    if (piece[t] >= 0)
+    if (!spot[t])
     {
       const Triangle& tri = this->Triangles[t];
       area[piece[t]] += 0.5 * AreaVector(this->Points[tri[0]], this->Points[tri[1]], this->Points[tri[2]]).norm();
@@ -223,7 +189,7 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
   for (int t = 0; t < nt; ++t)
   {
     const int p = piece[t], b = body[t];
-    if (p >= 0 && (largest[b] < 0 || area[p] > area[largest[b]]))
+    if (!spot[t] && (largest[b] < 0 || area[p] > area[largest[b]]))
     {
       largest[b] = p;
     }
@@ -232,7 +198,7 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
   for (int t = 0; t < nt; ++t)
   {
     const int p = piece[t], b = body[t];
-    if (p >= 0 && p != largest[b])
+    if (!spot[t] && p != largest[b])
     {
       if (area[p] > smallPiece)
       {

@@ -26,53 +26,6 @@ void RemoveFeatureEdge(std::vector<std::vector<int>>& graph, int a, int b)
   nb.erase(std::find(nb.begin(), nb.end(), a));
 }
 
-/**
- * Connected components of `triangles` across the edges `isBarrier(a, b)`
- * does not stop: `component` gets each triangle's, numbered from 0 in the
- * order of their first triangle; returns how many. `edgeTriangles` holds
- * every edge's triangles (the second −1 on an open edge).
- */
-template <class Barrier>
-int FloodTriangles(const std::vector<Triangle>& triangles,
-  const std::unordered_map<EdgeKey, std::array<int, 2>>& edgeTriangles, Barrier isBarrier,
-  std::vector<int>& component)
-{
-  const int nt = static_cast<int>(triangles.size());
-  component.assign(nt, -1);
-  int components = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < nt; ++seed)
-  {
-    if (component[seed] >= 0)
-    {
-      continue;
-    }
-    const int c = components++;
-    component[seed] = c;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int t = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i)
-      {
-        const int a = triangles[t][i], b = triangles[t][(i + 1) % 3];
-        if (isBarrier(a, b))
-        {
-          continue;
-        }
-        const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
-        const int other = tris[0] == t ? tris[1] : tris[0];
-        if (other >= 0 && component[other] < 0)
-        {
-          component[other] = c;
-          stack.push_back(other);
-        }
-      }
-    }
-  }
-  return components;
-}
 } // namespace
 
 ReferenceSurface::ReferenceSurface(
