@@ -17,7 +17,6 @@ namespace odt
 
 namespace
 {
-constexpr double Degree = Pi / 180.0;
 /// A feature vertex whose two feature edges turn by more than this is a
 /// corner for the crowding count (cos 60°).
 constexpr double CornerTurnCosine = 0.5;
@@ -101,10 +100,8 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
         lengths.push_back((this->Points[a] - this->Points[b]).norm());
       }
     }
-    const auto& nb = graph[a];
-    if (nb.size() > 2 ||
-      (nb.size() == 2 &&
-        CosAngle(this->Points[a] - this->Points[nb[0]], this->Points[nb[1]] - this->Points[a]) < CornerTurnCosine))
+    // (DropFeatureNoise left no chain end: the corners are branch points and turns.)
+    if (!graph[a].empty() && this->IsCorner(graph, a, CornerTurnCosine))
     {
       corners.Add(this->Points[a], a);
     }
@@ -211,13 +208,9 @@ std::vector<char> ReferenceSurface::CrowdedSpot(
   return spot;
 }
 
-int ReferenceSurface::FillCrowdedSpots(double featureAngle, double edgeLength)
+int ReferenceSurface::FillCrowdedSpots(
+  const FeatureGraph& graph, const EdgeTriangleMap& edgeTriangles, double edgeLength)
 {
-  const EdgeTriangleMap edgeTriangles = this->EdgeTriangles();
-  FeatureGraph graph(this->Points.size());
-  std::vector<EdgeKey> featureEdges;
-  this->FindFeatureEdges(edgeTriangles, std::cos(featureAngle * Degree), graph, featureEdges);
-  this->DropFeatureNoise(ShortestFeatureNetwork * edgeLength, graph, featureEdges);
   const std::vector<char> spot = this->CrowdedSpot(graph, edgeTriangles, edgeLength);
   const int nt = static_cast<int>(this->Triangles.size());
   // The rim: the spot's edges whose other triangle stays, each in its spot

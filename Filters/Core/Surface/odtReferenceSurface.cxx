@@ -33,11 +33,7 @@ ReferenceSurface::ReferenceSurface(
   : Points(surface.points)
   , Triangles(surface.triangles)
 {
-  if (noise >= NoiseTreatment::FillCrowdedSpots && edgeLength > 0.0)
-  {
-    this->FilledSpots = this->FillCrowdedSpots(featureAngle, edgeLength); // odtCrowdedSpots.cxx
-  }
-  this->FindFeatures(featureAngle, edgeLength, noise >= NoiseTreatment::MergeSmallPatches);
+  this->FindFeatures(featureAngle, edgeLength, noise);
   this->Normals.reserve(this->Triangles.size());
   for (const Triangle& t : this->Triangles)
   {
@@ -118,7 +114,7 @@ Vec3 ReferenceSurface::ProjectToCurve(const Vec3& p, int curve) const
   return bestPoint;
 }
 
-void ReferenceSurface::FindFeatures(double featureAngle, double edgeLength, bool mergeSmallPatches)
+void ReferenceSurface::FindFeatures(double featureAngle, double edgeLength, NoiseTreatment noise)
 {
   EdgeTriangleMap edgeTriangles = this->EdgeTriangles();
   const double cosFeature = std::cos(featureAngle * Degree);
@@ -127,6 +123,20 @@ void ReferenceSurface::FindFeatures(double featureAngle, double edgeLength, bool
   this->FindFeatureEdges(edgeTriangles, cosFeature, graph, featureEdges);
   const double shortestFeature = ShortestFeatureNetwork * edgeLength;
   this->DropFeatureNoise(shortestFeature, graph, featureEdges);
+  if (noise >= NoiseTreatment::FillCrowdedSpots && edgeLength > 0.0)
+  {
+    this->FilledSpots = this->FillCrowdedSpots(graph, edgeTriangles, edgeLength); // odtCrowdedSpots.cxx
+    if (this->FilledSpots > 0)
+    {
+      // The surface changed: its features again, those of the fans' surface.
+      edgeTriangles = this->EdgeTriangles();
+      graph.assign(this->Points.size(), {});
+      featureEdges.clear();
+      this->FindFeatureEdges(edgeTriangles, cosFeature, graph, featureEdges);
+      this->DropFeatureNoise(shortestFeature, graph, featureEdges);
+    }
+  }
+  const bool mergeSmallPatches = noise >= NoiseTreatment::MergeSmallPatches;
   // Merging a patch can leave a chain open or a network short, and its
   // merged neighbour still small: hence the loop (each pass removes edges,
   // so it ends).
@@ -319,20 +329,18 @@ void ReferenceSurface::ClassifyVertices(const FeatureGraph& graph, double cosFea
   this->Owner.assign(np, -1);
   for (int v = 0; v < np; ++v)
   {
-    const auto& nb = graph[v];
-    if (nb.empty())
+    if (!graph[v].empty())
     {
-      continue;
+      this->Kind[v] = this->IsCorner(graph, v, cosFeature) ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
     }
-    bool corner = nb.size() != 2;
-    if (!corner)
-    {
-      const Vec3 u = this->Points[v] - this->Points[nb[0]];
-      const Vec3 w = this->Points[nb[1]] - this->Points[v];
-      corner = CosAngle(u, w) < cosFeature;
-    }
-    this->Kind[v] = corner ? SurfaceVertexKind::Corner : SurfaceVertexKind::Feature;
   }
+}
+
+bool ReferenceSurface::IsCorner(const FeatureGraph& graph, int v, double cosTurn) const
+{
+  const auto& nb = graph[v];
+  return nb.size() != 2 ||
+    CosAngle(this->Points[v] - this->Points[nb[0]], this->Points[nb[1]] - this->Points[v]) < cosTurn;
 }
 
 void ReferenceSurface::TraceCurves(const FeatureGraph& graph, const std::vector<EdgeKey>& edges)

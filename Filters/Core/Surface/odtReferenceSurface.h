@@ -190,11 +190,12 @@ private:
   /// Per vertex: its neighbours along feature edges.
   using FeatureGraph = std::vector<std::vector<int>>;
 
-  void FindFeatures(double featureAngle, double edgeLength, bool mergeSmallPatches);
-  /// Replaces the crowded spots (CrowdedSpot) by a fan from the centroid of
-  /// each rim loop of the hole they leave (odtCrowdedSpots.cxx); how many
-  /// loops. Nothing when the rim is not a set of simple loops.
-  int FillCrowdedSpots(double featureAngle, double edgeLength);
+  void FindFeatures(double featureAngle, double edgeLength, NoiseTreatment noise);
+  /// Replaces the crowded spots (CrowdedSpot, from `graph`, the feature
+  /// graph after DropFeatureNoise) by a fan from the centroid of each rim
+  /// loop of the hole they leave (odtCrowdedSpots.cxx); how many loops.
+  /// Nothing when the rim is not a set of simple loops.
+  int FillCrowdedSpots(const FeatureGraph& graph, const EdgeTriangleMap& edgeTriangles, double edgeLength);
   /// Per input triangle: in a crowded spot (CrowdedFeatureLength,
   /// CrowdedCorners, CrowdedSpotReach), grown by the triangles with two or
   /// three neighbours in it until none is left (an island would close a
@@ -215,6 +216,9 @@ private:
   /// `smallestPatch` in area, so they merge into their neighbours; returns
   /// how many it removed.
   int DropSmallPatches(double smallestPatch, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
+  /// Whether feature vertex v (one with feature edges) is a corner: a curve
+  /// end, a branch point, or a turn whose cosine is below `cosTurn`.
+  bool IsCorner(const FeatureGraph& graph, int v, double cosTurn) const;
   /// Kind of each vertex: corners are curve ends, branch points and turns
   /// sharper than the feature angle.
   void ClassifyVertices(const FeatureGraph& graph, double cosFeature);
