@@ -11,8 +11,8 @@
  * connectivity is the constrained Delaunay triangulation of the moved
  * points: the first one is TetGen's, of all the input's points with the
  * boundary faces and interfaces as constraints; the persistent mesh then
- * follows every move (odtIncrementalTriangulator.h). See odtOptimizeMesh.h
- * for the core.
+ * follows every move (odtIncrementalTriangulator.h). See
+ * Filters/Core/Volume/odtOptimizeMesh.h for the core.
  *
  * What is kept: the boundary faces (faces used by one tet) and, where the
  * input has a region array (RegionArray, default `RegionId`), the faces
@@ -56,21 +56,31 @@
  * `LockedInteriorVertices` and `UnusedPoints` (input points no tet uses:
  * left out).
  *
- * Parameters: the defaults and ranges are odt::MeshOptimizerParameters'
- * (MeshOptimizerParameterTable(): the mesher's entries of the same names,
- * with QualityImprovement on), which the ParaView XML and odtmesh follow.
- * Setters do not clamp: a value outside its range makes RequestData fail
- * with an error naming the property.
+ * Parameters: each setter below states its default and range; both come
+ * from odt::MeshOptimizerParameters (MeshOptimizerParameterTable(): the
+ * mesher's entries of the same names, with QualityImprovement on), which
+ * the ParaView XML and odtmesh follow.
  *
- * Bad input gives a vtkErrorMacro message and an empty output; it never
- * throws into the host application. Long runs report progress and stop at
- * the next iteration when AbortExecute is set, returning the valid mesh
- * reached so far.
+ * @warning Setters do not clamp: a value outside its range makes RequestData
+ * fail with an error naming the property.
+ *
+ * @warning Bad input (see input 0) gives a vtkErrorMacro message and an empty
+ * output; it never throws into the host application.
+ *
+ * @warning Long runs report progress and stop at the next iteration when
+ * AbortExecute is set, returning the valid mesh reached so far.
+ *
+ * @sa
+ * vtkODTMesher (meshes a surface with the same optimiser),
+ * vtkODTSizingField (a density grid for input 1),
+ * vtkODTMeshWriter (the output in FEM formats),
+ * vtkMeshQuality;
+ * docs/algorithm.md
  */
 #ifndef vtkODTMeshOptimizer_h
 #define vtkODTMeshOptimizer_h
 
-#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkFiltersODTModule.h" // for export macro, VTK_ABI_NAMESPACE_BEGIN
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string> // for RegionArray
@@ -80,6 +90,7 @@ namespace odt
 struct MeshOptimizerParameters;
 }
 
+VTK_ABI_NAMESPACE_BEGIN
 class VTKFILTERSODT_EXPORT vtkODTMeshOptimizer : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -98,7 +109,8 @@ public:
   ///@{
   /**
    * The optimiser: AVV, LBFGS or GLOBAL_ODT (default: L-BFGS, then
-   * simulated-annealing rounds, paper Algorithm 2).
+   * simulated-annealing rounds, paper Algorithm 2), as
+   * vtkODTMesher::SetOptimizer. Range [AVV, GLOBAL_ODT].
    */
   vtkSetMacro(Optimizer, int);
   vtkGetMacro(Optimizer, int);
@@ -244,14 +256,14 @@ public:
 
   ///@{
   /// The smallest dihedral angle the improvement aims at, degrees. Default
-  /// 30, range [1, 70].
+  /// 30, range (0, 70] (the regular tetrahedron has 70.53°).
   vtkSetMacro(MinimumDihedralTarget, double);
   vtkGetMacro(MinimumDihedralTarget, double);
   ///@}
 
   ///@{
   /// The largest dihedral angle the improvement aims at, degrees. Default
-  /// 135, range [91, 179].
+  /// 135, range (90, 180).
   vtkSetMacro(MaximumDihedralTarget, double);
   vtkGetMacro(MaximumDihedralTarget, double);
   ///@}
@@ -327,5 +339,6 @@ private:
   vtkODTMeshOptimizer(const vtkODTMeshOptimizer&) = delete;
   void operator=(const vtkODTMeshOptimizer&) = delete;
 };
+VTK_ABI_NAMESPACE_END
 
 #endif

@@ -5,20 +5,15 @@
  *          Triangulation (Chen, Wang, Levy, Liu, Sun 2014).
  *
  * vtkODTMesher fills the volume enclosed by a closed triangle surface with
- * tetrahedra whose size follows a density ρ, and optimises the interior
- * vertices by minimising the weighted ODT energy (paper eq. 2.5). Optimizer
- * selects how: GLOBAL_ODT (default: L-BFGS, then simulated-annealing rounds
- * of perturbation + short L-BFGS runs, paper Algorithm 2), LBFGS (local
- * L-BFGS only, Algorithm 1) or AVV (the averaged-Voronoi-vertex iteration of
- * Alliez et al. 2005, the classical baseline). See odtMesher.h for the exact
- * algorithms. By default the boundary is remeshed first (RemeshBoundary,
- * paper Algorithm 1 step 1) and the remeshed triangles are the boundary of
- * the output; with RemeshBoundary off the input's vertices and triangles
- * are kept exactly. The surface may have several closed components: nested
- * ones are cavities and bodies inside cavities (odd depth solid, even depth
- * cavity), disjoint ones separate bodies; every body is meshed, cavities
- * stay empty. The size follows NumberOfInteriorPoints, or TargetEdgeLength
- * in the input's units, capped by MaximumEdgeLength (odtSizeControl.h).
+ * tetrahedra whose size follows a density ρ. It remeshes the boundary
+ * (RemeshBoundary), samples the interior points, moves them to minimise the
+ * weighted ODT energy (paper eq. 2.5) with the chosen Optimizer, then
+ * perturbs the slivers (SliverPerturbation) and improves the mesh
+ * (QualityImprovement). The surface may have several closed components:
+ * nested ones are cavities and bodies inside cavities (odd depth solid, even
+ * depth cavity), disjoint ones separate bodies; every body is meshed,
+ * cavities stay empty. The algorithms are described in
+ * Filters/Core/Volume/odtMesher.h and docs/algorithm.md.
  *
  * Ports:
  * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
@@ -28,12 +23,11 @@
  * - input 1 (optional): vtkImageData whose point scalar array (selected with
  *   SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
  *   name), default: the active scalars; a name the grid does not have is an
- *   error) is the density ρ. It is read through
- *   trivariate cubic B-spline interpolation (vtkImageBSplineCoefficients +
- *   vtkImageBSplineInterpolator). Values are clamped below to
- *   DensityFloor × max(ρ); outside the grid the nearest grid value is used and
- *   a warning says how much of the domain the grid misses. Without this port
- *   ρ ≡ 1.
+ *   error) is the density ρ, read through trivariate cubic B-spline
+ *   interpolation (vtkImageBSplineCoefficients +
+ *   vtkImageBSplineInterpolator) and clamped below (DensityFloor); outside
+ *   the grid the nearest grid value is used and a warning says how much of
+ *   the domain the grid misses. Without this port ρ ≡ 1.
  * - output 0: vtkUnstructuredGrid of VTK_TETRA cells. The first points are the
  *   input surface's (merged) points in their order (with RemeshBoundary, the
  *   remeshed surface's; with BoundaryVertexSliding some of those slide within
@@ -78,63 +72,79 @@
  *   points no triangle uses, and exact duplicates, are not in the output:
  *   the boundary vertices are the others, in input order), -1 for interior
  *   points and for new vertices of a remeshed boundary.
- * - field `ODTEnergy`: final energy in the input's units (see odtEnergy.h for
- *   the exact quadrature), `Iterations`: iterations of all phases (the history has one row each),
- *   `StopReason`: why the optimiser stopped (a string), `SteinerPoints`:
- *   number of points TetGen added (kept as free vertices), `Resamplings`:
- *   samplings of the interior points redrawn because TetGen could not
- *   triangulate them with the boundary, `Optimizer`
- *   (a string), `AcceptedRounds` (GLOBAL_ODT), `OptimizerEnergy` (the
- *   energy before sliver perturbation and improvement, which may raise it a
- *   little; with both off it equals ODTEnergy), `Delaunay` (1 when every
- *   interior face of the output is locally Delaunay, exactly checked; 0 in
- *   general after QualityImprovement), `ImprovementOperations`,
- *   `InsertedPoints`, `RemovedPoints` (of the improvement),
- *   `LockedSliverInsertions` (the locked slivers, four boundary vertices
- *   below the sliver bound, whose neighbourhood got an interior vertex),
- *   `LockedSliverInsertionDropped` (1 when that cost more than 0.01 of
- *   mean radius ratio and was dropped),
+ * - field, the run: `ODTEnergy` (final energy in the input's units, see
+ *   odtEnergy.h for the exact quadrature), `Iterations` (of all phases; the
+ *   history has one row each), `StopReason` (why the optimiser stopped, a
+ *   string), `Optimizer` (a string), `AcceptedRounds` (GLOBAL_ODT),
+ *   `OptimizerEnergy` (the energy before sliver perturbation and
+ *   improvement, which may raise it a little; with both off it equals
+ *   ODTEnergy), `SteinerPoints` (points TetGen added, kept as free
+ *   vertices), `Resamplings` (samplings of the interior points redrawn
+ *   because TetGen could not triangulate them with the boundary),
+ *   `Delaunay` (1 when every interior face of the output is locally
+ *   Delaunay, exactly checked; 0 in general after QualityImprovement).
+ * - field, the improvement: `ImprovementOperations`, `InsertedPoints`,
+ *   `RemovedPoints`, `LockedSliverInsertions` (the locked slivers, four
+ *   boundary vertices below the sliver bound, whose neighbourhood got an
+ *   interior vertex), `LockedSliverInsertionDropped` (1 when that cost more
+ *   than 0.01 of mean radius ratio and was dropped),
  *   `TetsOutsideDihedralTargets` (tets with an angle outside
- *   [MinimumDihedralTarget, MaximumDihedralTarget]), and the quality
- *   summary (all of the final mesh):
- *   `MinDihedralAngle`, `MaxDihedralAngle`, `MeanRadiusRatio`,
- *   `MinRadiusRatio`, `SliversBelow10`, `SliversBelow20`,
- *   `SliversBelowBound` (below SliverAngleBound), `LockedSlivers` (those of
- *   them whose four vertices are on the boundary: only a better boundary
- *   mesh removes them), `SliverAngleBound`; and of the boundary:
- *   `Regions` (solid regions), `TargetEdgeLength` (the edge length h₀
- *   expected where the density is largest, input units: the one asked, or
- *   the one NumberOfInteriorPoints gives), `InteriorPoints` (sampled),
- *   `BoundaryRemeshed` (1 with RemeshBoundary), `BoundaryMinTriangleAngle`
- *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
+ *   [MinimumDihedralTarget, MaximumDihedralTarget]).
+ * - field, the quality of the final mesh: `MinDihedralAngle`,
+ *   `MaxDihedralAngle`, `MeanRadiusRatio`, `MinRadiusRatio`,
+ *   `SliversBelow10`, `SliversBelow20`, `SliversBelowBound` (below
+ *   SliverAngleBound), `LockedSlivers` (those of them whose four vertices
+ *   are on the boundary: only a better boundary mesh removes them),
+ *   `SliverAngleBound`.
+ * - field, the domain and its boundary: `Regions` (solid regions),
+ *   `TargetEdgeLength` (the edge length h₀ expected where the density is
+ *   largest, input units: the one asked, or the one NumberOfInteriorPoints
+ *   gives), `InteriorPoints` (sampled), `BoundaryRemeshed` (1 with
+ *   RemeshBoundary), `BoundaryMinTriangleAngle` and
+ *   `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
  *   triangles of their smallest angle), `BoundaryFilledNoiseSpots` (with
  *   RemeshBoundary: the spots where a scan crumples below the size, cut
  *   out of the input and filled by a fan before remeshing; 0 otherwise).
  *
- * Parameters: the defaults and ranges are odt::MesherParameters' (its member
- * initialisers and MesherParameterTable(), the one home of both, which the
- * ParaView XML and odtmesh follow). Setters do not clamp: a value outside
- * its range makes RequestData fail with an error naming the property.
+ * Parameters: each setter below states its default and range; both come
+ * from odt::MesherParameters (its member initialisers and
+ * MesherParameterTable(), which the ParaView XML and odtmesh follow).
  *
- * Bad input (open, non-manifold or self-intersecting surface, empty input,
- * non-finite coordinates, a point id out of range, coordinates too far from
- * the origin for their size, a domain thinner than the sampling can
+ * @warning Setters do not clamp: a value outside its range makes RequestData
+ * fail with an error naming the property.
+ *
+ * @warning Bad input (open, non-manifold or self-intersecting surface, empty
+ * input, non-finite coordinates, a point id out of range, coordinates too far
+ * from the origin for their size, a domain thinner than the sampling can
  * resolve, a run above MaximumMemory, a missing or invalid density array, a
  * density grid that does not overlap the domain, TetGen failures) gives a
  * vtkErrorMacro message and an empty output; it never throws into the host
  * application, and TetGen runs in a child process (odtTetGenCall.h), so its
  * crashes and endless loops cannot take the host down. A mesh with a flat
  * or inverted tetrahedron in the output's coordinates (exact test) is never
- * returned. Long runs report progress and stop at the next iteration when
+ * returned.
+ *
+ * @warning Long runs report progress and stop at the next iteration when
  * AbortExecute is set, returning the (valid) mesh reached so far, or no
  * output with the warning "Aborted while sampling the interior points: no
  * output." before the first iteration; the flag is cleared when an
  * execution starts.
+ *
+ * @warning With QualityImprovement (the default) the output is in general no
+ * longer a Delaunay triangulation of its points (field data `Delaunay`).
+ *
+ * @sa
+ * vtkODTSurfaceRemesher (the boundary remeshing on its own),
+ * vtkODTSizingField (a density grid for input 1),
+ * vtkODTMeshOptimizer (the optimiser on an existing mesh),
+ * vtkODTMeshWriter (output 0 and 2 in FEM formats),
+ * vtkDelaunay3D, vtkMeshQuality;
+ * docs/algorithm.md, docs/testing.md
  */
 #ifndef vtkODTMesher_h
 #define vtkODTMesher_h
 
-#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkFiltersODTModule.h" // for export macro, VTK_ABI_NAMESPACE_BEGIN
 #include "vtkUnstructuredGridAlgorithm.h"
 
 namespace odt
@@ -142,6 +152,7 @@ namespace odt
 struct MesherParameters;
 }
 
+VTK_ABI_NAMESPACE_BEGIN
 class VTKFILTERSODT_EXPORT vtkODTMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -157,7 +168,8 @@ public:
   ///@{
   /**
    * Number of interior (free) points sampled inside the surface with
-   * probability proportional to ρ. 0 gives the constrained Delaunay
+   * probability proportional to ρ: the mesh size when TargetEdgeLength is 0
+   * (odtSizeControl.h). 0 gives the constrained Delaunay
    * tetrahedralisation of the boundary alone. Default 1000, range
    * [0, VTK_INT_MAX].
    */
@@ -260,7 +272,11 @@ public:
 
   ///@{
   /**
-   * The optimiser: AVV, LBFGS or GLOBAL_ODT (default).
+   * The optimiser of the interior vertices: GLOBAL_ODT (default: L-BFGS,
+   * then simulated-annealing rounds of perturbation + short L-BFGS runs,
+   * paper Algorithm 2), LBFGS (local L-BFGS only, Algorithm 1) or AVV (the
+   * averaged-Voronoi-vertex iteration of Alliez et al. 2005, the classical
+   * baseline); odtMesher.h has the exact algorithms. Range [AVV, GLOBAL_ODT].
    */
   vtkSetMacro(Optimizer, int);
   vtkGetMacro(Optimizer, int);
@@ -424,9 +440,10 @@ public:
    * method): the input surface is replaced by near-equilateral triangles
    * whose size follows ρ_s (the grid's `SurfaceDensity` array when it has
    * one, else ρ^(4/5)), sharp edges (FeatureAngle) kept exactly; the volume
-   * mesh then keeps that boundary fixed. Raw CAD or scan surfaces have
-   * thin triangles that otherwise end up in slivers. Default true; false
-   * keeps the input triangles as the boundary of the output.
+   * mesh then keeps that boundary fixed, and its triangles are the boundary
+   * of the output. Raw CAD or scan surfaces have thin triangles that
+   * otherwise end up in slivers. Default true; false keeps the input's
+   * vertices and triangles exactly as the boundary of the output.
    */
   vtkSetMacro(RemeshBoundary, bool);
   vtkGetMacro(RemeshBoundary, bool);
@@ -544,5 +561,6 @@ private:
   vtkODTMesher(const vtkODTMesher&) = delete;
   void operator=(const vtkODTMesher&) = delete;
 };
+VTK_ABI_NAMESPACE_END
 
 #endif

@@ -23,11 +23,9 @@
  * circumcentres of TetGen's Delaunay tetrahedralisation of the samples; lfs(y)
  * is the distance from y to the nearest pole. μ on the grid is computed by
  * vector propagation (a Dijkstra-ordered distance transform), not by the
- * quadratic minimum over all samples. See odtSizingField.h for the method,
- * its guarantees and its limits: sharp convex edges have lfs → 0 (estimated
- * at about the sample spacing, then clamped by MinimumSize, unless the
- * optional MinimumPoleAngle filter drops those medial-axis branches), and
- * noise of the size of the sample spacing lowers the estimate locally.
+ * quadratic minimum over all samples. See
+ * Filters/Core/Sizing/odtSizingField.h for the method, its guarantees and
+ * its limits.
  *
  * Ports:
  * - input 0: vtkPolyData, a closed, manifold, self-intersection free
@@ -48,27 +46,42 @@
  *   `MinimumLocalFeatureSize`, `MaximumLocalFeatureSize` (over the samples),
  *   `MinimumSizing`, `MaximumSizing`.
  *
- * Grid: by default `Dimensions` points per axis over the bounding box grown
- * by `Margin` × its largest extent on each side. With SampleSpacing > 0 the
- * spacing is SampleSpacing along every axis instead and the dimensions follow
- * from the bounds (grid centred on the box); RequestInformation then brings
- * the input up to date to know them, because downstream consumers (the
+ * The grid covers the input's bounding box grown by Margin on each side,
+ * with Dimensions points per axis or a spacing of SampleSpacing.
+ *
+ * Parameters: each setter below states its default and range; both come
+ * from odt::SizingFieldParameters (SizingFieldParameterTable(), which the
+ * ParaView XML and odtmesh follow).
+ *
+ * @warning Setters do not clamp: bad parameters (FeatureScale or Gradation
+ * not positive, negative MinimumSize, MaximumSize or SampleSpacing,
+ * MinimumSize > MaximumSize, fewer than 2 points along an axis, too large a
+ * grid) are refused when the filter runs, with a vtkErrorMacro message and
+ * an empty output, and RequestData returns 0. So is bad input (empty input,
+ * open, non-manifold or self-intersecting surface, non-finite coordinates).
+ *
+ * @warning Sharp convex edges have lfs → 0: it is estimated at about the
+ * sample spacing, then clamped by MinimumSize, unless the optional
+ * MinimumPoleAngle filter drops those medial-axis branches. Noise of the
+ * size of the sample spacing lowers the estimate locally.
+ *
+ * @warning With SampleSpacing > 0, RequestInformation brings the input up to
+ * date to know the grid's dimensions, because downstream consumers (the
  * mesher, ParaView's representations) ask for an exact extent before
  * RequestData runs.
  *
- * Bad input (empty input, open, non-manifold or self-intersecting surface,
- * non-finite coordinates) and bad parameters (FeatureScale or Gradation not
- * positive, negative MinimumSize, MaximumSize or SampleSpacing, MinimumSize >
- * MaximumSize, fewer than 2 points along an axis, too large a grid) give a
- * vtkErrorMacro message and an empty output, and RequestData returns 0. The
- * parameters that must be positive are checked and refused with a message
- * rather than silently clamped by their setters. Progress is reported and
- * AbortExecute stops the run (with a warning and an empty output).
+ * @warning Progress is reported and AbortExecute stops the run (with a
+ * warning and an empty output).
+ *
+ * @sa
+ * vtkODTMesher and vtkODTMeshOptimizer (`Density` on their port 1),
+ * vtkODTSurfaceRemesher (`SurfaceDensity` on its port 1);
+ * docs/algorithm.md
  */
 #ifndef vtkODTSizingField_h
 #define vtkODTSizingField_h
 
-#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkFiltersODTModule.h" // for export macro, VTK_ABI_NAMESPACE_BEGIN
 #include "vtkImageAlgorithm.h"
 
 namespace odt
@@ -76,6 +89,7 @@ namespace odt
 struct SizingFieldParameters;
 }
 
+VTK_ABI_NAMESPACE_BEGIN
 class VTKFILTERSODT_EXPORT vtkODTSizingField : public vtkImageAlgorithm
 {
 public:
@@ -91,8 +105,8 @@ public:
   ///@{
   /**
    * Near the surface μ = lfs/FeatureScale: about 2·FeatureScale elements
-   * across a thin wall (whose lfs is half its thickness). Default 1; must be
-   * > 0 (other values are refused when the filter runs).
+   * across a thin wall (whose lfs is half its thickness). Default 1, range
+   * (0, ∞) (other values are refused when the filter runs).
    */
   vtkSetMacro(FeatureScale, double);
   vtkGetMacro(FeatureScale, double);
@@ -102,7 +116,7 @@ public:
   /**
    * Lipschitz constant of μ: the size grows by at most Gradation times the
    * distance (0.4: by 40% of the distance travelled). Smaller values give a
-   * smoother, more uniform field. Default 0.4; must be > 0 (refused
+   * smoother, more uniform field. Default 0.4, range (0, ∞) (refused
    * otherwise).
    */
   vtkSetMacro(Gradation, double);
@@ -113,8 +127,8 @@ public:
   /**
    * Lower clamp of μ, in the input's units; bounds the refinement at sharp
    * edges, where the lfs goes to 0. Default 0 = automatic: 1% of the bounding
-   * box diagonal. Must be >= 0 and <= MaximumSize when both are set (refused
-   * otherwise).
+   * box diagonal. Range [0, ∞), and <= MaximumSize when both are set
+   * (refused otherwise).
    */
   vtkSetMacro(MinimumSize, double);
   vtkGetMacro(MinimumSize, double);
@@ -125,7 +139,7 @@ public:
    * Upper clamp of μ, in the input's units. Default 0 = automatic: 15% of
    * the bounding box diagonal (with the automatic MinimumSize a ratio of 15,
    * so Density = (min μ/μ)⁵ stays above 15⁻⁵ = 1.3e-6, vtkODTMesher's
-   * default DensityFloor being 1e-6). Must be >= 0 (refused otherwise).
+   * default DensityFloor being 1e-6). Range [0, ∞) (refused otherwise).
    */
   vtkSetMacro(MaximumSize, double);
   vtkGetMacro(MaximumSize, double);
@@ -133,8 +147,9 @@ public:
 
   ///@{
   /**
-   * Number of grid points along x, y and z (used when SampleSpacing is 0).
-   * Default 64 64 64; each in [2, 1024] (refused otherwise).
+   * Number of grid points along x, y and z (used when SampleSpacing is 0),
+   * over the bounding box grown by Margin. Default 64 64 64; each in
+   * [2, 1024] (refused otherwise).
    */
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
@@ -142,9 +157,10 @@ public:
 
   ///@{
   /**
-   * Grid spacing (the same along every axis), in the input's units. 0 (the
-   * default) uses Dimensions instead. Must be >= 0 (refused otherwise); grids
-   * above 50 million points are refused.
+   * Grid spacing (the same along every axis), in the input's units: the
+   * dimensions then follow from the bounds grown by Margin (grid centred on
+   * the box). 0 (the default) uses Dimensions instead. Range [0, ∞) (refused
+   * otherwise); grids above 50 million points are refused.
    */
   vtkSetMacro(SampleSpacing, double);
   vtkGetMacro(SampleSpacing, double);
@@ -155,7 +171,7 @@ public:
    * Spacing of the dense surface sample whose Voronoi poles give the lfs, in
    * the input's units. Default 0 = automatic: the smallest grid spacing
    * (a 20,000-triangle surface on a 128³ grid gives about 10⁵ samples).
-   * Must be >= 0 (refused otherwise).
+   * Range [0, ∞) (refused otherwise).
    */
   vtkSetMacro(SurfaceSampleSpacing, double);
   vtkGetMacro(SurfaceSampleSpacing, double);
@@ -234,5 +250,6 @@ private:
   vtkODTSizingField(const vtkODTSizingField&) = delete;
   void operator=(const vtkODTSizingField&) = delete;
 };
+VTK_ABI_NAMESPACE_END
 
 #endif

@@ -10,12 +10,12 @@
  * thin triangles, uneven sizes, sharp edges) into one of the same shape whose
  * vertices follow the surface density ρ_s (edge length ∝ ρ_s^(-1/4), as in a
  * 2D centroidal Voronoi tessellation) and whose triangles are close to
- * equilateral. Method (odtSurfaceRemesher.h): adaptive isotropic remeshing
- * (edge splits, collapses, Delaunay flips) whose relaxation is the Lloyd step
- * of the density-weighted restricted CVT, every vertex projected back onto
- * the input; edges whose normals differ by more than FeatureAngle are sharp
- * features: their vertices stay on them and their corners are kept exactly.
- * vtkODTMesher runs the same remesher first with RemeshBoundary on.
+ * equilateral. Method (Filters/Core/Surface/odtSurfaceRemesher.h): adaptive
+ * isotropic remeshing (edge splits, collapses, Delaunay flips) whose
+ * relaxation is the Lloyd step of the density-weighted restricted CVT, every
+ * vertex projected back onto the input; the sharp features (FeatureAngle)
+ * keep their vertices on them and their corners exactly. vtkODTMesher runs
+ * the same remesher first with RemeshBoundary on.
  *
  * Ports:
  * - input 0 (required): vtkPolyData, a closed, manifold, self-intersection
@@ -42,15 +42,30 @@
  *   filled by a fan over their rim: odtReferenceSurface.h) and
  *   `TargetEdgeLength` (the edge length where ρ_s is largest).
  *
- * Bad input (empty, non-finite, open, non-manifold, self-intersecting, an
- * invalid density array) gives a vtkErrorMacro message and an empty output.
- * Progress is reported once per iteration; AbortExecute stops at the next one
- * with an empty output.
+ * Parameters: each setter below states its default and range; both come
+ * from odt::SurfaceRemeshParameters (SurfaceRemeshParameterTable(), which
+ * the ParaView XML and odtmesh follow).
+ *
+ * @warning Setters do not clamp: a value outside its range makes RequestData
+ * fail with an error naming the property.
+ *
+ * @warning Bad input (empty, non-finite, open, non-manifold, self-intersecting,
+ * an invalid density array) gives a vtkErrorMacro message and an empty
+ * output, as does a remeshed surface that fails the output check.
+ *
+ * @warning Progress is reported once per iteration; AbortExecute stops at the
+ * next one with an empty output.
+ *
+ * @sa
+ * vtkODTMesher (runs this remesher first, RemeshBoundary),
+ * vtkODTSizingField (makes the `SurfaceDensity` array of input 1),
+ * vtkFeatureEdges (the same feature angle), vtkODTMeshWriter;
+ * docs/algorithm.md
  */
 #ifndef vtkODTSurfaceRemesher_h
 #define vtkODTSurfaceRemesher_h
 
-#include "vtkFiltersODTModule.h" // for export macro
+#include "vtkFiltersODTModule.h" // for export macro, VTK_ABI_NAMESPACE_BEGIN
 #include "vtkPolyDataAlgorithm.h"
 
 namespace odt
@@ -58,6 +73,7 @@ namespace odt
 struct SurfaceRemeshParameters;
 }
 
+VTK_ABI_NAMESPACE_BEGIN
 class VTKFILTERSODT_EXPORT vtkODTSurfaceRemesher : public vtkPolyDataAlgorithm
 {
 public:
@@ -173,5 +189,6 @@ private:
   vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;
   void operator=(const vtkODTSurfaceRemesher&) = delete;
 };
+VTK_ABI_NAMESPACE_END
 
 #endif

@@ -36,19 +36,30 @@
  *
  * Every file is written to a temporary file in the same directory, checked
  * (the writer's error code, the stream, the flush to the disk) and then
- * renamed over FileName: a full disk or a failing writer leaves no
- * truncated file and an existing file untouched. Errors set the error code
- * (vtkErrorCode::OutOfDiskSpaceError, FileFormatError, ...) and Write()
- * returns 0.
+ * renamed over FileName (Filters/Core/IO/odtSafeFile.h).
+ *
+ * @warning A full disk or a failing writer leaves no truncated file and an
+ * existing file untouched: errors set the error code
+ * (vtkErrorCode::OutOfDiskSpaceError, FileFormatError, ...), GetLastError()
+ * says why, and Write() returns 0.
+ *
+ * @warning Text arrays are not written as text (above); Exodus files carry
+ * no field data.
+ *
+ * @sa
+ * vtkODTMesher and vtkODTMeshOptimizer (the meshes and boundaries it writes),
+ * vtkXMLUnstructuredGridWriter, vtkUnstructuredGridWriter, vtkExodusIIWriter;
+ * README.md (the formats and the FEM codes that read them)
  */
 #ifndef vtkODTMeshWriter_h
 #define vtkODTMeshWriter_h
 
-#include "vtkIOODTModule.h" // for export macro
+#include "vtkIOODTModule.h" // for export macro, VTK_ABI_NAMESPACE_BEGIN
 #include "vtkWriter.h"
 
 #include <string> // for the last error
 
+VTK_ABI_NAMESPACE_BEGIN
 class vtkAlgorithmOutput;
 
 class VTKIOODT_EXPORT vtkODTMeshWriter : public vtkWriter
@@ -72,7 +83,8 @@ public:
 
   ///@{
   /**
-   * The file to write. Default nullptr.
+   * The file to write; its extension gives the format when Format is
+   * AUTOMATIC. Default nullptr (Write() fails with an error).
    */
   vtkSetFilePathMacro(FileName);
   vtkGetFilePathMacro(FileName);
@@ -81,7 +93,8 @@ public:
   ///@{
   /**
    * The format: AUTOMATIC (default: from the extension of FileName; an
-   * unknown extension is an error) or one of FormatType.
+   * unknown extension is an error) or one of FormatType. Clamped to
+   * [AUTOMATIC, EXODUS].
    */
   vtkSetClampMacro(Format, int, AUTOMATIC, EXODUS);
   vtkGetMacro(Format, int);
@@ -90,7 +103,7 @@ public:
   ///@{
   /**
    * Gmsh files in the older MSH 2.2 format (for codes that do not read
-   * 4.1) instead of MSH 4.1. Default false.
+   * 4.1) instead of MSH 4.1. Ignored for the other formats. Default false.
    */
   vtkSetMacro(GmshVersion22, bool);
   vtkGetMacro(GmshVersion22, bool);
@@ -128,5 +141,6 @@ private:
   vtkODTMeshWriter(const vtkODTMeshWriter&) = delete;
   void operator=(const vtkODTMeshWriter&) = delete;
 };
+VTK_ABI_NAMESPACE_END
 
 #endif

@@ -15,19 +15,29 @@ set(vtk_tests
   TestODTRobustness
   TestODTSizingField
   TestODTSurfaceRemesher)
+# Each test is its own executable as vtk_module_test_executable makes one:
+# linked to ODT::FiltersODT and the TEST_DEPENDS of Filters/vtk.module, with
+# vtk_module_autoinit (_vtk_build_test names the module under test, as
+# vtk_module_build sets it for a module's Testing/ folder). Not
+# vtk_add_test_cxx: it names a test "<module>Cxx-<name>" and runs it through
+# a shared test driver with "-D <data> -T <tmp> -V <baseline>" flags, where
+# these tests are vtk.<name> (scripts select -R '^(core|vtk)\.') with the
+# Data/ folder as their one argument.
+set(_vtk_build_test ODT::FiltersODT)
 foreach (test IN LISTS vtk_tests)
-  add_executable(${test} ${test}.cxx)
-  target_link_libraries(${test} PRIVATE
-    ODT::FiltersODT
-    odtcore
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::FiltersCore
-    VTK::FiltersGeneral
-    VTK::CommonTransforms
-    VTK::FiltersSources
-    VTK::IOXML)
+  vtk_module_test_executable(${test} ${test}.cxx)
+  # The core's checks and shapes (odtSurfaceCheck.h, odtTetGenCall.h, ...).
+  target_link_libraries(${test} PRIVATE odtcore)
   # The core tests' shapes (odtTestShapes.h) for surfaces built in code.
   target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core" "${PROJECT_SOURCE_DIR}/Testing")
   add_test(NAME vtk.${test} COMMAND ${test} "${PROJECT_SOURCE_DIR}/Data")
 endforeach ()
+
+# The writer (ODT::IOODT), the same way: linked to the TEST_DEPENDS of
+# IO/vtk.module, and to the core's readers (odt_io: odtMeshFiles.h) that read
+# its Gmsh and Medit files back.
+set(_vtk_build_test ODT::IOODT)
+vtk_module_test_executable(TestODTMeshWriter TestODTMeshWriter.cxx)
+target_link_libraries(TestODTMeshWriter PRIVATE odt_io)
+add_test(NAME vtk.TestODTMeshWriter COMMAND TestODTMeshWriter "${PROJECT_SOURCE_DIR}/Data")
+unset(_vtk_build_test)
