@@ -58,6 +58,12 @@ add_library(odtcore STATIC
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
+  Surface/odtRemesher.cxx
+  Surface/odtRemesherCollapse.cxx
+  Surface/odtRemesherFlip.cxx
+  Surface/odtRemesherProject.cxx
+  Surface/odtRemesherSmooth.cxx
+  Surface/odtRemesherSplit.cxx
   Surface/odtSurfaceRepair.cxx
   Surface/odtSurfaceTidy.cxx
   Volume/odtAVV.cxx

@@ -21,8 +21,9 @@ namespace
 using namespace surface_edit;
 
 /// The tidy-up works on triangles with an angle below this: the bound of
-/// the remesher's own last pass (odtSurfaceRemesher.cxx, CleanUp), so that
-/// the repaired spots end as the rest of the surface does.
+/// the remesher's own last pass (CleanUp's collapses, in
+/// odtRemesherCollapse.cxx), so that the repaired spots end as the rest of
+/// the surface does.
 constexpr double TidyAngle = 34.0 * Pi / 180.0;
 /// ... within this many rings of edges of a vertex the repair moved.
 constexpr int TidyRings = 2;
