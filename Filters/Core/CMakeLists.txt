@@ -72,6 +72,12 @@ set(odt_core_sources
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
+  Surface/odtRemesher.cxx
+  Surface/odtRemesherCollapse.cxx
+  Surface/odtRemesherFlip.cxx
+  Surface/odtRemesherProject.cxx
+  Surface/odtRemesherSmooth.cxx
+  Surface/odtRemesherSplit.cxx
   Surface/odtSurfaceRepair.cxx
   Surface/odtSurfaceTidy.cxx
   Volume/odtAVV.cxx
