@@ -13,6 +13,8 @@ export DEBIAN_FRONTEND=noninteractive
 packages=(
   # build tools
   cmake ninja-build g++ gcc make
+  # compiler cache: scripts/build.sh and scripts/check-sanitizers.sh use it when present
+  ccache
   # the stack
   paraview-dev python3-paraview libtet1.5-dev tetgen libeigen3-dev liblbfgspp-dev
   # what ParaView's CMake config needs to configure

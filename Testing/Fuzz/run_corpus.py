@@ -14,12 +14,19 @@ Every case must end in one of two ways:
     mesher keeps bit for bit), the input point of every boundary vertex
     named by InputPointId, and the tets' total volume equal to the volume
     the input's triangles enclose (1e-9 relative).
-A signal, a timeout (a hang), an unknown exit status, or an invalid mesh
-with status 0 fails the case. Cases whose manifest entry expects "valid" or
+A signal, a timeout (a hang), an unknown exit status, an invalid mesh
+with status 0, or a sanitizer report on stderr (AddressSanitizer,
+LeakSanitizer, UBSan's "runtime error:", whatever the exit status: a leak
+found after a clean error would otherwise pass) fails the case. Cases whose manifest entry expects "valid" or
 "error" must end that way. Prints one line per case and the counts;
 exit status 1 if any case failed.
 
 --prefix runs odtmesh under another command (valgrind, time, ...).
+--skip WORD (repeatable) leaves out the cases whose name contains WORD;
+scripts/check-sanitizers.sh runs the reduced corpus, --skip _noise_: the
+hostile named cases and the broken surfaces (corrupted ids, truncated and
+bit-flipped files), without the coordinate-noise cases, which are valid
+surfaces meshed again.
 """
 import argparse
 import json
@@ -30,6 +37,9 @@ import sys
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
+
+# What ASan, LSan and UBSan print at the start of a report.
+SANITIZER_REPORT = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:")
 
 import numpy as np
 
@@ -147,6 +157,9 @@ def run_case(case, args):
     except subprocess.TimeoutExpired:
         return case, "hang", "no exit within %g s" % args.timeout, time.monotonic() - start
     seconds = time.monotonic() - start
+    reports = [l for l in p.stderr.splitlines() if any(r in l for r in SANITIZER_REPORT)]
+    if reports:
+        return case, "sanitizer", "exit %d; %s; stderr: %s" % (p.returncode, reports[0], p.stderr[-2000:]), seconds
     errors = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: error:")]
     if p.returncode == 0:
         problems = check_mesh(out, surface, kept)
@@ -172,9 +185,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--prefix", default="")
     ap.add_argument("--only", default="", help="run the cases whose name contains this")
+    ap.add_argument("--skip", action="append", default=[], help="leave out the cases whose name contains this")
     args = ap.parse_args()
     cases = json.load(open(os.path.join(args.corpus, "manifest.json")))
-    cases = [c for c in cases if args.only in c["name"]]
+    cases = [c for c in cases if args.only in c["name"] and not any(w in c["name"] for w in args.skip)]
     counts = {}
     with tempfile.TemporaryDirectory(prefix="odt-fuzz-") as work:
         args.work = work
