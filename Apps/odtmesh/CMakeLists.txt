@@ -1,4 +1,6 @@
 add_executable(odtmesh odtmesh.cxx odtmeshOptions.cxx odtmeshReaders.cxx odtPLYCheck.cxx)
+# odtmesh --version: the project's version, from project() in the top CMakeLists.txt.
+target_compile_definitions(odtmesh PRIVATE ODTMESH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(odtmesh PRIVATE
   ODT::FiltersODT
   ODT::IOODT

@@ -187,21 +187,61 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
   Fail("'" + path + "': unknown surface format '" + ext + "' (expected .vtp, .stl, .obj, .ply or .vtk)");
 }
 
-// Only on a terminal: in a log or a pipe the carriage returns are clutter.
+/// The progress line on stderr: the stage the filter reports
+/// (vtkAlgorithm::GetProgressText, set by the core's visitor) and its
+/// percent. On a terminal one line updated in place (\r), at most
+/// TerminalUpdatesPerSecond times a second; in a log or a pipe, where
+/// carriage returns are clutter, a plain line per stage and per
+/// PlainLinePercentStep percent, at most one every PlainLineInterval
+/// seconds. Nothing in the first FirstLineDelay seconds: a short run prints
+/// only its report.
+struct ProgressState
+{
+  bool terminal = false;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last;
+  bool shown = false;
+  int lastPercent = -1;
+  std::string lastStage;
+};
+ProgressState Progress;
+
+constexpr double FirstLineDelay = 2.0;           // seconds: a run shorter than this shows no progress
+constexpr double TerminalUpdatesPerSecond = 10.0; // what the eye follows; more only costs writes
+constexpr double PlainLineInterval = 5.0;         // seconds: a log gets a line every few seconds at most
+constexpr int PlainLinePercentStep = 10;
+
 void ShowProgress(vtkObject* caller, unsigned long, void*, void* callData)
 {
-  static int lastPercent = -1;
-  static std::string lastStage;
-  const int percent = static_cast<int>(100.0 * *static_cast<double*>(callData));
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - Progress.start).count();
+  if (elapsed < FirstLineDelay)
+    return;
+  const int percent = std::clamp(static_cast<int>(100.0 * *static_cast<double*>(callData)), 0, 100);
   const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
-  const std::string stage = text ? text : "";
-  if (percent != lastPercent || stage != lastStage || !ProgressLineShown)
+  const std::string stage = text && *text ? text : "meshing";
+  const double sinceLast = std::chrono::duration<double>(now - Progress.last).count();
+  const bool changed = stage != Progress.lastStage;
+  if (Progress.terminal)
   {
-    std::fprintf(stderr, "\r\033[Kodtmesh: %3d%% %s", percent, stage.c_str());
+    if ((percent == Progress.lastPercent && !changed && ProgressLineShown) ||
+      (Progress.shown && sinceLast < 1.0 / TerminalUpdatesPerSecond))
+      return;
+    std::fprintf(stderr, "\r\033[Kodtmesh: %s %3d%%", stage.c_str(), percent);
     ProgressLineShown = true;
-    lastPercent = percent;
-    lastStage = stage;
   }
+  else
+  {
+    const bool stepped = percent / PlainLinePercentStep != Progress.lastPercent / PlainLinePercentStep;
+    if (!(changed || stepped) || (Progress.shown && sinceLast < PlainLineInterval))
+      return;
+    std::fprintf(stderr, "odtmesh: progress: %s %d%%\n", stage.c_str(), percent);
+  }
+  std::fflush(stderr);
+  Progress.shown = true;
+  Progress.last = now;
+  Progress.lastPercent = percent;
+  Progress.lastStage = stage;
 }
 
 vtkDataArray* RequiredArray(vtkFieldData* data, const char* name)
@@ -273,7 +313,13 @@ std::string ChooseDensityArray(vtkImageData* grid, const odtmesh::Options& optio
   if (!options.densityArray.empty())
   {
     if (!pd->GetArray(options.densityArray.c_str()))
-      Fail("the density grid '" + options.density + "' has no point array '" + options.densityArray + "'");
+    {
+      std::string arrays;
+      for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+        arrays += std::string(a ? ", " : "") + (pd->GetArrayName(a) ? pd->GetArrayName(a) : "(unnamed)");
+      Fail("the density grid '" + options.density + "' has no point array '" + options.densityArray + "' (" +
+        (arrays.empty() ? std::string("it has no point arrays") : "its point arrays: " + arrays) + ")");
+    }
     return options.densityArray;
   }
   if (pd->GetScalars() && pd->GetScalars()->GetName())
@@ -447,12 +493,14 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
     std::printf("history            %s\n", options.history.c_str());
 }
 
-/// Updates `algorithm`, with the progress of `observed` on a terminal, and
-/// fails with the first error it raised; returns the wall time.
+/// Updates `algorithm`, with the progress of `observed` on stderr unless
+/// `quiet`, and fails with the first error it raised; returns the wall time.
 double UpdateWithProgress(
-  vtkAlgorithm* algorithm, std::initializer_list<vtkAlgorithm*> observed, odtOutputWindow* messages)
+  vtkAlgorithm* algorithm, std::initializer_list<vtkAlgorithm*> observed, odtOutputWindow* messages, bool quiet)
 {
-  if (isatty(fileno(stderr)))
+  Progress = ProgressState();
+  Progress.terminal = isatty(fileno(stderr)) != 0;
+  if (!quiet)
   {
     vtkNew<vtkCallbackCommand> progress;
     progress->SetCallback(ShowProgress);
@@ -518,7 +566,7 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   optimizer->SetInputData(input);
   vtkNew<vtkXMLImageDataReader> grid;
   ConnectDensity(optimizer, grid, options, messages);
-  const double seconds = UpdateWithProgress(optimizer, { optimizer }, messages);
+  const double seconds = UpdateWithProgress(optimizer, { optimizer }, messages, options.quiet);
   vtkUnstructuredGrid* mesh = optimizer->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the optimised mesh has no tetrahedra");
@@ -545,6 +593,11 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   if (options.help)
   {
     std::cout << odtmesh::Usage();
+    return 0;
+  }
+  if (options.version)
+  {
+    std::cout << "odtmesh " << ODTMESH_VERSION << "\n";
     return 0;
   }
   if (options.listParameters)
@@ -584,7 +637,7 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     sizing->SetInputConnection(surface->GetOutputPort());
     mesher->SetDensityConnection(sizing->GetOutputPort());
   }
-  const double seconds = UpdateWithProgress(mesher, { mesher, sizing }, messages);
+  const double seconds = UpdateWithProgress(mesher, { mesher, sizing }, messages, options.quiet);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (mesh->GetNumberOfCells() == 0)
     Fail("the mesh has no tetrahedra");

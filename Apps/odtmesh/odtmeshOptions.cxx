@@ -60,6 +60,9 @@ const PlainOption PlainOptions[] = {
     "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
     "135)" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
+  { "-q, --quiet", nullptr, "no progress line on stderr (by default a run longer than a few seconds shows its stage "
+    "and percent: in place on a terminal, as plain lines otherwise)" },
+  { "--version", nullptr, "print the version and exit" },
   { "-h, --help", nullptr, "show this help" },
 };
 
@@ -67,7 +70,11 @@ const PlainOption* FindPlain(const std::string& flag)
 {
   for (const PlainOption& o : PlainOptions)
   {
-    if (flag == o.flag || (std::string(o.flag) == "-h, --help" && (flag == "-h" || flag == "--help")))
+    // "-h, --help": either spelling.
+    const std::string spellings = o.flag;
+    const auto comma = spellings.find(", ");
+    if (flag == spellings ||
+      (comma != std::string::npos && (flag == spellings.substr(0, comma) || flag == spellings.substr(comma + 2))))
     {
       return &o;
     }
@@ -239,12 +246,18 @@ void TableHelp(std::ostringstream& out, const odt::ParameterTable<P>& table)
   {
     if (p.kind == odt::ParameterKind::Flag)
     {
+      // The switch and its negation on one line: one help text for both.
+      std::string spelling;
       for (const bool on : { true, false })
       {
         if ((on ? p.flag : p.offFlag)[0] != '\0')
         {
-          HelpLine(out, Spelling(p, on), std::string(p.help) + " (default " + DefaultText(p) + ")");
+          spelling += (spelling.empty() ? "" : ", ") + Spelling(p, on);
         }
+      }
+      if (!spelling.empty())
+      {
+        HelpLine(out, spelling, std::string(p.help) + " (default " + DefaultText(p) + ")");
       }
       continue;
     }
@@ -279,8 +292,12 @@ void ListTable(std::ostream& out, const char* proxy, const odt::ParameterTable<P
     {
       choices += std::string(c ? "," : "") + p.choices[c].property;
     }
+    // An enumeration's default by its name (one of the choices column's).
+    const std::string defaultText = p.kind == odt::ParameterKind::Choice
+      ? p.choices[static_cast<std::size_t>(p.Default())].property
+      : FormatNumber(p.Default());
     out << proxy << '\t' << p.property << '\t' << p.flag << '\t' << kinds[static_cast<int>(p.kind)] << '\t'
-        << FormatNumber(p.Default()) << '\t' << FormatNumber(p.range.minimum) << '\t'
+        << defaultText << '\t' << FormatNumber(p.range.minimum) << '\t'
         << FormatNumber(p.range.maximum) << '\t' << p.range.minimumOpen << '\t' << p.range.maximumOpen << '\t'
         << choices << '\n';
   }
@@ -312,7 +329,7 @@ void CheckOptimizeCombinations(const Options& o)
 void CheckCombinations(const Options& o)
 {
   const auto given = [&](const char* flag) { return o.given.count(flag) > 0; };
-  if (o.help || o.listParameters)
+  if (o.help || o.listParameters || o.version)
   {
     return;
   }
@@ -363,6 +380,14 @@ Options ParseCommandLine(int argc, char* argv[])
     else if (arg == "--list-parameters")
     {
       o.listParameters = true;
+    }
+    else if (arg == "--version")
+    {
+      o.version = true;
+    }
+    else if (arg == "-q" || arg == "--quiet")
+    {
+      o.quiet = true;
     }
     else if (arg == "--auto-density")
     {
@@ -436,7 +461,7 @@ std::string Usage()
   std::ostringstream out;
   out << "usage: odtmesh SURFACE [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --optimize MESH [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
-         "       odtmesh --help | --list-parameters\n"
+         "       odtmesh --help | --list-parameters | --version\n"
          "\n"
          "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
          "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"

@@ -41,6 +41,8 @@ struct Options
   bool autoDensity = false; ///< --auto-density
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
+  bool version = false;        ///< --version
+  bool quiet = false;          ///< -q, --quiet: no progress line
   bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
   std::string boundaryIdArray; ///< --boundary-id-array NAME
   /// The mesher's parameters; with --optimize, those of them that the mesh
@@ -59,7 +61,8 @@ std::string Usage();
 
 /**
  * The parameter tables, one line per parameter, tab-separated: proxy,
- * property, flag, kind, default, minimum, maximum, minimum open (0/1),
+ * property, flag, kind, default (an enumeration's by its name, one of the
+ * choices), minimum, maximum, minimum open (0/1),
  * maximum open (0/1), choices (comma-separated XML names). What a test
  * compares with the ParaView XML.
  */

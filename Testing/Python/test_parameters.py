@@ -56,7 +56,14 @@ def check_row(row, proxy):
     if not check(prop is not None, "%s: the XML has the property" % what):
         return
     kind = row["kind"]
-    default = float(row["default"])
+    if kind == "Choice":
+        # An enumeration's default is printed by name: its value is its index among the choices.
+        names = row["choices"].split(",")
+        if not check(row["default"] in names, "%s: default %r is one of the choices %s" % (what, row["default"], names)):
+            return
+        default = float(names.index(row["default"]))
+    else:
+        default = float(row["default"])
     values = [float(v) for v in prop.get("default_values", "").split()]
     check(len(values) > 0 and all(close(v, default) for v in values),
           "%s: default_values %s = the core's %g" % (what, prop.get("default_values"), default))
