@@ -476,7 +476,10 @@ def check_regeneration(datadir):
         finally:
             sys.stdout.close()
             sys.stdout = saved
-        for name in sorted(list(SURFACES) + list(VOLUMES)):
+        regenerated = sorted(list(SURFACES) + list(VOLUMES))
+        if os.path.exists(os.path.join(tmp, "bracket.stl")):  # needs gmsh (python3-gmsh)
+            regenerated.append("bracket.stl")
+        for name in regenerated:
             with open(os.path.join(tmp, name), "rb") as f1, \
                     open(os.path.join(datadir, name), "rb") as f2:
                 check(f1.read() == f2.read(), "re-generated %s is byte-identical" % name)

@@ -11,6 +11,8 @@ deterministic: every run writes the same bytes.
 Surfaces (.vtp): closed, 2-manifold, triangles only, consistently oriented with
 outward normals, no duplicate points:
     cube.vtp, cube_coarse.vtp, sphere.vtp, lshape.vtp, torus.vtp, thin_thick.vtp
+A CAD part as a CAD program exports it (binary .stl, made with Gmsh's OpenCASCADE kernel):
+    bracket.stl
 Density grids (.vti, float64 point array "Density", active scalars):
     cube_fig8_density.vti, sphere_r2_density.vti
 
@@ -294,6 +296,97 @@ GRID_ORIGIN = (-1.1, -1.1, -1.1)
 GRID_SPACING = (0.05, 0.05, 0.05)
 
 
+def write_stl(filename, points, tris):
+    """Binary STL, as a CAD program exports a part (float32 coordinates, no connectivity: the reader merges the
+    corners by their coordinates)."""
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter
+    w = vtkSTLWriter()
+    w.SetInputData(make_polydata(points, tris))
+    w.SetFileTypeToBinary()
+    w.SetFileName(filename)
+    if not w.Write():
+        raise RuntimeError("cannot write " + filename)
+
+
+def orient_outward(pts, tris):
+    """Consistently oriented (neighbours traverse their shared edge in opposite directions), outward (positive
+    enclosed volume); the surface must be closed and manifold."""
+    tris = tris.copy()
+    edges = {}
+    for f, t in enumerate(tris):
+        for k in range(3):
+            a, b = int(t[k]), int(t[(k + 1) % 3])
+            edges.setdefault((min(a, b), max(a, b)), []).append(f)
+    assert all(len(v) == 2 for v in edges.values()), "not closed and manifold"
+    done = np.zeros(len(tris), bool)
+    for seed in range(len(tris)):
+        if done[seed]:
+            continue
+        done[seed] = True
+        stack = [seed]
+        while stack:
+            f = stack.pop()
+            t = tris[f]
+            for k in range(3):
+                a, b = int(t[k]), int(t[(k + 1) % 3])
+                g = [x for x in edges[(min(a, b), max(a, b))] if x != f][0]
+                if done[g]:
+                    continue
+                u = tris[g]
+                same = any(int(u[m]) == a and int(u[(m + 1) % 3]) == b for m in range(3))
+                if same:
+                    tris[g] = u[::-1]
+                done[g] = True
+                stack.append(g)
+    a, b, c = (pts[tris[:, k]] for k in range(3))
+    if np.einsum("ij,ij->i", a, np.cross(b, c)).sum() < 0:
+        tris = tris[:, ::-1].copy()
+    return tris
+
+def bracket_surface():
+    """An L-bracket in mm (CAD part): base 80 x 40 x 8, upright 8 x 40 x 50, a fillet r 6 in the inner corner,
+    two mounting holes d 8.5 in the base, one d 10 in the upright; tessellated as a CAD export would."""
+    import gmsh  # python3-gmsh (scripts/setup-debian.sh); only this part needs it
+    gmsh.initialize(["-noenv"])
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+    gmsh.model.add("bracket")
+    occ = gmsh.model.occ
+    base = occ.addBox(0, 0, 0, 80, 40, 8)
+    upright = occ.addBox(0, 0, 0, 8, 40, 58)
+    body, _ = occ.fuse([(3, base)], [(3, upright)])
+    occ.synchronize()
+    # the inner corner edge at x = 8, z = 8, along y
+    corner = gmsh.model.getEntitiesInBoundingBox(7.9, -1, 7.9, 8.1, 41, 8.1, 1)
+    vol = body[0][1]
+    filleted = occ.fillet([vol], [c[1] for c in corner], [6.0])
+    occ.synchronize()
+    vol = filleted[0][1]
+    holes = [occ.addCylinder(25, 20, -1, 0, 0, 10, 4.25), occ.addCylinder(60, 20, -1, 0, 0, 10, 4.25),
+             occ.addCylinder(-1, 20, 38, 10, 0, 0, 5.0)]
+    cut, _ = occ.cut([(3, vol)], [(3, h) for h in holes])
+    occ.synchronize()
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 16.0)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", 0.5)
+    gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 12)
+    gmsh.option.setNumber("Mesh.MeshSizeExtendFromBoundary", 0)
+    gmsh.option.setNumber("Mesh.Algorithm", 6)
+    gmsh.model.mesh.generate(2)
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    coords = coords.reshape(-1, 3)
+    index = {int(t): i for i, t in enumerate(tags)}
+    tris = []
+    for dim, surf in gmsh.model.getEntities(2):
+        types, _, nodes = gmsh.model.mesh.getElements(dim, surf)
+        for t, n in zip(types, nodes):
+            assert t == 2
+            tris.extend(n.reshape(-1, 3).tolist())
+    gmsh.finalize()
+    tris = np.array([[index[int(v)] for v in t] for t in tris], dtype=np.int64)
+    used = np.unique(tris)
+    remap = -np.ones(len(coords), dtype=np.int64); remap[used] = np.arange(len(used))
+    return coords[used], orient_outward(coords[used], remap[tris])
+
 def grid_coords():
     """Point coordinates as VTK computes them: origin + index * spacing.
     Returns X, Y, Z of shape (nz, ny, nx)."""
@@ -329,6 +422,14 @@ def main(argv):
     for name, (pts, tris) in surfaces:
         write_vtp(out(name), pts, tris)
         print("wrote %-24s %6d points %6d triangles" % (name, len(pts), len(tris)))
+
+    try:
+        bracket = bracket_surface()
+    except ImportError:
+        print("skipped bracket.stl: no gmsh module (python3-gmsh; pvpython has none): use /usr/bin/python3")
+    else:
+        write_stl(out("bracket.stl"), *bracket)
+        print("wrote %-24s %6d points %6d triangles" % ("bracket.stl", len(bracket[0]), len(bracket[1])))
 
     X, Y, Z = grid_coords()
     dims = (GRID_N, GRID_N, GRID_N)

@@ -133,3 +133,16 @@ add_test(NAME pv.display_defaults
           --plugin $<TARGET_FILE:ODTMesh>
           --data ${odt_data_dir})
 set_tests_properties(pv.display_defaults PROPERTIES TIMEOUT 300)
+
+# readme.*: every code block of README.md run as a user would (from a
+# directory that looks like the repository's root, build/ being this build
+# tree), its output checked against what the README says (test_readme.py).
+# readme.blocks: every block has a marker and every marked example a check.
+foreach (example blocks cli pvpython-graded pvpython-auto-density python-module cpp plugin-path)
+  add_test(NAME readme.${example}
+    COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_readme.py
+            --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
+            --tmp ${odt_tmp_root}/readme --only ${example}
+            --pvpython ${PVPYTHON_EXECUTABLE} --cmake ${CMAKE_COMMAND})
+  set_tests_properties(readme.${example} PROPERTIES TIMEOUT 600)
+endforeach ()

@@ -190,9 +190,10 @@ def check_vtu(out_path, expected_volume, what):
     check(bool(np.all(vol > 0)), "%s: every tetrahedron has a positive volume (numpy)" % what,
           "min %.3g, %d non-positive" % (vol.min(), (vol <= 0).sum()))
     total = float(vol.sum())
-    check(close(total, expected_volume, 1e-9), "%s: volume sum (numpy) = %.9g within 1e-9 relative"
-          % (what, expected_volume), "sum %.15g, rel. error %.2g" % (total, abs(total - expected_volume) /
-                                                                       expected_volume))
+    if expected_volume is not None:  # None: a remeshed boundary, whose volume the caller checks
+        check(close(total, expected_volume, 1e-9), "%s: volume sum (numpy) = %.9g within 1e-9 relative"
+              % (what, expected_volume), "sum %.15g, rel. error %.2g" % (total, abs(total - expected_volume) /
+                                                                           expected_volume))
     va = cell_array(mesh, "Volume")
     if check(va is not None, "%s: the .vtu has the Volume cell array" % what):
         check(bool(np.allclose(va, vol, rtol=1e-9, atol=1e-15)), "%s: Volume array = numpy volumes" % what,
@@ -445,7 +446,7 @@ def test_errors(args, tmp):
         if os.path.exists(out):
             os.remove(out)
         p = run([args.odtmesh] + argv)
-        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        lines = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith("odtmesh: progress:")]
         check(p.returncode != 0, "%s: non-zero exit status" % what, "status %d" % p.returncode)
         check(p.returncode == code, "%s: the documented exit status %d" % (what, code), "status %d" % p.returncode)
         check(len(lines) == 1 and lines[0].startswith("odtmesh: error:"),
@@ -457,6 +458,149 @@ def test_errors(args, tmp):
     p = run([args.odtmesh, "--help"])
     check(p.returncode == 0 and p.stdout.startswith("usage: odtmesh") and p.stderr == "",
           "--help: usage on stdout, status 0")
+
+
+def project_version():
+    """The VERSION of project() in the top CMakeLists.txt."""
+    top = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "CMakeLists.txt")
+    m = re.search(r"project\(ODTMesh VERSION (\S+)", open(top).read())
+    return m.group(1) if m else None
+
+
+def help_entries(usage):
+    """{spelling: description} of the option lines of --help (an entry starts with two spaces and a dash; its
+    description continues on the lines indented by 26 columns)."""
+    entries, current = {}, None
+    for line in usage.splitlines():
+        if line.startswith("  -"):
+            spelling, _, text = line.strip().partition("  ")
+            current = spelling.strip()
+            entries[current] = text.strip()
+        elif current and line.startswith(" " * 26) and line.strip():
+            entries[current] = (entries[current] + " " + line.strip()).strip()
+        else:
+            current = None
+    return entries
+
+
+def test_cli_talks(args, tmp):
+    print("--- --version, --list-parameters, --help, --density-array, progress on stderr, --quiet")
+    p = run([args.odtmesh, "--version"])
+    version = project_version()
+    check(p.returncode == 0 and p.stdout.strip() == "odtmesh %s" % version and p.stderr == "",
+          "--version prints 'odtmesh %s' (project() in CMakeLists.txt), status 0" % version, repr(p.stdout))
+
+    p = run([args.odtmesh, "--list-parameters"])
+    rows = [l.split("\t") for l in p.stdout.strip().splitlines()]
+    header = rows[0]
+    rows = [dict(zip(header, r)) for r in rows[1:]]
+    optimizer = [r for r in rows if r["proxy"] == "ODTMesher" and r["property"] == "Optimizer"]
+    check(len(optimizer) == 1 and optimizer[0]["default"] == "GlobalODT",
+          "--list-parameters: the Optimizer default by name, GlobalODT", repr(optimizer))
+    for r in rows:
+        if r["kind"] == "Choice":
+            check(r["default"] in r["choices"].split(","),
+                  "--list-parameters: %s.%s default %r is one of its choices" % (r["proxy"], r["property"],
+                                                                                   r["default"]), r["choices"])
+
+    p = run([args.odtmesh, "--help"])
+    entries = help_entries(p.stdout)
+    check(len(entries) > 30, "--help: the option entries parsed", "%d entries" % len(entries))
+    texts = list(entries.values())
+    duplicated = sorted(set(t for t in texts if texts.count(t) > 1))
+    check(not duplicated, "--help: no description printed twice", repr(duplicated[:3]))
+    for on, off in (("--improve", "--no-improve"), ("--remesh-boundary", "--keep-boundary")):
+        named = [k for k in entries if on in k.split(", ") or off in k.split(", ")]
+        check(len(named) == 1 and named[0] == on + ", " + off,
+              "--help: %s and %s share one entry" % (on, off), repr(named))
+    for flag in ("--version", "--quiet"):
+        check(any(flag in k for k in entries), "--help documents %s" % flag)
+
+    cube = os.path.join(args.data, "cube_coarse.vtp")
+    grid = os.path.join(args.data, "cube_fig8_density.vti")
+    out = os.path.join(tmp, "talks.vtu")
+    p = run([args.odtmesh, cube, "--density", grid, "--density-array", "NoSuchArray", "-o", out])
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    check(p.returncode == 1 and len(lines) == 1 and "'NoSuchArray'" in lines[0] and
+          "its point arrays: Density" in lines[0],
+          "a wrong --density-array: one error line listing the grid's arrays (Density)", repr(p.stderr.strip()))
+
+    # A run of several seconds (the 9009-vertex cube: about 4 s on an idle machine, the first line comes after
+    # 2 s): plain progress lines on stderr when it is not a terminal, none with --quiet.
+    big = os.path.join(args.data, "cube.vtp")
+    start = time.monotonic()
+    p = run([args.odtmesh, big, "--seed", "1", "-o", out])
+    seconds = time.monotonic() - start
+    progress = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: progress:")]
+    check(p.returncode == 0, "cube.vtp: exit status 0", p.stderr[-300:])
+    check("\r" not in p.stderr, "not a terminal: no carriage return on stderr")
+    if seconds > 3.0:
+        check(len(progress) >= 1, "a %.1f s run: progress lines on stderr" % seconds, repr(p.stderr[-300:]))
+    check(all(re.match(r"^odtmesh: progress: \S.* \d{1,3}%$", l) for l in progress),
+          "each progress line names a stage and a percent", repr(progress[:3]))
+    # Rate limit: a line every 5 s at most, and one per stage change or 10 %.
+    check(len(progress) <= 2 + seconds / 5.0, "progress lines rate-limited (at most one per 5 s)",
+          "%d lines in %.1f s" % (len(progress), seconds))
+    p = run([args.odtmesh, big, "--seed", "1", "--quiet", "-o", out])
+    check(p.returncode == 0 and "progress" not in p.stderr and "\r" not in p.stderr,
+          "--quiet: no progress on stderr", repr(p.stderr[-300:]))
+
+    # On a terminal: one line updated in place.
+    import pty
+    master, slave = pty.openpty()
+    start = time.monotonic()
+    proc = subprocess.Popen([args.odtmesh, big, "--seed", "1", "-o", out], stdout=subprocess.DEVNULL,
+                            stderr=slave)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            data = os.read(master, 4096)
+        except OSError:
+            break
+        if not data:
+            break
+        chunks.append(data)
+    proc.wait()
+    os.close(master)
+    seconds = time.monotonic() - start
+    text = b"".join(chunks).decode("utf-8", "replace")
+    check(proc.returncode == 0, "on a terminal: exit status 0", "status %d" % proc.returncode)
+    if seconds > 3.0:
+        updates = re.findall(r"\r\033\[Kodtmesh: (\S[^\r\n]*?) +(\d{1,3})%", text)
+        check(len(updates) >= 1 and "odtmesh: progress:" not in text,
+              "on a terminal: the progress line updated in place (\\r, stage, percent), no plain lines",
+              "%d updates, %r" % (len(updates), text[-200:]))
+        check(len(updates) <= 10 * seconds + 5, "on a terminal: at most 10 updates a second",
+              "%d updates in %.1f s" % (len(updates), seconds))
+        check(text.endswith("\r\033[K"), "on a terminal: the line is cleared at the end", repr(text[-80:]))
+
+
+def test_too_coarse(args, tmp):
+    print("--- a size larger than the part: a warning and a mesh that still represents it")
+    src = os.path.join(args.data, "sphere.vtp")
+    out = os.path.join(tmp, "tiny.vtu")
+    p = run([args.odtmesh, src, "--edge-length", "2.5", "--max-edge-length", "8", "-o", out])
+    print(p.stdout, end="")
+    check(p.returncode == 0, "sphere at edge length 2.5: exit status 0", p.stderr[-300:])
+    warnings = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: warning:")]
+    check(any("too coarse for the part" in l for l in warnings), "sphere at edge length 2.5: a warning says the "
+          "size is too coarse for the part", repr(p.stderr[-400:]))
+    expected = surface_volume(read_surface(src))
+    mesh = check_vtu(out, None, "sphere at edge length 2.5")
+    if mesh is None:
+        return
+    total = float(field_value(mesh, "TotalVolume"))
+    # MaximumRemeshVolumeError (odtPipeline.cxx): the remeshed boundary encloses the input's volume within 10%.
+    check(abs(total - expected) <= 0.1 * expected, "sphere at edge length 2.5: the mesh fills the sphere "
+          "(volume %.4f within 10%%)" % expected, "%.4f" % total)
+    check(mesh.GetNumberOfCells() > 1, "sphere at edge length 2.5: more than one tetrahedron",
+          "%d" % mesh.GetNumberOfCells())
+    # A cube loses nothing at any size: no warning, its volume exact.
+    cube = os.path.join(args.data, "cube_coarse.vtp")
+    p = run([args.odtmesh, cube, "--edge-length", "5", "-o", out])
+    check(p.returncode == 0 and "too coarse" not in p.stderr, "cube at edge length 5: no such warning (flat faces "
+          "are represented at any size)", repr(p.stderr[-300:]))
 
 
 def test_pvpython(args, vtu, cells):
@@ -491,7 +635,9 @@ def main():
                      ("remesh boundary", lambda: test_remesh_boundary(args, tmp)),
                      ("auto density", lambda: test_auto_density(args, tmp)),
                      ("improvement flags", lambda: test_improve_flags(args, tmp)),
-                     ("errors", lambda: test_errors(args, tmp))):
+                     ("errors", lambda: test_errors(args, tmp)),
+                     ("the command line", lambda: test_cli_talks(args, tmp)),
+                     ("too coarse", lambda: test_too_coarse(args, tmp))):
         try:
             result = fn()
             if name == "uniform":

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
+#include <sstream>
+#include <string>
 
 namespace odt
 {
@@ -18,6 +21,28 @@ namespace
 constexpr double RemeshShare = 0.1;
 /// The fewest vertices a closed triangle surface has (a tetrahedron).
 constexpr int MinimumSurfacePoints = 4;
+/// A remeshed boundary that encloses a volume off the input's by more than
+/// this fraction does not represent the part: the size asked for is too
+/// coarse for it (the unit sphere at the edge length 2.5 became a
+/// tetrahedron of 12% of its volume). Flat faces lose nothing at any size,
+/// so a cube stays a cube; curved ones lose the chords' sagitta (h²/8R):
+/// the sphere keeps 90% from about 30 vertices.
+constexpr double MaximumRemeshVolumeError = 0.1;
+/// A boundary too coarse for the part is remeshed again at half the edge
+/// length (four times the vertices), at most this many times (4^6 = 4096).
+constexpr int MaximumCoarseRemeshRetries = 6;
+
+std::string Percent(double fraction)
+{
+  return std::to_string(static_cast<int>(std::lround(100.0 * fraction))) + "%";
+}
+
+std::string Number(double v)
+{
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
+}
 
 /// Replaces result.boundary by its remeshing at `surfacePoints` vertices,
 /// or at the size of `plan` when surfacePoints is 0; false when there is no
@@ -39,16 +64,39 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
     remesh.targetEdgeLength = SurfaceEdgeLengthScale(plan, rhoS);
   }
   PartVisitor progress(visitor, 0.0, RemeshShare);
-  result.remeshing = RemeshSurface(result.boundary, rhoS, remesh, &progress);
-  if (result.remeshing.aborted)
+  const double inputVolume = std::abs(SignedVolume(result.boundary));
+  double firstError = 0.0;
+  for (int retry = 0;; ++retry)
   {
-    result.abortedWhileRemeshing = true;
-    return false;
-  }
-  if (!result.remeshing.error.empty())
-  {
-    result.error = "Boundary remeshing failed: " + result.remeshing.error;
-    return false;
+    result.remeshing = RemeshSurface(result.boundary, rhoS, remesh, &progress);
+    if (result.remeshing.aborted)
+    {
+      result.abortedWhileRemeshing = true;
+      return false;
+    }
+    if (!result.remeshing.error.empty())
+    {
+      result.error = "Boundary remeshing failed: " + result.remeshing.error;
+      return false;
+    }
+    const double volumeError = inputVolume > 0.0
+      ? std::abs(std::abs(SignedVolume(result.remeshing.surface)) - inputVolume) / inputVolume
+      : 0.0;
+    if (retry == 0)
+      firstError = volumeError;
+    if (volumeError <= MaximumRemeshVolumeError || retry == MaximumCoarseRemeshRetries)
+    {
+      if (retry > 0)
+      {
+        result.warnings.push_back("The size asked for is too coarse for the part: its boundary remeshed at it "
+                                  "enclosed a volume " + Percent(firstError) + " off the input's; remeshed at " +
+          std::to_string(result.remeshing.surface.points.size()) + " vertices (edge length " +
+          Number(result.remeshing.targetEdgeLength) + ") instead, " + Percent(volumeError) + " off");
+      }
+      break;
+    }
+    // The remesher's edge length halved, in either mode.
+    remesh.targetEdgeLength = 0.5 * result.remeshing.targetEdgeLength;
   }
   result.boundary = result.remeshing.surface;
   result.boundarySource = result.remeshing.sourceVertex;
