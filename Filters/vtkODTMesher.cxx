@@ -26,6 +26,7 @@
 #include "odtPipeline.h"
 #include "odtPredicates.h"
 #include "odtQuality.h"
+#include "odtQualityFloor.h"
 #include "odtStageProperties.h"
 #include "odtVTKAdaptors.h"
 
@@ -307,7 +308,14 @@ int vtkODTMesher::RequestData(
       << mesher.improvement.meanRadiusRatioBefore << " to " << mesher.improvement.meanRadiusRatioAfter
       << (mesher.improvement.narrowed ? " even with its targets at the sliver bound" : "")
       << " (it raised the smallest dihedral angles with needle tetrahedra, typically next to thin boundary triangles): the mesh before it is "
-         "returned. Remeshing the boundary (RemeshBoundary) usually fixes the cause.");
+         "returned. "
+      << (result.boundaryRemeshed
+             ? "The boundary is remeshed already: a smaller TargetEdgeLength or more NumberOfInteriorPoints "
+               "resolve the thin parts and sharp rims that cause it."
+             : parameters.remeshBoundary
+             ? "The boundary remeshing failed and the input triangles were kept (see the warning above): "
+               "their thin triangles are the usual cause."
+             : "Remeshing the boundary (RemeshBoundary) usually fixes the cause."));
   }
   if (!mesher.improvement.error.empty())
   {
@@ -356,6 +364,21 @@ int vtkODTMesher::RequestData(
   const odt::MeshQuality quality = odt::MeasureQuality(mesh, parameters.sliverAngleBound);
   WriteMeshArrays(mesh, quality, mesher.regions, mesher.density, densityUnit, inputIds, output);
   WriteFieldData(result, parameters, normalisation, densityUnit, output->GetFieldData());
+  // The verdict (odtQualityFloor.h): the mesh is returned either way, so
+  // that a ParaView user can see where it falls short; with the stages
+  // that aim at the floor on (the defaults) a miss is an error, with one
+  // of them turned off only a warning (the user chose not to reach it).
+  const odt::QualityFloorReport floor = odt::CheckQualityFloor(mesh, quality);
+  odt::vtkadaptors::AddFieldInteger(output->GetFieldData(), "QualityMet", floor.met ? 1 : 0);
+  if (!floor.met && parameters.sliverPerturbation && parameters.qualityImprovement)
+  {
+    vtkErrorMacro(<< floor.reason << ". The mesh is returned for inspection (cell arrays MinDihedralAngle, "
+                                     "RadiusRatio); it is not fit for a simulation.");
+  }
+  else if (!floor.met)
+  {
+    vtkWarningMacro(<< floor.reason << " (sliver perturbation or quality improvement is off).");
+  }
   odt::vtkadaptors::WriteHistory(mesher, normalisation, densityUnit, history);
   const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);
   if (unmatched > 0)

@@ -63,6 +63,10 @@ struct Failure
   int code;
 };
 
+/// The exit status of a run whose mesh was written but misses the quality
+/// floor (odtQualityFloor.h; `odtmesh --help`).
+constexpr int QualityNotMetStatus = 3;
+
 [[noreturn]] void Fail(const std::string& reason, int code = 1)
 {
   throw Failure{ reason, code };
@@ -103,6 +107,13 @@ public:
   vtkTypeMacro(odtOutputWindow, vtkOutputWindow);
   void DisplayErrorText(const char* text) override
   {
+    // The mesher's verdict on a mesh it did return (odtQualityFloor.h) is
+    // not a failure of the run: the file is written, the status is 3.
+    if (const std::string line = OneLine(text); line.rfind(QualityFloorPrefix, 0) == 0)
+    {
+      this->QualityError = line;
+      return;
+    }
     if (this->FirstError.empty())
     {
       this->FirstError = OneLine(text);
@@ -126,6 +137,9 @@ public:
     }
   }
   std::string FirstError;
+  /// The mesher's "Quality floor not met: ..." message, if any.
+  std::string QualityError;
+  static constexpr const char* QualityFloorPrefix = "Quality floor not met";
 };
 vtkStandardNewMacro(odtOutputWindow);
 
@@ -440,6 +454,8 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   }
   else
     std::printf("improvement        off\n");
+  std::printf("quality floor      %s (no tet with a free vertex below 15°, mean radius ratio >= 0.8)\n",
+    FieldValue(fd, "QualityMet") != 0.0 ? "met" : "NOT met");
   std::printf("total volume       %.6g\n", FieldValue(fd, "TotalVolume"));
   std::printf("meshing time       %.2f s\n", seconds);
   std::printf("output file        %s\n", options.output.c_str());
@@ -596,6 +612,12 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
   if (!options.history.empty())
     WriteHistory(mesher, options.history);
   PrintReport(options, mesher, sizing, densityArray, seconds);
+  if (!messages->QualityError.empty())
+  {
+    std::cerr << "odtmesh: error: " << messages->QualityError << " (written to '" << options.output
+              << "' all the same; exit status 3)" << std::endl;
+    return QualityNotMetStatus;
+  }
   return 0;
 }
 } // namespace

@@ -453,7 +453,9 @@ std::string Usage()
   TableHelp(out, odt::MesherParameterTable());
   out << "\nautomatic density (the ODT Sizing Field filter's parameters, with --auto-density):\n";
   TableHelp(out, odt::SizingFieldParameterTable());
-  out << "\nExit status: 0 on success, 1 on a meshing or I/O error, 2 on a usage error.\n";
+  out << "\nExit status: 0 on success, 1 on a meshing or I/O error, 2 on a usage error, 3 when the mesh was\n"
+         "written but misses the quality floor (a tet with a free vertex below 15 degrees, or a mean radius\n"
+         "ratio below 0.8; QualityMet 0 in its field data).\n";
   return out.str();
 }
 

@@ -45,6 +45,7 @@ add_library(odtcore STATIC
   Mesh/odtMeshEnergy.cxx
   Mesh/odtMeshFaces.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtQualityFloor.cxx
   Mesh/odtRegions.cxx
   Mesh/odtTetGenCall.cxx
   Mesh/odtRelocationTolerance.cxx

@@ -232,6 +232,8 @@ def test_uniform(args, tmp):
     mesh = check_vtu(out, 8.0, "cube")
     if mesh is None:
         return None
+    check(field_value(mesh, "QualityMet") == 1, "cube: field data QualityMet = 1 (above the quality floor)",
+          repr(field_value(mesh, "QualityMet")))
     steiner = field_value(mesh, "SteinerPoints")
     steiner = int(steiner) if steiner is not None else 0
     inserted = int(field_value(mesh, "InsertedPoints") or 0)
@@ -399,6 +401,51 @@ def test_improve_flags(args, tmp):
               "--dihedral-targets 25 140: the dihedral range is close to the targets", "%r-%r" % (dmin, dmax))
 
 
+def write_thin_plate(path, thickness=0.05):
+    """A 2 x 2 x `thickness` box of 12 triangles, inline binary."""
+    from vtkmodules.vtkFiltersSources import vtkCubeSource
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    box = vtkCubeSource()
+    box.SetXLength(2.0)
+    box.SetYLength(2.0)
+    box.SetZLength(thickness)
+    tri = vtkTriangleFilter()
+    tri.SetInputConnection(box.GetOutputPort())
+    tri.Update()
+    plate = vtkPolyData()
+    plate.SetPoints(tri.GetOutput().GetPoints())
+    plate.SetPolys(tri.GetOutput().GetPolys())
+    w = vtkXMLPolyDataWriter()
+    w.SetInputData(plate)
+    w.SetFileName(path)
+    w.SetDataModeToBinary()
+    w.Write()
+
+
+def test_quality_floor(args, tmp):
+    """A mesh below the quality floor (odtQualityFloor.h) is written, with QualityMet 0, one error line on
+    stderr and the documented exit status 3; a mesh above it has QualityMet 1 (test_uniform's run)."""
+    print("--- the quality floor: the kept 12-triangle boundary of a 2 x 2 x 0.05 plate, no interior point")
+    src = os.path.join(tmp, "plate.vtp")
+    write_thin_plate(src)
+    out = os.path.join(tmp, "plate.vtu")
+    p = run([args.odtmesh, src, "--keep-boundary", "--points", "0", "-o", out])
+    print(p.stdout, end="")
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    check(p.returncode == 3, "below the floor: the documented exit status 3", "status %d, stderr %r" % (
+        p.returncode, p.stderr.strip()[-300:]))
+    check(any(l.startswith("odtmesh: error: Quality floor not met") for l in lines),
+          "below the floor: an 'odtmesh: error: Quality floor not met' line", repr(p.stderr.strip()[-300:]))
+    check(re.search(r"^quality floor\s+NOT met", p.stdout, re.MULTILINE) is not None,
+          "below the floor: the summary says 'quality floor NOT met'")
+    if check(os.path.exists(out), "below the floor: the mesh is written all the same"):
+        mesh = read_mesh(out)
+        check(field_value(mesh, "QualityMet") == 0, "below the floor: field data QualityMet = 0",
+              repr(field_value(mesh, "QualityMet")))
+        check(field_value(mesh, "MeanRadiusRatio") < 0.8, "below the floor: its mean radius ratio is below 0.8",
+              repr(field_value(mesh, "MeanRadiusRatio")))
+
+
 def test_errors(args, tmp):
     print("--- errors: each must exit non-zero with one 'odtmesh: error:' line on stderr")
     cube = os.path.join(args.data, "cube_coarse.vtp")
@@ -491,6 +538,7 @@ def main():
                      ("remesh boundary", lambda: test_remesh_boundary(args, tmp)),
                      ("auto density", lambda: test_auto_density(args, tmp)),
                      ("improvement flags", lambda: test_improve_flags(args, tmp)),
+                     ("quality floor", lambda: test_quality_floor(args, tmp)),
                      ("errors", lambda: test_errors(args, tmp))):
         try:
             result = fn()
