@@ -102,6 +102,34 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "BoundaryMinTriangleAngle", result.boundaryAngles.minAngle);
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
   AddFieldInteger(fd, "BoundaryFilledNoiseSpots", result.remeshing.filledNoiseSpots);
+  // NumberOfInteriorPoints is a target the shape may exceed
+  // (odtShapeSizing.h): by how much, and why.
+  const odt::ShapeSizingReport& shape = result.shape;
+  AddFieldInteger(fd, "RequestedInteriorPoints", result.requestedInteriorPoints);
+  AddFieldValue(fd, "ShapeRefinedVolumeFraction", shape.refinedVolumeFraction);
+  AddFieldValue(fd, "ShapeFlooredVolumeFraction", shape.flooredVolumeFraction);
+  AddFieldValue(fd, "ShapeMinimumEdgeLength", shape.minimumShapeSize * normalisation.scale);
+  AddFieldValue(fd, "ShapeSizeFloor", shape.floorSize * normalisation.scale);
+  AddFieldInteger(fd, "ShapeThinSources", shape.thinSources);
+  AddFieldInteger(fd, "ShapeBoundarySources", shape.boundarySources);
+  AddFieldValue(fd, "ShapeSizingSeconds", shape.seconds);
+  std::string reason = "as asked";
+  if (result.sizes.numberOfInteriorPoints > result.requestedInteriorPoints && shape.applied)
+  {
+    std::ostringstream why;
+    why.precision(3);
+    why << "raised " << static_cast<double>(result.sizes.numberOfInteriorPoints) /
+        std::max(1, result.requestedInteriorPoints)
+        << "x by the shape: " << 100.0 * shape.refinedVolumeFraction
+        << "% of the volume is thinner than two edge lengths or next to a boundary refined beyond the size asked";
+    if (shape.flooredVolumeFraction > 0.0)
+    {
+      why << "; " << 100.0 * shape.flooredVolumeFraction
+          << "% is thinner than the size floor (too thin for an interior layer within the point budget)";
+    }
+    reason = why.str();
+  }
+  AddFieldString(fd, "InteriorPointsReason", reason);
 }
 
 /// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the

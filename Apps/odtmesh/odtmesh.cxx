@@ -403,7 +403,12 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   }
   const double interior = FieldValue(fd, "InteriorPoints");
   if (P.targetEdgeLength > 0.0)
-    std::printf("interior points    %.0f (for edge length %g)\n", interior, P.targetEdgeLength);
+    std::printf("interior points    %.0f (for edge length %g; %s)\n", interior, P.targetEdgeLength,
+      FieldString(fd, "InteriorPointsReason").c_str());
+  else if (FieldValue(fd, "ShapeThinSources") + FieldValue(fd, "ShapeBoundarySources") > 0 &&
+    interior > FieldValue(fd, "RequestedInteriorPoints"))
+    std::printf("interior points    %.0f (%d requested; %s)\n", interior, P.numberOfInteriorPoints,
+      FieldString(fd, "InteriorPointsReason").c_str());
   else if (interior != P.numberOfInteriorPoints)
     std::printf("interior points    %.0f (%d requested, raised by --max-edge-length)\n", interior,
       P.numberOfInteriorPoints);

@@ -72,6 +72,7 @@ add_library(odtcore STATIC
   Volume/odtOptimizeMesh.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
+  Volume/odtShapeSizing.cxx
   Volume/odtSizeControl.cxx
   Volume/odtSliverPerturbation.cxx
   Volume/odtSliverRelocation.cxx)

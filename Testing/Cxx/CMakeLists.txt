@@ -10,6 +10,7 @@ set(vtk_tests
   TestODTMesherRegions
   TestODTMesherSizes
   TestODTMesherSlivers
+  TestODTMesherThinParts
   TestODTMesherValidity
   TestODTMeshOptimizer
   TestODTRobustness

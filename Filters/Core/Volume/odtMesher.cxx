@@ -6,6 +6,7 @@
 #include "odtOptimizationState.h"
 #include "odtRegions.h"
 #include "odtSampler.h"
+#include "odtShapeSizing.h"
 #include "odtSliverPerturbation.h"
 #include "odtStages.h"
 #include "odtSurfaceComponents.h"
@@ -237,7 +238,10 @@ bool Sample(OptimizationState& state, Visitor* visitor, const Domain& domain, in
   }
   state.Result.steinerPoints = static_cast<int>(freePoints.size());
   const BoundaryGuard& guard = state.Guard;
-  const SampleResult samples = SampleInteriorPoints(domain.points, domain.tets, state.Density,
+  // The shape's density draws from its own (odtShapeSizing.h).
+  const auto* shaped = dynamic_cast<const SampledDensity*>(&state.Density);
+  const SampleResult samples = SampleInteriorPoints(domain.points, domain.tets,
+    shaped ? shaped->SamplingDensity() : state.Density,
     state.Parameters.numberOfInteriorPoints, state.Rng, sampler,
     [&guard](const Vec3& p, double within) { return guard.DistanceToBoundary(p, within); }, [&](double fraction) {
       progress.OnProgress(0.4 + 0.6 * fraction, "sampling");

@@ -6,6 +6,8 @@
 #include "odtSurfaceCheck.h"
 
 #include <algorithm>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <numeric>
 
@@ -99,6 +101,18 @@ bool PlanBeforeRemeshing(PipelineResult& result, const DomainSample& domain, con
   }
   return true;
 }
+/// The interior count for ρ' at h₀ within the growth bound (the shape's
+/// floor raised if needed), and the report's figures.
+int ShapedCount(PipelineResult& result, ShapeSizing& shape, const DomainSample& domain, int boundaryPoints)
+{
+  const ShapeSizingParameters bounds;
+  const int maximum = static_cast<int>(
+    std::min(bounds.maximumGrowth * std::max(1, result.requestedInteriorPoints), 2.0e9));
+  const int n = BoundShapeGrowth(shape, domain.points, domain.volume, result.sizes.densityMaximum,
+    result.sizes.edgeLength, boundaryPoints, maximum);
+  MeasureShapeSizing(shape, domain.points, result.shape);
+  return std::max(n, result.requestedInteriorPoints);
+}
 } // namespace
 
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
@@ -129,8 +143,39 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   // With a cap the density is raised to the cap's (FlooredDensity); a floor
   // of 0 leaves it as it is.
   const FlooredDensity sized(density, result.sizes.densityFloor);
+  result.requestedInteriorPoints = result.sizes.numberOfInteriorPoints;
+  // One size field (odtShapeSizing.h): where the part is thinner than two
+  // edges, the density both the remesher and the interior see is raised,
+  // and the remeshing then aims at h₀ under that density (not at a count).
+  // Only with the boundary remeshed: a kept boundary cannot follow.
+  const auto shapeStart = std::chrono::steady_clock::now();
+  std::unique_ptr<ShapeSizing> shape;
+  if (parameters.remeshBoundary && result.sizes.edgeLength > 0.0 && result.sizes.densityMaximum > 0.0 &&
+    domain.error.empty())
+  {
+    shape = std::make_unique<ShapeSizing>(
+      sized, result.sizes.edgeLength, result.sizes.densityMaximum, ShapeSizingParameters());
+    result.shape.error = shape->AddThinParts(result.boundary);
+    if (!result.shape.error.empty())
+    {
+      result.warnings.push_back("the thin parts could not be sized (" + result.shape.error +
+        "): the interior keeps the size asked there");
+      shape.reset();
+    }
+    else if (shape->Applied())
+    {
+      result.sizes.numberOfInteriorPoints =
+        ShapedCount(result, *shape, domain, static_cast<int>(result.boundary.points.size()));
+      surfacePoints = parameters.numberOfSurfacePoints;
+    }
+  }
+  const auto shapeSeconds = [&]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - shapeStart).count();
+  };
+  const DensityField& meshDensity = shape && shape->Applied() ? shape->Density() : sized;
+  result.shape.seconds = shapeSeconds();
   if (parameters.remeshBoundary &&
-    !RemeshBoundary(result, sized, surfaceDensity, parameters, result.sizes, surfacePoints, visitor))
+    !RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor))
   {
     if (result.abortedWhileRemeshing)
     {
@@ -147,7 +192,26 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   {
     // The interior count for the boundary the mesh has.
     result.sizes = PlanSizes(domain, result.boundary, density, parameters, static_cast<int>(result.boundary.points.size()));
+    result.requestedInteriorPoints = result.sizes.numberOfInteriorPoints;
   }
+  // The interior follows the boundary the remesher made: where it refined
+  // beyond the size asked (for the shape), the size grades inward from
+  // the boundary's own; then the count for ρ' and this boundary.
+  if (shape && result.boundaryRemeshed)
+  {
+    const auto again = std::chrono::steady_clock::now();
+    if (const std::string why = shape->AddBoundary(result.boundary); !why.empty())
+    {
+      result.warnings.push_back("the interior could not follow the remeshed boundary's size (" + why + ")");
+    }
+    if (shape->Applied())
+    {
+      result.sizes.numberOfInteriorPoints =
+        ShapedCount(result, *shape, domain, static_cast<int>(result.boundary.points.size()));
+    }
+    result.shape.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - again).count();
+  }
+  const DensityField& volumeDensity = shape && shape->Applied() ? shape->Density() : sized;
   if (!result.sizes.warning.empty())
   {
     result.warnings.push_back(result.sizes.warning);
@@ -177,7 +241,7 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
       stages.improvement.fixedVertices.push_back(static_cast<int>(i));
     }
   }
-  GenerateMesh(result.boundary, sized, stages, result.mesher, &meshing);
+  GenerateMesh(result.boundary, volumeDensity, stages, result.mesher, &meshing);
   if (!result.mesher.error.empty())
   {
     result.error = "Mesh generation failed: " + result.mesher.error;

@@ -19,6 +19,7 @@
 
 #include "odtDensity.h"
 #include "odtMesher.h"
+#include "odtShapeSizing.h"
 #include "odtSizeControl.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
@@ -52,6 +53,13 @@ struct PipelineResult
   /// The sizes used (odtSizeControl.h): the interior point count sampled,
   /// h₀ (0 when it could not be estimated), the cap's density floor.
   SizePlan sizes;
+  /// The interior count asked (NumberOfInteriorPoints, or the one
+  /// TargetEdgeLength gives before the shape is seen): sizes.
+  /// numberOfInteriorPoints exceeds it where the shape needs more
+  /// (odtShapeSizing.h: thin parts, a boundary refined beyond the size).
+  int requestedInteriorPoints = 0;
+  /// What the shape asked for.
+  ShapeSizingReport shape;
   /// The mesher's result (mesh.points[i] for i < mesh.numberOfBoundaryPoints
   /// are boundary.points[i]).
   MesherResult mesher;

@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkODTMesher at its defaults on thin and detailed closed shapes made here
+// (issue 34): a thin plate (2 x 2 x 0.05, 12 triangles), a figure with thin
+// limbs and a thin trefoil tube (both level sets of signed distances,
+// extracted by vtkFlyingEdges3D, so closed and manifold). Each must meet the
+// defaults' targets (odtQualityFloor.h; default_quality.py): no tet with a
+// free vertex below 15°, mean radius ratio >= MeanRadiusRatioTarget; the
+// interior follows the thin parts (InteriorPoints above the count asked,
+// with the reason in InteriorPointsReason), QualityMet = 1, and no error.
+// Then the quality floor itself: the kept 12-triangle plate without interior
+// points is far below it: the mesh is returned, QualityMet = 0 and the
+// filter reports an error.
+//
+//   TestODTMesherThinParts DATA_DIR [--write DIR]   (--write: the surfaces
+//   as DIR/thin_*.vtp, for odtmesh and the benchmark)
+#include "odtVTKTestUtilities.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkODTMesher.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+using odttest::Check;
+
+namespace
+{
+
+/// The defaults' target of the mean radius ratio (default_quality.py).
+constexpr double MeanRadiusRatioTarget = 0.87;
+/// Issue 34's time bound for a default run (seconds), on the shared 2-core
+/// machine.
+constexpr double TimeBound = 60.0;
+
+using Sdf = std::function<double(double, double, double)>;
+
+/// The zero level set of `f` on a grid of `n` points along the largest axis
+/// of [lo, hi]; the level is nudged off 0 so that no surface vertex falls
+/// on a grid point (no zero-length edge).
+vtkSmartPointer<vtkPolyData> LevelSet(const Sdf& f, const double lo[3], const double hi[3], int n)
+{
+  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  const double h = extent / (n - 1);
+  int dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<int>(std::ceil((hi[a] - lo[a]) / h)) + 1;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(dims);
+  image->SetOrigin(lo[0], lo[1], lo[2]);
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("sdf");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  vtkIdType id = 0;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i)
+        values->SetValue(id++, f(lo[0] + i * h, lo[1] + j * h, lo[2] + k * h));
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 1e-7 * h);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(contour->GetOutput()->GetPoints());
+  surface->SetPolys(contour->GetOutput()->GetPolys());
+  return surface;
+}
+
+double Capsule(double x, double y, double z, const double a[3], const double b[3], double r)
+{
+  const double ab[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double ap[3] = { x - a[0], y - a[1], z - a[2] };
+  const double t = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) /
+      (ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2]), 0.0, 1.0);
+  const double d[3] = { ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2] };
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - r;
+}
+
+/// A 2 x 2 x `thickness` box, 12 triangles.
+vtkSmartPointer<vtkPolyData> ThinPlate(double thickness)
+{
+  vtkNew<vtkCubeSource> box;
+  box->SetXLength(2.0);
+  box->SetYLength(2.0);
+  box->SetZLength(thickness);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(box->GetOutputPort());
+  triangles->Update();
+  vtkSmartPointer<vtkPolyData> plate = vtkSmartPointer<vtkPolyData>::New();
+  plate->SetPoints(triangles->GetOutput()->GetPoints());
+  plate->SetPolys(triangles->GetOutput()->GetPolys());
+  return plate;
+}
+
+/// A body (radius 0.45), a head (0.22) on a neck, two arms and two legs of
+/// radius 0.05 (limbs about a tenth of the body's thickness): a toy figure.
+vtkSmartPointer<vtkPolyData> ThinLimbedFigure()
+{
+  const double body[3] = { 0, 0, 0 }, head[3] = { 0, 0, 0.72 }, neck[3] = { 0, 0, 0.4 };
+  const double shoulderL[3] = { -0.3, 0, 0.25 }, handL[3] = { -0.95, 0, 0.55 };
+  const double shoulderR[3] = { 0.3, 0, 0.25 }, handR[3] = { 0.95, 0.1, -0.1 };
+  const double hipL[3] = { -0.2, 0, -0.3 }, footL[3] = { -0.35, 0.05, -1.1 };
+  const double hipR[3] = { 0.2, 0, -0.3 }, footR[3] = { 0.45, -0.1, -1.05 };
+  const Sdf f = [&](double x, double y, double z) {
+    double d = std::sqrt(x * x + y * y + z * z) - 0.45;
+    d = std::min(d, std::sqrt(x * x + y * y + (z - head[2]) * (z - head[2])) - 0.22);
+    d = std::min(d, Capsule(x, y, z, body, neck, 0.08));
+    d = std::min(d, Capsule(x, y, z, shoulderL, handL, 0.05));
+    d = std::min(d, Capsule(x, y, z, shoulderR, handR, 0.05));
+    d = std::min(d, Capsule(x, y, z, hipL, footL, 0.05));
+    d = std::min(d, Capsule(x, y, z, hipR, footR, 0.05));
+    return d;
+  };
+  const double lo[3] = { -1.1, -0.55, -1.25 }, hi[3] = { 1.1, 0.55, 1.05 };
+  return LevelSet(f, lo, hi, 150);
+}
+
+/// A trefoil knot of tube radius 0.06 around a curve of length about 10
+/// (the curve's own radius of curvature stays above 0.5).
+vtkSmartPointer<vtkPolyData> ThinTubeKnot()
+{
+  constexpr int segments = 240;
+  std::vector<std::array<double, 3>> curve(segments + 1);
+  for (int i = 0; i <= segments; ++i)
+  {
+    const double t = 2.0 * M_PI * i / segments;
+    curve[i] = { 0.3 * (std::sin(t) + 2.0 * std::sin(2.0 * t)), 0.3 * (std::cos(t) - 2.0 * std::cos(2.0 * t)),
+      -0.3 * std::sin(3.0 * t) };
+  }
+  const Sdf f = [&](double x, double y, double z) {
+    double d = 1e300;
+    for (int i = 0; i < segments; ++i)
+    {
+      d = std::min(d, Capsule(x, y, z, curve[i].data(), curve[i + 1].data(), 0.06));
+    }
+    return d;
+  };
+  const double lo[3] = { -1.0, -1.0, -0.42 }, hi[3] = { 1.0, 1.0, 0.42 };
+  return LevelSet(f, lo, hi, 130);
+}
+
+double Field(vtkUnstructuredGrid* mesh, const char* name)
+{
+  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : -1.0;
+}
+
+/// Every default, one shape: the targets, QualityMet, the raised count.
+void MeshAtDefaults(const char* name, vtkPolyData* surface, bool expectRaised)
+{
+  std::printf("--- %s (%lld triangles), all defaults\n", name, static_cast<long long>(surface->GetNumberOfCells()));
+  vtkNew<vtkODTMesher> mesher;
+  mesher->SetInputData(surface);
+  vtkNew<odttest::MessageCatcher> catcher;
+  mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+  mesher->AddObserver(vtkCommand::WarningEvent, catcher);
+  const auto start = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  const double freeBelow = Field(mesh, "SliversBelowBound") - Field(mesh, "LockedSlivers");
+  const double meanRatio = Field(mesh, "MeanRadiusRatio");
+  vtkStringArray* reason =
+    vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("InteriorPointsReason"));
+  std::printf("  %lld points, %lld tets, %.1f s; interior %g of %g asked (%s); min dihedral %.2f, mean radius "
+              "ratio %.4f, %g free tets below 15 deg, %g locked; QualityMet %g\n",
+    static_cast<long long>(mesh->GetNumberOfPoints()), static_cast<long long>(mesh->GetNumberOfCells()), seconds,
+    Field(mesh, "InteriorPoints"), Field(mesh, "RequestedInteriorPoints"),
+    reason ? reason->GetValue(0).c_str() : "?", Field(mesh, "MinDihedralAngle"), meanRatio, freeBelow,
+    Field(mesh, "LockedSlivers"), Field(mesh, "QualityMet"));
+  if (!catcher->Warnings.empty())
+  {
+    std::printf("  warnings: %s", catcher->Warnings.c_str());
+  }
+  Check(catcher->Errors.empty() && mesh->GetNumberOfCells() > 0, "a mesh and no error (" + catcher->Errors + ")");
+  const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
+  Check(c.nonTetra == 0 && c.nonPositive == 0, "tetrahedra only, every one of positive volume");
+  char what[200];
+  std::snprintf(what, sizeof(what), "no tet with a free vertex below 15 deg (got %g)", freeBelow);
+  Check(freeBelow == 0, what);
+  std::snprintf(what, sizeof(what), "mean radius ratio >= %.2f (got %.4f)", MeanRadiusRatioTarget, meanRatio);
+  Check(meanRatio >= MeanRadiusRatioTarget, what);
+  Check(Field(mesh, "QualityMet") == 1.0, "QualityMet = 1");
+  if (expectRaised)
+  {
+    std::snprintf(what, sizeof(what), "the thin parts raise the interior count above the %g asked (got %g)",
+      Field(mesh, "RequestedInteriorPoints"), Field(mesh, "InteriorPoints"));
+    Check(Field(mesh, "InteriorPoints") > Field(mesh, "RequestedInteriorPoints"), what);
+    Check(reason && reason->GetValue(0).rfind("raised", 0) == 0, "InteriorPointsReason says why it was raised");
+  }
+  std::snprintf(what, sizeof(what), "done within %.0f s (got %.1f s)", TimeBound, seconds);
+  Check(seconds <= TimeBound, what);
+}
+
+/// The floor: the kept plate of 12 triangles and no interior point is far
+/// below it (its tets are slivers across the thickness).
+void QualityFloorMissed()
+{
+  std::printf("--- the quality floor: kept 12-triangle plate, no interior point\n");
+  vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
+  vtkNew<vtkODTMesher> mesher;
+  mesher->SetInputData(plate);
+  mesher->SetRemeshBoundary(false);
+  mesher->SetNumberOfInteriorPoints(0);
+  vtkNew<odttest::MessageCatcher> catcher;
+  mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+  mesher->AddObserver(vtkCommand::WarningEvent, catcher);
+  mesher->Update();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  std::printf("  %lld tets, mean radius ratio %.4f, QualityMet %g; error: %s", static_cast<long long>(mesh->GetNumberOfCells()),
+    Field(mesh, "MeanRadiusRatio"), Field(mesh, "QualityMet"), catcher->Errors.c_str());
+  Check(mesh->GetNumberOfCells() > 0, "the mesh is returned for inspection");
+  Check(Field(mesh, "QualityMet") == 0.0, "QualityMet = 0");
+  Check(catcher->Errors.find("Quality floor not met") != std::string::npos,
+    "an error-level message 'Quality floor not met'");
+  Check(catcher->Errors.find("mean radius ratio") != std::string::npos, "the message gives the mean radius ratio");
+}
+
+void Write(vtkPolyData* surface, const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(surface);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToBinary();
+  Check(writer->Write() == 1, "wrote " + path);
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
+  vtkSmartPointer<vtkPolyData> figure = ThinLimbedFigure();
+  vtkSmartPointer<vtkPolyData> knot = ThinTubeKnot();
+  if (argc >= 4 && std::string(argv[2]) == "--write")
+  {
+    const std::string dir = argv[3];
+    Write(plate, dir + "/thin_plate.vtp");
+    Write(figure, dir + "/thin_figure.vtp");
+    Write(knot, dir + "/thin_knot.vtp");
+    return odttest::Failures() == 0 ? 0 : 1;
+  }
+  QualityFloorMissed();
+  MeshAtDefaults("thin plate 2 x 2 x 0.05", plate, true);
+  MeshAtDefaults("figure with thin limbs", figure, true);
+  MeshAtDefaults("thin trefoil tube", knot, true);
+  return odttest::Failures() == 0 ? 0 : 1;
+}
