@@ -59,6 +59,7 @@ set(odt_core_sources
   Mesh/odtMeshEnergy.cxx
   Mesh/odtMeshFaces.cxx
   Mesh/odtQuality.cxx
+  Mesh/odtQualityFloor.cxx
   Mesh/odtRegions.cxx
   Mesh/odtTetGenCall.cxx
   Mesh/odtRelocationTolerance.cxx
@@ -91,6 +92,7 @@ set(odt_core_sources
   Volume/odtOptimizeMesh.cxx
   Volume/odtPipeline.cxx
   Volume/odtSampler.cxx
+  Volume/odtShapeSizing.cxx
   Volume/odtSizeControl.cxx
   Volume/odtSliverPerturbation.cxx
   Volume/odtSliverRelocation.cxx)
