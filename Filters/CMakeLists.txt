@@ -2,7 +2,8 @@ set(classes
   vtkODTMesher
   vtkODTMeshOptimizer
   vtkODTSizingField
-  vtkODTSurfaceRemesher)
+  vtkODTSurfaceRemesher
+  vtkODTSurfaceRepair)
 
 vtk_module_add_module(ODT::FiltersODT
   CLASSES ${classes}

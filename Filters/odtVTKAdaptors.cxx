@@ -508,6 +508,47 @@ void AddFieldValue(vtkFieldData* data, const char* name, double value)
   data->AddArray(a);
 }
 
+void ReplaceByRepaired(InputSurface& surface, const SurfaceMesh& repaired)
+{
+  std::map<std::array<double, 3>, int> inputIndex;
+  for (int i = static_cast<int>(surface.unit.points.size()) - 1; i >= 0; --i)
+  {
+    const Vec3& p = surface.unit.points[i];
+    inputIndex[{ p.x(), p.y(), p.z() }] = i;
+  }
+  std::vector<Vec3> userPoints(repaired.points.size());
+  std::vector<vtkIdType> sourcePoint(repaired.points.size(), -1);
+  for (std::size_t i = 0; i < repaired.points.size(); ++i)
+  {
+    const Vec3& p = repaired.points[i];
+    const auto it = inputIndex.find({ p.x(), p.y(), p.z() });
+    if (it != inputIndex.end())
+    {
+      userPoints[i] = surface.userPoints[it->second];
+      sourcePoint[i] = surface.sourcePoint[it->second];
+    }
+    else
+    {
+      userPoints[i] = surface.normalisation.FromUnit(p);
+    }
+  }
+  surface.unit = repaired;
+  surface.userPoints = std::move(userPoints);
+  surface.sourcePoint = std::move(sourcePoint);
+  surface.sourceCell.assign(repaired.triangles.size(), -1);
+}
+
+void WriteRepairFieldData(const SurfaceRepairReport& report, vtkFieldData* data)
+{
+  AddFieldString(data, "SurfaceRepairs", DescribeRepair(report));
+  AddFieldInteger(data, "HolesFilled", report.holesFilled);
+  AddFieldInteger(data, "NonManifoldEdgesResolved", report.nonManifoldEdgesResolved);
+  AddFieldInteger(data, "IntersectionsResolved", report.intersectionsResolved);
+  AddFieldInteger(data, "FacesReoriented", report.facesReoriented);
+  AddFieldInteger(data, "FacesDiscarded", report.facesDiscarded);
+  AddFieldValue(data, "SurfaceDistance", report.surfaceDistance);
+}
+
 void AddFieldInteger(vtkFieldData* data, const char* name, int value)
 {
   vtkNew<vtkIntArray> a;

@@ -15,6 +15,7 @@
 #include "odtDensity.h"
 #include "odtMesher.h"
 #include "odtQuality.h"
+#include "odtRepairSurface.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
@@ -111,6 +112,15 @@ struct InputSurface
 bool ReadSurface(vtkPolyData* input, InputSurface& surface, std::string& error);
 
 /**
+ * Replaces `surface.unit` by `repaired` (RepairSurface's output, normalised
+ * coordinates): a repaired point with the coordinates of an input point
+ * keeps that point's user coordinates and source id bit for bit, the
+ * others get FromUnit and source -1; sourceCell becomes -1 (the repaired
+ * triangles are not input cells).
+ */
+void ReplaceByRepaired(InputSurface& surface, const SurfaceMesh& repaired);
+
+/**
  * FillInputPortInformation of the filters that take `inputType` (a data
  * object class name) on port 0 and an optional density vtkImageData on port
  * 1: 1 for those ports, 0 for any other.
@@ -160,6 +170,10 @@ void AddFieldValue(vtkFieldData* data, const char* name, double value);
 void AddFieldInteger(vtkFieldData* data, const char* name, int value);
 /// Appends a one-value string array `name` to `data`.
 void AddFieldString(vtkFieldData* data, const char* name, const std::string& value);
+/// The surface repair's report (odtRepairSurface.h) as field data:
+/// SurfaceRepairs (text), HolesFilled, NonManifoldEdgesResolved,
+/// IntersectionsResolved, FacesReoriented, FacesDiscarded, SurfaceDistance.
+void WriteRepairFieldData(const SurfaceRepairReport& report, vtkFieldData* data);
 
 /**
  * `mesh` (points in the output's coordinates) as VTK_TETRA cells of

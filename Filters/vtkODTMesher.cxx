@@ -52,6 +52,8 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
   p.featureAngle = self->GetFeatureAngle();
+  p.surfaceRepair.mode = static_cast<odt::SurfaceRepairParameters::Mode>(self->GetSurfaceRepair());
+  p.surfaceRepair.tolerance = self->GetSurfaceTolerance();
   return p;
 }
 
@@ -101,6 +103,7 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "BoundaryMinTriangleAngle", result.boundaryAngles.minAngle);
   AddFieldValue(fd, "BoundaryMeanMinTriangleAngle", result.boundaryAngles.meanMinAngle);
   AddFieldInteger(fd, "BoundaryFilledNoiseSpots", result.remeshing.filledNoiseSpots);
+  WriteRepairFieldData(result.repair, fd);
 }
 
 /// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the
@@ -115,7 +118,7 @@ vtkIdType WriteBoundary(vtkPolyData* input, const odt::vtkadaptors::InputSurface
   std::vector<int> triangleIds;
   if (!inputBoundaryIds.empty())
   {
-    triangleIds = result.boundaryRemeshed
+    triangleIds = result.boundaryRemeshed || !result.repair.untouched
       ? odt::vtkadaptors::TransferBoundaryIds(surface.unit, inputBoundaryIds, result.boundary)
       : inputBoundaryIds;
   }
@@ -148,6 +151,8 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
   this->SetFeatureAngle(p.featureAngle);
+  this->SetSurfaceRepair(static_cast<int>(p.surfaceRepair.mode));
+  this->SetSurfaceTolerance(p.surfaceRepair.tolerance);
 }
 
 odt::MesherParameters vtkODTMesher::GetCoreParameters()
@@ -385,5 +390,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "SurfaceRepair: " << this->SurfaceRepair << " (0 Off, 1 Auto, 2 Wrap)\n";
+  os << indent << "SurfaceTolerance: " << this->SurfaceTolerance << "\n";
   os << indent << "BoundaryIdArray: " << (this->BoundaryIdArray ? this->BoundaryIdArray : "(none)") << "\n";
 }

@@ -109,14 +109,19 @@
  *   and `BoundaryMeanMinTriangleAngle` (degrees; the mean over the boundary
  *   triangles of their smallest angle), `BoundaryFilledNoiseSpots` (with
  *   RemeshBoundary: the spots where a scan crumples below the size, cut
- *   out of the input and filled by a fan before remeshing; 0 otherwise).
+ *   out of the input and filled by a fan before remeshing; 0 otherwise);
+ *   and of the surface repair (SurfaceRepair): `SurfaceRepairs` (text),
+ *   `HolesFilled`, `NonManifoldEdgesResolved`, `IntersectionsResolved`,
+ *   `FacesReoriented`, `FacesDiscarded`, `SurfaceDistance` (relative to the
+ *   diagonal; all 0 when the surface was valid).
  *
  * Parameters: the defaults and ranges are odt::MesherParameters' (its member
  * initialisers and MesherParameterTable(), the one home of both, which the
  * ParaView XML and odtmesh follow). Setters do not clamp: a value outside
  * its range makes RequestData fail with an error naming the property.
  *
- * Bad input (open, non-manifold or self-intersecting surface, empty input,
+ * Bad input (with SurfaceRepair Off: an open, non-manifold or
+ * self-intersecting surface; with Auto or Wrap: one enclosing no volume; empty input,
  * non-finite coordinates, a point id out of range, coordinates too far from
  * the origin for their size, a domain thinner than the sampling can
  * resolve, a run above MaximumMemory, a missing or invalid density array, a
@@ -435,6 +440,40 @@ public:
 
   ///@{
   /**
+   * Repair of a broken input surface (open, non-manifold, self-intersecting,
+   * crossing shells, a soup; odtRepairSurface.h), before it is checked:
+   * SURFACE_REPAIR_OFF (0) refuses a broken surface with an error;
+   * SURFACE_REPAIR_AUTO (1, default) leaves a valid surface untouched (the
+   * same mesh, bit for bit, as Off) and repairs a broken one (locally:
+   * stitch, fill holes, split non-manifold vertices; else by alpha
+   * wrapping) with a warning saying what was done; SURFACE_REPAIR_WRAP (2)
+   * always rebuilds the boundary by alpha wrapping. The field data
+   * SurfaceRepairs, HolesFilled, NonManifoldEdgesResolved,
+   * IntersectionsResolved, FacesReoriented, FacesDiscarded and
+   * SurfaceDistance say what was done. Range [0, 2].
+   */
+  enum SurfaceRepairModes
+  {
+    SURFACE_REPAIR_OFF = 0,
+    SURFACE_REPAIR_AUTO = 1,
+    SURFACE_REPAIR_WRAP = 2
+  };
+  vtkSetMacro(SurfaceRepair, int);
+  vtkGetMacro(SurfaceRepair, int);
+  ///@}
+
+  ///@{
+  /**
+   * The largest distance allowed between the input and the repaired
+   * boundary, as a fraction of the bounding-box diagonal (fTetWild's
+   * envelope). Default 1e-3, range (0, 0.1].
+   */
+  vtkSetMacro(SurfaceTolerance, double);
+  vtkGetMacro(SurfaceTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * With RemeshBoundary: the number of boundary vertices. 0 (default)
    * matches NumberOfInteriorPoints (odt::MatchingSurfacePoints) or
    * TargetEdgeLength, so the boundary edges are as long as the interior
@@ -535,6 +574,8 @@ protected:
   int ImprovementPasses{};
   bool BoundaryVertexSliding{};
   bool RemeshBoundary{};
+  int SurfaceRepair{};
+  double SurfaceTolerance{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
   double MaximumMemory{};

@@ -18,6 +18,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "odtConstants.h"
+#include "odtRepairSurface.h"
 #include "odtSurfaceCheck.h"
 #include "odtSurfaceRemesher.h"
 #include "odtParallel.h"
@@ -42,6 +43,8 @@ odt::SurfaceRemeshParameters ToCoreParameters(vtkODTSurfaceRemesher* self)
   p.relaxationSteps = self->GetRelaxationSteps();
   p.densityFloor = self->GetDensityFloor();
   p.maximumMemory = self->GetMaximumMemory();
+  p.surfaceRepair.mode = static_cast<odt::SurfaceRepairParameters::Mode>(self->GetSurfaceRepair());
+  p.surfaceRepair.tolerance = self->GetSurfaceTolerance();
   return p;
 }
 
@@ -56,6 +59,8 @@ void vtkODTSurfaceRemesher::SetCoreParameters(const odt::SurfaceRemeshParameters
   this->SetRelaxationSteps(p.relaxationSteps);
   this->SetDensityFloor(p.densityFloor);
   this->SetMaximumMemory(p.maximumMemory);
+  this->SetSurfaceRepair(static_cast<int>(p.surfaceRepair.mode));
+  this->SetSurfaceTolerance(p.surfaceRepair.tolerance);
 }
 
 odt::SurfaceRemeshParameters vtkODTSurfaceRemesher::GetCoreParameters()
@@ -117,6 +122,28 @@ int vtkODTSurfaceRemesher::RequestData(
     vtkErrorMacro(<< problem);
     return 0;
   }
+  odt::vtkadaptors::AlgorithmVisitor progress(this);
+  odt::SurfaceRepairReport repair;
+  {
+    odt::PartVisitor repairing(&progress, 0.0, 0.0);
+    odt::RepairedSurface repaired = odt::RepairSurface(surface.unit, parameters.surfaceRepair, &repairing);
+    repair = repaired.report;
+    if (repair.aborted)
+    {
+      vtkWarningMacro("Aborted while repairing the surface: no output.");
+      return 1;
+    }
+    if (!repair.error.empty())
+    {
+      vtkErrorMacro("Surface repair failed: " << repair.error);
+      return 0;
+    }
+    if (!repair.untouched)
+    {
+      vtkWarningMacro("The surface was broken and is " << odt::DescribeRepair(repair));
+      odt::vtkadaptors::ReplaceByRepaired(surface, repaired.surface);
+    }
+  }
   const odt::SurfaceReport report = odt::CheckAndRepairSurface(surface.unit);
   if (!report.ok)
   {
@@ -158,7 +185,6 @@ int vtkODTSurfaceRemesher::RequestData(
     surfaceDensity ? static_cast<const odt::DensityField&>(*surfaceDensity) : fromVolume;
 
   parameters.targetEdgeLength /= surface.normalisation.scale;
-  odt::vtkadaptors::AlgorithmVisitor progress(this);
   const odt::SurfaceRemeshResult result = odt::RemeshSurface(surface.unit, density, parameters, &progress);
   if (result.aborted)
   {
@@ -207,6 +233,7 @@ int vtkODTSurfaceRemesher::RequestData(
   AddFieldValue(fd, "Corners", result.corners);
   AddFieldValue(fd, "FilledNoiseSpots", result.filledNoiseSpots);
   AddFieldValue(fd, "TargetEdgeLength", result.targetEdgeLength * surface.normalisation.scale);
+  odt::vtkadaptors::WriteRepairFieldData(repair, fd);
   return 1;
 }
 
@@ -227,4 +254,6 @@ void vtkODTSurfaceRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DensityFloor: " << this->DensityFloor << "\n";
   os << indent << "MaximumMemory: " << this->MaximumMemory << (this->MaximumMemory > 0 ? " MB" : " (the memory available)")
      << "\n";
+  os << indent << "SurfaceRepair: " << this->SurfaceRepair << " (0 Off, 1 Auto, 2 Wrap)\n";
+  os << indent << "SurfaceTolerance: " << this->SurfaceTolerance << "\n";
 }

@@ -42,8 +42,10 @@
  *   filled by a fan over their rim: odtReferenceSurface.h) and
  *   `TargetEdgeLength` (the edge length where ρ_s is largest).
  *
- * Bad input (empty, non-finite, open, non-manifold, self-intersecting, an
- * invalid density array) gives a vtkErrorMacro message and an empty output.
+ * A broken input (open, non-manifold, self-intersecting, a soup) is
+ * repaired first with SurfaceRepair Auto (the default), with a warning.
+ * Bad input (empty, non-finite; with SurfaceRepair Off: open, non-manifold,
+ * self-intersecting; a surface enclosing no volume; an invalid density array) gives a vtkErrorMacro message and an empty output.
  * Progress is reported once per iteration; AbortExecute stops at the next one
  * with an empty output.
  */
@@ -135,6 +137,29 @@ public:
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
+  ///@{
+  /**
+   * Repair of a broken input surface before remeshing (odtRepairSurface.h):
+   * 0 Off refuses it with an error, 1 Auto (default) leaves a valid surface
+   * untouched and repairs a broken one with a warning, 2 Wrap always
+   * rebuilds it by alpha wrapping; what was done is in the field data
+   * (SurfaceRepairs, HolesFilled, NonManifoldEdgesResolved,
+   * IntersectionsResolved, FacesReoriented, FacesDiscarded,
+   * SurfaceDistance). Range [0, 2].
+   */
+  vtkSetMacro(SurfaceRepair, int);
+  vtkGetMacro(SurfaceRepair, int);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance allowed between the input and the repaired surface,
+   * a fraction of the bounding-box diagonal. Default 1e-3, range (0, 0.1].
+   */
+  vtkSetMacro(SurfaceTolerance, double);
+  vtkGetMacro(SurfaceTolerance, double);
+  ///@}
+
   /// Set the density grid (input port 1).
   void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
 
@@ -168,6 +193,8 @@ protected:
   int RelaxationSteps{};
   double DensityFloor{};
   double MaximumMemory{};
+  int SurfaceRepair{};
+  double SurfaceTolerance{};
 
 private:
   vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;

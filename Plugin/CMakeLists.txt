@@ -7,4 +7,5 @@ paraview_add_plugin(ODTMesh
     ODTMesher.xml
     ODTMeshOptimizer.xml
     ODTSizingField.xml
-    ODTSurfaceRemesher.xml)
+    ODTSurfaceRemesher.xml
+    ODTSurfaceRepair.xml)

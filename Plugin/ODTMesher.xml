@@ -87,7 +87,12 @@
           density^(-1/5)). Read by cubic B-spline interpolation. Without it
           the density is uniform.
         </Documentation>
-        <Hints>
+        <PropertyGroup label="Surface Repair">
+        <Property name="SurfaceRepair"/>
+        <Property name="SurfaceTolerance"/>
+      </PropertyGroup>
+
+      <Hints>
           <Optional/>
         </Hints>
       </InputProperty>
@@ -579,6 +584,47 @@
           numbered from 1, else every face is 1.
         </Documentation>
       </StringVectorProperty>
+
+      <IntVectorProperty name="SurfaceRepair"
+                         label="Surface Repair"
+                         command="SetSurfaceRepair"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off"/>
+          <Entry value="1" text="Auto"/>
+          <Entry value="2" text="Wrap"/>
+        </EnumerationDomain>
+        <Documentation>
+          Repair of a broken input surface (open, non-manifold,
+          self-intersecting, crossing shells, a soup). Auto: a valid surface
+          is left untouched (the same result as Off, bit for bit); a broken
+          one is repaired locally (cracks welded, duplicate and zero-area
+          triangles dropped, non-manifold vertices split, borders stitched,
+          holes filled with a smooth cap) and, if that does not give a valid
+          surface, rebuilt by CGAL's alpha wrap within the Surface Tolerance;
+          a warning says what was done. Wrap: always rebuild the boundary by
+          alpha wrapping. Off: a broken surface is an error. The field data
+          SurfaceRepairs, HolesFilled, NonManifoldEdgesResolved,
+          IntersectionsResolved, FacesReoriented, FacesDiscarded and
+          SurfaceDistance report it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SurfaceTolerance"
+                            label="Surface Tolerance"
+                            command="SetSurfaceTolerance"
+                            number_of_elements="1"
+                            default_values="0.001"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-06" max="0.1"/>
+        <Documentation>
+          The largest distance allowed between the input surface and the
+          repaired boundary, as a fraction of the bounding-box diagonal
+          (fTetWild's envelope, 1e-3 by default). Must be above 0.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <PropertyGroup label="Boundary">
         <Property name="BoundaryIdArray"/>

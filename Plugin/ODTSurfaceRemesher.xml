@@ -60,7 +60,12 @@
           volume density and its 4/5 power is used. Without it the density
           is uniform.
         </Documentation>
-        <Hints>
+        <PropertyGroup label="Surface Repair">
+        <Property name="SurfaceRepair"/>
+        <Property name="SurfaceTolerance"/>
+      </PropertyGroup>
+
+      <Hints>
           <Optional/>
         </Hints>
       </InputProperty>
@@ -172,6 +177,47 @@
           Memory limit in MB: a run whose peak memory, estimated from the
           sizes asked for, is larger is refused with an error before anything
           is allocated. 0: the memory available when the run starts.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="SurfaceRepair"
+                         label="Surface Repair"
+                         command="SetSurfaceRepair"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off"/>
+          <Entry value="1" text="Auto"/>
+          <Entry value="2" text="Wrap"/>
+        </EnumerationDomain>
+        <Documentation>
+          Repair of a broken input surface (open, non-manifold,
+          self-intersecting, crossing shells, a soup). Auto: a valid surface
+          is left untouched (the same result as Off, bit for bit); a broken
+          one is repaired locally (cracks welded, duplicate and zero-area
+          triangles dropped, non-manifold vertices split, borders stitched,
+          holes filled with a smooth cap) and, if that does not give a valid
+          surface, rebuilt by CGAL's alpha wrap within the Surface Tolerance;
+          a warning says what was done. Wrap: always rebuild the boundary by
+          alpha wrapping. Off: a broken surface is an error. The field data
+          SurfaceRepairs, HolesFilled, NonManifoldEdgesResolved,
+          IntersectionsResolved, FacesReoriented, FacesDiscarded and
+          SurfaceDistance report it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SurfaceTolerance"
+                            label="Surface Tolerance"
+                            command="SetSurfaceTolerance"
+                            number_of_elements="1"
+                            default_values="0.001"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-06" max="0.1"/>
+        <Documentation>
+          The largest distance allowed between the input surface and the
+          repaired boundary, as a fraction of the bounding-box diagonal
+          (fTetWild's envelope, 1e-3 by default). Must be above 0.
         </Documentation>
       </DoubleVectorProperty>
 

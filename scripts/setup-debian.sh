@@ -15,6 +15,9 @@ packages=(
   cmake ninja-build g++ gcc make
   # the stack
   paraview-dev python3-paraview libtet1.5-dev tetgen libeigen3-dev liblbfgspp-dev
+  # surface repair (odtRepairSurface.h): CGAL's PMP repair and 3D alpha wrap,
+  # header-only, with GMP and MPFR for its exact predicates
+  libcgal-dev libgmp-dev libmpfr-dev
   # what ParaView's CMake config needs to configure
   libutfcpp-dev qtbase5-dev libqt5opengl5-dev qttools5-dev libqt5x11extras5-dev libqt5svg5-dev
   qtxmlpatterns5-dev-tools libhdf5-openmpi-dev libogg-dev libtheora-dev

@@ -9,6 +9,7 @@
 #include "vtkODTMeshWriter.h"
 #include "vtkODTMesher.h"
 #include "vtkODTSizingField.h"
+#include "vtkODTSurfaceRepair.h"
 
 #include "odtPLYCheck.h"
 #include "odtSafeFile.h"
@@ -37,6 +38,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -381,6 +383,7 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   std::printf("boundary           %lld vertices, %lld triangles%s\n", static_cast<long long>(boundaryPoints),
     static_cast<long long>(vtkPolyData::SafeDownCast(mesher->GetOutputDataObject(2))->GetNumberOfCells()),
     FieldValue(fd, "BoundaryRemeshed") != 0.0 ? " (remeshed)" : (P.remeshBoundary ? " (kept: see the warning)" : ""));
+  PrintRepairLine(fd);
   if (FieldValue(fd, "BoundaryFilledNoiseSpots") > 0.0)
   {
     std::printf("                   %.0f spot(s) of scan noise below the edge length filled by a fan "
@@ -531,6 +534,44 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   return 0;
 }
 
+/// The surface repair's line of the report, from the field data of `fd`.
+void PrintRepairLine(vtkFieldData* fd)
+{
+  std::printf("surface repair     %s\n", FieldString(fd, "SurfaceRepairs").c_str());
+}
+
+/// `odtmesh --repair-only SURFACE -o OUT.vtp`: the ODT Surface Repair filter on a file.
+int RunRepairOnly(const odtmesh::Options& options, odtOutputWindow* messages)
+{
+  if (std::filesystem::path(options.output).extension() != ".vtp")
+    Fail("--repair-only writes a surface: -o must name a .vtp file, got '" + options.output + "'", 2);
+  CheckFile(options.surface, false);
+  CheckFile(options.output, true);
+  vtkSmartPointer<vtkAlgorithm> surface = SurfaceReader(options.surface);
+  surface->Update();
+  messages->Check("cannot read '" + options.surface + "': ");
+  vtkNew<vtkODTSurfaceRepair> repair;
+  repair->SetSurfaceRepair(static_cast<int>(options.mesher.surfaceRepair.mode));
+  repair->SetSurfaceTolerance(options.mesher.surfaceRepair.tolerance);
+  repair->SetInputConnection(surface->GetOutputPort());
+  const double seconds = UpdateWithProgress(repair, { repair }, messages);
+  vtkPolyData* out = repair->GetOutput();
+  if (out->GetNumberOfCells() == 0)
+    Fail("the repaired surface has no triangles");
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(options.output.c_str());
+  writer->SetInputData(out);
+  if (writer->Write() != 1)
+    Fail("cannot write '" + options.output + "'");
+  messages->Check("cannot write '" + options.output + "': ");
+  std::printf("input              %s\n", options.surface.c_str());
+  PrintRepairLine(out->GetFieldData());
+  std::printf("output             %lld points, %lld triangles, %.2f s\n",
+    static_cast<long long>(out->GetNumberOfPoints()), static_cast<long long>(out->GetNumberOfCells()), seconds);
+  std::printf("output file        %s\n", options.output.c_str());
+  return 0;
+}
+
 int Run(int argc, char* argv[], odtOutputWindow* messages)
 {
   odtmesh::Options options;
@@ -553,6 +594,8 @@ int Run(int argc, char* argv[], odtOutputWindow* messages)
     return 0;
   }
 
+  if (options.repairOnly)
+    return RunRepairOnly(options, messages);
   CheckOutputFormat(options);
   CheckNoCollision(options);
   if (!options.optimize.empty())

@@ -59,6 +59,9 @@ const PlainOption PlainOptions[] = {
   { "--dihedral-targets", "MIN MAX",
     "the improvement's dihedral range in degrees: MinimumDihedralTarget and MaximumDihedralTarget (default 30 "
     "135)" },
+  { "--repair-only", nullptr,
+    "only repair the surface (the ODT Surface Repair filter, --surface-repair and --surface-tolerance apply) and "
+    "write it to -o OUT.vtp" },
   { "--list-parameters", nullptr, "print every parameter's property, flag, default and range, tab-separated" },
   { "-h, --help", nullptr, "show this help" },
 };
@@ -322,6 +325,8 @@ void CheckCombinations(const Options& o)
     Refuse("no input surface given (see odtmesh --help)");
   if (given("--region-array") && o.optimize.empty())
     Refuse("--region-array needs --optimize");
+  if (o.repairOnly && !o.optimize.empty())
+    Refuse("--repair-only takes a surface, not --optimize");
   if (o.output.empty())
     Refuse("no output file given: use -o OUT.vtu (or .vtk, .msh, .inp, .mesh, .e, .exo)");
   if (!o.densityArray.empty() && o.density.empty())
@@ -394,6 +399,10 @@ Options ParseCommandLine(int argc, char* argv[])
     {
       o.msh22 = true;
     }
+    else if (arg == "--repair-only")
+    {
+      o.repairOnly = true;
+    }
     else if (const PlainOption* plain = FindPlain(arg); plain && plain->value)
     {
       // "-o --points 5" forgot the file name.
@@ -464,6 +473,7 @@ void ListParameters(std::ostream& out)
   ListTable(out, "ODTMeshOptimizer", odt::MeshOptimizerParameterTable());
   ListTable(out, "ODTSizingField", odt::SizingFieldParameterTable());
   ListTable(out, "ODTSurfaceRemesher", odt::SurfaceRemeshParameterTable());
+  ListTable(out, "ODTSurfaceRepair", odt::SurfaceRepairParameterTable());
 }
 
 } // namespace odtmesh

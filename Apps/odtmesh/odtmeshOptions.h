@@ -42,6 +42,7 @@ struct Options
   bool help = false;        ///< -h, --help
   bool listParameters = false; ///< --list-parameters
   bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
+  bool repairOnly = false;     ///< --repair-only: the repaired surface (.vtp), no mesh
   std::string boundaryIdArray; ///< --boundary-id-array NAME
   /// The mesher's parameters; with --optimize, those of them that the mesh
   /// optimiser has (odt::MeshOptimizerParameterTable) are its parameters.

@@ -55,6 +55,7 @@ add_library(odtcore STATIC
   Sizing/odtSizingField.cxx
   Surface/odtCrowdedSpots.cxx
   Surface/odtReferenceSurface.cxx
+  Surface/odtRepairSurface.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
@@ -83,3 +84,22 @@ target_include_directories(odtcore SYSTEM PUBLIC "${LBFGSPP_INCLUDE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(odtcore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE "${TETGEN_LIBRARY}")
 target_compile_options(odtcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# CGAL (Debian's libcgal-dev, header-only, with GMP and MPFR for its exact
+# predicates) is the surface repair's library: PMP's repair and hole filling,
+# and the 3D alpha wrap. It is used in two files only (odtCGALSurface.h),
+# built as their own object library so that CGAL's flags (-frounding-math)
+# and headers reach no other file: every other object, and so every mesh of
+# a valid surface, is compiled as before. The hole fairing solves with Eigen.
+find_package(CGAL 5.5 REQUIRED)
+add_library(odtcgal OBJECT Surface/odtCGALRepair.cxx Surface/odtCGALWrap.cxx)
+set_target_properties(odtcgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(odtcgal PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Surface")
+target_link_libraries(odtcgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(odtcgal PRIVATE CGAL_EIGEN3_ENABLED)
+target_sources(odtcore PRIVATE $<TARGET_OBJECTS:odtcgal>)
+# The libraries CGAL's objects need (its exact number types: GMP, MPFR),
+# without its compile flags.
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+target_link_libraries(odtcore PRIVATE "${MPFR_LIBRARY}" "${GMP_LIBRARY}")

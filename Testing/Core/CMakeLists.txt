@@ -9,6 +9,7 @@ set(core_tests
   TestMeshFormats
   TestNestedDomains
   TestOptimizeMesh
+  TestRepairSurface
   TestSizingField
   TestODTEnergy
   TestSurfaceCheck

@@ -14,7 +14,8 @@ set(vtk_tests
   TestODTMeshOptimizer
   TestODTRobustness
   TestODTSizingField
-  TestODTSurfaceRemesher)
+  TestODTSurfaceRemesher
+  TestODTSurfaceRepair)
 foreach (test IN LISTS vtk_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE

@@ -39,6 +39,9 @@ Run Mesh(vtkPolyData* surface, vtkImageData* density = nullptr, int points = 100
   // The input triangles kept unless asked: the refusals are the mesher's
   // own (the default, remeshed mode is checked at the end).
   mesher->SetRemeshBoundary(remesh);
+  // The refusals of a broken surface are those of SurfaceRepair Off: the
+  // default (Auto) repairs it (TestODTSurfaceRepair).
+  mesher->SetSurfaceRepair(vtkODTMesher::SURFACE_REPAIR_OFF);
   if (arrayName)
   {
     mesher->SetInputArrayToProcess(0, 1, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName);

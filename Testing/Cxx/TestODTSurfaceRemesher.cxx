@@ -34,9 +34,10 @@ struct Run
   std::string errors, warnings;
 };
 
-Run Remesh(vtkPolyData* surface, int points, vtkImageData* density = nullptr)
+Run Remesh(vtkPolyData* surface, int points, vtkImageData* density = nullptr, int surfaceRepair = 1)
 {
   vtkNew<vtkODTSurfaceRemesher> remesher;
+  remesher->SetSurfaceRepair(surfaceRepair);
   remesher->SetInputData(surface);
   if (density)
   {
@@ -166,7 +167,8 @@ void TestBadInput(const std::string& data)
 
   auto cube = odttest::ReadSurface(data + "/cube_coarse.vtp");
   auto open = odttest::WithoutFirstTriangle(cube);
-  r = Remesh(open, 500);
+  // SurfaceRepair Off: refused (the default, Auto, fills the hole: TestODTSurfaceRepair).
+  r = Remesh(open, 500, nullptr, 0);
   Check(r.errors.find("open surface") != std::string::npos && r.output->GetNumberOfPoints() == 0,
     "open surface: error mentioning 'open surface', empty output");
   if (r.errors.find("open surface") == std::string::npos)

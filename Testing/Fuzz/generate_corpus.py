@@ -299,6 +299,49 @@ def named_cases(c, data):
             c.shape("bad_id_%s_%s" % (label, fmt), cube_pts, tris, fmt, expect="error")
 
 
+def broken_cases(c, data, rng):
+    """Issue 26: broken surfaces that SurfaceRepair Auto (the default) now
+    meshes: holes, a soup with cracks, intersecting shells, a non-manifold
+    vertex; an open sheet is still refused ("no volume")."""
+    sphere_pts, sphere_tris = read_vtp(os.path.join(data, "sphere.vtp"))
+    centroids = sphere_pts[sphere_tris].mean(axis=1)
+    top = centroids[:, 2] > np.percentile(centroids[:, 2], 90)
+    c.shape("broken_holes", sphere_pts, sphere_tris[~top], expect="valid")
+    one = np.ones(len(sphere_tris), dtype=bool)
+    one[rng.randrange(len(sphere_tris))] = False
+    c.shape("broken_pin_hole", sphere_pts, sphere_tris[one], expect="valid")
+    # A soup: every triangle its own points, moved by 1e-6 of the size
+    # (cracks), a third of them inside out, in random order.
+    extent = float(np.max(sphere_pts.max(axis=0) - sphere_pts.min(axis=0)))
+    soup = sphere_pts[sphere_tris].reshape(-1, 3)
+    soup = soup + np.array([[rng.uniform(-1e-6, 1e-6) * extent for _ in range(3)] for _ in soup])
+    tris = np.arange(len(soup)).reshape(-1, 3)
+    for t in tris:
+        if rng.random() < 1.0 / 3.0:
+            t[[1, 2]] = t[[2, 1]]
+    order = list(range(len(tris)))
+    rng.shuffle(order)
+    c.shape("broken_soup", soup, tris[order], fmt="stl", expect="valid")
+    # Two interpenetrating shells: their union is meshed.
+    shift = np.array([0.5 * extent, 0.0, 0.0])
+    pts = np.vstack([sphere_pts, sphere_pts + shift])
+    c.shape("broken_intersecting_shells", pts, np.vstack([sphere_tris, sphere_tris + len(sphere_pts)]),
+            expect="valid")
+    # Two cubes sharing one corner (a bow-tie vertex: the reader merges the coincident corners).
+    bp, bt = box(1, 1, 1)
+    other = bp - (bp.max(axis=0) - bp.min(axis=0))
+    c.shape("broken_bowtie", np.vstack([bp, other]), np.vstack([bt, bt + len(bp)]), expect="valid")
+    # An open sheet encloses no volume.
+    n = 6
+    sheet = np.array([[i / n, j / n, 0.0] for i in range(n + 1) for j in range(n + 1)])
+    st = []
+    for i in range(n):
+        for j in range(n):
+            a = i * (n + 1) + j
+            st += [[a, a + n + 1, a + n + 2], [a, a + n + 2, a + 1]]
+    c.shape("broken_open_sheet", sheet, np.array(st), expect="error", message="no volume")
+
+
 def mutate_indices(rng, pts, tris):
     tris = tris.copy()
     for _ in range(rng.choice([1, 3])):
@@ -356,6 +399,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     c = Corpus(a.out)
     named_cases(c, a.data)
+    broken_cases(c, a.data, random.Random(a.seed + 26))
     random_cases(c, a.data, random.Random(a.seed))
     with open(os.path.join(a.out, "manifest.json"), "w") as f:
         json.dump(c.cases, f, indent=1)

@@ -15,7 +15,9 @@ Every case must end in one of two ways:
     named by InputPointId, and the tets' total volume equal to the volume
     the input's triangles enclose (1e-9 relative).
 A signal, a timeout (a hang), an unknown exit status, or an invalid mesh
-with status 0 fails the case. Cases whose manifest entry expects "valid" or
+with status 0 fails the case. A surface that odtmesh reports as repaired
+(its 'surface repair' line) is checked as a remeshed one: positive volumes,
+a closed boundary. Cases whose manifest entry expects "valid" or
 "error" must end that way. Prints one line per case and the counts;
 exit status 1 if any case failed.
 
@@ -149,7 +151,11 @@ def run_case(case, args):
     seconds = time.monotonic() - start
     errors = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: error:")]
     if p.returncode == 0:
-        problems = check_mesh(out, surface, kept)
+        # A surface the default SurfaceRepair (Auto) repaired is not the
+        # input's triangles any more: its mesh is checked as a remeshed one
+        # (positive tets, closed boundary).
+        repaired = any(l.startswith("surface repair") and "not repaired" not in l for l in p.stdout.splitlines())
+        problems = check_mesh(out, surface, kept and not repaired)
         if problems:
             return case, "invalid", "; ".join(problems), seconds
         # The volume check assumes a consistently oriented input: a repaired

@@ -54,6 +54,14 @@ add_test(NAME cli.odtmesh
           --tmp ${odt_tmp_root}/cli.odtmesh)
 set_tests_properties(cli.odtmesh PROPERTIES TIMEOUT 300)
 
+# cli.repair: odtmesh on broken surfaces (--surface-repair, --repair-only).
+add_test(NAME cli.repair
+  COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_repair.py
+          --odtmesh $<TARGET_FILE:odtmesh>
+          --data ${odt_data_dir}
+          --tmp ${odt_tmp_root}/cli.repair)
+set_tests_properties(cli.repair PROPERTIES TIMEOUT 600)
+
 # pv.optimizer: the ODTMeshOptimizer proxy (on the mesher's own rough mesh,
 # with a density grid, on a Tetrahedralize'd image).
 add_test(NAME pv.optimizer

@@ -1210,13 +1210,19 @@ const ParameterTable<SurfaceRemeshParameters>& SurfaceRemeshParameterTable()
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
     MakeParameter(&P::maximumMemory, "MaximumMemory", "", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
+    MakeNested(&P::surfaceRepair, SurfaceRepairParameterTable()[0]),
+    MakeNested(&P::surfaceRepair, SurfaceRepairParameterTable()[1]),
   };
   return table;
 }
 
 std::string SurfaceRemeshParameters::check() const
 {
-  return CheckRanges(SurfaceRemeshParameterTable(), *this);
+  if (std::string why = CheckRanges(SurfaceRemeshParameterTable(), *this); !why.empty())
+  {
+    return why;
+  }
+  return this->surfaceRepair.check();
 }
 
 SurfaceRemeshResult RemeshSurface(const SurfaceMesh& input, const DensityField& density,

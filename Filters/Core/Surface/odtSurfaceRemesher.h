@@ -87,6 +87,7 @@
 #include "odtParameters.h"
 #include "odtQuality.h"
 #include "odtReferenceSurface.h"
+#include "odtRepairSurface.h"
 #include "odtTypes.h"
 #include "odtVisitor.h"
 
@@ -116,6 +117,10 @@ struct SurfaceRemeshParameters
   /// larger is refused before anything is allocated. 0 (default) = the
   /// memory available. Range [0, ∞).
   double maximumMemory = 0.0;
+  /// The VTK filter's repair of a broken input before it remeshes
+  /// (odtRepairSurface.h; RemeshSurface itself takes a valid surface and
+  /// ignores it). Default Auto, tolerance 1e-3.
+  SurfaceRepairParameters surfaceRepair;
 
   /// Empty when valid, otherwise what is wrong.
   std::string check() const;

@@ -92,6 +92,8 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "cap of the edge length where the density is low, in the input's units (0: none)"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
+    MakeNested(&P::surfaceRepair, SurfaceRepairParameterTable()[0]),
+    MakeNested(&P::surfaceRepair, SurfaceRepairParameterTable()[1]),
     MakeParameter(&P::maximumMemory, "MaximumMemory", "--max-memory", K::Real, R::AtLeast(0), "memory limit in MB: a run whose estimated peak is larger is refused (0: the memory available now)"),
   };
   return table;
@@ -111,6 +113,10 @@ std::string MesherParameters::check() const
   sliver.angleBound = this->sliverAngleBound;
   sliver.maxRounds = this->sliverRounds;
   if (std::string why = sliver.check(); !why.empty())
+  {
+    return why;
+  }
+  if (std::string why = this->surfaceRepair.check(); !why.empty())
   {
     return why;
   }

@@ -38,6 +38,7 @@
 
 #include "odtDensity.h"
 #include "odtImproveMesh.h"
+#include "odtRepairSurface.h"
 #include "odtLBFGS.h"
 #include "odtParameters.h"
 #include "odtTriangulator.h"
@@ -128,6 +129,11 @@ struct MesherParameters
   /// pipeline turns it on with remeshBoundary and
   /// boundaryVertexSliding). Defaults and ranges in ImproveParameters.
   ImproveParameters improvement;
+
+  /// Pipeline: repair of a broken input surface before anything else
+  /// (odtRepairSurface.h): SurfaceRepair Off / Auto (default: a valid
+  /// surface untouched) / Wrap, and SurfaceTolerance (1e-3 of the diagonal).
+  SurfaceRepairParameters surfaceRepair;
 
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h; paper
   /// Algorithm 1 step 1); false keeps the input triangles. Default true.

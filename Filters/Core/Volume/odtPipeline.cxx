@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <unordered_map>
 
 namespace odt
 {
@@ -52,6 +53,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
   }
   result.boundary = result.remeshing.surface;
   result.boundarySource = result.remeshing.sourceVertex;
+  result.remesherCorner = result.remeshing.sourceVertex;
   result.boundaryRemeshed = true;
   return true;
 }
@@ -99,6 +101,35 @@ bool PlanBeforeRemeshing(PipelineResult& result, const DomainSample& domain, con
   }
   return true;
 }
+/// Per vertex of `repaired`: the vertex of `input` with the same
+/// coordinates bit for bit (the local repair keeps the input's points), else -1.
+std::vector<int> InputVertexOf(const SurfaceMesh& repaired, const SurfaceMesh& input)
+{
+  struct Hash
+  {
+    std::size_t operator()(const Vec3& p) const
+    {
+      return std::hash<double>()(p.x()) * 73856093u ^ std::hash<double>()(p.y()) * 19349663u ^
+        std::hash<double>()(p.z());
+    }
+  };
+  struct Equal
+  {
+    bool operator()(const Vec3& a, const Vec3& b) const { return a == b; }
+  };
+  std::unordered_map<Vec3, int, Hash, Equal> index;
+  for (int i = static_cast<int>(input.points.size()) - 1; i >= 0; --i)
+  {
+    index[input.points[i]] = i;
+  }
+  std::vector<int> source(repaired.points.size(), -1);
+  for (std::size_t i = 0; i < repaired.points.size(); ++i)
+  {
+    const auto it = index.find(repaired.points[i]);
+    source[i] = it == index.end() ? -1 : it->second;
+  }
+  return source;
+}
 } // namespace
 
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
@@ -111,15 +142,44 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
     return result;
   }
   result.boundary = surface;
+  // Per vertex of the repaired surface: the input vertex with its
+  // coordinates, else -1 (empty when the surface was not repaired).
+  std::vector<int> repairSource;
+  if (parameters.surfaceRepair.mode != SurfaceRepairParameters::Mode::Off)
+  {
+    PartVisitor repairing(visitor, 0.0, RemeshShare);
+    RepairedSurface repaired = RepairSurface(surface, parameters.surfaceRepair, &repairing);
+    result.repair = repaired.report;
+    if (repaired.report.aborted)
+    {
+      result.abortedWhileRemeshing = true;
+      return result;
+    }
+    if (!repaired.report.error.empty())
+    {
+      result.error = "Surface repair failed: " + repaired.report.error;
+      return result;
+    }
+    if (!repaired.report.untouched)
+    {
+      result.boundary = std::move(repaired.surface);
+      result.warnings.push_back("the surface was broken and is " + DescribeRepair(result.repair));
+      repairSource = InputVertexOf(result.boundary, surface);
+    }
+  }
   const SurfaceReport report = CheckAndRepairSurface(result.boundary);
   if (!report.ok)
   {
     result.error = "Invalid boundary surface: " + report.message;
     return result;
   }
-  result.warnings = report.warnings;
+  result.warnings.insert(result.warnings.end(), report.warnings.begin(), report.warnings.end());
   result.boundarySource.resize(result.boundary.points.size());
   std::iota(result.boundarySource.begin(), result.boundarySource.end(), 0);
+  if (!repairSource.empty())
+  {
+    result.boundarySource = repairSource;
+  }
   const DomainSample domain = SampleDomain(result.boundary);
   int surfacePoints = 0;
   if (!PlanBeforeRemeshing(result, domain, density, parameters, surfacePoints))
@@ -142,6 +202,13 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
     // as RemeshBoundary off would, and say so, rather than give no mesh.
     result.warnings.push_back(result.error + "; the input triangles are kept as the boundary instead");
     result.error.clear();
+  }
+  if (result.boundaryRemeshed && !repairSource.empty())
+  {
+    for (int& source : result.boundarySource)
+    {
+      source = source >= 0 ? repairSource[source] : -1;
+    }
   }
   if (parameters.remeshBoundary && parameters.targetEdgeLength > 0.0)
   {
@@ -170,9 +237,9 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   }
   // Remesher corners are input vertices, written back bit for bit: they
   // stay put (ImproveParameters::fixedVertices).
-  for (std::size_t i = 0; result.boundaryRemeshed && i < result.boundarySource.size(); ++i)
+  for (std::size_t i = 0; result.boundaryRemeshed && i < result.remesherCorner.size(); ++i)
   {
-    if (result.boundarySource[i] >= 0)
+    if (result.remesherCorner[i] >= 0)
     {
       stages.improvement.fixedVertices.push_back(static_cast<int>(i));
     }

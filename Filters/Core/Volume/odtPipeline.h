@@ -4,7 +4,9 @@
  * @brief From a closed input surface to a tetrahedral mesh: the data flow
  *        that the VTK mesher and odtmesh run, in one place.
  *
- *   surface → check and repair (odtSurfaceCheck.h)
+ *   surface → repair of a broken surface, SurfaceRepair Auto by default: a
+ *             valid one is untouched (odtRepairSurface.h)
+ *           → check and orientation repair (odtSurfaceCheck.h)
  *           → sizes: the interior count, or the one a target edge length
  *             needs, and a cap's density floor (odtSizeControl.h)
  *           → boundary remeshing, by default (odtSurfaceRemesher.h)
@@ -19,6 +21,7 @@
 
 #include "odtDensity.h"
 #include "odtMesher.h"
+#include "odtRepairSurface.h"
 #include "odtSizeControl.h"
 #include "odtSurfaceRemesher.h"
 #include "odtTypes.h"
@@ -36,15 +39,21 @@ struct PipelineResult
   std::string error;
   /// Repairs of the input surface (orientation), one sentence each.
   std::vector<std::string> warnings;
-  /// The run was aborted while the boundary was remeshed: there is no mesh,
-  /// and no error either.
+  /// The run was aborted while the boundary was remeshed (or repaired):
+  /// there is no mesh, and no error either.
   bool abortedWhileRemeshing = false;
+  /// What the surface repair did (report.untouched: nothing).
+  SurfaceRepairReport repair;
   /// The boundary the mesh has: the repaired input, or the remeshed surface.
   SurfaceMesh boundary;
   /// Per boundary vertex: the input vertex it is (every vertex when the
-  /// boundary is kept; the corners when remeshed), else -1.
+  /// boundary is kept; the corners when remeshed; those with an input
+  /// vertex's coordinates when repaired), else -1.
   std::vector<int> boundarySource;
   bool boundaryRemeshed = false;
+  /// With the boundary remeshed: per boundary vertex, the vertex of the
+  /// remesher's input it is (a corner, kept fixed), else -1.
+  std::vector<int> remesherCorner;
   /// Triangle angles of `boundary`.
   TriangleAngleSummary boundaryAngles;
   /// With boundary remeshing: the remesher's report (angles before/after).
