@@ -46,18 +46,23 @@
  * from odt::SurfaceRemeshParameters (SurfaceRemeshParameterTable(), which
  * the ParaView XML and odtmesh follow).
  *
+ * A broken input (open, non-manifold, self-intersecting, a soup) is
+ * repaired first with SurfaceRepair Auto (the default), with a warning.
+ *
  * @warning Setters do not clamp: a value outside its range makes RequestData
  * fail with an error naming the property.
  *
- * @warning Bad input (empty, non-finite, open, non-manifold, self-intersecting,
- * an invalid density array) gives a vtkErrorMacro message and an empty
- * output, as does a remeshed surface that fails the output check.
+ * @warning Bad input (empty, non-finite; with SurfaceRepair Off: open,
+ * non-manifold, self-intersecting; a surface enclosing no volume; an invalid
+ * density array) gives a vtkErrorMacro message and an empty output, as does
+ * a remeshed surface that fails the output check.
  *
  * @warning Progress is reported once per iteration; AbortExecute stops at the
  * next one with an empty output.
  *
  * @sa
  * vtkODTMesher (runs this remesher first, RemeshBoundary),
+ * vtkODTSurfaceRepair (the repair alone),
  * vtkODTSizingField (makes the `SurfaceDensity` array of input 1),
  * vtkFeatureEdges (the same feature angle), vtkODTMeshWriter;
  * docs/algorithm.md
@@ -151,6 +156,29 @@ public:
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
+  ///@{
+  /**
+   * Repair of a broken input surface before remeshing (odtRepairSurface.h):
+   * 0 Off refuses it with an error, 1 Auto (default) leaves a valid surface
+   * untouched and repairs a broken one with a warning, 2 Wrap always
+   * rebuilds it by alpha wrapping; what was done is in the field data
+   * (SurfaceRepairs, HolesFilled, NonManifoldEdgesResolved,
+   * IntersectionsResolved, FacesReoriented, FacesDiscarded,
+   * SurfaceDistance). Range [0, 2].
+   */
+  vtkSetMacro(SurfaceRepair, int);
+  vtkGetMacro(SurfaceRepair, int);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance allowed between the input and the repaired surface,
+   * a fraction of the bounding-box diagonal. Default 1e-3, range (0, 0.1].
+   */
+  vtkSetMacro(SurfaceTolerance, double);
+  vtkGetMacro(SurfaceTolerance, double);
+  ///@}
+
   /// Set the density grid (input port 1).
   void SetDensityConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
 
@@ -184,6 +212,8 @@ protected:
   int RelaxationSteps{};
   double DensityFloor{};
   double MaximumMemory{};
+  int SurfaceRepair{};
+  double SurfaceTolerance{};
 
 private:
   vtkODTSurfaceRemesher(const vtkODTSurfaceRemesher&) = delete;

@@ -44,6 +44,7 @@ struct Options
   bool version = false;        ///< --version
   bool quiet = false;          ///< -q, --quiet: no progress line
   bool msh22 = false;          ///< --msh22: Gmsh files as MSH 2.2
+  bool repairOnly = false;     ///< --repair-only: the repaired surface (.vtp), no mesh
   std::string boundaryIdArray; ///< --boundary-id-array NAME
   /// The mesher's parameters; with --optimize, those of them that the mesh
   /// optimiser has (odt::MeshOptimizerParameterTable) are its parameters.

@@ -70,6 +70,7 @@ set(odt_core_sources
   Sizing/odtSizingField.cxx
   Surface/odtCrowdedSpots.cxx
   Surface/odtReferenceSurface.cxx
+  Surface/odtRepairSurface.cxx
   Surface/odtSurfaceCheck.cxx
   Surface/odtSurfaceComponents.cxx
   Surface/odtSurfaceRemesher.cxx
@@ -163,6 +164,26 @@ odt_core_library(Mesh
   PRIVATE_DEPENDS odt_tetgen)
 odt_core_library(Surface
   DEPENDS odt_mesh odt_common)
+
+# CGAL (Debian's libcgal-dev, header-only, with GMP and MPFR for its exact
+# predicates) is the surface repair's library: PMP's repair and hole filling,
+# and the 3D alpha wrap. It is used in two files only (odtCGALSurface.h),
+# built as their own object library inside odt_surface so that CGAL's flags
+# (-frounding-math) and headers reach no other file: every other object, and
+# so every mesh of a valid surface, is compiled as before. The hole fairing
+# solves with Eigen.
+find_package(CGAL 5.5 REQUIRED)
+add_library(odtcgal OBJECT Surface/odtCGALRepair.cxx Surface/odtCGALWrap.cxx)
+set_target_properties(odtcgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(odtcgal PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Surface")
+target_link_libraries(odtcgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(odtcgal PRIVATE CGAL_EIGEN3_ENABLED)
+target_sources(odt_surface PRIVATE $<TARGET_OBJECTS:odtcgal>)
+# The libraries CGAL's objects need (its exact number types: GMP, MPFR),
+# without its compile flags.
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+target_link_libraries(odt_surface PRIVATE "${MPFR_LIBRARY}" "${GMP_LIBRARY}")
 odt_core_library(Improve
   DEPENDS odt_mesh odt_common)
 odt_core_library(IO
@@ -172,7 +193,7 @@ odt_core_library(Sizing
   DEPENDS odt_common
   PRIVATE_DEPENDS odt_mesh odt_tetgen)
 odt_core_library(Volume
-  DEPENDS odt_surface odt_improve odt_mesh odt_common
+  DEPENDS odt_surface odt_improve odt_sizing odt_mesh odt_common
   PRIVATE_DEPENDS odt_lbfgspp)
 
 # Every source belongs to a folder's library.

@@ -15,7 +15,8 @@ set(vtk_tests
   TestODTMeshOptimizer
   TestODTRobustness
   TestODTSizingField
-  TestODTSurfaceRemesher)
+  TestODTSurfaceRemesher
+  TestODTSurfaceRepair)
 # Each test is its own executable as vtk_module_test_executable makes one:
 # linked to ODT::FiltersODT and the TEST_DEPENDS of Filters/vtk.module, with
 # vtk_module_autoinit (_vtk_build_test names the module under test, as

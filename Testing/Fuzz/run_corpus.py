@@ -17,7 +17,10 @@ Every case must end in one of two ways:
 A signal, a timeout (a hang), an unknown exit status, an invalid mesh
 with status 0, or a sanitizer report on stderr (AddressSanitizer,
 LeakSanitizer, UBSan's "runtime error:", whatever the exit status: a leak
-found after a clean error would otherwise pass) fails the case. Cases whose manifest entry expects "valid" or
+found after a clean error would otherwise pass) fails the case. A surface
+that odtmesh reports as repaired (its 'surface repair' line) is checked as
+a remeshed one: positive volumes, a closed boundary. Cases whose manifest
+entry expects "valid" or
 "error" must end that way. Prints one line per case and the counts;
 exit status 1 if any case failed.
 
@@ -162,7 +165,11 @@ def run_case(case, args):
         return case, "sanitizer", "exit %d; %s; stderr: %s" % (p.returncode, reports[0], p.stderr[-2000:]), seconds
     errors = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: error:")]
     if p.returncode == 0:
-        problems = check_mesh(out, surface, kept)
+        # A surface the default SurfaceRepair (Auto) repaired is not the
+        # input's triangles any more: its mesh is checked as a remeshed one
+        # (positive tets, closed boundary).
+        repaired = any(l.startswith("surface repair") and "not repaired" not in l for l in p.stdout.splitlines())
+        problems = check_mesh(out, surface, kept and not repaired)
         if problems:
             return case, "invalid", "; ".join(problems), seconds
         # The volume check assumes a consistently oriented input: a repaired
