@@ -24,6 +24,8 @@ packages=(
   libexpat1-dev libfreetype-dev libboost-dev libxt-dev libgl-dev
   # headless runs of pvbatch/paraview, plots for the benchmarks
   xvfb python3-numpy python3-matplotlib
+  # the GUI tests' checks read ParaView's own Qt widgets (gui.*)
+  python3-pyqt5
   # round trips of the FEM output formats (cli.formats): meshio (+ netCDF4
   # for Exodus), Gmsh; venv + pip install meshio's PyPI release for the test
   python3-meshio python3-netcdf4 gmsh python3-gmsh python3-venv python3-pip
