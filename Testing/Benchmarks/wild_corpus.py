@@ -27,8 +27,11 @@ machine is shared), each tool runs in its own subprocess under --timeout:
 
 Measured per run (each figure from this one run, computed here from the
 output tets, not taken from the tool's own report):
-- success (exit status 0 and a non-empty tet mesh), wall time, peak resident
-  memory of the subprocess (os.wait4's ru_maxrss);
+- success (exit status 0 and a non-empty tet mesh), wall time, CPU time
+  (user + system, all threads) and peak resident memory of the subprocess
+  (os.wait4's rusage). --timeout counts CPU seconds (read from /proc while
+  it runs), so that a loaded shared machine does not turn work into
+  timeouts; the wall clock is capped at --wall-factor times it;
 - vertices, tets, minimum and maximum dihedral angle, the mean radius ratio
   3r/R (the project's convention, 1 for the regular tet), tets below 10°,
   and "free" tets below 15° (a vertex not on the output boundary: the
@@ -506,8 +509,21 @@ def measure(verts, tets, input_points, diagonal):
 # ----------------------------------------------------------------------------------------------------------------
 # Running the tools
 
-def run_bounded(cmd, timeout, cwd=None, env=None):
-    """Runs cmd; returns (status, seconds, peak RSS MiB, stdout+stderr tail). status None = timed out."""
+def _cpu_seconds(pid):
+    """User + system time of a running process and its threads, from /proc (0 where /proc is missing)."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def run_bounded(cmd, timeout, wall_factor, cwd=None, env=None):
+    """Runs cmd; returns (status, wall seconds, CPU seconds, peak RSS MiB, output). status None = timed out.
+
+    The timeout counts CPU seconds, so that a run on a loaded shared machine gets the same work done as on a quiet
+    one; the wall clock is capped at wall_factor times the timeout."""
     start = time.perf_counter()
     log = tempfile.TemporaryFile()
     proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
@@ -517,7 +533,8 @@ def run_bounded(cmd, timeout, cwd=None, env=None):
         if pid:
             status = os.waitstatus_to_exitcode(st)
             break
-        if time.perf_counter() - start > timeout:
+        wall = time.perf_counter() - start
+        if _cpu_seconds(proc.pid) > timeout or wall > wall_factor * timeout:
             os.killpg(proc.pid, signal.SIGKILL)
             _, st, usage = os.wait4(proc.pid, 0)
             status = None
@@ -527,7 +544,7 @@ def run_bounded(cmd, timeout, cwd=None, env=None):
     seconds = time.perf_counter() - start
     log.seek(0)
     text = log.read().decode("utf-8", "replace")
-    return status, seconds, usage.ru_maxrss / 1024.0, text
+    return status, seconds, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0, text
 
 
 def last_message(text, words=("error", "Error", "ERROR", "refus", "fail", "Fail", "intersect", "Jump", "abort")):
@@ -556,8 +573,9 @@ def odtmesh_supports_repair(odtmesh):
 
 def run_odtmesh(args, model, work, extra):
     out = os.path.join(work, "out.mesh")
-    status, seconds, mem, text = run_bounded([args.odtmesh, model, "-o", out] + extra, args.timeout)
-    row = {"status": status, "seconds": seconds, "peak_mib": mem}
+    status, seconds, cpu, mem, text = run_bounded([args.odtmesh, model, "-o", out] + extra, args.timeout,
+                                                  args.wall_factor)
+    row = {"status": status, "seconds": seconds, "cpu_seconds": cpu, "peak_mib": mem}
     if status == 0 and os.path.exists(out):
         verts, tets = read_medit(out)
         return row, verts, tets, text
@@ -570,14 +588,17 @@ def run_tetgen(args, verts, tris, work):
     write_off(off, verts, tris)
     # Line-buffered through stdbuf: an abort would otherwise lose TetGen's buffered messages.
     prefix = ["stdbuf", "-oL"] if shutil.which("stdbuf") else []
-    status, seconds, mem, text = run_bounded(prefix + [args.tetgen, "-" + args.tetgen_switches.lstrip("-"), off],
-                                             args.timeout, cwd=work)
-    row = {"status": status, "seconds": seconds, "peak_mib": mem}
+    status, seconds, cpu, mem, text = run_bounded(
+        prefix + [args.tetgen, "-" + args.tetgen_switches.lstrip("-"), off], args.timeout, args.wall_factor, cwd=work)
+    row = {"status": status, "seconds": seconds, "cpu_seconds": cpu, "peak_mib": mem}
     stem = os.path.join(work, "in.1")
     if status == 0 and os.path.exists(stem + ".ele"):
         v, t = read_tetgen(stem)
         return row, v, t, text
-    row["error"] = "timeout" if status is None else tetgen_message(text)
+    if status == 0:
+        row["error"] = "exit 0 but no tets (%s)" % last_message(text, ("Mesh tetrahedra",))
+    else:
+        row["error"] = "timeout" if status is None else tetgen_message(text)
     return row, None, None, text
 
 
@@ -585,9 +606,10 @@ def run_ftetwild(args, verts, tris, work):
     src = os.path.join(work, "in.npz")
     out = os.path.join(work, "out.npz")
     np.savez(src, verts=verts, tris=tris)
-    status, seconds, mem, text = run_bounded(
-        [args.ftetwild_python, os.path.abspath(__file__), "--ftetwild-child", src, out], args.timeout)
-    row = {"status": status, "seconds": seconds, "peak_mib": mem}
+    status, seconds, cpu, mem, text = run_bounded(
+        [args.ftetwild_python, os.path.abspath(__file__), "--ftetwild-child", src, out], args.timeout,
+        args.wall_factor)
+    row = {"status": status, "seconds": seconds, "cpu_seconds": cpu, "peak_mib": mem}
     if status == 0 and os.path.exists(out):
         z = np.load(out)
         return row, z["verts"], z["tets"], text
@@ -639,7 +661,7 @@ def read_manifest(path):
     return rows
 
 
-COLUMNS = ["model", "tool", "ok", "seconds", "peak_mib", "vertices", "tets", "inverted", "min_dihedral",
+COLUMNS = ["model", "tool", "meshable", "ok", "seconds", "cpu_seconds", "peak_mib", "vertices", "tets", "inverted", "min_dihedral",
            "max_dihedral", "mean_radius_ratio", "below10", "free_below15", "locked_below15", "dist_max", "dist_p99",
            "lost_max", "lost_p99", "inner_points", "error"]
 
@@ -651,9 +673,9 @@ def fmt(row, key, spec):
 
 def table(rows, tools, header):
     lines = [header, "",
-             "| model | tool | result | time (s) | peak MiB | vertices | tets | min∠ | max∠ | mean 3r/R | < 10° | "
+             "| model | tool | result | time (s) | CPU (s) | peak MiB | vertices | tets | min∠ | max∠ | mean 3r/R | < 10° | "
              "free < 15° | dist max / p99 (all) | lost max / p99 |",
-             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         if r["ok"]:
             result = "ok" if not r.get("inverted") else "ok, %d inverted" % r["inverted"]
@@ -661,16 +683,17 @@ def table(rows, tools, header):
             result = "**failed**: " + str(r.get("error", "")).replace("|", "/")
         dist = "%s / %s" % (fmt(r, "dist_max", "%.2e"), fmt(r, "dist_p99", "%.2e"))
         lost = "%s / %s" % (fmt(r, "lost_max", "%.2e"), fmt(r, "lost_p99", "%.2e"))
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["model"], r["tool"], result, fmt(r, "seconds", "%.1f"), fmt(r, "peak_mib", "%.0f"),
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["model"], r["tool"], result, fmt(r, "seconds", "%.1f"), fmt(r, "cpu_seconds", "%.1f"),
+            fmt(r, "peak_mib", "%.0f"),
             fmt(r, "vertices", "%d"), fmt(r, "tets", "%d"), fmt(r, "min_dihedral", "%.2f°"),
             fmt(r, "max_dihedral", "%.2f°"), fmt(r, "mean_radius_ratio", "%.3f"), fmt(r, "below10", "%d"),
             fmt(r, "free_below15", "%d"), dist if r["ok"] else "–", lost if r["ok"] else "–"))
     lines.append("")
     models = sorted({r["model"] for r in rows})
-    lines.append("| tool | meshed | free tets < 15° on | median time (s) of the meshed | median mean 3r/R | "
-                 "median lost p99 |")
-    lines.append("|---|---:|---:|---:|---:|---:|")
+    lines.append("| tool | meshed | meshed of the meshable | free tets < 15° on | median CPU (s) of the meshed | "
+                 "median mean 3r/R | median lost p99 |")
+    lines.append("|---|---:|---:|---:|---:|---:|---:|")
     for tool in tools:
         rs = [r for r in rows if r["tool"] == tool]
         if not rs:
@@ -678,11 +701,14 @@ def table(rows, tools, header):
         ok = [r for r in rs if r["ok"]]
         med = lambda key: ("%.3g" % float(np.median([r[key] for r in ok if r.get(key) is not None]))
                            if ok and any(r.get(key) is not None for r in ok) else "–")
-        lines.append("| %s | %d of %d | %d | %s | %s | %s |" % (
-            tool, len(ok), len(rs), sum(1 for r in ok if r.get("free_below15")), med("seconds"),
+        meshable = [r for r in rs if r.get("meshable") != "no"]
+        lines.append("| %s | %d of %d | %d of %d | %d | %s | %s | %s |" % (
+            tool, len(ok), len(rs), sum(1 for r in meshable if r["ok"]), len(meshable),
+            sum(1 for r in ok if r.get("free_below15")), med("cpu_seconds"),
             med("mean_radius_ratio"), med("lost_p99")))
     lines.append("")
-    lines.append("%d models." % len(models))
+    lines.append("%d models (%d meshable: the others are a 2D sheet, an open face scan or a random soup, which "
+                 "enclose no volume)." % (len(models), len({r["model"] for r in rows if r.get("meshable") != "no"})))
     return "\n".join(lines)
 
 
@@ -694,13 +720,18 @@ def parse_args():
     p.add_argument("--tetgen-switches", default="pq1.2", help="TetGen's switches (default pq1.2)")
     p.add_argument("--ftetwild-python", default="", help="a Python with pytetwild (a venv's bin/python)")
     p.add_argument("--tools", default="odtmesh,odtmesh-repair,tetgen,ftetwild")
-    p.add_argument("--timeout", type=float, default=120.0, help="seconds per tool and model (default 120)")
+    p.add_argument("--timeout", type=float, default=120.0,
+                   help="CPU seconds per tool and model (default 120); the wall clock is capped at --wall-factor "
+                        "times this")
+    p.add_argument("--wall-factor", type=float, default=4.0, help="wall-clock cap as a multiple of --timeout")
     p.add_argument("--jobs", type=int, default=1, help="only 1: one tool at a time (the timings stay comparable)")
     p.add_argument("--only", default="", help="comma-separated model names")
     p.add_argument("--out", default="", help="write the Markdown table here (also printed)")
     p.add_argument("--csv", default="", help="write the rows as CSV here")
     p.add_argument("--label", default="", help="a line naming the binary and commit, put above the table")
     p.add_argument("--keep", default="", help="keep each run's output files under this folder")
+    p.add_argument("--merge", default="", help="print one table from these comma-separated CSVs of earlier runs "
+                   "(rows in the order given) instead of running")
     p.add_argument("--ftetwild-child", nargs=2, metavar=("IN.npz", "OUT.npz"), help=argparse.SUPPRESS)
     return p.parse_args()
 
@@ -709,6 +740,23 @@ def main():
     args = parse_args()
     if args.ftetwild_child:
         return ftetwild_child(*args.ftetwild_child)
+    if args.merge:
+        rows = []
+        for path in args.merge.split(","):
+            rows += read_csv(path)
+        if args.corpus:  # the MANIFEST's meshable column, for CSVs written before it was recorded
+            meshable = {m["name"]: m.get("meshable", "") for m in read_manifest(args.corpus)}
+            for r in rows:
+                r["meshable"] = r.get("meshable") or meshable.get(r["model"], "")
+        tools = list(dict.fromkeys(r["tool"] for r in rows))
+        order = list(dict.fromkeys(r["model"] for r in rows))
+        rows.sort(key=lambda r: (order.index(r["model"]), tools.index(r["tool"])))
+        text = table(rows, tools, args.label or "wild corpus (merged: %s)" % args.merge)
+        print(text)
+        if args.out:
+            with open(args.out, "w") as f:
+                f.write(text + "\n")
+        return 0
     if not args.corpus:
         print("wild_corpus.py: --corpus MANIFEST.tsv is required", file=sys.stderr)
         return 2
@@ -753,7 +801,7 @@ def main():
                     row, v, t, text = run_ftetwild(args, verts, tris, work)
                 else:
                     raise ValueError("unknown tool " + tool)
-                row.update({"model": m["name"], "tool": tool})
+                row.update({"model": m["name"], "tool": tool, "meshable": m.get("meshable", "")})
                 row["ok"] = v is not None and t is not None and len(t) > 0
                 if v is not None and t is not None and len(t) == 0:
                     row["error"] = "no tets"
@@ -774,8 +822,9 @@ def main():
             if args.csv:
                 write_csv(args.csv, rows)
     header = args.label or "wild corpus"
-    text = table(rows, tools, header) + "\nTotal %.0f s, timeout %.0f s per run, one run at a time.\n" % (
-        time.perf_counter() - total, args.timeout)
+    text = table(rows, tools, header) + ("\nTotal %.0f s, timeout %.0f CPU s per run (wall cap %.0f s), one run at "
+                                         "a time.\n") % (time.perf_counter() - total, args.timeout,
+                                                          args.timeout * args.wall_factor)
     print(text)
     if args.out:
         with open(args.out, "w") as f:
@@ -783,6 +832,25 @@ def main():
     if args.csv:
         write_csv(args.csv, rows)
     return 0
+
+
+def read_csv(path):
+    """Rows of an earlier run's CSV, with numbers back as numbers."""
+    out = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            row = {}
+            for k, v in r.items():
+                if v == "" or k in ("model", "tool", "meshable", "error"):
+                    row[k] = v if v != "" or k in ("model", "tool", "meshable") else None
+                elif k == "ok":
+                    row[k] = v == "True"
+                else:
+                    row[k] = float(v) if any(c in v for c in ".en") else int(v)
+            if row.get("error") is None:
+                row.pop("error", None)
+            out.append(row)
+    return out
 
 
 def write_csv(path, rows):
