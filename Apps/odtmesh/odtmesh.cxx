@@ -413,6 +413,12 @@ void PrintOutputAndOptimizer(vtkUnstructuredGrid* mesh, const odt::MesherParamet
     FieldString(fd, "StopReason").c_str());
 }
 
+/// The surface repair's line of the report, from the field data of `fd`.
+void PrintRepairLine(vtkFieldData* fd)
+{
+  std::printf("surface repair     %s\n", FieldString(fd, "SurfaceRepairs").c_str());
+}
+
 /// What the run made, from the output's field data: the numbers a user then
 /// sees in ParaView.
 void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSizingField* sizing,
@@ -603,11 +609,6 @@ int RunOptimize(const odtmesh::Options& options, odtOutputWindow* messages)
   return 0;
 }
 
-/// The surface repair's line of the report, from the field data of `fd`.
-void PrintRepairLine(vtkFieldData* fd)
-{
-  std::printf("surface repair     %s\n", FieldString(fd, "SurfaceRepairs").c_str());
-}
 
 /// `odtmesh --repair-only SURFACE -o OUT.vtp`: the ODT Surface Repair filter on a file.
 int RunRepairOnly(const odtmesh::Options& options, odtOutputWindow* messages)
@@ -623,7 +624,7 @@ int RunRepairOnly(const odtmesh::Options& options, odtOutputWindow* messages)
   repair->SetSurfaceRepair(static_cast<int>(options.mesher.surfaceRepair.mode));
   repair->SetSurfaceTolerance(options.mesher.surfaceRepair.tolerance);
   repair->SetInputConnection(surface->GetOutputPort());
-  const double seconds = UpdateWithProgress(repair, { repair }, messages);
+  const double seconds = UpdateWithProgress(repair, { repair }, messages, options.quiet);
   vtkPolyData* out = repair->GetOutput();
   if (out->GetNumberOfCells() == 0)
     Fail("the repaired surface has no triangles");
