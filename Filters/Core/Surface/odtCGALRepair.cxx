@@ -22,7 +22,9 @@
 #include <cmath>
 #include <exception>
 #include <iterator>
+#include <algorithm>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace odt
@@ -181,7 +183,8 @@ LocalRepairOutcome RepairLocally(const SurfaceMesh& soup, const KeepGoing& keepG
   return out;
 }
 
-DistanceOutcome MeasureDistance(const SurfaceMesh& input, const SurfaceMesh& output, double tolerance, double probe)
+DistanceOutcome MeasureDistance(
+  const SurfaceMesh& input, const SurfaceMesh& output, double tolerance, double minimumArea)
 {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
@@ -199,6 +202,31 @@ DistanceOutcome MeasureDistance(const SurfaceMesh& input, const SurfaceMesh& out
       polygons.push_back({ static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
         static_cast<std::size_t>(t[2]) });
     }
+    // An input triangle that is an output triangle (the same three points,
+    // either orientation) is at distance 0 exactly; no query for it (the
+    // centroid's rounding would give 1e-16 instead).
+    const auto keyOf = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+      std::array<std::array<double, 3>, 3> k = { { { a.x(), a.y(), a.z() }, { b.x(), b.y(), b.z() },
+        { c.x(), c.y(), c.z() } } };
+      std::sort(k.begin(), k.end());
+      return k;
+    };
+    struct KeyHash
+    {
+      std::size_t operator()(const std::array<std::array<double, 3>, 3>& k) const
+      {
+        std::size_t h = 0;
+        for (const auto& p : k)
+          for (double d : p)
+            h = h * 1000003u ^ std::hash<double>()(d);
+        return h;
+      }
+    };
+    std::unordered_set<std::array<std::array<double, 3>, 3>, KeyHash> outputTriangles;
+    for (const Triangle& t : output.triangles)
+    {
+      outputTriangles.insert(keyOf(output.points[t[0]], output.points[t[1]], output.points[t[2]]));
+    }
     Mesh mesh;
     PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
     Tree tree(mesh.faces().begin(), mesh.faces().end(), mesh);
@@ -207,7 +235,8 @@ DistanceOutcome MeasureDistance(const SurfaceMesh& input, const SurfaceMesh& out
     const int n = static_cast<int>(input.points.size());
     for (const Triangle& t : input.triangles)
     {
-      if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= n || t[1] >= n || t[2] >= n)
+      if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= n || t[1] >= n || t[2] >= n || t[0] == t[1] ||
+        t[1] == t[2] || t[0] == t[2])
       {
         continue;
       }
@@ -218,25 +247,38 @@ DistanceOutcome MeasureDistance(const SurfaceMesh& input, const SurfaceMesh& out
       {
         continue;
       }
+      // A zero-area triangle bounds nothing (its "centroid" may lie on a
+      // chord through the solid); it is discarded, not measured.
+      if (0.5 * (b - a).cross(c - a).norm() <= minimumArea)
+      {
+        continue;
+      }
+      if (outputTriangles.count(keyOf(a, b, c)))
+      {
+        continue;
+      }
+      // A point farther than the tolerance from the output and inside the
+      // output solid does not bound the solid (a vertex of a triangle that
+      // crosses into another shell, an inner shell, a fin): not counted. A
+      // triangle all of whose points are so is inside the solid.
       const Vec3 centroid = (a + b + c) / 3.0;
       double d = 0.0;
+      int inside = 0;
       for (const Vec3* p : { &a, &b, &c, &centroid })
       {
-        d = std::max(d, std::sqrt(CGAL::to_double(tree.squared_distance(ToPoint(*p)))));
-      }
-      if (d > tolerance)
-      {
-        const Vec3 normal = (b - a).cross(c - a);
-        if (normal.norm() > 0.0)
+        const Point q = ToPoint(*p);
+        const double e = std::sqrt(CGAL::to_double(tree.squared_distance(q)));
+        if (e > tolerance && side(q) == CGAL::ON_BOUNDED_SIDE)
         {
-          const Vec3 step = probe * normal.normalized();
-          if (side(ToPoint(centroid + step)) == CGAL::ON_BOUNDED_SIDE &&
-            side(ToPoint(centroid - step)) == CGAL::ON_BOUNDED_SIDE)
-          {
-            ++out.insideTriangles;
-            continue;
-          }
+          ++inside;
+          continue;
         }
+        d = std::max(d, e);
+      }
+      if (inside == 4)
+      {
+        ++out.insideTriangles;
+        continue;
       }
       out.maximum = std::max(out.maximum, d);
     }

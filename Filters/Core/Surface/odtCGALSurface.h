@@ -73,12 +73,15 @@ struct DistanceOutcome
 };
 
 /**
- * The distance from `input` to the closed surface `output`. An input
- * triangle is inside (not counted) when it is farther than `tolerance` from
- * `output` and its centroid moved by ±`probe` along its normal lies inside
- * `output` both ways.
+ * The distance from `input` to the closed surface `output`. Triangles with
+ * a repeated index or an area at most `minimumArea` are skipped (they bound
+ * nothing); one that is an output triangle is at distance 0. A point (vertex
+ * or centroid) farther than `tolerance` from `output` and inside it does not
+ * bound the solid and is not counted; a triangle none of whose points count
+ * is inside (insideTriangles).
  */
-DistanceOutcome MeasureDistance(const SurfaceMesh& input, const SurfaceMesh& output, double tolerance, double probe);
+DistanceOutcome MeasureDistance(
+  const SurfaceMesh& input, const SurfaceMesh& output, double tolerance, double minimumArea);
 
 } // namespace cgal
 } // namespace odt

@@ -36,8 +36,6 @@ constexpr double DegenerateAreaFactor = 1e-14;
 /// band around the input (area × 2·offset) encloses nothing but the band:
 /// the input is a sheet, not the boundary of a solid.
 constexpr double SheetBandFactor = 3.0;
-/// The side test's probe distance, in tolerances (see MeasureDistance).
-constexpr double ProbeTolerances = 2.0;
 /// Progress shares of the steps.
 constexpr double CleanShare = 0.1, LocalShare = 0.3, WrapShare = 0.5;
 
@@ -536,7 +534,7 @@ RepairedSurface RepairSurface(const SurfaceMesh& soup, const SurfaceRepairParame
   report.intersectionsResolved = defects.selfIntersections;
   report.facesReoriented = report.wrapped ? 0 : CountReoriented(soup, result.surface);
   const cgal::DistanceOutcome distance =
-    cgal::MeasureDistance(soup, result.surface, toleranceLength, ProbeTolerances * toleranceLength);
+    cgal::MeasureDistance(soup, result.surface, toleranceLength, DegenerateAreaFactor * diagonal * diagonal);
   if (!distance.error.empty())
   {
     report.error = distance.error;

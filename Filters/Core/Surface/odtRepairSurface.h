@@ -42,13 +42,15 @@
  *
  * Fidelity: SurfaceDistance is the largest distance from an input vertex
  * (and triangle centroid) that bounds the solid to the output, measured
- * with an AABB tree, relative to the bounding-box diagonal. Input triangles
- * that end up inside the solid (an inner shell of a union, a fin) are not
- * counted: a triangle is inside when the points at ±probe along its normal
- * both lie inside the output solid and it is farther than the tolerance
- * from the output; they are reported as FacesDiscarded. Known limit: the
- * side test cannot tell an inner shell from the floor of a groove narrower
- * than alpha that the wrap bridged; both are counted as discarded.
+ * with an AABB tree, relative to the bounding-box diagonal. Zero-area and
+ * repeated-index triangles bound nothing and are not measured; an input
+ * triangle kept as an output triangle is at distance 0. A point farther
+ * than the tolerance from the output and inside the output solid does not
+ * bound it (a vertex of a triangle that crosses into another shell of a
+ * union, an inner shell, a fin) and is not counted; a triangle none of
+ * whose points count is inside and reported in FacesDiscarded. Known limit:
+ * the side test cannot tell such a point from the floor of a groove
+ * narrower than alpha that the wrap bridged; neither is counted.
  */
 #ifndef odtRepairSurface_h
 #define odtRepairSurface_h
