@@ -398,19 +398,33 @@ int vtkODTMesher::RequestData(
   WriteMeshArrays(mesh, quality, mesher.regions, mesher.density, densityUnit, inputIds, output);
   WriteFieldData(result, parameters, normalisation, densityUnit, output->GetFieldData());
   // The verdict (odtQualityFloor.h): the mesh is returned either way, so
-  // that a ParaView user can see where it falls short; with the stages
-  // that aim at the floor on (the defaults) a miss is an error, with one
-  // of them turned off only a warning (the user chose not to reach it).
+  // that a ParaView user can see where it falls short. A miss is an error
+  // when the mesher had the means to reach the floor: the stages that aim
+  // at it as the defaults have them (sliver perturbation and improvement
+  // on, the default optimizer and iteration budget), its own boundary
+  // (remeshed) and interior points to place. Otherwise the user's choice
+  // bounds the quality and the miss is a warning saying which: the input
+  // triangles kept as the boundary (a UV sphere's pole fans can be met by
+  // no interior point), no interior point (the boundary's CDT only), or a
+  // stage turned off or cut short (a quick run, as the tests make).
   const odt::QualityFloorReport floor = odt::CheckQualityFloor(mesh, quality);
   odt::vtkadaptors::AddFieldInteger(output->GetFieldData(), "QualityMet", floor.met ? 1 : 0);
-  if (!floor.met && parameters.sliverPerturbation && parameters.qualityImprovement)
+  const odt::MesherParameters defaults;
+  const bool stagesOn = parameters.sliverPerturbation && parameters.qualityImprovement &&
+    parameters.optimizer == defaults.optimizer && parameters.maxIterations >= defaults.maxIterations;
+  const bool interior = static_cast<int>(mesh.points.size()) > mesh.numberOfBoundaryPoints;
+  if (!floor.met && stagesOn && result.boundaryRemeshed && interior)
   {
     vtkErrorMacro(<< floor.reason << ". The mesh is returned for inspection (cell arrays MinDihedralAngle, "
                                      "RadiusRatio); it is not fit for a simulation.");
   }
   else if (!floor.met)
   {
-    vtkWarningMacro(<< floor.reason << " (sliver perturbation or quality improvement is off).");
+    vtkWarningMacro(<< floor.reason << " ("
+                    << (!stagesOn ? "sliver perturbation or quality improvement off, or a faster optimizer or fewer iterations than the defaults"
+                           : !result.boundaryRemeshed ? "the input triangles are kept as the boundary and bound the quality"
+                                                      : "no interior point: the tetrahedra are the boundary's")
+                    << ").");
   }
   odt::vtkadaptors::WriteHistory(mesher, normalisation, densityUnit, history);
   const vtkIdType unmatched = WriteBoundary(input, surface, inputBoundaryIds, result, mesh, output, boundaryOutput);

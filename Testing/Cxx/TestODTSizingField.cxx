@@ -254,7 +254,20 @@ int main(int argc, char* argv[])
     Check(dims[0] == 23 && dims[1] == 23 && dims[2] == 23 && spacing[0] == 0.1 && spacing[2] == 0.1,
       "23^3 points at spacing 0.1");
     Check(whole[1] == 22 && whole[3] == 22 && whole[5] == 22, "WHOLE_EXTENT set from the data (0..22)");
-    Check(catcher->Errors.empty() && catcher->Warnings.empty(), "no errors or warnings in the pipeline");
+    // The one warning allowed is the quality floor's verdict on this quick,
+    // kept-boundary run (issue 34: a warning, not an error, for a run the
+    // user cut short).
+    const auto count = [](const std::string& text, const std::string& what) {
+      int n = 0;
+      for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+      {
+        ++n;
+      }
+      return n;
+    };
+    Check(catcher->Errors.empty() &&
+        count(catcher->Warnings, "Warning: In") == count(catcher->Warnings, "Quality floor not met"),
+      "no errors or warnings in the pipeline (but the quality floor's)");
     if (!catcher->Errors.empty() || !catcher->Warnings.empty())
       std::printf("      errors: %s\n      warnings: %s\n", catcher->Errors.c_str(), catcher->Warnings.c_str());
     Check(mesher->GetOutput()->GetNumberOfCells() > 0, "the mesher meshes with the sizing field on port 1");

@@ -424,13 +424,16 @@ def write_thin_plate(path, thickness=0.05):
 
 
 def test_quality_floor(args, tmp):
-    """A mesh below the quality floor (odtQualityFloor.h) is written, with QualityMet 0, one error line on
-    stderr and the documented exit status 3; a mesh above it has QualityMet 1 (test_uniform's run)."""
-    print("--- the quality floor: the kept 12-triangle boundary of a 2 x 2 x 0.05 plate, no interior point")
+    """A mesh below the quality floor (odtQualityFloor.h) is written, with QualityMet 0; when the mesher had the
+    means to reach the floor (default stages, its own boundary, interior points: a default run of the 2 x 2 x 0.05
+    plate with 20 interior points) one error line on stderr and the documented exit status 3; when the user's
+    choice bounds the quality (the kept 12-triangle plate without interior points) a warning and exit 0. A mesh above
+    the floor has QualityMet 1 (test_uniform's run)."""
     src = os.path.join(tmp, "plate.vtp")
     write_thin_plate(src)
+    print("--- the quality floor: a default run of a 2 x 2 x 0.05 plate with 20 interior points")
     out = os.path.join(tmp, "plate.vtu")
-    p = run([args.odtmesh, src, "--keep-boundary", "--points", "0", "-o", out])
+    p = run([args.odtmesh, src, "--points", "20", "-o", out])
     print(p.stdout, end="")
     lines = [l for l in p.stderr.splitlines() if l.strip()]
     check(p.returncode == 3, "below the floor: the documented exit status 3", "status %d, stderr %r" % (
@@ -445,6 +448,19 @@ def test_quality_floor(args, tmp):
               repr(field_value(mesh, "QualityMet")))
         check(field_value(mesh, "MeanRadiusRatio") < 0.8, "below the floor: its mean radius ratio is below 0.8",
               repr(field_value(mesh, "MeanRadiusRatio")))
+    print("--- the quality floor: the kept 12-triangle boundary of the plate, no interior point (the user's choice)")
+    out = os.path.join(tmp, "plate_kept.vtu")
+    p = run([args.odtmesh, src, "--keep-boundary", "--points", "0", "-o", out])
+    lines = [l for l in p.stderr.splitlines() if l.strip()]
+    check(p.returncode == 0, "kept boundary, no interior point: exit 0", "status %d, stderr %r" % (
+        p.returncode, p.stderr.strip()[-300:]))
+    check(any(l.startswith("odtmesh: warning: Quality floor not met") for l in lines) and
+          not any(l.startswith("odtmesh: error:") for l in lines),
+          "kept boundary, no interior point: a warning 'Quality floor not met', no error", repr(p.stderr.strip()[-300:]))
+    if check(os.path.exists(out), "kept boundary, no interior point: the mesh is written"):
+        mesh = read_mesh(out)
+        check(field_value(mesh, "QualityMet") == 0, "kept boundary, no interior point: QualityMet = 0",
+              repr(field_value(mesh, "QualityMet")))
 
 
 def test_errors(args, tmp):

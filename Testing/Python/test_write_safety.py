@@ -49,7 +49,9 @@ def expect_error(odtmesh, argv, code, mention, what, keep=()):
     in `keep` unchanged."""
     before = {p: digest(p) for p in keep}
     p = run([odtmesh] + argv)
-    lines = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith("odtmesh: progress:")]
+    # The quality floor's warning (issue 34) is the verdict on the deliberately quick run (FAST), not an error.
+    lines = [l for l in p.stderr.splitlines() if l.strip() and not l.startswith("odtmesh: progress:")
+             and not l.startswith("odtmesh: warning: Quality floor not met")]
     check(p.returncode == code, "%s: exit status %d" % (what, code), "status %d" % p.returncode)
     check(len(lines) == 1 and lines[0].startswith("odtmesh: error:") and mention in lines[0],
           "%s: one error line mentioning %r" % (what, mention), repr(p.stderr.strip()[-300:]))
