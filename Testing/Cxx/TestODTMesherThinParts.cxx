@@ -7,9 +7,11 @@
 // free vertex below 15°, mean radius ratio >= MeanRadiusRatioTarget; the
 // interior follows the thin parts (InteriorPoints above the count asked,
 // with the reason in InteriorPointsReason), QualityMet = 1, and no error.
-// Then the quality floor itself: the kept 12-triangle plate without interior
-// points is far below it: the mesh is returned, QualityMet = 0 and the
-// filter reports an error.
+// Then the quality floor itself: a default run of the plate with 20
+// interior points is below it: the mesh is returned, QualityMet = 0 and the
+// filter reports an error; the kept 12-triangle plate without interior
+// points is far below it, but by the user's choice: a warning. The run
+// times are printed, not asserted (issue 34's 60 s is the benchmarks').
 //
 //   TestODTMesherThinParts DATA_DIR [--write DIR]   (--write: the surfaces
 //   as DIR/thin_*.vtp, for odtmesh and the benchmark)
@@ -40,9 +42,6 @@ namespace
 
 /// The defaults' target of the mean radius ratio (default_quality.py).
 constexpr double MeanRadiusRatioTarget = 0.87;
-/// Issue 34's time bound for a default run (seconds), on the shared 2-core
-/// machine.
-constexpr double TimeBound = 60.0;
 
 using Sdf = std::function<double(double, double, double)>;
 
@@ -206,32 +205,43 @@ void MeshAtDefaults(const char* name, vtkPolyData* surface, bool expectRaised)
     Check(Field(mesh, "InteriorPoints") > Field(mesh, "RequestedInteriorPoints"), what);
     Check(reason && reason->GetValue(0).rfind("raised", 0) == 0, "InteriorPointsReason says why it was raised");
   }
-  std::snprintf(what, sizeof(what), "done within %.0f s (got %.1f s)", TimeBound, seconds);
-  Check(seconds <= TimeBound, what);
+  // The time is printed, never asserted (docs/testing.md): issue 34's 60 s
+  // bound is measured by the benchmarks.
 }
 
-/// The floor: the kept plate of 12 triangles and no interior point is far
-/// below it (its tets are slivers across the thickness).
+/// The floor (odtQualityFloor.h): a default run of the plate with only 20
+/// interior points is below it, an error-level message with the mesh
+/// returned; the kept plate of 12 triangles and no interior point is far
+/// below it too (its tets are slivers across the thickness), but that is
+/// the user's choice: a warning.
 void QualityFloorMissed()
 {
-  std::printf("--- the quality floor: kept 12-triangle plate, no interior point\n");
-  vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
-  vtkNew<vtkODTMesher> mesher;
-  mesher->SetInputData(plate);
-  mesher->SetRemeshBoundary(false);
-  mesher->SetNumberOfInteriorPoints(0);
-  vtkNew<odttest::MessageCatcher> catcher;
-  mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
-  mesher->AddObserver(vtkCommand::WarningEvent, catcher);
-  mesher->Update();
-  vtkUnstructuredGrid* mesh = mesher->GetOutput();
-  std::printf("  %lld tets, mean radius ratio %.4f, QualityMet %g; error: %s", static_cast<long long>(mesh->GetNumberOfCells()),
-    Field(mesh, "MeanRadiusRatio"), Field(mesh, "QualityMet"), catcher->Errors.c_str());
-  Check(mesh->GetNumberOfCells() > 0, "the mesh is returned for inspection");
-  Check(Field(mesh, "QualityMet") == 0.0, "QualityMet = 0");
-  Check(catcher->Errors.find("Quality floor not met") != std::string::npos,
-    "an error-level message 'Quality floor not met'");
-  Check(catcher->Errors.find("mean radius ratio") != std::string::npos, "the message gives the mean radius ratio");
+  for (const bool kept : { false, true })
+  {
+    std::printf("--- the quality floor: %s\n",
+      kept ? "kept 12-triangle plate, no interior point" : "default run of the plate, 20 interior points");
+    vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
+    vtkNew<vtkODTMesher> mesher;
+    mesher->SetInputData(plate);
+    mesher->SetRemeshBoundary(!kept);
+    mesher->SetNumberOfInteriorPoints(kept ? 0 : 20);
+    vtkNew<odttest::MessageCatcher> catcher;
+    mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
+    mesher->AddObserver(vtkCommand::WarningEvent, catcher);
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    std::printf("  %lld tets, mean radius ratio %.4f, QualityMet %g; error: %s",
+      static_cast<long long>(mesh->GetNumberOfCells()), Field(mesh, "MeanRadiusRatio"), Field(mesh, "QualityMet"),
+      catcher->Errors.c_str());
+    const std::string& message = kept ? catcher->Warnings : catcher->Errors;
+    Check(mesh->GetNumberOfCells() > 0, "the mesh is returned for inspection");
+    Check(Field(mesh, "QualityMet") == 0.0, "QualityMet = 0");
+    Check(message.find("Quality floor not met") != std::string::npos,
+      kept ? "a warning 'Quality floor not met' (the kept boundary bounds the quality)"
+           : "an error-level message 'Quality floor not met'");
+    Check(!kept || catcher->Errors.empty(), "kept boundary: no error");
+    Check(message.find("mean radius ratio") != std::string::npos, "the message gives the mean radius ratio");
+  }
 }
 
 void Write(vtkPolyData* surface, const std::string& path)
