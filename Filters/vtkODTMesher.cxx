@@ -114,7 +114,6 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "ShapeSizeFloor", shape.floorSize * normalisation.scale);
   AddFieldInteger(fd, "ShapeThinSources", shape.thinSources);
   AddFieldInteger(fd, "ShapeBoundarySources", shape.boundarySources);
-  AddFieldValue(fd, "ShapeSizingSeconds", shape.seconds);
   std::string reason = "as asked";
   if (result.sizes.numberOfInteriorPoints > result.requestedInteriorPoints && shape.applied)
   {
