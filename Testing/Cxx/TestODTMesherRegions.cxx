@@ -32,10 +32,12 @@ struct Body
   std::vector<double> regionVolumes; ///< expected, in RegionId order
 };
 
-vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, bool remesh, int points, odttest::MessageCatcher* catcher)
+vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, bool remesh, int points, odttest::MessageCatcher* catcher,
+  int repair = vtkODTMesher::SURFACE_REPAIR_AUTO)
 {
   vtkNew<vtkODTMesher> mesher;
   mesher->SetInputData(surface);
+  mesher->SetSurfaceRepair(repair);
   mesher->SetRemeshBoundary(remesh);
   mesher->SetNumberOfInteriorPoints(points);
   mesher->SetOptimizerToLBFGS();
@@ -193,6 +195,8 @@ int main(int, char*[])
     Check(std::abs(c.volume - expected) <= 1e-9 * expected, "the shell's volume (1e-9 relative)");
   }
 
+  // Crossing components are refused with SurfaceRepair Off (issue 26
+  // changed the default: Auto meshes their union, checked below).
   std::printf("--- bad input: two spheres crossing each other\n");
   {
     odt::SurfaceMesh crossing;
@@ -202,13 +206,33 @@ int main(int, char*[])
     for (const bool remesh : { true, false })
     {
       vtkNew<odttest::MessageCatcher> catcher;
-      vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, remesh, 100, catcher);
+      vtkSmartPointer<vtkUnstructuredGrid> mesh =
+        Mesh(surface, remesh, 100, catcher, vtkODTMesher::SURFACE_REPAIR_OFF);
       std::printf("  %s", catcher->Errors.c_str());
       Check(mesh->GetNumberOfCells() == 0 && mesh->GetNumberOfPoints() == 0 &&
           catcher->Errors.find("intersect each other") != std::string::npos,
-        std::string(remesh ? "default mode" : "kept boundary") +
+        std::string(remesh ? "SurfaceRepair Off, default mode" : "SurfaceRepair Off, kept boundary") +
           ": an error saying the components intersect each other, and an empty output");
     }
+    std::printf("--- two spheres crossing each other, SurfaceRepair Auto (the default): their union\n");
+    vtkNew<odttest::MessageCatcher> catcher;
+    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, 100, catcher);
+    const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
+    vtkDataArray* repairs = mesh->GetFieldData()->GetArray("IntersectionsResolved");
+    std::printf("  %lld tets, volume %.4f; warnings: %s", static_cast<long long>(mesh->GetNumberOfCells()), c.volume,
+      catcher->Warnings.c_str());
+    Check(mesh->GetNumberOfCells() > 0 && c.nonPositive == 0, "Auto: a mesh of positive tetrahedra");
+    Check(catcher->Warnings.find("wrapped") != std::string::npos ||
+        catcher->Warnings.find("repaired") != std::string::npos,
+      "Auto: a warning saying what the repair did");
+    Check(repairs && repairs->GetTuple1(0) > 0, "Auto: IntersectionsResolved > 0 in the field data");
+    // The union of two unit balls 1.2 apart (the icospheres' chords make it
+    // about 3% smaller): lens volume pi (4 + d)(2 - d)^2 / 12.
+    const double d = odt::Vec3(1.2, 0.1, 0.05).norm();
+    const double balls = 2.0 * Volume(Icosphere(2, 1.0));
+    const double lens = M_PI * (4.0 + d) * (2.0 - d) * (2.0 - d) / 12.0;
+    std::printf("  union of the balls %.4f (two icospheres %.4f, less the lens %.4f)\n", balls - lens, balls, lens);
+    Check(std::abs(c.volume - (balls - lens)) <= 0.05 * (balls - lens), "Auto: the volume of the union (5%)");
   }
   return odttest::Failures() == 0 ? 0 : 1;
 }

@@ -395,7 +395,10 @@ def test_bad_input(reader):
     surface.UpdatePipeline()
     info = surface.GetDataInformation()
     check(info.GetNumberOfCells() > 0, "the clipped sphere surface is not empty", "%d cells" % info.GetNumberOfCells())
+    # SurfaceRepair Off: the refusal (issue 26 made Auto the default, which
+    # repairs this surface: checked after the refusal).
     m = mesher(surface, points=50, iterations=10)
+    m.SurfaceRepair = "Off"
     # In pvbatch (built-in session) the VTK filter is in this process: catch
     # its error message to check the reason given.
     errors = []
@@ -415,6 +418,25 @@ def test_bad_input(reader):
     if algorithm is not None:
         text = " | ".join(errors)
         check("open surface" in text, "the filter's error names the open surface", " ".join(text.split())[-120:])
+    Delete(m)
+    print("--- the same open surface with SurfaceRepair Auto (the default): its hole filled, then meshed")
+    m = mesher(surface, points=50, iterations=10)
+    warnings = []
+    algorithm = m.GetClientSideObject()
+    if algorithm is not None:
+        @calldata_type(VTK_STRING)
+        def on_warning(obj, event, calldata):
+            warnings.append(str(calldata))
+        algorithm.AddObserver("WarningEvent", on_warning)
+    mesh = fetch(m)
+    holes = mesh.GetFieldData().GetArray("HolesFilled")
+    check(mesh.GetNumberOfCells() > 0, "Auto: the open surface is repaired and meshed",
+          "%d cells" % mesh.GetNumberOfCells())
+    check(holes is not None and holes.GetTuple1(0) >= 1, "Auto: field data HolesFilled >= 1",
+          repr(holes.GetTuple1(0) if holes is not None else None))
+    if algorithm is not None:
+        text = " | ".join(warnings)
+        check("repaired" in text, "Auto: a warning says the surface was repaired", " ".join(text.split())[-160:])
     Delete(m)
     # The filter must still work after a failure.
     m = mesher(reader, points=50, iterations=10)

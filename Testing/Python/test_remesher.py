@@ -69,9 +69,17 @@ def test_bad_input(data):
     clip.ClipType = "Plane"
     clip.ClipType.Normal = [1, 0, 0]
     surface = ExtractSurface(Input=clip)
+    # SurfaceRepair Off refuses it (Auto, the default since issue 26, fills the hole).
     remesher = ODTSurfaceRemesher(Input=surface)
+    remesher.SurfaceRepair = "Off"
     out = fetch(remesher)
-    check(out.GetNumberOfPoints() == 0, "an open surface gives an empty output (no crash)")
+    check(out.GetNumberOfPoints() == 0, "SurfaceRepair Off: an open surface gives an empty output (no crash)")
+    repaired = ODTSurfaceRemesher(Input=surface)
+    out = fetch(repaired)
+    holes = out.GetFieldData().GetArray("HolesFilled")
+    check(out.GetNumberOfPolys() > 0 and holes is not None and holes.GetTuple1(0) >= 1,
+          "SurfaceRepair Auto: the open surface is repaired (HolesFilled >= 1) and remeshed",
+          "%d triangles" % out.GetNumberOfPolys())
     remesher2 = ODTSurfaceRemesher(Input=cube)
     check(fetch(remesher2).GetNumberOfPolys() > 0, "a good surface remeshes after the failure")
 
