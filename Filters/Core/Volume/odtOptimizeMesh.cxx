@@ -21,9 +21,11 @@ const ParameterTable<MeshOptimizerParameters>& MeshOptimizerParameterTable()
   using P = MeshOptimizerParameters;
   static const ParameterTable<P> table = [] {
     // The mesher's parameters that mean the same here; the sampling and the
-    // boundary (remeshing, sliding) have no part in optimising a given mesh.
+    // boundary (remeshing, sliding, the surface repair) have no part in
+    // optimising a given mesh.
     const std::set<std::string> unused = { "NumberOfInteriorPoints", "RemeshBoundary", "NumberOfSurfacePoints",
-      "FeatureAngle", "BoundaryVertexSliding", "TargetEdgeLength", "MaximumEdgeLength" };
+      "FeatureAngle", "BoundaryVertexSliding", "TargetEdgeLength", "MaximumEdgeLength", "SurfaceRepair",
+      "SurfaceTolerance" };
     ParameterTable<P> t;
     for (const Parameter<MesherParameters>& p : MesherParameterTable())
     {
