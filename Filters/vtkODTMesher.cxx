@@ -55,6 +55,7 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   p.featureAngle = self->GetFeatureAngle();
   p.surfaceRepair.mode = static_cast<odt::SurfaceRepairParameters::Mode>(self->GetSurfaceRepair());
   p.surfaceRepair.tolerance = self->GetSurfaceTolerance();
+  p.shapeSizing = self->GetShapeSizing() != 0;
   return p;
 }
 
@@ -181,6 +182,7 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetFeatureAngle(p.featureAngle);
   this->SetSurfaceRepair(static_cast<int>(p.surfaceRepair.mode));
   this->SetSurfaceTolerance(p.surfaceRepair.tolerance);
+  this->SetShapeSizing(p.shapeSizing);
 }
 
 odt::MesherParameters vtkODTMesher::GetCoreParameters()
@@ -455,6 +457,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "SurfaceRepair: " << this->SurfaceRepair << " (0 Off, 1 Auto, 2 Wrap)\n";
+  os << indent << "ShapeSizing: " << this->ShapeSizing << "\n";
   os << indent << "SurfaceTolerance: " << this->SurfaceTolerance << "\n";
   os << indent << "BoundaryIdArray: " << (this->BoundaryIdArray ? this->BoundaryIdArray : "(none)") << "\n";
 }

@@ -481,6 +481,20 @@ public:
 
   ///@{
   /**
+   * With RemeshBoundary: one size field for the boundary and the interior
+   * (odtShapeSizing.h, issue 34): thin parts get an interior layer and
+   * NumberOfInteriorPoints becomes a target the shape may exceed
+   * (RequestedInteriorPoints, InteriorPointsReason). Default off while the
+   * work is unfinished: off, the mesh is the one without it, bit for bit.
+   * Not a ParaView property yet.
+   */
+  vtkSetMacro(ShapeSizing, vtkTypeBool);
+  vtkGetMacro(ShapeSizing, vtkTypeBool);
+  vtkBooleanMacro(ShapeSizing, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * The largest distance allowed between the input and the repaired
    * boundary, as a fraction of the bounding-box diagonal (fTetWild's
    * envelope). Default 1e-3, range (0, 0.1].
@@ -593,6 +607,7 @@ protected:
   bool RemeshBoundary{};
   int SurfaceRepair{};
   double SurfaceTolerance{};
+  vtkTypeBool ShapeSizing{};
   int NumberOfSurfacePoints{};
   double FeatureAngle{};
   double MaximumMemory{};

@@ -162,12 +162,19 @@ double Field(vtkUnstructuredGrid* mesh, const char* name)
   return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : -1.0;
 }
 
-/// Every default, one shape: the targets, QualityMet, the raised count.
-void MeshAtDefaults(const char* name, vtkPolyData* surface, bool expectRaised)
+/// Every default but ShapeSizing (on: the unfinished shape sizing of issue
+/// 34, off by default), one shape: the targets, QualityMet, and the count
+/// raised when the shape's thinnest part (`thickness`) is below two edge
+/// lengths h₀ (TargetEdgeLength): the shape sizing's rule (lfs, half the
+/// thickness, below h₀). The trefoil tube, 0.12 thick, is 2.2 h₀ at the
+/// default 1000 points: it gets its interior layer at the size asked.
+void MeshAtDefaults(const char* name, vtkPolyData* surface, double thickness)
 {
-  std::printf("--- %s (%lld triangles), all defaults\n", name, static_cast<long long>(surface->GetNumberOfCells()));
+  std::printf("--- %s (%lld triangles), all defaults, ShapeSizing on\n", name,
+    static_cast<long long>(surface->GetNumberOfCells()));
   vtkNew<vtkODTMesher> mesher;
   mesher->SetInputData(surface);
+  mesher->ShapeSizingOn();
   vtkNew<odttest::MessageCatcher> catcher;
   mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
   mesher->AddObserver(vtkCommand::WarningEvent, catcher);
@@ -198,6 +205,10 @@ void MeshAtDefaults(const char* name, vtkPolyData* surface, bool expectRaised)
   std::snprintf(what, sizeof(what), "mean radius ratio >= %.2f (got %.4f)", MeanRadiusRatioTarget, meanRatio);
   Check(meanRatio >= MeanRadiusRatioTarget, what);
   Check(Field(mesh, "QualityMet") == 1.0, "QualityMet = 1");
+  const double h0 = Field(mesh, "TargetEdgeLength");
+  const bool expectRaised = thickness < 2.0 * h0;
+  std::printf("  thinnest part %g, h0 %g: %s\n", thickness, h0,
+    expectRaised ? "below two edge lengths, the count must be raised" : "two edge lengths or more");
   if (expectRaised)
   {
     std::snprintf(what, sizeof(what), "the thin parts raise the interior count above the %g asked (got %g)",
@@ -269,8 +280,8 @@ int main(int argc, char* argv[])
     return odttest::Failures() == 0 ? 0 : 1;
   }
   QualityFloorMissed();
-  MeshAtDefaults("thin plate 2 x 2 x 0.05", plate, true);
-  MeshAtDefaults("figure with thin limbs", figure, true);
-  MeshAtDefaults("thin trefoil tube", knot, true);
+  MeshAtDefaults("thin plate 2 x 2 x 0.05", plate, 0.05);
+  MeshAtDefaults("figure with thin limbs", figure, 0.1);
+  MeshAtDefaults("thin trefoil tube", knot, 0.12);
   return odttest::Failures() == 0 ? 0 : 1;
 }

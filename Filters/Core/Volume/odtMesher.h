@@ -138,6 +138,15 @@ struct MesherParameters
   /// Pipeline: remesh the boundary first (odtSurfaceRemesher.h; paper
   /// Algorithm 1 step 1); false keeps the input triangles. Default true.
   bool remeshBoundary = true;
+  /// Pipeline, with remeshBoundary: one size field for the boundary and the
+  /// interior (odtShapeSizing.h, issue 34: thin parts get an interior
+  /// layer, the interior follows a boundary refined for shape, and
+  /// NumberOfInteriorPoints becomes a target the shape may exceed). Default
+  /// false while it is unfinished (the thin plate of
+  /// vtk.TestODTMesherThinParts: mean radius ratio 0.82 below the 0.87
+  /// target, 84 s): off, every mesh is the one without it, bit for bit. Not
+  /// in the parameter table (no ParaView or odtmesh option yet).
+  bool shapeSizing = false;
   /// Pipeline, with remeshBoundary: boundary vertices; 0 matches
   /// numberOfInteriorPoints (MatchingSurfacePoints) or targetEdgeLength;
   /// 1..3 are raised to 4. Default 0, range [0, ∞).

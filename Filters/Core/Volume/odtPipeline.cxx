@@ -256,11 +256,12 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   // One size field (odtShapeSizing.h): where the part is thinner than two
   // edges, the density both the remesher and the interior see is raised,
   // and the remeshing then aims at h₀ under that density (not at a count).
-  // Only with the boundary remeshed: a kept boundary cannot follow.
+  // Only with the boundary remeshed: a kept boundary cannot follow; and
+  // only when asked (MesherParameters::shapeSizing, off while unfinished).
   const auto shapeStart = std::chrono::steady_clock::now();
   std::unique_ptr<ShapeSizing> shape;
-  if (parameters.remeshBoundary && result.sizes.edgeLength > 0.0 && result.sizes.densityMaximum > 0.0 &&
-    domain.error.empty())
+  if (parameters.shapeSizing && parameters.remeshBoundary && result.sizes.edgeLength > 0.0 &&
+    result.sizes.densityMaximum > 0.0 && domain.error.empty())
   {
     shape = std::make_unique<ShapeSizing>(
       sized, result.sizes.edgeLength, result.sizes.densityMaximum, ShapeSizingParameters());
