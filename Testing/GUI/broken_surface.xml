@@ -1,6 +1,7 @@
 <?xml version="1.0" ?>
 <!-- gui.broken_surface: an open surface (cube_coarse without two triangles)
-     meshed from the GUI, and a tetrahedral mesh with an inverted tet given
+     meshed from the GUI with Surface Repair Off (the default, Auto, would
+     repair it: issue 26), and a tetrahedral mesh with an inverted tet given
      to the ODT Mesh Optimizer: each error must open the Output Messages
      window with the filter's message, the output be empty, and ParaView go
      on (a Sphere source is made and shown afterwards). -->
@@ -10,10 +11,11 @@
   <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="@TMP@/open_cube.vtp" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/menubar/menuFilters/Mesh Generation" command="activate" arguments="ODTMesher" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import paraview.simple as ps; ps.GetActiveSource().SurfaceRepair = 'Off'" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/NumberOfInteriorPoints/LineEdit0" command="set_string" arguments="200" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/outputWidgetDock" property="visible" arguments="true" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import gui_checks as g; g.refused('ODTMesher', '@MESHER_ERROR@')" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="import gui_checks as g; g.refused('ODTMesher', 'open surface')" />
   <pqevent object="pqClientMainWindow/outputWidgetDock/qt_dockwidget_closebutton" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="@TMP@/inverted_tet.vtu" />
@@ -21,7 +23,7 @@
   <pqevent object="pqClientMainWindow/menubar/menuFilters/Mesh Generation" command="activate" arguments="ODTMeshOptimizer" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/outputWidgetDock" property="visible" arguments="true" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="g.refused('ODTMeshOptimizer', '@OPTIMIZER_ERROR@')" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="g.refused('ODTMeshOptimizer', 'positive volume')" />
   <pqevent object="pqClientMainWindow/menubar/menuSources/Alphabetical" command="activate" arguments="SphereSource" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="g.alive_after_errors(); g.done()" />
