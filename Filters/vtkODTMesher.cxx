@@ -406,15 +406,16 @@ int vtkODTMesher::RequestData(
   // (remeshed) and interior points to place. Otherwise the user's choice
   // bounds the quality and the miss is a warning saying which: the input
   // triangles kept as the boundary (a UV sphere's pole fans can be met by
-  // no interior point), no interior point (the boundary's CDT only), or a
-  // stage turned off or cut short (a quick run, as the tests make).
+  // no interior point), no interior point (the boundary's CDT only), a size
+  // too coarse for the part (already a warning of its own), or a stage
+  // turned off or cut short (a quick run, as the tests make).
   const odt::QualityFloorReport floor = odt::CheckQualityFloor(mesh, quality);
   odt::vtkadaptors::AddFieldInteger(output->GetFieldData(), "QualityMet", floor.met ? 1 : 0);
   const odt::MesherParameters defaults;
   const bool stagesOn = parameters.sliverPerturbation && parameters.qualityImprovement &&
     parameters.optimizer == defaults.optimizer && parameters.maxIterations >= defaults.maxIterations;
   const bool interior = static_cast<int>(mesh.points.size()) > mesh.numberOfBoundaryPoints;
-  if (!floor.met && stagesOn && result.boundaryRemeshed && interior)
+  if (!floor.met && stagesOn && result.boundaryRemeshed && interior && !result.sizeTooCoarse)
   {
     vtkErrorMacro(<< floor.reason << ". The mesh is returned for inspection (cell arrays MinDihedralAngle, "
                                      "RadiusRatio); it is not fit for a simulation.");
@@ -424,6 +425,7 @@ int vtkODTMesher::RequestData(
     vtkWarningMacro(<< floor.reason << " ("
                     << (!stagesOn ? "sliver perturbation or quality improvement off, or a faster optimizer or fewer iterations than the defaults"
                            : !result.boundaryRemeshed ? "the input triangles are kept as the boundary and bound the quality"
+                           : result.sizeTooCoarse     ? "the size asked for is too coarse for the part"
                                                       : "no interior point: the tetrahedra are the boundary's")
                     << ").");
   }

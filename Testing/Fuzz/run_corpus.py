@@ -8,10 +8,11 @@
 Every case must end in one of two ways:
   - a clean error: exit status 1 or 2 and an 'odtmesh: error:' line on
     stderr (and, if the manifest says so, a given word in it);
-  - exit status 0 with a mesh that passes the validity check: tetrahedra
-    only, every volume positive, the boundary faces of the mesh exactly the
-    input's triangles (compared by their corners' coordinates, which the
-    mesher keeps bit for bit), the input point of every boundary vertex
+  - exit status 0 (or 3: written below the quality floor, issue 34) with
+    a mesh that passes the validity check: tetrahedra only, every volume
+    positive, the boundary faces of the mesh exactly the input's triangles
+    (compared by their corners' coordinates, which the mesher keeps bit for
+    bit), the input point of every boundary vertex
     named by InputPointId, and the tets' total volume equal to the volume
     the input's triangles enclose (1e-9 relative).
 A signal, a timeout (a hang), an unknown exit status, an invalid mesh
@@ -164,7 +165,9 @@ def run_case(case, args):
     if reports:
         return case, "sanitizer", "exit %d; %s; stderr: %s" % (p.returncode, reports[0], p.stderr[-2000:]), seconds
     errors = [l for l in p.stderr.splitlines() if l.startswith("odtmesh: error:")]
-    if p.returncode == 0:
+    # Exit 3 (issue 34): the mesh is written but below the quality floor; it
+    # must be as valid as any other.
+    if p.returncode in (0, 3):
         # A surface the default SurfaceRepair (Auto) repaired is not the
         # input's triangles any more: its mesh is checked as a remeshed one
         # (positive tets, closed boundary).

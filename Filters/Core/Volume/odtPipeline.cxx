@@ -91,6 +91,7 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
     {
       if (retry > 0)
       {
+        result.sizeTooCoarse = true;
         result.warnings.push_back("The size asked for is too coarse for the part: its boundary remeshed at it "
                                   "enclosed a volume " + Percent(firstError) + " off the input's; remeshed at " +
           std::to_string(result.remeshing.surface.points.size()) + " vertices (edge length " +

@@ -52,6 +52,9 @@ struct PipelineResult
   /// vertex's coordinates when repaired), else -1.
   std::vector<int> boundarySource;
   bool boundaryRemeshed = false;
+  /// The size asked for was too coarse for the part: the boundary was
+  /// remeshed finer than asked (a warning says so).
+  bool sizeTooCoarse = false;
   /// With the boundary remeshed: per boundary vertex, the vertex of the
   /// remesher's input it is (a corner, kept fixed), else -1.
   std::vector<int> remesherCorner;
