@@ -434,8 +434,10 @@ def refused(xml_name, phrase):
 @guarded
 def alive_after_errors():
     sphere = find_proxy("SphereSource")
+    detail = "no SphereSource proxy (sources: %s)" % sorted(p.GetXMLName() for p in simple.GetSources().values()) \
+        if sphere is None else "%d cells, shown in %s" % (info(sphere).GetNumberOfCells(), views_showing(sphere, 0))
     check(sphere is not None and info(sphere).GetNumberOfCells() > 0 and
-          "RenderView" in views_showing(sphere, 0), "after the errors ParaView makes and shows a Sphere source")
+          "RenderView" in views_showing(sphere, 0), "after the errors ParaView makes and shows a Sphere source", detail)
 
 
 @guarded
