@@ -87,11 +87,6 @@
           density^(-1/5)). Read by cubic B-spline interpolation. Without it
           the density is uniform.
         </Documentation>
-        <PropertyGroup label="Surface Repair">
-        <Property name="SurfaceRepair"/>
-        <Property name="SurfaceTolerance"/>
-      </PropertyGroup>
-
       <Hints>
           <Optional/>
         </Hints>
@@ -626,6 +621,10 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <PropertyGroup label="Surface Repair">
+        <Property name="SurfaceRepair"/>
+        <Property name="SurfaceTolerance"/>
+      </PropertyGroup>
       <PropertyGroup label="Boundary">
         <Property name="BoundaryIdArray"/>
         <Property name="RemeshBoundary"/>

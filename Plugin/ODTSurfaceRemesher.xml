@@ -60,11 +60,6 @@
           volume density and its 4/5 power is used. Without it the density
           is uniform.
         </Documentation>
-        <PropertyGroup label="Surface Repair">
-        <Property name="SurfaceRepair"/>
-        <Property name="SurfaceTolerance"/>
-      </PropertyGroup>
-
       <Hints>
           <Optional/>
         </Hints>
@@ -221,6 +216,10 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <PropertyGroup label="Surface Repair">
+        <Property name="SurfaceRepair"/>
+        <Property name="SurfaceTolerance"/>
+      </PropertyGroup>
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
         <Property name="DensityFloor"/>
