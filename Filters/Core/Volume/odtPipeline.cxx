@@ -197,8 +197,10 @@ std::vector<int> InputVertexOf(const SurfaceMesh& repaired, const SurfaceMesh& i
 } // namespace
 
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
-  const DensityField* surfaceDensity, const MesherParameters& parameters, Visitor* visitor)
+  const DensityField* surfaceDensity, const MesherParameters& requested, Visitor* visitor)
 {
+  // A copy: a wrapped surface is remeshed even with remeshBoundary off (below).
+  MesherParameters parameters = requested;
   PipelineResult result;
   if (const std::string why = parameters.check(); !why.empty())
   {
@@ -229,6 +231,18 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
       result.boundary = std::move(repaired.surface);
       result.warnings.push_back("the surface was broken and is " + DescribeRepair(result.repair));
       repairSource = InputVertexOf(result.boundary, surface);
+      // The wrap keeps none of the input's triangles, so RemeshBoundary off
+      // has nothing to keep; kept as it is, its triangles (about alpha
+      // long, thousands of them) would dwarf the interior asked for and
+      // every tet would touch the boundary (40 interior points in a wrap of
+      // 8,000 vertices: mean radius ratio 0.35 after 100,000 improvement
+      // operations and minutes). It is remeshed at the size asked instead.
+      if (result.repair.wrapped && !parameters.remeshBoundary)
+      {
+        parameters.remeshBoundary = true;
+        result.warnings.push_back("the wrapped surface has none of the input's triangles to keep: it is remeshed "
+                                  "at the size asked although RemeshBoundary is off");
+      }
     }
   }
   const SurfaceReport report = CheckAndRepairSurface(result.boundary);

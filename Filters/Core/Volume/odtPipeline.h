@@ -84,7 +84,9 @@ struct PipelineResult
  * density `surfaceDensity` when given, else ρ^(4/5) of `density` (the
  * surface density that matches it); when the remesher fails, the input
  * triangles are kept (boundaryRemeshed false) with a warning saying why.
- * `visitor` may be null. Never throws.
+ * A surface the repair rebuilt by alpha wrapping is remeshed even without
+ * remeshBoundary (it has none of the input's triangles to keep), with a
+ * warning. `visitor` may be null. Never throws.
  */
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
   const DensityField* surfaceDensity, const MesherParameters& parameters, Visitor* visitor = nullptr);
