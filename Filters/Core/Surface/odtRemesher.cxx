@@ -41,7 +41,46 @@ Remesher::Remesher(const SurfaceMesh& input, const DensityField& density, const 
   }
   w.Feature = this->Reference.FeatureCurve;
 
-  this->Size.C = InitialEdgeLength(input, density, parameters);
+  this->Size.C = WithFeatureVertices(InitialEdgeLength(input, density, parameters), density, parameters);
+}
+
+/**
+ * c from the area alone (InitialEdgeLength) ignores the vertices the
+ * feature curves need, one per c of their length. Where the curves are
+ * long for the area (a box 1e6 × 1 × 1: 4e6 of feature length on 4e6 of
+ * area) they alone took 26 times the count asked for: the first splits
+ * filled the mesh up to VertexLimit, and the collapses that the count's
+ * correction of c then asked for took 100 s on a 12-triangle box. Where
+ * the curves alone would take more than the count, c solves
+ * N = A/c² + F/c instead (A/c², InitialEdgeLength's area term; F, the
+ * feature length weighted by (ρ/ρ_ref)^(1/4), the size's law); elsewhere
+ * (any part whose features take fewer vertices than the count asked for)
+ * c is unchanged.
+ */
+double Remesher::WithFeatureVertices(
+  double c, const DensityField& density, const SurfaceRemeshParameters& parameters) const
+{
+  if (parameters.targetEdgeLength > 0.0 || !(c > 0.0))
+  {
+    return c;
+  }
+  const double reference = std::max(density.UpperBound(), 1e-300);
+  double featureLength = 0.0;
+  for (const auto& [key, curve] : this->Mesh.Feature)
+  {
+    const Vec3& a = this->Mesh.X[EdgeKeyFirst(key)];
+    const Vec3& b = this->Mesh.X[EdgeKeySecond(key)];
+    featureLength += (a - b).norm() * std::pow(std::max(density.Evaluate(0.5 * (a + b)), 0.0) / reference, 0.25);
+  }
+  const double n = parameters.numberOfPoints;
+  if (featureLength / c <= n)
+  {
+    return c;
+  }
+  const double area = n * c * c; // A: the area term gave n = A / c²
+  // A x² + F x − n = 0 for x = 1/c, its positive root.
+  const double x = (-featureLength + std::sqrt(featureLength * featureLength + 4.0 * area * n)) / (2.0 * area);
+  return 1.0 / x;
 }
 
 double Remesher::InitialEdgeLength(

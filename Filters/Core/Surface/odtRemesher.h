@@ -124,6 +124,8 @@ public:
   /// c: the target length, or the one that gives numberOfPoints vertices.
   static double InitialEdgeLength(
     const SurfaceMesh& input, const DensityField& density, const SurfaceRemeshParameters& parameters);
+  /// c raised where the feature curves alone would take more vertices than asked for.
+  double WithFeatureVertices(double c, const DensityField& density, const SurfaceRemeshParameters& parameters) const;
 
   SurfaceRemeshResult Run(Visitor* visitor);
 
