@@ -28,10 +28,11 @@ machine is shared), each tool runs in its own subprocess under --timeout:
 Measured per run (each figure from this one run, computed here from the
 output tets, not taken from the tool's own report):
 - success (exit status 0 and a non-empty tet mesh), wall time, CPU time
-  (user + system, all threads) and peak resident memory of the subprocess
-  (os.wait4's rusage). --timeout counts CPU seconds (read from /proc while
-  it runs), so that a loaded shared machine does not turn work into
-  timeouts; the wall clock is capped at --wall-factor times it;
+  (user + system, all threads; os.wait4's rusage) and peak resident memory
+  of the subprocess (VmHWM polled from /proc while it runs, not ru_maxrss:
+  see run_bounded). --timeout counts CPU seconds (read from /proc while it
+  runs), so that a loaded shared machine does not turn work into timeouts;
+  the wall clock is capped at --wall-factor times it;
 - vertices, tets, minimum and maximum dihedral angle, the mean radius ratio
   3r/R (the project's convention, 1 for the regular tet), tets below 10°,
   and "free" tets below 15° (a vertex not on the output boundary: the
@@ -519,16 +520,37 @@ def _cpu_seconds(pid):
         return 0.0
 
 
+def _peak_rss_mib(pid):
+    """Peak resident memory (VmHWM) of a running process, MiB (None where /proc is missing or it has exited)."""
+    try:
+        with open("/proc/%d/status" % pid) as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024.0
+    except (OSError, IndexError, ValueError):
+        pass
+    return None
+
+
 def run_bounded(cmd, timeout, wall_factor, cwd=None, env=None):
     """Runs cmd; returns (status, wall seconds, CPU seconds, peak RSS MiB, output). status None = timed out.
 
     The timeout counts CPU seconds, so that a run on a loaded shared machine gets the same work done as on a quiet
-    one; the wall clock is capped at wall_factor times the timeout."""
+    one; the wall clock is capped at wall_factor times the timeout.
+
+    The peak memory is the largest VmHWM read from /proc while the process runs (every poll), not wait4's
+    ru_maxrss: Linux carries the high-water mark of the exec'ing process's old memory over execve, and
+    subprocess forks (or vforks) this Python, so ru_maxrss would report this script's own peak (it grew with
+    every model: 205 MiB for a 66-triangle run). A peak reached in the last poll interval before exit is
+    missed; a run that ends before the first poll gets None."""
     start = time.perf_counter()
     log = tempfile.TemporaryFile()
     proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    status, usage = None, None
+    status, usage, peak = None, None, None
     while True:
+        hwm = _peak_rss_mib(proc.pid)  # Popen has returned, so the child has exec'd: this is the tool's memory
+        if hwm is not None:  # None once it has exited (a zombie has no memory left)
+            peak = hwm if peak is None else max(peak, hwm)
         pid, st, usage = os.wait4(proc.pid, os.WNOHANG)
         if pid:
             status = os.waitstatus_to_exitcode(st)
@@ -544,7 +566,7 @@ def run_bounded(cmd, timeout, wall_factor, cwd=None, env=None):
     seconds = time.perf_counter() - start
     log.seek(0)
     text = log.read().decode("utf-8", "replace")
-    return status, seconds, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0, text
+    return status, seconds, usage.ru_utime + usage.ru_stime, peak, text
 
 
 def last_message(text, words=("error", "Error", "ERROR", "refus", "fail", "Fail", "intersect", "Jump", "abort")):
