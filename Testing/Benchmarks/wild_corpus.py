@@ -542,13 +542,17 @@ def run_bounded(cmd, timeout, wall_factor, cwd=None, env=None):
     ru_maxrss: Linux carries the high-water mark of the exec'ing process's old memory over execve, and
     subprocess forks (or vforks) this Python, so ru_maxrss would report this script's own peak (it grew with
     every model: 205 MiB for a 66-triangle run). A peak reached in the last poll interval before exit is
-    missed; a run that ends before the first poll gets None."""
+    missed; a run that ends before the first poll (50 ms) gets None."""
     start = time.perf_counter()
     log = tempfile.TemporaryFile()
     proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     status, usage, peak = None, None, None
+    polls = 0
     while True:
-        hwm = _peak_rss_mib(proc.pid)  # Popen has returned, so the child has exec'd: this is the tool's memory
+        # Popen has returned, so the child has exec'd: this is the tool's memory. Not read before the first
+        # sleep: a run that ends within it would get the few kB of a program that has just started.
+        hwm = _peak_rss_mib(proc.pid) if polls else None
+        polls += 1
         if hwm is not None:  # None once it has exited (a zombie has no memory left)
             peak = hwm if peak is None else max(peak, hwm)
         pid, st, usage = os.wait4(proc.pid, os.WNOHANG)
