@@ -9,8 +9,10 @@
 The corpus is a tab-separated MANIFEST with a header line; the columns this
 script reads are `name` and `file` (a path relative to the MANIFEST's folder
 or absolute; .obj, .off, .stl or .ply triangles or polygons). The models are
-not in the repository: see docs/benchmarks.md, "Surfaces from the wild", for
-where each comes from and under which licence.
+not in the repository: Testing/Benchmarks/make_corpus.py rebuilds them and
+the MANIFEST from public repositories at recorded commits; see
+docs/benchmarks.md, "Surfaces from the wild: the corpus", for where each
+comes from and under which licence.
 
 For each model, in the same run and one process at a time (--jobs 1, the
 machine is shared), each tool runs in its own subprocess under --timeout:
