@@ -4,7 +4,7 @@
     git clone --bare https://github.com/alecjacobson/common-3d-test-models
     git clone --bare https://github.com/libigl/libigl-tutorial-data
     git clone --bare https://github.com/mikedh/trimesh
-    /usr/bin/python3 Testing/Benchmarks/make_corpus.py --out /work/corpus \\
+    /usr/bin/python3 Testing/Benchmarks/make_corpus.py --out ../corpus \\
         common-3d-test-models.git libigl-tutorial-data.git trimesh.git [--check]
 
 Each argument is a git directory (bare or not); which repository it is is told by the commit recorded below

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Surfaces from the wild: odtmesh, TetGen and fTetWild on a corpus of public test models (issues 26 and 34).
 
-    /usr/bin/python3 Testing/Benchmarks/wild_corpus.py --corpus /work/corpus/MANIFEST.tsv \\
+    /usr/bin/python3 Testing/Benchmarks/wild_corpus.py --corpus ../corpus/MANIFEST.tsv \\
         --odtmesh build/bin/odtmesh [--tetgen /usr/bin/tetgen] [--ftetwild-python VENV/bin/python] \\
         [--timeout 120] [--jobs 1] [--only NAME[,NAME...]] [--tools odtmesh,odtmesh-repair,tetgen,ftetwild] \\
         [--out table.md] [--csv table.csv] [--keep DIR]
