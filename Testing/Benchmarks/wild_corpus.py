@@ -32,7 +32,7 @@ output tets, not taken from the tool's own report):
 - success (exit status 0 and a non-empty tet mesh), wall time, CPU time
   (user + system, all threads; os.wait4's rusage) and peak resident memory
   of the subprocess (VmHWM polled from /proc while it runs, not ru_maxrss:
-  see run_bounded). --timeout counts CPU seconds (read from /proc while it
+  see Testing/Python/odt_bounded_run.py). --timeout counts CPU seconds (read from /proc while it
   runs), so that a loaded shared machine does not turn work into timeouts;
   the wall clock is capped at --wall-factor times it;
 - vertices, tets, minimum and maximum dihedral angle, the mean radius ratio
@@ -60,7 +60,6 @@ import csv
 import glob
 import os
 import shutil
-import signal
 import struct
 import subprocess
 import sys
@@ -68,6 +67,9 @@ import tempfile
 import time
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+import odt_bounded_run  # noqa: E402
 
 try:
     from scipy.spatial import cKDTree
@@ -512,67 +514,13 @@ def measure(verts, tets, input_points, diagonal):
 # ----------------------------------------------------------------------------------------------------------------
 # Running the tools
 
-def _cpu_seconds(pid):
-    """User + system time of a running process and its threads, from /proc (0 where /proc is missing)."""
-    try:
-        with open("/proc/%d/stat" % pid) as f:
-            fields = f.read().rsplit(")", 1)[1].split()
-        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-    except (OSError, IndexError, ValueError):
-        return 0.0
-
-
-def _peak_rss_mib(pid):
-    """Peak resident memory (VmHWM) of a running process, MiB (None where /proc is missing or it has exited)."""
-    try:
-        with open("/proc/%d/status" % pid) as f:
-            for line in f:
-                if line.startswith("VmHWM:"):
-                    return int(line.split()[1]) / 1024.0
-    except (OSError, IndexError, ValueError):
-        pass
-    return None
-
-
 def run_bounded(cmd, timeout, wall_factor, cwd=None, env=None):
-    """Runs cmd; returns (status, wall seconds, CPU seconds, peak RSS MiB, output). status None = timed out.
-
-    The timeout counts CPU seconds, so that a run on a loaded shared machine gets the same work done as on a quiet
-    one; the wall clock is capped at wall_factor times the timeout.
-
-    The peak memory is the largest VmHWM read from /proc while the process runs (every poll), not wait4's
-    ru_maxrss: Linux carries the high-water mark of the exec'ing process's old memory over execve, and
-    subprocess forks (or vforks) this Python, so ru_maxrss would report this script's own peak (it grew with
-    every model: 205 MiB for a 66-triangle run). A peak reached in the last poll interval before exit is
-    missed; a run that ends before the first poll (50 ms) gets None."""
-    start = time.perf_counter()
-    log = tempfile.TemporaryFile()
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    status, usage, peak = None, None, None
-    polls = 0
-    while True:
-        # Popen has returned, so the child has exec'd: this is the tool's memory. Not read before the first
-        # sleep: a run that ends within it would get the few kB of a program that has just started.
-        hwm = _peak_rss_mib(proc.pid) if polls else None
-        polls += 1
-        if hwm is not None:  # None once it has exited (a zombie has no memory left)
-            peak = hwm if peak is None else max(peak, hwm)
-        pid, st, usage = os.wait4(proc.pid, os.WNOHANG)
-        if pid:
-            status = os.waitstatus_to_exitcode(st)
-            break
-        wall = time.perf_counter() - start
-        if _cpu_seconds(proc.pid) > timeout or wall > wall_factor * timeout:
-            os.killpg(proc.pid, signal.SIGKILL)
-            _, st, usage = os.wait4(proc.pid, 0)
-            status = None
-            break
-        time.sleep(0.05)
-    proc.returncode = status if status is not None else -9
-    seconds = time.perf_counter() - start
-    log.seek(0)
-    text = log.read().decode("utf-8", "replace")
-    return status, seconds, usage.ru_utime + usage.ru_stime, peak, text
+    """Runs cmd (odt_bounded_run.run_bounded: timeout in CPU seconds of the process itself, the wall clock capped
+    at wall_factor times it, output and errors in one text); returns (status, wall seconds, CPU seconds, peak RSS
+    MiB, output), status None = timed out."""
+    r = odt_bounded_run.run_bounded(cmd, timeout, wall_factor * timeout, cwd=cwd, env=env, merge_output=True,
+                                    children=False)
+    return r.returncode, r.seconds, r.cpu_seconds, r.peak_mib, r.stdout
 
 
 def last_message(text, words=("error", "Error", "ERROR", "refus", "fail", "Fail", "intersect", "Jump", "abort")):

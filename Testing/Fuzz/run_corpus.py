@@ -32,8 +32,6 @@ import argparse
 import json
 import os
 import shlex
-import signal
-import subprocess
 import sys
 import tempfile
 import time
@@ -45,6 +43,7 @@ SANITIZER_REPORT = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from odt_bounded_run import run_bounded  # noqa: E402
 from odt_test_support import check, summary  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
@@ -139,57 +138,6 @@ def check_mesh(mesh_path, input_path, kept=True):
     return problems
 
 
-CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
-
-
-def cpu_seconds(pid):
-    """CPU seconds (user + system, all threads, and the children it has waited for: TetGen's) of a running process."""
-    try:
-        with open("/proc/%d/stat" % pid) as f:
-            fields = f.read().rsplit(")", 1)[1].split()
-    except (OSError, IndexError):
-        return 0.0
-    # Fields 14-17 of proc(5) (utime, stime, cutime, cstime), counted from 1 before the ")".
-    return sum(int(v) for v in fields[11:15]) / CLOCK_TICKS
-
-
-class Bounded:
-    def __init__(self, returncode, stdout, stderr, timed_out):
-        self.returncode, self.stdout, self.stderr, self.timed_out = returncode, stdout, stderr, timed_out
-
-
-def run_bounded(cmd, cpu_limit, wall_limit):
-    """Runs cmd, killing it (with its process group) past cpu_limit CPU seconds or wall_limit seconds.
-
-    A hang is work that does not end, so it is counted in CPU seconds: on a
-    machine busy with other jobs a case gets less of the CPU, takes longer
-    by the clock and is not a hang for that (a wall-clock limit made the
-    suite fail whenever a second build ran beside it). The wall limit, a
-    multiple of the CPU one, catches a process that waits forever.
-    """
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=err, start_new_session=True)
-        start = time.monotonic()
-        timed_out = ""
-        while proc.poll() is None:
-            used = cpu_seconds(proc.pid)
-            if used > cpu_limit:
-                timed_out = "no exit within %g CPU s" % cpu_limit
-            elif time.monotonic() - start > wall_limit:
-                timed_out = "no exit within %g s (%.0f CPU s)" % (wall_limit, used)
-            if timed_out:
-                try:
-                    os.killpg(proc.pid, signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
-                proc.wait()
-                break
-            time.sleep(0.1)
-        out.seek(0)
-        err.seek(0)
-        return Bounded(proc.returncode, out.read().decode(errors="replace"), err.read().decode(errors="replace"),
-                       timed_out)
-
 
 def run_case(case, args):
     corpus = args.corpus
@@ -204,7 +152,7 @@ def run_case(case, args):
         extra.append("--keep-boundary")
     cmd = shlex.split(args.prefix) + [args.odtmesh, surface] + extra + ["-o", out]
     start = time.monotonic()
-    p = run_bounded(cmd, args.timeout, args.wall_factor * args.timeout)
+    p = run_bounded(cmd, args.timeout, args.wall_factor * args.timeout, poll=0.1)
     if p.timed_out:
         return case, "hang", p.timed_out, time.monotonic() - start
     seconds = time.monotonic() - start
