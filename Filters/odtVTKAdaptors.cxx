@@ -547,6 +547,7 @@ void WriteRepairFieldData(const SurfaceRepairReport& report, vtkFieldData* data)
   AddFieldInteger(data, "FacesReoriented", report.facesReoriented);
   AddFieldInteger(data, "FacesDiscarded", report.facesDiscarded);
   AddFieldValue(data, "SurfaceDistance", report.surfaceDistance);
+  AddFieldValue(data, "WrapAlpha", report.wrapAlpha); // 0 unless wrapped
 }
 
 void AddFieldInteger(vtkFieldData* data, const char* name, int value)

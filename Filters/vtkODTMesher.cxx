@@ -133,6 +133,9 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   }
   AddFieldString(fd, "InteriorPointsReason", reason);
   WriteRepairFieldData(result.repair, fd);
+  // 1: the wrap's remesh crossed itself and the input was wrapped again with
+  // alpha at the edge length (a warning says so).
+  AddFieldInteger(fd, "SurfaceRewrapped", result.rewrapped ? 1 : 0);
 }
 
 /// Output 2 (odtBoundaryOutput.h) from the pipeline's result; returns the

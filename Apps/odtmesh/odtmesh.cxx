@@ -35,6 +35,7 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
+#include <vtkTrivialProducer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -189,6 +190,19 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
     }
     return NewReader<vtkPLYReader>(path);
   }
+  if (ext == ".off")
+  {
+    // VTK reads no OFF: the core's reader, its polygons through a producer.
+    std::string error;
+    vtkSmartPointer<vtkPolyData> off = odtmesh::ReadOFFSurface(path, error);
+    if (!off)
+    {
+      Fail("cannot read " + error);
+    }
+    auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
+    producer->SetOutput(off);
+    return producer;
+  }
   if (ext == ".vtk")
   {
     vtkNew<vtkPolyDataReader> probe;
@@ -200,7 +214,7 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
     }
     return NewReader<vtkPolyDataReader>(path);
   }
-  Fail("'" + path + "': unknown surface format '" + ext + "' (expected .vtp, .stl, .obj, .ply or .vtk)");
+  Fail("'" + path + "': unknown surface format '" + ext + "' (expected .vtp, .stl, .obj, .ply, .off or .vtk)");
 }
 
 /// The progress line on stderr: the stage the filter reports

@@ -472,7 +472,7 @@ std::string Usage()
          "       odtmesh --optimize MESH [options] -o OUT.{vtu,vtk,msh,inp,mesh,e,exo}\n"
          "       odtmesh --help | --list-parameters | --version\n"
          "\n"
-         "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .vtk) with\n"
+         "Fills the closed triangle surface SURFACE (.vtp .stl .obj .ply .off .vtk) with\n"
          "tetrahedra by Optimal Delaunay Triangulation and writes OUT in the format\n"
          "of its extension. With --optimize, improves the tetrahedral mesh MESH (from\n"
          "TetGen, Gmsh, ...) by the same optimiser instead, its boundary and region\n"

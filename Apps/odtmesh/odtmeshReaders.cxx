@@ -3,6 +3,7 @@
 
 #include "odtMeshFiles.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <vector>
 
 namespace odtmesh
 {
@@ -83,6 +85,34 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadTetMesh(const std::string& path, long& 
   }
   error = "'" + path + "': unknown mesh format '" + ext + "' (expected .vtu, .vtk, .msh or .mesh)";
   return nullptr;
+}
+
+vtkSmartPointer<vtkPolyData> ReadOFFSurface(const std::string& path, std::string& error)
+{
+  odt::SurfaceFile file;
+  error = odt::ReadOFF(path, file);
+  if (!error.empty())
+  {
+    return nullptr;
+  }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(file.points.size()));
+  for (std::size_t i = 0; i < file.points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), file.points[i].data());
+  }
+  surface->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  std::vector<vtkIdType> ids;
+  for (const std::vector<int>& polygon : file.polygons)
+  {
+    ids.assign(polygon.begin(), polygon.end());
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  surface->SetPolys(polys);
+  return surface;
 }
 
 } // namespace odtmesh

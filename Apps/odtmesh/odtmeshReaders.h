@@ -15,6 +15,7 @@
 #ifndef odtmeshReaders_h
 #define odtmeshReaders_h
 
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -27,6 +28,10 @@ namespace odtmesh
 /// sentence) when it cannot be read. `skipped` counts the elements of a
 /// .msh/.mesh file that are not tetrahedra.
 vtkSmartPointer<vtkUnstructuredGrid> ReadTetMesh(const std::string& path, long& skipped, std::string& error);
+
+/// The OFF surface in `path` (odt::ReadOFF) as polygons; null with `error`
+/// set when it cannot be read.
+vtkSmartPointer<vtkPolyData> ReadOFFSurface(const std::string& path, std::string& error);
 
 } // namespace odtmesh
 

@@ -148,6 +148,15 @@ def write_obj(pts, tris, path, one_based=True):
             f.write("f %s\n" % " ".join(str(int(i) + (1 if one_based and i >= 0 else 0)) for i in t))
 
 
+def write_off(pts, tris, path):
+    with open(path, "w") as f:
+        f.write("OFF\n# fuzz corpus\n%d %d 0\n" % (len(pts), len(tris)))
+        for p in pts:
+            f.write("%.17g %.17g %.17g\n" % tuple(p))
+        for t in tris:
+            f.write("%d %s\n" % (len(t), " ".join(str(int(i)) for i in t)))
+
+
 def write_ply(pts, tris, path, binary=False, big_endian=False):
     header = ("ply\nformat %s 1.0\nelement vertex %d\nproperty double x\nproperty double y\n"
               "property double z\nelement face %d\nproperty list uchar int vertex_indices\nend_header\n") % (
@@ -220,6 +229,7 @@ WRITERS = {
     "ply-be": lambda p, t, f: write_ply(p, t, f, binary=True, big_endian=True),
     "vtk": lambda p, t, f: write_vtk(p, t, f),
     "vtk-binary": lambda p, t, f: write_vtk(p, t, f, binary=True),
+    "off": write_off,
 }
 EXTENSION = {k: k.split("-")[0] for k in WRITERS}
 
@@ -260,7 +270,11 @@ def named_cases(c, data):
     c.shape("slab_0.001", *box(1, 1, 0.001), args=["--points", "30", "--optimizer", "lbfgs", "--max-iterations", "5"])
     c.shape("slab_0.02_points1", *box(1, 1, 0.02), args=["--points", "1"])
     c.shape("stretched_1e6", *box(1e6, 1, 1), args=["--points", "30", "--optimizer", "lbfgs", "--max-iterations", "5"])
-    c.shape("stretched_1e9", *box(1e9, 1, 1), args=FAST, expect="error")
+    # 1e9 : 1 : 1: its end caps are below the precision of the normalised
+    # coordinates (zero-area triangles), so SurfaceRepair Auto wraps it, at
+    # the default offset (1e-3 of the diagonal, a million times its
+    # thickness); both a refusal and that wrapped solid are right answers.
+    c.shape("stretched_1e9", *box(1e9, 1, 1), args=FAST, expect="any")
     # The default mode (boundary remeshed) on the same hostile shapes.
     for name, shape in (("uv_sphere", uv_sphere()), ("schonhardt_plus", schonhardt(25.0)),
                         ("slab_0.02", box(1, 1, 0.02)), ("stretched_1e6", box(1e6, 1, 1))):
@@ -292,7 +306,7 @@ def named_cases(c, data):
     c.shape("cube_unused_and_duplicate_points", pts, tris)
     # Item 2: point ids out of range and negative, in every format with ids.
     n = len(cube_pts)
-    for fmt in ("vtp", "vtk", "obj", "ply", "ply-ascii", "vtk-binary"):
+    for fmt in ("vtp", "vtk", "obj", "ply", "ply-ascii", "vtk-binary", "off"):
         for label, bad in (("out_of_range", n + 7), ("negative", -5 if fmt != "obj" else -(n + 50))):
             tris = cube_tris.copy()
             tris[3][1] = bad

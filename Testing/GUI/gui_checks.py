@@ -153,7 +153,8 @@ def _plugin_xml(xml_name):
 
 
 def _decorators_allow(prop_element, proxy):
-    """GenericDecorator visibility hints, evaluated on the proxy's current values."""
+    """GenericDecorator visibility hints, evaluated as pqGenericPropertyWidgetDecorator does: on the
+    property's unchecked value (what the panel shows before Apply), which is its value when unchanged."""
     hints = prop_element.find("Hints")
     if hints is None:
         return True
@@ -166,7 +167,7 @@ def _decorators_allow(prop_element, proxy):
         # An enumeration's property reads as its text in paraview.simple.
         prop = proxy.SMProxy.GetProperty(deco.get("property"))
         if prop.IsA("vtkSMIntVectorProperty"):
-            current = str(prop.GetElement(0))
+            current = str(prop.GetUncheckedElement(0))
         matches = current == wanted
         if deco.get("inverse") == "1":
             matches = not matches
@@ -213,8 +214,15 @@ def panel_widgets():
             continue
         if child.inherits("pqPropertyWidget"):
             props[child.objectName()] = child
-        elif isinstance(child, QtWidgets.QLabel) and child.text().startswith("<html><b>"):
-            headers.append(child.text()[len("<html><b>"):-len("</b></html>")])
+            continue
+        # A group header is pqProxyWidget::newGroupLabelWidget's container: a
+        # plain QWidget holding a QLabel "<html><b>Group</b></html>" and a line.
+        labels = [child] if isinstance(child, QtWidgets.QLabel) else \
+            [w for w in child.children() if isinstance(w, QtWidgets.QLabel)]
+        for label in labels:
+            text = label.text()
+            if text.startswith("<html><b>") and text.endswith("</b></html>"):
+                headers.append(text[len("<html><b>"):-len("</b></html>")])
     return props, headers
 
 
@@ -263,11 +271,14 @@ def mesher_applied(points, density_array="Density"):
         return
     check(mesher.SMProxy.GetXMLLabel() == "ODT Mesher", "its label is 'ODT Mesher'", mesher.SMProxy.GetXMLLabel())
     density = mesher.Density
-    check(density is not None and "cube_fig8_density" in simple.GetSources() and density is not None
-          and density.GetXMLName() == "XMLImageDataReader", "its Density input is the .vti (Change Input)",
-          density.GetXMLName() if density is not None else None)
-    check(mesher.DensityArray[-1] == density_array, "the panel set DensityArray to %r" % density_array,
-          str(list(mesher.DensityArray)))
+    # GetSources() is keyed by (name, id); a proxy property's [] takes no negative index.
+    check(density is not None and density.GetXMLName() == "XMLImageDataReader"
+          and any(name.startswith("cube_fig8_density") and proxy == density
+                  for (name, _), proxy in simple.GetSources().items()),
+          "its Density input is the .vti (Change Input)", density.GetXMLName() if density is not None else None)
+    selection = list(mesher.DensityArray)
+    check(bool(selection) and selection[len(selection) - 1] == density_array,
+          "the panel set DensityArray to %r" % density_array, str(selection))
     check(mesher.NumberOfInteriorPoints == points, "the panel set NumberOfInteriorPoints to %d" % points,
           mesher.NumberOfInteriorPoints)
     mesh = info(mesher)
@@ -313,6 +324,13 @@ def frame_mesh(active="RenderView"):
     the comparison by activating the render view."""
     view = render_view()
     simple.SetActiveView(view)
+    # Only the meshes in the picture: the Boundary port lies on the mesh's
+    # faces, and two coincident surfaces z-fight, pixel by pixel at random.
+    for proxy in simple.GetSources().values():
+        for port in range(1, proxy.GetNumberOfOutputPorts()):
+            rep = servermanager.GetRepresentation(simple.OutputPort(proxy, port), view)  # None if absent
+            if rep is not None:
+                rep.Visibility = 0
     view.CameraPosition = [4.0, 3.0, 5.0]
     view.CameraFocalPoint = [0.0, 0.0, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
@@ -434,8 +452,12 @@ def refused(xml_name, phrase):
 @guarded
 def alive_after_errors():
     sphere = find_proxy("SphereSource")
+    if sphere is not None:
+        wait_for(lambda: "RenderView" in views_showing(sphere, 0), 10)
     detail = "no SphereSource proxy (sources: %s)" % sorted(p.GetXMLName() for p in simple.GetSources().values()) \
-        if sphere is None else "%d cells, shown in %s" % (info(sphere).GetNumberOfCells(), views_showing(sphere, 0))
+        if sphere is None else "%d cells, shown in %s; views %s, active %s" % (info(sphere).GetNumberOfCells(), views_showing(sphere, 0),
+                                                 [v.GetXMLName() for v in simple.GetViews()],
+                                                 simple.GetActiveView().GetXMLName() if simple.GetActiveView() else None)
     check(sphere is not None and info(sphere).GetNumberOfCells() > 0 and
           "RenderView" in views_showing(sphere, 0), "after the errors ParaView makes and shows a Sphere source", detail)
 

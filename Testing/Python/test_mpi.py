@@ -118,7 +118,12 @@ except Exception as e:  # noqa: BLE001 - a hang is a failure, not a crash of the
     sys.exit(summary())
 log = p.stdout + p.stderr
 check(p.returncode == 0, "mpiexec -n %d pvbatch --mpi: exit 0" % args.ranks, log.strip()[-300:])
-problems = [l for l in log.splitlines() if re.search(r"\b(ERR|WARN)\|", l) or "Empty input" in l]
+# The quality floor's warning (issue 34) is the verdict on the deliberately quick
+# pipelines (few iterations, no sliver perturbation): expected, and the same on
+# every rank count, so it is not a problem of the MPI run.
+problems = [l for l in log.splitlines()
+            if (re.search(r"\b(ERR|WARN)\|", l) and "Quality floor not met" not in l)
+            or "Empty input" in l]
 check(not problems, "no error or warning from any rank", "; ".join(problems)[:400])
 ranks = open(os.path.join(parallel, "ranks.txt")).read().strip() if os.path.exists(
     os.path.join(parallel, "ranks.txt")) else "?"

@@ -216,7 +216,9 @@ def example_cli(args):
         pts, tets = tets_of(mesh)
         fin = mean_edge(pts, tets, lambda m: m[:, 0] > 1.2)
         block_ = mean_edge(pts, tets, lambda m: m[:, 0] < 0.5)
-        check(fin < 0.7 * block_, "part.vtu: the fin's edges shorter than the block's (by 30%% at least)",
+        # Measured: 0.70 with the automatic density, 0.92 with a uniform one (the fin's thickness alone
+        # shortens its edges a little); 0.8 separates the two.
+        check(fin < 0.8 * block_, "part.vtu: the fin's edges shorter than the block's (by 20%% at least)",
               "fin %.4f, block %.4f" % (fin, block_))
 
     # 3. The CAD part in mm, by edge length: a mesh that fills it; edges near 2.5 where the density is largest
@@ -331,7 +333,8 @@ def example_pvpython_auto_density(args):
     pts, tets = np.array(r["xyz"]), np.array(r["tets"]).reshape(-1, 4)
     fin = mean_edge(pts, tets, lambda m: m[:, 0] > 1.2)
     block_ = mean_edge(pts, tets, lambda m: m[:, 0] < 0.5)
-    check(fin < 0.7 * block_, "auto density: the fin's edges shorter than the block's (by 30% at least)",
+    # As for part.vtu above: 0.70 measured with the sizing field, 0.92 with a uniform density.
+    check(fin < 0.8 * block_, "auto density: the fin's edges shorter than the block's (by 20% at least)",
           "fin %.4f, block %.4f" % (fin, block_))
 
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtMeshFiles.h"
 
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -482,6 +485,133 @@ std::string ReadMedit(const std::string& path, MeshFile& mesh)
   if (!formatted)
   {
     return "'" + path + "' is not a Medit mesh (no MeshVersionFormatted; binary .meshb files are not read)";
+  }
+  return {};
+}
+
+namespace
+{
+/// The line's tokens after removing a '#' comment.
+std::vector<std::string> LineTokens(const std::string& line)
+{
+  std::istringstream in(line.substr(0, line.find('#')));
+  std::vector<std::string> tokens;
+  for (std::string t; in >> t;)
+  {
+    tokens.push_back(t);
+  }
+  return tokens;
+}
+
+/// Reads the next line with a token into `tokens`; false at the end.
+bool NextTokens(std::istream& in, std::vector<std::string>& tokens)
+{
+  for (std::string line; std::getline(in, line);)
+  {
+    tokens = LineTokens(line);
+    if (!tokens.empty())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ParseLong(const std::string& s, long& value)
+{
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtol(s.c_str(), &end, 10);
+  return errno == 0 && end != s.c_str() && *end == '\0';
+}
+
+bool ParseDouble(const std::string& s, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0';
+}
+} // namespace
+
+std::string ReadOFF(const std::string& path, SurfaceFile& surface)
+{
+  surface = SurfaceFile();
+  std::ifstream file(path);
+  if (!file)
+  {
+    return "cannot open '" + path + "'";
+  }
+  const std::string where = "'" + path + "': ";
+  std::vector<std::string> t;
+  if (!NextTokens(file, t))
+  {
+    return where + "empty file";
+  }
+  // The header: [ST][C][N][4][n]OFF, possibly followed by the counts on
+  // the same line.
+  const std::string header = t[0];
+  if (header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
+  {
+    return where + "not an OFF file (its first word is '" + header.substr(0, 20) + "', not OFF)";
+  }
+  if (header.find('4') != std::string::npos || header.find('n') != std::string::npos)
+  {
+    return where + "a " + header + " file (4D or n-dimensional points): only 3D OFF is read";
+  }
+  t.erase(t.begin());
+  if (!t.empty() && t[0] == "BINARY")
+  {
+    return where + "a binary OFF file: write it as ASCII OFF, or as .ply or .stl";
+  }
+  if (t.empty() && !NextTokens(file, t))
+  {
+    return where + "no vertex and face counts after the header";
+  }
+  long nv = 0, nf = 0;
+  if (t.size() < 2 || !ParseLong(t[0], nv) || !ParseLong(t[1], nf) || nv < 0 || nf < 0)
+  {
+    return where + "bad vertex and face counts";
+  }
+  // A file cannot hold more points than it has bytes / 6 ("0 0 0\n").
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && (static_cast<unsigned long long>(nv) > bytes / 6 || static_cast<unsigned long long>(nf) > bytes / 2))
+  {
+    return where + "counts larger than the file (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
+      " faces)";
+  }
+  surface.points.reserve(static_cast<std::size_t>(nv));
+  for (long i = 0; i < nv; ++i)
+  {
+    Vec3 p;
+    if (!NextTokens(file, t) || t.size() < 3 || !ParseDouble(t[0], p[0]) || !ParseDouble(t[1], p[1]) ||
+      !ParseDouble(t[2], p[2]))
+    {
+      return where + "vertex " + std::to_string(i) + " of " + std::to_string(nv) + " is missing or not 3 numbers";
+    }
+    // Values after x y z (normal, colour, texture: N, C, ST) are ignored.
+    surface.points.push_back(p);
+  }
+  surface.polygons.reserve(static_cast<std::size_t>(nf));
+  for (long f = 0; f < nf; ++f)
+  {
+    long n = 0;
+    if (!NextTokens(file, t) || !ParseLong(t[0], n) || n < 1 || static_cast<std::size_t>(n) + 1 > t.size())
+    {
+      return where + "face " + std::to_string(f) + " of " + std::to_string(nf) + " is missing or truncated";
+    }
+    std::vector<int> polygon(static_cast<std::size_t>(n));
+    for (long k = 0; k < n; ++k)
+    {
+      long id = -1;
+      if (!ParseLong(t[static_cast<std::size_t>(k) + 1], id) || id < 0 || id >= nv)
+      {
+        return where + "face " + std::to_string(f) + " uses point " + t[static_cast<std::size_t>(k) + 1] +
+          ", out of range [0, " + std::to_string(nv) + ")";
+      }
+      polygon[static_cast<std::size_t>(k)] = static_cast<int>(id);
+    }
+    surface.polygons.push_back(std::move(polygon)); // a face colour after the indices is ignored
   }
   return {};
 }

@@ -3,7 +3,8 @@
  * @file odtMeshFiles.h
  * @brief Readers of the tetrahedral meshes other generators write: Gmsh's
  *        .msh (ASCII, formats 2.2 and 4.1) and Medit's .mesh (ASCII), for
- *        `odtmesh --optimize`.
+ *        `odtmesh --optimize`; and of OFF surfaces (.off), which VTK does
+ *        not read.
  *
  * Only what the mesh optimiser needs is read: the nodes, the 4-node
  * tetrahedra and a region per tetrahedron; every other element (points,
@@ -43,6 +44,23 @@ std::string ReadGmsh(const std::string& path, MeshFile& mesh);
 
 /// Reads a Medit .mesh file (ASCII). Empty on success, else why not.
 std::string ReadMedit(const std::string& path, MeshFile& mesh);
+
+/// A polygon surface as read from a file (any polygons, unchecked: the
+/// mesher's repair and checks decide what they bound).
+struct SurfaceFile
+{
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> polygons; ///< 0-based point indices
+};
+
+/**
+ * Reads an Object File Format surface (.off, ASCII: Princeton's shape
+ * benchmark, CGAL's and libigl's data; the COFF, NOFF, CNOFF and STOFF
+ * headers, whose extra per-vertex values and per-face colours are
+ * ignored; '#' comments). Empty on success, else why not (one sentence):
+ * a binary OFF, a count or index out of range, a truncated file.
+ */
+std::string ReadOFF(const std::string& path, SurfaceFile& surface);
 
 } // namespace odt
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -36,6 +37,12 @@ constexpr double DegenerateAreaFactor = 1e-14;
 /// band around the input (area × 2·offset) encloses nothing but the band:
 /// the input is a sheet, not the boundary of a solid.
 constexpr double SheetBandFactor = 3.0;
+/// A wrap that is only the band is tried again at this many times alpha,
+/// up to MaximumWrapAlpha of the diagonal (0.01, 0.04, 0.16; then 0.5 is
+/// beyond it): the holes it closes grow with alpha, and so do the
+/// concavities it bridges, so the smallest alpha that holds a volume wins.
+constexpr double WrapAlphaGrowth = 4.0;
+constexpr double MaximumWrapAlpha = 0.2;
 /// Progress shares of the steps.
 constexpr double CleanShare = 0.1, LocalShare = 0.3, WrapShare = 0.5;
 
@@ -357,7 +364,14 @@ std::string Summarize(const SurfaceRepairReport& r, int stitched, int split)
   add(r.facesReoriented, "faces reoriented");
   add(r.holesFilled, "holes filled");
   add(r.intersectionsResolved, "intersecting triangle pairs resolved");
-  s << (r.wrapped ? "wrapped (alpha wrap)" : "repaired locally");
+  if (r.wrapped)
+  {
+    s << "wrapped (alpha wrap, alpha " << std::setprecision(3) << r.wrapAlpha << " of the diagonal)";
+  }
+  else
+  {
+    s << "repaired locally";
+  }
   if (r.wrapped && !r.wrapReason.empty())
   {
     s << " because " << r.wrapReason;
@@ -499,34 +513,47 @@ RepairedSurface RepairSurface(const SurfaceMesh& soup, const SurfaceRepairParame
   {
     report.wrapped = true;
     const double offset = WrapOffsetShare * toleranceLength;
-    cgal::WrapOutcome wrap = cgal::Wrap(clean.soup, parameters.wrapAlpha * diagonal, offset, keepGoing);
-    if (wrap.aborted)
-    {
-      report.aborted = true;
-      return finish();
-    }
-    if (!wrap.error.empty())
-    {
-      report.error = wrap.error;
-      return finish();
-    }
-    SurfaceMesh wrapped = std::move(wrap.surface);
-    const SurfaceReport check = CheckAndRepairSurface(wrapped);
-    if (!check.ok)
-    {
-      report.error = "the alpha wrap did not give a valid surface: " + check.message;
-      return finish();
-    }
     const double band = Area(clean.soup) * 2.0 * offset;
-    if (check.enclosedVolume < SheetBandFactor * band)
+    // A wrap that holds no more than the offset band went in through holes
+    // wider than alpha (a scan open at its base): wrapped again with alpha
+    // times WrapAlphaGrowth, up to MaximumWrapAlpha, before the surface is
+    // called an open sheet. A sheet stays a band at every alpha.
+    for (double alpha = parameters.wrapAlpha;; alpha *= WrapAlphaGrowth)
     {
-      std::ostringstream s;
-      s << "the surface encloses no volume (an open sheet?): its wrap holds " << check.enclosedVolume
-        << ", no more than the offset band around it (" << band << ")";
-      report.error = s.str();
-      return finish();
+      cgal::WrapOutcome wrap = cgal::Wrap(clean.soup, alpha * diagonal, offset, keepGoing);
+      if (wrap.aborted)
+      {
+        report.aborted = true;
+        return finish();
+      }
+      if (!wrap.error.empty())
+      {
+        report.error = wrap.error;
+        return finish();
+      }
+      SurfaceMesh wrapped = std::move(wrap.surface);
+      const SurfaceReport check = CheckAndRepairSurface(wrapped);
+      if (!check.ok)
+      {
+        report.error = "the alpha wrap did not give a valid surface: " + check.message;
+        return finish();
+      }
+      if (check.enclosedVolume >= SheetBandFactor * band)
+      {
+        report.wrapAlpha = alpha;
+        result.surface = std::move(wrapped);
+        break;
+      }
+      if (alpha * WrapAlphaGrowth > MaximumWrapAlpha * (1.0 + 1e-9))
+      {
+        std::ostringstream s;
+        s << "the surface encloses no volume (an open sheet?): its wrap holds " << check.enclosedVolume
+          << ", no more than the offset band around it (" << band << "), at every alpha from "
+          << parameters.wrapAlpha << " to " << alpha << " of the diagonal";
+        report.error = s.str();
+        return finish();
+      }
     }
-    result.surface = std::move(wrapped);
   }
   v.OnProgress(CleanShare + LocalShare + WrapShare, "Surface repair: distance");
   report.nonManifoldEdgesResolved = nonManifold.first;

@@ -106,6 +106,10 @@ struct SurfaceRepairReport
   bool wrapped = false;
   /// Why the wrap was needed (the local repair's failed check), or "".
   std::string wrapReason;
+  /// The wrap's alpha, relative to the diagonal (0 unless wrapped): the
+  /// parameter's, or larger when the wrap at it held no volume (holes
+  /// wider than alpha; see RepairSurface).
+  double wrapAlpha = 0.0;
 
   int holesFilled = 0;              ///< border loops closed by a faired cap
   int nonManifoldEdgesResolved = 0; ///< edges used by more than two triangles, gone

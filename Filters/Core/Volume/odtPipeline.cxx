@@ -194,6 +194,62 @@ std::vector<int> InputVertexOf(const SurfaceMesh& repaired, const SurfaceMesh& i
   }
   return source;
 }
+/**
+ * A wrap whose remesh crossed itself (a noisy scan: the wrap follows
+ * crumples of about alpha, far below the edge length h) is wrapped again
+ * with alpha = h, the scale the mesh resolves anyway: still within the
+ * offset of the input, and smooth at h, so that its remesh at h is valid.
+ * False (result unchanged) when the boundary is not a wrap, the remesh
+ * failed for another reason, alpha is already at h, or the wrap fails.
+ */
+bool RewrapAtEdgeLength(
+  PipelineResult& result, const SurfaceMesh& input, const MesherParameters& parameters, Visitor* visitor)
+{
+  // The plan's edge length where the density is largest (the remesher's own
+  // is relative to its density's scale).
+  const double h = result.sizes.edgeLength;
+  if (!result.repair.wrapped || !result.remeshing.selfIntersecting || !(h > 0.0) || input.points.empty())
+  {
+    return false;
+  }
+  Vec3 lo = input.points.front(), hi = lo;
+  for (const Vec3& p : input.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diagonal = (hi - lo).norm();
+  SurfaceRepairParameters wrap = parameters.surfaceRepair;
+  wrap.mode = SurfaceRepairParameters::Mode::Wrap;
+  constexpr double LargestAlpha = 0.5; // SurfaceRepairParameterTable's range
+  const double alpha = std::min(LargestAlpha, h / diagonal);
+  if (!(diagonal > 0.0) || alpha <= std::max(wrap.wrapAlpha, result.repair.wrapAlpha))
+  {
+    return false;
+  }
+  wrap.wrapAlpha = alpha;
+  PartVisitor repairing(visitor, 0.0, RemeshShare);
+  RepairedSurface repaired = RepairSurface(input, wrap, &repairing);
+  if (repaired.report.aborted)
+  {
+    result.abortedWhileRemeshing = true;
+    return false;
+  }
+  if (!repaired.report.error.empty() || !CheckAndRepairSurface(repaired.surface).ok)
+  {
+    return false;
+  }
+  result.warnings.push_back("the wrapped surface's remesh crossed itself (details of the input below the edge "
+                            "length " + Number(h) + "): wrapped again with alpha " + Number(alpha) +
+    " of the diagonal (was " + Number(result.repair.wrapAlpha) + ") and remeshed");
+  result.repair = repaired.report;
+  result.boundary = std::move(repaired.surface);
+  result.boundarySource = InputVertexOf(result.boundary, input);
+  result.error.clear();
+  result.rewrapped = true;
+  return true;
+}
+
 } // namespace
 
 PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& density,
@@ -299,8 +355,14 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   };
   const DensityField& meshDensity = shape && shape->Applied() ? shape->Density() : sized;
   result.shape.seconds = shapeSeconds();
-  if (parameters.remeshBoundary &&
-    !RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor))
+  bool remeshed = !parameters.remeshBoundary ||
+    RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor);
+  if (!remeshed && !result.abortedWhileRemeshing && RewrapAtEdgeLength(result, surface, parameters, visitor))
+  {
+    repairSource = result.boundarySource;
+    remeshed = RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor);
+  }
+  if (!remeshed)
   {
     if (result.abortedWhileRemeshing)
     {

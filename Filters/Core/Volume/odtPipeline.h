@@ -55,6 +55,9 @@ struct PipelineResult
   /// The size asked for was too coarse for the part: the boundary was
   /// remeshed finer than asked (a warning says so).
   bool sizeTooCoarse = false;
+  /// The wrapped boundary was wrapped again with alpha at the edge length
+  /// (its remesh crossed itself at the first alpha; a warning says so).
+  bool rewrapped = false;
   /// With the boundary remeshed: per boundary vertex, the vertex of the
   /// remesher's input it is (a corner, kept fixed), else -1.
   std::vector<int> remesherCorner;
