@@ -25,7 +25,6 @@
 #include <vtkImageData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
@@ -179,8 +178,6 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
     return NewReader<vtkXMLPolyDataReader>(path);
   if (ext == ".stl")
     return NewReader<vtkSTLReader>(path);
-  if (ext == ".obj")
-    return NewReader<vtkOBJReader>(path);
   if (ext == ".ply")
   {
     // vtkPLYReader crashes on out-of-range face indices: checked first.
@@ -190,17 +187,18 @@ vtkSmartPointer<vtkAlgorithm> SurfaceReader(const std::string& path)
     }
     return NewReader<vtkPLYReader>(path);
   }
-  if (ext == ".off")
+  if (ext == ".off" || ext == ".obj")
   {
-    // VTK reads no OFF: the core's reader, its polygons through a producer.
+    // The core's readers: VTK reads no OFF, and its OBJ reader refuses a
+    // file for a statement it does not know (Rhino's nameless usemtl).
     std::string error;
-    vtkSmartPointer<vtkPolyData> off = odtmesh::ReadOFFSurface(path, error);
-    if (!off)
+    vtkSmartPointer<vtkPolyData> polygons = odtmesh::ReadPolygonSurface(path, error);
+    if (!polygons)
     {
       Fail("cannot read " + error);
     }
     auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
-    producer->SetOutput(off);
+    producer->SetOutput(polygons);
     return producer;
   }
   if (ext == ".vtk")

@@ -87,10 +87,12 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadTetMesh(const std::string& path, long& 
   return nullptr;
 }
 
-vtkSmartPointer<vtkPolyData> ReadOFFSurface(const std::string& path, std::string& error)
+vtkSmartPointer<vtkPolyData> ReadPolygonSurface(const std::string& path, std::string& error)
 {
   odt::SurfaceFile file;
-  error = odt::ReadOFF(path, file);
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  error = ext == ".obj" ? odt::ReadOBJ(path, file) : odt::ReadOFF(path, file);
   if (!error.empty())
   {
     return nullptr;

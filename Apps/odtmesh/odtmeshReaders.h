@@ -29,9 +29,9 @@ namespace odtmesh
 /// .msh/.mesh file that are not tetrahedra.
 vtkSmartPointer<vtkUnstructuredGrid> ReadTetMesh(const std::string& path, long& skipped, std::string& error);
 
-/// The OFF surface in `path` (odt::ReadOFF) as polygons; null with `error`
-/// set when it cannot be read.
-vtkSmartPointer<vtkPolyData> ReadOFFSurface(const std::string& path, std::string& error);
+/// The OFF or OBJ surface in `path` (odt::ReadOFF, odt::ReadOBJ, by the
+/// extension) as polygons; null with `error` set when it cannot be read.
+vtkSmartPointer<vtkPolyData> ReadPolygonSurface(const std::string& path, std::string& error);
 
 } // namespace odtmesh
 

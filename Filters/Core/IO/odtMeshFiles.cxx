@@ -616,4 +616,73 @@ std::string ReadOFF(const std::string& path, SurfaceFile& surface)
   return {};
 }
 
+std::string ReadOBJ(const std::string& path, SurfaceFile& surface)
+{
+  surface = SurfaceFile();
+  std::ifstream file(path);
+  if (!file)
+  {
+    return "cannot open '" + path + "'";
+  }
+  const std::string where = "'" + path + "': ";
+  long lineNumber = 0;
+  std::string line, part;
+  while (std::getline(file, line))
+  {
+    ++lineNumber;
+    // Continuation lines.
+    while (!line.empty() && (line.back() == '\\' || line.back() == '\r'))
+    {
+      const bool continued = line.back() == '\\';
+      line.pop_back();
+      if (continued && std::getline(file, part))
+      {
+        ++lineNumber;
+        line += " " + part;
+      }
+    }
+    const std::vector<std::string> t = LineTokens(line);
+    if (t.empty())
+    {
+      continue;
+    }
+    const std::string at = " at line " + std::to_string(lineNumber);
+    if (t[0] == "v")
+    {
+      Vec3 p;
+      if (t.size() < 4 || !ParseDouble(t[1], p[0]) || !ParseDouble(t[2], p[1]) || !ParseDouble(t[3], p[2]))
+      {
+        return where + "a vertex that is not 3 numbers" + at;
+      }
+      surface.points.push_back(p);
+    }
+    else if (t[0] == "f")
+    {
+      std::vector<int> polygon;
+      for (std::size_t k = 1; k < t.size(); ++k)
+      {
+        long id = 0;
+        const std::string corner = t[k].substr(0, t[k].find('/'));
+        const long n = static_cast<long>(surface.points.size());
+        if (!ParseLong(corner, id) || id == 0 || id > n || id < -n)
+        {
+          return where + "a face corner '" + t[k] + "' out of range (" + std::to_string(n) + " vertices so far)" +
+            at;
+        }
+        polygon.push_back(static_cast<int>(id > 0 ? id - 1 : n + id));
+      }
+      if (polygon.size() < 3)
+      {
+        return where + "a face with fewer than 3 corners" + at;
+      }
+      surface.polygons.push_back(std::move(polygon));
+    }
+  }
+  if (file.bad())
+  {
+    return where + "read error";
+  }
+  return {};
+}
+
 } // namespace odt

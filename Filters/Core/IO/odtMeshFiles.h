@@ -4,7 +4,8 @@
  * @brief Readers of the tetrahedral meshes other generators write: Gmsh's
  *        .msh (ASCII, formats 2.2 and 4.1) and Medit's .mesh (ASCII), for
  *        `odtmesh --optimize`; and of OFF surfaces (.off), which VTK does
- *        not read.
+ *        not read, and OBJ surfaces (.obj), which VTK's reader refuses
+ *        for statements it does not know.
  *
  * Only what the mesh optimiser needs is read: the nodes, the 4-node
  * tetrahedra and a region per tetrahedron; every other element (points,
@@ -61,6 +62,18 @@ struct SurfaceFile
  * a binary OFF, a count or index out of range, a truncated file.
  */
 std::string ReadOFF(const std::string& path, SurfaceFile& surface);
+
+/**
+ * Reads the polygons of a Wavefront .obj file: `v x y z [w]` and
+ * `f a b c ...`, whose corners may be `v`, `v/vt`, `v//vn` or `v/vt/vn`,
+ * 1-based or negative (relative to the last vertex read). Every other
+ * statement (groups, objects, materials, even `usemtl` with no name as
+ * Rhino writes it, smoothing groups, lines, points, texture coordinates
+ * and normals) is skipped; a trailing '\' continues a line. Empty on
+ * success, else why not (one sentence): a vertex that is not 3 numbers, a
+ * corner out of range.
+ */
+std::string ReadOBJ(const std::string& path, SurfaceFile& surface);
 
 } // namespace odt
 

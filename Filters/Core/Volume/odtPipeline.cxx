@@ -87,7 +87,11 @@ bool RemeshBoundary(PipelineResult& result, const DensityField& density, const D
       : 0.0;
     if (retry == 0)
       firstError = volumeError;
-    if (volumeError <= MaximumRemeshVolumeError || retry == MaximumCoarseRemeshRetries)
+    // Finer than the surface it remeshes, a remesh follows it no better: on
+    // a noisy scan's wrap the volume error stays and each retry would only
+    // quadruple the vertices (minutes).
+    const bool asFineAsInput = result.remeshing.surface.points.size() >= result.boundary.points.size();
+    if (volumeError <= MaximumRemeshVolumeError || retry == MaximumCoarseRemeshRetries || asFineAsInput)
     {
       if (retry > 0)
       {
@@ -195,12 +199,13 @@ std::vector<int> InputVertexOf(const SurfaceMesh& repaired, const SurfaceMesh& i
   return source;
 }
 /**
- * A wrap whose remesh crossed itself (a noisy scan: the wrap follows
- * crumples of about alpha, far below the edge length h) is wrapped again
- * with alpha = h, the scale the mesh resolves anyway: still within the
- * offset of the input, and smooth at h, so that its remesh at h is valid.
- * False (result unchanged) when the boundary is not a wrap, the remesh
- * failed for another reason, alpha is already at h, or the wrap fails.
+ * A wrap follows the input down to alpha (1e-2 of the diagonal), far below
+ * the edge length h of a default run: a remesh at h cannot follow it (on a
+ * noisy scan it crosses itself, or refines the crumples for minutes). So
+ * the input is wrapped again with alpha = h, the scale the mesh resolves
+ * anyway: still within the offset of the input, smooth at h. False (result
+ * unchanged) when the boundary is not a wrap, alpha is already at h or
+ * above, or the wrap fails.
  */
 bool RewrapAtEdgeLength(
   PipelineResult& result, const SurfaceMesh& input, const MesherParameters& parameters, Visitor* visitor)
@@ -208,7 +213,7 @@ bool RewrapAtEdgeLength(
   // The plan's edge length where the density is largest (the remesher's own
   // is relative to its density's scale).
   const double h = result.sizes.edgeLength;
-  if (!result.repair.wrapped || !result.remeshing.selfIntersecting || !(h > 0.0) || input.points.empty())
+  if (!result.repair.wrapped || !(h > 0.0) || input.points.empty())
   {
     return false;
   }
@@ -239,9 +244,9 @@ bool RewrapAtEdgeLength(
   {
     return false;
   }
-  result.warnings.push_back("the wrapped surface's remesh crossed itself (details of the input below the edge "
-                            "length " + Number(h) + "): wrapped again with alpha " + Number(alpha) +
-    " of the diagonal (was " + Number(result.repair.wrapAlpha) + ") and remeshed");
+  result.warnings.push_back("the wrapped surface is wrapped again with alpha at the edge length, " + Number(alpha) +
+    " of the diagonal (was " + Number(result.repair.wrapAlpha) + "): its details below the edge length cannot be "
+    "remeshed");
   result.repair = repaired.report;
   result.boundary = std::move(repaired.surface);
   result.boundarySource = InputVertexOf(result.boundary, input);
@@ -355,13 +360,20 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   };
   const DensityField& meshDensity = shape && shape->Applied() ? shape->Density() : sized;
   result.shape.seconds = shapeSeconds();
-  bool remeshed = !parameters.remeshBoundary ||
-    RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor);
-  if (!remeshed && !result.abortedWhileRemeshing && RewrapAtEdgeLength(result, surface, parameters, visitor))
+  // A wrap keeps details down to alpha, far below the edge length at the
+  // default count; the remesh cannot follow them (it crosses itself, or
+  // refines for minutes on a noisy scan's crumples): wrapped again at the
+  // edge length first, the scale the mesh resolves.
+  if (parameters.remeshBoundary && RewrapAtEdgeLength(result, surface, parameters, visitor))
   {
     repairSource = result.boundarySource;
-    remeshed = RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor);
   }
+  if (result.abortedWhileRemeshing)
+  {
+    return result;
+  }
+  const bool remeshed = !parameters.remeshBoundary ||
+    RemeshBoundary(result, meshDensity, surfaceDensity, parameters, result.sizes, surfacePoints, visitor);
   if (!remeshed)
   {
     if (result.abortedWhileRemeshing)
