@@ -51,19 +51,47 @@ from odt_bounded_run import run_bounded  # noqa: E402
 from odt_test_support import check, summary  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
-from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOGeometry import vtkSTLReader
 from vtkmodules.vtkIOLegacy import vtkPolyDataReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 VTK_TETRA = 10
-READERS = {".vtp": vtkXMLPolyDataReader, ".stl": vtkSTLReader, ".obj": vtkOBJReader, ".ply": vtkPLYReader,
-           ".vtk": vtkPolyDataReader}
+READERS = {".vtp": vtkXMLPolyDataReader, ".stl": vtkSTLReader, ".ply": vtkPLYReader, ".vtk": vtkPolyDataReader}
+
+
+def read_text_polygons(path):
+    """.off and .obj as odtmesh reads them (the core's readers, odtMeshFiles.h):
+    x y z per vertex, polygons fanned into triangles (the corpus has only triangles)."""
+    pts, tris = [], []
+    with open(path, errors="replace") as f:
+        lines = [l.split("#")[0].split() for l in f]
+    lines = [l for l in lines if l]
+    if path.lower().endswith(".off"):
+        # "OFF" alone on its line, the counts on the next; or all on the first.
+        head = 2 if len(lines[0]) == 1 else 1
+        counts = lines[1] if head == 2 else lines[0][1:]
+        nv, nf = int(counts[0]), int(counts[1])
+        pts = [[float(v) for v in l[:3]] for l in lines[head:head + nv]]
+        polys = [[int(i) for i in l[1:1 + int(l[0])]] for l in lines[head + nv:head + nv + nf]]
+    else:
+        polys = []
+        for l in lines:
+            if l[0] == "v":
+                pts.append([float(v) for v in l[1:4]])
+            elif l[0] == "f":
+                ids = [int(c.split("/")[0]) for c in l[1:]]
+                polys.append([i - 1 if i > 0 else len(pts) + i for i in ids])
+    for poly in polys:
+        tris.extend([poly[0], poly[k], poly[k + 1]] for k in range(1, len(poly) - 1))
+    return np.array(pts, dtype=np.float64).reshape(-1, 3), np.array(tris, dtype=np.int64).reshape(-1, 3)
 
 
 def read_input_triangles(path):
-    """The input's points and triangles as odtmesh reads them (the same VTK
+    """The input's points and triangles as odtmesh reads them (the same
     reader; polygons triangulated)."""
+    if os.path.splitext(path)[1].lower() in (".off", ".obj"):
+        return read_text_polygons(path)
     reader = READERS[os.path.splitext(path)[1].lower()]()
     reader.SetFileName(path)
     t = vtkTriangleFilter()
