@@ -48,23 +48,6 @@ constexpr double CleanShare = 0.1, LocalShare = 0.3, WrapShare = 0.5;
 
 using Clock = std::chrono::steady_clock;
 
-/// Bounding-box diagonal of the finite points that valid triangles use (0 if none).
-double UsedDiagonal(const SurfaceMesh& soup)
-{
-  Eigen::AlignedBox3d box;
-  const int n = static_cast<int>(soup.points.size());
-  for (const Triangle& t : soup.triangles)
-  {
-    for (int v : t)
-    {
-      if (v >= 0 && v < n && soup.points[v].allFinite())
-      {
-        box.extend(soup.points[v]);
-      }
-    }
-  }
-  return box.isEmpty() ? 0.0 : box.diagonal().norm();
-}
 
 /// The soup without invalid, zero-area and duplicate triangles, with points
 /// within `weld` of an earlier kept point merged into it (each merged point
@@ -576,6 +559,23 @@ RepairedSurface RepairSurface(const SurfaceMesh& soup, const SurfaceRepairParame
   report.summary = Summarize(report, stitched, split);
   v.OnProgress(1.0, "Surface repair: done");
   return finish();
+}
+
+double UsedDiagonal(const SurfaceMesh& soup)
+{
+  Eigen::AlignedBox3d box;
+  const int n = static_cast<int>(soup.points.size());
+  for (const Triangle& t : soup.triangles)
+  {
+    for (int v : t)
+    {
+      if (v >= 0 && v < n && soup.points[v].allFinite())
+      {
+        box.extend(soup.points[v]);
+      }
+    }
+  }
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
 std::string DescribeRepair(const SurfaceRepairReport& r)

@@ -90,6 +90,11 @@ struct SurfaceRepairParameters
   std::string check() const;
 };
 
+/// The bounding-box diagonal of the finite points that valid triangles of
+/// `soup` use (0 if none): the length that RepairSurface's tolerance and
+/// wrap alpha are fractions of.
+double UsedDiagonal(const SurfaceMesh& soup);
+
 /// The user-visible parameters of SurfaceRepairParameters (odtParameters.h).
 const ParameterTable<SurfaceRepairParameters>& SurfaceRepairParameterTable();
 

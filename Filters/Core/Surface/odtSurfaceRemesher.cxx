@@ -173,7 +173,6 @@ SurfaceRemeshResult RemeshOnce(const SurfaceMesh& input, const DensityField& den
     {
       result.error = "the remeshed surface failed its check (" +
         (report.ok ? std::string("its orientation was inconsistent") : report.message) + ")";
-      result.selfIntersecting = !report.ok && report.selfIntersections > 0;
       result.surface = {};
       return result;
     }

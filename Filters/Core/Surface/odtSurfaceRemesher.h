@@ -133,10 +133,6 @@ struct SurfaceRemeshResult
 {
   /// Empty on success; otherwise why there is no surface (surface is empty).
   std::string error;
-  /// With an error: the remeshed surface intersected itself even after its
-  /// local refinements (input details below the target size); a finer
-  /// target may succeed.
-  bool selfIntersecting = false;
   bool aborted = false;
   SurfaceMesh surface;
   std::vector<SurfaceVertexKind> kinds; ///< per output vertex

@@ -213,17 +213,12 @@ bool RewrapAtEdgeLength(
   // The plan's edge length where the density is largest (the remesher's own
   // is relative to its density's scale).
   const double h = result.sizes.edgeLength;
-  if (!result.repair.wrapped || !(h > 0.0) || input.points.empty())
+  if (!result.repair.wrapped || !(h > 0.0))
   {
     return false;
   }
-  Vec3 lo = input.points.front(), hi = lo;
-  for (const Vec3& p : input.points)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double diagonal = (hi - lo).norm();
+  // Alpha is a fraction of the repair's own diagonal.
+  const double diagonal = UsedDiagonal(input);
   SurfaceRepairParameters wrap = parameters.surfaceRepair;
   wrap.mode = SurfaceRepairParameters::Mode::Wrap;
   constexpr double LargestAlpha = 0.5; // SurfaceRepairParameterTable's range
