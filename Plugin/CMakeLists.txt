@@ -4,6 +4,7 @@ paraview_add_plugin(ODTMesh
   # wraps them for the server manager.
   MODULES ODT::FiltersODT ODT::IOODT
   SERVER_MANAGER_XML
+    ODTConvergenceChart.xml
     ODTMesher.xml
     ODTMeshOptimizer.xml
     ODTSizingField.xml

@@ -471,7 +471,7 @@
 
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
-        <View type="XYChartView" port="1"/>
+        <View type="ODTConvergenceChartView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -298,23 +298,25 @@ def mesher_applied(points, density_array="Density"):
 
 
 def history_views(proxy, max_rows):
-    """Item 3: the Convergence History port opens in a line chart of the
-    unit-free columns against the iteration."""
-    check("XYChartView" in views_showing(proxy, 1), "the Convergence History port opens in a Line Chart View",
-          views_showing(proxy, 1))
-    chart = [v for v in simple.GetViews() if v.GetXMLName() == "XYChartView"]
+    """Item 3: the Convergence History port opens in the plugin's ODT
+    Convergence Chart (Plugin/ODTConvergenceChart.xml): Energy alone against
+    the Iteration column, on a log left axis."""
+    check("ODTConvergenceChartView" in views_showing(proxy, 1),
+          "the Convergence History port opens in the ODT Convergence Chart", views_showing(proxy, 1))
+    chart = [v for v in simple.GetViews() if v.GetXMLName() == "ODTConvergenceChartView"]
     if not chart:
         return
     rep = simple.GetDisplayProperties(simple.OutputPort(proxy, 1), chart[0])
-    visible = list(rep.SeriesVisibility)[0::2] if rep.SeriesVisibility and \
-        rep.SeriesVisibility[1:2] in (["0"], ["1"]) else list(rep.SeriesVisibility)
-    check("RelativeEnergy" in visible, "the chart draws RelativeEnergy", visible)
+    pairs = list(rep.SeriesVisibility)
+    visible = [pairs[i] for i in range(0, len(pairs) - 1, 2) if pairs[i + 1] == "1"]
+    check(visible == ["Energy"], "the chart draws Energy alone", visible)
+    check(rep.UseIndexForXAxis == 0 and rep.XArrayName == "Iteration", "against the Iteration column",
+          "UseIndexForXAxis %s, XArrayName %s" % (rep.UseIndexForXAxis, rep.XArrayName))
+    check(chart[0].LeftAxisLogScale == 1, "on a log left axis", chart[0].LeftAxisLogScale)
     rows = info(proxy, 1).GetNumberOfRows()
     check(0 < rows <= max_rows + 1000, "the history has rows", rows)
     _state["chart"] = {"visible": visible, "x": rep.XArrayName, "use_index": rep.UseIndexForXAxis,
                        "log": chart[0].LeftAxisLogScale}
-    check(True, "chart defaults (recorded): series %s, x %s (index %s), left axis log %s"
-          % (visible, rep.XArrayName, rep.UseIndexForXAxis, chart[0].LeftAxisLogScale))
 
 
 @guarded

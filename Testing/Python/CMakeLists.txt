@@ -135,7 +135,8 @@ if (MPIEXEC_PROGRAM)
   set_tests_properties(pv.mpi PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif ()
 
-# pv.display_defaults: the sizing field as a slice, the history's relative columns.
+# pv.display_defaults: the sizing field as a slice, the history's relative
+# columns, and the history's preferred view (the ODT Convergence Chart) and its defaults.
 add_test(NAME pv.display_defaults
   COMMAND ${PVBATCH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_display_defaults.py
           --plugin $<TARGET_FILE:ODTMesh>

@@ -8,7 +8,12 @@
   (E/E0) and RelativeGradientNorm (|grad E|/|grad E0|): 1 on the first row,
   RelativeEnergy = Energy / first Energy on every row (to 1e-12), and the
   gradient's relative norm below 1 at the end of a converging L-BFGS run;
-  its chart (the default Line Chart View) draws them.
+  in ParaView's stock Line Chart View they are drawn;
+- the history port's preferred view is the plugin's "ODT Convergence Chart"
+  (Plugin/ODTConvergenceChart.xml), whose defaults are the readable chart of
+  issue 32: Energy alone against the Iteration column, on a log left axis,
+  and whose series list names exactly the history's columns (the XML lists
+  them, so a column added in the filter without it would fail here).
 Prints one line per check; exits with status 1 if any fails.
 """
 import argparse
@@ -55,4 +60,20 @@ if "RelativeEnergy" in names:
 chart = Show(OutputPort(mesher, 1), CreateView("XYChartView"))
 visible = list(chart.SeriesVisibility)
 check("RelativeEnergy" in visible and "RelativeGradientNorm" in visible, "the chart draws both", str(visible))
+
+from paraview.modules.vtkRemotingViews import vtkSMParaViewPipelineControllerWithRendering  # noqa: E402
+preferred = vtkSMParaViewPipelineControllerWithRendering().GetPreferredViewType(mesher.SMProxy, 1)
+check(preferred == "ODTConvergenceChartView", "the history port opens in the ODT Convergence Chart", preferred)
+view = CreateView("ODTConvergenceChartView")
+history = Show(OutputPort(mesher, 1), view)
+check(history.GetXMLName() == "ODTConvergenceChartRepresentation", "its representation is the plugin's",
+      history.GetXMLName())
+check(history.UseIndexForXAxis == 0 and history.XArrayName == "Iteration", "x axis: the Iteration column",
+      "UseIndexForXAxis %s, XArrayName %s" % (history.UseIndexForXAxis, history.XArrayName))
+check(view.LeftAxisLogScale == 1, "left axis: log scale", view.LeftAxisLogScale)
+pairs = list(history.SeriesVisibility)
+shown = [pairs[i] for i in range(0, len(pairs), 2) if pairs[i + 1] == "1"]
+listed = [pairs[i] for i in range(0, len(pairs), 2)]
+check(shown == ["Energy"], "series shown: Energy alone", str(shown))
+check(sorted(listed) == sorted(names), "the series list is the history's columns", "%s vs %s" % (listed, names))
 sys.exit(summary())
