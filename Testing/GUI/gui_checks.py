@@ -487,15 +487,41 @@ def optimizer_applied():
 
 
 @guarded
-def save_screenshots(folder, histogram_source=None):
-    """The README's pictures (gui_test.py --docs-images): the whole window, and the quality histogram's view."""
+def save_screenshots(folder):
+    """The README's pictures (gui_test.py --docs-images): the whole window
+    (gui_odt_mesher.png), then the mesh's RadiusRatio histogram in a Bar
+    Chart View (gui_quality_histogram.png). Only with --docs-images: the
+    histogram's view would otherwise change the view the baseline compares."""
     if not folder:
         return
     os.makedirs(folder, exist_ok=True)
-    QtWidgets = _qt()
     main = widget("pqClientMainWindow")
     main.grab().save(os.path.join(folder, "gui_odt_mesher.png"))
     check(True, "saved the window to %s" % folder)
+    # The histogram is of a mesh at the filter's defaults (the test's own
+    # run is a quick one: 300 points, no quality improvement).
+    surfaces = [p for p in simple.GetSources().values() if p.GetXMLName() == "XMLPolyDataReader"]
+    if not surfaces:
+        return
+    mesher = simple.ODTMesher(Input=surfaces[0])
+    histogram = simple.Histogram(Input=mesher)
+    histogram.SelectInputArray = ["CELLS", "RadiusRatio"]
+    histogram.BinCount = 50
+    histogram.CustomBinRanges = [0.0, 1.0]
+    histogram.UseCustomBinRanges = 1
+    view = simple.CreateView("XYBarChartView")
+    # A view of its own tab: a view in no layout renders garbage in the GUI.
+    simple.AssignViewToLayout(view=view, layout=simple.CreateLayout("RadiusRatio histogram"), hint=0)
+    view.ChartTitle = "ODT Mesher at its defaults, Data/cube.vtp: RadiusRatio"
+    view.BottomAxisTitle = "RadiusRatio"
+    view.LeftAxisTitle = "Tetrahedra"
+    view.ShowLegend = 0
+    display = simple.Show(histogram, view)
+    display.SeriesColor = ["bin_values", "0.23", "0.30", "0.75"]
+    simple.Render(view)
+    simple.SaveScreenshot(os.path.join(folder, "gui_quality_histogram.png"), view, ImageResolution=[800, 450],
+                          FontScaling="Do not scale fonts")
+    check(True, "saved the RadiusRatio histogram of a default mesh to %s" % folder)
 
 
 def done():
