@@ -49,6 +49,7 @@ odt::MesherParameters ToCoreParameters(vtkODTMesher* self)
   // In the input's units; RequestData scales them to the core's.
   p.targetEdgeLength = self->GetTargetEdgeLength();
   p.maximumEdgeLength = self->GetMaximumEdgeLength();
+  p.densityGradation = self->GetDensityGradation();
   p.boundaryVertexSliding = self->GetBoundaryVertexSliding();
   p.remeshBoundary = self->GetRemeshBoundary();
   p.numberOfSurfacePoints = self->GetNumberOfSurfacePoints();
@@ -115,6 +116,7 @@ void WriteFieldData(const odt::PipelineResult& result, const odt::MesherParamete
   AddFieldValue(fd, "ShapeSizeFloor", shape.floorSize * normalisation.scale);
   AddFieldInteger(fd, "ShapeThinSources", shape.thinSources);
   AddFieldInteger(fd, "ShapeBoundarySources", shape.boundarySources);
+  AddFieldValue(fd, "DensityGraded", shape.densitySources > 0 ? 1.0 : 0.0);
   std::string reason = "as asked";
   if (result.sizes.numberOfInteriorPoints > result.requestedInteriorPoints && shape.applied)
   {
@@ -179,6 +181,7 @@ void vtkODTMesher::SetCoreParameters(const odt::MesherParameters& p)
   this->SetNumberOfInteriorPoints(p.numberOfInteriorPoints);
   this->SetTargetEdgeLength(p.targetEdgeLength);
   this->SetMaximumEdgeLength(p.maximumEdgeLength);
+  this->SetDensityGradation(p.densityGradation);
   this->SetBoundaryVertexSliding(p.boundaryVertexSliding);
   this->SetRemeshBoundary(p.remeshBoundary);
   this->SetNumberOfSurfacePoints(p.numberOfSurfacePoints);
@@ -457,6 +460,7 @@ void vtkODTMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInteriorPoints: " << this->NumberOfInteriorPoints << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
+  os << indent << "DensityGradation: " << this->DensityGradation << "\n";
   os << indent << "BoundaryVertexSliding: " << (this->BoundaryVertexSliding ? "On" : "Off") << "\n";
   os << indent << "RemeshBoundary: " << (this->RemeshBoundary ? "On" : "Off") << "\n";
   os << indent << "NumberOfSurfacePoints: " << this->NumberOfSurfacePoints << "\n";

@@ -66,7 +66,9 @@
  * - cell `RegionId`: the solid region of the tet, 1..Regions, one per
  *   odd-depth component of the boundary in their order (a body; its
  *   cavities belong to it); from 1 like the FEM writers' volume groups.
- * - point `Density`: ρ at the vertex (after clamping), in the grid's units.
+ * - point `Density`: the density the mesh was made for at the vertex, in the
+ *   grid's units: ρ after DensityFloor, MaximumEdgeLength's cap and
+ *   DensityGradation's bound.
  * - point `BoundaryPoint`: 1 for the locked input surface vertices, else 0.
  * - point `InputPointId`: the input point each boundary vertex is (input
  *   points no triangle uses, and exact duplicates, are not in the output:
@@ -97,6 +99,7 @@
  *   are on the boundary: only a better boundary mesh removes them),
  *   `SliverAngleBound`.
  * - field, the domain and its boundary: `Regions` (solid regions),
+ *   `DensityGraded` (1 when DensityGradation raised the density somewhere),
  *   `TargetEdgeLength` (the edge length h₀ expected where the density is
  *   largest, input units: the one asked, or the one NumberOfInteriorPoints
  *   gives), `InteriorPoints` (sampled), `BoundaryRemeshed` (1 with
@@ -235,6 +238,24 @@ public:
    */
   vtkSetMacro(RandomSeed, int);
   vtkGetMacro(RandomSeed, int);
+  ///@}
+
+  ///@{
+  /**
+   * Gradation bound of the density's sizes: the edge length the density asks
+   * (h ∝ ρ^(-1/5)) may grow by at most this much per unit length away from
+   * small sizes, so that neighbouring edges differ by a factor of about
+   * 1 + DensityGradation at most (Gmsh's and CGAL's sizing fields bound
+   * theirs the same way). Where the density falls faster, it is raised: the
+   * paper's Figure 8 density falls by 1e-9 from the centre of the cube to
+   * its faces, and without the bound the boundary gets 49 vertices around
+   * a fine interior (mean radius ratio 0.845, 14.9° slivers). With
+   * NumberOfInteriorPoints the count is kept (the smallest edge grows a
+   * little); with TargetEdgeLength the count grows. Scale-free (a length per
+   * length). 0 uses the density as given. Default 0.4, range [0, ∞).
+   */
+  vtkSetMacro(DensityGradation, double);
+  vtkGetMacro(DensityGradation, double);
   ///@}
 
   ///@{
@@ -586,6 +607,7 @@ protected:
   int MaxIterations{};
   double GradientTolerance{};
   int RandomSeed{};
+  double DensityGradation{};
   double DensityFloor{};
   int LBFGSMemory{};
   int NumberOfThreads{};

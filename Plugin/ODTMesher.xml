@@ -231,6 +231,24 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="DensityGradation"
+                            label="Density Gradation"
+                            command="SetDensityGradation"
+                            number_of_elements="1"
+                            default_values="0.4"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          How fast the edge length the density asks may grow away from small
+          sizes, per unit length: neighbouring edges differ by a factor of
+          about 1 + this at most. Where the density falls faster (the paper's
+          Figure 8 density towards the cube's faces), it is raised, so that a
+          fine interior does not meet a boundary of a few huge triangles. With
+          Number Of Interior Points the count is kept; with Target Edge Length
+          it grows. 0: the density as given.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <DoubleVectorProperty name="DensityFloor"
                             label="Density Floor"
                             command="SetDensityFloor"
@@ -633,6 +651,7 @@
       </PropertyGroup>
       <PropertyGroup label="Density">
         <Property name="DensityArray"/>
+        <Property name="DensityGradation"/>
         <Property name="DensityFloor"/>
       </PropertyGroup>
       <PropertyGroup label="Resources">

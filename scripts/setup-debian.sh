@@ -29,6 +29,8 @@ packages=(
   libexpat1-dev libfreetype-dev libboost-dev libxt-dev libgl-dev
   # headless runs of pvbatch/paraview, plots for the benchmarks
   xvfb python3-numpy python3-matplotlib
+  # the benchmarks' peak memory of a child (GNU time: Testing/Benchmarks/graded_example.py)
+  time
   # the GUI tests' checks read ParaView's own Qt widgets (gui.*)
   python3-pyqt5
   # round trips of the FEM output formats (cli.formats): meshio (+ netCDF4

@@ -482,6 +482,9 @@ void PrintReport(const odtmesh::Options& options, vtkODTMesher* mesher, vtkODTSi
   else
     std::printf("interior points    %d requested\n", P.numberOfInteriorPoints);
   std::printf("edge length        %.4g expected where the density is largest\n", FieldValue(fd, "TargetEdgeLength"));
+  if (FieldValue(fd, "DensityGraded") > 0.0)
+    std::printf("density gradation  %g: the density raised where its sizes grow faster "
+                "(--density-gradation 0: as given)\n", P.densityGradation);
   std::printf("regions            %.0f solid\n", FieldValue(fd, "Regions"));
   PrintOutputAndOptimizer(mesh, P);
   std::printf("ODT energy         %.6g\n", FieldValue(fd, "ODTEnergy"));

@@ -312,6 +312,14 @@ def example_pvpython_graded(args):
     outer = mean_edge(pts, tets, lambda m: np.linalg.norm(m, axis=1) > 1.2)
     check(centre < 0.6 * outer, "graded: edges at the centre shorter than near the corners (by 40% at least)",
           "centre %.4f, corners %.4f" % (centre, outer))
+    # Issue 29, item 2: the headline graded example meets the default targets
+    # (DensityGradation bounds the Figure 8 density's sizes: without it 0.845,
+    # 14.9°, 1719 tets outside the targets).
+    cells = len(tets)
+    check(f.get("MeanRadiusRatio", 0) >= 0.87, "graded: mean radius ratio >= 0.87", "%r" % f.get("MeanRadiusRatio"))
+    check(f.get("MinDihedralAngle", 0) >= 20.0, "graded: no tet below 20 degrees", "%r" % f.get("MinDihedralAngle"))
+    check(f.get("TetsOutsideDihedralTargets", cells) <= 0.01 * cells, "graded: at most 1% of the tets outside "
+          "[30, 135] degrees", "%r of %d" % (f.get("TetsOutsideDihedralTargets"), cells))
     check(r.get("history_rows", 0) > 1 and "RelativeGradientNorm" in r.get("history_columns", []),
           "graded: the history table (idx=1) has rows and the README's columns", repr(r.get("history_columns")))
     check(r.get("history_first_relative_energy") == 1.0, "graded: RelativeEnergy starts at 1",

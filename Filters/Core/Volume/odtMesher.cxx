@@ -91,6 +91,9 @@ const ParameterTable<MesherParameters>& MesherParameterTable()
       "edge length where the density is largest, in the input's units, instead of --points (0: use --points)"),
     MakeParameter(&P::maximumEdgeLength, "MaximumEdgeLength", "--max-edge-length", K::Real, R::AtLeast(0),
       "cap of the edge length where the density is low, in the input's units (0: none)"),
+    MakeParameter(&P::densityGradation, "DensityGradation", "--density-gradation", K::Real, R::AtLeast(0),
+      "how fast the edge length may grow away from small sizes (neighbouring edges differ by about 1 + this "
+      "at most); the density is raised where it falls faster (0: the density as given)"),
     MakeParameter(&P::densityFloor, "DensityFloor", "", K::Real, R::Closed(MinimumDensityFloor, 1),
       "lower bound of the density, relative to its maximum"),
     MakeNested(&P::surfaceRepair, SurfaceRepairParameterTable()[0]),

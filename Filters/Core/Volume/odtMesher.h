@@ -169,6 +169,19 @@ struct MesherParameters
   /// their straight feature line (improvement.boundaryVertexSliding). Without
   /// remeshBoundary the input triangles are kept. Default true.
   bool boundaryVertexSliding = true;
+  /// Pipeline: the gradation bound g of the density's sizes
+  /// (odtShapeSizing.h, AddDensityGrading): the size h = h₀·(ρ/ρ_max)^(-1/5)
+  /// the density asks is replaced by min over y of (h(y) + g·|x − y|), so
+  /// it grows by at most g per unit length away from small sizes and two
+  /// neighbouring edges differ by a factor of about 1 + g at most, as the
+  /// sizing fields of Gmsh and CGAL bound theirs. Where the density falls
+  /// faster (the paper's Figure 8 density falls by 1e-9 from the centre to
+  /// the cube's faces) the density is raised: without the bound that
+  /// boundary is remeshed with 49 vertices around a fine interior. With
+  /// numberOfInteriorPoints the count is kept (h₀ is raised); with
+  /// targetEdgeLength the count grows. 0: the density as given. Default
+  /// 0.4 (the sizing field's), range [0, ∞).
+  double densityGradation = 0.4;
   /// Pipeline: ρ is raised to at least densityFloor × max ρ (cubic B-splines
   /// undershoot; ρ must stay positive). Default DefaultDensityFloor (1e-6),
   /// range [1e-12, 1].

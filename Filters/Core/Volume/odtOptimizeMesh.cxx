@@ -24,7 +24,7 @@ const ParameterTable<MeshOptimizerParameters>& MeshOptimizerParameterTable()
     // boundary (remeshing, sliding, the surface repair) have no part in
     // optimising a given mesh.
     const std::set<std::string> unused = { "NumberOfInteriorPoints", "RemeshBoundary", "NumberOfSurfacePoints",
-      "FeatureAngle", "BoundaryVertexSliding", "TargetEdgeLength", "MaximumEdgeLength", "SurfaceRepair",
+      "FeatureAngle", "BoundaryVertexSliding", "TargetEdgeLength", "MaximumEdgeLength", "DensityGradation", "SurfaceRepair",
       "SurfaceTolerance" };
     ParameterTable<P> t;
     for (const Parameter<MesherParameters>& p : MesherParameterTable())

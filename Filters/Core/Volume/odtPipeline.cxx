@@ -169,6 +169,89 @@ int ShapedCount(PipelineResult& result, ShapeSizing& shape, const DomainSample& 
   return std::max(n, result.requestedInteriorPoints);
 }
 
+/**
+ * The density's gradation bounded (MesherParameters::densityGradation,
+ * ShapeSizing::AddDensityGrading): null when the bound never bites (a
+ * uniform density, or one that varies slowly enough). In count mode h₀ is
+ * raised until ρ' at h₀ asks for the count the plan had (a fixed point: ρ'
+ * depends on h₀, since the gradation is in lengths), so that the sizes the
+ * mesh gets grade at g and NumberOfInteriorPoints is kept; with a target
+ * edge length h₀ stays and the count grows. Updates result.sizes (edge
+ * length, interior count) and, in count mode with the boundary remeshed,
+ * the remesher's vertex count matched to ρ'.
+ */
+std::unique_ptr<ShapeSizing> GradeDensity(PipelineResult& result, const DensityField& sized,
+  const DomainSample& domain, const MesherParameters& parameters, int& surfacePoints)
+{
+  SizePlan& plan = result.sizes;
+  if (!(parameters.densityGradation > 0.0) || !(plan.edgeLength > 0.0) || !(plan.densityMaximum > 0.0) ||
+    !domain.error.empty() || domain.points.empty())
+  {
+    return nullptr;
+  }
+  std::vector<Vec3> points = domain.points;
+  points.insert(points.end(), result.boundary.points.begin(), result.boundary.points.end());
+  ShapeSizingParameters grading;
+  grading.gradation = parameters.densityGradation;
+  const bool byCount = !(parameters.targetEdgeLength > 0.0);
+  const int boundaryPoints = parameters.remeshBoundary && surfacePoints > 0 ? surfacePoints
+                                                                            : static_cast<int>(result.boundary.points.size());
+  // The count the plan has, interior and boundary (β·N_b) together: what
+  // the fixed point keeps.
+  const double total = plan.numberOfInteriorPoints + BoundaryVertexShare * boundaryPoints;
+  double h0 = plan.edgeLength;
+  std::unique_ptr<ShapeSizing> shape;
+  for (int step = 0; step < 8; ++step)
+  {
+    auto next = std::make_unique<ShapeSizing>(sized, h0, plan.densityMaximum, grading);
+    // μ_s at half the edge length: it is g-Lipschitz, so the trilinear
+    // reading errs by at most g·h₀/2, where the size is h₀ or more.
+    if (const std::string why = next->AddDensityGrading(points, 0.5 * h0); !why.empty())
+    {
+      result.warnings.push_back("the density's gradation could not be bounded (" + why + "): it is used as given");
+      return nullptr;
+    }
+    if (!next->Applied())
+    {
+      return shape;
+    }
+    shape = std::move(next);
+    if (!byCount)
+    {
+      break;
+    }
+    const double n = ShapedInteriorPoints(domain.points, domain.volume, shape->Density(), plan.densityMaximum, h0, 0);
+    const double ratio = n / std::max(1.0, total);
+    if (std::abs(ratio - 1.0) < 0.01)
+    {
+      break;
+    }
+    h0 *= std::cbrt(ratio);
+  }
+  if (!shape)
+  {
+    return nullptr;
+  }
+  plan.edgeLength = h0;
+  if (byCount)
+  {
+    if (parameters.remeshBoundary && parameters.numberOfSurfacePoints == 0)
+    {
+      const int matched = MatchingSurfacePoints(domain, result.boundary, shape->Density(),
+        std::max(1, plan.numberOfInteriorPoints));
+      surfacePoints = matched > 0 ? matched : surfacePoints;
+    }
+  }
+  else
+  {
+    plan.numberOfInteriorPoints = std::max(plan.numberOfInteriorPoints,
+      ShapedInteriorPoints(domain.points, domain.volume, shape->Density(), plan.densityMaximum, h0,
+        static_cast<int>(result.boundary.points.size())));
+  }
+  result.shape.densitySources = shape->DensitySources();
+  return shape;
+}
+
 /// Per vertex of `repaired`: the vertex of `input` with the same
 /// coordinates bit for bit (the local repair keeps the input's points), else -1.
 std::vector<int> InputVertexOf(const SurfaceMesh& repaired, const SurfaceMesh& input)
@@ -330,12 +413,15 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
   // Only with the boundary remeshed: a kept boundary cannot follow; and
   // only when asked (MesherParameters::shapeSizing, off while unfinished).
   const auto shapeStart = std::chrono::steady_clock::now();
-  std::unique_ptr<ShapeSizing> shape;
+  std::unique_ptr<ShapeSizing> shape = GradeDensity(result, sized, domain, parameters, surfacePoints);
   if (parameters.shapeSizing && parameters.remeshBoundary && result.sizes.edgeLength > 0.0 &&
     result.sizes.densityMaximum > 0.0 && domain.error.empty())
   {
-    shape = std::make_unique<ShapeSizing>(
-      sized, result.sizes.edgeLength, result.sizes.densityMaximum, ShapeSizingParameters());
+    if (!shape)
+    {
+      shape = std::make_unique<ShapeSizing>(
+        sized, result.sizes.edgeLength, result.sizes.densityMaximum, ShapeSizingParameters());
+    }
     result.shape.error = shape->AddThinParts(result.boundary);
     if (!result.shape.error.empty())
     {
@@ -394,11 +480,19 @@ PipelineResult MeshSurface(const SurfaceMesh& surface, const DensityField& densi
     // The interior count for the boundary the mesh has.
     result.sizes = PlanSizes(domain, result.boundary, density, parameters, static_cast<int>(result.boundary.points.size()));
     result.requestedInteriorPoints = result.sizes.numberOfInteriorPoints;
+    // The bounded gradation raised the density: the count for ρ' (h₀ is
+    // the target, as GradeDensity had it).
+    if (shape && shape->DensitySources() > 0)
+    {
+      result.sizes.numberOfInteriorPoints = std::max(result.sizes.numberOfInteriorPoints,
+        ShapedInteriorPoints(domain.points, domain.volume, shape->Density(), result.sizes.densityMaximum,
+          result.sizes.edgeLength, static_cast<int>(result.boundary.points.size())));
+    }
   }
   // The interior follows the boundary the remesher made: where it refined
   // beyond the size asked (for the shape), the size grades inward from
   // the boundary's own; then the count for ρ' and this boundary.
-  if (shape && result.boundaryRemeshed)
+  if (shape && parameters.shapeSizing && result.boundaryRemeshed)
   {
     const auto again = std::chrono::steady_clock::now();
     if (const std::string why = shape->AddBoundary(result.boundary); !why.empty())

@@ -175,6 +175,63 @@ std::string ShapeSizing::AddThinParts(const SurfaceMesh& surface)
   return this->NumberOfThinSources > 0 ? this->Propagate() : std::string();
 }
 
+std::string ShapeSizing::AddDensityGrading(const std::vector<Vec3>& points, double spacing)
+{
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  std::vector<double> base(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    base[i] = this->BaseSize(points[i]);
+    smallest = std::min(smallest, base[i]);
+    largest = std::max(largest, base[i]);
+  }
+  // One size everywhere (a uniform density) has nothing to grade: the cheap
+  // exit, which keeps those meshes bit for bit what they were.
+  if (points.empty() || !(largest > smallest * (1.0 + 1e-9)))
+  {
+    return {};
+  }
+  const std::size_t before = this->Sources.points.size();
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (std::isfinite(base[i]) && base[i] > 0.0)
+    {
+      this->Sources.points.push_back(points[i]);
+      this->Sources.normals.push_back(Vec3::UnitZ());
+      this->Sources.lfs.push_back(base[i]);
+    }
+    this->Lo = this->Seen ? this->Lo.cwiseMin(points[i]) : points[i];
+    this->Hi = this->Seen ? this->Hi.cwiseMax(points[i]) : points[i];
+    this->Seen = true;
+  }
+  const bool wasActive = this->Active;
+  if (const std::string why = this->Propagate(spacing); !why.empty())
+  {
+    return why;
+  }
+  // Applied only where the bound bites (by more than the trilinear reading's
+  // noise): otherwise this call leaves the density as it was.
+  bool bites = false;
+  for (std::size_t i = 0; i < points.size() && !bites; ++i)
+  {
+    bites = this->ShapeSize(points[i]) < 0.99 * base[i];
+  }
+  if (!bites)
+  {
+    this->Sources.points.resize(before);
+    this->Sources.normals.resize(before);
+    this->Sources.lfs.resize(before);
+    this->Active = wasActive;
+    if (!wasActive)
+    {
+      this->Mu.clear();
+    }
+    return wasActive ? this->Propagate() : std::string();
+  }
+  this->NumberOfDensitySources += static_cast<int>(this->Sources.points.size() - before);
+  return {};
+}
+
 std::string ShapeSizing::AddBoundary(const SurfaceMesh& boundary)
 {
   const std::size_t n = boundary.points.size();
@@ -216,7 +273,7 @@ std::string ShapeSizing::AddBoundary(const SurfaceMesh& boundary)
   return added > 0 ? this->Propagate() : std::string();
 }
 
-std::string ShapeSizing::Propagate()
+std::string ShapeSizing::Propagate(double minimumSpacing)
 {
   const Vec3 extent = this->Hi - this->Lo;
   const double margin = GridMargin * extent.maxCoeff();
@@ -224,7 +281,8 @@ std::string ShapeSizing::Propagate()
   const Vec3 box = hi - lo;
   // Nodes at about the floor's spacing, coarser when there would be too many:
   // μ_s is g-Lipschitz, so trilinear reading errs by at most g·spacing.
-  const double spacing = std::max(this->Floor, std::cbrt(box.prod() / this->Parameters.maximumGridPoints));
+  const double spacing =
+    std::max({ this->Floor, minimumSpacing, std::cbrt(box.prod() / this->Parameters.maximumGridPoints) });
   UniformGrid grid;
   for (int a = 0; a < 3; ++a)
   {

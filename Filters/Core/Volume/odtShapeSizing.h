@@ -115,6 +115,9 @@ struct ShapeSizingReport
   /// Sources: surface samples thinner than two edges, remeshed boundary
   /// vertices finer than asked.
   int thinSources = 0;
+  /// Sources of the density's gradation bound (domain samples and boundary
+  /// vertices; 0 when the bound did not bite).
+  int densitySources = 0;
   int boundarySources = 0;
   double seconds = 0.0;
 };
@@ -131,6 +134,18 @@ public:
   /// Sources from the local feature size of `surface` (closed, oriented,
   /// normalised coordinates). Returns an error message, empty on success.
   std::string AddThinParts(const SurfaceMesh& surface);
+  /**
+   * Sources from the base density itself, so that the size it asks grows by
+   * at most the gradation g away from small sizes (the density's own
+   * gradation bounded, MesherParameters::densityGradation): every point of
+   * `points` (the domain's samples and the boundary's vertices) with μ(y)
+   * = BaseSize(y), on a grid of spacing at least `spacing`. Applied() is
+   * true only when μ_s is below the base size by more than 1% at one of
+   * the points at least: a density that varies within the bound (a uniform
+   * one) leaves ρ' = ρ, bit for bit. Returns an error message, empty on
+   * success.
+   */
+  std::string AddDensityGrading(const std::vector<Vec3>& points, double spacing);
   /// Sources from the boundary vertices of `boundary` whose mean edge
   /// length is below boundaryFinerRatio × the size ρ' asks there (before
   /// this call). Returns an error message, empty on success.
@@ -145,6 +160,7 @@ public:
   double GetFloor() const { return this->Floor; }
   double MinimumShapeSize() const { return this->MinimumSize; }
   int ThinSources() const { return this->NumberOfThinSources; }
+  int DensitySources() const { return this->NumberOfDensitySources; }
   int BoundarySources() const { return this->NumberOfBoundarySources; }
   /// The local edge length asked at p: max(floor, min(h_base(p), μ_s(p))).
   double Size(const Vec3& p) const;
@@ -154,7 +170,8 @@ public:
   double ShapeSize(const Vec3& p) const;
 
 private:
-  std::string Propagate();
+  /// μ_s on a grid of spacing at least max(floor, minimumSpacing).
+  std::string Propagate(double minimumSpacing = 0.0);
 
   const DensityField& Base;
   double H0, RhoMax;
@@ -162,7 +179,7 @@ private:
   double Floor;
   bool Active = false;
   SurfaceSamples Sources;
-  int NumberOfThinSources = 0, NumberOfBoundarySources = 0;
+  int NumberOfThinSources = 0, NumberOfBoundarySources = 0, NumberOfDensitySources = 0;
   Vec3 Lo = Vec3::Zero(), Hi = Vec3::Zero(); ///< bounds of the surfaces seen
   bool Seen = false;
   UniformGrid Grid;
