@@ -9,6 +9,8 @@
 #define odtTestCheck_h
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace odt
 {
@@ -29,6 +31,20 @@ inline void Check(bool ok, const char* what)
   {
     ++Failures();
   }
+}
+
+// The reduced mode of the sanitizer tier (scripts/check-sanitizers.sh sets
+// ODT_TEST_REDUCED=1): the heavy tests run the same checks on fewer points,
+// seeds and cases, so every code path still runs under ASan and UBSan in a
+// few minutes. True when the variable is set and not "0"; read once.
+inline bool Reduced()
+{
+  static const bool reduced = []
+  {
+    const char* value = std::getenv("ODT_TEST_REDUCED");
+    return value != nullptr && *value != '\0' && std::strcmp(value, "0") != 0;
+  }();
+  return reduced;
 }
 
 } // namespace test

@@ -35,7 +35,7 @@ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launc
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DODT_SANITIZE_CGAL_BRIDGE=OFF >/dev/null
 # Only what the tiers need: the tests are targets of the same names.
 targets=$(ctest --test-dir "$build" -N -R '^(core|vtk)\.' | sed -n 's/^ *Test *#[0-9]*: \(core\|vtk\)\.//p')
 cmake --build "$build" --target odtmesh $targets -j 2
@@ -47,13 +47,23 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # ParaView's VTK is not built with the sanitizers: ASan must come first in
 # the library list of every process (odtmesh and the tests are linked with
 # it; python3 running the fuzz corpus is not, and only starts odtmesh).
-ctest --test-dir "$build" -R '^(core|vtk)\.' -j 2 --output-on-failure --timeout 1800
+# ODT_TEST_REDUCED: the heavy tests run every check on fewer points, seeds
+# and iterations (odtTestCheck.h, Reduced()); under the sanitizers they took
+# 5,500 s of CPU at their full sizes, beyond CI's 45 minutes.
+ODT_TEST_REDUCED=1 ctest --test-dir "$build" -R '^(core|vtk)\.' -j 2 --output-on-failure --timeout 1800
 tested=$(date +%s)
 
 corpus="$build/Testing/Fuzz/corpus"
 /usr/bin/python3 "$here/Testing/Fuzz/generate_corpus.py" --data "$here/Data" --out "$corpus" >/dev/null
+# Every case at a small size unless it sets its own (--default-args): the
+# hostile files, the parsers and the repair are what the sanitizers are for.
+# Left out: the coordinate-noise cases (the same parsers and repair as their
+# noise-free twins), and stretched_1e6_remeshed (its remesh at an edge length
+# 8 times the box's thickness takes 60 s in Release, issue 29; the kept-
+# boundary twin and the other remeshed cases run the same code).
 /usr/bin/python3 "$here/Testing/Fuzz/run_corpus.py" --odtmesh "$build/bin/odtmesh" --corpus "$corpus" \
-  --timeout 600 --jobs 2 --skip _noise_ | tail -n 1
+  --timeout 600 --jobs 2 --skip _noise_ --skip stretched_1e6_remeshed \
+  --default-args "--points 60 --optimizer lbfgs --max-iterations 10" | tail -n 1
 fuzzed=$(date +%s)
 
 tmp=$(mktemp -d)

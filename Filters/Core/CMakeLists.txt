@@ -179,6 +179,15 @@ target_include_directories(odtcgal PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" 
 target_link_libraries(odtcgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_compile_definitions(odtcgal PRIVATE CGAL_EIGEN3_ENABLED)
 target_sources(odt_surface PRIVATE $<TARGET_OBJECTS:odtcgal>)
+# The sanitizer tier (scripts/check-sanitizers.sh) turns this off: CGAL's
+# templates under ASan + UBSan took 943 s and 827 s for these two files alone
+# on the 2-core machine, more than all our other objects together. Only the
+# bridge's own 400 lines of copying between our arrays and CGAL's are then
+# left uninstrumented; the repair's logic (odtRepairSurface.cxx) is not.
+option(ODT_SANITIZE_CGAL_BRIDGE "Compile the CGAL bridge with the sanitizers of CMAKE_CXX_FLAGS" ON)
+if (NOT ODT_SANITIZE_CGAL_BRIDGE)
+  target_compile_options(odtcgal PRIVATE -fno-sanitize=all)
+endif ()
 # The libraries CGAL's objects need (its exact number types: GMP, MPFR),
 # without its compile flags.
 find_library(GMP_LIBRARY gmp REQUIRED)

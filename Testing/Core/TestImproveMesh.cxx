@@ -35,6 +35,12 @@ using odt::test::Check;
 namespace
 {
 
+/// Reduced (the sanitizer tier): half the random and interior points.
+int Points(int n)
+{
+  return test::Reduced() ? n / 2 : n;
+}
+
 /// A Delaunay mesh (TetGen's CDT) of the cube's boundary and random points
 /// kept a little away from it.
 TetMesh RandomDelaunay(const SurfaceMesh& boundary, int points, std::uint64_t seed, double margin)
@@ -101,7 +107,7 @@ void TestRandomDelaunay()
 {
   std::printf("--- a Delaunay mesh of random points\n");
   const SurfaceMesh cube = test::GridCube(4, -0.5, 0.5);
-  const TetMesh input = RandomDelaunay(cube, 400, 5, 0.02);
+  const TetMesh input = RandomDelaunay(cube, Points(400), 5, 0.02);
   Check(!input.tets.empty(), "TetGen meshes the random points");
   Check(IsConstrainedDelaunay(input), "TetGen's output is (constrained) Delaunay");
   const QualitySummary before = SummarizeQuality(input);
@@ -229,8 +235,8 @@ void TestDriver()
   UniformDensity uniform;
   MesherParameters p;
   p.optimizer = Optimizer::LBFGS;
-  p.numberOfInteriorPoints = 500;
-  p.maxIterations = 60;
+  p.numberOfInteriorPoints = Points(500);
+  p.maxIterations = test::Reduced() ? 30 : 60;
   p.sliverPerturbation = true;
   p.randomSeed = 2;
   p.qualityImprovement = false;
@@ -273,7 +279,7 @@ void TestSliding()
 {
   std::printf("--- boundary sliding on a cube\n");
   const SurfaceMesh cube = test::GridCube(6, -0.5, 0.5);
-  const TetMesh input = RandomDelaunay(cube, 300, 9, 0.03);
+  const TetMesh input = RandomDelaunay(cube, Points(300), 9, 0.03);
   UniformDensity uniform;
   TetMesh mesh = input;
   std::vector<double> density(mesh.points.size(), 1.0);
@@ -343,6 +349,10 @@ void TestSliding()
 
 int main()
 {
+  if (test::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): half the random and interior points, 30 of 60 driver iterations\n");
+  }
   TestLockedSlivers();
   TestRandomDelaunay();
   TestDriver();

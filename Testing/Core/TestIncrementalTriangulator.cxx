@@ -236,6 +236,15 @@ int main()
   Shape graded{ "graded cube", test::GridCube(6, -0.5, 0.5), cube.inside,
     [](const Vec3& p) { return std::pow(1.0 / (1.0 + 1.2 * (p - Vec3(-0.5, -0.5, -0.5)).norm()), 3.0); } };
 
+  // Reduced (the sanitizer tier): every walk with half the points and one
+  // round per magnitude; the same comparisons and counters.
+  const bool reduced = test::Reduced();
+  const auto points = [reduced](int n) { return reduced ? n / 2 : n; };
+  const auto rounds = [reduced](int r) { return reduced ? 1 : r; };
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): every walk with half the points, 1 round per magnitude, 2 of 6 grid rounds\n");
+  }
   const std::vector<double> magnitudes = { 1e-5, 1e-3, 1e-2, 0.05, 0.2, 0.4, 1e-3 };
   const IncrementalTriangulatorOptions defaults;
   RelocationStatistics total;
@@ -243,7 +252,7 @@ int main()
   for (const Shape* shape : { &cube, &torus, &lshape, &graded })
   {
     Tally tally;
-    const RelocationStatistics s = Walk(*shape, 600, defaults, magnitudes, 3, tally, seed++);
+    const RelocationStatistics s = Walk(*shape, points(600), defaults, magnitudes, rounds(3), tally, seed++);
     Print(shape->name, s, tally);
     Check(Same(tally), (shape->name + ": every relocation gives TetGen's CDT (up to co-spherical ties)").c_str());
     total.certifiedMoves += s.certifiedMoves;
@@ -266,7 +275,7 @@ int main()
     IncrementalTriangulatorOptions o;
     o.certifiedSkip = false;
     Tally tally;
-    const RelocationStatistics s = Walk(cube, 600, o, magnitudes, 2, tally, 5);
+    const RelocationStatistics s = Walk(cube, points(600), o, magnitudes, rounds(2), tally, 5);
     Print("cube, no certified skip", s, tally);
     Check(Same(tally) && s.certifiedMoves == 0, "without the certified skip: the same CDTs, every move tested");
   }
@@ -276,7 +285,7 @@ int main()
     IncrementalTriangulatorOptions o;
     o.ownInsertion = false;
     Tally tally;
-    const RelocationStatistics s = Walk(graded, 600, o, magnitudes, 2, tally, 12);
+    const RelocationStatistics s = Walk(graded, points(600), o, magnitudes, rounds(2), tally, 12);
     Print("graded cube, TetGen builds", s, tally);
     Check(Same(tally) && s.tetgenBuilds > 0 && s.insertionBuilds == 0,
       "with TetGen building the whole mesh: the same CDTs");
@@ -286,7 +295,7 @@ int main()
     IncrementalTriangulatorOptions o;
     o.relocationSteps = 0;
     Tally tally;
-    const RelocationStatistics s = Walk(lshape, 600, o, { 0.2, 0.4 }, 3, tally, 6);
+    const RelocationStatistics s = Walk(lshape, points(600), o, { 0.2, 0.4 }, rounds(3), tally, 6);
     Print("L-shape, region re-triangulation", s, tally);
     Check(Same(tally) && s.regionRepairs > 0 && s.stepwiseMoves == 0,
       "inverted moves repaired by a local TetGen re-triangulation give TetGen's CDT");
@@ -297,7 +306,7 @@ int main()
     IncrementalTriangulatorOptions o;
     o.flipBudget = 0;
     Tally tally;
-    const RelocationStatistics s = Walk(cube, 300, o, { 1e-2, 0.05 }, 2, tally, 7);
+    const RelocationStatistics s = Walk(cube, points(300), o, { 1e-2, 0.05 }, rounds(2), tally, 7);
     Print("cube, no flip budget", s, tally);
     Check(Same(tally) && s.stuckFaces > 0 && s.regionRepairs > 0,
       "faces no flip may fix are re-triangulated locally, and the result is TetGen's CDT");
@@ -308,7 +317,7 @@ int main()
     o.relocationSteps = 0;
     o.regionRepair = false;
     Tally tally;
-    const RelocationStatistics s = Walk(torus, 400, o, { 0.05, 0.4 }, 2, tally, 8);
+    const RelocationStatistics s = Walk(torus, points(400), o, { 0.05, 0.4 }, rounds(2), tally, 8);
     Print("torus, no local repair", s, tally);
     Check(Same(tally) && s.rebuildsFailedRepair > 0, "when the local repair is off, TetGen rebuilds: the same CDT");
   }
@@ -316,7 +325,7 @@ int main()
     IncrementalTriangulatorOptions o;
     o.rebuildFraction = 0.0;
     Tally tally;
-    const RelocationStatistics s = Walk(graded, 400, o, { 0.4 }, 2, tally, 9);
+    const RelocationStatistics s = Walk(graded, points(400), o, { 0.4 }, rounds(2), tally, 9);
     Print("graded, rebuild on any inversion", s, tally);
     Check(Same(tally) && s.rebuildsManyInversions > 0, "many inversions: a full rebuild, the same CDT");
   }
@@ -346,7 +355,7 @@ int main()
     grid.insert(grid.end(), steiner.begin(), steiner.end());
     Random random(3);
     std::vector<Vec3> moved = grid;
-    for (int round = 0; round < 6; ++round)
+    for (int round = 0; round < (reduced ? 2 : 6); ++round)
     {
       // Move a third of the grid points by up to 0.3 spacing, then back.
       for (size_t i = nb; i < moved.size(); ++i)

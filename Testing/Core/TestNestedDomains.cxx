@@ -120,8 +120,12 @@ void Run(Case c, int points)
   UniformDensity uniform;
   MesherParameters parameters;
   parameters.optimizer = Optimizer::LBFGS;
+  // Reduced (the sanitizer tier): 5 of 15 iterations; the same points and
+  // checks (a quarter of the points made the nested spheres slower, 509 s
+  // under ASan: few interior points behind the kept 800-vertex boundary
+  // leave the improvement far more locked slivers to work on).
   parameters.numberOfInteriorPoints = points;
-  parameters.maxIterations = 15;
+  parameters.maxIterations = test::Reduced() ? 5 : 15;
   parameters.randomSeed = 5;
   MesherResult result;
   GenerateMesh(unit, uniform, parameters, result);
@@ -195,6 +199,10 @@ double PolyhedronVolume(const SurfaceMesh& s)
 
 int main()
 {
+  if (test::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): every case, 5 of 15 iterations\n");
+  }
   const SurfaceMesh outer = test::Icosphere(3, 1.0), inner = test::Icosphere(2, 0.4), core = test::Icosphere(2, 0.2);
 
   Case nested{ "nested spheres (radius 1, cavity 0.4, given facing outward)", {}, { 1, 2 }, 1, 0.0 };

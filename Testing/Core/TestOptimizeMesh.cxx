@@ -73,6 +73,9 @@ void Faces(const std::vector<Vec3>& points, const std::vector<Tetrahedron>& tets
 /// bound users pass), tets below `maxVolume`.
 MeshOptimizerInput TetGenInput(const SurfaceMesh& boundary, double maxVolume)
 {
+  // Reduced (the sanitizer tier): tets up to 3 times larger (a third of the
+  // points).
+  maxVolume *= test::Reduced() ? 3.0 : 1.0;
   const std::string switches = "pq1.414a" + std::to_string(maxVolume) + "Q";
   TetMesh mesh;
   const std::string error = detail::TetGenMesh(switches.c_str(), boundary, mesh);
@@ -100,7 +103,7 @@ MeshOptimizerParameters QuickParameters()
 {
   MeshOptimizerParameters p;
   p.stages.optimizer = Optimizer::LBFGS;
-  p.stages.maxIterations = 60;
+  p.stages.maxIterations = test::Reduced() ? 20 : 60;
   return p;
 }
 
@@ -164,7 +167,7 @@ void TestCube()
   std::printf("--- TetGen -pq1.414 mesh of the cube, global ODT + sliver + improvement (the defaults)\n");
   const MeshOptimizerInput in = TetGenInput(test::GridCube(4, -0.5, 0.5), 2e-4);
   MeshOptimizerParameters p;
-  p.stages.globalRounds = 5;
+  p.stages.globalRounds = test::Reduced() ? 2 : 5;
   const MeshOptimizerResult r = OptimizeMesh(in, UniformDensity(), p);
   CheckOutput("cube", in, r);
   const QualitySummary after = SummarizeQuality(r.mesher.mesh);
@@ -288,6 +291,11 @@ void TestBadInput()
 
 int main()
 {
+  if (test::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): TetGen inputs with a third of the points, 20 of 60 L-BFGS iterations, "
+                "2 of 5 global rounds\n");
+  }
   TestCube();
   TestRegions();
   TestTorusImprovement();

@@ -65,6 +65,14 @@ bool SameRun(const MesherResult& a, const MesherResult& b, const char* label)
 
 int main()
 {
+  // Reduced (the sanitizer tier): fewer points and iterations, both
+  // densities and every comparison.
+  const bool reduced = test::Reduced();
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): energy on 1000 of 3000 points; whole runs with 500 of 2000 points, "
+                "20 of 60 iterations, 2 of 4 global rounds\n");
+  }
   {
     ThreadPool pool(3);
     std::vector<std::atomic<int>> seen(10007);
@@ -86,10 +94,14 @@ int main()
   {
     const SurfaceMesh cube = test::GridCube(4, -0.5, 0.5);
     MesherParameters p;
-    p.numberOfInteriorPoints = 3000;
+    p.numberOfInteriorPoints = reduced ? 1000 : 3000;
     p.optimizer = Optimizer::LBFGS;
     p.maxIterations = 5;
     p.sliverPerturbation = false;
+    // Reduced: this mesh is only the input of the energy; its improvement
+    // (5 iterations leave thousands of bad tets) took 75 s under ASan. The
+    // whole runs below keep it.
+    p.qualityImprovement = !reduced;
     p.numberOfThreads = 1;
     Peak peak;
     MesherResult r;
@@ -118,13 +130,13 @@ int main()
   for (const DensityField* density : { static_cast<const DensityField*>(&uniform), static_cast<const DensityField*>(&peak) })
   {
     MesherParameters p;
-    p.numberOfInteriorPoints = 2000;
+    p.numberOfInteriorPoints = reduced ? 500 : 2000;
     p.optimizer = Optimizer::GlobalODT;
     p.randomSeed = 5;
-    p.maxIterations = 60;
-    p.globalRounds = 4;
-    p.iterationsPerRound = 10;
-    p.finalIterations = 10;
+    p.maxIterations = reduced ? 20 : 60;
+    p.globalRounds = reduced ? 2 : 4;
+    p.iterationsPerRound = reduced ? 5 : 10;
+    p.finalIterations = reduced ? 5 : 10;
     p.sliverPerturbation = true;
     MesherResult one, two;
     p.numberOfThreads = 1;

@@ -3,6 +3,7 @@ set(vtk_tests
   TestODTMesherBadInput
   TestODTMesherBoundary
   TestODTMesherDefaults
+  TestODTMesherDensityGradation
   TestODTMesherGlobal
   TestODTMesherGradation
   TestODTMesherImprovement

@@ -31,13 +31,24 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> cube = odttest::ReadSurface(data + "/cube.vtp");
   vtkNew<vtkXMLImageDataReader> density;
   density->SetFileName((data + "/cube_fig8_density.vti").c_str());
+  // Reduced (the sanitizer tier): fewer points and iterations, the same
+  // measurements and thresholds.
+  const bool reduced = odttest::Reduced();
+  const int points = reduced ? 1500 : 4000, iterations = reduced ? 50 : 150;
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): %d of 4000 interior points, %d of 150 iterations\n", points, iterations);
+  }
   vtkNew<vtkODTMesher> mesher;
   mesher->SetInputData(cube);
   mesher->SetInputConnection(1, density->GetOutputPort());
-  mesher->SetNumberOfInteriorPoints(4000);
+  mesher->SetNumberOfInteriorPoints(points);
   mesher->RemeshBoundaryOff(); // the slope is measured against the uniform input boundary
+  // ODT's own h ∝ ρ^(-1/5) for the density as given (DensityGradation
+  // would raise it where it falls fast: TestODTMesherDensityGradation).
+  mesher->SetDensityGradation(0.0);
   mesher->SetOptimizerToLBFGS();
-  mesher->SetMaxIterations(150);
+  mesher->SetMaxIterations(iterations);
   mesher->SetRandomSeed(1);
   mesher->Update();
   vtkUnstructuredGrid* mesh = mesher->GetOutput();

@@ -41,13 +41,22 @@ vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, bool remesh, int
   mesher->SetRemeshBoundary(remesh);
   mesher->SetNumberOfInteriorPoints(points);
   mesher->SetOptimizerToLBFGS();
-  mesher->SetMaxIterations(20);
+  mesher->SetMaxIterations(odttest::Reduced() ? 3 : 20);
   mesher->SetRandomSeed(2);
   mesher->AddObserver(vtkCommand::ErrorEvent, catcher);
   mesher->AddObserver(vtkCommand::WarningEvent, catcher);
   mesher->Update();
   vtkSmartPointer<vtkUnstructuredGrid> out = mesher->GetOutput();
   return out;
+}
+
+/// Reduced (the sanitizer tier): a quarter of the interior points where
+/// the boundary is remeshed. Not with the input triangles kept: few interior
+/// points behind the nested spheres' 800 boundary vertices made that case
+/// slower (442 s under ASan at 100 points), not faster.
+int Points(int n)
+{
+  return odttest::Reduced() ? n / 4 : n;
 }
 
 void RunKept(const Body& body, int points)
@@ -115,6 +124,11 @@ int main(int, char*[])
   using odt::test::AddComponent;
   using odt::test::GridCube;
   using odt::test::Icosphere;
+  if (odttest::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): every body, 3 of 20 iterations, a quarter of the interior points where the "
+                "boundary is remeshed\n");
+  }
   const odt::SurfaceMesh unitSphere = Icosphere(3, 1.0), cavity = Icosphere(2, 0.4);
 
   Body nested{ "nested spheres (radius 1 and a 0.4 cavity given facing outward)", {}, 1, {} };
@@ -146,7 +160,7 @@ int main(int, char*[])
   {
     vtkSmartPointer<vtkPolyData> surface = odttest::ToPolyData(holes.surface);
     vtkNew<odttest::MessageCatcher> catcher;
-    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, 400, catcher);
+    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, Points(400), catcher);
     Check(catcher->Errors.empty() && mesh->GetNumberOfCells() > 0, "a mesh, no error (" + catcher->Errors + ")");
     const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
     const odttest::RemeshedBoundaryCheck b = odttest::CheckRemeshedBoundary(mesh, surface);
@@ -207,7 +221,7 @@ int main(int, char*[])
     {
       vtkNew<odttest::MessageCatcher> catcher;
       vtkSmartPointer<vtkUnstructuredGrid> mesh =
-        Mesh(surface, remesh, 100, catcher, vtkODTMesher::SURFACE_REPAIR_OFF);
+        Mesh(surface, remesh, Points(100), catcher, vtkODTMesher::SURFACE_REPAIR_OFF);
       std::printf("  %s", catcher->Errors.c_str());
       Check(mesh->GetNumberOfCells() == 0 && mesh->GetNumberOfPoints() == 0 &&
           catcher->Errors.find("intersect each other") != std::string::npos,
@@ -216,7 +230,7 @@ int main(int, char*[])
     }
     std::printf("--- two spheres crossing each other, SurfaceRepair Auto (the default): their union\n");
     vtkNew<odttest::MessageCatcher> catcher;
-    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, 100, catcher);
+    vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(surface, true, Points(100), catcher);
     const odttest::MeshCheck c = odttest::CheckMesh(mesh, surface);
     vtkDataArray* repairs = mesh->GetFieldData()->GetArray("IntersectionsResolved");
     std::printf("  %lld tets, volume %.4f; warnings: %s", static_cast<long long>(mesh->GetNumberOfCells()), c.volume,

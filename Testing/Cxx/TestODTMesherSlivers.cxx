@@ -83,7 +83,16 @@ void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* den
     }
     mesher->SetNumberOfInteriorPoints(points);
     mesher->SetOptimizerToLBFGS(); // the post-process does not depend on the optimiser
+    if (odttest::Reduced())
+    {
+      mesher->SetMaxIterations(20); // reduced: the perturbation starts from a less optimised mesh
+    }
     mesher->RemeshBoundaryOff();   // the raw boundaries whose slivers are counted
+    // The paper's density as given (its sliver experiments): the bound on
+    // its gradation (DensityGradation, on by default) changes the graded
+    // mesh the post-process starts from (measured with it: one free tet
+    // left at 14.26° on the coarse cube's 12 kept triangles).
+    mesher->SetDensityGradation(0.0);
     mesher->SetRandomSeed(4);
     mesher->SetSliverPerturbation(perturb);
     mesher->SetSliverAngleBound(15.0);
@@ -148,12 +157,22 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string data = argv[1];
+  // Reduced (the sanitizer tier): fewer vertices and optimiser iterations,
+  // the same checks.
+  const bool reduced = odttest::Reduced();
+  const int cubeVertices = reduced ? 4000 : 9009, gradedVertices = reduced ? 2000 : 4000;
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): %d of 9009 and %d of 4000 vertices, 20 optimiser iterations\n",
+      cubeVertices, gradedVertices);
+  }
   vtkSmartPointer<vtkPolyData> cube = odttest::ReadSurface(data + "/cube.vtp");
-  Run("cube, 9009 vertices, uniform", cube, nullptr, 9009 - static_cast<int>(cube->GetNumberOfPoints()));
+  Run("cube, " + std::to_string(cubeVertices) + " vertices, uniform", cube, nullptr,
+    cubeVertices - static_cast<int>(cube->GetNumberOfPoints()));
   vtkSmartPointer<vtkPolyData> coarse = odttest::ReadSurface(data + "/cube_coarse.vtp");
   vtkNew<vtkXMLImageDataReader> density;
   density->SetFileName((data + "/cube_fig8_density.vti").c_str());
-  Run("coarse cube, Figure 8 density, 4000 vertices", coarse, density->GetOutputPort(),
-    4000 - static_cast<int>(coarse->GetNumberOfPoints()));
+  Run("coarse cube, Figure 8 density, " + std::to_string(gradedVertices) + " vertices", coarse,
+    density->GetOutputPort(), gradedVertices - static_cast<int>(coarse->GetNumberOfPoints()));
   return odttest::Failures() == 0 ? 0 : 1;
 }

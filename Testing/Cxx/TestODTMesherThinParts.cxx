@@ -135,7 +135,7 @@ vtkSmartPointer<vtkPolyData> ThinLimbedFigure()
 
 /// A trefoil knot of tube radius 0.06 around a curve of length about 10
 /// (the curve's own radius of curvature stays above 0.5).
-vtkSmartPointer<vtkPolyData> ThinTubeKnot()
+vtkSmartPointer<vtkPolyData> ThinTubeKnot(int resolution = 130)
 {
   constexpr int segments = 240;
   std::vector<std::array<double, 3>> curve(segments + 1);
@@ -154,7 +154,7 @@ vtkSmartPointer<vtkPolyData> ThinTubeKnot()
     return d;
   };
   const double lo[3] = { -1.0, -1.0, -0.42 }, hi[3] = { 1.0, 1.0, 0.42 };
-  return LevelSet(f, lo, hi, 130);
+  return LevelSet(f, lo, hi, resolution);
 }
 
 double Field(vtkUnstructuredGrid* mesh, const char* name)
@@ -269,10 +269,19 @@ void Write(vtkPolyData* surface, const std::string& path)
 
 int main(int argc, char* argv[])
 {
+  const bool write = argc >= 4 && std::string(argv[2]) == "--write";
+  // Reduced (the sanitizer tier): the figure is left out (its checks are
+  // the plate's, count raised, and the knot's, the 0.87 target), and the
+  // knot's level set is extracted on a 100-point grid instead of 130.
+  const bool reduced = odttest::Reduced() && !write;
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): 2 of 3 shapes (the plate and the knot, on a 100-point grid of 130)\n");
+  }
   vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
-  vtkSmartPointer<vtkPolyData> figure = ThinLimbedFigure();
-  vtkSmartPointer<vtkPolyData> knot = ThinTubeKnot();
-  if (argc >= 4 && std::string(argv[2]) == "--write")
+  vtkSmartPointer<vtkPolyData> figure = reduced ? nullptr : ThinLimbedFigure();
+  vtkSmartPointer<vtkPolyData> knot = ThinTubeKnot(reduced ? 100 : 130);
+  if (write)
   {
     const std::string dir = argv[3];
     Write(plate, dir + "/thin_plate.vtp");
@@ -286,7 +295,10 @@ int main(int argc, char* argv[])
   // every tet touches a face, and the mean radius ratio is the quality
   // floor's 0.8 (measured 0.82), not the defaults' 0.87 of a bulky part.
   MeshAtDefaults("thin plate 2 x 2 x 0.05", plate, 0.05, odt::QualityFloorMeanRadiusRatio);
-  MeshAtDefaults("figure with thin limbs", figure, 0.1, MeanRadiusRatioTarget);
+  if (figure)
+  {
+    MeshAtDefaults("figure with thin limbs", figure, 0.1, MeanRadiusRatioTarget);
+  }
   MeshAtDefaults("thin trefoil tube", knot, 0.12, MeanRadiusRatioTarget);
   return odttest::Failures() == 0 ? 0 : 1;
 }

@@ -75,10 +75,21 @@ vtkSmartPointer<vtkODTMesher> NewMesher(vtkPolyData* surface, int points, int it
   mesher->SetInputData(surface);
   mesher->SetNumberOfInteriorPoints(points);
   mesher->SetOptimizerToLBFGS();
-  mesher->SetMaxIterations(iterations);
+  // Reduced (the sanitizer tier): at most 3 iterations. Under ASan each
+  // TetGen call (a forked child of a process of ~500 MB) costs ~0.1-0.3 s,
+  // and the small hostile shapes need many (the Schönhardt prism took
+  // 100-300 s at 10 iterations).
+  mesher->SetMaxIterations(odttest::Reduced() ? std::min(iterations, 3) : iterations);
   // The input triangles kept: these cases are about what the triangulation
   // of a given boundary survives (the default remeshes it).
   mesher->SetRemeshBoundary(false);
+  if (odttest::Reduced())
+  {
+    // Reduced: 2 of the 8 improvement passes (the stage runs; on the UV
+    // sphere's pole fans, thousands of locked slivers, its full run is most
+    // of the test's time under the sanitizers).
+    mesher->SetImprovementPasses(2);
+  }
   return mesher;
 }
 
@@ -241,30 +252,46 @@ int main(int argc, char* argv[])
     return 2;
   }
   vtkSmartPointer<vtkPolyData> cube = odttest::ReadSurface(std::string(argv[1]) + "/cube_coarse.vtp");
+  // Reduced (the sanitizer tier): the UV sphere with 100 points and seed 0
+  // only; every other case is as small as it is and runs.
+  const bool reduced = odttest::Reduced();
+  const std::vector<int> uvPoints = reduced ? std::vector<int>{ 100 } : std::vector<int>{ 100, 1000 };
+  const std::vector<int> uvSeeds = reduced ? std::vector<int>{ 0 } : std::vector<int>{ 0, 1, 2 };
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): the UV sphere 24 x 16 (of 48 x 32) with 1 of 2 point "
+                "counts and 1 of 3 seeds; 1 of 2 Schönhardt prisms; at most 3 iterations and 2 of 8 "
+                "improvement passes\n");
+    std::fflush(stdout);
+  }
 
   // --- Issue 12 item 2: the UV sphere -----------------------------------------
   {
+    // Reduced: a 24 x 16 UV sphere, pole fans of thin triangles all the same
+    // (the quality improvement on the 48 x 32 one's locked slivers takes
+    // minutes under the sanitizers).
+    const int theta = reduced ? 24 : 48, phi = reduced ? 16 : 32;
     vtkNew<vtkSphereSource> sphere;
-    sphere->SetThetaResolution(48);
-    sphere->SetPhiResolution(32);
+    sphere->SetThetaResolution(theta);
+    sphere->SetPhiResolution(phi);
     vtkNew<vtkTransform> t;
     t->RotateZ(20);
     t->RotateX(30);
     t->Scale(3.0, 1.5, 1.0);
     vtkSmartPointer<vtkPolyData> uv = Transformed(sphere->GetOutputPort(), t);
-    for (int points : { 100, 1000 })
+    for (int points : uvPoints)
     {
-      for (int seed : { 0, 1, 2 })
+      for (int seed : uvSeeds)
       {
         auto mesher = NewMesher(uv, points, 5);
         mesher->SetRandomSeed(seed);
         Valid(Mesh(mesher), uv,
-          "UV sphere 48x32, " + std::to_string(points) + " points, seed " + std::to_string(seed));
+          "UV sphere " + std::to_string(theta) + "x" + std::to_string(phi) + ", " + std::to_string(points) + " points, seed " + std::to_string(seed));
       }
     }
   }
   // --- Shapes TetGen and the sampler could not handle ---------------------------
-  for (double twist : { 25.0, -25.0 })
+  for (double twist : reduced ? std::vector<double>{ 25.0 } : std::vector<double>{ 25.0, -25.0 })
   {
     vtkSmartPointer<vtkPolyData> prism = Schonhardt(twist);
     Valid(Mesh(NewMesher(prism, 60)), prism, "Schönhardt prism, twist " + std::to_string(static_cast<int>(twist)));

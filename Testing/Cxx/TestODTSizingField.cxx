@@ -116,6 +116,17 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> thinThick = odttest::ReadSurface(data + "/thin_thick.vtp");
   Check(cube->GetNumberOfPoints() > 0 && sphere->GetNumberOfPoints() > 0 && thinThick->GetNumberOfPoints() > 0,
     "Data surfaces read");
+  // Reduced (the sanitizer tier): the thin_thick fields on a coarser grid and
+  // the end-to-end meshes with fewer points and iterations; the same checks.
+  const bool reduced = odttest::Reduced();
+  const int finX = reduced ? 40 : 64, finYZ = reduced ? 23 : 36;
+  const int e2ePoints = reduced ? 500 : 1000, e2eIterations = reduced ? 10 : 30;
+  if (reduced)
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): thin_thick fields %d x %d x %d (of 64 x 36 x 36), end to end %d of 1000 "
+                "points, %d of 30 iterations and 2 of 8 improvement passes\n",
+      finX, finYZ, finYZ, e2ePoints, e2eIterations);
+  }
 
   std::printf("--- bad input and bad parameters\n");
   {
@@ -209,8 +220,8 @@ int main(int argc, char* argv[])
     double edge[2], fin[2];
     for (int filtered = 0; filtered < 2; ++filtered)
     {
-      const Run r = Size(thinThick, [filtered](vtkODTSizingField* f) {
-        f->SetDimensions(64, 36, 36);
+      const Run r = Size(thinThick, [filtered, finX, finYZ](vtkODTSizingField* f) {
+        f->SetDimensions(finX, finYZ, finYZ);
         f->SetMinimumPoleAngle(filtered ? 100.0 : 0.0);
       });
       double e[3] = { -1.0, -1.0, 0.0 }, c[3] = { 1.8, 0.0, 0.0 };
@@ -287,17 +298,21 @@ int main(int argc, char* argv[])
     {
       vtkNew<vtkODTSizingField> sizing;
       sizing->SetInputData(thinThick);
-      sizing->SetDimensions(64, 36, 36);
+      sizing->SetDimensions(finX, finYZ, finYZ);
       vtkNew<vtkODTMesher> mesher;
       mesher->SetInputData(thinThick);
       if (graded)
       {
         mesher->SetInputConnection(1, sizing->GetOutputPort());
       }
-      mesher->SetNumberOfInteriorPoints(1000);
+      mesher->SetNumberOfInteriorPoints(e2ePoints);
       mesher->RemeshBoundaryOff(); // the grading is the interior points' alone
       mesher->SetOptimizerToLBFGS();
-      mesher->SetMaxIterations(30);
+      mesher->SetMaxIterations(e2eIterations);
+      if (reduced)
+      {
+        mesher->SetImprovementPasses(2); // the quality improvement is most of the time under the sanitizers
+      }
       mesher->SetRandomSeed(1);
       vtkNew<odttest::MessageCatcher> catcher;
       mesher->AddObserver(vtkCommand::ErrorEvent, catcher);

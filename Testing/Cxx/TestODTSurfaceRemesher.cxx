@@ -28,6 +28,13 @@ using odttest::Check;
 namespace
 {
 
+/// Reduced (the sanitizer tier): half the surface and interior points (and
+/// a coarser sizing grid, fewer iterations); the same checks.
+int Points(int n)
+{
+  return odttest::Reduced() ? n / 2 : n;
+}
+
 struct Run
 {
   vtkSmartPointer<vtkPolyData> output;
@@ -77,7 +84,8 @@ vtkIdType OpenOrNonManifoldEdges(vtkPolyData* surface)
 void TestCube(const std::string& data)
 {
   auto cube = odttest::ReadSurface(data + "/cube_coarse.vtp");
-  const Run r = Remesh(cube, 1200);
+  const int request = Points(1200);
+  const Run r = Remesh(cube, request);
   vtkPolyData* out = r.output;
   std::printf("cube: %lld vertices, %lld triangles, min angle %.2f (input %.2f), mean min angle %.2f\n",
     static_cast<long long>(out->GetNumberOfPoints()), static_cast<long long>(out->GetNumberOfPolys()),
@@ -103,7 +111,7 @@ void TestCube(const std::string& data)
   const double volume = odttest::EnclosedVolume(out);
   std::printf("  enclosed volume %.12f\n", volume);
   Check(std::abs(volume - 8.0) < 1e-9, "cube: enclosed volume 8 within 1e-9");
-  Check(std::abs(out->GetNumberOfPoints() - 1200) < 120, "cube: vertex count within 10% of the request");
+  Check(std::abs(out->GetNumberOfPoints() - request) < request / 10, "cube: vertex count within 10% of the request");
   Check(out->GetPointData()->GetArray("FeatureType") && out->GetCellData()->GetArray("MinAngle"),
     "cube: FeatureType and MinAngle arrays");
 }
@@ -126,7 +134,7 @@ void TestDensity(const std::string& data)
   }
   grid->GetPointData()->SetScalars(rho);
   auto cube = odttest::ReadSurface(data + "/cube.vtp");
-  const Run r = Remesh(cube, 3000, grid);
+  const Run r = Remesh(cube, Points(3000), grid);
   vtkPolyData* out = r.output;
   Check(r.errors.empty() && out->GetNumberOfPolys() > 0, "graded cube: remeshed without error");
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -204,11 +212,18 @@ void TestSizingFieldSurfaceDensity(const std::string& data)
   auto thinThick = odttest::ReadSurface(data + "/thin_thick.vtp");
   vtkNew<vtkODTSizingField> sizing;
   sizing->SetInputData(thinThick);
-  sizing->SetDimensions(48, 28, 28);
+  if (odttest::Reduced())
+  {
+    sizing->SetDimensions(32, 19, 19);
+  }
+  else
+  {
+    sizing->SetDimensions(48, 28, 28);
+  }
   vtkNew<vtkODTSurfaceRemesher> remesher;
   remesher->SetInputData(thinThick);
   remesher->SetInputConnection(1, sizing->GetOutputPort());
-  remesher->SetNumberOfSurfacePoints(3000);
+  remesher->SetNumberOfSurfacePoints(Points(3000));
   vtkNew<odttest::MessageCatcher> catcher;
   remesher->AddObserver(vtkCommand::ErrorEvent, catcher);
   remesher->Update();
@@ -252,9 +267,9 @@ void TestMesherRemeshBoundary(const std::string& data)
   {
     vtkNew<vtkODTMesher> mesher;
     mesher->SetInputData(cylinder);
-    mesher->SetNumberOfInteriorPoints(1500);
+    mesher->SetNumberOfInteriorPoints(Points(1500));
     mesher->SetOptimizerToLBFGS();
-    mesher->SetMaxIterations(60);
+    mesher->SetMaxIterations(odttest::Reduced() ? 20 : 60);
     mesher->SetSliverPerturbation(false); // compare what the boundary allows the optimiser
     mesher->SetRemeshBoundary(remesh == 1);
     vtkNew<odttest::MessageCatcher> catcher;
@@ -286,6 +301,11 @@ void TestMesherRemeshBoundary(const std::string& data)
 int main(int argc, char* argv[])
 {
   const std::string data = argc > 1 ? argv[1] : "Data";
+  if (odttest::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): half the surface and interior points, sizing grid 32 x 19 x 19 (of 48 x "
+                "28 x 28), 20 of 60 iterations\n");
+  }
   TestBadInput(data);
   TestCube(data);
   TestDensity(data);

@@ -146,6 +146,10 @@ void TestMesherRepairsByDefault()
   mesher->SetInputData(odttest::ToPolyData(TwoSpheres()));
   Check(mesher->GetSurfaceRepair() == vtkODTMesher::SURFACE_REPAIR_AUTO && mesher->GetSurfaceTolerance() == 1e-3,
     "defaults: Auto, 1e-3");
+  if (odttest::Reduced())
+  {
+    mesher->SetNumberOfInteriorPoints(400); // reduced: 400 of the default 1000
+  }
   const auto messages = Run(mesher.GetPointer());
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   std::printf("  warnings: %s\n  %s\n", messages.second.c_str(), FieldText(mesh, "SurfaceRepairs").c_str());
@@ -244,6 +248,11 @@ void TestRemesherRepairs()
 int main(int argc, char* argv[])
 {
   const std::string data = argc > 1 ? argv[1] : "Data";
+  if (odttest::Reduced())
+  {
+    std::printf("reduced (ODT_TEST_REDUCED): the default mesher on the two spheres with 400 of 1000 interior "
+                "points\n");
+  }
   TestRepairFilter();
   TestMesherRepairsByDefault();
   TestValidIdenticalToOff(data);

@@ -25,6 +25,7 @@
 
 #include "odtGeometry.h"
 #include "odtSurfaceCheck.h"
+#include "odtTestCheck.h"
 #include "odtTypes.h"
 
 #include <algorithm>
@@ -38,6 +39,10 @@
 
 namespace odttest
 {
+
+// The sanitizer tier's reduced mode (ODT_TEST_REDUCED): one definition, the
+// core tests' (Testing/odtTestCheck.h).
+using odt::test::Reduced;
 
 inline int& Failures()
 {

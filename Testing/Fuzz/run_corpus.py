@@ -175,7 +175,9 @@ def run_case(case, args):
     corpus = args.corpus
     surface = os.path.join(corpus, case["file"])
     out = os.path.join(args.work, case["name"] + ".vtu")
-    extra = [os.path.join(corpus, a) if a.endswith(".vti") else a for a in case["args"]]
+    # odtmesh takes the last of a repeated option: the case's own args win.
+    extra = shlex.split(args.default_args) + [os.path.join(corpus, a) if a.endswith(".vti") else a
+                                              for a in case["args"]]
     # The input triangles kept unless the case asks for the default mode:
     # what a given boundary survives is the question, and its faces can be
     # checked exactly.
@@ -226,6 +228,9 @@ def main():
     ap.add_argument("--prefix", default="")
     ap.add_argument("--only", default="", help="run the cases whose name contains this")
     ap.add_argument("--skip", action="append", default=[], help="leave out the cases whose name contains this")
+    ap.add_argument("--default-args", default="",
+                    help="odtmesh options put before every case's own (which win where both set one): the "
+                         "sanitizer tier's smaller runs, e.g. '--points 60 --optimizer lbfgs --max-iterations 10'")
     args = ap.parse_args()
     cases = json.load(open(os.path.join(args.corpus, "manifest.json")))
     cases = [c for c in cases if args.only in c["name"] and not any(w in c["name"] for w in args.skip)]
