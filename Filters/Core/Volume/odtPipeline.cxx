@@ -199,7 +199,7 @@ std::unique_ptr<ShapeSizing> GradeDensity(PipelineResult& result, const DensityF
   // The count the plan has, interior and boundary (β·N_b) together: what
   // the fixed point keeps.
   const double total = plan.numberOfInteriorPoints + BoundaryVertexShare * boundaryPoints;
-  double h0 = plan.edgeLength;
+  double h0 = plan.edgeLength, shapeH0 = h0;
   std::unique_ptr<ShapeSizing> shape;
   for (int step = 0; step < 8; ++step)
   {
@@ -213,9 +213,10 @@ std::unique_ptr<ShapeSizing> GradeDensity(PipelineResult& result, const DensityF
     }
     if (!next->Applied())
     {
-      return shape;
+      break; // at this h₀ the bound no longer bites: the last one that did
     }
     shape = std::move(next);
+    shapeH0 = h0;
     if (!byCount)
     {
       break;
@@ -232,6 +233,7 @@ std::unique_ptr<ShapeSizing> GradeDensity(PipelineResult& result, const DensityF
   {
     return nullptr;
   }
+  h0 = shapeH0;
   plan.edgeLength = h0;
   if (byCount)
   {
