@@ -127,12 +127,6 @@ void Faces(vtkUnstructuredGrid* grid, std::set<FaceKey>& boundary, std::set<Face
   }
 }
 
-double Field(vtkUnstructuredGrid* grid, const char* name)
-{
-  vtkDataArray* a = grid->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
-
 struct Run
 {
   vtkSmartPointer<vtkUnstructuredGrid> output;
@@ -195,14 +189,14 @@ void TestCube(const std::string& data)
   Check(volume && nonPositive == 0 && outCheck.nonPositive == 0, "every tet has a positive volume");
   Check(std::abs(outCheck.volume - inVolume) <= 1e-12 * inVolume, "the volume is the input's (relative 1e-12)");
 
-  const double meanIn = Field(out, "InputMeanRadiusRatio"), meanOut = Field(out, "MeanRadiusRatio");
-  const double minIn = Field(out, "InputMinDihedralAngle"), minOut = Field(out, "MinDihedralAngle");
+  const double meanIn = odttest::FieldValue(out, "InputMeanRadiusRatio"), meanOut = odttest::FieldValue(out, "MeanRadiusRatio");
+  const double minIn = odttest::FieldValue(out, "InputMinDihedralAngle"), minOut = odttest::FieldValue(out, "MinDihedralAngle");
   std::printf("  mean radius ratio %.4f -> %.4f, min dihedral %.2f -> %.2f, below 20° %.0f -> %.0f\n", meanIn,
-    meanOut, minIn, minOut, Field(out, "InputSliversBelow20"), Field(out, "SliversBelow20"));
+    meanOut, minIn, minOut, odttest::FieldValue(out, "InputSliversBelow20"), odttest::FieldValue(out, "SliversBelow20"));
   Check(meanOut > meanIn + 0.02, "the mean radius ratio improves by more than 0.02");
   Check(minOut > minIn, "the smallest dihedral angle gets larger");
-  Check(Field(out, "InterfaceFaces") == static_cast<double>(inInterfaces.size()) &&
-      Field(out, "BoundaryFaces") == static_cast<double>(inBoundary.size()),
+  Check(odttest::FieldValue(out, "InterfaceFaces") == static_cast<double>(inInterfaces.size()) &&
+      odttest::FieldValue(out, "BoundaryFaces") == static_cast<double>(inBoundary.size()),
     "field data BoundaryFaces and InterfaceFaces count the kept faces");
 
   vtkDataArray* linear = out->GetPointData()->GetArray("Linear");

@@ -32,12 +32,6 @@ using odttest::Check;
 namespace
 {
 
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : -1.0;
-}
-
 /// The 99th percentile over the mesh's edges of max/min of the mean edge
 /// length at the edge's two end points.
 double NeighbourSizeRatio99(vtkUnstructuredGrid* mesh)
@@ -131,17 +125,17 @@ int main(int argc, char* argv[])
   const double tets = static_cast<double>(mesh->GetNumberOfCells());
   std::printf("boundary %d vertices; neighbour size ratio p99 %.3f; mean radius ratio %.4f; dihedral %.2f-%.2f; "
               "%g tets outside the targets of %g\n",
-    boundary, ratio, Field(mesh, "MeanRadiusRatio"), Field(mesh, "MinDihedralAngle"), Field(mesh, "MaxDihedralAngle"),
-    Field(mesh, "TetsOutsideDihedralTargets"), tets);
-  Check(Field(mesh, "InteriorPoints") == points, "the count asked is kept");
-  Check(Field(mesh, "DensityGraded") == 1.0, "DensityGraded is 1: the bound raised the density");
+    boundary, ratio, odttest::FieldValue(mesh, "MeanRadiusRatio"), odttest::FieldValue(mesh, "MinDihedralAngle"), odttest::FieldValue(mesh, "MaxDihedralAngle"),
+    odttest::FieldValue(mesh, "TetsOutsideDihedralTargets"), tets);
+  Check(odttest::FieldValue(mesh, "InteriorPoints") == points, "the count asked is kept");
+  Check(odttest::FieldValue(mesh, "DensityGraded") == 1.0, "DensityGraded is 1: the bound raised the density");
   Check(boundary >= (reduced ? 150 : 300), "the remeshed boundary follows the graded density (49 vertices without)");
   Check(ratio <= 1.5, "neighbouring sizes differ by at most 1.5 (99th percentile over the edges)");
   if (!reduced)
   {
-    Check(Field(mesh, "MeanRadiusRatio") >= 0.87, "mean radius ratio >= 0.87");
-    Check(Field(mesh, "MinDihedralAngle") >= 20.0, "no tet below 20°");
-    Check(Field(mesh, "TetsOutsideDihedralTargets") <= 0.01 * tets, "at most 1% of the tets outside [30°, 135°]");
+    Check(odttest::FieldValue(mesh, "MeanRadiusRatio") >= 0.87, "mean radius ratio >= 0.87");
+    Check(odttest::FieldValue(mesh, "MinDihedralAngle") >= 20.0, "no tet below 20°");
+    Check(odttest::FieldValue(mesh, "TetsOutsideDihedralTargets") <= 0.01 * tets, "at most 1% of the tets outside [30°, 135°]");
   }
 
   // The control: the density as given. A quick run (local L-BFGS, few
@@ -162,7 +156,7 @@ int main(int argc, char* argv[])
   vtkUnstructuredGrid* control = given->GetOutput();
   const double controlRatio = NeighbourSizeRatio99(control);
   std::printf("boundary %d vertices; neighbour size ratio p99 %.3f\n", BoundaryVertices(control), controlRatio);
-  Check(Field(control, "DensityGraded") == 0.0, "DensityGraded is 0 with the bound off");
+  Check(odttest::FieldValue(control, "DensityGraded") == 0.0, "DensityGraded is 0 with the bound off");
   Check(BoundaryVertices(control) < 100, "without the bound the boundary is coarse (the failure the bound fixes)");
   Check(controlRatio > 1.5, "without the bound neighbouring sizes differ by more than 1.5");
 
@@ -191,6 +185,6 @@ int main(int argc, char* argv[])
     same = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
   }
   Check(same, "uniform density: the same points, bit for bit, with DensityGradation 0 and 0.4");
-  Check(Field(meshes[1], "DensityGraded") == 0.0, "uniform density: DensityGraded is 0");
+  Check(odttest::FieldValue(meshes[1], "DensityGraded") == 0.0, "uniform density: DensityGraded is 0");
   return odttest::Failures() == 0 ? 0 : 1;
 }

@@ -29,12 +29,6 @@ using odttest::Check;
 namespace
 {
 
-double Field(vtkDataSet* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : std::nan("");
-}
-
 vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, bool improve, bool remesh, bool sliding, int points)
 {
   vtkNew<vtkODTMesher> mesher;
@@ -91,32 +85,32 @@ void TestKeptBoundary(const std::string& data)
     std::printf("  %s%lld points, %lld tets, dihedral %.2f-%.2f, %g tets outside [30, 135], Delaunay %g, %g "
                 "operations\n",
       label.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()),
-      static_cast<long long>(mesh->GetNumberOfCells()), Field(mesh, "MinDihedralAngle"),
-      Field(mesh, "MaxDihedralAngle"), Field(mesh, "TetsOutsideDihedralTargets"), Field(mesh, "Delaunay"),
-      Field(mesh, "ImprovementOperations"));
+      static_cast<long long>(mesh->GetNumberOfCells()), odttest::FieldValue(mesh, "MinDihedralAngle"),
+      odttest::FieldValue(mesh, "MaxDihedralAngle"), odttest::FieldValue(mesh, "TetsOutsideDihedralTargets"), odttest::FieldValue(mesh, "Delaunay"),
+      odttest::FieldValue(mesh, "ImprovementOperations"));
     Check(c.nonTetra == 0 && c.nonPositive == 0, label + "tetrahedra only, all positive");
     Check(c.boundaryIsInput && c.movedInputVertices == 0,
       label + "the boundary faces are the input triangles, the input vertices first and unmoved");
     Check(std::abs(c.volume - 8.0) <= 1e-9 * 8.0, label + "the volume is 8 (rel. 1e-9)");
-    Check(Field(mesh, "Delaunay") == (improved ? 0.0 : 1.0), label + "field data Delaunay");
+    Check(odttest::FieldValue(mesh, "Delaunay") == (improved ? 0.0 : 1.0), label + "field data Delaunay");
     const double energy = UniformEnergy(mesh);
-    Check(std::abs(energy - Field(mesh, "ODTEnergy")) <= 1e-10 * energy,
+    Check(std::abs(energy - odttest::FieldValue(mesh, "ODTEnergy")) <= 1e-10 * energy,
       label + "ODTEnergy is the energy of the output mesh (rel. 1e-10)");
     // The dihedral arrays against an independent computation on the output.
     const odttest::DihedralArrayCheck d = odttest::CheckDihedralArrays(mesh);
-    Check(d.error < 1e-6 && std::abs(d.lo - Field(mesh, "MinDihedralAngle")) < 1e-6 &&
-        std::abs(d.hi - Field(mesh, "MaxDihedralAngle")) < 1e-6,
+    Check(d.error < 1e-6 && std::abs(d.lo - odttest::FieldValue(mesh, "MinDihedralAngle")) < 1e-6 &&
+        std::abs(d.hi - odttest::FieldValue(mesh, "MaxDihedralAngle")) < 1e-6,
       label + "the dihedral arrays and their summary describe the output (1e-6 degrees)");
   }
-  Check(Field(on, "MinDihedralAngle") >= Field(off, "MinDihedralAngle") + 10.0 &&
-      Field(on, "MaxDihedralAngle") <= Field(off, "MaxDihedralAngle") - 10.0,
+  Check(odttest::FieldValue(on, "MinDihedralAngle") >= odttest::FieldValue(off, "MinDihedralAngle") + 10.0 &&
+      odttest::FieldValue(on, "MaxDihedralAngle") <= odttest::FieldValue(off, "MaxDihedralAngle") - 10.0,
     "the improvement moves both ends of the dihedral range in by more than 10°");
-  Check(Field(on, "TetsOutsideDihedralTargets") * 5 < Field(off, "TetsOutsideDihedralTargets"),
+  Check(odttest::FieldValue(on, "TetsOutsideDihedralTargets") * 5 < odttest::FieldValue(off, "TetsOutsideDihedralTargets"),
     "the improvement leaves less than a fifth of the tets outside [30°, 135°]");
-  Check(Field(on, "MeanRadiusRatio") >= Field(off, "MeanRadiusRatio") - 0.01,
+  Check(odttest::FieldValue(on, "MeanRadiusRatio") >= odttest::FieldValue(off, "MeanRadiusRatio") - 0.01,
     "the mean radius ratio stays within 0.01 of the optimiser's");
   Check(on->GetNumberOfPoints() ==
-      off->GetNumberOfPoints() + Field(on, "InsertedPoints") - Field(on, "RemovedPoints"),
+      off->GetNumberOfPoints() + odttest::FieldValue(on, "InsertedPoints") - odttest::FieldValue(on, "RemovedPoints"),
     "InsertedPoints and RemovedPoints account for the change in the point count");
   vtkSmartPointer<vtkUnstructuredGrid> again = Mesh(surface, true, false, false, 500);
   bool same = again->GetNumberOfPoints() == on->GetNumberOfPoints() &&
@@ -175,8 +169,8 @@ void TestRemeshedBoundary(const std::string& data)
     std::printf("  sliding %s: %lld points, dihedral %.2f-%.2f, mean radius ratio %.4f, %g below the sliver bound "
                 "(%g locked), %g outside [30, 135]\n",
       mesh == sliding.Get() ? "on" : "off", static_cast<long long>(mesh->GetNumberOfPoints()),
-      Field(mesh, "MinDihedralAngle"), Field(mesh, "MaxDihedralAngle"), Field(mesh, "MeanRadiusRatio"),
-      Field(mesh, "SliversBelowBound"), Field(mesh, "LockedSlivers"), Field(mesh, "TetsOutsideDihedralTargets"));
+      odttest::FieldValue(mesh, "MinDihedralAngle"), odttest::FieldValue(mesh, "MaxDihedralAngle"), odttest::FieldValue(mesh, "MeanRadiusRatio"),
+      odttest::FieldValue(mesh, "SliversBelowBound"), odttest::FieldValue(mesh, "LockedSlivers"), odttest::FieldValue(mesh, "TetsOutsideDihedralTargets"));
   }
   std::printf("  %d boundary points, farthest from the input surface %.3e; volumes %.15f and %.15f\n",
     boundaryPoints, farthest, volumes[0], volumes[1]);
@@ -189,7 +183,7 @@ void TestRemeshedBoundary(const std::string& data)
     "sliding keeps the volume of the remeshed boundary (rel. 1e-9)");
   for (vtkUnstructuredGrid* mesh : { fixed.Get(), sliding.Get() })
   {
-    Check(Field(mesh, "SliversBelowBound") == 0 && Field(mesh, "LockedSlivers") == 0,
+    Check(odttest::FieldValue(mesh, "SliversBelowBound") == 0 && odttest::FieldValue(mesh, "LockedSlivers") == 0,
       std::string("remeshed, sliding ") + (mesh == sliding.Get() ? "on" : "off") +
         ": no tet below the sliver bound, free or locked");
   }

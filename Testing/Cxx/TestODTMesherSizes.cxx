@@ -57,12 +57,6 @@ double Mean(const std::vector<double>& v)
   return v.empty() ? 0.0 : s / v.size();
 }
 
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a && a->GetNumberOfTuples() ? a->GetTuple1(0) : -1.0;
-}
-
 vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* surface, vtkAlgorithmOutput* density, double target,
   double cap, int points, std::string* warnings = nullptr)
 {
@@ -111,11 +105,11 @@ int main(int argc, char* argv[])
     const Edges e = MeshEdges(mesh);
     const double mean = Mean(e.length);
     std::printf("  %lld points (%g interior), mean edge length %.4f, target %.4f (ratio %.3f)\n",
-      static_cast<long long>(mesh->GetNumberOfPoints()), Field(mesh, "InteriorPoints"), mean, target, mean / target);
+      static_cast<long long>(mesh->GetNumberOfPoints()), odttest::FieldValue(mesh, "InteriorPoints", -1.0), mean, target, mean / target);
     Check(std::abs(mean / target - 1.0) <= 0.05, "the mean edge length is the target within 5%");
-    Check(std::abs(Field(mesh, "TargetEdgeLength") - target) <= 1e-12 * target,
+    Check(std::abs(odttest::FieldValue(mesh, "TargetEdgeLength", -1.0) - target) <= 1e-12 * target,
       "field data TargetEdgeLength is the target");
-    countAt025 = target == 0.25 ? static_cast<int>(Field(mesh, "InteriorPoints")) : countAt025;
+    countAt025 = target == 0.25 ? static_cast<int>(odttest::FieldValue(mesh, "InteriorPoints", -1.0)) : countAt025;
   }
 
   std::printf("--- the same cube scaled by 1000, TargetEdgeLength 250\n");
@@ -129,8 +123,8 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(scaled->GetOutput(), nullptr, 250.0, 0.0, 10);
     const double mean = Mean(MeshEdges(mesh).length);
     std::printf("  %g interior points (%d at side 2, target 0.25), mean edge length %.2f\n",
-      Field(mesh, "InteriorPoints"), countAt025, mean);
-    Check(static_cast<int>(Field(mesh, "InteriorPoints")) == countAt025,
+      odttest::FieldValue(mesh, "InteriorPoints", -1.0), countAt025, mean);
+    Check(static_cast<int>(odttest::FieldValue(mesh, "InteriorPoints", -1.0)) == countAt025,
       "TargetEdgeLength is in the input's units: the same interior point count");
   }
 
@@ -160,7 +154,7 @@ int main(int argc, char* argv[])
     }
     std::printf("  %lld points (%g interior), Density %.4g .. %.4g; mean measured/predicted edge %.3f; %zu edges at "
                 "the cap, mean %.4f (cap %.2f)\n",
-      static_cast<long long>(mesh->GetNumberOfPoints()), Field(mesh, "InteriorPoints"), rhoMin, rhoMax, Mean(ratio),
+      static_cast<long long>(mesh->GetNumberOfPoints()), odttest::FieldValue(mesh, "InteriorPoints", -1.0), rhoMin, rhoMax, Mean(ratio),
       capped.size(), Mean(capped), cap);
     Check(std::abs(Mean(ratio) - 1.0) <= 0.10,
       "edge lengths follow h0·(ρ/ρ_max)^(-1/5) with the cap: mean ratio within 10%");
@@ -172,8 +166,8 @@ int main(int argc, char* argv[])
   {
     std::string warnings;
     vtkSmartPointer<vtkUnstructuredGrid> mesh = Mesh(cube, nullptr, 0.0, 0.3, 50, &warnings);
-    std::printf("  %g interior points; %s", Field(mesh, "InteriorPoints"), warnings.c_str());
-    Check(Field(mesh, "InteriorPoints") > 50 && warnings.find("maximum edge length needs") != std::string::npos,
+    std::printf("  %g interior points; %s", odttest::FieldValue(mesh, "InteriorPoints", -1.0), warnings.c_str());
+    Check(odttest::FieldValue(mesh, "InteriorPoints", -1.0) > 50 && warnings.find("maximum edge length needs") != std::string::npos,
       "NumberOfInteriorPoints 50 with MaximumEdgeLength 0.3: the count is raised, with a warning");
     const double mean = Mean(MeshEdges(mesh).length);
     Check(mean <= 0.3 * 1.05, "the mean edge length is at most the cap (5%)");

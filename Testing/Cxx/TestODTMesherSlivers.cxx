@@ -26,12 +26,6 @@ using odttest::Check;
 namespace
 {
 
-double Field(vtkUnstructuredGrid* mesh, const char* name)
-{
-  vtkDataArray* a = mesh->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : -1.0;
-}
-
 /// TetGen's CDT of the output points, as sorted vertex quadruples, equals the
 /// output's tets.
 bool IsConstrainedDelaunay(vtkUnstructuredGrid* mesh, vtkPolyData* surface)
@@ -129,10 +123,10 @@ void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* den
   }
   std::printf("off: min dihedral %.2f, %g below 15°; on: min dihedral %.2f (with a free vertex %.2f), max %.2f, "
               "%d below 15° (%d locked), mean radius ratio %.4f -> %.4f\n",
-    Field(off, "MinDihedralAngle"), Field(off, "SliversBelowBound"), Field(on, "MinDihedralAngle"), worstFree,
-    Field(on, "MaxDihedralAngle"), below, locked, Field(off, "MeanRadiusRatio"), Field(on, "MeanRadiusRatio"));
+    odttest::FieldValue(off, "MinDihedralAngle"), odttest::FieldValue(off, "SliversBelowBound"), odttest::FieldValue(on, "MinDihedralAngle"), worstFree,
+    odttest::FieldValue(on, "MaxDihedralAngle"), below, locked, odttest::FieldValue(off, "MeanRadiusRatio"), odttest::FieldValue(on, "MeanRadiusRatio"));
   Check(freeBelow == 0, label + ": no tet with a free vertex has a dihedral angle below 15°");
-  Check(flagged == below && Field(on, "SliversBelowBound") == below && Field(on, "LockedSlivers") == locked,
+  Check(flagged == below && odttest::FieldValue(on, "SliversBelowBound") == below && odttest::FieldValue(on, "LockedSlivers") == locked,
     label + ": the Sliver array, SliversBelowBound and LockedSlivers agree with the cells");
   const odttest::MeshCheck c = odttest::CheckMesh(on, surface);
   const double enclosed = odttest::EnclosedVolume(surface);
@@ -141,9 +135,9 @@ void Run(const std::string& label, vtkPolyData* surface, vtkAlgorithmOutput* den
   Check(std::abs(c.volume - enclosed) <= 1e-9 * enclosed, label + ": the volume is preserved");
   Check(c.movedInputVertices == 0, label + ": no boundary vertex moved");
   Check(IsConstrainedDelaunay(on, surface), label + ": the output is the CDT of its vertices");
-  Check(Field(off, "ODTEnergy") == Field(off, "OptimizerEnergy"),
+  Check(odttest::FieldValue(off, "ODTEnergy") == odttest::FieldValue(off, "OptimizerEnergy"),
     label + ": with perturbation off the output is the optimiser's");
-  Check(Field(on, "OptimizerEnergy") == Field(off, "ODTEnergy"),
+  Check(odttest::FieldValue(on, "OptimizerEnergy") == odttest::FieldValue(off, "ODTEnergy"),
     label + ": the perturbation starts from the optimiser's output");
 }
 

@@ -13,6 +13,7 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkMassProperties.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -58,6 +59,14 @@ inline void Check(bool ok, const std::string& what)
   {
     ++Failures();
   }
+}
+
+/// The value of the one-tuple field data array `name` of `data` (the
+/// filters' run figures), or `missing` when there is no such array.
+inline double FieldValue(vtkDataObject* data, const char* name, double missing = std::nan(""))
+{
+  vtkDataArray* a = data ? data->GetFieldData()->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : missing;
 }
 
 inline vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)

@@ -48,7 +48,6 @@ constexpr double CleanShare = 0.1, LocalShare = 0.3, WrapShare = 0.5;
 
 using Clock = std::chrono::steady_clock;
 
-
 /// The soup without invalid, zero-area and duplicate triangles, with points
 /// within `weld` of an earlier kept point merged into it (each merged point
 /// moves at most `weld`; no chains), unused points dropped.

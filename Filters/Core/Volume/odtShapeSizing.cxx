@@ -142,6 +142,13 @@ double ShapeSizing::Size(const Vec3& p) const
   return std::min(this->BaseSize(p), std::max(this->Floor, this->ShapeSize(p)));
 }
 
+void ShapeSizing::Include(const Vec3& p)
+{
+  this->Lo = this->Seen ? this->Lo.cwiseMin(p) : p;
+  this->Hi = this->Seen ? this->Hi.cwiseMax(p) : p;
+  this->Seen = true;
+}
+
 std::string ShapeSizing::AddThinParts(const SurfaceMesh& surface)
 {
   const double area = SurfaceArea(surface);
@@ -168,15 +175,17 @@ std::string ShapeSizing::AddThinParts(const SurfaceMesh& surface)
   }
   for (const Vec3& p : surface.points)
   {
-    this->Lo = this->Seen ? this->Lo.cwiseMin(p) : p;
-    this->Hi = this->Seen ? this->Hi.cwiseMax(p) : p;
-    this->Seen = true;
+    this->Include(p);
   }
   return this->NumberOfThinSources > 0 ? this->Propagate() : std::string();
 }
 
 std::string ShapeSizing::AddDensityGrading(const std::vector<Vec3>& points, double spacing)
 {
+  if (this->Seen)
+  {
+    return "the density's gradation must be the first source of a shape sizing";
+  }
   double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
   std::vector<double> base(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -191,7 +200,6 @@ std::string ShapeSizing::AddDensityGrading(const std::vector<Vec3>& points, doub
   {
     return {};
   }
-  const std::size_t before = this->Sources.points.size();
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     if (std::isfinite(base[i]) && base[i] > 0.0)
@@ -200,11 +208,8 @@ std::string ShapeSizing::AddDensityGrading(const std::vector<Vec3>& points, doub
       this->Sources.normals.push_back(Vec3::UnitZ());
       this->Sources.lfs.push_back(base[i]);
     }
-    this->Lo = this->Seen ? this->Lo.cwiseMin(points[i]) : points[i];
-    this->Hi = this->Seen ? this->Hi.cwiseMax(points[i]) : points[i];
-    this->Seen = true;
+    this->Include(points[i]);
   }
-  const bool wasActive = this->Active;
   if (const std::string why = this->Propagate(spacing); !why.empty())
   {
     return why;
@@ -218,17 +223,14 @@ std::string ShapeSizing::AddDensityGrading(const std::vector<Vec3>& points, doub
   }
   if (!bites)
   {
-    this->Sources.points.resize(before);
-    this->Sources.normals.resize(before);
-    this->Sources.lfs.resize(before);
-    this->Active = wasActive;
-    if (!wasActive)
-    {
-      this->Mu.clear();
-    }
-    return wasActive ? this->Propagate() : std::string();
+    // Back to no source at all (nothing came before: see the top).
+    this->Sources = SurfaceSamples();
+    this->Mu.clear();
+    this->Active = false;
+    this->Seen = false;
+    return {};
   }
-  this->NumberOfDensitySources += static_cast<int>(this->Sources.points.size() - before);
+  this->NumberOfDensitySources = static_cast<int>(this->Sources.points.size());
   return {};
 }
 
@@ -265,9 +267,7 @@ std::string ShapeSizing::AddBoundary(const SurfaceMesh& boundary)
       this->Sources.lfs.push_back(mean);
       ++added;
     }
-    this->Lo = this->Seen ? this->Lo.cwiseMin(boundary.points[v]) : boundary.points[v];
-    this->Hi = this->Seen ? this->Hi.cwiseMax(boundary.points[v]) : boundary.points[v];
-    this->Seen = true;
+    this->Include(boundary.points[v]);
   }
   this->NumberOfBoundarySources += added;
   return added > 0 ? this->Propagate() : std::string();

@@ -139,7 +139,9 @@ public:
    * at most the gradation g away from small sizes (the density's own
    * gradation bounded, MesherParameters::densityGradation): every point of
    * `points` (the domain's samples and the boundary's vertices) with μ(y)
-   * = BaseSize(y), on a grid of spacing at least `spacing`. Applied() is
+   * = BaseSize(y), on a grid of spacing at least `spacing`. It must be
+   * the first source of this object (an error otherwise): GradeDensity
+   * makes one for it, the thin parts and the boundary come after. Applied() is
    * true only when μ_s is below the base size by more than 1% at one of
    * the points at least: a density that varies within the bound (a uniform
    * one) leaves ρ' = ρ, bit for bit. Returns an error message, empty on
@@ -170,6 +172,8 @@ public:
   double ShapeSize(const Vec3& p) const;
 
 private:
+  /// Widens the bounds of the grid (Lo, Hi) to hold p.
+  void Include(const Vec3& p);
   /// μ_s on a grid of spacing at least max(floor, minimumSpacing).
   std::string Propagate(double minimumSpacing = 0.0);
 
