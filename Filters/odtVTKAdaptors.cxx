@@ -668,6 +668,18 @@ void WriteMesherFieldData(const MesherResult& mesher, const MesherParameters& pa
   AddFieldString(fd, "StopReason", ToString(mesher.stopReason));
   AddFieldInteger(fd, "SteinerPoints", mesher.steinerPoints);
   AddFieldInteger(fd, "Resamplings", mesher.resamplings);
+  // How the persistent mesh fared (issue 30): full rebuilds after the first
+  // build, by reason, against the triangulations asked for.
+  const RelocationStatistics& r = mesher.relocation;
+  AddFieldInteger(fd, "Triangulations", static_cast<int>(r.calls));
+  AddFieldInteger(fd, "Rebuilds", static_cast<int>(FullRebuilds(r)));
+  AddFieldInteger(fd, "RebuildsPointSet", static_cast<int>(r.rebuildsPointSet));
+  AddFieldInteger(fd, "RebuildsManyInversions", static_cast<int>(r.rebuildsManyInversions));
+  AddFieldInteger(fd, "RebuildsFailedRepair", static_cast<int>(r.rebuildsFailedRepair));
+  AddFieldInteger(fd, "RebuildsFromScratch", static_cast<int>(r.rebuildsFromScratch));
+  AddFieldInteger(fd, "RebuildsAfterFailure", static_cast<int>(r.rebuildsInitial > 0 ? r.rebuildsInitial - 1 : 0));
+  AddFieldInteger(fd, "RegionRetriangulations", static_cast<int>(r.regionRepairs));
+  AddFieldInteger(fd, "KeptNonDelaunayFaces", static_cast<int>(r.keptNonDelaunayFaces));
   AddFieldString(fd, "Optimizer", ToString(parameters.optimizer));
   AddFieldInteger(fd, "AcceptedRounds", mesher.acceptedRounds);
   AddFieldValue(fd, "OptimizerEnergy", mesher.optimizerEnergy * energyUnit);
@@ -693,7 +705,8 @@ void WriteHistory(
   const double gradientUnit = std::pow(normalisation.scale, GradientLengthPower) * densityUnit;
   std::vector<HistoryColumn> columns = { { "Iteration", true, {} }, { "Round", true, {} }, { "Energy", false, {} },
     { "GradientNorm", false, {} }, { "ConnectivityChanges", true, {} }, { "Accepted", true, {} },
-    { "Seconds", false, {} }, { "RelativeEnergy", false, {} }, { "RelativeGradientNorm", false, {} } };
+    { "Seconds", false, {} }, { "RelativeEnergy", false, {} }, { "RelativeGradientNorm", false, {} },
+    { "Rebuilds", true, {} } };
   // E/E0 and |grad E|/|grad E0| against the first row: unit-free, on one
   // chart axis (a log axis shows the gradient's decades).
   const double e0 = mesher.history.empty() ? 0.0 : mesher.history.front().energy;
@@ -703,7 +716,8 @@ void WriteHistory(
     const double row[] = { static_cast<double>(record.iteration), static_cast<double>(record.round),
       record.energy * energyUnit, record.gradientNorm * gradientUnit,
       static_cast<double>(record.connectivityChanges), record.accepted ? 1.0 : 0.0, record.seconds,
-      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0 };
+      e0 > 0.0 ? record.energy / e0 : 1.0, g0 > 0.0 ? record.gradientNorm / g0 : 1.0,
+      static_cast<double>(record.rebuilds) };
     for (std::size_t c = 0; c < columns.size(); ++c)
     {
       columns[c].values.push_back(row[c]);

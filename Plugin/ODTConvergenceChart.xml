@@ -55,11 +55,11 @@
                             clean_command="ClearSeriesVisibilities"
                             element_types="2 0"
                             name="SeriesVisibility"
-                            number_of_elements="18"
+                            number_of_elements="20"
                             number_of_elements_per_command="2"
                             repeat_command="1"
                             default_values_delimiter=";"
-                            default_values="Iteration;0;Round;0;Energy;1;GradientNorm;0;ConnectivityChanges;0;Accepted;0;Seconds;0;RelativeEnergy;0;RelativeGradientNorm;0">
+                            default_values="Iteration;0;Round;0;Energy;1;GradientNorm;0;ConnectivityChanges;0;Accepted;0;Seconds;0;RelativeEnergy;0;RelativeGradientNorm;0;Rebuilds;0">
         <Documentation>
           The series shown, as (column, visible) pairs. Default: Energy only;
           the list names every column of the history (vtkODTMesher.h,

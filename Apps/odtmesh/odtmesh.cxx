@@ -423,6 +423,12 @@ void PrintOutputAndOptimizer(vtkUnstructuredGrid* mesh, const odt::MesherParamet
     FieldValue(fd, "AcceptedRounds"), P.globalRounds);
   std::printf("iterations         %.0f, stopped: %s\n", FieldValue(fd, "Iterations"),
     FieldString(fd, "StopReason").c_str());
+  std::printf("triangulations     %.0f, %.0f full rebuilds (point set %.0f, many inversions %.0f, failed repair %.0f, "
+              "given up %.0f, after a failure %.0f), %.0f local re-triangulations\n",
+    FieldValue(fd, "Triangulations"), FieldValue(fd, "Rebuilds"), FieldValue(fd, "RebuildsPointSet"),
+    FieldValue(fd, "RebuildsManyInversions"), FieldValue(fd, "RebuildsFailedRepair"),
+    FieldValue(fd, "RebuildsFromScratch"), FieldValue(fd, "RebuildsAfterFailure"),
+    FieldValue(fd, "RegionRetriangulations"));
 }
 
 /// The surface repair's line of the report, from the field data of `fd`.

@@ -15,7 +15,12 @@
 //    re-triangulation (for inverted moves and for stuck faces), full rebuilds
 //    (many inversions, failed local repair, changed point set), rejected
 //    points (outside, on the boundary, coincident), and the mesh stays usable
-//    after a rejection.
+//    after a rejection;
+//  - a scan-like kept boundary (a bumpy sphere of 5120 triangles around a
+//    few hundred points, where the constrained Delaunay triangulation often
+//    does not exist without Steiner points): valid after every call, and no
+//    full rebuild for a failed local repair (issue 30: on scans they
+//    repeated until relocation was given up).
 // Every call also runs the triangulator's own full check (validate option).
 // The comparison is odtDelaunayCheck.h's.
 #include "odtIncrementalTriangulator.h"
@@ -328,6 +333,61 @@ int main()
     const RelocationStatistics s = Walk(graded, points(400), o, { 0.4 }, rounds(2), tally, 9);
     Print("graded, rebuild on any inversion", s, tally);
     Check(Same(tally) && s.rebuildsManyInversions > 0, "many inversions: a full rebuild, the same CDT");
+  }
+
+  // A scan's kept boundary: fine, curved and bumpy around a coarse interior
+  // (the elephant at 8000 points). Many faces next to it are not Delaunay
+  // and no flip removes them; they are kept (the triangulator's own check,
+  // validate, runs after every call: no flippable non-Delaunay face, every
+  // tet positive, the boundary kept), and rebuilds stay rare.
+  {
+    SurfaceMesh bumpy = test::Icosphere(4, 1.0);
+    const auto radius = [](const Vec3& u) {
+      return 0.4 * (1.0 + 0.35 * std::sin(7.0 * u.x()) * std::sin(7.0 * u.y()) * std::sin(7.0 * u.z()));
+    };
+    for (Vec3& p : bumpy.points)
+    {
+      p = radius(p.normalized()) * p.normalized();
+    }
+    Shape scan{ "bumpy sphere", bumpy,
+      [&](const Vec3& p, double c) { return p.norm() < radius(p.normalized()) - 0.01 - c; },
+      [](const Vec3&) { return 1.0; } };
+    Random random(13);
+    const int nb = static_cast<int>(bumpy.points.size());
+    const double spacing = 0.8 / std::cbrt(static_cast<double>(points(600) + nb));
+    const double clearance = 0.02 * spacing;
+    std::vector<Vec3> all = bumpy.points;
+    const std::vector<Vec3> samples = Sample(scan, points(600), clearance, random);
+    all.insert(all.end(), samples.begin(), samples.end());
+    IncrementalTriangulator inc(bumpy.triangles, nb);
+    int calls = 0, valid = 0;
+    for (double m : { 1e-2, 0.05, 0.2, 0.4, 0.2 })
+    {
+      for (int r = 0; r < rounds(8); ++r, ++calls)
+      {
+        Perturb(scan, all, nb, m, spacing, clearance, random);
+        const TriangulationResult a = inc.Triangulate(all);
+        if (a.status == TriangulationStatus::Ok)
+        {
+          TetMesh mesh;
+          mesh.points = all;
+          mesh.points.insert(mesh.points.end(), a.steinerPoints.begin(), a.steinerPoints.end());
+          mesh.tets = a.tets;
+          const test::MeshValidity v = test::CheckMesh(mesh, bumpy);
+          valid += v.nonPositiveTets == 0 && v.boundaryMatches && v.missingInputVertices == 0;
+        }
+      }
+    }
+    const RelocationStatistics& s = inc.GetStatistics();
+    std::printf("bumpy sphere (a scan's kept boundary): %d of %d calls valid; regions %ld (failed %ld), stuck faces "
+                "%ld (kept %ld), rebuilds %ld (inversions %ld, failed repair %ld, given up %ld)\n",
+      valid, calls, s.regionRepairs, s.regionFailures, s.stuckFaces, s.keptNonDelaunayFaces, s.rebuilds,
+      s.rebuildsManyInversions, s.rebuildsFailedRepair, s.rebuildsFromScratch);
+    Check(valid == calls && s.regionRepairs > 0 && s.keptNonDelaunayFaces > 0,
+      "bumpy sphere: every call a valid mesh (positive tets, the boundary exactly the input), faces no flip "
+      "removes re-triangulated or kept");
+    Check(s.rebuildsFailedRepair == 0 && s.rebuildsFromScratch == 0,
+      "bumpy sphere: no full rebuild for a failed local repair (there were 3 in 40 calls before issue 30)");
   }
 
   // A regular grid: every interior vertex has co-spherical neighbours.

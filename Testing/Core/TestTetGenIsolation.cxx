@@ -9,6 +9,9 @@
 //    memory by less than 20 MB (an in-process abort leaked 3.4 MB each);
 //  - the isolated call returns exactly what the in-process call returns
 //    (points and tetrahedra, bit for bit);
+//  - a worker process (many calls, one fork) gives the same tetrahedra as a
+//    child per call, starts once for 50 calls, and after a call past its
+//    time limit is killed and started again, the next call's result right;
 //  - the triangulator meshes a Schönhardt prism with interior points, on
 //    which TetGen crashed the host before (a segfault in the evaluation's
 //    Steiner point suppression), or reports why not.
@@ -128,6 +131,41 @@ int main()
     Check(a.status == TriangulationStatus::Ok && b.status == TriangulationStatus::Ok && a.tets == b.tets &&
         a.steinerPoints == b.steinerPoints && !a.tets.empty(),
       "the isolated call gives exactly the in-process call's tetrahedra");
+  }
+  // --- The worker: one process for many calls --------------------------------
+  {
+    const SurfaceMesh cube = test::GridCube(3, -0.5, 0.5);
+    std::vector<Vec3> points = cube.points;
+    for (const Vec3& p : RandomPoints(500, 2))
+    {
+      points.push_back(0.9 * (p - Vec3::Constant(0.5)));
+    }
+    const int nb = static_cast<int>(cube.points.size());
+    const TriangulationResult child = detail::TetGenConstrainedDelaunay(points, cube.triangles, nb, nullptr);
+    detail::TetGenWorker worker;
+    TetGenCallLimits limits;
+    limits.worker = &worker;
+    int same = 0;
+    for (int call = 0; call < 50; ++call)
+    {
+      const TriangulationResult r = detail::TetGenConstrainedDelaunay(points, cube.triangles, nb, nullptr, {}, limits);
+      same += r.status == TriangulationStatus::Ok && r.tets == child.tets && r.steinerPoints == child.steinerPoints;
+    }
+    std::printf("worker: %d of 50 calls as the child's, %d process(es) started\n", same, worker.GetStarts());
+    Check(child.status == TriangulationStatus::Ok && !child.tets.empty() && same == 50 && worker.GetStarts() == 1,
+      "50 calls through one worker process: each gives the child-per-call tetrahedra, one process started");
+
+    tetgenio in, out;
+    detail::SetTetGenPoints(in, RandomPoints(300000, 1));
+    TetGenCallLimits short_ = limits;
+    short_.seconds = 0.05;
+    TetGenOutcome outcome = TetGenOutcome::Ok;
+    const std::string message = detail::CallTetGen("QJ", in, out, short_, &outcome);
+    std::printf("worker past a 0.05 s limit: %s\n", message.c_str());
+    const TriangulationResult after = detail::TetGenConstrainedDelaunay(points, cube.triangles, nb, nullptr, {}, limits);
+    Check(outcome == TetGenOutcome::TimedOut && after.status == TriangulationStatus::Ok && after.tets == child.tets &&
+        worker.GetStarts() == 2,
+      "a worker past its time limit is killed; the next call starts a new one and gets the right tetrahedra");
   }
   // --- A Schönhardt prism with interior points --------------------------------
   {

@@ -124,11 +124,11 @@ int main(int argc, char* argv[])
   bool columns = true;
   for (const char* name :
     { "Iteration", "Round", "Energy", "GradientNorm", "ConnectivityChanges", "Accepted", "Seconds", "RelativeEnergy",
-      "RelativeGradientNorm" })
+      "RelativeGradientNorm", "Rebuilds" })
   {
     columns = columns && global.history->GetColumnByName(name) != nullptr;
   }
-  Check(columns && global.history->GetNumberOfColumns() == 9, "the history has the 9 documented columns");
+  Check(columns && global.history->GetNumberOfColumns() == 10, "the history has the 10 documented columns");
   const vtkIdType rows = global.history->GetNumberOfRows();
   Check(rows > 1 && Column(global.history, "Round", rows - 1) == 7, "the final L-BFGS rows have Round = rounds + 1");
 

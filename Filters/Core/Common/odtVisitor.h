@@ -44,6 +44,9 @@ struct IterationRecord
   /// Other rows: true.
   bool accepted = true;
   double seconds = 0.0; ///< since the start of the run
+  /// Full rebuilds of the triangulation so far, the first build not counted
+  /// (FullRebuilds; 0 without the incremental triangulator).
+  long rebuilds = 0;
 };
 
 /// Progress, history and abort: every method has a do-nothing default.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 
 namespace odt
 {
@@ -58,8 +59,12 @@ void IncrementalTriangulator::Accumulate(const DelaunayRepair& repair)
 IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair& repair, bool budgeted)
 {
   const int nb = this->NumberOfBoundaryPoints;
-  std::vector<std::array<int, 5>> tried5; ///< the five points of faces re-triangulated by this repair
-  for (int round = 0; round < RepairRounds; ++round)
+  std::set<std::array<int, 5>> tried5; ///< the five points of faces re-triangulated by this repair
+  const auto keep = [&](int t, int f) {
+    ++this->Statistics.keptNonDelaunayFaces;
+    this->KeptFaces.push_back({ t, f, this->Mesh.GetGeneration(t) });
+  };
+  for (int round = 0; round <= RepairRounds; ++round)
   {
     const long budget = budgeted && this->Options.flipBudget >= 0
       ? this->Options.flipBudget
@@ -73,8 +78,12 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
     // Delaunay triangulation not exist without Steiner points (TetGen's own
     // output then has such faces, and re-triangulating the region gives
     // them back). Those are kept. Faces further inside are a dead end of the
-    // flips, not of the domain: their region is re-triangulated.
+    // flips, not of the domain: their region is re-triangulated, up to
+    // RepairRounds times; what is left after that is kept too. Only a face
+    // that a flip could still remove (left over by the flip budget) makes
+    // the call rebuild: the mesh is never left with one (Validate's check).
     std::vector<std::array<int, 2>> inside;
+    bool flippableLeft = false;
     for (const auto& [t, f] : repair.GetStuck())
     {
       ++this->Statistics.stuckFaces;
@@ -90,16 +99,38 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       const bool flippable = IsFlippable(this->Mesh, t, f); // left over by the flip budget
       // Re-triangulated once already this call and still stuck: TetGen's
       // own local answer has it too, so it is the domain's doing as well.
-      const bool tried = std::find(tried5.begin(), tried5.end(), key) != tried5.end();
-      if (flippable || (locked <= MaxLockedVerticesForRegion && !tried))
+      // Remembered (DomainStuck) for the calls after: the vertices move a
+      // little per call, and on a scan's kept boundary the same five points
+      // came back stuck call after call, each time through a forked TetGen
+      // (7 in 8 of the run's time on the elephant at 8000 points).
+      const bool tried = tried5.count(key) > 0;
+      if (tried)
+      {
+        this->DomainStuck.insert(key);
+      }
+      const bool known = tried || this->DomainStuck.count(key) > 0;
+      if (round == RepairRounds)
+      {
+        flippableLeft = flippableLeft || flippable;
+        if (!flippable)
+        {
+          keep(t, f);
+        }
+      }
+      else if (flippable || (locked <= MaxLockedVerticesForRegion && !known))
       {
         inside.push_back({ t, f });
-        tried5.push_back(key);
+        tried5.insert(key);
       }
       else
       {
-        ++this->Statistics.keptNonDelaunayFaces;
+        keep(t, f);
       }
+    }
+    if (flippableLeft)
+    {
+      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
+      return Outcome::Rebuild;
     }
     if (inside.empty())
     {
@@ -130,19 +161,29 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       {
         done = this->RetriangulateRegion(GrowRegion(this->Mesh, region), -1, Vec3::Zero());
       }
-      if (!done)
+      if (done)
+      {
+        for (int c : this->TetGenCreated)
+        {
+          repair.PushTet(c);
+        }
+      }
+      else if (IsFlippable(this->Mesh, t, f))
       {
         this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
         return Outcome::Rebuild;
       }
-      for (int c : this->TetGenCreated)
+      else
       {
-        repair.PushTet(c);
+        // Neither region has a constrained Delaunay triangulation without
+        // Steiner points (or TetGen failed on it): the mesh is as before,
+        // valid, and the face is kept as the domain's doing.
+        keep(t, f);
       }
     }
   }
   this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-  return Outcome::Rebuild;
+  return Outcome::Rebuild; // not reached: the last round keeps or rebuilds
 }
 
 IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
@@ -167,13 +208,19 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
   // is inside the region, not on its boundary).
   std::vector<int> region, star;
   this->Mesh.GetStar(v, region);
-  const int found = LocatePoint(this->Mesh, target, this->Mesh.GetIncidentTet(v), &this->WalkPath);
+  int found = LocatePoint(this->Mesh, target, this->Mesh.GetIncidentTet(v), &this->WalkPath);
   if (found == Tetrahedralization::NoTet)
   {
-    // The walk left the domain: outside, or around a non-convex corner.
-    // The full rebuild tells which.
-    this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-    return Outcome::Rebuild;
+    // The walk left the domain: around a non-convex corner (a scan's kept
+    // boundary has them everywhere), or outside. A look at every tet finds
+    // the target's tet for less than a rebuild; the region is then v's star
+    // and the target's tets, which need not touch (TetGen fills each part).
+    // In no tet: the full rebuild tells what is wrong.
+    found = ContainingTet(this->Mesh, target, this->Mesh.GetIncidentTet(v));
+    if (found == Tetrahedralization::NoTet)
+    {
+      return this->FailedRepair();
+    }
   }
   for (int w : this->Mesh.GetTet(found))
   {
@@ -270,6 +317,32 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveStepwise(
     }
   }
   return Outcome::NotReached; // not within the step budget
+}
+
+bool IncrementalTriangulator::RequeueKeptFaces(DelaunayRepair& repair)
+{
+  // A face stuck again in a later call is kept again: once each.
+  std::sort(this->KeptFaces.begin(), this->KeptFaces.end());
+  this->KeptFaces.erase(std::unique(this->KeptFaces.begin(), this->KeptFaces.end()), this->KeptFaces.end());
+  bool any = false;
+  size_t n = 0;
+  for (const KeptFace& k : this->KeptFaces)
+  {
+    const int t = k.tet, f = k.face;
+    if (!this->Mesh.IsAlive(t) || this->Mesh.GetGeneration(t) != k.generation || IsLocallyDelaunay(this->Mesh, t, f))
+    {
+      continue; // gone, or Delaunay now
+    }
+    if (IsFlippable(this->Mesh, t, f))
+    {
+      repair.PushTet(t); // kept again by Repair if it is stuck again
+      any = true;
+      continue;
+    }
+    this->KeptFaces[n++] = k;
+  }
+  this->KeptFaces.resize(n);
+  return any;
 }
 
 bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target)
@@ -380,9 +453,15 @@ bool IncrementalTriangulator::RetriangulateRegion(std::vector<int> region, int m
   const auto start = Clock::now();
   TetGenCallLimits limits;
   limits.seconds = RegionTetGenSeconds + RegionTetGenSecondsPerPoint * static_cast<double>(points.size());
+  if (!this->RegionWorker)
+  {
+    this->RegionWorker = std::make_unique<detail::TetGenWorker>();
+  }
+  limits.worker = this->RegionWorker.get();
   const TriangulationResult cdt = detail::TetGenConstrainedDelaunay(points, faces, onBoundary, nullptr, {}, limits);
   const double seconds = Since(start);
   this->Statistics.tetgenSeconds += seconds;
+  this->Statistics.regionWorkerStarts = this->RegionWorker->GetStarts();
   if (cdt.status != TriangulationStatus::Ok || !cdt.steinerPoints.empty())
   {
     ++this->Statistics.regionFailures;

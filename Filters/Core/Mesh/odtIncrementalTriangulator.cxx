@@ -362,6 +362,8 @@ void IncrementalTriangulator::FinishBuild(int numberOfInputs)
 {
   this->Built = true;
   this->NumberOfInputs = numberOfInputs;
+  this->DomainStuck.clear();
+  this->KeptFaces.clear();
   const std::vector<Vec3>& all = this->Mesh.GetPoints();
   const size_t nv = all.size();
   this->Reference.assign(all.begin(), all.end());
@@ -390,7 +392,11 @@ void IncrementalTriangulator::FinishBuild(int numberOfInputs)
   {
     polish.PushTet(t);
   }
-  this->Repair(polish, false);
+  Outcome polished = this->Repair(polish, false);
+  for (int round = 0; polished == Outcome::Done && round < RepairRounds && this->RequeueKeptFaces(polish); ++round)
+  {
+    polished = this->Repair(polish, false);
+  }
   this->Accumulate(polish);
   this->Created.clear();
   this->RenewAllTolerances();
@@ -485,6 +491,10 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Relocate(
   for (size_t i = 0; i < back.size() && outcome == Outcome::Done; ++i)
   {
     outcome = this->MoveInverted(back[i], this->Target[back[i]], repair);
+  }
+  for (int round = 0; outcome == Outcome::Done && this->RequeueKeptFaces(repair); ++round)
+  {
+    outcome = round < RepairRounds ? this->Repair(repair) : this->FailedRepair();
   }
   this->Accumulate(repair);
   this->RenewAfterRelocation(affected, back, backStamp);

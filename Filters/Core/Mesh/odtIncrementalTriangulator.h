@@ -67,13 +67,21 @@
 #include "odtTetrahedralization.h"
 #include "odtTriangulator.h"
 
+#include <array>
+#include <cstdint>
 #include <memory>
+#include <set>
+#include <tuple>
 #include <vector>
 
 namespace odt
 {
 
 class ThreadPool;
+namespace detail
+{
+class TetGenWorker;
+}
 
 /// What the relocations did, summed over all calls.
 struct RelocationStatistics
@@ -91,6 +99,7 @@ struct RelocationStatistics
   long regionRepairs = 0;     ///< local TetGen re-triangulations that succeeded
   long regionFailures = 0;    ///< local TetGen re-triangulations that failed
   long regionTimeouts = 0;    ///< of those, ended by their time limit (none tried after MaximumRegionTimeouts)
+  long regionWorkerStarts = 0; ///< processes started for them (detail::TetGenWorker)
   long stuckFaces = 0;        ///< non-Delaunay faces no flip could remove
   /// Of those (and of the ones a rebuild left), the ones kept: next to the
   /// boundary, which keeps them from being Delaunay (see Repair).
@@ -107,6 +116,12 @@ struct RelocationStatistics
   double seconds = 0.0;
   double tetgenSeconds = 0.0; ///< inside TetGen (rebuilds and regions)
 };
+
+/// Full builds after the first one: what a persistent mesh should avoid.
+inline long FullRebuilds(const RelocationStatistics& s)
+{
+  return s.rebuilds > 0 ? s.rebuilds - 1 : 0;
+}
 
 struct IncrementalTriangulatorOptions
 {
@@ -201,6 +216,8 @@ private:
   ThreadPool* Pool = nullptr;
   int NumberOfInputs = 0; ///< points of the last call; vertices beyond are Steiner points
   std::unique_ptr<BoundaryGuard> Safety;
+  /// The process of the region re-triangulations (started at the first).
+  std::unique_ptr<detail::TetGenWorker> RegionWorker;
 
   // Certified relocation: per vertex its reference position, tolerance,
   // the clearance to the boundary known at a reference, and scratch.
@@ -235,6 +252,31 @@ private:
   /// Per call, per chunk of the affected tets: their faces to queue.
   std::vector<std::vector<FaceToQueue>> FacesToQueue;
   std::string RejectReason;
+  /// The five points (sorted) of non-Delaunay faces whose region TetGen
+  /// re-triangulated with the face still there: kept without another try
+  /// (see Repair). Cleared by a full build.
+  std::set<std::array<int, 5>> DomainStuck;
+  /// Non-Delaunay faces Repair kept (tet, face, the tet's generation).
+  /// Whether a face can be flipped depends on the tets around its edges,
+  /// which later flips and re-triangulations change without touching the
+  /// face's own two tets, in this call or a later one: RequeueKeptFaces
+  /// sends those that became flippable back to the flips at the end of each
+  /// relocation (the validate check found such faces left on a bumpy kept
+  /// boundary). Reset by a full build.
+  struct KeptFace
+  {
+    int tet, face;
+    std::uint32_t generation;
+    bool operator<(const KeptFace& o) const
+    {
+      return std::tie(tet, face, generation) < std::tie(o.tet, o.face, o.generation);
+    }
+    bool operator==(const KeptFace& o) const { return tet == o.tet && face == o.face && generation == o.generation; }
+  };
+  std::vector<KeptFace> KeptFaces;
+  /// The kept faces that became flippable pushed on `repair` (the others
+  /// still non-Delaunay stay listed); whether there were any.
+  bool RequeueKeptFaces(DelaunayRepair& repair);
   long RelocationStatistics::*RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
 
   TriangulationResult Rebuild(const std::vector<Vec3>& points, long RelocationStatistics::*reason);
@@ -272,6 +314,12 @@ private:
   /// Flips, then local re-triangulation of the faces left; `budgeted`: with
   /// Options.flipBudget (not for the polish after a rebuild).
   Outcome Repair(DelaunayRepair& repair, bool budgeted = true);
+  /// Outcome::Rebuild for a failed local repair (RebuildReason).
+  Outcome FailedRepair()
+  {
+    this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
+    return Outcome::Rebuild;
+  }
   Outcome MoveInverted(int v, const Vec3& target, DelaunayRepair& repair);
   Outcome MoveStepwise(int v, const Vec3& target, DelaunayRepair& repair);
   bool RetriangulateRegion(std::vector<int> region, int moved, const Vec3& target);

@@ -76,11 +76,6 @@ int LocatePoint(const Tetrahedralization& mesh, const Vec3& p, int start, std::v
   return Tetrahedralization::NoTet;
 }
 
-namespace
-{
-
-/// The tet containing p: the walk from `hint`, else (around a non-convex
-/// corner, or outside) a look at every tet; NoTet when none does.
 int ContainingTet(const Tetrahedralization& mesh, const Vec3& p, int hint)
 {
   const std::vector<Vec3>& x = mesh.GetPoints();
@@ -109,6 +104,9 @@ int ContainingTet(const Tetrahedralization& mesh, const Vec3& p, int hint)
   }
   return start;
 }
+
+namespace
+{
 
 /// The conflicting tets (p inside their circumsphere) reachable from
 /// `start` without crossing a constraint, marked in `in`.

@@ -36,6 +36,10 @@ namespace odt
 /// given) receives the tets crossed.
 int LocatePoint(const Tetrahedralization& mesh, const Vec3& p, int start, std::vector<int>* path = nullptr);
 
+/// The tet whose closure contains p: the walk from `hint`, else (around a
+/// non-convex corner, or outside) a look at every tet; NoTet when none does.
+int ContainingTet(const Tetrahedralization& mesh, const Vec3& p, int hint);
+
 enum class InsertionStatus
 {
   Inserted,

@@ -23,6 +23,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/types.h>
+#include <pthread.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -153,9 +154,9 @@ bool WriteAll(int fd, const void* data, std::size_t bytes)
   return true;
 }
 
-/// The child: runs TetGen on its copy-on-write view of `in`, writes the
-/// result, and ends without running anything of the host.
-[[noreturn]] void ChildMain(int fd, int errorFd, const char* switches, tetgenio& in)
+/// What every child does first: its standard error to the parent, the
+/// default signal handlers, no blocked signals, first pick of the OOM killer.
+void PrepareChild(int errorFd)
 {
   // TetGen's assertion messages go to the parent, which puts them into the
   // call's message instead of the host's terminal.
@@ -180,8 +181,12 @@ bool WriteAll(int fd, const void* data, std::size_t bytes)
     (void)!write(oom, "1000", 4);
     close(oom);
   }
-  tetgenio out;
-  const std::string message = Tetrahedralize(switches, in, out);
+}
+
+/// The result of one run in the pipe protocol: a header, the message (empty
+/// on success), then the lists of `out`.
+bool WriteResult(int fd, const std::string& message, const tetgenio& out)
+{
   Header h;
   h.messageLength = static_cast<std::int32_t>(message.size());
   if (message.empty())
@@ -195,21 +200,32 @@ bool WriteAll(int fd, const void* data, std::size_t bytes)
     h.hasTrifaceMarkers = out.trifacemarkerlist != nullptr && h.numberOfTrifaces > 0;
   }
   const std::size_t tetInts = static_cast<std::size_t>(h.numberOfTetrahedra) * h.numberOfCorners;
-  const bool ok = WriteAll(fd, &h, sizeof h) && WriteAll(fd, message.data(), message.size()) &&
+  return WriteAll(fd, &h, sizeof h) && WriteAll(fd, message.data(), message.size()) &&
     WriteAll(fd, out.pointlist, sizeof(REAL) * 3 * static_cast<std::size_t>(h.numberOfPoints)) &&
     WriteAll(fd, out.pointmarkerlist, sizeof(int) * static_cast<std::size_t>(h.numberOfPointMarkers)) &&
     WriteAll(fd, out.tetrahedronlist, sizeof(int) * tetInts) &&
     WriteAll(fd, out.neighborlist, h.hasNeighbors ? sizeof(int) * 4 * h.numberOfTetrahedra : 0) &&
     WriteAll(fd, out.trifacelist, sizeof(int) * 3 * static_cast<std::size_t>(h.numberOfTrifaces)) &&
     WriteAll(fd, out.trifacemarkerlist, h.hasTrifaceMarkers ? sizeof(int) * h.numberOfTrifaces : 0);
-  _exit(ok ? 0 : 3);
 }
+
+/// The child: runs TetGen on its copy-on-write view of `in`, writes the
+/// result, and ends without running anything of the host.
+[[noreturn]] void ChildMain(int fd, int errorFd, const char* switches, tetgenio& in)
+{
+  PrepareChild(errorFd);
+  tetgenio out;
+  const std::string message = Tetrahedralize(switches, in, out);
+  _exit(WriteResult(fd, message, out) ? 0 : 3);
+}
+
+std::size_t ResultSize(const std::vector<char>& bytes);
 
 /// Reads the child's result (and its standard error) until the result pipe
 /// ends, within the deadline, polling keepGoing. Returns Ok when the result
 /// pipe reached its end.
 TetGenOutcome ReadChild(int fd, int errorFd, double seconds, const std::function<bool()>& keepGoing,
-  std::vector<char>& bytes, std::string& errors)
+  std::vector<char>& bytes, std::string& errors, bool oneResult = false)
 {
   using Clock = std::chrono::steady_clock;
   const auto deadline =
@@ -266,9 +282,16 @@ TetGenOutcome ReadChild(int fd, int errorFd, double seconds, const std::function
     }
     if (n <= 0)
     {
-      return TetGenOutcome::Ok; // end of the pipe (or an error: judged by the child's status)
+      // End of the pipe (or an error: judged by the child's status). A
+      // worker ends its pipe only by dying.
+      return oneResult ? TetGenOutcome::Crashed : TetGenOutcome::Ok;
     }
     bytes.insert(bytes.end(), buffer, buffer + n);
+    const std::size_t whole = oneResult ? ResultSize(bytes) : 0;
+    if (whole == SIZE_MAX || (whole > 0 && bytes.size() >= whole))
+    {
+      return TetGenOutcome::Ok; // a result (or garbage: Unpack refuses it)
+    }
   }
 }
 
@@ -323,31 +346,43 @@ T* TakeArray(const std::vector<char>& bytes, std::size_t& offset, std::size_t co
   return array;
 }
 
-/// Fills `out` from the child's bytes; false if they are not a whole result.
-bool Unpack(const std::vector<char>& bytes, tetgenio& out, std::string& message)
+/// The size of the whole result whose header starts `bytes`: 0 while the
+/// header is incomplete, SIZE_MAX when it is not a header.
+std::size_t ResultSize(const std::vector<char>& bytes)
 {
   Header h;
   if (bytes.size() < sizeof h)
   {
-    return false;
+    return 0;
   }
   std::memcpy(&h, bytes.data(), sizeof h);
   if (h.magic != Magic || h.messageLength < 0 || h.numberOfPoints < 0 || h.numberOfTetrahedra < 0 ||
     h.numberOfCorners < 0 || h.numberOfTrifaces < 0 || h.numberOfPointMarkers < 0)
   {
-    return false;
+    return SIZE_MAX;
   }
   const std::size_t points = static_cast<std::size_t>(h.numberOfPoints);
   const std::size_t tetInts = static_cast<std::size_t>(h.numberOfTetrahedra) * h.numberOfCorners;
   const std::size_t faces = static_cast<std::size_t>(h.numberOfTrifaces);
-  const std::size_t expected = sizeof h + h.messageLength + sizeof(REAL) * 3 * points +
+  return sizeof h + h.messageLength + sizeof(REAL) * 3 * points +
     sizeof(int) * static_cast<std::size_t>(h.numberOfPointMarkers) + sizeof(int) * tetInts +
     (h.hasNeighbors ? sizeof(int) * 4 * static_cast<std::size_t>(h.numberOfTetrahedra) : 0) +
     sizeof(int) * 3 * faces + (h.hasTrifaceMarkers ? sizeof(int) * faces : 0);
-  if (bytes.size() != expected)
+}
+
+/// Fills `out` from the child's bytes; false if they are not a whole result.
+bool Unpack(const std::vector<char>& bytes, tetgenio& out, std::string& message)
+{
+  const std::size_t expected = ResultSize(bytes);
+  if (expected == 0 || expected == SIZE_MAX || bytes.size() != expected)
   {
     return false;
   }
+  Header h;
+  std::memcpy(&h, bytes.data(), sizeof h);
+  const std::size_t points = static_cast<std::size_t>(h.numberOfPoints);
+  const std::size_t tetInts = static_cast<std::size_t>(h.numberOfTetrahedra) * h.numberOfCorners;
+  const std::size_t faces = static_cast<std::size_t>(h.numberOfTrifaces);
   std::size_t offset = sizeof h;
   message.assign(bytes.data() + offset, h.messageLength);
   offset += h.messageLength;
@@ -369,6 +404,301 @@ bool Unpack(const std::vector<char>& bytes, tetgenio& out, std::string& message)
   out.trifacemarkerlist = TakeArray<int>(bytes, offset, h.hasTrifaceMarkers ? faces : 0);
   return true;
 }
+
+
+// ---- The worker: requests in, results out, one at a time.
+
+constexpr std::uint64_t RequestMagic = 0x6f64747265717374ULL; // "odtrqst"
+
+struct RequestHeader
+{
+  std::uint64_t magic = RequestMagic;
+  std::int32_t switchesLength = 0;
+  std::int32_t numberOfPoints = 0;
+  std::int32_t numberOfTriangles = 0;
+  std::int32_t numberOfHoles = 0;
+};
+
+/// Reads exactly `bytes` (blocking); false at the end of the pipe or on an error.
+bool ReadAll(int fd, void* data, std::size_t bytes)
+{
+  char* p = static_cast<char*>(data);
+  while (bytes > 0)
+  {
+    const ssize_t n = read(fd, p, bytes);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n <= 0)
+    {
+      return false;
+    }
+    p += n;
+    bytes -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/// Whether `in` is what the worker carries: points, single-triangle facets
+/// without holes or markers, hole points, nothing else.
+bool WorkerCarries(const tetgenio& in)
+{
+  if (in.firstnumber != 0 || in.pointattributelist || in.pointmarkerlist || in.facetmarkerlist ||
+    in.regionlist || in.tetrahedronlist || in.numberofpointattributes != 0)
+  {
+    return false;
+  }
+  for (int f = 0; f < in.numberoffacets; ++f)
+  {
+    const tetgenio::facet& facet = in.facetlist[f];
+    if (facet.numberofpolygons != 1 || facet.numberofholes != 0 || facet.polygonlist[0].numberofvertices != 3)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool WriteRequest(int fd, const char* switches, const tetgenio& in)
+{
+  RequestHeader h;
+  h.switchesLength = static_cast<std::int32_t>(std::strlen(switches));
+  h.numberOfPoints = in.numberofpoints;
+  h.numberOfTriangles = in.numberoffacets;
+  h.numberOfHoles = in.numberofholes;
+  std::vector<int> triangles(3 * static_cast<std::size_t>(in.numberoffacets));
+  for (int f = 0; f < in.numberoffacets; ++f)
+  {
+    std::memcpy(&triangles[3 * f], in.facetlist[f].polygonlist[0].vertexlist, 3 * sizeof(int));
+  }
+  return WriteAll(fd, &h, sizeof h) && WriteAll(fd, switches, h.switchesLength) &&
+    WriteAll(fd, in.pointlist, sizeof(REAL) * 3 * static_cast<std::size_t>(h.numberOfPoints)) &&
+    WriteAll(fd, triangles.data(), sizeof(int) * triangles.size()) &&
+    WriteAll(fd, in.holelist, sizeof(REAL) * 3 * static_cast<std::size_t>(h.numberOfHoles));
+}
+
+/// The worker: a request at a time until the request pipe ends.
+[[noreturn]] void WorkerMain(int requestFd, int resultFd, int errorFd)
+{
+  PrepareChild(errorFd);
+  for (;;)
+  {
+    RequestHeader h;
+    if (!ReadAll(requestFd, &h, sizeof h))
+    {
+      _exit(0); // the owner is done
+    }
+    if (h.magic != RequestMagic || h.switchesLength < 0 || h.numberOfPoints < 0 || h.numberOfTriangles < 0 ||
+      h.numberOfHoles < 0)
+    {
+      _exit(4);
+    }
+    std::string switches(static_cast<std::size_t>(h.switchesLength), '\0');
+    std::vector<Vec3> points(static_cast<std::size_t>(h.numberOfPoints));
+    std::vector<double> coordinates(3 * points.size());
+    std::vector<Triangle> triangles(static_cast<std::size_t>(h.numberOfTriangles));
+    std::vector<double> holeCoordinates(3 * static_cast<std::size_t>(h.numberOfHoles));
+    if (!ReadAll(requestFd, &switches[0], switches.size()) ||
+      !ReadAll(requestFd, coordinates.data(), sizeof(double) * coordinates.size()) ||
+      !ReadAll(requestFd, triangles.data(), sizeof(int) * 3 * triangles.size()) ||
+      !ReadAll(requestFd, holeCoordinates.data(), sizeof(double) * holeCoordinates.size()))
+    {
+      _exit(4);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      points[i] = Vec3(coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2]);
+    }
+    std::vector<Vec3> holes(holeCoordinates.size() / 3);
+    for (std::size_t i = 0; i < holes.size(); ++i)
+    {
+      holes[i] = Vec3(holeCoordinates[3 * i], holeCoordinates[3 * i + 1], holeCoordinates[3 * i + 2]);
+    }
+    tetgenio in, out;
+    SetTetGenPoints(in, points);
+    SetTetGenFacets(in, triangles, holes);
+    const std::string message = Tetrahedralize(switches.c_str(), in, out);
+    if (!WriteResult(resultFd, message, out))
+    {
+      _exit(3);
+    }
+    if (!message.empty())
+    {
+      _exit(0); // TetGen threw: what it had allocated is lost; a fresh worker is next
+    }
+  }
+}
+
+} // namespace
+
+TetGenWorker::~TetGenWorker()
+{
+  this->Stop(false);
+}
+
+bool TetGenWorker::Start()
+{
+  int request[2], result[2], errors[2] = { -1, -1 };
+  if (pipe2(request, O_CLOEXEC) != 0)
+  {
+    return false;
+  }
+  if (pipe2(result, O_CLOEXEC) != 0)
+  {
+    close(request[0]);
+    close(request[1]);
+    return false;
+  }
+  if (pipe2(errors, O_CLOEXEC) != 0)
+  {
+    errors[0] = errors[1] = -1;
+  }
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(request[1]);
+    close(result[0]);
+    if (errors[0] >= 0)
+    {
+      close(errors[0]);
+    }
+    WorkerMain(request[0], result[1], errors[1]);
+  }
+  close(request[0]);
+  close(result[1]);
+  if (errors[1] >= 0)
+  {
+    close(errors[1]);
+  }
+  if (pid < 0)
+  {
+    for (int f : { request[1], result[0], errors[0] })
+    {
+      if (f >= 0)
+      {
+        close(f);
+      }
+    }
+    return false;
+  }
+  this->Pid = pid;
+  this->Request = request[1];
+  this->Result = result[0];
+  this->Errors = errors[0];
+  ++this->Starts;
+  return true;
+}
+
+int TetGenWorker::Stop(bool killIt)
+{
+  if (this->Pid < 0)
+  {
+    return 0;
+  }
+  if (killIt)
+  {
+    kill(this->Pid, SIGKILL);
+  }
+  for (int* f : { &this->Request, &this->Result, &this->Errors })
+  {
+    if (*f >= 0)
+    {
+      close(*f);
+      *f = -1;
+    }
+  }
+  int status = 0;
+  while (waitpid(this->Pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  this->Pid = -1;
+  return status;
+}
+
+std::string TetGenWorker::Call(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits,
+  TetGenOutcome& outcome, bool& ran)
+{
+  ran = false;
+  if (!WorkerCarries(in) || (this->Pid < 0 && !this->Start()))
+  {
+    return {};
+  }
+  ran = true;
+  // A write to a worker that died since its last call would raise SIGPIPE
+  // in the host: blocked for the write, and a pending one taken back.
+  sigset_t pipeSignal, old;
+  sigemptyset(&pipeSignal);
+  sigaddset(&pipeSignal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipeSignal, &old);
+  bool sent = WriteRequest(this->Request, switches, in);
+  if (!sent)
+  {
+    // Dead: a fresh one, once.
+    this->Stop(true);
+    sent = this->Start() && WriteRequest(this->Request, switches, in);
+  }
+  timespec now{ 0, 0 };
+  while (sigtimedwait(&pipeSignal, nullptr, &now) > 0)
+  {
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  if (!sent)
+  {
+    this->Stop(true);
+    outcome = TetGenOutcome::Crashed;
+    return "TetGen's worker process could not be started or written to";
+  }
+  const long long items = static_cast<long long>(in.numberofpoints) + in.numberoffacets;
+  const double seconds = limits.seconds > 0.0 ? limits.seconds : DefaultTetGenTimeLimit(items);
+  std::vector<char> bytes;
+  std::string errors;
+  TetGenOutcome read = TetGenOutcome::Crashed;
+  try
+  {
+    read = ReadChild(this->Result, this->Errors, seconds, limits.keepGoing, bytes, errors, true);
+  }
+  catch (const std::bad_alloc&)
+  {
+    bytes.clear();
+  }
+  std::string message;
+  if (read == TetGenOutcome::Ok && Unpack(bytes, out, message))
+  {
+    outcome = message.empty() ? TetGenOutcome::Ok : TetGenOutcome::Failed;
+    if (!message.empty())
+    {
+      this->Stop(false); // it exits after a TetGen error (see WorkerMain)
+    }
+    return message;
+  }
+  const int status = this->Stop(read != TetGenOutcome::Crashed || !bytes.empty());
+  if (read == TetGenOutcome::TimedOut)
+  {
+    outcome = TetGenOutcome::TimedOut;
+    std::ostringstream m;
+    m << "TetGen did not finish within " << std::setprecision(3) << seconds << " s on this configuration (stopped)";
+    return m.str();
+  }
+  if (read == TetGenOutcome::Stopped)
+  {
+    outcome = TetGenOutcome::Stopped;
+    return "TetGen was stopped (abort requested)";
+  }
+  outcome = TetGenOutcome::Crashed;
+  if (WIFSIGNALED(status))
+  {
+    const std::string assertion = AssertionText(errors);
+    return WTERMSIG(status) == SIGABRT && !assertion.empty()
+      ? "TetGen aborted on an internal assertion (" + assertion + ")"
+      : SignalMessage(WTERMSIG(status));
+  }
+  return "TetGen's worker process failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+    ", " + std::to_string(bytes.size()) + " bytes of result)";
+}
+
+namespace
+{
 
 /// The isolated call; `forked` is false when no child could be started.
 std::string CallInChild(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits,
@@ -493,7 +823,11 @@ std::string CallTetGen(
   TetGenOutcome how = TetGenOutcome::Failed;
   std::string message;
   bool forked = false;
-  if (!GetTetGenInProcess())
+  if (!GetTetGenInProcess() && limits.worker)
+  {
+    message = limits.worker->Call(switches, in, out, limits, how, forked);
+  }
+  if (!GetTetGenInProcess() && !forked)
   {
     message = CallInChild(switches, in, out, limits, how, forked);
   }

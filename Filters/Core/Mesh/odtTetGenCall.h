@@ -71,6 +71,11 @@ enum class TetGenOutcome
   Stopped   ///< killed because keepGoing returned false
 };
 
+namespace detail
+{
+class TetGenWorker;
+}
+
 /// Limits of one guarded TetGen call.
 struct TetGenCallLimits
 {
@@ -80,6 +85,9 @@ struct TetGenCallLimits
   /// Polled about ten times a second while TetGen runs (not in-process);
   /// false stops the call (TetGenOutcome::Stopped).
   std::function<bool()> keepGoing;
+  /// A worker process to run the call in (see TetGenWorker) instead of a
+  /// child forked for it; null (default): a child per call.
+  detail::TetGenWorker* worker = nullptr;
 };
 
 /**
@@ -111,6 +119,55 @@ namespace detail
  */
 std::string CallTetGen(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits = {},
   TetGenOutcome* outcome = nullptr);
+
+/**
+ * A child process kept for a series of small TetGen calls, the same
+ * isolation as a child per call (its crash, abort, hang or leak ends only
+ * the worker, which the next call starts again) without a fork per call.
+ *
+ * Why: the incremental triangulator re-triangulates small regions (tens of
+ * points) locally, up to thousands of times per run on a scan's kept
+ * boundary. A fork of the host costs a copy of its page tables and then the
+ * copy-on-write faults of every page the host writes next: about 4 ms per
+ * call for a 100 MB host, 20 times TetGen's own time on such a region, and
+ * 7 in 8 of the whole run on the elephant (the odtTetGenCall.h comment).
+ * A worker forks once. Its copy-on-write snapshot (the reason against one
+ * worker for the host's whole life) is bounded by its owner: it lives only
+ * as long as the object that holds it (one meshing run), and it is started
+ * at that object's first call.
+ *
+ * Only the input that SetTetGenPoints and SetTetGenFacets make (points,
+ * single-triangle facets, hole points) goes through the worker; other input
+ * takes a child of its own. Not thread-safe: one caller at a time.
+ */
+class TetGenWorker
+{
+public:
+  TetGenWorker() = default;
+  ~TetGenWorker();
+  TetGenWorker(const TetGenWorker&) = delete;
+  TetGenWorker& operator=(const TetGenWorker&) = delete;
+
+  /// CallTetGen through the worker (started if it is not running); `ran` is
+  /// false when it could not be used (no fork, or input it does not carry):
+  /// then nothing was done.
+  std::string Call(const char* switches, tetgenio& in, tetgenio& out, const TetGenCallLimits& limits,
+    TetGenOutcome& outcome, bool& ran);
+  /// Processes started so far (the first, then one after each crash, time
+  /// limit, stop or TetGen error).
+  int GetStarts() const { return this->Starts; }
+
+private:
+  int Pid = -1;
+  int Request = -1; ///< our end of the request pipe
+  int Result = -1;  ///< our end of the result pipe
+  int Errors = -1;  ///< our end of its standard error
+  int Starts = 0;
+  bool Start();
+  /// Ends the worker: SIGKILL when `kill`, else the end of its request pipe.
+  /// Returns its wait status.
+  int Stop(bool kill);
+};
 
 /// Sets the (0-based) point list of `in` to `points`.
 void SetTetGenPoints(tetgenio& in, const std::vector<Vec3>& points);

@@ -516,6 +516,10 @@ void Run(const SurfaceMesh& boundary, const GivenStart* start, const DensityFiel
     }
   }
   result.triangulationSeconds = triangulator.Seconds;
+  if (incremental)
+  {
+    result.relocation = incremental->GetStatistics();
+  }
 }
 
 /// Run, with every exception turned into result.error.

@@ -38,6 +38,7 @@
 
 #include "odtDensity.h"
 #include "odtImproveMesh.h"
+#include "odtIncrementalTriangulator.h"
 #include "odtRepairSurface.h"
 #include "odtLBFGS.h"
 #include "odtParameters.h"
@@ -249,6 +250,10 @@ struct MesherResult
   bool delaunay = true;
   double seconds = 0.0;
   double triangulationSeconds = 0.0; ///< time spent inside the Triangulator
+  /// What the incremental triangulator did over the run: its full builds by
+  /// reason, local re-triangulations, kept faces (all zero with another
+  /// triangulator). FullRebuilds() of it is the output's Rebuilds.
+  RelocationStatistics relocation;
   /// The stages that ran, in order, with why each stopped.
   std::vector<StageReport> stages;
   /// Per tet: its solid region (odtSurfaceComponents.h: one per odd-depth

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtOptimizationState.h"
 
+#include "odtIncrementalTriangulator.h"
 #include "odtThreads.h"
 
 #include <algorithm>
@@ -142,6 +143,10 @@ void OptimizationState::Record(double energy, double gradientNorm, int round)
   record.connectivityChanges = this->Rings.empty() ? 0 : CountChangedSignatures(this->Rings, rings);
   this->Rings = rings;
   record.seconds = this->Elapsed();
+  if (const IncrementalTriangulator* incremental = this->Tri.GetIncremental())
+  {
+    record.rebuilds = FullRebuilds(incremental->GetStatistics());
+  }
   this->Result.history.push_back(record);
   if (this->Visit)
   {
