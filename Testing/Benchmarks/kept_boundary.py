@@ -8,8 +8,8 @@
 Runs odtmesh on each surface (default: every closed surface of Data/ and
 of ../shared/data/) twice, with --keep-boundary and with the default
 remeshed boundary, at --points interior points and seed 2, every other
-option at its default, one run at a time; then Data/cube.vtp at its
-defaults (8000 points) as the peer of the time per vertex. Prints one
+option at its default, one run at a time; first Data/cube.vtp the same way
+(remeshed), the peer of the time per vertex. Prints one
 Markdown table: vertices, wall time, peak memory (GNU time's maximum
 resident size), triangulations (energy evaluations and single moves),
 full rebuilds (and how many of them were forced: a failed local repair or
@@ -72,16 +72,17 @@ def main():
     surfaces = a.surfaces
     if not surfaces:
         data = os.path.join(repo, "Data")
-        shared = os.path.join(repo, "..", "shared", "data")
+        shared = os.path.join(repo, "..", "shared", "data") # ../shared/data/ next to the clone
         surfaces = [os.path.join(data, f) for f in ("cube.vtp", "lshape.vtp", "torus.vtp", "sphere.vtp")
                     if os.path.exists(os.path.join(data, f))]
         surfaces += [os.path.join(shared, f) for f in ("hand.vtp", "femur.vtp")
                      if os.path.exists(os.path.join(shared, f))]
     out = os.path.join("/tmp", "odt_kept_boundary_%d.vtu" % os.getpid())
-    cube = run(a.odtmesh, os.path.join(repo, "Data", "cube.vtp"), [], out, a.timeout)
+    cube = run(a.odtmesh, os.path.join(repo, "Data", "cube.vtp"), ["--points", str(a.points), "--seed", "2"], out,
+               a.timeout)
     per_vertex = cube["seconds"] / max(1, cube["vertices"])
-    print("Peer: Data/cube.vtp at its defaults: %d vertices in %.2f s, %.3f ms per vertex\n"
-          % (cube["vertices"], cube["seconds"], 1e3 * per_vertex))
+    print("Peer: Data/cube.vtp, remeshed, %d points: %d vertices in %.2f s, %.3f ms per vertex\n"
+          % (a.points, cube["vertices"], cube["seconds"], 1e3 * per_vertex))
     print("| surface | boundary | vertices | time (s) | peak (MB) | triangulations | full rebuilds "
           "(forced) | local re-triangulations | time/vertex ÷ cube's | mean radius ratio | dihedral range |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")

@@ -329,14 +329,21 @@ bool IncrementalTriangulator::RequeueKeptFaces(DelaunayRepair& repair)
   for (const KeptFace& k : this->KeptFaces)
   {
     const int t = k.tet, f = k.face;
-    if (!this->Mesh.IsAlive(t) || this->Mesh.GetGeneration(t) != k.generation || IsLocallyDelaunay(this->Mesh, t, f))
+    if (!this->Mesh.IsAlive(t) || this->Mesh.GetGeneration(t) != k.generation)
     {
-      continue; // gone, or Delaunay now
+      continue; // gone
     }
+    // Flippable first: most kept faces are not, and the exact in-sphere test
+    // of a co-spherical face (the torus's planar boundary quads) costs the
+    // most; a kept face that has become Delaunay stays listed until its tet
+    // goes.
     if (IsFlippable(this->Mesh, t, f))
     {
-      repair.PushTet(t); // kept again by Repair if it is stuck again
-      any = true;
+      if (!IsLocallyDelaunay(this->Mesh, t, f))
+      {
+        repair.PushTet(t); // kept again by Repair if it is stuck again
+        any = true;
+      }
       continue;
     }
     this->KeptFaces[n++] = k;
