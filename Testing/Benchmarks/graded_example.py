@@ -19,39 +19,24 @@ and the time per vertex over the uniform cube's. Runs one odtmesh at a time.
 """
 import argparse
 import os
-import re
-import subprocess
 import sys
 import tempfile
-import time
+
+from odtmesh_run import grab, timed_odtmesh
 
 
 def run(odtmesh, args, out):
-    # GNU time (Debian's `time` package) for the child's peak resident memory.
-    rss = out + ".rss"
-    start = time.monotonic()
-    p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss, odtmesh] + args + ["-o", out, "--quiet"],
-                       capture_output=True, text=True)
-    seconds = time.monotonic() - start
-    with open(rss) as f:
-        peak_kb = float(f.read().split()[-1])
-    text = p.stdout + p.stderr
-
-    def grab(pattern, cast=float, default=None):
-        m = re.search(pattern, text)
-        return cast(m.group(1)) if m else default
-
-    return {
-        "status": p.returncode,
-        "boundary": grab(r"boundary\s+(\d+) vertices", int, 0),
-        "vertices": grab(r"output\s+(\d+) vertices", int, 0),
-        "rr": grab(r"radius ratio\s+average ([\d.]+)"),
-        "min": grab(r"dihedral angles\s+minimum ([\d.]+)"),
-        "max": grab(r"maximum ([\d.]+)°"),
-        "outside": grab(r"targets \[30°, 135°\]: (\d+) tets outside", int, -1),
-        "seconds": seconds,
-        "peak_mb": peak_kb / 1024.0,
-    }
+    r = timed_odtmesh(odtmesh, args, out)
+    text = r["text"]
+    r.update({
+        "boundary": grab(text, r"boundary\s+(\d+) vertices", int, 0),
+        "vertices": grab(text, r"output\s+(\d+) vertices", int, 0),
+        "rr": grab(text, r"radius ratio\s+average ([\d.]+)"),
+        "min": grab(text, r"dihedral angles\s+minimum ([\d.]+)"),
+        "max": grab(text, r"maximum ([\d.]+)°"),
+        "outside": grab(text, r"targets \[30°, 135°\]: (\d+) tets outside", int, -1),
+    })
+    return r
 
 
 def main():

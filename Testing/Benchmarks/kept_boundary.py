@@ -20,44 +20,27 @@ dihedral range). A run past --timeout seconds is reported as such.
 """
 import argparse
 import os
-import re
-import subprocess
 import sys
-import time
+
+from odtmesh_run import grab, timed_odtmesh
 
 
 def run(odtmesh, surface, args, out, timeout):
-    rss = out + ".rss"
-    start = time.monotonic()
-    try:
-        p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", rss, odtmesh, surface] + args + ["-o", out, "--quiet"],
-                           capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return {"status": "timeout", "seconds": time.monotonic() - start}
-    seconds = time.monotonic() - start
-    with open(rss) as f:
-        peak_kb = float(f.read().split()[-1])
-    text = p.stdout + p.stderr
-
-    def grab(pattern, cast=float, default=None):
-        m = re.search(pattern, text)
-        return cast(m.group(1)) if m else default
-
-    return {
-        "status": p.returncode,
-        "vertices": grab(r"output\s+(\d+) vertices", int, 0),
-        "calls": grab(r"triangulations\s+(\d+),", int, 0),
-        "rebuilds": grab(r"triangulations\s+\d+, (\d+) full rebuilds", int, 0),
-        "many": grab(r"many inversions (\d+)", int, 0),
-        "failed": grab(r"failed repair (\d+)", int, 0),
-        "scratch": grab(r"given up (\d+)", int, 0),
-        "regions": grab(r"(\d+) local re-triangulations", int, 0),
-        "rr": grab(r"radius ratio\s+average ([\d.]+)"),
-        "min": grab(r"dihedral angles\s+minimum ([\d.]+)"),
-        "max": grab(r"maximum ([\d.]+)°"),
-        "seconds": seconds,
-        "peak_mb": peak_kb / 1024.0,
-    }
+    r = timed_odtmesh(odtmesh, [surface] + args, out, timeout)
+    text = r["text"]
+    r.update({
+        "vertices": grab(text, r"output\s+(\d+) vertices", int, 0),
+        "calls": grab(text, r"triangulations\s+(\d+),", int, 0),
+        "rebuilds": grab(text, r"triangulations\s+\d+, (\d+) full rebuilds", int, 0),
+        "many": grab(text, r"many inversions (\d+)", int, 0),
+        "failed": grab(text, r"failed repair (\d+)", int, 0),
+        "scratch": grab(text, r"given up (\d+)", int, 0),
+        "regions": grab(text, r"(\d+) local re-triangulations", int, 0),
+        "rr": grab(text, r"radius ratio\s+average ([\d.]+)"),
+        "min": grab(text, r"dihedral angles\s+minimum ([\d.]+)"),
+        "max": grab(text, r"maximum ([\d.]+)°"),
+    })
+    return r
 
 
 def main():

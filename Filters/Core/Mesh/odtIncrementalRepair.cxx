@@ -103,12 +103,11 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       // little per call, and on a scan's kept boundary the same five points
       // came back stuck call after call, each time through a forked TetGen
       // (7 in 8 of the run's time on the elephant at 8000 points).
-      const bool tried = tried5.count(key) > 0;
-      if (tried)
+      if (tried5.count(key) > 0)
       {
         this->DomainStuck.insert(key);
       }
-      const bool known = tried || this->DomainStuck.count(key) > 0;
+      const bool known = this->DomainStuck.count(key) > 0;
       if (round == RepairRounds)
       {
         flippableLeft = flippableLeft || flippable;
@@ -129,8 +128,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
     }
     if (flippableLeft)
     {
-      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-      return Outcome::Rebuild;
+      return this->FailedRepair();
     }
     if (inside.empty())
     {
@@ -138,8 +136,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
     }
     if (!this->Options.regionRepair)
     {
-      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-      return Outcome::Rebuild;
+      return this->FailedRepair();
     }
     for (const auto& [t, f] : inside)
     {
@@ -170,8 +167,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       }
       else if (IsFlippable(this->Mesh, t, f))
       {
-        this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-        return Outcome::Rebuild;
+        return this->FailedRepair();
       }
       else
       {
@@ -182,8 +178,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::Repair(DelaunayRepair&
       }
     }
   }
-  this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-  return Outcome::Rebuild; // not reached: the last round keeps or rebuilds
+  return this->FailedRepair(); // not reached: the last round keeps or rebuilds
 }
 
 IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
@@ -200,8 +195,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
   }
   if (!this->Options.regionRepair)
   {
-    this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-    return Outcome::Rebuild;
+    return this->FailedRepair();
   }
   // The region: v's star, the tets the walk to the target crosses, and the
   // stars of the vertices of the tet containing the target (so the target
@@ -248,8 +242,7 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::MoveInverted(
     }
     region = GrowRegion(this->Mesh, region);
   }
-  this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
-  return Outcome::Rebuild;
+  return this->FailedRepair();
 }
 
 IncrementalTriangulator::Outcome IncrementalTriangulator::MoveStepwise(

@@ -593,9 +593,8 @@ IncrementalTriangulator::Outcome IncrementalTriangulator::PutBackInverted(const 
     }
     if (now.empty())
     {
-      this->RebuildReason = &RelocationStatistics::rebuildsFailedRepair;
       this->RenewTolerances(affected, affected);
-      return Outcome::Rebuild; // cannot happen with valid tolerances
+      return this->FailedRepair(); // cannot happen with valid tolerances
     }
     back.insert(back.end(), now.begin(), now.end());
     bad.clear();

@@ -134,12 +134,15 @@ struct Header
   std::int32_t hasTrifaceMarkers = 0;
 };
 
-bool WriteAll(int fd, const void* data, std::size_t bytes)
+/// Moves exactly `bytes` through `io` (read or write on a pipe), again after
+/// an interruption; false at the end of the pipe or on an error.
+template <typename Io>
+bool TransferAll(Io io, std::size_t bytes)
 {
-  const char* p = static_cast<const char*>(data);
-  while (bytes > 0)
+  std::size_t done = 0;
+  while (done < bytes)
   {
-    const ssize_t n = write(fd, p, bytes);
+    const ssize_t n = io(done, bytes - done);
     if (n < 0 && errno == EINTR)
     {
       continue;
@@ -148,10 +151,15 @@ bool WriteAll(int fd, const void* data, std::size_t bytes)
     {
       return false;
     }
-    p += n;
-    bytes -= static_cast<std::size_t>(n);
+    done += static_cast<std::size_t>(n);
   }
   return true;
+}
+
+bool WriteAll(int fd, const void* data, std::size_t bytes)
+{
+  const char* p = static_cast<const char*>(data);
+  return TransferAll([&](std::size_t at, std::size_t left) { return write(fd, p + at, left); }, bytes);
 }
 
 /// What every child does first: its standard error to the parent, the
@@ -332,6 +340,36 @@ std::string SignalMessage(int signal)
   }
 }
 
+/// How a call whose child was read to `read` and then waited for (wait
+/// status `status`) ended, when that decides it: past the time limit,
+/// stopped, or killed by a signal (with TetGen's assertion from `errors`).
+/// Empty otherwise (the child exited: its result decides).
+std::string EndedByLimitOrSignal(
+  TetGenOutcome read, int status, double seconds, const std::string& errors, TetGenOutcome& outcome)
+{
+  if (read == TetGenOutcome::TimedOut)
+  {
+    outcome = TetGenOutcome::TimedOut;
+    std::ostringstream m;
+    m << "TetGen did not finish within " << std::setprecision(3) << seconds << " s on this configuration (stopped)";
+    return m.str();
+  }
+  if (read == TetGenOutcome::Stopped)
+  {
+    outcome = TetGenOutcome::Stopped;
+    return "TetGen was stopped (abort requested)";
+  }
+  if (WIFSIGNALED(status))
+  {
+    outcome = TetGenOutcome::Crashed;
+    const std::string assertion = AssertionText(errors);
+    return WTERMSIG(status) == SIGABRT && !assertion.empty()
+      ? "TetGen aborted on an internal assertion (" + assertion + ")"
+      : SignalMessage(WTERMSIG(status));
+  }
+  return {};
+}
+
 /// Copies `count` items of T from the byte stream into a new[] array.
 template <typename T>
 T* TakeArray(const std::vector<char>& bytes, std::size_t& offset, std::size_t count)
@@ -423,21 +461,7 @@ struct RequestHeader
 bool ReadAll(int fd, void* data, std::size_t bytes)
 {
   char* p = static_cast<char*>(data);
-  while (bytes > 0)
-  {
-    const ssize_t n = read(fd, p, bytes);
-    if (n < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (n <= 0)
-    {
-      return false;
-    }
-    p += n;
-    bytes -= static_cast<std::size_t>(n);
-  }
-  return true;
+  return TransferAll([&](std::size_t at, std::size_t left) { return read(fd, p + at, left); }, bytes);
 }
 
 /// Whether `in` is what the worker carries: points, single-triangle facets
@@ -673,26 +697,12 @@ std::string TetGenWorker::Call(const char* switches, tetgenio& in, tetgenio& out
     return message;
   }
   const int status = this->Stop(read != TetGenOutcome::Crashed || !bytes.empty());
-  if (read == TetGenOutcome::TimedOut)
+  const std::string ended = EndedByLimitOrSignal(read, status, seconds, errors, outcome);
+  if (!ended.empty())
   {
-    outcome = TetGenOutcome::TimedOut;
-    std::ostringstream m;
-    m << "TetGen did not finish within " << std::setprecision(3) << seconds << " s on this configuration (stopped)";
-    return m.str();
-  }
-  if (read == TetGenOutcome::Stopped)
-  {
-    outcome = TetGenOutcome::Stopped;
-    return "TetGen was stopped (abort requested)";
+    return ended;
   }
   outcome = TetGenOutcome::Crashed;
-  if (WIFSIGNALED(status))
-  {
-    const std::string assertion = AssertionText(errors);
-    return WTERMSIG(status) == SIGABRT && !assertion.empty()
-      ? "TetGen aborted on an internal assertion (" + assertion + ")"
-      : SignalMessage(WTERMSIG(status));
-  }
   return "TetGen's worker process failed (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
     ", " + std::to_string(bytes.size()) + " bytes of result)";
 }
@@ -768,25 +778,10 @@ std::string CallInChild(const char* switches, tetgenio& in, tetgenio& out, const
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
   {
   }
-  if (read == TetGenOutcome::TimedOut)
+  const std::string ended = EndedByLimitOrSignal(read, status, seconds, errors, outcome);
+  if (!ended.empty())
   {
-    outcome = TetGenOutcome::TimedOut;
-    std::ostringstream m;
-    m << "TetGen did not finish within " << std::setprecision(3) << seconds << " s on this configuration (stopped)";
-    return m.str();
-  }
-  if (read == TetGenOutcome::Stopped)
-  {
-    outcome = TetGenOutcome::Stopped;
-    return "TetGen was stopped (abort requested)";
-  }
-  if (WIFSIGNALED(status))
-  {
-    outcome = TetGenOutcome::Crashed;
-    const std::string assertion = AssertionText(errors);
-    return WTERMSIG(status) == SIGABRT && !assertion.empty()
-      ? "TetGen aborted on an internal assertion (" + assertion + ")"
-      : SignalMessage(WTERMSIG(status));
+    return ended;
   }
   std::string message;
   if (read != TetGenOutcome::Ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !Unpack(bytes, out, message))

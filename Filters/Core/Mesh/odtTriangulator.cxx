@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "odtTriangulator.h"
 #include "odtTetGenCall.h"
+#include "odtBoundaryFaces.h"
 
 #define TETLIBRARY
 #include <tetgen.h>
 
 #include <algorithm>
-#include <array>
-#include <map>
-#include <set>
 #include <chrono>
 
 namespace odt
@@ -223,37 +221,12 @@ TriangulationResult TetGenConstrainedDelaunay(const std::vector<Vec3>& points, c
   // longer be the input's. Such a configuration is rejected too.
   if (!result.steinerPoints.empty())
   {
-    std::map<std::array<int, 3>, int> faces;
-    for (const Tetrahedron& t : result.tets)
-    {
-      for (int k = 0; k < 4; ++k)
-      {
-        std::array<int, 3> f = { t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4] };
-        std::sort(f.begin(), f.end());
-        ++faces[f];
-      }
-    }
-    std::size_t hull = 0;
-    bool allInput = true;
-    std::set<std::array<int, 3>> input;
-    for (const Triangle& t : triangles)
-    {
-      std::array<int, 3> f = t;
-      std::sort(f.begin(), f.end());
-      input.insert(f);
-    }
-    for (const auto& [f, count] : faces)
-    {
-      if (count == 1)
-      {
-        ++hull;
-        allInput = allInput && input.count(f) > 0;
-      }
-    }
-    if (!allInput)
+    const std::vector<BoundaryFace> hull = ExtractBoundaryFaces(result.tets);
+    const std::vector<int> input = MatchTriangles(hull, triangles);
+    if (std::find(input.begin(), input.end(), -1) != input.end())
     {
       result.status = TriangulationStatus::PointRejected;
-      result.message = "TetGen split boundary triangles with Steiner points (" + std::to_string(hull) +
+      result.message = "TetGen split boundary triangles with Steiner points (" + std::to_string(hull.size()) +
         " boundary faces for " + std::to_string(triangles.size()) + " input triangles)";
       result.tets.clear();
       result.steinerPoints.clear();
