@@ -112,3 +112,5 @@ target_link_libraries(odt_optimize_benchmark PRIVATE
   VTK::ImagingCore)
 target_compile_definitions(odt_optimize_benchmark PRIVATE "ODT_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_compile_options(odt_optimize_benchmark PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+odt_default_test_timeouts()

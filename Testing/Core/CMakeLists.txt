@@ -25,3 +25,5 @@ foreach (test IN LISTS core_tests)
   target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/Testing")
   add_test(NAME core.${test} COMMAND ${test})
 endforeach ()
+
+odt_default_test_timeouts()

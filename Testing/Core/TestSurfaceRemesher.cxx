@@ -505,6 +505,33 @@ void TestMergeSmallPatches()
   Check(merged.Kind[chip] == odt::SurfaceVertexKind::Face, "small patches: the chip's tip lies on a face patch");
 }
 
+/// A box 1e6 × 1 × 1 (the fuzz corpus's stretched_1e6, as the pipeline's
+/// normalised coordinates see it) at the size of 40 interior points: its
+/// end caps are 1e-12 of L², small patches by area, but they end the four
+/// long edges. Merged, they left those edges open and the pruning removed
+/// every feature of the box; its remesh, a smooth tube, failed its check
+/// after 20 s before the weakest treatment gave the box back (issue 29).
+void TestMergeSmallPatchesKeepsLongFeatures()
+{
+  odt::SurfaceMesh box = odt::test::GridCube(1, 0.0, 1.0);
+  for (odt::Vec3& x : box.points)
+  {
+    x = odt::Vec3(x.x(), 1e-6 * x.y(), 1e-6 * x.z());
+  }
+  const double edgeLength = 2.94e-5; // the first remesh's of the 40-point run
+  auto corners = [](const odt::ReferenceSurface& r) {
+    return static_cast<int>(std::count(r.Kind.begin(), r.Kind.end(), odt::SurfaceVertexKind::Corner));
+  };
+  for (const odt::NoiseTreatment noise : { odt::NoiseTreatment::MergeSmallPatches, odt::NoiseTreatment::FillCrowdedSpots })
+  {
+    const odt::ReferenceSurface r(box, 60.0, edgeLength, noise);
+    std::printf("long box, noise treatment %d: %zu curves, %d corners, %d feature edges dropped, %d spots filled\n",
+      static_cast<int>(noise), r.CurveSegments.size(), corners(r), r.MergedPatchEdges, r.FilledSpots);
+    Check(r.CurveSegments.size() == 12 && corners(r) == 8 && r.MergedPatchEdges == 0 && r.FilledSpots == 0,
+      "small patches: a long thin box's end caps end its long edges, and its 12 edges and 8 corners are kept");
+  }
+}
+
 /// The unit sphere with a scan's crumpled spot: the vertices within
 /// `outerRadius` of the north pole (and not within `innerRadius`: a ring) pushed in or
 /// out by 0.03 (about the input's edge length, a quarter of the
@@ -758,6 +785,7 @@ int main()
   TestMergePins();
   TestContractPinCluster();
   TestMergeSmallPatches();
+  TestMergeSmallPatchesKeepsLongFeatures();
   TestFillCrowdedSpots();
   return odt::test::Failures() == 0 ? 0 : 1;
 }

@@ -44,3 +44,5 @@ vtk_module_test_executable(TestODTMeshWriter TestODTMeshWriter.cxx)
 target_link_libraries(TestODTMeshWriter PRIVATE odt_io)
 add_test(NAME vtk.TestODTMeshWriter COMMAND TestODTMeshWriter "${PROJECT_SOURCE_DIR}/Data")
 unset(_vtk_build_test)
+
+odt_default_test_timeouts()

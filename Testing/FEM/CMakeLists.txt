@@ -20,3 +20,5 @@ foreach (test IN LISTS fem_tests)
   target_compile_options(${test} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
   add_test(NAME fem.${test} COMMAND ${test})
 endforeach ()
+
+odt_default_test_timeouts()

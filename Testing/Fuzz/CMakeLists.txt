@@ -17,3 +17,5 @@ add_test(NAME fuzz.odtmesh
   COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.py
           --odtmesh $<TARGET_FILE:odtmesh> --corpus ${odt_fuzz_corpus} --timeout 240 --jobs 2)
 set_tests_properties(fuzz.odtmesh PROPERTIES FIXTURES_REQUIRED odt_fuzz_corpus TIMEOUT 1800 PROCESSORS 2)
+
+odt_default_test_timeouts()

@@ -42,3 +42,5 @@ odt_gui_test(abort)
 odt_gui_test(broken_surface
   ARGS --expect-error "vtkODTMesher" --expect-error "vtkODTMeshOptimizer")
 odt_gui_test(optimizer BASELINE gui_optimizer.png)
+
+odt_default_test_timeouts()

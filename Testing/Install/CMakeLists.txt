@@ -13,3 +13,5 @@ if (LDD_EXECUTABLE AND ODT_WRAP_PYTHON)
             --pvpython ${PVPYTHON_EXECUTABLE})
   set_tests_properties(install.consumer PROPERTIES TIMEOUT 900)
 endif ()
+
+odt_default_test_timeouts()

@@ -71,3 +71,5 @@ odt_layer_probe(sibling_include LIBRARY odt_surface
 # Volume sees its own and every layer it links: the probes above are sound.
 odt_layer_probe(downward_include LIBRARY odt_volume
   INCLUDES odtMesher.h odtSurfaceRemesher.h odtImproveMesh.h odtQuality.h odtTypes.h)
+
+odt_default_test_timeouts()

@@ -155,3 +155,5 @@ foreach (example blocks cli pvpython-graded pvpython-auto-density python-module 
             --pvpython ${PVPYTHON_EXECUTABLE} --cmake ${CMAKE_COMMAND})
   set_tests_properties(readme.${example} PROPERTIES TIMEOUT 600)
 endforeach ()
+
+odt_default_test_timeouts()

@@ -90,8 +90,13 @@ bool Improver::Run()
         this->Quality[t] = this->Measure(this->Mesh.GetPoints(), this->Mesh.GetTet(t));
       }
     }
-    double worstBefore = -2.0;
-    double outsideBefore = std::numeric_limits<double>::infinity();
+    // Each pass is judged against the mesh before it, the first too: on a
+    // boundary of needles (a 1e6 × 1 × 1 box remeshed at 40 points) every
+    // pass that can only insert into needles doubled the tets outside the
+    // target, and the first passes of both objectives ran unjudged (17 s).
+    const ImprovePassRecord start = this->Snapshot();
+    double worstBefore = start.worstQuality;
+    double outsideBefore = start.outside;
     for (int pass = 0; pass < this->P.passes; ++pass)
     {
       std::vector<std::pair<double, int>> bad;
@@ -273,10 +278,16 @@ TetMesh Improver::Result(std::vector<double>& density) const
 
 void Improver::RecordPass(int objective, int kept)
 {
-  ImprovePassRecord r;
+  ImprovePassRecord r = this->Snapshot();
   r.pass = this->Out.passes;
   r.objective = objective;
   r.operations = kept;
+  this->Out.history.push_back(r);
+}
+
+ImprovePassRecord Improver::Snapshot() const
+{
+  ImprovePassRecord r;
   r.worstQuality = 1.0;
   r.minDihedral = 180.0;
   r.maxDihedral = 0.0;
@@ -294,7 +305,7 @@ void Improver::RecordPass(int objective, int kept)
         q.minDihedral < this->P.minimumDihedralTarget || q.maxDihedral > this->P.maximumDihedralTarget;
     }
   }
-  this->Out.history.push_back(r);
+  return r;
 }
 
 bool Improver::ImproveTet(int t)

@@ -166,6 +166,9 @@ private:
   }
 
   void RecordPass(int objective, int kept);
+  /// The mesh's worst quality (this->Measure) and its tetrahedra outside
+  /// the dihedral targets, as a pass record.
+  ImprovePassRecord Snapshot() const;
 
   MotionConstraint MotionOf(int v) const
   {

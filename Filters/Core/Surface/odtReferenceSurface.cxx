@@ -143,7 +143,7 @@ void ReferenceSurface::FindFeatures(double featureAngle, double edgeLength, Nois
   const double smallestPatch = SmallestPatchFraction * edgeLength * edgeLength;
   while (mergeSmallPatches)
   {
-    const int dropped = this->DropSmallPatches(smallestPatch, edgeTriangles, graph);
+    const int dropped = this->DropSmallPatches(smallestPatch, LongestNoiseChain * edgeLength, edgeTriangles, graph);
     if (dropped == 0)
     {
       break;
@@ -286,7 +286,7 @@ void ReferenceSurface::DropShortNetworks(double shortestFeature, FeatureGraph& g
 }
 
 int ReferenceSurface::DropSmallPatches(
-  double smallestPatch, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const
+  double smallestPatch, double longChain, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const
 {
   std::vector<int> patch;
   const int patches = FloodTriangles(this->Triangles, edgeTriangles,
@@ -302,14 +302,67 @@ int ReferenceSurface::DropSmallPatches(
   // it into one neighbour only, across the longest shared border, keeps a
   // curve that runs along it whole, but it leaves the scan's crumpled ridges
   // in place: on the femur at 1000 points, 10 tets below 15° instead of 2.)
-  std::vector<std::array<int, 2>> drop;
   const int np = static_cast<int>(graph.size());
+  auto small = [&](int a, int b) {
+    const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
+    return area[patch[tris[0]]] < smallestPatch || area[patch[tris[1]]] < smallestPatch;
+  };
+  // A small patch that ends a long feature is no noise: a 1e6 × 1 × 1 box's
+  // end caps are 1e-12 of L² and more, and their merge left the four long
+  // edges open, so the pruning removed every feature of the box (and its
+  // remesh, a smooth tube, failed its check after 20 s). Such a patch is
+  // kept when a chain that the merge would leave open runs on, to its next
+  // branch, for more than LongestNoiseChain·L (`longChain`).
+  std::vector<char> keep(patches, 0);
+  for (int a = 0; a < np; ++a)
+  {
+    int outgoing = 0, next = -1;
+    bool onSmallRing = false;
+    for (int b : graph[a])
+    {
+      if (small(a, b))
+        onSmallRing = true;
+      else
+        ++outgoing, next = b;
+    }
+    if (!onSmallRing || outgoing != 1)
+    {
+      continue; // no chain end made here
+    }
+    double length = 0.0;
+    for (int previous = a, v = next;;)
+    {
+      length += (this->Points[v] - this->Points[previous]).norm();
+      if (length > longChain || graph[v].size() != 2 || v == a)
+      {
+        break;
+      }
+      const int after = graph[v][0] == previous ? graph[v][1] : graph[v][0];
+      previous = v;
+      v = after;
+    }
+    if (length > longChain)
+    {
+      for (int b : graph[a])
+      {
+        if (small(a, b))
+        {
+          for (int t : edgeTriangles.at(EdgeKeyOf(a, b)))
+          {
+            keep[patch[t]] |= area[patch[t]] < smallestPatch;
+          }
+        }
+      }
+    }
+  }
+  auto noise = [&](int t) { return area[patch[t]] < smallestPatch && !keep[patch[t]]; };
+  std::vector<std::array<int, 2>> drop;
   for (int a = 0; a < np; ++a)
   {
     for (int b : graph[a])
     {
       const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
-      if (a < b && (area[patch[tris[0]]] < smallestPatch || area[patch[tris[1]]] < smallestPatch))
+      if (a < b && (noise(tris[0]) || noise(tris[1])))
       {
         drop.push_back({ a, b });
       }

@@ -45,6 +45,10 @@ constexpr double ShortestFeatureNetwork = 2.0;
 /// intersects itself, which is why RemeshSurface tries again without the
 /// merge when the merged remesh fails its check.
 constexpr double SmallestPatchFraction = 0.01;
+/// A small patch is kept when its merge would leave open (and so prune) a
+/// feature chain longer than this many L to its next branch: it ends a
+/// real feature (the end cap of a long thin box), not a scan's ridge.
+constexpr double LongestNoiseChain = 5.0;
 
 /// Scan noise below the mesh size: a feature vertex is crowded when more
 /// than CrowdedFeatureLength·L of feature edges and at least CrowdedCorners
@@ -215,7 +219,8 @@ private:
   /// Removes the feature edges around the patches smaller than
   /// `smallestPatch` in area, so they merge into their neighbours; returns
   /// how many it removed.
-  int DropSmallPatches(double smallestPatch, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
+  int DropSmallPatches(
+    double smallestPatch, double longChain, const EdgeTriangleMap& edgeTriangles, FeatureGraph& graph) const;
   /// Whether feature vertex v (one with feature edges) is a corner: a curve
   /// end, a branch point, or a turn whose cosine is below `cosTurn`.
   bool IsCorner(const FeatureGraph& graph, int v, double cosTurn) const;
