@@ -13,7 +13,8 @@
 # suppressions are third-party leaks, by name, in scripts/sanitizers.supp
 # (each entry says why). TetGen (Debian's libtet) is not instrumented; its
 # calls run in a forked child (odtTetGenCall.h) that ends with _exit.
-# The packages come from scripts/setup-debian.sh (run by run-tests.sh).
+# Sets up the packages first (scripts/setup-debian.sh; nothing to do when
+# run-tests.sh has just run it, as in .ci/run).
 # Prints the time of each part; docs/testing.md has the measured figures.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,6 +28,7 @@ if command -v ccache >/dev/null 2>&1; then
   # without this a second clone (or CI after a session) would miss.
   export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-true}
 fi
+bash "$here/scripts/setup-debian.sh"
 start=$(date +%s)
 # -O1 -g1, asserts on (no NDEBUG): line tables for the reports. -O1 rather
 # than -O0: the instrumented Eigen code runs several times faster, which

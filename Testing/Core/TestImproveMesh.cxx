@@ -143,6 +143,21 @@ void TestRandomDelaunay()
     "the ODT relaxation moves vertices without a new tet outside the target or a lower worst quality");
   Check(!IsConstrainedDelaunay(mesh), "the improved mesh is reported as not Delaunay");
 
+  std::printf("--- a mean radius ratio floor stops the run\n");
+  // The stage sets the floor to the mean before less 0.01 (a run below it
+  // is undone); here one above any mesh's mean: the first pass ends it.
+  ImproveParameters floored = p;
+  floored.meanRadiusRatioFloor = 0.99;
+  TetMesh stopped = input;
+  std::vector<double> density4(stopped.points.size(), 1.0);
+  const ImproveOutcome f = ImproveMesh(stopped, density4, uniform, floored);
+  std::printf("  %d pass(es), mean radius ratio %.4f after it\n", f.passes, f.history.back().meanRadiusRatio);
+  Check(f.error.empty() && f.belowMeanFloor && f.passes == 1 && f.history.size() == 1,
+    "a pass that leaves the mean radius ratio below the floor is the last");
+  Check(!o.belowMeanFloor && o.history.front().meanRadiusRatio > 0.0, "without a floor the run goes on");
+  floored.meanRadiusRatioFloor = 1.5;
+  Check(!floored.check().empty(), "a floor outside [0, 1] is refused");
+
   std::printf("--- determinism\n");
   TetMesh again = input;
   std::vector<double> density2(again.points.size(), 1.0);

@@ -271,14 +271,19 @@ int main(int argc, char* argv[])
 {
   const bool write = argc >= 4 && std::string(argv[2]) == "--write";
   // Reduced (the sanitizer tier): the figure is left out (its checks are
-  // the plate's, count raised, and the knot's, the 0.87 target), and the
-  // knot's level set is extracted on a 100-point grid instead of 130.
+  // the plate's, count raised, and the knot's, the 0.87 target), the
+  // knot's level set is extracted on a 100-point grid instead of 130, and
+  // the plate is 0.07 thick (29 times as wide as thick, still below two
+  // edge lengths: half the points; at 0.05 it took 62 s in Release,
+  // 370-520 s under the sanitizers).
   const bool reduced = odttest::Reduced() && !write;
   if (reduced)
   {
-    std::printf("reduced (ODT_TEST_REDUCED): 2 of 3 shapes (the plate and the knot, on a 100-point grid of 130)\n");
+    std::printf("reduced (ODT_TEST_REDUCED): 2 of 3 shapes (the plate, 0.07 thick instead of 0.05, and the knot, on "
+                "a 100-point grid of 130)\n");
   }
-  vtkSmartPointer<vtkPolyData> plate = ThinPlate(0.05);
+  const double plateThickness = reduced ? 0.07 : 0.05;
+  vtkSmartPointer<vtkPolyData> plate = ThinPlate(plateThickness);
   vtkSmartPointer<vtkPolyData> figure = reduced ? nullptr : ThinLimbedFigure();
   vtkSmartPointer<vtkPolyData> knot = ThinTubeKnot(reduced ? 100 : 130);
   if (write)
@@ -294,7 +299,8 @@ int main(int argc, char* argv[])
   // within the growth bound (ShapeSizingParameters::maximumGrowth): nearly
   // every tet touches a face, and the mean radius ratio is the quality
   // floor's 0.8 (measured 0.82), not the defaults' 0.87 of a bulky part.
-  MeshAtDefaults("thin plate 2 x 2 x 0.05", plate, 0.05, odt::QualityFloorMeanRadiusRatio);
+  MeshAtDefaults(reduced ? "thin plate 2 x 2 x 0.07" : "thin plate 2 x 2 x 0.05", plate, plateThickness,
+    odt::QualityFloorMeanRadiusRatio);
   if (figure)
   {
     MeshAtDefaults("figure with thin limbs", figure, 0.1, MeanRadiusRatioTarget);

@@ -61,6 +61,10 @@ std::string ImproveParameters::check() const
   {
     return "the locked-sliver angle must be in [0, 70] degrees";
   }
+  if (!(this->meanRadiusRatioFloor >= 0.0 && this->meanRadiusRatioFloor <= 1.0))
+  {
+    return "the mean radius ratio floor must be in [0, 1]";
+  }
   return {};
 }
 
@@ -136,6 +140,11 @@ bool Improver::Run()
       }
       ++this->Out.passes;
       this->RecordPass(objective, kept);
+      if (this->Out.history.back().meanRadiusRatio < this->P.meanRadiusRatioFloor)
+      {
+        this->Out.belowMeanFloor = true;
+        return true; // (what follows would be undone with it)
+      }
       // A pass that neither raised the worst quality noticeably nor left
       // noticeably fewer tetrahedra outside the target only shuffled them
       // (where the boundary forbids the target, passes go on trading
@@ -291,6 +300,7 @@ ImprovePassRecord Improver::Snapshot() const
   r.worstQuality = 1.0;
   r.minDihedral = 180.0;
   r.maxDihedral = 0.0;
+  int tets = 0;
   const std::vector<Vec3>& x = this->Mesh.GetPoints();
   for (int t = 0; t < this->Mesh.GetTetCapacity(); ++t)
   {
@@ -303,8 +313,11 @@ ImprovePassRecord Improver::Snapshot() const
       r.maxDihedral = std::max(r.maxDihedral, q.maxDihedral);
       r.outside +=
         q.minDihedral < this->P.minimumDihedralTarget || q.maxDihedral > this->P.maximumDihedralTarget;
+      r.meanRadiusRatio += q.radiusRatio;
+      ++tets;
     }
   }
+  r.meanRadiusRatio = tets > 0 ? r.meanRadiusRatio / tets : 0.0;
   return r;
 }
 

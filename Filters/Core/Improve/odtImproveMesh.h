@@ -109,6 +109,14 @@ struct ImproveParameters
   /// Sweeps of the ODT relaxation over the free vertices after the two
   /// objectives (see the file comment). Default 3, range [0, ∞); 0: none.
   int relaxationSweeps = 3;
+  /// The run stops after the pass that leaves the mean radius ratio below
+  /// this (ImproveOutcome::belowMeanFloor). The improvement stage sets the
+  /// mean before it less MaximumMeanRadiusRatioLoss and
+  /// RelaxationMeanRecovery: a result that far below is undone anyway, so
+  /// the passes after it were spent for nothing (a kept 12-triangle box at
+  /// 1000 points: 15 passes, 22 s, the mean 0.72 → 0.42, then undone).
+  /// Default 0, range [0, 1]: never.
+  double meanRadiusRatioFloor = 0.0;
   /// The operations (all on by default; for experiments and tests).
   bool topological = true;
   bool smoothing = true;
@@ -133,6 +141,11 @@ const ParameterTable<ImproveParameters>& ImproveParameterTable();
 /// by 0.016-0.019 at the [30°, 135°] targets but by at most 0.003 at the
 /// sliver bound.
 constexpr double MaximumMeanRadiusRatioLoss = 0.01;
+/// How far below that the passes may leave the mean and the ODT relaxation
+/// after them still bring it back (it has raised the mean by at most 0.02
+/// on the default-settings corpus): the improvement stage's floor for
+/// ImproveParameters::meanRadiusRatioFloor is the mean before less both.
+constexpr double RelaxationMeanRecovery = 0.05;
 
 /// `parameters` with the dihedral targets widened to the sliver bound
 /// [bound, 180° − bound] (never narrowed): the stage's second run, which
@@ -149,6 +162,7 @@ struct ImprovePassRecord
   double maxDihedral = 0.0;
   int outside = 0;    ///< tetrahedra outside the target range after the pass
   int operations = 0; ///< operations kept in the pass
+  double meanRadiusRatio = 0.0; ///< after the pass
 };
 
 struct ImproveOutcome
@@ -167,6 +181,9 @@ struct ImproveOutcome
   int contractions = 0;
   int insertions = 0;
   int relaxationMoves = 0;    ///< vertices moved by the ODT relaxation
+  /// The run stopped because a pass left the mean radius ratio below
+  /// ImproveParameters::meanRadiusRatioFloor.
+  bool belowMeanFloor = false;
   /// Locked slivers whose neighbourhood the locked-sliver insertion changed
   /// (its vertices are counted in `insertions` too).
   int lockedInsertions = 0;

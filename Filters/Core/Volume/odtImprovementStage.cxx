@@ -4,6 +4,8 @@
 #include "odtQuality.h"
 #include "odtStages.h"
 
+#include <algorithm>
+
 namespace odt
 {
 
@@ -63,7 +65,15 @@ StageOutcome ImprovementStage::Run(OptimizationState& state, const StageOutcome&
   // Every constraining triangle of the run: the boundary's are the mesh's
   // boundary faces anyway; the interior ones are region interfaces.
   const std::vector<Triangle>& constraints = state.Boundary.triangles;
-  auto improve = [&](const ImproveParameters& parameters) {
+  // A run that ends below the mean before less MaximumMeanRadiusRatioLoss is
+  // undone (tooCostly), so it stops once it is so far below that its
+  // ODT relaxation could not bring it back: on the kept cube the passes
+  // stay 0.007 below and the relaxation ends 0.0015 above; it has raised
+  // the mean by at most 0.02 (a kept 12-triangle box, whose passes fall
+  // 0.1 below in the first pass and 0.3 below in all).
+  const double meanFloor = std::max(0.0, meanBefore - MaximumMeanRadiusRatioLoss - RelaxationMeanRecovery);
+  auto improve = [&](ImproveParameters parameters) {
+    parameters.meanRadiusRatioFloor = meanFloor;
     ImproveOutcome o =
       ImproveMesh(state.Mesh, state.PointDensity, state.Density, parameters, &progress, constraints);
     o.meanRadiusRatioBefore = meanBefore;
