@@ -60,9 +60,9 @@ corpus="$build/Testing/Fuzz/corpus"
 # Every case at a small size unless it sets its own (--default-args): the
 # hostile files, the parsers and the repair are what the sanitizers are for.
 # Left out: the coordinate-noise cases (the same parsers and repair as their
-# noise-free twins), and stretched_1e6_remeshed (its remesh at an edge length
-# 8 times the box's thickness takes 60 s in Release, issue 29; the kept-
-# boundary twin and the other remeshed cases run the same code).
+# noise-free twins), and stretched_1e6_remeshed (the slowest remeshed case,
+# 20 s in Release; the kept-boundary twin and the other remeshed cases run
+# the same code).
 /usr/bin/python3 "$here/Testing/Fuzz/run_corpus.py" --odtmesh "$build/bin/odtmesh" --corpus "$corpus" \
   --timeout 600 --jobs 2 --skip _noise_ --skip stretched_1e6_remeshed \
   --default-args "--points 60 --optimizer lbfgs --max-iterations 10" | tail -n 1
