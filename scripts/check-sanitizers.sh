@@ -72,7 +72,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for surface in "$here"/Data/*.vtp; do
   name=$(basename "$surface" .vtp)
-  "$build/bin/odtmesh" "$surface" --points 300 --optimizer lbfgs --max-iterations 20 -o "$tmp/$name.vtu" >/dev/null
+  "$build/bin/odtmesh" "$surface" --quiet --points 300 --optimizer lbfgs --max-iterations 20 -o "$tmp/$name.vtu" >/dev/null
 done
 end=$(date +%s)
 echo "check-sanitizers.sh: build $((built - start)) s, core and vtk tests $((tested - built)) s," \

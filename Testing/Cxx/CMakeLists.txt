@@ -43,6 +43,18 @@ set(_vtk_build_test ODT::IOODT)
 vtk_module_test_executable(TestODTMeshWriter TestODTMeshWriter.cxx)
 target_link_libraries(TestODTMeshWriter PRIVATE odt_io)
 add_test(NAME vtk.TestODTMeshWriter COMMAND TestODTMeshWriter "${PROJECT_SOURCE_DIR}/Data")
+
+# The longest tests start first (ctest runs a higher COST earlier; a fresh
+# clone has no timings of its own): with -j2 they no longer end the run
+# alone. Their seconds under the sanitizers (scripts/check-sanitizers.sh, a
+# fresh clone, 2026-12-25).
+foreach (_odt_cost IN ITEMS TestODTSurfaceRepair:350 TestODTMesherThinParts:210 TestODTMesherRegions:160
+                            TestODTSurfaceRemesher:110 TestODTMesherGradation:100 TestODTRobustness:60)
+  string(REPLACE ":" ";" _odt_cost "${_odt_cost}")
+  list(GET _odt_cost 0 _odt_test)
+  list(GET _odt_cost 1 _odt_seconds)
+  set_tests_properties(vtk.${_odt_test} PROPERTIES COST ${_odt_seconds})
+endforeach ()
 unset(_vtk_build_test)
 
 odt_default_test_timeouts()
