@@ -303,9 +303,11 @@ int ReferenceSurface::DropSmallPatches(
   // curve that runs along it whole, but it leaves the scan's crumpled ridges
   // in place: on the femur at 1000 points, 10 tets below 15° instead of 2.)
   const int np = static_cast<int>(graph.size());
+  // (an open edge's second triangle is −1: no patch there)
+  auto smallPatch = [&](int t) { return t >= 0 && area[patch[t]] < smallestPatch; };
   auto small = [&](int a, int b) {
     const auto& tris = edgeTriangles.at(EdgeKeyOf(a, b));
-    return area[patch[tris[0]]] < smallestPatch || area[patch[tris[1]]] < smallestPatch;
+    return smallPatch(tris[0]) || smallPatch(tris[1]);
   };
   // A small patch that ends a long feature is no noise: a 1e6 × 1 × 1 box's
   // end caps are 1e-12 of L² and more, and their merge left the four long
@@ -349,13 +351,16 @@ int ReferenceSurface::DropSmallPatches(
         {
           for (int t : edgeTriangles.at(EdgeKeyOf(a, b)))
           {
-            keep[patch[t]] |= area[patch[t]] < smallestPatch;
+            if (smallPatch(t))
+            {
+              keep[patch[t]] = 1;
+            }
           }
         }
       }
     }
   }
-  auto noise = [&](int t) { return area[patch[t]] < smallestPatch && !keep[patch[t]]; };
+  auto noise = [&](int t) { return smallPatch(t) && !keep[patch[t]]; };
   std::vector<std::array<int, 2>> drop;
   for (int a = 0; a < np; ++a)
   {
