@@ -22,18 +22,15 @@ import os
 import sys
 import tempfile
 
-from odtmesh_run import grab, timed_odtmesh
+from odtmesh_run import grab, mesh_summary, timed_odtmesh
 
 
 def run(odtmesh, args, out):
     r = timed_odtmesh(odtmesh, args, out)
     text = r["text"]
+    r.update(mesh_summary(text))
     r.update({
         "boundary": grab(text, r"boundary\s+(\d+) vertices", int, 0),
-        "vertices": grab(text, r"output\s+(\d+) vertices", int, 0),
-        "rr": grab(text, r"radius ratio\s+average ([\d.]+)"),
-        "min": grab(text, r"dihedral angles\s+minimum ([\d.]+)"),
-        "max": grab(text, r"maximum ([\d.]+)°"),
         "outside": grab(text, r"targets \[30°, 135°\]: (\d+) tets outside", int, -1),
     })
     return r

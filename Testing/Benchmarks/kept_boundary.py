@@ -22,23 +22,20 @@ import argparse
 import os
 import sys
 
-from odtmesh_run import grab, timed_odtmesh
+from odtmesh_run import grab, mesh_summary, timed_odtmesh
 
 
 def run(odtmesh, surface, args, out, timeout):
     r = timed_odtmesh(odtmesh, [surface] + args, out, timeout)
     text = r["text"]
+    r.update(mesh_summary(text))
     r.update({
-        "vertices": grab(text, r"output\s+(\d+) vertices", int, 0),
         "calls": grab(text, r"triangulations\s+(\d+),", int, 0),
         "rebuilds": grab(text, r"triangulations\s+\d+, (\d+) full rebuilds", int, 0),
         "many": grab(text, r"many inversions (\d+)", int, 0),
         "failed": grab(text, r"failed repair (\d+)", int, 0),
         "scratch": grab(text, r"given up (\d+)", int, 0),
         "regions": grab(text, r"(\d+) local re-triangulations", int, 0),
-        "rr": grab(text, r"radius ratio\s+average ([\d.]+)"),
-        "min": grab(text, r"dihedral angles\s+minimum ([\d.]+)"),
-        "max": grab(text, r"maximum ([\d.]+)°"),
     })
     return r
 

@@ -2,7 +2,8 @@
 """One timed odtmesh run for the benchmark scripts of this directory.
 
 timed_odtmesh() runs odtmesh under GNU time (Debian's `time` package) for
-the child's peak resident memory; grab() reads one number from its report.
+the child's peak resident memory; grab() reads one number from its report,
+mesh_summary() the output's size and quality.
 """
 import re
 import subprocess
@@ -30,3 +31,14 @@ def grab(text, pattern, cast=float, default=None):
     """The first group of `pattern` in `text`, cast; `default` when absent."""
     m = re.search(pattern, text)
     return cast(m.group(1)) if m else default
+
+
+def mesh_summary(text):
+    """The output's vertex count (0 when absent), mean radius ratio and
+    dihedral range (None when absent) from odtmesh's report."""
+    return {
+        "vertices": grab(text, r"output\s+(\d+) vertices", int, 0),
+        "rr": grab(text, r"radius ratio\s+average ([\d.]+)"),
+        "min": grab(text, r"dihedral angles\s+minimum ([\d.]+)"),
+        "max": grab(text, r"maximum ([\d.]+)°"),
+    }

@@ -48,13 +48,12 @@ add_test(NAME vtk.TestODTMeshWriter COMMAND TestODTMeshWriter "${PROJECT_SOURCE_
 # clone has no timings of its own): with -j2 they no longer end the run
 # alone. Their seconds under the sanitizers (scripts/check-sanitizers.sh, a
 # fresh clone, 2026-12-25).
-foreach (_odt_cost IN ITEMS TestODTSurfaceRepair:350 TestODTMesherThinParts:210 TestODTMesherRegions:160
-                            TestODTSurfaceRemesher:110 TestODTMesherGradation:100 TestODTRobustness:60)
-  string(REPLACE ":" ";" _odt_cost "${_odt_cost}")
-  list(GET _odt_cost 0 _odt_test)
-  list(GET _odt_cost 1 _odt_seconds)
-  set_tests_properties(vtk.${_odt_test} PROPERTIES COST ${_odt_seconds})
-endforeach ()
+set_tests_properties(vtk.TestODTSurfaceRepair PROPERTIES COST 350)
+set_tests_properties(vtk.TestODTMesherThinParts PROPERTIES COST 210)
+set_tests_properties(vtk.TestODTMesherRegions PROPERTIES COST 160)
+set_tests_properties(vtk.TestODTSurfaceRemesher PROPERTIES COST 110)
+set_tests_properties(vtk.TestODTMesherGradation PROPERTIES COST 100)
+set_tests_properties(vtk.TestODTRobustness PROPERTIES COST 60)
 unset(_vtk_build_test)
 
 odt_default_test_timeouts()

@@ -340,6 +340,26 @@ std::string SignalMessage(int signal)
   }
 }
 
+/// Reads a call's result from its child (ReadChild) within the call's time
+/// limit, which `seconds` gets (the limits', else the default for the size
+/// of `in`). A result that does not fit in the host is read as nothing
+/// (`bytes` empty), which the caller treats as a failure.
+TetGenOutcome ReadCallResult(int fd, int errorFd, const tetgenio& in, const TetGenCallLimits& limits,
+  bool oneResult, double& seconds, std::vector<char>& bytes, std::string& errors)
+{
+  const long long items = static_cast<long long>(in.numberofpoints) + in.numberoffacets;
+  seconds = limits.seconds > 0.0 ? limits.seconds : DefaultTetGenTimeLimit(items);
+  try
+  {
+    return ReadChild(fd, errorFd, seconds, limits.keepGoing, bytes, errors, oneResult);
+  }
+  catch (const std::bad_alloc&)
+  {
+    bytes.clear();
+    return TetGenOutcome::Crashed;
+  }
+}
+
 /// How a call whose child was read to `read` and then waited for (wait
 /// status `status`) ended, when that decides it: past the time limit,
 /// stopped, or killed by a signal (with TetGen's assertion from `errors`).
@@ -673,19 +693,11 @@ std::string TetGenWorker::Call(const char* switches, tetgenio& in, tetgenio& out
     outcome = TetGenOutcome::Crashed;
     return "TetGen's worker process could not be started or written to";
   }
-  const long long items = static_cast<long long>(in.numberofpoints) + in.numberoffacets;
-  const double seconds = limits.seconds > 0.0 ? limits.seconds : DefaultTetGenTimeLimit(items);
+  double seconds = 0.0;
   std::vector<char> bytes;
   std::string errors;
-  TetGenOutcome read = TetGenOutcome::Crashed;
-  try
-  {
-    read = ReadChild(this->Result, this->Errors, seconds, limits.keepGoing, bytes, errors, true);
-  }
-  catch (const std::bad_alloc&)
-  {
-    bytes.clear();
-  }
+  const TetGenOutcome read =
+    ReadCallResult(this->Result, this->Errors, in, limits, true, seconds, bytes, errors);
   std::string message;
   if (read == TetGenOutcome::Ok && Unpack(bytes, out, message))
   {
@@ -756,19 +768,10 @@ std::string CallInChild(const char* switches, tetgenio& in, tetgenio& out, const
     close(errorFds[1]);
     errorFds[1] = -1;
   }
-  const long long items = static_cast<long long>(in.numberofpoints) + in.numberoffacets;
-  const double seconds = limits.seconds > 0.0 ? limits.seconds : DefaultTetGenTimeLimit(items);
+  double seconds = 0.0;
   std::vector<char> bytes;
   std::string errors;
-  TetGenOutcome read = TetGenOutcome::Crashed;
-  try
-  {
-    read = ReadChild(fds[0], errorFds[0], seconds, limits.keepGoing, bytes, errors);
-  }
-  catch (const std::bad_alloc&)
-  {
-    bytes.clear(); // the result does not fit in the host: treated as a failure below
-  }
+  const TetGenOutcome read = ReadCallResult(fds[0], errorFds[0], in, limits, false, seconds, bytes, errors);
   if (read != TetGenOutcome::Ok)
   {
     kill(pid, SIGKILL);
